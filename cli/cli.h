@@ -1,0 +1,31 @@
+/* cli/cli.h -- subcommands of the isocont command-line tool.
+ *
+ * Each subcommand takes the arguments after its name (argv[0] is the
+ * subcommand name) and returns the process exit status:
+ *   0 success, 1 usage or input error (message on stderr),
+ *   2 numerical failure (what was computed is still written),
+ *   3 I/O error.  (The full table lives in doc/.) */
+#ifndef ISOCONT_CLI_H
+#define ISOCONT_CLI_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum
+{
+  CLI_OK = 0,
+  CLI_EUSAGE = 1,
+  CLI_ENUMERIC = 2,
+  CLI_EIO = 3
+};
+
+int cli_frf (int argc, char **argv);      /* isocont frf MODEL ...        */
+int cli_models (int argc, char **argv);   /* isocont models               */
+int cli_mount (int argc, char **argv);    /* isocont mount ANALYSIS ...   */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ISOCONT_CLI_H */

@@ -1,0 +1,56 @@
+# configure.ac -- isocont: harmonic balance + continuation for nonlinear vibration isolators.
+AC_PREREQ([2.69])
+AC_INIT([isocont], [0.1.0], [], [isocont])
+AC_CONFIG_SRCDIR([libcont/cont.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+AM_PROG_AR
+LT_INIT([disable-static])
+
+AC_PROG_CC
+AC_PROG_CXX
+AC_PROG_AWK
+AC_REQUIRE_AUX_FILE([tap-driver.sh])
+
+# Libtool version C:R:A per library (bump by the libtool rules on release).
+#   0.1.0  0:0:0
+AC_SUBST([CONT_LT_VERSION], [0:0:0])
+AC_SUBST([ISO_LT_VERSION], [0:0:0])
+AC_SUBST([OPT_LT_VERSION], [0:0:0])
+
+PKG_PROG_PKG_CONFIG
+PKG_CHECK_MODULES([GSL], [gsl >= 2.6])
+PKG_CHECK_MODULES([LAPACKE], [lapacke])
+PKG_CHECK_MODULES([OPENBLAS], [openblas])
+PKG_CHECK_MODULES([NLOPT], [nlopt >= 2.6])
+PKG_CHECK_MODULES([JANSSON], [jansson >= 2.10])
+
+AC_SEARCH_LIBS([sqrt], [m])
+
+# Warnings (always on; the code is kept warning-free).
+WARN_CFLAGS="-Wall -Wextra -pedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
+AC_SUBST([WARN_CFLAGS])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [enable_sanitizers=$enableval], [enable_sanitizers=no])
+SAN_CFLAGS=""
+SAN_LDFLAGS=""
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  SAN_LDFLAGS="-fsanitize=address,undefined"
+])
+AC_SUBST([SAN_CFLAGS])
+AC_SUBST([SAN_LDFLAGS])
+AM_CONDITIONAL([SANITIZERS], [test "x$enable_sanitizers" = xyes])
+
+AC_PATH_PROG([GNUPLOT], [gnuplot], [])
+AC_DEFINE_UNQUOTED([GNUPLOT_PATH], ["$GNUPLOT"], [gnuplot executable, empty if absent])
+AC_PATH_PROG([VALGRIND], [valgrind], [])
+AM_CONDITIONAL([HAVE_VALGRIND], [test -n "$VALGRIND"])
+
+AC_CONFIG_FILES([Makefile libcont.pc libiso.pc libopt.pc])
+AC_OUTPUT

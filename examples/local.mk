@@ -1,0 +1,1 @@
+# examples/local.mk -- fragment of the top-level Makefile.am

@@ -1,0 +1,1 @@
+# isolators/friction.mk -- fragment of the top-level Makefile.am (owner: see first lines)

@@ -1,0 +1,1 @@
+# isolators/smooth.mk -- fragment of the top-level Makefile.am (owner: see first lines)

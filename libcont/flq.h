@@ -1,0 +1,117 @@
+/* libcont/flq.h -- Floquet stability of harmonic-balance solutions.
+ *
+ * Part of isocont.  Hill's method (SPEC §3): a perturbation
+ * dq(tau) = exp(lambda tau) phi(tau), phi periodic on the full harmonic set
+ * 0..nh, gives the quadratic eigenproblem
+ *
+ *     (J + lambda D1 + lambda^2 D2) phi = 0,
+ *
+ * J = dR/dX, D1 = I (x) C + Galerkin(df/dq') + 2 omega (D (x) M),
+ * D2 = I (x) M (see hb_model_hill_matrices).  It is solved by companion
+ * linearisation, [[0, I], [-D2^-1 J, -D2^-1 D1]], with LAPACKE dgeev
+ * (eigenvalues only for criterion (a)), giving 2 nf eigenvalues of which
+ * 2 ndof are the Floquet exponents, selected by
+ *   (a) smallest |Im lambda| (Lazarus & Thomas 2010), or
+ *   (b) eigenvectors most concentrated on the central harmonics (Guillot
+ *       et al. 2020).
+ * Exponents are per unit dimensionless time tau; multipliers are
+ * mu = exp(lambda T), T = 2 pi / omega.
+ *
+ * The monodromy cross-check integrates the variational equations
+ *   M Phi'' + (C + df/dq') Phi' + (K + df/dq) Phi = 0
+ * along the harmonic-balance orbit over one period with GSL odeiv2.
+ */
+#ifndef FLQ_H
+#define FLQ_H
+
+#include <stddef.h>
+#include "cont.h"
+#include "hb.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Selection criteria (flq_hill 'method'). */
+enum
+{
+  FLQ_IMAG = 1,   /* (a) smallest |Im lambda|                 */
+  FLQ_VECTOR = 2, /* (b) eigenvector concentration            */
+  FLQ_BOTH = 3    /* both, and compare them                   */
+};
+
+/* Result of a stability analysis; arrays are views into the workspace,
+ * valid until its next use.  nexp = 2 ndof. */
+typedef struct
+{
+  size_t nexp;
+  const double *re, *im;       /* selected exponents (criterion (a) if
+                                  computed, else (b)), sorted by Re desc.  */
+  const double *re_b, *im_b;   /* criterion (b), if computed, else NULL    */
+  const double *mu_re, *mu_im; /* multipliers exp(lambda T) of re/im      */
+  int disagree;                /* 1 if (a) and (b) selected different sets */
+  int nunstable;               /* exponents with Re > tol                  */
+  double max_re;               /* largest real part                        */
+} flq_result;
+
+typedef struct flq_workspace flq_workspace;
+
+/* Workspace for systems with ndof DOFs on harmonics 0..nh (full set).
+ * Returns NULL on error (*status says why). */
+flq_workspace *flq_workspace_alloc (size_t ndof, size_t nh, int *status);
+void flq_workspace_free (flq_workspace *w); /* NULL-safe */
+
+/* Hill's method.  J, D1, D2 are nf*nf (nf = ndof (2 nh + 1)) on the full
+ * plan hp (from hb_model_hill_matrices), omega the frequency, method a mask
+ * of FLQ_IMAG / FLQ_VECTOR, tol the threshold on Re lambda for
+ * instability.  Fills *res.  Returns CONT_OK, CONT_ESING (D2 singular),
+ * CONT_ELAPACK, CONT_EINVAL. */
+int flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
+              const double D1[], const double D2[], double omega,
+              unsigned method, double tol, flq_result *res);
+
+/* Convenience: Hill stability of the HB solution (X, p) of hm (builds the
+ * Hill matrices and calls flq_hill). */
+int flq_hill_model (flq_workspace *w, hb_model *hm, const double X[],
+                    const double p[], unsigned method, double tol,
+                    flq_result *res);
+
+/* Monodromy cross-check: integrates the variational equations along the
+ * orbit X of hm over one period (GSL odeiv2 rk8pd, relative tolerance
+ * eps) and returns the 2 ndof multipliers and exponents lambda = log(mu)/T
+ * (principal branch) in *res.  Requires a time-domain force with
+ * HB_JAC_LOCAL derivatives, or no force (CONT_ENOTSUP otherwise). */
+int flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
+                   const double p[], double eps, double tol,
+                   flq_result *res);
+
+/* Stability callback for cont_model.stability: set m->stability =
+ * flq_cont_stability, m->nmu = 2 ndof and m->stab_params to a flq_ctx. */
+typedef struct
+{
+  hb_model *hm;
+  flq_workspace *w;
+  unsigned method;   /* FLQ_IMAG, FLQ_VECTOR, FLQ_BOTH, or 0 = monodromy */
+  double tol;        /* threshold on Re lambda                           */
+  double eps;        /* monodromy integration tolerance                  */
+  int disagreements; /* counts points where (a) and (b) disagreed        */
+} flq_ctx;
+
+int flq_cont_stability (size_t n, const double x[], size_t np,
+                        const double p[], const double dr_dx[],
+                        double mu_re[], double mu_im[], int *nunstable,
+                        void *ctx);
+
+/* Classifies a change of stability between two sets of m multipliers:
+ * CONT_EV_FOLD (real multiplier through +1), CONT_EV_PD (through -1),
+ * CONT_EV_NS (complex pair through the unit circle), CONT_EV_STAB if
+ * unclear, CONT_EV_NONE if the number outside the unit circle is equal. */
+cont_event flq_classify (size_t m, const double mu_re0[],
+                         const double mu_im0[], const double mu_re1[],
+                         const double mu_im1[], double tol);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FLQ_H */

@@ -1,0 +1,15 @@
+# libcont/local.mk -- the engine: harmonic balance, continuation, events.
+lib_LTLIBRARIES += libcont/libcont.la
+libcont_libcont_la_SOURCES = \
+	libcont/cont_internal.h \
+	libcont/cont_strerror.c \
+	libcont/cont_params.c \
+	libcont/cont_fdjac.c \
+	libcont/cont_newton.c \
+	libcont/cont_stepper.c \
+	libcont/hb_plan.c \
+	libcont/hb_model.c
+libcont_libcont_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(OPENBLAS_CFLAGS)
+libcont_libcont_la_LIBADD = $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
+libcont_libcont_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(CONT_LT_VERSION) -no-undefined
+pkginclude_HEADERS += libcont/cont.h libcont/hb.h libcont/flq.h libcont/td.h

@@ -1,0 +1,1 @@
+# optim/local.mk -- libopt: NLopt optimisation of isolator designs.
