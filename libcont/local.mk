@@ -6,7 +6,6 @@ libcont_libcont_la_SOURCES = \
 	libcont/cont_params.c \
 	libcont/cont_fdjac.c \
 	libcont/cont_newton.c \
-	libcont/cont_stepper.c \
 	libcont/hb_plan.c \
 	libcont/hb_model.c
 libcont_libcont_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(OPENBLAS_CFLAGS)
