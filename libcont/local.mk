@@ -6,9 +6,15 @@ libcont_libcont_la_SOURCES = \
 	libcont/cont_params.c \
 	libcont/cont_fdjac.c \
 	libcont/cont_newton.c \
+	libcont/cont_stepper.c \
 	libcont/hb_plan.c \
 	libcont/hb_model.c
 libcont_libcont_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(OPENBLAS_CFLAGS)
 libcont_libcont_la_LIBADD = $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
 libcont_libcont_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(CONT_LT_VERSION) -no-undefined
 pkginclude_HEADERS += libcont/cont.h libcont/hb.h libcont/flq.h libcont/td.h
+
+# engine tests (tests of the HB/stepper core; stability/time tests are in stab.mk)
+check_PROGRAMS += tests/t_cont
+TESTS += tests/t_cont
+tests_t_cont_LDADD = $(TEST_LIBS_CONT)

@@ -18,7 +18,7 @@ typedef struct
 
 static tap_state tap_g = { 0, 0 };
 
-static void tap_vok (int cond, const char *fmt, va_list ap)
+static inline void tap_vok (int cond, const char *fmt, va_list ap)
 {
   tap_g.n++;
   if (!cond)
@@ -32,7 +32,7 @@ static void tap_vok (int cond, const char *fmt, va_list ap)
 #if defined(__GNUC__)
 __attribute__ ((format (printf, 2, 3)))
 #endif
-static int tap_ok (int cond, const char *fmt, ...)
+static inline int tap_ok (int cond, const char *fmt, ...)
 {
   va_list ap;
   va_start (ap, fmt);
@@ -45,7 +45,7 @@ static int tap_ok (int cond, const char *fmt, ...)
 #if defined(__GNUC__)
 __attribute__ ((format (printf, 4, 5)))
 #endif
-static int tap_close (double got, double want, double tol, const char *fmt, ...)
+static inline int tap_close (double got, double want, double tol, const char *fmt, ...)
 {
   va_list ap;
   int cond = isfinite (got) && fabs (got - want) <= tol;
@@ -61,7 +61,7 @@ static int tap_close (double got, double want, double tol, const char *fmt, ...)
 #if defined(__GNUC__)
 __attribute__ ((format (printf, 1, 2)))
 #endif
-static void tap_diag (const char *fmt, ...)
+static inline void tap_diag (const char *fmt, ...)
 {
   va_list ap;
   va_start (ap, fmt);
@@ -71,13 +71,13 @@ static void tap_diag (const char *fmt, ...)
   va_end (ap);
 }
 
-static void tap_skip (const char *name, const char *why)
+static inline void tap_skip (const char *name, const char *why)
 {
   tap_g.n++;
   printf ("ok %d - %s # SKIP %s\n", tap_g.n, name, why);
 }
 
-static int tap_done (void)
+static inline int tap_done (void)
 {
   printf ("1..%d\n", tap_g.n);
   return tap_g.failed ? 1 : 0;

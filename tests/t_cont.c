@@ -1,0 +1,437 @@
+/* tests/t_cont.c -- the continuation engine on problems with known answers:
+ * a circle (two folds), a transcritical crossing (branch point), user
+ * events, bounds, and every error path of the public API. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cont.h"
+#include "tap.h"
+
+#define RAD 1.7
+
+/* R = x0^2 + lambda^2 - r^2, x1 - 0.3 x0 (n = 2, so the Jacobian is a real
+ * matrix); p = (lambda, r). */
+static int
+circle_r (size_t n, const double x[], size_t np, const double p[], double r[],
+          void *params)
+{
+  int *mode = params;
+  (void) n;
+  (void) np;
+  if (mode && *mode == 1 && p[0] > 0.5)
+    return 1; /* outside the "domain" */
+  if (mode && *mode == 2 && p[0] > 0.5)
+    return -7; /* fatal */
+  r[0] = x[0] * x[0] + p[0] * p[0] - p[1] * p[1];
+  r[1] = x[1] - 0.3 * x[0];
+  return 0;
+}
+
+static int
+circle_j (size_t n, const double x[], size_t np, const double p[], size_t ip,
+          unsigned want, double J[], double dp[], unsigned *done, void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  if (want & CONT_WANT_DX)
+    {
+      J[0] = 2 * x[0];
+      J[1] = 0;
+      J[2] = -0.3;
+      J[3] = 1;
+    }
+  if (want & CONT_WANT_DP)
+    {
+      dp[0] = ip == 0 ? 2 * p[0] : -2 * p[1];
+      dp[1] = 0;
+    }
+  *done = want;
+  return 0;
+}
+
+static int
+user_x (size_t n, const double x[], size_t np, const double p[],
+        const double t[], double *g, void *params)
+{
+  (void) n;
+  (void) np;
+  (void) p;
+  (void) t;
+  (void) params;
+  *g = x[0] - 0.5;
+  return 0;
+}
+
+/* transcritical: R = x (x - lambda) */
+static int
+tc_r (size_t n, const double x[], size_t np, const double p[], double r[],
+      void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = x[0] * (x[0] - p[0]);
+  return 0;
+}
+
+static int
+noroot_r (size_t n, const double x[], size_t np, const double p[], double r[],
+          void *params)
+{
+  (void) n;
+  (void) np;
+  (void) p;
+  (void) params;
+  r[0] = x[0] * x[0] + 1.0;
+  return 0;
+}
+
+static int
+square_r (size_t n, const double x[], size_t np, const double p[], double r[],
+          void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = 0.0 * x[0] + p[0] - 1.0; /* dR/dx = 0 everywhere */
+  return 0;
+}
+
+static cont_model
+circle_model (int *mode, int analytic)
+{
+  cont_model m;
+  memset (&m, 0, sizeof m);
+  m.n = 2;
+  m.np = 2;
+  m.residual = circle_r;
+  m.jacobian = analytic ? circle_j : NULL;
+  m.params = mode;
+  return m;
+}
+
+static void
+test_circle (int analytic)
+{
+  cont_model m = circle_model (NULL, analytic);
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[2] = { -RAD * 0.8, -0.3 * RAD * 0.8 }, p0[2] = { -RAD * 0.6, RAD };
+  double folds[4];
+  int nf = 0, st, status;
+  double lam_max = -1e9, lam_min = 1e9;
+
+  par.ds = 0.05;
+  par.ds_max = 0.1;
+  par.max_points = 300;
+  s = cont_stepper_alloc (&m, &par, &status);
+  tap_ok (s != NULL && status == CONT_OK, "circle (%s): stepper allocated",
+          analytic ? "analytic" : "fd");
+  if (!s)
+    return;
+  st = cont_stepper_init (s, x0, p0, +1);
+  tap_ok (st == CONT_OK, "circle: init corrects the start (%s)",
+          cont_strerror (st));
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    {
+      double l = cont_stepper_lambda (s);
+      if (l > lam_max)
+        lam_max = l;
+      if (l < lam_min)
+        lam_min = l;
+      if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD && nf < 4)
+        folds[nf++] = l;
+      if (cont_stepper_s (s) > 2 * M_PI * RAD * 0.9)
+        break;
+    }
+  tap_ok (st == CONT_POINT || st == CONT_EVENT,
+          "circle: went around without error (%s)", cont_strerror (st));
+  tap_ok (nf == 2, "circle: two folds (got %d)", nf);
+  if (nf >= 2)
+    {
+      tap_close (folds[0], RAD, 1e-10, "circle: first fold at lambda = r");
+      tap_close (folds[1], -RAD, 1e-10, "circle: second fold at lambda = -r");
+    }
+  tap_ok (lam_max <= RAD + 1e-12 && lam_min >= -RAD - 1e-12,
+          "circle: never left the circle's lambda range");
+  tap_ok (cont_stepper_npoints (s) > 20 && cont_stepper_nfev (s) > 0,
+          "circle: counters advance (%zu points)", cont_stepper_npoints (s));
+  cont_stepper_free (s);
+}
+
+static void
+test_user_and_bounds (void)
+{
+  cont_model m = circle_model (NULL, 1);
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[2] = { -0.2, -0.06 }, p0[2] = { -1.0, RAD };
+  int st, nuser = 0, last_pt = 0;
+  double xu = NAN, lam_last = NAN;
+
+  m.user = user_x;
+  par.lambda_min = -1.5;
+  par.lambda_max = 1.2;
+  par.ds = 0.03;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, -1); /* x grows as lambda decreases? */
+  tap_ok (st == CONT_OK, "bounds: init");
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    {
+      if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_USER)
+        {
+          nuser++;
+          xu = cont_stepper_x (s)[0];
+        }
+      lam_last = cont_stepper_lambda (s);
+      last_pt++;
+    }
+  tap_ok (st == CONT_DONE, "bounds: ends with CONT_DONE (%s)",
+          cont_strerror (st));
+  tap_close (lam_last, -1.5, 1e-12, "bounds: last point exactly on lambda_min");
+  tap_ok (nuser == 0, "bounds: no user event on this arc (x < 0)");
+  (void) xu;
+  cont_stepper_free (s);
+
+  /* the other way: x goes through 0.5 after the fold at -r */
+  par.lambda_min = -2;
+  par.lambda_max = 0.0;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, -1);
+  nuser = 0;
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_USER)
+      {
+        nuser++;
+        xu = cont_stepper_x (s)[0];
+        lam_last = cont_stepper_lambda (s);
+      }
+  tap_ok (nuser == 1, "user event found once (got %d)", nuser);
+  tap_close (xu, 0.5, 1e-9, "user event located at x = 0.5");
+  tap_close (lam_last, -sqrt (RAD * RAD - 0.25), 1e-9,
+             "user event at lambda = -sqrt(r^2 - 0.25)");
+  cont_stepper_free (s);
+
+  /* max_points */
+  par = cont_params_default ();
+  par.max_points = 5;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  cont_stepper_init (s, x0, p0, 1);
+  last_pt = 0;
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    last_pt++;
+  tap_ok (st == CONT_DONE && cont_stepper_npoints (s) == 5,
+          "max_points bounds the run (%zu points)", cont_stepper_npoints (s));
+  cont_stepper_free (s);
+}
+
+static void
+test_branch_point (void)
+{
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[1] = { 0.0 }, p0[1] = { -1.0 };
+  int st, nbp = 0;
+  double lbp = NAN;
+  memset (&m, 0, sizeof m);
+  m.n = 1;
+  m.np = 1;
+  m.residual = tc_r;
+  par.lambda_max = 1.0;
+  par.ds = 0.07;
+  par.ds_max = 0.07;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, 1);
+  tap_ok (st == CONT_OK, "transcritical: init on x = 0");
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_BRANCH)
+      {
+        nbp++;
+        lbp = cont_stepper_lambda (s);
+      }
+  tap_ok (st == CONT_DONE, "transcritical: reaches lambda_max (%s: %s)",
+          cont_strerror (st), cont_stepper_errmsg (s));
+  tap_ok (nbp == 1, "transcritical: one branch point (got %d)", nbp);
+  tap_close (lbp, 0.0, 1e-6, "transcritical: BP at lambda = 0");
+  cont_stepper_free (s);
+}
+
+static void
+test_errors (void)
+{
+  int mode = 1, st, status = 0;
+  cont_model m = circle_model (&mode, 1), bad;
+  cont_params par = cont_params_default (), bp;
+  cont_stepper *s;
+  double x0[2] = { -1.0, -0.3 }, p0[2] = { -sqrt (RAD * RAD - 1.0), RAD };
+  double J[4], w[8], err;
+  const int codes[] = { CONT_OK, CONT_POINT, CONT_DONE, CONT_EVENT,
+                        CONT_EINVAL, CONT_ENOMEM, CONT_EMODEL, CONT_ENOCONV,
+                        CONT_ESING, CONT_ESTOPPED, CONT_ELAPACK, CONT_ENOTSUP,
+                        CONT_EGSL, CONT_ENAN, CONT_EMAXITER };
+  size_t i, j;
+  int distinct = 1;
+
+  for (i = 0; i < sizeof codes / sizeof codes[0]; i++)
+    for (j = 0; j < i; j++)
+      if (!strcmp (cont_strerror (codes[i]), cont_strerror (codes[j])))
+        distinct = 0;
+  tap_ok (distinct && strcmp (cont_strerror (12345), "unknown status") == 0,
+          "cont_strerror: distinct messages, unknown code handled");
+  tap_ok (!strcmp (cont_event_name (CONT_EV_FOLD), "fold")
+              && !strcmp (cont_event_name (CONT_EV_PD), "PD"),
+          "cont_event_name");
+
+  /* bad arguments to alloc */
+  tap_ok (cont_stepper_alloc (NULL, &par, &status) == NULL
+              && status == CONT_EINVAL,
+          "alloc(NULL model) -> EINVAL");
+  bp = par;
+  bp.ds_min = 1.0;
+  tap_ok (cont_stepper_alloc (&m, &bp, &status) == NULL
+              && status == CONT_EINVAL,
+          "alloc(ds_min > ds) -> EINVAL");
+  bp = par;
+  bp.ip = 5;
+  tap_ok (cont_stepper_alloc (&m, &bp, &status) == NULL
+              && status == CONT_EINVAL,
+          "alloc(ip >= np) -> EINVAL");
+  bp = par;
+  bp.stability = 1;
+  tap_ok (cont_stepper_alloc (&m, &bp, &status) == NULL
+              && status == CONT_EINVAL,
+          "alloc(stability without callback) -> EINVAL");
+  bad = m;
+  bad.residual = NULL;
+  tap_ok (cont_stepper_alloc (&bad, &par, &status) == NULL,
+          "alloc(no residual) -> NULL");
+  cont_stepper_free (NULL);
+  tap_ok (1, "cont_stepper_free(NULL) is a no-op");
+
+  /* step before init, NaN start */
+  s = cont_stepper_alloc (&m, &par, &status);
+  tap_ok (cont_step (s) == CONT_EINVAL, "cont_step before init -> EINVAL");
+  x0[0] = NAN;
+  tap_ok (cont_stepper_init (s, x0, p0, 1) == CONT_EINVAL
+              && strlen (cont_stepper_errmsg (s)) > 0,
+          "init with NaN -> EINVAL with a message");
+  x0[0] = -1.0;
+  tap_ok (cont_stepper_init (s, x0, p0, 0) == CONT_EINVAL,
+          "init with dir = 0 -> EINVAL");
+
+  /* recoverable failure: the model refuses lambda > 0.5, the stepper shrinks
+   * ds down to ds_min and stops with ENOCONV, keeping its last point */
+  st = cont_stepper_init (s, x0, p0, 1);
+  tap_ok (st == CONT_OK, "domain test: init");
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    ;
+  tap_ok (st == CONT_ENOCONV, "model returning > 0: stops with ENOCONV (%s)",
+          cont_strerror (st));
+  tap_ok (cont_stepper_nfailed (s) > 5 && cont_stepper_lambda (s) <= 0.5
+              && cont_stepper_lambda (s) > 0.5 - 1e-4,
+          "... after shrinking the step (%zu rejections), last point kept at "
+          "lambda = %.8f",
+          cont_stepper_nfailed (s), cont_stepper_lambda (s));
+  tap_ok (strstr (cont_stepper_errmsg (s), "ds_min") != NULL,
+          "... with a message: %s", cont_stepper_errmsg (s));
+  cont_stepper_free (s);
+
+  /* fatal failure */
+  mode = 2;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  cont_stepper_init (s, x0, p0, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    ;
+  tap_ok (st == CONT_EMODEL, "model returning < 0: EMODEL (%s)",
+          cont_stepper_errmsg (s));
+  tap_ok (cont_step (s) == CONT_EMODEL, "stepper stays in the error state");
+  cont_stepper_free (s);
+
+  /* no root, singular start */
+  memset (&bad, 0, sizeof bad);
+  bad.n = 1;
+  bad.np = 1;
+  bad.residual = noroot_r;
+  s = cont_stepper_alloc (&bad, &par, NULL);
+  x0[0] = 0.3;
+  st = cont_stepper_init (s, x0, p0, 1);
+  tap_ok (st == CONT_ENOCONV || st == CONT_ESING,
+          "start without a solution -> ENOCONV/ESING (%s)", cont_strerror (st));
+  cont_stepper_free (s);
+  bad.residual = square_r;
+  s = cont_stepper_alloc (&bad, &par, NULL);
+  x0[0] = 0.0;
+  st = cont_stepper_init (s, x0, p0, 1);
+  tap_ok (st == CONT_ESING, "singular start -> ESING (%s)", cont_strerror (st));
+  cont_stepper_free (s);
+
+  /* utilities */
+  mode = 0;
+  x0[0] = -1.0;
+  x0[1] = 0.0;
+  tap_ok (cont_newton (&m, &par, x0, p0) == CONT_OK
+              && fabs (x0[1] + 0.3) < 1e-12,
+          "cont_newton converges");
+  tap_ok (cont_newton (NULL, &par, x0, p0) == CONT_EINVAL,
+          "cont_newton(NULL) -> EINVAL");
+  tap_ok (cont_check_jacobian (&m, x0, p0, 0, &err) == CONT_OK && err < 1e-8,
+          "cont_check_jacobian: analytic = FD (err %.2g)", err);
+  bad = m;
+  bad.jacobian = NULL;
+  tap_ok (cont_check_jacobian (&bad, x0, p0, 0, &err) == CONT_ENOTSUP,
+          "cont_check_jacobian without Jacobian -> ENOTSUP");
+  tap_ok (cont_fdjac (&m, x0, p0, 0, 1e-7, J, NULL, w) == CONT_OK
+              && fabs (J[0] - 2 * x0[0]) < 1e-6,
+          "cont_fdjac");
+  tap_ok (cont_fdjac (&m, x0, p0, 0, -1.0, J, NULL, w) == CONT_EINVAL,
+          "cont_fdjac(h < 0) -> EINVAL");
+}
+
+static int
+stop_after_3 (const cont_stepper *s, int status, void *data)
+{
+  int *count = data;
+  (void) s;
+  (void) status;
+  return ++*count >= 3;
+}
+
+static void
+test_run (void)
+{
+  cont_model m = circle_model (NULL, 1);
+  cont_params par = cont_params_default ();
+  cont_stepper *s = cont_stepper_alloc (&m, &par, NULL);
+  double x0[2] = { -1.0, -0.3 }, p0[2] = { -sqrt (RAD * RAD - 1.0), RAD };
+  int count = 0, st;
+  cont_stepper_init (s, x0, p0, 1);
+  st = cont_run (s, stop_after_3, &count);
+  tap_ok (st == CONT_ESTOPPED && count == 3,
+          "cont_run: progress callback stops the run");
+  cont_stepper_free (s);
+  par.lambda_max = 1.0;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  cont_stepper_init (s, x0, p0, 1);
+  st = cont_run (s, NULL, NULL);
+  tap_ok (st == CONT_DONE && fabs (cont_stepper_lambda (s) - 1.0) < 1e-12,
+          "cont_run: runs to the bound");
+  cont_stepper_free (s);
+}
+
+int
+main (void)
+{
+  gsl_set_error_handler_off ();
+  test_circle (1);
+  test_circle (0);
+  test_user_and_bounds ();
+  test_branch_point ();
+  test_errors ();
+  test_run ();
+  return tap_done ();
+}
