@@ -10,11 +10,15 @@
 extern const iso_model_type iso_linear_type;
 extern const iso_model_type iso_duffing_type;
 extern const iso_model_type iso_duffing_base_type;
+extern const iso_model_type iso_qzs_type;
+extern const iso_model_type iso_rubber_type;
 
 static const iso_model_type *const iso_registry[] = {
   &iso_linear_type,
   &iso_duffing_type,
   &iso_duffing_base_type,
+  &iso_qzs_type,
+  &iso_rubber_type,
 };
 
 /* Number of registered model types. */
