@@ -664,15 +664,14 @@ cont_step (cont_stepper *s)
   n = s->n;
   N = s->N;
 
-  /* A regular point queued behind an event is delivered first. */
+  /* A regular point queued behind an event: look for further events
+   * between the event point and it, then deliver it. */
   if (s->have_pend)
     {
       s->have_pend = 0;
-      accept_point (s, s->ypend, s->tpend, s->Jpend, s->mupend_re,
-                    s->mupend_im, s->nunst_pend, s->gpend, CONT_EV_NONE);
-      if (s->done)
-        return s->status = CONT_POINT;
-      return s->status = CONT_POINT;
+      nunst = s->nunst_pend;
+      memcpy (g1, s->gpend, sizeof g1);
+      goto events;
     }
   if (s->done)
     return s->status = CONT_DONE;
@@ -752,6 +751,8 @@ cont_step (cont_stepper *s)
   st = user_test (s, s->ypend, s->tpend, &g1[G_USER]);
   if (st)
     return s->status = st;
+
+events:
 
   /* ---- events: locate the first sign change along the step ---- */
   {

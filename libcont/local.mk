@@ -18,3 +18,6 @@ pkginclude_HEADERS += libcont/cont.h libcont/hb.h libcont/flq.h libcont/td.h
 check_PROGRAMS += tests/t_cont
 TESTS += tests/t_cont
 tests_t_cont_LDADD = $(TEST_LIBS_CONT)
+check_PROGRAMS += tests/t_hb
+TESTS += tests/t_hb
+tests_t_hb_LDADD = $(TEST_LIBS_CONT)
