@@ -379,7 +379,9 @@ test_errors (void)
           "cont_newton converges");
   tap_ok (cont_newton (NULL, &par, x0, p0) == CONT_EINVAL,
           "cont_newton(NULL) -> EINVAL");
-  tap_ok (cont_check_jacobian (&m, x0, p0, 0, &err) == CONT_OK && err < 1e-8,
+  err = NAN;
+  st = cont_check_jacobian (&m, x0, p0, 0, &err);
+  tap_ok (st == CONT_OK && err < 1e-8,
           "cont_check_jacobian: analytic = FD (err %.2g)", err);
   bad = m;
   bad.jacobian = NULL;
