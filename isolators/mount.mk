@@ -1,4 +1,30 @@
 # isolators/mount.mk -- fragment of the top-level Makefile.am (owner: mount, issue 5)
 # Six-DOF linear mount analysis (SPEC 5.7): library sources, CLI, tests, examples.
+isolators_libiso_la_SOURCES += \
+	isolators/mount6_internal.h \
+	isolators/mount6_model.c \
+	isolators/mount6_json.c \
+	isolators/mount6_modal.c \
+	isolators/mount6_static.c \
+	isolators/mount6_harmonic.c \
+	isolators/mount6_random.c \
+	isolators/mount6_shock.c
 pkginclude_HEADERS += isolators/mount6.h
 cli_isocont_SOURCES += cli/cmd_mount.c
+
+MOUNT_TESTS = \
+	tests/t_mount_modal \
+	tests/t_mount_stiffness
+check_PROGRAMS += $(MOUNT_TESTS)
+TESTS += $(MOUNT_TESTS)
+tests_t_mount_modal_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_stiffness_LDADD = $(TEST_LIBS_ISO)
+# the tests read the example files from the source tree
+MOUNT_TEST_CPPFLAGS = $(AM_CPPFLAGS) -DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
+tests_t_mount_modal_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_stiffness_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+
+EXTRA_DIST += \
+	examples/mount/thesis_table2.json \
+	examples/mount/imu_4mount.json \
+	examples/mount/psd_mil810_example.txt

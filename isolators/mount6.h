@@ -126,7 +126,7 @@ int iso_mount_validate (const iso_mount *m, char *err, size_t errlen);
 
 /* ---- JSON input (mount6_json.c) ------------------------------------- */
 
-/* Reads a mount system from JSON text (see examples/mount/*.json):
+/* Reads a mount system from JSON text (see the files in examples/mount):
  *   {"body": {"mass": M, "inertia": {"Ixx",..,"Ixz"}},
  *    "isolators": [{"name", "position": [3], "stiffness": [3] | k,
  *                   "loss_factor": eta | [3],
