@@ -33,8 +33,8 @@
  *
  * kmax = largest k < nt/2, the force is sampled and projected back.  The
  * Jacobian is exact (chain rule through Y0, H and U).  The fits were
- * measured for U <= U_fit = 15 mm; output() returns 1 (informational)
- * for solutions beyond it.  There is no time-domain form (hysteretic
+ * measured for U <= U_fit = 15 mm; iso_rubber_amplitude_mm tells callers
+ * whether a solution lies beyond it.  There is no time-domain form (hysteretic
  * damping), so iso_model_integrate reports CONT_ENOTSUP.
  *
  * p = [Omega, delta, gstc, xi, Zhat]; options kv, a (the scales that
@@ -45,6 +45,7 @@
 #include <string.h>
 
 #include "iso.h"
+#include "rubber_identify.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -601,9 +602,9 @@ rb_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
   return CONT_OK;
 }
 
-/* T_a etc. as for every base-excited model (SPEC §0); returns 1 (an
- * informational status, the point is still valid) when the amplitude
- * U = a |u_1| leaves the fitted range U <= U_fit. */
+/* T_a etc. as for every base-excited model (SPEC §0).  Whether the
+ * amplitude U = a |u_1| stays in the fitted range U <= U_fit is reported
+ * by iso_rubber_amplitude_mm (rubber_identify.h). */
 static int
 rb_output (const hb_plan *hp, const double X[], const double p[],
            const void *data, iso_output *out)
@@ -627,7 +628,7 @@ rb_output (const hb_plan *hp, const double X[], const double p[],
   if ((st = rb_absmax (hp, X, zh, &out->xmax)) != CONT_OK)
     return st;
   out->xmax /= zh;
-  return (d->a_mm * hypot (a1, b1) > d->U_fit) ? 1 : CONT_OK;
+  return CONT_OK;
 }
 
 /* omega0 = sqrt(kv/m) (6.45 Hz * 2 pi for Table 4-1). */
@@ -648,6 +649,30 @@ rb_omega0 (size_t nset, const char *const names[], const double values[])
   if (!(m > 0.0) || !(kv > 0.0))
     return NAN;
   return sqrt (kv / m);
+}
+
+extern const iso_model_type iso_rubber_type;
+
+int
+iso_rubber_amplitude_mm (const iso_model *m, const hb_plan *hp,
+                         const double X[], double *U_mm, double *U_fit)
+{
+  const double *opt;
+  size_t ic, is;
+  double U;
+  if (!m || !hp || !X || iso_model_type_of (m) != &iso_rubber_type
+      || !iso_model_system (m) || !(opt = iso_model_options (m)))
+    return CONT_EINVAL;
+  ic = hb_plan_index (hp, 1, HB_COS, 0);
+  is = hb_plan_index (hp, 1, HB_SIN, 0);
+  if (ic == (size_t) -1 || is == (size_t) -1)
+    return CONT_EINVAL;
+  U = 1000.0 * opt[T_A - RB_FIRST_OPT] * hypot (X[ic], X[is]);
+  if (U_mm)
+    *U_mm = U;
+  if (U_fit)
+    *U_fit = opt[T_UFIT - RB_FIRST_OPT];
+  return U > opt[T_UFIT - RB_FIRST_OPT] ? 1 : 0;
 }
 
 const iso_model_type iso_rubber_type = {

@@ -2,3 +2,8 @@
 # Smooth isolator models: QZS/HSLDS (exact, Taylor, load deviation, geometric
 # damping) and the rubber isolator with its identification from measurements.
 isolators_libiso_la_SOURCES += isolators/qzs.c isolators/rubber.c
+pkginclude_HEADERS += isolators/rubber_identify.h
+
+check_PROGRAMS += tests/t_qzs
+TESTS += tests/t_qzs
+tests_t_qzs_LDADD = $(TEST_LIBS_ISO)
