@@ -210,6 +210,37 @@ size_t cont_stepper_njev (const cont_stepper *s);    /* Jacobian calls    */
 int cont_stepper_status (const cont_stepper *s);     /* last status       */
 const char *cont_stepper_errmsg (const cont_stepper *s); /* "" if none    */
 
+/* ---- Two-parameter continuation of limit points (folds) ----------------
+ *
+ * Extended system (SPEC §2) in the unknowns z = (x, v, p[ip_free]), 2n + 1
+ * values, with the second parameter p[ip] of cont_params as continuation
+ * parameter:
+ *     R(x, p) = 0,     R_x(x, p) v = 0,     c . v - 1 = 0,
+ * where c is the null vector at the start (fixed).  R_x comes from the base
+ * model's Jacobian (or finite differences); the extended Jacobian is formed
+ * by finite differences by the stepper.  A fold of this curve in p[ip]
+ * (d p[ip] / ds = 0) is a cusp: there the two folds of the FRF meet and
+ * the jump disappears. */
+typedef struct cont_fold cont_fold;
+
+/* Allocates the extended system of base model 'base' (copied; its params
+ * borrowed) whose fold is continued in p[ip_free] (e.g. the frequency).
+ * Returns NULL on error (*status says why). */
+cont_fold *cont_fold_alloc (const cont_model *base, size_t ip_free,
+                            int *status);
+void cont_fold_free (cont_fold *f); /* NULL-safe */
+
+/* Fills m with the extended model (n = 2 base n + 1, same np as the base;
+ * m->params is f).  Returns CONT_OK or CONT_EINVAL. */
+int cont_fold_model (cont_fold *f, cont_model *m);
+
+/* Builds the extended start z (2n + 1 values) from a fold point (x, p) of
+ * the base model (e.g. a CONT_EV_FOLD point): computes the null vector of
+ * R_x by inverse iteration, fixes c, and copies p[ip_free].  Returns
+ * CONT_OK or an error. */
+int cont_fold_start (cont_fold *f, const double x[], const double p[],
+                     double z[]);
+
 /* ---- Utilities ---------------------------------------------------------- */
 
 /* Newton at fixed p: solves R(x, p) = 0 from x (updated in place) with the

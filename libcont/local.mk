@@ -7,6 +7,7 @@ libcont_libcont_la_SOURCES = \
 	libcont/cont_fdjac.c \
 	libcont/cont_newton.c \
 	libcont/cont_stepper.c \
+	libcont/cont_fold.c \
 	libcont/hb_plan.c \
 	libcont/hb_model.c
 libcont_libcont_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(OPENBLAS_CFLAGS)

@@ -273,6 +273,91 @@ test_duffing (void)
   tap_close (apk, 0.81436021, 1e-6, "Duffing H=7 zeta=0.05: peak A1");
 }
 
+/* Fold continuation in (Omega, F) for the H = 1 Duffing oscillator: every
+ * point satisfies the closed-form fold condition dG/du = 0 of
+ *   G(u, W) = u [(1 - W^2 + 3/4 beta u)^2 + (2 zeta W)^2] - F^2,  u = A^2,
+ * and the cusp (fold of the fold curve in F) has d2G/du2 = 0 as well. */
+static void
+test_fold_curve (void)
+{
+  sysdata d = { 0 };
+  hb_system sys;
+  hb_model *hm;
+  cont_model m, mf;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  cont_fold *fo;
+  double p[4] = { 1.0, 0.05, 1.0, 0.1 }, X[3] = { 0, 0, 0 }, z[7];
+  double zeta = 0.05, beta = 1.0, worst = 0.0, fcusp = NAN, gcusp = NAN;
+  int st, npt = 0, ncusp = 0;
+  memset (&sys, 0, sizeof sys);
+  sys.ndof = 1;
+  sys.np = 4;
+  sys.mck = mck;
+  sys.force = cubic;
+  sys.force_jac = HB_JAC_LOCAL;
+  sys.excite = excite;
+  sys.params = &d;
+  hm = hb_model_alloc (&sys, 1, 0, HB_ALL, &st);
+  hb_model_cont (hm, &m);
+  /* locate the upper fold at F = 0.1 first */
+  par.lambda_min = 0.4;
+  par.lambda_max = 3.0;
+  s = cont_stepper_alloc (&m, &par, &st);
+  p[0] = 0.5;
+  cont_stepper_init (s, X, p, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD)
+      break;
+  tap_ok (st == CONT_EVENT, "fold curve: first fold located");
+  memcpy (X, cont_stepper_x (s), sizeof X);
+  p[0] = cont_stepper_lambda (s);
+  cont_stepper_free (s);
+  fo = cont_fold_alloc (&m, 0, &st);
+  tap_ok (fo != NULL, "fold curve: extended system allocated");
+  st = cont_fold_start (fo, X, p, z);
+  tap_ok (st == CONT_OK, "fold curve: null vector at the start");
+  cont_fold_model (fo, &mf);
+  par = cont_params_default ();
+  par.ip = 3; /* continue in F, downwards */
+  par.lambda_min = 1e-3;
+  par.lambda_max = 0.2;
+  par.ds = 0.01;
+  par.ds_max = 0.05;
+  par.max_points = 400;
+  par.detect = CONT_DETECT_FOLD;
+  s = cont_stepper_alloc (&mf, &par, &st);
+  st = cont_stepper_init (s, z, p, -1);
+  tap_ok (st == CONT_OK, "fold curve: extended start converges (%s)",
+          cont_stepper_errmsg (s));
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    {
+      const double *zz = cont_stepper_x (s);
+      double W = zz[6], u = zz[1] * zz[1] + zz[2] * zz[2];
+      double e = 1 - W * W + 0.75 * beta * u;
+      double dG = e * e + pow (2 * zeta * W, 2) + u * 2 * e * 0.75 * beta;
+      double scale = e * e + pow (2 * zeta * W, 2) + fabs (u * 2 * e * 0.75 * beta);
+      worst = fmax (worst, fabs (dG) / scale);
+      npt++;
+      if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD)
+        {
+          ncusp++;
+          fcusp = cont_stepper_lambda (s);
+          gcusp = (3 * beta * e + 9.0 / 8.0 * beta * beta * u)
+                  / (3 * beta * fabs (e) + 9.0 / 8.0 * beta * beta * u);
+        }
+      if (ncusp && st == CONT_POINT && cont_stepper_lambda (s) > fcusp + 0.01)
+        break;
+    }
+  tap_ok (npt > 10, "fold curve: traced (%d points)", npt);
+  tap_close (worst, 0.0, 1e-8, "fold curve: closed-form fold condition holds");
+  tap_ok (ncusp == 1, "fold curve: one cusp (F = %.8f)", fcusp);
+  tap_close (gcusp, 0.0, 1e-6, "fold curve: cusp has d2G/du2 = 0");
+  cont_stepper_free (s);
+  cont_fold_free (fo);
+  hb_model_free (hm);
+}
+
 int
 main (void)
 {
@@ -280,5 +365,6 @@ main (void)
   test_plan ();
   test_linear ();
   test_duffing ();
+  test_fold_curve ();
   return tap_done ();
 }
