@@ -446,6 +446,14 @@ record_point (iso_frf *f, iso_frf_result *r, size_t *cap, int ev)
   st = iso_model_output (f->m, f->hp, x, p, &o);
   if (st != CONT_OK)
     return st;
+  /* the same event located twice (e.g. a fold found by the tangent and
+   * again as the stability change it causes): keep one point */
+  if (k > 0 && ev != CONT_EV_NONE && r->event[k - 1] != CONT_EV_NONE
+      && fabs (p[0] - r->omega[k - 1])
+             <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (p[0]))
+      && fabs (o.A1 - r->A1[k - 1])
+             <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (o.A1)))
+    return CONT_OK;
   r->omega[k] = p[0];
   r->A1[k] = o.A1;
   r->phase_deg[k] = o.phase_deg;
@@ -600,8 +608,8 @@ postprocess (iso_frf_result *r)
       if (u == NULL)
         return -1;
       r->unstable = u;
-      u[2 * r->nunstable] = a;
-      u[2 * r->nunstable + 1] = b;
+      u[2 * r->nunstable] = a < b ? a : b;
+      u[2 * r->nunstable + 1] = a < b ? b : a;
       r->nunstable++;
       i = j + 1;
     }

@@ -1,0 +1,332 @@
+/* cli/cmd_frf.c -- "isocont frf": frequency response by harmonic balance
+ * and continuation, with stability, folds and the exact peak. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+#include "flq.h"
+#include "out.h"
+
+static void
+frf_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont frf [MODEL] [options]\n"
+"\n"
+"Traces the periodic response of MODEL over Omega by multi-harmonic balance\n"
+"and pseudo-arclength continuation, with Floquet stability at every point,\n"
+"the folds and the exact amplitude peak.  Without MODEL (or as 'isocont demo')\n"
+"it runs the built-in default: the zeta = 0.01 Duffing oscillator from\n"
+"Omega 0.5 to 3 with H = 7, writing out/frf.csv, out/frf.json, out/frf.png.\n"
+"\n"
+"  --set NAME=VALUE    set a parameter (repeatable; dimensionless groups and\n"
+"                      physical parameters may be mixed; later settings win)\n"
+"  --preset NAME       apply a named preset (in order with --set)\n"
+"  --harmonics H       highest harmonic (default 7)\n"
+"  --samples N         AFT samples per period (default: alias-free for cubics)\n"
+"  --harmonic-set all|odd   harmonic set (default: the model's)\n"
+"  --range W0:W1       Omega range, 0 <= W0 < W1 (default 0.5:3)\n"
+"  --stability hill|monodromy|none   Floquet method (default hill)\n"
+"  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
+"  --coeffs            add the harmonic coefficients to the CSV\n"
+"  --json FILE|-       JSON summary ('-' = stdout)\n"
+"  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
+"  --ds X, --ds-max X  initial and largest arclength step\n"
+"  --max-points N      bound on continuation points (default 2000)\n"
+"  --quiet             no summary and no progress\n"
+"  --help              this text\n"
+"\n"
+"A1 is the absolute transmissibility T_a for base-excited models and the\n"
+"first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
+"Exit status: 0 ok, 1 bad input, 2 the continuation stopped early (the\n"
+"points computed are still written), 3 I/O error.\n");
+}
+
+typedef struct
+{
+  int tty;
+  double t0, last;
+} progress_state;
+
+static double
+wall (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
+/* Progress on stderr when it is a terminal, after 0.5 s, every 0.2 s. */
+static int
+frf_progress (size_t npoints, double omega, double A1, void *data)
+{
+  progress_state *ps = data;
+  double t = wall ();
+  if (ps->tty && t - ps->t0 > 0.5 && t - ps->last > 0.2)
+    {
+      fprintf (stderr, "\r  %6zu points  Omega = %-10.6g  A1 = %-12.6g", npoints,
+               omega, A1);
+      ps->last = t;
+    }
+  return 0;
+}
+
+int
+cli_frf (int argc, char **argv)
+{
+  const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
+  const char *stab = "hill";
+  cli_setting *set;
+  size_t nset = 0, i;
+  int coeffs = 0, quiet = 0, missing = 0, ret = CLI_OK, demo = 0, st;
+  iso_frf_params par = iso_frf_params_default ();
+  iso_model *m = NULL;
+  iso_frf *f = NULL;
+  iso_frf_result *r = NULL;
+  cli_run_info info;
+  progress_state ps;
+  char err[512];
+
+  gsl_set_error_handler_off ();
+  set = calloc ((size_t) argc + 1, sizeof *set);
+  if (set == NULL)
+    return CLI_EUSAGE;
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          frf_usage (stdout);
+          free (set);
+          return CLI_OK;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
+        set[nset].is_preset = 0, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
+        set[nset].is_preset = 1, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
+        {
+          if (cli_parse_size (v, "--harmonics", &par.nh) != 0)
+            goto usage_err;
+          if (par.nh == 0)
+            {
+              fprintf (stderr, "isocont frf: --harmonics must be >= 1\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
+        {
+          if (cli_parse_size (v, "--samples", &par.nt) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--harmonic-set", &missing)))
+        {
+          if (strcmp (v, "all") == 0)
+            par.flags = HB_ALL;
+          else if (strcmp (v, "odd") == 0)
+            par.flags = HB_ODD;
+          else
+            {
+              fprintf (stderr, "isocont frf: --harmonic-set: 'all' or 'odd', "
+                       "not '%s'\n", v);
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
+        {
+          if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
+        {
+          if (strcmp (v, "hill") == 0)
+            par.stability = ISO_FRF_STAB_HILL;
+          else if (strcmp (v, "monodromy") == 0)
+            par.stability = ISO_FRF_STAB_MONODROMY;
+          else if (strcmp (v, "none") == 0)
+            par.stability = ISO_FRF_STAB_NONE;
+          else
+            {
+              fprintf (stderr, "isocont frf: --stability: hill, monodromy or "
+                       "none, not '%s'\n", v);
+              goto usage_err;
+            }
+          stab = v;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
+        csv = v;
+      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
+        json = v;
+      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
+        plot = v;
+      else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
+        {
+          if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0
+              || !(par.cont.ds_max > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
+        {
+          if (cli_parse_double (v, "--ds", &par.cont.ds) != 0
+              || !(par.cont.ds > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
+        {
+          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0
+              || par.cont.max_points == 0)
+            goto usage_err;
+        }
+      else if (strcmp (argv[a], "--coeffs") == 0)
+        coeffs = 1;
+      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
+        quiet = 1;
+      else if (missing)
+        {
+          fprintf (stderr, "isocont frf: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+      else if (argv[a][0] == '-' && argv[a][1] != '\0')
+        {
+          fprintf (stderr, "isocont frf: unknown option '%s' (see isocont frf "
+                   "--help)\n", argv[a]);
+          goto usage_err;
+        }
+      else if (model_name == NULL)
+        model_name = argv[a];
+      else
+        {
+          fprintf (stderr, "isocont frf: unexpected argument '%s'\n", argv[a]);
+          goto usage_err;
+        }
+      if (missing)
+        {
+          fprintf (stderr, "isocont frf: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+    }
+  if (model_name == NULL)
+    {
+      /* the built-in default job */
+      demo = 1;
+      model_name = "duffing";
+      if (csv == NULL)
+        csv = "out/frf.csv";
+      if (json == NULL)
+        json = "out/frf.json";
+      if (plot == NULL)
+        plot = "out/frf.png";
+    }
+  if (par.cont.ds > par.cont.ds_max)
+    par.cont.ds = par.cont.ds_max;
+  par.store_coeffs = coeffs;
+
+  m = cli_make_model ("frf", model_name, set, nset);
+  if (m == NULL)
+    goto usage_err;
+  f = iso_frf_alloc (m, &par, &st);
+  if (f == NULL)
+    {
+      fprintf (stderr, "isocont frf: cannot set up the continuation: %s\n",
+               cont_strerror (st));
+      ret = (st == CONT_EINVAL) ? CLI_EUSAGE : CLI_ENUMERIC;
+      goto out;
+    }
+  ps.tty = !quiet && isatty (2);
+  ps.t0 = wall ();
+  ps.last = ps.t0;
+  st = iso_frf_trace (f, NULL, NULL, frf_progress, &ps, &r);
+  if (ps.tty && ps.last > ps.t0)
+    fprintf (stderr, "\r%72s\r", "");
+  if (r == NULL)
+    {
+      fprintf (stderr, "isocont frf: %s\n", cont_strerror (st));
+      ret = CLI_ENUMERIC;
+      goto out;
+    }
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont frf: %s; keeping the %zu points computed\n",
+               r->message[0] ? r->message : cont_strerror (st), r->npoints);
+      ret = CLI_ENUMERIC;
+    }
+  info.model = m;
+  info.par = &par;
+  info.hp = iso_frf_plan (f);
+  info.stability = stab;
+  if (csv != NULL)
+    {
+      if (demo)
+        cli_ensure_dir (csv);
+      if (cli_write_csv (csv, r, info.hp, coeffs, err, sizeof err) != 0)
+        {
+          fprintf (stderr, "isocont frf: %s\n", err);
+          ret = CLI_EIO;
+        }
+    }
+  if (json != NULL)
+    {
+      if (demo)
+        cli_ensure_dir (json);
+      if (cli_write_json (json, &info, r, err, sizeof err) != 0)
+        {
+          fprintf (stderr, "isocont frf: %s\n", err);
+          ret = CLI_EIO;
+        }
+    }
+  if (plot != NULL)
+    {
+      int rendered = 0;
+      if (demo)
+        cli_ensure_dir (plot);
+      if (cli_write_plot (plot, &info, r, &rendered, err, sizeof err) != 0)
+        {
+          fprintf (stderr, "isocont frf: %s\n", err);
+          ret = CLI_EIO;
+        }
+      else if (!rendered && !quiet)
+        fprintf (stderr, "isocont frf: gnuplot not found; wrote the script "
+                 "beside %s (render it with gnuplot)\n", plot);
+    }
+  if (!quiet)
+    {
+      FILE *o = (json && strcmp (json, "-") == 0) ? stderr : stdout;
+      const iso_model_type *T = iso_model_type_of (m);
+      fprintf (o, "%s: %zu points, H = %zu, %zu samples, Omega %g..%g, "
+               "%.3g s\n", T->name, r->npoints, par.nh,
+               hb_plan_nt (info.hp), par.omega_start, par.omega_end, r->time_s);
+      if (r->has_peak)
+        fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s)\n",
+                 T->base_excited ? "T_a" : "A1", r->peak.A1, r->peak.omega,
+                 r->peak.stable < 0 ? "stability not computed"
+                 : r->peak.stable ? "stable" : "unstable",
+                 r->peak_exact ? "" : ", grid maximum");
+      for (i = 0; i < r->nfolds; i++)
+        fprintf (o, "  fold at Omega = %.10g, A1 = %.10g\n", r->folds[i].omega,
+                 r->folds[i].A1);
+      for (i = 0; i < r->nbif; i++)
+        fprintf (o, "  %s at Omega = %.10g, A1 = %.10g\n",
+                 cont_event_name ((cont_event) r->bif[i].type),
+                 r->bif[i].omega, r->bif[i].A1);
+      for (i = 0; i < r->nunstable; i++)
+        fprintf (o, "  unstable for Omega in [%.8g, %.8g]\n",
+                 r->unstable[2 * i], r->unstable[2 * i + 1]);
+      if (demo)
+        fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);
+    }
+out:
+  iso_frf_result_free (r);
+  iso_frf_free (f);
+  iso_model_free (m);
+  free (set);
+  return ret;
+usage_err:
+  iso_model_free (m);
+  free (set);
+  return CLI_EUSAGE;
+}

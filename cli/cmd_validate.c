@@ -1,0 +1,363 @@
+/* cli/cmd_validate.c -- "isocont validate": harmonic balance against time
+ * integration at a list of frequencies, sweeping up and then down.
+ *
+ * At each Omega the model is integrated to a periodic steady state
+ * (iso_model_integrate, starting from the state reached at the previous
+ * frequency, so coexisting branches are caught), its harmonics are
+ * extracted, and the harmonic-balance solution is found by Newton from
+ * those harmonics: the two first-harmonic amplitudes and phases are printed
+ * side by side with the HBM stability. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+#include "out.h"
+
+static void
+validate_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont validate MODEL --omega LIST [options]\n"
+"\n"
+"Compares harmonic balance with time integration (first-harmonic amplitude\n"
+"A1 and phase) at the frequencies of LIST, sweeping up, then down, each step\n"
+"starting from the state of the previous frequency.\n"
+"\n"
+"  --omega LIST        comma-separated Omegas (e.g. 1.2,1.6,2.0) or W0:W1:N\n"
+"  --set NAME=VALUE, --preset NAME   model settings (as for isocont frf)\n"
+"  --harmonics H       highest harmonic (default 7)\n"
+"  --samples N         AFT samples per period\n"
+"  --harmonic-set all|odd\n"
+"  --stability hill|monodromy|none   stability of the HBM points (default hill)\n"
+"  --csv FILE          also write the table as CSV\n"
+"  --help              this text\n");
+}
+
+static int
+cmp_double (const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return (x > y) - (x < y);
+}
+
+/* Parses "a,b,c" or "W0:W1:N" into a new array.  Returns the count, 0 on
+ * error (message printed). */
+static size_t
+parse_list (const char *s, double **out)
+{
+  size_t n = 1, k = 0;
+  const char *c;
+  double *w;
+  char buf[64];
+  if (strchr (s, ':') != NULL)
+    {
+      double w0, w1, d;
+      size_t N;
+      const char *c1 = strchr (s, ':'), *c2 = strchr (c1 + 1, ':');
+      if (c2 == NULL || (size_t) (c1 - s) >= sizeof buf)
+        {
+          fprintf (stderr, "isocont validate: --omega: expected W0:W1:N\n");
+          return 0;
+        }
+      memcpy (buf, s, (size_t) (c1 - s));
+      buf[c1 - s] = '\0';
+      if (cli_parse_double (buf, "--omega W0", &w0) != 0)
+        return 0;
+      if ((size_t) (c2 - c1 - 1) >= sizeof buf)
+        return 0;
+      memcpy (buf, c1 + 1, (size_t) (c2 - c1 - 1));
+      buf[c2 - c1 - 1] = '\0';
+      if (cli_parse_double (buf, "--omega W1", &w1) != 0
+          || cli_parse_size (c2 + 1, "--omega N", &N) != 0)
+        return 0;
+      if (N < 1 || N > 10000 || !(w0 > 0) || !(w1 > 0))
+        {
+          fprintf (stderr, "isocont validate: --omega: need W0, W1 > 0 and "
+                   "1 <= N <= 10000\n");
+          return 0;
+        }
+      w = malloc (N * sizeof *w);
+      if (w == NULL)
+        return 0;
+      d = (N > 1) ? (w1 - w0) / (double) (N - 1) : 0.0;
+      for (k = 0; k < N; k++)
+        w[k] = w0 + d * (double) k;
+      *out = w;
+      return N;
+    }
+  for (c = s; *c; c++)
+    if (*c == ',')
+      n++;
+  w = malloc (n * sizeof *w);
+  if (w == NULL)
+    return 0;
+  c = s;
+  for (k = 0; k < n; k++)
+    {
+      const char *e = strchr (c, ',');
+      size_t len = e ? (size_t) (e - c) : strlen (c);
+      if (len == 0 || len >= sizeof buf)
+        {
+          fprintf (stderr, "isocont validate: --omega: bad list '%s'\n", s);
+          free (w);
+          return 0;
+        }
+      memcpy (buf, c, len);
+      buf[len] = '\0';
+      if (cli_parse_double (buf, "--omega", &w[k]) != 0)
+        {
+          free (w);
+          return 0;
+        }
+      if (!(w[k] > 0))
+        {
+          fprintf (stderr, "isocont validate: --omega: frequencies must be "
+                   "> 0 (got %g)\n", w[k]);
+          free (w);
+          return 0;
+        }
+      c = e ? e + 1 : c + len;
+    }
+  *out = w;
+  return n;
+}
+
+static double
+wrap180 (double d)
+{
+  while (d > 180.0)
+    d -= 360.0;
+  while (d <= -180.0)
+    d += 360.0;
+  return d;
+}
+
+int
+cli_validate (int argc, char **argv)
+{
+  const char *model_name = NULL, *list = NULL, *csv = NULL;
+  cli_setting *set;
+  size_t nset = 0, nw = 0, i, n, ny;
+  int missing, ret = CLI_OK, st, sweep;
+  double *w = NULL, *y = NULL, *Xtd = NULL, *Xhb = NULL, *p = NULL;
+  iso_frf_params par = iso_frf_params_default ();
+  iso_model *m = NULL;
+  iso_frf *f = NULL;
+  FILE *fc = NULL;
+
+  gsl_set_error_handler_off ();
+  set = calloc ((size_t) argc + 1, sizeof *set);
+  if (set == NULL)
+    return CLI_EUSAGE;
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          validate_usage (stdout);
+          free (set);
+          return CLI_OK;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
+        set[nset].is_preset = 0, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
+        set[nset].is_preset = 1, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--omega", &missing)))
+        list = v;
+      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
+        csv = v;
+      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
+        {
+          if (cli_parse_size (v, "--harmonics", &par.nh) != 0 || par.nh == 0)
+            {
+              fprintf (stderr, "isocont validate: --harmonics must be >= 1\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
+        {
+          if (cli_parse_size (v, "--samples", &par.nt) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--harmonic-set", &missing)))
+        {
+          if (strcmp (v, "all") == 0)
+            par.flags = HB_ALL;
+          else if (strcmp (v, "odd") == 0)
+            par.flags = HB_ODD;
+          else
+            {
+              fprintf (stderr, "isocont validate: --harmonic-set: all|odd\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
+        {
+          if (strcmp (v, "hill") == 0)
+            par.stability = ISO_FRF_STAB_HILL;
+          else if (strcmp (v, "monodromy") == 0)
+            par.stability = ISO_FRF_STAB_MONODROMY;
+          else if (strcmp (v, "none") == 0)
+            par.stability = ISO_FRF_STAB_NONE;
+          else
+            {
+              fprintf (stderr, "isocont validate: --stability: hill, "
+                       "monodromy or none\n");
+              goto usage_err;
+            }
+        }
+      else if (missing)
+        {
+          fprintf (stderr, "isocont validate: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+      else if (argv[a][0] == '-' && argv[a][1] != '\0')
+        {
+          fprintf (stderr, "isocont validate: unknown option '%s'\n", argv[a]);
+          goto usage_err;
+        }
+      else if (model_name == NULL)
+        model_name = argv[a];
+      else
+        {
+          fprintf (stderr, "isocont validate: unexpected argument '%s'\n",
+                   argv[a]);
+          goto usage_err;
+        }
+      if (missing)
+        {
+          fprintf (stderr, "isocont validate: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+    }
+  if (model_name == NULL || list == NULL)
+    {
+      fprintf (stderr, "isocont validate: need MODEL and --omega LIST (see "
+               "isocont validate --help)\n");
+      goto usage_err;
+    }
+  nw = parse_list (list, &w);
+  if (nw == 0)
+    goto usage_err;
+  qsort (w, nw, sizeof *w, cmp_double);
+  m = cli_make_model ("validate", model_name, set, nset);
+  if (m == NULL)
+    goto usage_err;
+  par.omega_start = w[0];
+  par.omega_end = w[nw - 1] + 1.0;
+  par.peaks = 0;
+  f = iso_frf_alloc (m, &par, &st);
+  if (f == NULL)
+    {
+      fprintf (stderr, "isocont validate: cannot set up harmonic balance: "
+               "%s\n", cont_strerror (st));
+      ret = CLI_ENUMERIC;
+      goto out;
+    }
+  n = iso_frf_n (f);
+  ny = iso_model_nstate (m);
+  y = calloc (ny, sizeof *y);
+  Xtd = calloc (n, sizeof *Xtd);
+  Xhb = calloc (n, sizeof *Xhb);
+  p = calloc (iso_model_np (m), sizeof *p);
+  if (y == NULL || Xtd == NULL || Xhb == NULL || p == NULL)
+    {
+      fprintf (stderr, "isocont validate: out of memory\n");
+      ret = CLI_ENUMERIC;
+      goto out;
+    }
+  memcpy (p, iso_model_p (m), iso_model_np (m) * sizeof *p);
+  if (csv != NULL)
+    {
+      fc = fopen (csv, "w");
+      if (fc == NULL)
+        {
+          fprintf (stderr, "isocont validate: cannot write '%s': %s\n", csv,
+                   strerror (errno));
+          ret = CLI_EIO;
+          goto out;
+        }
+      fprintf (fc, "sweep,Omega,A1_hbm,A1_time,phase_hbm,phase_time,stable,"
+                   "status\n");
+    }
+  printf ("%s, H = %zu: harmonic balance vs time integration (A1 = %s)\n",
+          model_name, par.nh,
+          iso_model_type_of (m)->base_excited ? "T_a" : "|x1|");
+  printf ("%-5s %-10s %-15s %-15s %-10s %-11s %-11s %-7s %s\n", "sweep",
+          "Omega", "A1_hbm", "A1_time", "rel.diff", "phase_hbm", "phase_time",
+          "stable", "status");
+  for (sweep = 0; sweep < 2; sweep++)
+    for (i = 0; i < nw; i++)
+      {
+        size_t j = sweep ? nw - 1 - i : i;
+        iso_output oh, ot;
+        int stable = -1, sth, stt;
+        const char *status = "ok";
+        p[0] = w[j];
+        stt = iso_model_integrate (m, p, iso_frf_plan (f), y, Xtd);
+        if (stt == CONT_EMAXITER)
+          status = "time: not steady";
+        else if (stt != CONT_OK)
+          {
+            fprintf (stderr, "isocont validate: time integration failed at "
+                     "Omega = %g: %s\n", w[j], cont_strerror (stt));
+            ret = CLI_ENUMERIC;
+            goto out;
+          }
+        memcpy (Xhb, Xtd, n * sizeof *Xhb);
+        sth = iso_frf_solve (f, p, Xhb);
+        if (sth != CONT_OK)
+          status = "HBM: no convergence";
+        if (iso_model_output (m, iso_frf_plan (f), Xtd, p, &ot) != CONT_OK
+            || (sth == CONT_OK
+                && iso_frf_point (f, Xhb, p, &oh, &stable) != CONT_OK))
+          {
+            fprintf (stderr, "isocont validate: output failed at Omega = %g\n",
+                     w[j]);
+            ret = CLI_ENUMERIC;
+            goto out;
+          }
+        if (sth != CONT_OK)
+          {
+            oh.A1 = NAN;
+            oh.phase_deg = NAN;
+            ret = CLI_ENUMERIC;
+          }
+        if (stt != CONT_OK)
+          ret = CLI_ENUMERIC;
+        printf ("%-5s %-10.6g %-15.10g %-15.10g %-10.2e %-11.6g %-11.6g %-7s "
+                "%s\n", sweep ? "down" : "up", w[j], oh.A1, ot.A1,
+                fabs (oh.A1 - ot.A1) / (fabs (ot.A1) + 1e-300),
+                oh.phase_deg, oh.phase_deg + wrap180 (ot.phase_deg
+                                                      - oh.phase_deg),
+                stable < 0 ? "-" : stable ? "yes" : "no", status);
+        if (fc)
+          fprintf (fc, "%s,%.12g,%.12g,%.12g,%.10g,%.10g,%d,%s\n",
+                   sweep ? "down" : "up", w[j], oh.A1, ot.A1, oh.phase_deg,
+                   ot.phase_deg, stable, status);
+      }
+out:
+  if (fc && fclose (fc) != 0)
+    {
+      fprintf (stderr, "isocont validate: error writing '%s'\n", csv);
+      ret = CLI_EIO;
+    }
+  free (y);
+  free (Xtd);
+  free (Xhb);
+  free (p);
+  free (w);
+  iso_frf_free (f);
+  iso_model_free (m);
+  free (set);
+  return ret;
+usage_err:
+  free (w);
+  iso_model_free (m);
+  free (set);
+  return CLI_EUSAGE;
+}

@@ -1,0 +1,156 @@
+/* cli/common.c -- argument helpers shared by the isocont subcommands. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "out.h"
+
+const char *
+cli_optval (int argc, char **argv, int *i, const char *opt, int *missing)
+{
+  size_t len = strlen (opt);
+  const char *a = argv[*i];
+  if (strncmp (a, opt, len) != 0)
+    return NULL;
+  if (a[len] == '=')
+    return a + len + 1;
+  if (a[len] != '\0')
+    return NULL;
+  if (*i + 1 >= argc)
+    {
+      *missing = 1;
+      return NULL;
+    }
+  (*i)++;
+  return argv[*i];
+}
+
+int
+cli_parse_double (const char *s, const char *what, double *v)
+{
+  char *end;
+  errno = 0;
+  *v = strtod (s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !isfinite (*v))
+    {
+      fprintf (stderr, "isocont: %s: '%s' is not a finite number\n", what, s);
+      return -1;
+    }
+  return 0;
+}
+
+int
+cli_parse_size (const char *s, const char *what, size_t *v)
+{
+  char *end;
+  unsigned long long u;
+  if (*s == '-' || *s == '+' || *s == '\0')
+    {
+      fprintf (stderr, "isocont: %s: '%s' is not a non-negative integer\n",
+               what, s);
+      return -1;
+    }
+  errno = 0;
+  u = strtoull (s, &end, 10);
+  if (*end != '\0' || errno == ERANGE || u > 100000000ull)
+    {
+      fprintf (stderr, "isocont: %s: '%s' is not a non-negative integer "
+               "(at most 1e8)\n", what, s);
+      return -1;
+    }
+  *v = (size_t) u;
+  return 0;
+}
+
+int
+cli_parse_range (const char *s, double *w0, double *w1)
+{
+  const char *colon = strchr (s, ':');
+  char buf[128];
+  size_t len;
+  if (colon == NULL || (len = (size_t) (colon - s)) >= sizeof buf)
+    {
+      fprintf (stderr, "isocont: --range: expected W0:W1, got '%s'\n", s);
+      return -1;
+    }
+  memcpy (buf, s, len);
+  buf[len] = '\0';
+  if (cli_parse_double (buf, "--range W0", w0) != 0
+      || cli_parse_double (colon + 1, "--range W1", w1) != 0)
+    return -1;
+  if (*w0 < 0 || !(*w0 < *w1))
+    {
+      fprintf (stderr, "isocont: --range: need 0 <= W0 < W1, got %g:%g\n",
+               *w0, *w1);
+      return -1;
+    }
+  return 0;
+}
+
+iso_model *
+cli_make_model (const char *cmd, const char *name, const cli_setting *set,
+                size_t nset)
+{
+  const iso_model_type *T = iso_model_lookup (name);
+  iso_model *m;
+  size_t i;
+  int st;
+  if (T == NULL)
+    {
+      fprintf (stderr, "isocont %s: unknown model '%s'; known models:", cmd,
+               name);
+      for (i = 0; i < iso_model_count (); i++)
+        fprintf (stderr, " %s", iso_model_nth (i)->name);
+      fprintf (stderr, "\n");
+      return NULL;
+    }
+  m = iso_model_alloc (T);
+  if (m == NULL)
+    {
+      fprintf (stderr, "isocont %s: out of memory\n", cmd);
+      return NULL;
+    }
+  for (i = 0; i < nset; i++)
+    {
+      st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
+                            : iso_model_set_str (m, set[i].arg);
+      if (st != CONT_OK)
+        {
+          fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
+          iso_model_free (m);
+          return NULL;
+        }
+    }
+  st = iso_model_build (m);
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
+      iso_model_free (m);
+      return NULL;
+    }
+  if (iso_model_warning (m)[0] != '\0')
+    fprintf (stderr, "isocont %s: warning: %s\n", cmd, iso_model_warning (m));
+  return m;
+}
+
+int
+cli_ensure_dir (const char *path)
+{
+  const char *slash = strrchr (path, '/');
+  char dir[4096];
+  size_t len;
+  struct stat sb;
+  if (slash == NULL || slash == path)
+    return 0;
+  len = (size_t) (slash - path);
+  if (len >= sizeof dir)
+    return -1;
+  memcpy (dir, path, len);
+  dir[len] = '\0';
+  if (stat (dir, &sb) == 0)
+    return S_ISDIR (sb.st_mode) ? 0 : -1;
+  return mkdir (dir, 0777) == 0 ? 0 : -1;
+}

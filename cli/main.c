@@ -1,0 +1,90 @@
+/* cli/main.c -- the isocont command-line tool: subcommand dispatcher.
+ *
+ * Part of isocont.  To add a subcommand: declare it in cli.h and add ONE
+ * line to the table below. */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <stdio.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#ifndef PACKAGE_VERSION
+#define PACKAGE_VERSION "unknown"
+#endif
+
+/* "isocont demo": the built-in default job (= isocont frf without MODEL). */
+static int
+cli_demo (int argc, char **argv)
+{
+  int a;
+  for (a = 1; a < argc; a++)
+    if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+      {
+        printf ("usage: isocont demo\n\nRuns the built-in default job: the "
+                "zeta = 0.01 Duffing FRF from Omega 0.5 to 3\nwith H = 7, "
+                "writing out/frf.csv, out/frf.json and out/frf.png.\n");
+        return CLI_OK;
+      }
+  if (argc > 1)
+    {
+      fprintf (stderr, "isocont demo: takes no arguments (use isocont frf)\n");
+      return CLI_EUSAGE;
+    }
+  return cli_frf (1, argv);
+}
+
+static const struct
+{
+  const char *name;
+  int (*run) (int argc, char **argv);
+  const char *doc;
+} commands[] = {
+  { "frf", cli_frf, "frequency response: HBM + continuation + stability" },
+  { "demo", cli_demo, "the built-in default job (Duffing FRF to out/)" },
+  { "models", cli_models, "list models, parameters, units, defaults, presets" },
+  { "validate", cli_validate, "HBM vs time integration at given frequencies" },
+  { "mount", cli_mount, "six-DOF linear mount analyses" },
+};
+
+static void
+usage (FILE *fp)
+{
+  size_t i;
+  fprintf (fp, "usage: isocont COMMAND [options]   (isocont COMMAND --help)\n"
+               "\nisocont: multi-harmonic balance, continuation and "
+               "stability of nonlinear\nvibration isolators.\n\ncommands:\n");
+  for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    fprintf (fp, "  %-10s %s\n", commands[i].name, commands[i].doc);
+  fprintf (fp, "\n  --help     this text\n  --version  print the version\n");
+}
+
+int
+main (int argc, char **argv)
+{
+  size_t i;
+  gsl_set_error_handler_off ();
+  if (argc < 2)
+    {
+      usage (stderr);
+      return CLI_EUSAGE;
+    }
+  if (strcmp (argv[1], "--help") == 0 || strcmp (argv[1], "-h") == 0
+      || strcmp (argv[1], "help") == 0)
+    {
+      usage (stdout);
+      return CLI_OK;
+    }
+  if (strcmp (argv[1], "--version") == 0)
+    {
+      printf ("isocont %s\n", PACKAGE_VERSION);
+      return CLI_OK;
+    }
+  for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp (argv[1], commands[i].name) == 0)
+      return commands[i].run (argc - 1, argv + 1);
+  fprintf (stderr, "isocont: unknown command '%s' (see isocont --help)\n",
+           argv[1]);
+  return CLI_EUSAGE;
+}

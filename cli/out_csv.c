@@ -1,0 +1,91 @@
+/* cli/out_csv.c -- CSV writer of FRF results. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include "out.h"
+
+const char *
+cli_point_label (const iso_frf_result *r, size_t i)
+{
+  size_t k;
+  int ev = r->event[i];
+  if (ev == CONT_EV_NONE)
+    return "";
+  if (ev == CONT_EV_USER)
+    {
+      for (k = 0; k < r->nmaxima; k++)
+        if (r->maxima[k].index == i)
+          return "peak";
+      return "user";
+    }
+  return cont_event_name ((cont_event) ev);
+}
+
+static void
+coef_name (const hb_plan *hp, size_t idx, char *buf, size_t len)
+{
+  size_t ndof = hb_plan_ndof (hp), j, nh = hb_plan_nharm (hp);
+  size_t blk = idx / ndof, dof = idx % ndof, off = 0;
+  buf[0] = '\0';
+  for (j = 0; j < nh; j++)
+    {
+      size_t k = hb_plan_harmonic (hp, j);
+      size_t nb = (k == 0) ? 1 : 2;
+      if (blk < off + nb)
+        {
+          const char *kind = (k == 0) ? "c" : (blk == off ? "a" : "b");
+          if (ndof == 1)
+            snprintf (buf, len, "%s%zu", kind, k);
+          else
+            snprintf (buf, len, "%s%zu_%zu", kind, k, dof);
+          return;
+        }
+      off += nb;
+    }
+  snprintf (buf, len, "x%zu", idx);
+}
+
+int
+cli_write_csv (const char *path, const iso_frf_result *r, const hb_plan *hp,
+               int coeffs, char *err, size_t errlen)
+{
+  FILE *fp;
+  size_t i, j;
+  char name[64];
+  int bad = 0;
+  fp = fopen (path, "w");
+  if (fp == NULL)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
+      return -1;
+    }
+  coeffs = coeffs && r->X != NULL && hp != NULL;
+  fprintf (fp, "Omega,A1,phase_deg,xmax,stable,event");
+  if (coeffs)
+    for (j = 0; j < r->ncoef; j++)
+      {
+        coef_name (hp, j, name, sizeof name);
+        fprintf (fp, ",%s", name);
+      }
+  fputc ('\n', fp);
+  for (i = 0; i < r->npoints; i++)
+    {
+      fprintf (fp, "%.12g,%.12g,%.10g,%.12g,%d,%s", r->omega[i], r->A1[i],
+               r->phase_deg[i], r->xmax[i], r->stable[i],
+               cli_point_label (r, i));
+      if (coeffs)
+        for (j = 0; j < r->ncoef; j++)
+          fprintf (fp, ",%.12g", r->X[i * r->ncoef + j]);
+      fputc ('\n', fp);
+    }
+  if (ferror (fp))
+    bad = 1;
+  if (fclose (fp) != 0)
+    bad = 1;
+  if (bad)
+    {
+      snprintf (err, errlen, "error writing '%s': %s", path, strerror (errno));
+      return -1;
+    }
+  return 0;
+}
