@@ -14,15 +14,24 @@ cli_isocont_SOURCES += cli/cmd_mount.c
 
 MOUNT_TESTS = \
 	tests/t_mount_modal \
-	tests/t_mount_stiffness
+	tests/t_mount_stiffness \
+	tests/t_mount_sdof \
+	tests/t_mount_shock \
+	tests/t_mount_errors
 check_PROGRAMS += $(MOUNT_TESTS)
 TESTS += $(MOUNT_TESTS)
 tests_t_mount_modal_LDADD = $(TEST_LIBS_ISO)
 tests_t_mount_stiffness_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_sdof_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_shock_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_errors_LDADD = $(TEST_LIBS_ISO)
 # the tests read the example files from the source tree
 MOUNT_TEST_CPPFLAGS = $(AM_CPPFLAGS) -DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
 tests_t_mount_modal_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_stiffness_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_sdof_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_shock_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_errors_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 
 EXTRA_DIST += \
 	examples/mount/thesis_table2.json \
