@@ -28,6 +28,13 @@
  *
  * p = [Omega, delta, gamma, xi, Zhat, w_hat, xi_h]; option taylor
  * (0 = exact law, odd 1..15 = Taylor order).
+ *
+ * Harmonic set: the default is the odd set (the response to w_hat = 1 is
+ * odd under u -> -u, theta -> theta + pi).  Load deviation needs HB_ALL;
+ * the excitation callback refuses w_hat != 1 on an odd plan.  Note that
+ * at X = 0 an exactly-QZS spring has zero stiffness in the mean equation,
+ * so an HB_ALL solve should not start from X = 0 (start from the static
+ * deflection, or from a small first harmonic).
  */
 #include <math.h>
 #include <stdio.h>
@@ -81,6 +88,10 @@ enum
 /* samples of one period used to locate max |x| (then refined) */
 #define QZS_XMAX_SAMPLES 256
 #define QZS_XMAX_ITER 60
+/* AFT samples at least: the exact law is not a polynomial, and at the
+ * amplitudes of the QZS peaks (|u| ~ 1-3) 16 samples alias at the 1e-4
+ * level; 64 give the single-harmonic peaks of Table 4-2 to 1e-9 */
+#define QZS_NT_MIN 64
 
 static const iso_param_info qzs_params[QZS_NTAB] = {
   { "delta", ISO_GROUP, "1", 2.0,
@@ -325,7 +336,13 @@ qzs_resolve (size_t nset, const char *const names[], const double values[],
                   v[T_TAYLOR], QZS_TAYLOR_MAX);
       return ISO_EPARAM;
     }
-  if (warn && errlen && tay == 1 && fabs (lin) < 1e-12)
+  if (warn && errlen && v[T_WHAT] != 1.0)
+    snprintf (warn, errlen,
+              "qzs: w_hat = %g != 1 makes the response asymmetric: it needs "
+              "all harmonics (HB_ALL, with the mean), not the default odd "
+              "set, and a start near the static deflection",
+              v[T_WHAT]);
+  else if (warn && errlen && tay == 1 && fabs (lin) < 1e-12)
     snprintf (warn, errlen,
               "qzs: taylor = 1 at the QZS point is a spring of zero "
               "stiffness");
@@ -596,8 +613,8 @@ const iso_model_type iso_qzs_type = {
   sizeof qzs_presets / sizeof qzs_presets[0],
   qzs_presets,
   1,
-  HB_ALL,
-  0,
+  HB_ODD,
+  QZS_NT_MIN,
   qzs_resolve,
   sizeof (qzs_data),
   qzs_system,

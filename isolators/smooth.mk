@@ -7,3 +7,6 @@ pkginclude_HEADERS += isolators/rubber_identify.h
 check_PROGRAMS += tests/t_qzs
 TESTS += tests/t_qzs
 tests_t_qzs_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_qzs_frf
+TESTS += tests/t_qzs_frf
+tests_t_qzs_frf_LDADD = $(TEST_LIBS_ISO)
