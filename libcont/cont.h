@@ -132,6 +132,9 @@ typedef struct
   size_t ip;                  /* index of lambda in p[]                    */
   double ds;                  /* initial step (arclength, scaled norm)     */
   double ds_min, ds_max;      /* step bounds; ds_min > 0                   */
+  double ds_corner;           /* below this step, a failed step tries the
+                                 sphere corrector (corners, SPEC §5.4);
+                                 0 disables it                             */
   double lambda_min, lambda_max; /* stop when lambda leaves [min, max]     */
   double epsabs_r;            /* corrector: ||R||_inf <= epsabs_r ...      */
   double epsrel_x;            /* ... and ||dx||_inf <= epsrel_x (1+||x||)  */
@@ -207,6 +210,7 @@ size_t cont_stepper_npoints (const cont_stepper *s); /* accepted points   */
 size_t cont_stepper_nfailed (const cont_stepper *s); /* rejected steps    */
 size_t cont_stepper_nfev (const cont_stepper *s);    /* residual calls    */
 size_t cont_stepper_njev (const cont_stepper *s);    /* Jacobian calls    */
+size_t cont_stepper_ncorners (const cont_stepper *s);/* corner jumps      */
 int cont_stepper_status (const cont_stepper *s);     /* last status       */
 const char *cont_stepper_errmsg (const cont_stepper *s); /* "" if none    */
 

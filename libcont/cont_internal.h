@@ -76,10 +76,10 @@ struct cont_stepper
   double gpend[4];
   int have_pend, nunst_pend;
   /* work */
-  double *yw, *ypr, *r, *A, *rhs, *tw, *fdw, *dp, *Jw, *ytry, *ttry;
+  double *yw, *ypr, *tsph, *yanchor, *r, *A, *rhs, *tw, *fdw, *dp, *Jw, *ytry, *ttry;
   int *ipiv;
   double ds, s_arc;
-  size_t npoints, nfailed, nfev, njev, nconsec_fail;
+  size_t npoints, nfailed, nfev, njev, nconsec_fail, ncorners;
   cont_event event;
   int nunstable, nunst_prev;
   double *mu_re, *mu_im, *mu_re_prev, *mu_im_prev;

@@ -14,6 +14,7 @@ cont_params_default (void)
   p.ds = 0.02;
   p.ds_min = 1e-8;
   p.ds_max = 0.2;
+  p.ds_corner = 1e-4;
   p.lambda_min = -HUGE_VAL;
   p.lambda_max = HUGE_VAL;
   p.epsabs_r = 1e-10;

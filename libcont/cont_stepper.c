@@ -68,6 +68,8 @@ cont_stepper_free (cont_stepper *s)
   free (s->mupend_im);
   free (s->yw);
   free (s->ypr);
+  free (s->tsph);
+  free (s->yanchor);
   free (s->r);
   free (s->A);
   free (s->rhs);
@@ -129,6 +131,8 @@ cont_stepper_alloc (const cont_model *m, const cont_params *par, int *status)
   s->mupend_im = calloc (nmu, sizeof (double));
   s->yw = calloc (N, sizeof (double));
   s->ypr = calloc (N, sizeof (double));
+  s->tsph = calloc (N, sizeof (double));
+  s->yanchor = calloc (N, sizeof (double));
   s->r = calloc (N, sizeof (double));
   s->A = calloc (N * N, sizeof (double));
   s->rhs = calloc (N, sizeof (double));
@@ -144,7 +148,7 @@ cont_stepper_alloc (const cont_model *m, const cont_params *par, int *status)
   s->mu_re_prev = calloc (nmu, sizeof (double));
   s->mu_im_prev = calloc (nmu, sizeof (double));
   if (!s->y || !s->t || !s->p || !s->J || !s->yprev || !s->tprev || !s->ypend
-      || !s->tpend || !s->Jpend || !s->mupend_re || !s->mupend_im || !s->yw || !s->ypr
+      || !s->tpend || !s->Jpend || !s->mupend_re || !s->mupend_im || !s->yw || !s->ypr || !s->tsph || !s->yanchor
       || !s->r || !s->A || !s->rhs || !s->tw || !s->fdw || !s->dp || !s->Jw
       || !s->ytry || !s->ttry || !s->ipiv || !s->mu_re || !s->mu_im
       || !s->mu_re_prev || !s->mu_im_prev)
@@ -270,8 +274,9 @@ solve_factored (cont_stepper *s, double b[])
  * copies J into Jout, sets *detsign and *nit.  Returns 0, > 0 for a
  * recoverable failure (no convergence, domain, singular), < 0 fatal. */
 static int
-correct (cont_stepper *s, double y[], const double yp[], const double tb[],
-         double tnew[], double Jout[], int *detsign, size_t *nit)
+correct_ex (cont_stepper *s, double y[], const double yp[], const double tb[],
+            double rsph, double tnew[], double Jout[], int *detsign,
+            size_t *nit)
 {
   size_t n = s->n, N = s->N, it, i;
   int st;
@@ -284,7 +289,16 @@ correct (cont_stepper *s, double y[], const double yp[], const double tb[],
       rn = cont_norm_inf (n, s->r);
       for (i = 0; i < N; i++)
         s->yw[i] = y[i] - yp[i];
-      c = wdot (s, tb, s->yw);
+      if (rsph > 0.0)
+        {
+          /* sphere |y - yp| = rsph: gradient row y - yp, value half the
+           * squared-distance defect */
+          memcpy (s->tsph, s->yw, N * sizeof (double));
+          tb = s->tsph;
+          c = 0.5 * (wdot (s, s->yw, s->yw) - rsph * rsph);
+        }
+      else
+        c = wdot (s, tb, s->yw);
       st = eval_jacobian (s, y);
       if (st)
         return st;
@@ -335,6 +349,13 @@ correct (cont_stepper *s, double y[], const double yp[], const double tb[],
         }
     }
   return 1;
+}
+
+static int
+correct (cont_stepper *s, double y[], const double yp[], const double tb[],
+         double tnew[], double Jout[], int *detsign, size_t *nit)
+{
+  return correct_ex (s, y, yp, tb, 0.0, tnew, Jout, detsign, nit);
 }
 
 /* Stability at y with Jacobian Jy; fills mu arrays and *nunst. */
@@ -489,6 +510,8 @@ cont_stepper_init (cont_stepper *s, const double x0[], const double p0[],
   if (s->t[n] * dir < 0)
     for (i = 0; i < N; i++)
       s->t[i] = -s->t[i];
+  for (i = 0; i < N; i++)
+    s->yanchor[i] = s->y[i] - s->par.ds * s->t[i];
   s->npoints = 1;
   s->nfailed = 0;
   s->nconsec_fail = 0;
@@ -621,6 +644,8 @@ accept_point (cont_stepper *s, const double ynew[], const double tnew[],
   for (i = 0; i < N; i++)
     d2 += (ynew[i] - s->y[i]) * (ynew[i] - s->y[i]);
   s->s_arc += sqrt (d2);
+  if (sqrt (d2) >= 10.0 * s->par.ds_corner)
+    memcpy (s->yanchor, s->y, N * sizeof (double));
   memcpy (s->yprev, s->y, N * sizeof (double));
   memcpy (s->tprev, s->t, N * sizeof (double));
   memcpy (s->gprev, s->gcur, sizeof s->gcur);
@@ -647,11 +672,32 @@ accept_point (cont_stepper *s, const double ynew[], const double tnew[],
 }
 
 
+/* 1 if y lies on the incoming branch behind the current point: behind
+ * y_k along the line anchor -> y_k and within 0.2 |y - y_k| of it.  The
+ * anchor is the last point reached by a normal-size step. */
+static int
+backward_point (const cont_stepper *s, const double y[])
+{
+  size_t i;
+  double dd = 0.0, along = 0.0, e2 = 0.0;
+  for (i = 0; i < s->N; i++)
+    {
+      double di = s->y[i] - s->yanchor[i];
+      double ei = y[i] - s->y[i];
+      dd += di * di;
+      along += di * ei;
+      e2 += ei * ei;
+    }
+  dd = sqrt (dd);
+  along = dd > 0.0 ? along / dd : 0.0;
+  return along < 0.0 && e2 - along * along < 0.04 * e2;
+}
+
 int
 cont_step (cont_stepper *s)
 {
   size_t n, N, i, nit = 0;
-  int st, sg = 1, nunst = -1;
+  int st, sg = 1, nunst = -1, corner_tried = 0;
   double g1[4];
 
   if (!s)
@@ -682,6 +728,7 @@ cont_step (cont_stepper *s)
     }
 
   /* ---- predictor-corrector with step control ---- */
+  corner_tried = 0;
   for (;;)
     {
       double ds = s->ds, cosang;
@@ -700,6 +747,95 @@ cont_step (cont_stepper *s)
       /* rejected: shrink */
       s->nfailed++;
       s->nconsec_fail++;
+      /* Corner fallback (SPEC §5.4): once the step has shrunk below
+       * ds_corner, look for the branch on a sphere of radius ds_corner
+       * around the current point and keep an intersection that does not
+       * lead back along the incoming branch.  Its tangent is oriented by
+       * the secant, so turns by more than 90 degrees can be followed. */
+      if (ds <= s->par.ds_corner && !corner_tried)
+        {
+          static const double rfac[3] = { 1.0, 4.0, 0.25 };
+          size_t ir, mode;
+          double dir = s->t[n] >= 0 ? 1.0 : -1.0;
+          corner_tried = 1;
+          /* mode 0: natural-parameter step lambda_k + dir r at fixed lambda
+           * (corners across which lambda keeps its direction, the usual
+           * case in an FRF);  mode 1: sphere of radius r. */
+          for (mode = 0; mode < 2; mode++)
+          for (ir = 0; ir < 3; ir++)
+            {
+              double rr = s->par.ds_corner * rfac[ir], d2 = 0.0;
+              if (mode == 0)
+                {
+                  memcpy (s->ypend, s->y, N * sizeof (double));
+                  s->ypend[n] += dir * rr / s->par.lambda_scale;
+                  memcpy (s->ypr, s->ypend, N * sizeof (double));
+                  memset (s->tw, 0, N * sizeof (double));
+                  s->tw[n] = 1.0 / (s->par.lambda_scale * s->par.lambda_scale);
+                  st = correct (s, s->ypend, s->ypr, s->tw, s->tpend, s->Jpend,
+                                &sg, &nit);
+                  if (st == 0 && dir < 0)
+                    for (i = 0; i < N; i++)
+                      s->tpend[i] = -s->tpend[i];
+                }
+              else
+                {
+                  /* guesses along the null vector of R_x evaluated beyond
+                   * the corner (at y_k + r t_k): for piecewise-smooth
+                   * branches it points along the outgoing branch; try
+                   * both signs, the turning one first, then t_k itself */
+                  int ig, sgn;
+                  double dt = 0.0;
+                  for (i = 0; i < N; i++)
+                    s->ytry[i] = s->y[i] + rr * s->t[i];
+                  st = eval_jacobian (s, s->ytry);
+                  if (st < 0)
+                    return s->status = st;
+                  if (st == 0 && factor_bordered (s, s->t, NULL) == 0)
+                    {
+                      memset (s->ttry, 0, N * sizeof (double));
+                      s->ttry[n] = 1.0;
+                      if (solve_factored (s, s->ttry))
+                        return s->status = CONT_ELAPACK;
+                      dt = sqrt (wdot (s, s->ttry, s->ttry));
+                      for (i = 0; i < N; i++)
+                        s->ttry[i] /= dt;
+                    }
+                  else
+                    memcpy (s->ttry, s->t, N * sizeof (double));
+                  /* the component along t_k is 1/|z| > 0: the turning
+                   * candidate is the negated one */
+                  st = 1;
+                  for (ig = 0; ig < 3 && st != 0; ig++)
+                    {
+                      sgn = ig == 0 ? -1 : 1;
+                      for (i = 0; i < N; i++)
+                        s->ypend[i] = s->y[i]
+                                      + rr * (ig < 2 ? sgn * s->ttry[i] : s->t[i]);
+                      st = correct_ex (s, s->ypend, s->y, NULL, rr, s->tpend,
+                                       s->Jpend, &sg, &nit);
+                      if (st < 0)
+                        return s->status = st;
+                      if (st == 0 && backward_point (s, s->ypend))
+                        st = 1; /* the incoming branch: try the next guess */
+                    }
+                }
+              if (st < 0)
+                return s->status = st;
+              if (st)
+                continue;
+              /* natural-parameter steps (mode 0) go forward in lambda by
+               * construction; sphere points must not be backward */
+              for (i = 0; i < N; i++)
+                d2 += (s->ypend[i] - s->y[i]) * (s->ypend[i] - s->y[i]);
+              if ((mode == 0 || !backward_point (s, s->ypend)) && d2 > 0.0)
+                {
+                  s->ds = rr;
+                  s->ncorners++;
+                  goto accepted;
+                }
+            }
+        }
       if (ds <= s->par.ds_min * 1.0000001 || s->nconsec_fail > s->par.max_fail)
         return s->status = cont_set_error (
                    s->errmsg, CONT_ENOCONV,
@@ -707,6 +843,7 @@ cont_step (cont_stepper *s)
                    ds, s->par.ds_min, s->y[n]);
       s->ds = fmax (s->par.ds_min, ds * s->par.shrink);
     }
+accepted:
   s->nconsec_fail = 0;
   /* step size for the next step */
   if (nit <= s->par.newton_target)
@@ -958,5 +1095,6 @@ size_t cont_stepper_npoints (const cont_stepper *s) { return s ? s->npoints : 0;
 size_t cont_stepper_nfailed (const cont_stepper *s) { return s ? s->nfailed : 0; }
 size_t cont_stepper_nfev (const cont_stepper *s) { return s ? s->nfev : 0; }
 size_t cont_stepper_njev (const cont_stepper *s) { return s ? s->njev : 0; }
+size_t cont_stepper_ncorners (const cont_stepper *s) { return s ? s->ncorners : 0; }
 int cont_stepper_status (const cont_stepper *s) { return s ? s->status : CONT_EINVAL; }
 const char *cont_stepper_errmsg (const cont_stepper *s) { return s ? s->errmsg : "null stepper"; }

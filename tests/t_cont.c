@@ -394,6 +394,108 @@ test_errors (void)
           "cont_fdjac(h < 0) -> EINVAL");
 }
 
+/* a corner turning by 143 degrees: x = 3 |lambda| */
+static int
+corner_r (size_t n, const double x[], size_t np, const double p[], double r[],
+          void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = x[0] - 3.0 * fabs (p[0]);
+  return 0;
+}
+
+static int
+corner_j (size_t n, const double x[], size_t np, const double p[], size_t ip,
+          unsigned want, double J[], double dp[], unsigned *done, void *params)
+{
+  (void) n;
+  (void) np;
+  (void) x;
+  (void) ip;
+  (void) params;
+  if (want & CONT_WANT_DX)
+    J[0] = 1.0;
+  if (want & CONT_WANT_DP)
+    dp[0] = p[0] > 0 ? -3.0 : 3.0;
+  *done = want;
+  return 0;
+}
+
+static void
+test_corner (void)
+{
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[1] = { 3.0 }, p0[1] = { -1.0 };
+  int st, back = 0;
+  double lprev = -2;
+  memset (&m, 0, sizeof m);
+  m.n = 1;
+  m.np = 1;
+  m.residual = corner_r;
+  m.jacobian = corner_j;
+  par.lambda_max = 1.0;
+  par.ds = 0.1;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    {
+      if (cont_stepper_lambda (s) < lprev - 1e-12)
+        back++;
+      lprev = cont_stepper_lambda (s);
+    }
+  tap_ok (st == CONT_DONE, "corner (143 deg turn): passed and reached the end (%s: %s)",
+          cont_strerror (st), cont_stepper_errmsg (s));
+  tap_ok (cont_stepper_ncorners (s) >= 1, "corner: passed by the sphere corrector (%zu)",
+          cont_stepper_ncorners (s));
+  tap_ok (back == 0, "corner: never went back along the branch");
+  tap_close (cont_stepper_x (s)[0], 3.0, 1e-9, "corner: on the outgoing branch at the end");
+  tap_ok (cont_stepper_npoints (s) < 200, "corner: no stall (%zu points)",
+          cont_stepper_npoints (s));
+  cont_stepper_free (s);
+}
+
+/* a corner where lambda reverses: lambda = -3 |x| (a "roof") */
+static int
+roof_r (size_t n, const double x[], size_t np, const double p[], double r[],
+        void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = p[0] + 3.0 * fabs (x[0]);
+  return 0;
+}
+
+static void
+test_roof (void)
+{
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[1] = { -1.0 }, p0[1] = { -3.0 };
+  int st;
+  memset (&m, 0, sizeof m);
+  m.n = 1;
+  m.np = 1;
+  m.residual = roof_r;
+  par.lambda_min = -3.5;
+  par.ds = 0.1;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    ;
+  tap_ok (st == CONT_DONE, "roof corner (lambda reverses): passed (%s: %s)",
+          cont_strerror (st), cont_stepper_errmsg (s));
+  tap_ok (cont_stepper_x (s)[0] > 1.0,
+          "roof corner: ends on the outgoing branch (x = %.3f)",
+          cont_stepper_x (s)[0]);
+  cont_stepper_free (s);
+}
+
 static int
 stop_after_3 (const cont_stepper *s, int status, void *data)
 {
@@ -435,5 +537,7 @@ main (void)
   test_branch_point ();
   test_errors ();
   test_run ();
+  test_corner ();
+  test_roof ();
   return tap_done ();
 }
