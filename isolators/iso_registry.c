@@ -12,6 +12,8 @@ extern const iso_model_type iso_duffing_type;
 extern const iso_model_type iso_duffing_base_type;
 extern const iso_model_type iso_qzs_type;
 extern const iso_model_type iso_rubber_type;
+extern const iso_model_type iso_friction1_type;
+extern const iso_model_type iso_friction2_type;
 
 static const iso_model_type *const iso_registry[] = {
   &iso_linear_type,
@@ -19,6 +21,8 @@ static const iso_model_type *const iso_registry[] = {
   &iso_duffing_base_type,
   &iso_qzs_type,
   &iso_rubber_type,
+  &iso_friction1_type,
+  &iso_friction2_type,
 };
 
 /* Number of registered model types. */
