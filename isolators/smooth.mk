@@ -10,3 +10,6 @@ tests_t_qzs_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_qzs_frf
 TESTS += tests/t_qzs_frf
 tests_t_qzs_frf_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_qzs_bias
+TESTS += tests/t_qzs_bias
+tests_t_qzs_bias_LDADD = $(TEST_LIBS_ISO)

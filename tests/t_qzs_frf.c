@@ -225,13 +225,21 @@ main (void)
                   stab ? "stable" : "unstable");
           sh = flq_hill_model (w, hm, X, p, FLQ_IMAG, 1e-9, &h);
           {
-            double hre[2] = { h.re[0], h.re[1] }, him0 = h.im[0];
+            double hre[2], him0, mre[2] = { NAN, NAN };
+            hre[0] = sh == CONT_OK ? h.re[0] : NAN;
+            hre[1] = sh == CONT_OK ? h.re[1] : NAN;
+            him0 = sh == CONT_OK ? h.im[0] : NAN;
             sm = flq_monodromy (w, hm, X, p, 1e-12, 1e-9, &mo);
-            err = fabs (hre[0] - mo.re[0]) + fabs (hre[1] - mo.re[1]);
+            if (sm == CONT_OK)
+              {
+                mre[0] = mo.re[0];
+                mre[1] = mo.re[1];
+              }
+            err = fabs (hre[0] - mre[0]) + fabs (hre[1] - mre[1]);
             tap_ok (sh == CONT_OK && sm == CONT_OK && err < 1e-5,
                     "%s: Hill Re(lambda) %.9f, %.9f vs monodromy %.9f, %.9f "
                     "(|d| = %.2g, Im %.4g)",
-                    name[k], hre[0], hre[1], mo.re[0], mo.re[1], err, him0);
+                    name[k], hre[0], hre[1], mre[0], mre[1], err, him0);
           }
           if (!wantst[k])
             {
