@@ -15,11 +15,22 @@
 #include "iso.h"
 #include "iso_frf.h"
 
+/* OpenBLAS: small matrices, one thread is fastest (and fair on 2 cores). */
+void openblas_set_num_threads (int num_threads);
+
 static double
 wall (void)
 {
   struct timespec ts;
   clock_gettime (CLOCK_MONOTONIC, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
+static double
+cpu (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
   return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
 }
 
@@ -34,7 +45,7 @@ int
 main (int argc, char **argv)
 {
   size_t N = 50, i, npts = 0;
-  double *t, *ta;
+  double *t, *ta, *tc;
   iso_model *m;
   iso_frf_params par;
   iso_frf *f;
@@ -42,6 +53,7 @@ main (int argc, char **argv)
   int st;
 
   gsl_set_error_handler_off ();
+  openblas_set_num_threads (1);
   if (argc > 1)
     N = (size_t) strtoul (argv[1], NULL, 10);
   if (N < 1)
@@ -69,8 +81,9 @@ main (int argc, char **argv)
     }
   t = malloc (N * sizeof *t);
   ta = malloc (N * sizeof *ta);
+  tc = malloc (N * sizeof *tc);
   f = iso_frf_alloc (m, &par, &st);
-  if (f == NULL || t == NULL || ta == NULL)
+  if (f == NULL || t == NULL || ta == NULL || tc == NULL)
     {
       fprintf (stderr, "bench: setup failed: %s\n", cont_strerror (st));
       return 1;
@@ -80,9 +93,10 @@ main (int argc, char **argv)
   iso_frf_result_free (r);
   for (i = 0; i < N; i++)
     {
-      double t0 = wall ();
+      double t0 = wall (), c0 = cpu ();
       st = iso_frf_trace (f, NULL, NULL, NULL, NULL, &r);
       t[i] = wall () - t0;
+      tc[i] = cpu () - c0;
       if (st != CONT_OK || r == NULL)
         {
           fprintf (stderr, "bench: trace failed: %s (%s)\n",
@@ -106,6 +120,7 @@ main (int argc, char **argv)
     }
   qsort (t, N, sizeof *t, cmp);
   qsort (ta, N, sizeof *ta, cmp);
+  qsort (tc, N, sizeof *tc, cmp);
   printf ("Duffing zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7, "
           "%s stability at every point\n",
           par.stability == ISO_FRF_STAB_HILL ? "Hill"
@@ -121,6 +136,8 @@ main (int argc, char **argv)
   printf ("repetitions: %zu\n", N);
   printf ("median time per FRF: %.3f ms (trace, reused machinery); %.3f ms "
           "(with allocation)\n", 1e3 * t[N / 2], 1e3 * ta[N / 2]);
+  printf ("median CPU time per FRF: %.3f ms (less sensitive to other load)\n",
+          1e3 * tc[N / 2]);
   printf ("median time per point: %.2f us\n", 1e6 * t[N / 2] / (double) npts);
   printf ("goal: <= 15 ms per FRF: %s\n", t[N / 2] <= 0.015 ? "met" : "NOT met");
   iso_frf_result_free (r);
@@ -128,5 +145,6 @@ main (int argc, char **argv)
   iso_model_free (m);
   free (t);
   free (ta);
+  free (tc);
   return 0;
 }

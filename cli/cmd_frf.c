@@ -163,7 +163,17 @@ cli_frf (int argc, char **argv)
       else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
         json = v;
       else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
-        plot = v;
+        {
+          const char *dot = strrchr (v, '.');
+          if (dot == NULL
+              || (strcmp (dot, ".png") != 0 && strcmp (dot, ".svg") != 0))
+            {
+              fprintf (stderr, "isocont frf: --plot: '%s' must end in .png "
+                       "or .svg\n", v);
+              goto usage_err;
+            }
+          plot = v;
+        }
       else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
         {
           if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0

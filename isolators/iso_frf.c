@@ -666,7 +666,7 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
                iso_frf_progress_fn progress, void *data, iso_frf_result **res)
 {
   iso_frf_result *r;
-  size_t cap;
+  size_t cap, nfev0, njev0;
   double t0 = now_s ();
   int st, ret = CONT_OK;
 
@@ -693,6 +693,8 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
   else
     memset (f->x, 0, f->n * sizeof *f->x);
   f->fctx.disagreements = 0;
+  nfev0 = cont_stepper_nfev (f->s);
+  njev0 = cont_stepper_njev (f->s);
 
   st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
   if (st != CONT_OK)
@@ -782,9 +784,10 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
     }
 done:
   r->status = ret;
-  r->nfev = cont_stepper_nfev (f->s);
-  r->njev = cont_stepper_njev (f->s);
-  r->nfailed = cont_stepper_nfailed (f->s);
+  /* the stepper's counters may run over several traces */
+  r->nfev = cont_stepper_nfev (f->s) - nfev0;
+  r->njev = cont_stepper_njev (f->s) - njev0;
+  r->nfailed = cont_stepper_nfailed (f->s); /* reset by init */
   r->hill_disagreements = f->fctx.disagreements;
   if (postprocess (r) != 0)
     ret = r->status = CONT_ENOMEM;

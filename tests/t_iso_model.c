@@ -1,0 +1,262 @@
+/* tests/t_iso_model.c -- registry, model instances (ordered settings,
+ * presets, validation), output helpers and the FRF driver's error paths. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "iso.h"
+#include "iso_frf.h"
+#include "tap.h"
+
+static iso_model *
+make (const char *type)
+{
+  return iso_model_alloc (iso_model_lookup (type));
+}
+
+int
+main (void)
+{
+  iso_model *m;
+  size_t i;
+  int st, found_lin = 0, found_duf = 0, found_base = 0;
+  const double *p;
+
+  gsl_set_error_handler_off ();
+
+  /* ---- registry ---- */
+  tap_ok (iso_model_count () >= 3, "registry has at least 3 models (%zu)",
+          iso_model_count ());
+  for (i = 0; i < iso_model_count (); i++)
+    {
+      const iso_model_type *T = iso_model_nth (i);
+      found_lin |= strcmp (T->name, "linear") == 0;
+      found_duf |= strcmp (T->name, "duffing") == 0;
+      found_base |= strcmp (T->name, "duffing-base") == 0;
+    }
+  tap_ok (found_lin && found_duf && found_base,
+          "linear, duffing and duffing-base are registered");
+  tap_ok (iso_model_nth (iso_model_count ()) == NULL, "nth out of range is NULL");
+  tap_ok (iso_model_lookup ("no-such-model") == NULL, "unknown name is NULL");
+  tap_ok (iso_model_lookup (NULL) == NULL, "lookup (NULL) is NULL");
+  {
+    int names_ok = 1, groups_first = 1;
+    for (i = 0; i < iso_model_count (); i++)
+      {
+        const iso_model_type *T = iso_model_nth (i);
+        size_t j, ng = 0;
+        for (j = 0; j < T->nparams; j++)
+          {
+            if (T->params[j].kind == ISO_GROUP)
+              {
+                ng++;
+                if (j >= T->ngroups)
+                  groups_first = 0;
+              }
+            if (T->params[j].name == NULL || T->params[j].unit == NULL)
+              names_ok = 0;
+          }
+        if (ng != T->ngroups)
+          groups_first = 0;
+      }
+    tap_ok (names_ok, "every parameter has a name and a unit");
+    tap_ok (groups_first, "groups come first and ngroups matches the table");
+  }
+  tap_ok (iso_model_alloc (NULL) == NULL, "alloc (NULL) is NULL");
+  iso_model_free (NULL);
+  tap_ok (1, "iso_model_free (NULL) is a no-op");
+
+  /* ---- duffing: defaults, p vector, names ---- */
+  m = make ("duffing");
+  tap_ok (m != NULL, "duffing instance allocated");
+  tap_ok (iso_model_system (m) == NULL, "no system before build");
+  st = iso_model_build (m);
+  tap_ok (st == CONT_OK, "build with defaults");
+  p = iso_model_p (m);
+  tap_ok (iso_model_np (m) == 4, "np = 1 + 3 groups");
+  tap_close (p[0], 1.0, 0, "p[0] = Omega = 1");
+  tap_close (p[1], 0.01, 1e-15, "default zeta = 0.01");
+  tap_close (p[2], 1.0, 1e-15, "default beta = 1");
+  tap_close (p[3], 0.1, 1e-15, "default F = 0.1");
+  tap_ok (strcmp (iso_model_pnames (m)[0], "Omega") == 0
+              && strcmp (iso_model_pnames (m)[3], "F") == 0,
+          "pnames Omega, ..., F");
+  tap_ok (iso_model_pindex (m, "beta") == 2, "pindex (beta) = 2");
+  tap_ok (iso_model_pindex (m, "nope") == (size_t) -1, "pindex unknown = -1");
+  tap_ok (iso_model_system (m) != NULL && iso_model_system (m)->np == 4
+              && iso_model_system (m)->iomega == 0,
+          "system follows p[0] = Omega");
+
+  /* ---- errors on settings ---- */
+  st = iso_model_set (m, "gamma", 1.0);
+  tap_ok (st == ISO_EUNKNOWN && strstr (iso_model_errmsg (m), "gamma") != NULL,
+          "unknown parameter -> ISO_EUNKNOWN naming it (%s)",
+          iso_model_errmsg (m));
+  st = iso_model_set (m, "zeta", NAN);
+  tap_ok (st == CONT_EINVAL, "NaN value -> CONT_EINVAL");
+  st = iso_model_set (m, "zeta", INFINITY);
+  tap_ok (st == CONT_EINVAL, "infinite value -> CONT_EINVAL");
+  tap_ok (iso_model_set_str (m, "zeta") == CONT_EINVAL, "'zeta' without = rejected");
+  tap_ok (iso_model_set_str (m, "=1") == CONT_EINVAL, "'=1' rejected");
+  tap_ok (iso_model_set_str (m, "zeta=abc") == CONT_EINVAL, "'zeta=abc' rejected");
+  tap_ok (iso_model_set_str (m, "zeta=1x") == CONT_EINVAL, "'zeta=1x' rejected");
+  tap_ok (iso_model_set_str (m, "zeta=nan") == CONT_EINVAL, "'zeta=nan' rejected");
+  tap_ok (iso_model_set (NULL, "zeta", 1) == CONT_EINVAL, "set on NULL model");
+  tap_ok (iso_model_preset (m, "nope") == ISO_EUNKNOWN, "unknown preset");
+  tap_ok (iso_model_build (NULL) == CONT_EINVAL, "build (NULL)");
+  iso_model_free (m);
+
+  /* ---- order: a later setting overrides an earlier one ---- */
+  m = make ("duffing");
+  iso_model_set (m, "zeta", 0.02);
+  iso_model_set (m, "m", 4.0);
+  iso_model_set (m, "k", 9.0);
+  iso_model_set (m, "c", 0.6); /* zeta = 0.6 / (2 sqrt(36)) = 0.05 */
+  st = iso_model_build (m);
+  tap_ok (st == CONT_OK, "build with c after zeta");
+  tap_close (iso_model_p (m)[1], 0.05, 1e-15, "c after zeta: zeta = c/(2 sqrt(k m))");
+  iso_model_set_str (m, " zeta = 0.03 ");
+  iso_model_build (m);
+  tap_close (iso_model_p (m)[1], 0.03, 1e-15, "zeta after c wins (set_str with spaces)");
+  iso_model_set (m, "f0", 0.9); /* F = f0 / k = 0.1 */
+  iso_model_set (m, "k3", 4.5); /* beta = k3 / k = 0.5 */
+  iso_model_build (m);
+  tap_close (iso_model_p (m)[3], 0.1, 1e-15, "F = f0 / k");
+  tap_close (iso_model_p (m)[2], 0.5, 1e-15, "beta = k3 / k");
+  tap_close (iso_model_type_of (m)->omega0 (0, NULL, NULL), 1.0, 1e-15,
+             "omega0 default sqrt(k/m) = 1");
+  {
+    const char *nm[2] = { "m", "k" };
+    double v[2] = { 4.0, 9.0 };
+    tap_close (iso_model_type_of (m)->omega0 (2, nm, v), 1.5, 1e-15,
+               "omega0 = sqrt(9/4)");
+  }
+  iso_model_set (m, "c", -1.0);
+  st = iso_model_build (m);
+  tap_ok (st == ISO_EPARAM && strstr (iso_model_errmsg (m), "c") != NULL,
+          "negative damping rejected naming c (%s)", iso_model_errmsg (m));
+  iso_model_free (m);
+
+  m = make ("duffing");
+  iso_model_set (m, "zeta", -0.01);
+  tap_ok (iso_model_build (m) == ISO_EPARAM
+              && strstr (iso_model_errmsg (m), "zeta") != NULL,
+          "negative zeta rejected");
+  iso_model_free (m);
+  m = make ("duffing");
+  iso_model_set (m, "m", -1.0);
+  tap_ok (iso_model_build (m) == ISO_EPARAM
+              && strstr (iso_model_errmsg (m), "mass") != NULL,
+          "negative mass rejected");
+  iso_model_free (m);
+
+  /* ---- presets expand in order, later --set wins ---- */
+  m = make ("duffing");
+  tap_ok (iso_model_preset (m, "spec9-z005") == CONT_OK, "preset spec9-z005");
+  iso_model_set (m, "F", 0.2);
+  iso_model_build (m);
+  tap_close (iso_model_p (m)[1], 0.05, 1e-15, "preset sets zeta = 0.05");
+  tap_close (iso_model_p (m)[3], 0.2, 1e-15, "--set after preset wins");
+  iso_model_free (m);
+
+  /* ---- linear and duffing-base: physical parameters ---- */
+  m = make ("linear");
+  iso_model_set (m, "m", 2.0);
+  iso_model_set (m, "k", 800.0);
+  iso_model_set (m, "c", 8.0); /* xi = 8 / (2 * 40) = 0.1 */
+  iso_model_set (m, "a", 0.02);
+  iso_model_set (m, "Z", 0.001); /* Zhat = 0.05 */
+  tap_ok (iso_model_build (m) == CONT_OK, "linear from physical parameters");
+  tap_close (iso_model_p (m)[1], 0.1, 1e-15, "linear xi from c");
+  tap_close (iso_model_p (m)[2], 0.05, 1e-15, "linear Zhat = Z / a");
+  iso_model_set (m, "Zhat", 0.0);
+  tap_ok (iso_model_build (m) == ISO_EPARAM, "Zhat = 0 rejected");
+  iso_model_free (m);
+  m = make ("duffing-base");
+  iso_model_set (m, "k", 100.0);
+  iso_model_set (m, "a", 0.1);
+  iso_model_set (m, "k3", 5000.0); /* beta = 5000 * 0.01 / 100 = 0.5 */
+  tap_ok (iso_model_build (m) == CONT_OK, "duffing-base build");
+  tap_close (iso_model_p (m)[2], 0.5, 1e-15, "duffing-base beta = k3 a^2 / k");
+  iso_model_free (m);
+
+  /* ---- output helpers against hand values ---- */
+  {
+    int s2;
+    hb_plan *hp = hb_plan_alloc (1, 3, 0, HB_ODD, &s2);
+    double X[6] = { 0 };
+    iso_output o;
+    size_t ia = hb_plan_index (hp, 1, HB_COS, 0), ib = hb_plan_index (hp, 1, HB_SIN, 0);
+    tap_ok (hp != NULL, "plan for output checks");
+    X[ia] = 0.3;
+    X[ib] = -0.4;
+    tap_ok (iso_output_force_excited (hp, X, &o) == CONT_OK, "force-excited output");
+    tap_close (o.A1, 0.5, 1e-15, "A1 = |x1| = 0.5");
+    tap_close (o.phase_deg, atan2 (0.4, 0.3) * 180 / M_PI, 1e-12,
+               "phase = atan2(-b1, a1)");
+    tap_close (o.xmax, 0.5, 1e-6, "xmax of a pure harmonic = amplitude");
+    X[ia] = 0.03;
+    X[ib] = 0.02;
+    tap_ok (iso_output_base_excited (hp, X, 0.1, &o) == CONT_OK, "base-excited output");
+    tap_close (o.A1, hypot (0.03, 0.12) / 0.1, 1e-14, "T_a = |a1, b1 + Z| / Z");
+    tap_close (o.phase_deg, atan2 (0.03, 0.12) * 180 / M_PI, 1e-12,
+               "phase_a = atan2(a1, b1 + Z)");
+    tap_close (o.Tr, hypot (0.03, 0.02) / 0.1, 1e-14, "T_r = |U1| / Z");
+    tap_close (o.xmax, hypot (0.03, 0.12) / 0.1, 1e-6, "xmax = T_a for one harmonic");
+    tap_ok (iso_output_base_excited (hp, X, 0.0, &o) == CONT_EINVAL,
+            "Zhat = 0 rejected by the output helper");
+    tap_ok (iso_output_force_excited (NULL, X, &o) == CONT_EINVAL,
+            "NULL plan rejected");
+    hb_plan_free (hp);
+  }
+
+  /* ---- FRF driver error paths ---- */
+  {
+    iso_frf_params par = iso_frf_params_default ();
+    iso_frf_result *r = NULL;
+    iso_frf *f;
+    m = make ("duffing");
+    st = 0;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f == NULL && st == CONT_EINVAL, "iso_frf_alloc on an unbuilt model");
+    iso_model_build (m);
+    par.nh = 0;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f == NULL && st == CONT_EINVAL, "H = 0 rejected");
+    par = iso_frf_params_default ();
+    par.omega_start = 2.0;
+    par.omega_end = 1.0;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f == NULL && st == CONT_EINVAL, "W0 >= W1 rejected");
+    par.omega_start = NAN;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f == NULL && st == CONT_EINVAL, "NaN W0 rejected");
+    par = iso_frf_params_default ();
+    par.stability = 7;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f == NULL && st == CONT_EINVAL, "unknown stability method rejected");
+    tap_ok (iso_frf_alloc (NULL, NULL, &st) == NULL && st == CONT_EINVAL,
+            "NULL model rejected");
+    tap_ok (iso_frf_trace (NULL, NULL, NULL, NULL, NULL, &r) == CONT_EINVAL
+                && r == NULL,
+            "trace on NULL object");
+    par = iso_frf_params_default ();
+    par.nh = 3;
+    f = iso_frf_alloc (m, &par, &st);
+    tap_ok (f != NULL && st == CONT_OK, "alloc with H = 3");
+    tap_ok (iso_frf_trace (f, NULL, NULL, NULL, NULL, NULL) == CONT_EINVAL,
+            "trace without result pointer");
+    tap_ok (iso_frf_solve (f, NULL, NULL) == CONT_EINVAL, "solve with NULLs");
+    tap_ok (iso_frf_point (f, NULL, NULL, NULL, NULL) == CONT_EINVAL,
+            "point with NULLs");
+    tap_ok (iso_frf_n (f) == 4 && iso_frf_plan (f) != NULL
+                && iso_frf_hb_model (f) != NULL,
+            "H = 3 odd: 4 unknowns");
+    iso_frf_free (f);
+    iso_frf_free (NULL);
+    iso_frf_result_free (NULL);
+    tap_ok (1, "iso_frf_free (NULL) and iso_frf_result_free (NULL) are no-ops");
+    iso_model_free (m);
+  }
+  return tap_done ();
+}
