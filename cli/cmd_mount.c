@@ -233,6 +233,21 @@ parse_axis (const char *s, int *axis)
 }
 
 static int
+is_known_option (const char *a)
+{
+  static const char *const known[] = { "--model", "--csv", "--json",
+                                       "--plot", "--accel", "--axis",
+                                       "--range", "--psd", "--amplitude",
+                                       "--duration", "--time", "--zeta",
+                                       "--npoints" };
+  size_t i;
+  for (i = 0; i < sizeof known / sizeof known[0]; i++)
+    if (strcmp (a, known[i]) == 0)
+      return 1;
+  return 0;
+}
+
+static int
 parse_args (int argc, char **argv, opts *o, int *help)
 {
   int i;
@@ -330,6 +345,13 @@ parse_args (int argc, char **argv, opts *o, int *help)
               st = CLI_EUSAGE;
             }
           o->npoints = (size_t) n;
+        }
+      else if (is_known_option (a))
+        {
+          fprintf (stderr, "isocont mount %s: option '%s' does not apply to "
+                           "this analysis (see 'isocont mount %s --help')\n",
+                   an_names[o->analysis], a, an_names[o->analysis]);
+          return CLI_EUSAGE;
         }
       else
         {
@@ -512,16 +534,16 @@ make_plot (const opts *o, const char *csv, const char *title,
   svg = strcmp (strrchr (o->plot, '.'), ".svg") == 0;
   fprintf (fp, "# gnuplot script written by isocont mount %s\n",
            an_names[o->analysis]);
-  fprintf (fp, "set terminal %s size 1000,650\n",
+  fprintf (fp, "set terminal %s noenhanced size 1000,650\n",
            svg ? "svg" : "pngcairo");
   fprintf (fp, "set output '%s'\n", o->plot);
   fprintf (fp, "set datafile separator ','\nset key outside right\n");
   fprintf (fp, "set grid\nset title '%s'\nset xlabel '%s'\nset ylabel '%s'\n",
            title, xlabel, ylabel);
   if (logx)
-    fprintf (fp, "set logscale x\n");
+    fprintf (fp, "set logscale x\nset format x '%%g'\n");
   if (logy)
-    fprintf (fp, "set logscale y\n");
+    fprintf (fp, "set logscale y\nset format y '%%g'\n");
   fprintf (fp, "%s\n", plotcmd);
   if (close_out (fp, gp) != CLI_OK)
     {
@@ -885,7 +907,9 @@ run_harmonic (const opts *o, const iso_mount *m)
           st = close_out (fp, csv);
           if (st == CLI_OK && o->plot)
             {
-              char *cmd = plot_columns (csv, 2, 1 + 6 * nloc, 2, "lines");
+              /* the magnitudes along the excitation axis */
+              char *cmd = plot_columns (csv, 2 + 2 * (size_t) o->axis,
+                                        1 + 6 * nloc, 6, "lines");
               char title[128];
               snprintf (title, sizeof title,
                         "Acceleration transmissibility, base along %c",
@@ -1034,7 +1058,19 @@ run_random (const opts *o, const iso_mount *m)
           st = close_out (fp, csv);
           if (st == CLI_OK && o->plot)
             {
-              char *cmd = plot_columns (csv, 2, 2 + 3 * nloc, 1, "lines");
+              /* the input and the responses along the excitation axis */
+              char *cmd = plot_columns (csv, 3 + (size_t) o->axis,
+                                        2 + 3 * nloc, 3, "lines");
+              if (cmd)
+                {
+                  size_t len = strlen (cmd) + strlen (csv) + 64;
+                  char *c2 = malloc (len);
+                  if (c2)
+                    snprintf (c2, len, "%s, '%s' using 1:2 with lines lw 2 "
+                                       "title 'input'", cmd, csv);
+                  free (cmd);
+                  cmd = c2;
+                }
               char title[128];
               snprintf (title, sizeof title,
                         "Acceleration PSD, base along %c", "XYZ"[o->axis]);

@@ -17,7 +17,8 @@ MOUNT_TESTS = \
 	tests/t_mount_stiffness \
 	tests/t_mount_sdof \
 	tests/t_mount_shock \
-	tests/t_mount_errors
+	tests/t_mount_errors \
+	tests/t_mount_cli
 check_PROGRAMS += $(MOUNT_TESTS)
 TESTS += $(MOUNT_TESTS)
 tests_t_mount_modal_LDADD = $(TEST_LIBS_ISO)
@@ -32,6 +33,11 @@ tests_t_mount_stiffness_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_sdof_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_shock_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_errors_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+# the CLI test links cli/cmd_mount.c itself (no dependency on cli/main.c)
+tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c
+tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
+tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
 
 EXTRA_DIST += \
 	examples/mount/thesis_table2.json \
