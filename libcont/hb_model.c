@@ -48,6 +48,8 @@ scratch_alloc (hb_scratch *s, const hb_plan *hp, const hb_system *sys)
   s->dfv = calloc (nder, sizeof (double));
   if (sys->force_jac == HB_JAC_DENSE)
     s->G = malloc (nt * nd * n * sizeof (double));
+  else
+    s->G = malloc ((nt * hp->nb + hp->nb * hp->nb) * sizeof (double));
   s->F = malloc (n * sizeof (double));
   s->Ffd = malloc (n * sizeof (double));
   s->Jfd = malloc (n * n * sizeof (double));
@@ -56,7 +58,7 @@ scratch_alloc (hb_scratch *s, const hb_plan *hp, const hb_system *sys)
   s->r1 = malloc (n * sizeof (double));
   s->Xt = malloc (n * sizeof (double));
   if (!s->q || !s->dq || !s->qd || !s->f || !s->dfq || !s->dfv
-      || (sys->force_jac == HB_JAC_DENSE && !s->G) || !s->F || !s->Ffd
+      || !s->G || !s->F || !s->Ffd
       || !s->Jfd || !s->Fex || !s->r0 || !s->r1 || !s->Xt)
     {
       scratch_free (s);
@@ -442,31 +444,44 @@ add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
 
   if (hm->sys.force_jac == HB_JAC_LOCAL)
     {
-      /* dF[b,i]/dX[c,l] = sum_j P[b,j] (dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]) */
-      for (j = 0; j < nt; j++)
-        {
-          const double *Ej = hp->E + j * nb, *dEj = hp->dE + j * nb;
-          const double *fq = s->dfq + j * nd * nd, *fv = s->dfv + j * nd * nd;
-          for (i = 0; i < nd; i++)
-            for (l = 0; l < nd; l++)
+      /* dF[b,i]/dX[c,l] = sum_j P[b,j] (dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]),
+       * per DOF pair (i, l) as the product P Y with
+       * Y[j, c] = dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]  (G: nt x nb),
+       * and likewise for the velocity Galerkin matrix with E only. */
+      double *Y = s->G, *Z = s->G + nt * nb;
+      size_t pass;
+      for (i = 0; i < nd; i++)
+        for (l = 0; l < nd; l++)
+          for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
+            {
+              int any = 0;
+              for (j = 0; j < nt; j++)
+                {
+                  double a = s->dfq[(j * nd + i) * nd + l];
+                  double v = s->dfv[(j * nd + i) * nd + l];
+                  const double *Ej = hp->E + j * nb, *dEj = hp->dE + j * nb;
+                  double *Yj = Y + j * nb;
+                  if (pass == 1)
+                    a = v, v = 0.0;
+                  else
+                    v *= w;
+                  if (a != 0.0 || v != 0.0)
+                    any = 1;
+                  for (c = 0; c < nb; c++)
+                    Yj[c] = a * Ej[c] + v * dEj[c];
+                }
+              if (!any)
+                continue;
+              cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans,
+                           (int) nb, (int) nb, (int) nt, 1.0, hp->P, (int) nt,
+                           Y, (int) nb, 0.0, Z, (int) nb);
               {
-                double a = fq[i * nd + l], v = fv[i * nd + l];
-                if (a == 0.0 && v == 0.0)
-                  continue;
+                double *dst = pass == 0 ? J : Vel;
                 for (b = 0; b < nb; b++)
-                  {
-                    double pb = hp->P[b * nt + j];
-                    double *Jr = J + (b * nd + i) * n + l;
-                    double *Vr = Vel ? Vel + (b * nd + i) * n + l : NULL;
-                    for (c = 0; c < nb; c++)
-                      {
-                        Jr[c * nd] += pb * (a * Ej[c] + w * v * dEj[c]);
-                        if (Vr)
-                          Vr[c * nd] += pb * v * Ej[c];
-                      }
-                  }
+                  for (c = 0; c < nb; c++)
+                    dst[(b * nd + i) * n + c * nd + l] += Z[b * nb + c];
               }
-        }
+            }
       return 0;
     }
 

@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <cblas.h>
+
 #include "cont_internal.h"
 
 void
@@ -173,56 +175,51 @@ hb_plan_index (const hb_plan *hp, size_t k, int kind, size_t dof)
   return b * hp->ndof + dof;
 }
 
-/* q[j*ndof + i] = sum_b E[j, b] X[b*ndof + i] */
+/* q = E X and dq = dE X with X viewed as an nb x ndof row-major matrix:
+ * q[j*ndof + i] = sum_b E[j, b] X[b*ndof + i]. */
 int
 hb_to_time (const hb_plan *hp, const double X[], double q[], double dq[])
 {
-  size_t j, b, i, nd, nb;
+  int nt, nb, nd;
   if (!hp || !X || !q)
     return CONT_EINVAL;
-  nd = hp->ndof;
-  nb = hp->nb;
-  for (j = 0; j < hp->nt; j++)
+  nt = (int) hp->nt;
+  nb = (int) hp->nb;
+  nd = (int) hp->ndof;
+  if (nd == 1)
     {
-      const double *e = hp->E + j * nb, *de = hp->dE + j * nb;
-      double *qj = q + j * nd;
-      for (i = 0; i < nd; i++)
-        qj[i] = 0.0;
-      for (b = 0; b < nb; b++)
-        for (i = 0; i < nd; i++)
-          qj[i] += e[b] * X[b * nd + i];
+      cblas_dgemv (CblasRowMajor, CblasNoTrans, nt, nb, 1.0, hp->E, nb, X, 1,
+                   0.0, q, 1);
       if (dq)
-        {
-          double *dqj = dq + j * nd;
-          for (i = 0; i < nd; i++)
-            dqj[i] = 0.0;
-          for (b = 0; b < nb; b++)
-            for (i = 0; i < nd; i++)
-              dqj[i] += de[b] * X[b * nd + i];
-        }
+        cblas_dgemv (CblasRowMajor, CblasNoTrans, nt, nb, 1.0, hp->dE, nb, X,
+                     1, 0.0, dq, 1);
+      return CONT_OK;
     }
+  cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nt, nd, nb, 1.0,
+               hp->E, nb, X, nd, 0.0, q, nd);
+  if (dq)
+    cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nt, nd, nb, 1.0,
+                 hp->dE, nb, X, nd, 0.0, dq, nd);
   return CONT_OK;
 }
 
-/* F[b*ndof + i] = sum_j P[b, j] f[j*ndof + i] */
+/* F = P f with f viewed as an nt x ndof matrix:
+ * F[b*ndof + i] = sum_j P[b, j] f[j*ndof + i]. */
 int
 hb_from_time (const hb_plan *hp, const double f[], double F[])
 {
-  size_t j, b, i, nd, nt;
+  int nt, nb, nd;
   if (!hp || !f || !F)
     return CONT_EINVAL;
-  nd = hp->ndof;
-  nt = hp->nt;
-  for (b = 0; b < hp->nb; b++)
-    {
-      const double *pb = hp->P + b * nt;
-      double *Fb = F + b * nd;
-      for (i = 0; i < nd; i++)
-        Fb[i] = 0.0;
-      for (j = 0; j < nt; j++)
-        for (i = 0; i < nd; i++)
-          Fb[i] += pb[j] * f[j * nd + i];
-    }
+  nt = (int) hp->nt;
+  nb = (int) hp->nb;
+  nd = (int) hp->ndof;
+  if (nd == 1)
+    cblas_dgemv (CblasRowMajor, CblasNoTrans, nb, nt, 1.0, hp->P, nt, f, 1,
+                 0.0, F, 1);
+  else
+    cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nb, nd, nt, 1.0,
+                 hp->P, nt, f, nd, 0.0, F, nd);
   return CONT_OK;
 }
 
