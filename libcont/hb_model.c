@@ -485,7 +485,26 @@ add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
       return 0;
     }
 
-  /* DENSE: G = dfq (E (x) I) + w dfv (dE (x) I), then J += (P (x) I) G. */
+  /* DENSE: G = dfq (E (x) I) + w dfv (dE (x) I), then J += (P (x) I) G.
+   * One DOF: plain matrix products. */
+  if (nd == 1)
+    {
+      int ntI = (int) nt, nbI = (int) nb;
+      cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, ntI, nbI, ntI,
+                   1.0, s->dfq, ntI, hp->E, nbI, 0.0, s->G, nbI);
+      cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, ntI, nbI, ntI,
+                   w, s->dfv, ntI, hp->dE, nbI, 1.0, s->G, nbI);
+      cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nbI, nbI, ntI,
+                   1.0, hp->P, ntI, s->G, nbI, 1.0, J, nbI);
+      if (Vel)
+        {
+          cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, ntI, nbI,
+                       ntI, 1.0, s->dfv, ntI, hp->E, nbI, 0.0, s->G, nbI);
+          cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nbI, nbI,
+                       ntI, 1.0, hp->P, ntI, s->G, nbI, 0.0, Vel, nbI);
+        }
+      return 0;
+    }
   {
     size_t m = nt * nd;
     size_t pass;

@@ -358,6 +358,96 @@ test_fold_curve (void)
   hb_model_free (hm);
 }
 
+/* A non-local force in time (f_j depends on q at sample j-1: a stand-in for
+ * hysteresis) with HB_JAC_DENSE derivatives, on ndof DOFs coupled through
+ * q_0: f_i(j) = q_i(j)^3 + 0.3 q_i(j-1) + 0.1 q_i(j)^2 qd_i(j) + 0.2 q_0(j) */
+static int
+dense_force (size_t nd, size_t nt, const double th[], const double q[],
+             const double qd[], size_t np, const double p[], double f[],
+             double dfq[], double dfv[], void *params)
+{
+  size_t j, i, m = nt * nd;
+  (void) th;
+  (void) np;
+  (void) p;
+  (void) params;
+  if (dfq)
+    {
+      memset (dfq, 0, m * m * sizeof (double));
+      memset (dfv, 0, m * m * sizeof (double));
+    }
+  for (j = 0; j < nt; j++)
+    for (i = 0; i < nd; i++)
+      {
+        size_t r = j * nd + i, jm = (j + nt - 1) % nt;
+        double x = q[r], v = qd[r];
+        f[r] = x * x * x + 0.3 * q[jm * nd + i] + 0.1 * x * x * v
+               + 0.2 * q[j * nd];
+        if (dfq)
+          {
+            dfq[r * m + r] += 3 * x * x + 0.2 * x * v;
+            dfq[r * m + jm * nd + i] += 0.3;
+            dfq[r * m + j * nd] += 0.2;
+            dfv[r * m + r] += 0.1 * x * x;
+          }
+      }
+  return 0;
+}
+
+static int
+mck2 (size_t nd, size_t np, const double p[], double M[], double C[],
+      double K[], void *params)
+{
+  size_t i;
+  (void) np;
+  (void) params;
+  for (i = 0; i < nd; i++)
+    {
+      M[i * nd + i] = 1.0 + 0.1 * (double) i;
+      C[i * nd + i] = 2.0 * p[1];
+      K[i * nd + i] = 1.0;
+    }
+  return 0;
+}
+
+static void
+test_dense_jacobian (void)
+{
+  sysdata d = { 0 };
+  hb_system sys;
+  size_t nd;
+  for (nd = 1; nd <= 2; nd++)
+    {
+      hb_model *hm;
+      cont_model m;
+      double p[4] = { 1.3, 0.05, 1.0, 0.1 }, X[64], err = NAN;
+      size_t i, n;
+      int st;
+      memset (&sys, 0, sizeof sys);
+      sys.ndof = nd;
+      sys.np = 4;
+      sys.mck = mck2;
+      sys.force = dense_force;
+      sys.force_jac = HB_JAC_DENSE;
+      sys.excite = excite;
+      sys.params = &d;
+      hm = hb_model_alloc (&sys, 3, 16, HB_ALL, &st);
+      hb_model_cont (hm, &m);
+      n = m.n;
+      for (i = 0; i < n; i++)
+        X[i] = 0.3 * sin (0.7 * (double) i + 0.2);
+      st = cont_check_jacobian (&m, X, p, 0, &err);
+      tap_ok (st == CONT_OK && err < 1e-7,
+              "dense AFT Jacobian (ndof %zu) = finite differences (%.2g)", nd,
+              err);
+      hb_model_free (hm);
+      sys.force_jac = HB_JAC_LOCAL;
+      hm = hb_model_alloc (&sys, 3, 16, HB_ALL, &st);
+      tap_ok (hm != NULL, "model with local Jacobian allocates (ndof %zu)", nd);
+      hb_model_free (hm);
+    }
+}
+
 int
 main (void)
 {
@@ -366,5 +456,6 @@ main (void)
   test_linear ();
   test_duffing ();
   test_fold_curve ();
+  test_dense_jacobian ();
   return tap_done ();
 }
