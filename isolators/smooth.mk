@@ -13,3 +13,6 @@ tests_t_qzs_frf_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_qzs_bias
 TESTS += tests/t_qzs_bias
 tests_t_qzs_bias_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_rubber
+TESTS += tests/t_rubber
+tests_t_rubber_LDADD = $(TEST_LIBS_ISO)
