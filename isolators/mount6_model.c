@@ -499,9 +499,9 @@ iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
                   return ISO_EPARAM;
                 }
               for (a = 0; a < 3; a++)
-                if (!isfinite (s->tab_k[3 * j + a]) || s->tab_k[3 * j + a] < 0
-                    || !isfinite (s->tab_eta[3 * j + a])
-                    || s->tab_eta[3 * j + a] < 0)
+                if (!isfinite (s->tab_k[3 * j + (size_t) a]) || s->tab_k[3 * j + (size_t) a] < 0
+                    || !isfinite (s->tab_eta[3 * j + (size_t) a])
+                    || s->tab_eta[3 * j + (size_t) a] < 0)
                   {
                     iso_mount_errf (err, errlen, "isolator \"%s\": table "
                                     "row %zu has a negative or non-finite "

@@ -278,10 +278,10 @@ iso_mount_grid (const iso_mount_modal *modal, const iso_mount_psd *psd,
   if (!fout || !nf || !(f0 > 0) || !(f1 > f0) || !isfinite (f1)
       || g.per_decade < 2 || g.per_band < 1 || !(g.band > 0))
     return CONT_EINVAL;
-  nlog = (size_t) ceil (g.per_decade * log10 (f1 / f0)) + 1;
+  nlog = (size_t) ceil ((double) g.per_decade * log10 (f1 / f0)) + 1;
   if (nlog < 2)
     nlog = 2;
-  cap = nlog + (psd ? psd->n : 0) + 6 * (size_t) (2 * g.band * g.per_band + 2);
+  cap = nlog + (psd ? psd->n : 0) + 6 * (size_t) (2 * g.band * (double) g.per_band + 2);
   f = malloc (cap * sizeof (double));
   if (!f)
     return CONT_ENOMEM;
@@ -298,7 +298,7 @@ iso_mount_grid (const iso_mount_modal *modal, const iso_mount_psd *psd,
         double fn = modal->freq_hz[k];
         double bw = fn * (modal->eta[k] > 0.01 ? modal->eta[k] : 0.01);
         double h = bw / (double) g.per_band;
-        size_t m = (size_t) (2 * g.band * g.per_band), i;
+        size_t m = (size_t) (2 * g.band * (double) g.per_band), i;
         double a = fn - g.band * bw;
         if (!isfinite (fn) || fn <= 0)
           continue;

@@ -15,6 +15,10 @@
 #include "mount6.h"
 #include "tap.h"
 
+#ifndef MOUNT_EXAMPLES
+#define MOUNT_EXAMPLES "examples/mount"
+#endif
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -169,6 +173,28 @@ main (void)
     tap_ok (st == ISO_EPARAM, "static refuses a singular K");
     iso_mount_free (p);
   }
+  /* tables and per-axis loss factors are read */
+  {
+    char path[512];
+    snprintf (path, sizeof path, "%s/imu_4mount.json", MOUNT_EXAMPLES);
+    st = iso_mount_read_file (path, &m, err, sizeof err);
+    tap_ok (st == CONT_OK && m->iso[0].ntab == 5
+                && m->iso[0].tab_k[3 * 1 + 2] == 180000
+                && m->iso[0].tab_eta[3 * 4 + 1] == 0.21
+                && m->iso[1].ntab == 0 && m->iso[2].eta[2] == 0.15,
+            "imu_4mount.json: k(f), eta(f) table and per-axis loss factors");
+    tap_close (st == CONT_OK ? m->iso[3].R[3] : NAN, -0.7071067811865476,
+               1e-15, "orientation.axes: column P = first vector (P_y)");
+    iso_mount_free (m);
+    m = NULL;
+  }
+  expect ("table length mismatch", 9,
+          "   \"table\": {\"freq_hz\": [10, 20], \"stiffness\": [9e4]}}],",
+          "isolators[3].table.stiffness", "one entry per frequency",
+          "bad.json:9:");
+  expect ("table frequencies not increasing", 9,
+          "   \"table\": {\"freq_hz\": [20, 10]}}],",
+          "isolators[3].table.freq_hz[1]", "increasing", NULL);
   /* file that does not exist */
   st = iso_mount_read_file ("/nonexistent/mount.json", &m, err, sizeof err);
   tap_ok (st != CONT_OK && m == NULL && strstr (err, "cannot open"),

@@ -222,6 +222,56 @@ main (void)
     free (f);
     iso_mount_psd_free (p);
   }
+  /* frequency tables k(f), eta(f): linear interpolation, clamped */
+  {
+    static const double ft[3] = { 5.0, 55.0, 300.0 };
+    static const double kr[3] = { 1.0, 1.5, 2.0 }, er[3] = { 0.1, 0.15, 0.2 };
+    double worst = 0, Kt[36];
+    size_t q;
+    for (q = 0; q < 4; q++)
+      {
+        iso_mount_isolator *s = &m->iso[q];
+        int a;
+        s->ntab = 2;
+        s->tab_f = malloc (2 * sizeof (double));
+        s->tab_k = malloc (6 * sizeof (double));
+        s->tab_eta = malloc (6 * sizeof (double));
+        s->tab_f[0] = 10;
+        s->tab_f[1] = 100;
+        for (a = 0; a < 3; a++)
+          {
+            s->tab_k[a] = s->k[a];
+            s->tab_k[3 + a] = 2 * s->k[a];
+            s->tab_eta[a] = 0.1;
+            s->tab_eta[3 + a] = 0.2;
+          }
+      }
+    for (i = 0; i < 3; i++)
+      {
+        double Qr[6], Qi[6], w = 2 * M_PI * ft[i];
+        double complex kc = 4 * kz * kr[i] * (1 + I * er[i]);
+        double complex T = kc / (kc - mass * w * w);
+        iso_mount_transmissibility (m, ISO_MOUNT_Z, ft[i],
+                                    ISO_MOUNT_HYSTERETIC, NULL, Qr, Qi);
+        worst = fmax (worst, cabs (Qr[2] + I * Qi[2] - T) / cabs (T));
+      }
+    tap_close (worst, 0, 1e-12, "k(f), eta(f) tables: interpolated at 55 Hz, "
+                                "clamped at 5 and 300 Hz");
+    iso_mount_stiffness (m, -1, Kt, NULL);
+    tap_close (Kt[6 * 2 + 2], 4 * kz, 1e-9, "nominal K ignores the tables");
+    {
+      iso_mount *c = iso_mount_clone (m);
+      double Qr[6], Qi[6], Qr2[6], Qi2[6];
+      iso_mount_transmissibility (m, ISO_MOUNT_Z, 55, ISO_MOUNT_HYSTERETIC,
+                                  NULL, Qr, Qi);
+      iso_mount_transmissibility (c, ISO_MOUNT_Z, 55, ISO_MOUNT_HYSTERETIC,
+                                  NULL, Qr2, Qi2);
+      tap_ok (c && c->iso[1].ntab == 2 && c->iso[1].tab_k != m->iso[1].tab_k
+                  && Qr[2] == Qr2[2] && Qi[2] == Qi2[2],
+              "clone copies the tables");
+      iso_mount_free (c);
+    }
+  }
   iso_mount_free (m);
   return tap_done ();
 }
