@@ -34,3 +34,4 @@ include examples/local.mk
 include isolators/mount.mk
 include isolators/smooth.mk
 include isolators/friction.mk
+include isolators/maps.mk

@@ -52,5 +52,27 @@ AC_DEFINE_UNQUOTED([GNUPLOT_PATH], ["$GNUPLOT"], [gnuplot executable, empty if a
 AC_PATH_PROG([VALGRIND], [valgrind], [])
 AM_CONDITIONAL([HAVE_VALGRIND], [test -n "$VALGRIND"])
 
+# OpenMP for the parameter maps (isolators/maps.mk); on by default when the
+# compiler supports it (--disable-openmp turns it off).
+AC_OPENMP
+AC_SUBST([OPENMP_CFLAGS])
+
+# Optional MPI for distributed sweeps (cli/cmd_taylor_map.c, cmd_sweep.c).
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi], [distribute map/sweep cells over MPI ranks (Debian OpenMPI, default no)])],
+  [with_mpi=$withval], [with_mpi=no])
+MPI_CFLAGS=""
+MPI_LIBS=""
+AS_IF([test "x$with_mpi" != xno], [
+  PKG_CHECK_MODULES([MPI], [ompi-c], [],
+    [AC_MSG_ERROR([--with-mpi: OpenMPI not found (apt-get install libopenmpi-dev openmpi-bin)])])
+  AC_DEFINE([HAVE_MPI], [1], [Define to 1 to build the MPI drivers of the maps])
+  AC_PATH_PROG([MPIRUN], [mpirun], [])
+])
+AC_SUBST([MPI_CFLAGS])
+AC_SUBST([MPI_LIBS])
+AC_SUBST([MPIRUN])
+AM_CONDITIONAL([HAVE_MPI], [test "x$with_mpi" != xno])
+
 AC_CONFIG_FILES([Makefile libcont.pc libiso.pc libopt.pc])
 AC_OUTPUT
