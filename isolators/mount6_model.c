@@ -511,7 +511,40 @@ iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
             }
         }
     }
+  for (i = 0; i < m->niso; i++)
+    {
+      size_t j;
+      for (j = 0; j < i; j++)
+        if (strcmp (m->iso[i].name, m->iso[j].name) == 0)
+          {
+            *what = ISO_MOUNT_WHERE_ISOLATOR;
+            *idx = i;
+            iso_mount_errf (err, errlen, "isolator name \"%s\" is used "
+                            "twice (isolators %zu and %zu)", m->iso[i].name,
+                            j + 1, i + 1);
+            return ISO_EPARAM;
+          }
+    }
   *what = ISO_MOUNT_WHERE_POINT;
+  for (i = 0; i < m->npts; i++)
+    {
+      size_t j;
+      *idx = i;
+      if (strcmp (m->pts[i].name, "cg") == 0)
+        {
+          iso_mount_errf (err, errlen, "point name \"cg\" is reserved for "
+                          "the centre of gravity in the outputs");
+          return ISO_EPARAM;
+        }
+      for (j = 0; j < i; j++)
+        if (strcmp (m->pts[i].name, m->pts[j].name) == 0)
+          {
+            iso_mount_errf (err, errlen, "point name \"%s\" is used twice "
+                            "(points %zu and %zu)", m->pts[i].name, j + 1,
+                            i + 1);
+            return ISO_EPARAM;
+          }
+    }
   for (i = 0; i < m->npts; i++)
     if (!finite3 (m->pts[i].pos))
       {

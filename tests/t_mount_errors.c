@@ -195,6 +195,12 @@ main (void)
   expect ("table frequencies not increasing", 9,
           "   \"table\": {\"freq_hz\": [20, 10]}}],",
           "isolators[3].table.freq_hz[1]", "increasing", NULL);
+  expect ("duplicate isolator name", 6,
+          "  {\"name\": \"a\", \"position\": [-0.1, 0.1, 0], \"stiffness\": [9e4, 9e4, 9e4], \"loss_factor\": 0.1},",
+          "isolators[1]", "used twice", "bad.json:6:3:");
+  expect ("point named cg", 10,
+          " \"points\": [{\"name\": \"cg\", \"position\": [0.15, -0.05, 0.08]}]}",
+          "points[0]", "reserved", "bad.json:10:13:");
   /* file that does not exist */
   st = iso_mount_read_file ("/nonexistent/mount.json", &m, err, sizeof err);
   tap_ok (st != CONT_OK && m == NULL && strstr (err, "cannot open"),
