@@ -496,6 +496,110 @@ test_roof (void)
   cont_stepper_free (s);
 }
 
+/* Stability changes from a synthetic multiplier set on the trivial branch
+ * x = lambda: kind 0: real mu = -(1 + lambda) (PD at lambda = 0.3 after a
+ * shift), kind 1: pair (1 + lambda) e^{+-i} (NS), kind 2: real 1 + lambda. */
+static int
+line_r (size_t n, const double x[], size_t np, const double p[], double r[],
+        void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = x[0] - p[0];
+  return 0;
+}
+
+static int
+fake_stab (size_t n, const double x[], size_t np, const double p[],
+           const double J[], double mre[], double mim[], int *nun, void *data)
+{
+  const int *kind = data;
+  double a = 1.0 + (p[0] - 0.3);
+  (void) n;
+  (void) x;
+  (void) np;
+  (void) J;
+  mre[1] = 0.5;
+  mim[1] = 0.0;
+  mre[2] = 0.2;
+  mim[2] = 0.1;
+  switch (*kind)
+    {
+    case 0:
+      mre[0] = -a;
+      mim[0] = 0.0;
+      break;
+    case 1:
+      mre[0] = a * cos (1.0);
+      mim[0] = a * sin (1.0);
+      mre[1] = a * cos (1.0);
+      mim[1] = -a * sin (1.0);
+      break;
+    default:
+      mre[0] = a;
+      mim[0] = 0.0;
+      break;
+    }
+  *nun = 0;
+  {
+    int i;
+    for (i = 0; i < 3; i++)
+      if (hypot (mre[i], mim[i]) > 1.0 + 1e-9)
+        ++*nun;
+  }
+  return 0;
+}
+
+static void
+test_stability_events (void)
+{
+  static const cont_event want[3] = { CONT_EV_PD, CONT_EV_NS, CONT_EV_FOLD };
+  static const char *const name[3] = { "PD", "NS", "real +1" };
+  int kind;
+  for (kind = 0; kind < 3; kind++)
+    {
+      cont_model m;
+      cont_params par = cont_params_default ();
+      cont_stepper *s;
+      double x0[1] = { 0.0 }, p0[1] = { 0.0 };
+      int st, nev = 0;
+      cont_event ev = CONT_EV_NONE;
+      double lev = NAN;
+      memset (&m, 0, sizeof m);
+      m.n = 1;
+      m.np = 1;
+      m.residual = line_r;
+      m.stability = fake_stab;
+      m.nmu = 3;
+      m.stab_params = &kind;
+      par.stability = 1;
+      par.lambda_max = 1.0;
+      par.ds = 0.13;
+      par.ds_max = 0.13;
+      s = cont_stepper_alloc (&m, &par, NULL);
+      cont_stepper_init (s, x0, p0, 1);
+      tap_ok (cont_stepper_nunstable (s) == 0, "%s: stable at the start",
+              name[kind]);
+      while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+        if (st == CONT_EVENT)
+          {
+            nev++;
+            ev = cont_stepper_event (s);
+            lev = cont_stepper_lambda (s);
+          }
+      tap_ok (st == CONT_DONE && nev == 1, "%s: one event (%d)", name[kind],
+              nev);
+      tap_ok (ev == want[kind], "%s: classified as %s (got %s)", name[kind],
+              cont_event_name (want[kind]), cont_event_name (ev));
+      tap_close (lev, 0.3, 1e-8, "%s: located at lambda = 0.3", name[kind]);
+      tap_ok (cont_stepper_nunstable (s) == (kind == 1 ? 2 : 1),
+              "%s: unstable after it (%d)", name[kind],
+              cont_stepper_nunstable (s));
+      cont_stepper_free (s);
+    }
+}
+
 static int
 stop_after_3 (const cont_stepper *s, int status, void *data)
 {
@@ -539,5 +643,6 @@ main (void)
   test_run ();
   test_corner ();
   test_roof ();
+  test_stability_events ();
   return tap_done ();
 }
