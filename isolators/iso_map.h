@@ -58,12 +58,16 @@ typedef struct
   double omega_start; /* start of the main branch (default 0.01)            */
   double omega_end;   /* end of the Omega range (default 3)                 */
   double a_big;       /* A1 above this counts as unbounded (default 1e4)    */
+  double eps_event;   /* peak location tolerance in arclength (1e-9; the
+                         error of Tmax is of its square)                   */
   iso_frf_params frf; /* base options: harmonic set, samples, stepper
                          (stability and the frf peak event are not used;
                          nh, omega_start/end are copied from above)        */
 } iso_map_params;
 
-/* Defaults as documented in the struct (ds_max 0.1, max_points 4000). */
+/* Defaults as documented in the struct (ds_max 0.3, max_points 4000).  In
+ * Taylor maps, frf.nt = 0 gives the polynomial models the smallest power of
+ * two > (order + 1) H (at least 16), which projects them exactly. */
 iso_map_params iso_map_params_default (void);
 
 /* Peak of one main branch. */
@@ -78,7 +82,8 @@ typedef struct
   double Tmax;     /* largest A1 on the branch (NaN if no point)          */
   double Omega;    /* Omega there                                         */
   size_t npoints;  /* accepted continuation points                        */
-  size_t nfolds;   /* folds passed                                        */
+  size_t nfolds;   /* folds passed (sign changes of dOmega/ds)            */
+  size_t nfev;     /* residual evaluations of the trace                   */
 } iso_map_peak;
 
 /* A reusable tracer for one built model (borrowed; must outlive it): the

@@ -71,10 +71,11 @@ iso_map_params_default (void)
   p.omega_start = 0.01;
   p.omega_end = 3.0;
   p.a_big = 1e4;
+  p.eps_event = 1e-9;
   p.frf = iso_frf_params_default ();
   p.frf.stability = ISO_FRF_STAB_NONE;
   p.frf.peaks = 0;
-  p.frf.cont.ds_max = 0.1;
+  p.frf.cont.ds_max = 0.3;
   p.frf.cont.max_points = 4000;
   return p;
 }
@@ -229,7 +230,11 @@ iso_map_tracer_alloc (const iso_model *m, const iso_map_params *par,
   t->cp.lambda_min = P.omega_start - 1e-9 * (1.0 + P.omega_start);
   t->cp.lambda_max = P.omega_end;
   t->cp.stability = 0;
-  t->cp.detect = CONT_DETECT_FOLD | CONT_DETECT_USER;
+  /* only the peak event: folds are counted from the sign of dOmega/ds
+   * (locating them would cost a corrector per bisection step) */
+  t->cp.detect = CONT_DETECT_USER;
+  if (P.eps_event > 0)
+    t->cp.eps_event = P.eps_event;
   t->s = cont_stepper_alloc (&t->cm, &t->cp, &st);
   if (t->s == NULL)
     goto fail;
@@ -268,7 +273,7 @@ iso_map_tracer_peak (iso_map_tracer *t, const double p[], iso_map_peak *pk)
     END_BIG
   } why = END_NONE;
   double last;
-  int st;
+  int st, tsign;
   if (t == NULL || pk == NULL)
     return CONT_EINVAL;
   memset (pk, 0, sizeof *pk);
@@ -286,6 +291,7 @@ iso_map_tracer_peak (iso_map_tracer *t, const double p[], iso_map_peak *pk)
       return st;
     }
   last = tracer_A1 (t, cont_stepper_x (t->s), cont_stepper_p (t->s));
+  tsign = cont_stepper_tangent (t->s)[t->n] >= 0 ? 1 : -1;
   pk->Tmax = last;
   pk->Omega = cont_stepper_lambda (t->s);
   pk->npoints = 1;
@@ -322,8 +328,12 @@ iso_map_tracer_peak (iso_map_tracer *t, const double p[], iso_map_peak *pk)
           break;
         }
       pk->npoints++;
-      if (ev == CONT_EV_FOLD)
-        pk->nfolds++;
+      {
+        int sg = cont_stepper_tangent (t->s)[t->n] >= 0 ? 1 : -1;
+        if (sg != tsign)
+          pk->nfolds++;
+        tsign = sg;
+      }
       if (a > pk->Tmax * (1.0 + MAP_REL_TIE)
           || (ev == CONT_EV_USER && a >= pk->Tmax * (1.0 - MAP_REL_TIE)))
         {
@@ -338,6 +348,7 @@ iso_map_tracer_peak (iso_map_tracer *t, const double p[], iso_map_peak *pk)
           break;
         }
     }
+  pk->nfev = cont_stepper_nfev (t->s);
   if (pk->status == CONT_OK && why != END_NONE && !pk->exact
       && last >= pk->Tmax * (1.0 - MAP_REL_TIE) && pk->npoints > 1)
     pk->unbounded = 1;
@@ -601,9 +612,19 @@ iso_map_taylor_cells (const iso_map_taylor_spec *spec,
     size_t j;
     for (j = 0; ok && j <= K; j++)
       {
-        mod[j] = taylor_model (spec, j == 0 ? 0 : spec->orders[j - 1], err,
-                               sizeof err);
-        tr[j] = mod[j] ? iso_map_tracer_alloc (mod[j], &P, &st) : NULL;
+        iso_map_params Pj = P;
+        int ord = (j == 0) ? 0 : spec->orders[j - 1];
+        /* a polynomial of degree ord is projected exactly by nt > (ord +
+         * 1) H samples; the exact law keeps the model's (larger) default */
+        if (ord > 0 && P.frf.nt == 0)
+          {
+            size_t nt = 16;
+            while (nt <= ((size_t) ord + 1) * P.nh)
+              nt *= 2;
+            Pj.frf.nt = nt;
+          }
+        mod[j] = taylor_model (spec, ord, err, sizeof err);
+        tr[j] = mod[j] ? iso_map_tracer_alloc (mod[j], &Pj, &st) : NULL;
         if (tr[j] == NULL)
           ok = 0;
       }
