@@ -518,6 +518,12 @@ make_plot (const opts *o, const char *csv, const char *title,
   int svg;
   if (!o->plot)
     return CLI_OK;
+  if (strchr (csv, '\'') || strchr (o->plot, '\''))
+    {
+      fprintf (stderr, "isocont mount: --plot: file names with a quote (') "
+                       "cannot be passed to gnuplot\n");
+      return CLI_EUSAGE;
+    }
   dot = strrchr (csv, '.');
   n = dot ? (size_t) (dot - csv) : strlen (csv);
   gp = malloc (n + 4);

@@ -38,6 +38,7 @@ tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c
 tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
 tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
+CLEANFILES += t_mount_cli.*
 
 EXTRA_DIST += \
 	examples/mount/thesis_table2.json \

@@ -294,7 +294,8 @@ typedef struct
 iso_mount_ode_params iso_mount_ode_default (void);
 
 /* Integrates M u'' + C u' + K u = -M e_axis a_b(t) from rest (u = q -
- * q_base, relative C.G. motion) with GSL odeiv2 (rk8pd), stopping
+ * q_base, relative C.G. motion; C may be NULL: undamped; K nominal) with
+ * GSL odeiv2 (rk8pd), stopping
  * exactly at t_break (> 0, a kink of a_b; <= 0: none) and at every
  * output time t[k] (increasing, >= 0).  Outputs per sample (any may be
  * NULL): u[6 k + i] relative displacement, a[6 k + i] absolute
