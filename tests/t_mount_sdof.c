@@ -159,6 +159,20 @@ main (void)
                "viscous transmissibility closed form");
   }
 
+  /* at the natural frequency the viscous equivalent (c w_n = eta k) and
+   * the hysteretic model give the same response */
+  {
+    double C[36], Qr[6], Qi[6], Vr[6], Vi[6];
+    iso_mount_viscous (m, &r, C);
+    iso_mount_transmissibility (m, ISO_MOUNT_Z, fz, ISO_MOUNT_HYSTERETIC,
+                                NULL, Qr, Qi);
+    iso_mount_transmissibility (m, ISO_MOUNT_Z, fz, ISO_MOUNT_VISCOUS, C, Vr,
+                                Vi);
+    tap_close (hypot (Qr[2] - Vr[2], Qi[2] - Vi[2]) / hypot (Qr[2], Qi[2]),
+               0, 1e-12, "hysteretic = viscous equivalent at f_n (|T| = "
+                         "%.4f)", hypot (Qr[2], Qi[2]));
+  }
+
   /* PSD: log-log interpolation and its exact integral */
   {
     iso_mount_psd *p = iso_mount_psd_parse ("20:0.01,80:0.04,350:0.04,2000:0.007",
