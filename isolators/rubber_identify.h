@@ -23,8 +23,11 @@
  *
  *   k_dyn(U) = A ln U + B,   eta(U) = sum_{i <= deg} e_i U^i
  *
- * by linear least squares (GSL multifit), with standard errors from the
- * residual scatter.  The coefficients are those of the rubber model's
+ * by weighted linear least squares (GSL multifit_wlinear, weights
+ * 1/sigma^2 from each test's standard errors, which follow from the rms
+ * residuals of its harmonic fits: sigma of a cos/sin coefficient =
+ * rms sqrt(2/n)), with standard errors (X^T W X)^-1 and the reduced
+ * chi^2 of each fit (about 1 when the scatter is the measurement noise).  The coefficients are those of the rubber model's
  * options kdyn_A, kdyn_B, eta0..eta4 (N/mm, mm) and kstc (N/m).
  */
 #ifndef ISO_RUBBER_IDENTIFY_H
@@ -58,6 +61,8 @@ typedef struct
   double k_dyn;     /* F2c/Y2, N/mm                                        */
   double h_h;       /* -F2s/Y2, N/mm                                       */
   double eta;       /* h_h/k_dyn                                           */
+  double sk_dyn;    /* standard error of k_dyn from the residuals, N/mm    */
+  double seta;      /* standard error of eta                               */
   double rms_y;     /* rms residual of the harmonic fit of y, mm           */
   double rms_F;     /* rms residual of the harmonic fit of F, N            */
   size_t nsamples;  /* samples used                                        */
@@ -69,10 +74,12 @@ typedef struct
   double A, B;       /* k_dyn = A ln U + B, N/mm                            */
   double sA, sB;     /* their standard errors                               */
   double rms_kdyn;   /* rms residual of k_dyn, N/mm                         */
+  double chi2_kdyn;  /* reduced chi^2 of the k_dyn fit                      */
   size_t eta_deg;    /* degree of the eta polynomial (<= 4)                 */
   double eta[5];     /* e_0..e_4 (zero above eta_deg)                       */
   double seta[5];    /* standard errors                                     */
   double rms_eta;    /* rms residual of eta                                 */
+  double chi2_eta;   /* reduced chi^2 of the eta fit                        */
   double k_stc;      /* mean k_stc over tests, N/mm                         */
   double sk_stc;     /* its sample standard deviation, N/mm                 */
 } iso_rubber_fit;

@@ -1,7 +1,7 @@
 # isolators/smooth.mk -- fragment of the top-level Makefile.am (owner: smooth, issue 3)
 # Smooth isolator models: QZS/HSLDS (exact, Taylor, load deviation, geometric
 # damping) and the rubber isolator with its identification from measurements.
-isolators_libiso_la_SOURCES += isolators/qzs.c isolators/rubber.c
+isolators_libiso_la_SOURCES += isolators/qzs.c isolators/rubber.c isolators/rubber_identify.c
 pkginclude_HEADERS += isolators/rubber_identify.h
 
 check_PROGRAMS += tests/t_qzs
@@ -16,3 +16,6 @@ tests_t_qzs_bias_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_rubber
 TESTS += tests/t_rubber
 tests_t_rubber_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_identify
+TESTS += tests/t_identify
+tests_t_identify_LDADD = $(TEST_LIBS_ISO)
