@@ -14,6 +14,10 @@
 #define PACKAGE_VERSION "unknown"
 #endif
 
+/* OpenBLAS (configure requires it): the matrices of isocont are small, for
+ * which one BLAS thread is fastest; the tool sets this once at start. */
+void openblas_set_num_threads (int num_threads);
+
 /* "isocont demo": the built-in default job (= isocont frf without MODEL). */
 static int
 cli_demo (int argc, char **argv)
@@ -65,6 +69,7 @@ main (int argc, char **argv)
 {
   size_t i;
   gsl_set_error_handler_off ();
+  openblas_set_num_threads (1);
   if (argc < 2)
     {
       usage (stderr);
