@@ -14,6 +14,111 @@ make (const char *type)
   return iso_model_alloc (iso_model_lookup (type));
 }
 
+/* A Duffing-like test type whose force fails beyond |q| > 0.3: with
+ * fail = +1 (outside the domain, recoverable) or -1 (fatal). */
+static int
+bad_resolve (size_t nset, const char *const names[], const double values[],
+             double g[], double opt[], char *err, char *warn, size_t errlen)
+{
+  size_t i;
+  (void) err;
+  (void) errlen;
+  g[0] = 0.05;
+  opt[0] = 0;
+  for (i = 0; i < nset; i++)
+    if (strcmp (names[i], "recoverable") == 0)
+      opt[0] = values[i];
+  warn[0] = '\0';
+  return CONT_OK;
+}
+
+static int
+bad_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
+         double K[], void *params)
+{
+  (void) ndof;
+  (void) np;
+  (void) params;
+  M[0] = 1;
+  C[0] = 2 * p[1];
+  K[0] = 1;
+  return 0;
+}
+
+static int
+bad_force (size_t ndof, size_t nt, const double theta[], const double q[],
+           const double qd[], size_t np, const double p[], double f[],
+           double df_dq[], double df_dqd[], void *params)
+{
+  const int *fail = params;
+  size_t j;
+  (void) ndof;
+  (void) theta;
+  (void) qd;
+  (void) np;
+  (void) p;
+  for (j = 0; j < nt; j++)
+    {
+      if (fabs (q[j]) > 0.3)
+        return *fail;
+      f[j] = q[j] * q[j] * q[j];
+      if (df_dq)
+        df_dq[j] = 3 * q[j] * q[j];
+      if (df_dqd)
+        df_dqd[j] = 0;
+    }
+  return 0;
+}
+
+static int
+bad_excite (const hb_plan *hp, double omega, size_t np, const double p[],
+            double Fex[], void *params)
+{
+  (void) omega;
+  (void) np;
+  (void) p;
+  (void) params;
+  Fex[hb_plan_index (hp, 1, HB_COS, 0)] = 0.1;
+  return 0;
+}
+
+static int
+bad_system (const double g[], const double opt[], void *data, hb_system *sys)
+{
+  int *fail = data;
+  (void) g;
+  *fail = opt[0] > 0 ? 1 : -1;
+  memset (sys, 0, sizeof *sys);
+  sys->ndof = 1;
+  sys->np = 2;
+  sys->mck = bad_mck;
+  sys->force = bad_force;
+  sys->force_jac = HB_JAC_LOCAL;
+  sys->excite = bad_excite;
+  sys->params = data;
+  return CONT_OK;
+}
+
+static int
+bad_output (const hb_plan *hp, const double X[], const double p[],
+            const void *data, iso_output *out)
+{
+  (void) p;
+  (void) data;
+  return iso_output_force_excited (hp, X, out);
+}
+
+static const iso_param_info bad_params[] = {
+  { "zeta", ISO_GROUP, "1", 0.05, "damping" },
+  { "recoverable", ISO_OPTION, "1", 0, "1: force returns +1, else -1" },
+};
+
+static const iso_model_type bad_type = {
+  "failing", "test model whose force fails beyond |q| > 0.3", 2, bad_params,
+  1, 0, NULL, 0, HB_ODD, 0, bad_resolve, sizeof (int), bad_system,
+  bad_output, NULL, 0, NULL
+};
+
 int
 main (void)
 {
@@ -257,6 +362,88 @@ main (void)
     iso_frf_result_free (NULL);
     tap_ok (1, "iso_frf_free (NULL) and iso_frf_result_free (NULL) are no-ops");
     iso_model_free (m);
+  }
+  /* ---- NULL-safe accessors ---- */
+  tap_ok (iso_model_type_of (NULL) == NULL && iso_model_p (NULL) == NULL
+              && iso_model_np (NULL) == 0 && iso_model_pnames (NULL) == NULL
+              && iso_model_pindex (NULL, "x") == (size_t) -1
+              && iso_model_options (NULL) == NULL
+              && iso_model_system (NULL) == NULL && iso_model_nstate (NULL) == 0,
+          "accessors are NULL-safe");
+  tap_ok (iso_model_errmsg (NULL)[0] != '\0' && iso_model_warning (NULL)[0] == '\0',
+          "errmsg/warning of NULL are strings");
+  tap_ok (iso_model_set_str (NULL, "a=1") == CONT_EINVAL
+              && iso_model_preset (NULL, "x") == CONT_EINVAL,
+          "set_str/preset on NULL");
+  tap_ok (iso_frf_errmsg (NULL)[0] != '\0' && iso_frf_plan (NULL) == NULL
+              && iso_frf_n (NULL) == 0 && iso_frf_hb_model (NULL) == NULL,
+          "iso_frf accessors are NULL-safe");
+  {
+    iso_output o;
+    double X[4] = { 0 }, y[2] = { 0 }, pp[4] = { 1, 0.01, 1, 0.1 };
+    int s2;
+    hb_plan *hp = hb_plan_alloc (1, 1, 0, HB_ODD, &s2);
+    m = make ("duffing");
+    tap_ok (iso_model_output (m, hp, X, pp, &o) == CONT_EINVAL,
+            "output before build -> CONT_EINVAL");
+    tap_ok (iso_model_integrate (m, pp, hp, y, X) == CONT_EINVAL,
+            "integrate before build -> CONT_EINVAL");
+    iso_model_build (m);
+    tap_ok (iso_model_output (m, NULL, X, pp, &o) == CONT_EINVAL,
+            "output with NULL plan");
+    tap_ok (iso_model_integrate (m, pp, hp, NULL, X) == CONT_EINVAL,
+            "integrate with NULL state");
+    tap_ok (iso_model_nstate (m) == 2, "nstate of a 1-DOF smooth model = 2");
+    iso_model_free (m);
+    hb_plan_free (hp);
+  }
+  {
+    iso_frf_result *r = NULL;
+    iso_frf_params par = iso_frf_params_default ();
+    m = make ("duffing");
+    par.nh = 0;
+    tap_ok (iso_frf_run (m, &par, NULL, NULL, &r) == CONT_EINVAL && r == NULL,
+            "iso_frf_run on an unbuilt model / bad options");
+    iso_model_free (m);
+  }
+
+  /* ---- a failing model callback: the trace stops with a clear status and
+   * keeps its points ---- */
+  {
+    int k;
+    for (k = 0; k < 2; k++)
+      {
+        iso_frf_params par = iso_frf_params_default ();
+        iso_frf_result *r = NULL;
+        m = iso_model_alloc (&bad_type);
+        iso_model_set (m, "recoverable", k == 0 ? 1.0 : 0.0);
+        tap_ok (iso_model_build (m) == CONT_OK, "failing model builds");
+        par.nh = 3;
+        par.omega_start = 0.3;
+        par.omega_end = 3.0;
+        st = iso_frf_run (m, &par, NULL, NULL, &r);
+        tap_ok (r != NULL && st < 0 && r->status == st && r->npoints > 2
+                    && r->message[0] != '\0',
+                "force returning %s: trace stops (%s), %zu points kept: %s",
+                k == 0 ? "+1" : "-1", cont_strerror (st), r ? r->npoints : 0,
+                r ? r->message : "");
+        if (k == 1)
+          tap_ok (st == CONT_EMODEL, "fatal callback -> CONT_EMODEL");
+        else
+          tap_ok (st != CONT_EMODEL && r->nfailed > 0,
+                  "recoverable callback -> shrinking steps (%zu rejected), "
+                  "then %s", r->nfailed, cont_strerror (st));
+        if (r != NULL && r->npoints > 0)
+          {
+            size_t ip, inside = 1;
+            for (ip = 0; ip < r->npoints; ip++)
+              if (r->xmax[ip] > 0.31) /* samples <= 0.3; xmax is refined between them */
+                inside = 0;
+            tap_ok (inside, "kept points stay in the model's domain");
+          }
+        iso_frf_result_free (r);
+        iso_model_free (m);
+      }
   }
   return tap_done ();
 }
