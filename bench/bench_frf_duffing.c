@@ -139,7 +139,10 @@ main (int argc, char **argv)
   printf ("median CPU time per FRF: %.3f ms (less sensitive to other load)\n",
           1e3 * tc[N / 2]);
   printf ("median time per point: %.2f us\n", 1e6 * t[N / 2] / (double) npts);
-  printf ("goal: <= 15 ms per FRF: %s\n", t[N / 2] <= 0.015 ? "met" : "NOT met");
+  printf ("goal <= 15 ms per FRF: %s by wall time, %s by CPU time (wall time "
+          "counts other load on the machine)\n",
+          t[N / 2] <= 0.015 ? "met" : "NOT met",
+          tc[N / 2] <= 0.015 ? "met" : "NOT met");
   iso_frf_result_free (r);
   iso_frf_free (f);
   iso_model_free (m);
