@@ -24,6 +24,7 @@ int cli_frf (int argc, char **argv);      /* isocont frf MODEL ...        */
 int cli_models (int argc, char **argv);   /* isocont models               */
 int cli_mount (int argc, char **argv);    /* isocont mount ANALYSIS ...   */
 int cli_validate (int argc, char **argv); /* isocont validate MODEL ...   */
+int cli_identify (int argc, char **argv); /* isocont identify rubber ...  */
 
 #ifdef __cplusplus
 }

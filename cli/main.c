@@ -50,6 +50,7 @@ static const struct
   { "models", cli_models, "list models, parameters, units, defaults, presets" },
   { "validate", cli_validate, "HBM vs time integration at given frequencies" },
   { "mount", cli_mount, "six-DOF linear mount analyses" },
+  { "identify", cli_identify, "rubber: k_dyn(U), eta(U) fits from measured t,y,F" },
 };
 
 static void

@@ -19,3 +19,11 @@ tests_t_rubber_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_identify
 TESTS += tests/t_identify
 tests_t_identify_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_identify_cli
+TESTS += tests/t_identify_cli
+tests_t_identify_cli_LDADD = $(TEST_LIBS_ISO)
+cli_isocont_SOURCES += cli/cmd_identify.c
+
+# Examples (thesis figure families, see examples/README.md)
+noinst_PROGRAMS += examples/ex_rubber_identify
+examples_ex_rubber_identify_LDADD = $(TEST_LIBS_ISO)
