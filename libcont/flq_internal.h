@@ -1,0 +1,93 @@
+/* libcont/flq_internal.h -- private layout of flq_workspace (never installed).
+ *
+ * Part of isocont.  Everything flq_hill, flq_monodromy and
+ * flq_cont_stability need is allocated once by flq_workspace_alloc; the
+ * analyses themselves never allocate.
+ */
+#ifndef FLQ_INTERNAL_H
+#define FLQ_INTERNAL_H
+
+#include <stddef.h>
+#include <lapacke.h>
+#include <gsl/gsl_odeiv2.h>
+#include "flq.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Two exponents are "the same Floquet exponent" (equal multipliers) when
+ * their real parts and their imaginary parts modulo omega agree to
+ * FLQ_SAME_TOL * (1 + |lambda| + omega).  Used to drop the second copy
+ * lambda +- i omega of an exponent on the edge |Im lambda| = omega / 2
+ * (negative real multipliers) and to compare criteria (a) and (b). */
+#define FLQ_SAME_TOL 1e-6
+
+/* A multiplier is taken as real in flq_classify when
+ * |Im mu| <= FLQ_REAL_TOL * (1 + |mu|). */
+#define FLQ_REAL_TOL 1e-6
+
+/* Largest full harmonic set nf = ndof (2 nh + 1) a workspace accepts (the
+ * companion matrix is then 2 nf x 2 nf, 512 MiB). */
+#define FLQ_MAX_NF 4096
+
+/* Bound on the steps of one monodromy integration (never loop forever). */
+#define FLQ_MONO_MAXSTEPS 1000000
+
+struct flq_workspace
+{
+  size_t ndof, nh;
+  size_t nf;   /* ndof (2 nh + 1): size of the full harmonic set         */
+  size_t nc;   /* 2 nf: size of the companion matrix                     */
+  size_t nexp; /* 2 ndof                                                  */
+
+  /* Hill: companion matrix and its eigen-decomposition (column-major). */
+  double *A;      /* nc * nc                                              */
+  double *B;      /* nf * 2 nf: D2^-1 [J D1], column-major                */
+  double *lu;     /* nf * nf: LU of D2 (or of its diagonal blocks)        */
+  lapack_int *ipiv;
+  double *wr, *wi; /* nc eigenvalues                                      */
+  double *vr;      /* nc * nc right eigenvectors (criterion (b))          */
+  double *work;
+  lapack_int lwork;
+  size_t *order;   /* nc candidate indices                                */
+  double *key;     /* nc selection keys                                   */
+  size_t *sel;     /* nexp selected indices                               */
+  int *paired;     /* nexp: selected exponent already absorbed a copy     */
+  size_t *icos, *isin, *imean; /* layout of the full set                 */
+
+  /* Results (views handed out through flq_result). */
+  double *re_a, *im_a, *re_b, *im_b, *mu_re, *mu_im; /* nexp each        */
+
+  /* Monodromy. */
+  double *Mm, *Cm, *Km, *Minv, *lum; /* ndof * ndof                       */
+  lapack_int *ipivm;
+  double *Kt, *Ct;          /* ndof * ndof: tangent stiffness, damping    */
+  double *MK, *MC;          /* Minv Kt, Minv Ct                           */
+  double *q, *dq, *qd, *f;  /* ndof                                       */
+  double *dfdq, *dfdqd;     /* ndof * ndof                                */
+  double *y;                /* 4 ndof^2 state: Y = [Phi; Phi'], row-major */
+  double *mono;             /* (2 ndof)^2 monodromy matrix, column-major  */
+  double *wr2, *wi2;        /* 2 ndof                                     */
+  double *work2;
+  lapack_int lwork2;
+  gsl_odeiv2_step *step;
+  gsl_odeiv2_control *ctrl;
+  gsl_odeiv2_evolve *evolve;
+
+  /* Per-call context of the variational right-hand side. */
+  const hb_system *sys;
+  const hb_plan *hp;
+  const double *X, *p;
+  double omega;
+  int cb_status;
+};
+
+/* Shared helpers (flq_hill.c). */
+void flq_sort_by_re (size_t m, double re[], double im[]);
+int flq_same_exponent (double re1, double im1, double re2, double im2,
+                       double omega);
+void flq_multipliers (size_t m, const double re[], const double im[],
+                      double T, double mu_re[], double mu_im[]);
+
+#endif /* FLQ_INTERNAL_H */
