@@ -25,6 +25,10 @@ int cli_models (int argc, char **argv);   /* isocont models               */
 int cli_mount (int argc, char **argv);    /* isocont mount ANALYSIS ...   */
 int cli_validate (int argc, char **argv); /* isocont validate MODEL ...   */
 int cli_identify (int argc, char **argv); /* isocont identify rubber ...  */
+int cli_optimise (int argc, char **argv); /* isocont optimise MODEL ...   */
+int cli_taylor_map (int argc, char **argv); /* isocont taylor-map ... */
+int cli_folds (int argc, char **argv);    /* isocont folds MODEL ...      */
+int cli_sweep (int argc, char **argv);    /* isocont sweep MODEL ...      */
 
 #ifdef __cplusplus
 }

@@ -9,3 +9,13 @@ TESTS += tests/t_friction_aft tests/t_friction2 tests/t_friction1
 tests_t_friction_aft_LDADD = $(TEST_LIBS_ISO)
 tests_t_friction2_LDADD = $(TEST_LIBS_ISO)
 tests_t_friction1_LDADD = $(TEST_LIBS_ISO)
+
+# Examples for the friction figure families (thesis Figs. 3-22...3-28,
+# 3-32...3-36), see examples/README.md.
+noinst_PROGRAMS += examples/ex_friction1_frf examples/ex_friction1_validate \
+	examples/ex_friction2_frf examples/ex_friction2_peaks
+noinst_HEADERS += examples/ex_friction.h
+examples_ex_friction1_frf_LDADD = $(TEST_LIBS_ISO)
+examples_ex_friction1_validate_LDADD = $(TEST_LIBS_ISO)
+examples_ex_friction2_frf_LDADD = $(TEST_LIBS_ISO)
+examples_ex_friction2_peaks_LDADD = $(TEST_LIBS_ISO)

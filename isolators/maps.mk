@@ -14,3 +14,13 @@ TESTS += tests/t_map_taylor
 tests_t_map_taylor_SOURCES = tests/t_map_taylor.c
 tests_t_map_taylor_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(OPENMP_CFLAGS)
 tests_t_map_taylor_LDADD = $(TEST_LIBS_ISO)
+
+# the CLI subcommands taylor-map, folds, sweep (MPI only here, optional)
+cli_isocont_SOURCES += cli/cmd_maps.h cli/cmd_taylor_map.c cli/cmd_folds.c cli/cmd_sweep.c
+cli_isocont_CFLAGS += $(OPENMP_CFLAGS) $(MPI_CFLAGS)
+cli_isocont_LDADD += $(MPI_LIBS)
+cli_isocont_LDFLAGS = $(AM_LDFLAGS) $(OPENMP_CFLAGS)
+
+noinst_PROGRAMS += bench/bench_maps
+bench_bench_maps_SOURCES = bench/bench_maps.c
+bench_bench_maps_LDADD = $(TEST_LIBS_ISO)
