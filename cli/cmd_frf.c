@@ -176,21 +176,33 @@ cli_frf (int argc, char **argv)
         }
       else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
         {
-          if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0
-              || !(par.cont.ds_max > 0))
+          if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0)
             goto usage_err;
+          if (!(par.cont.ds_max > 0))
+            {
+              fprintf (stderr, "isocont frf: --ds-max must be > 0\n");
+              goto usage_err;
+            }
         }
       else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
         {
-          if (cli_parse_double (v, "--ds", &par.cont.ds) != 0
-              || !(par.cont.ds > 0))
+          if (cli_parse_double (v, "--ds", &par.cont.ds) != 0)
             goto usage_err;
+          if (!(par.cont.ds > 0))
+            {
+              fprintf (stderr, "isocont frf: --ds must be > 0\n");
+              goto usage_err;
+            }
         }
       else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
         {
-          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0
-              || par.cont.max_points == 0)
+          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0)
             goto usage_err;
+          if (par.cont.max_points == 0)
+            {
+              fprintf (stderr, "isocont frf: --max-points must be >= 1\n");
+              goto usage_err;
+            }
         }
       else if (strcmp (argv[a], "--coeffs") == 0)
         coeffs = 1;
@@ -231,6 +243,13 @@ cli_frf (int argc, char **argv)
         json = "out/frf.json";
       if (plot == NULL)
         plot = "out/frf.png";
+    }
+  if (par.nt != 0 && par.nt < 2 * par.nh + 1)
+    {
+      fprintf (stderr, "isocont frf: --samples %zu is too few for H = %zu "
+               "(need at least 2 H + 1 = %zu)\n", par.nt, par.nh,
+               2 * par.nh + 1);
+      goto usage_err;
     }
   if (par.cont.ds > par.cont.ds_max)
     par.cont.ds = par.cont.ds_max;

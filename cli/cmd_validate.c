@@ -240,6 +240,12 @@ cli_validate (int argc, char **argv)
                "isocont validate --help)\n");
       goto usage_err;
     }
+  if (par.nt != 0 && par.nt < 2 * par.nh + 1)
+    {
+      fprintf (stderr, "isocont validate: --samples %zu is too few for H = "
+               "%zu (need at least 2 H + 1)\n", par.nt, par.nh);
+      goto usage_err;
+    }
   nw = parse_list (list, &w);
   if (nw == 0)
     goto usage_err;

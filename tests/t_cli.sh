@@ -92,6 +92,9 @@ grep -q "zeta" err.txt; ok $? "message names zeta"
 expect 1 "negative mass" -- frf linear --set m=-1
 expect 1 "H = 0" -- frf duffing --harmonics 0
 expect 1 "W0 >= W1" -- frf duffing --range 2:1
+expect 1 "too few samples" -- frf duffing --harmonics 7 --samples 10
+expect 1 "negative ds" -- frf duffing --ds -1
+expect 1 "H = -1" -- frf duffing --harmonics -1
 expect 1 "bad range syntax" -- frf duffing --range 2
 expect 1 "bad stability" -- frf duffing --stability maybe
 expect 1 "unknown preset" -- frf duffing --preset nope
