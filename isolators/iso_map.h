@@ -236,7 +236,7 @@ typedef struct
                                in the scaled arclength of libcont)       */
   size_t max_points;        /* per direction and curve (default 2000)    */
   double omega_max;         /* stop a curve when Omega exceeds this
-                               (default 100: fold escaping to infinity)  */
+                               (default 20: fold escaping to infinity)   */
 } iso_map_folds_params;
 
 iso_map_folds_params iso_map_folds_params_default (void);

@@ -4,6 +4,7 @@
 # ./configure --with-mpi) is used only by the CLI drivers.
 isolators_libiso_la_SOURCES += \
 	isolators/iso_map_taylor.c \
+	isolators/iso_map_folds.c \
 	isolators/iso_map_internal.h
 isolators_libiso_la_CFLAGS += $(OPENMP_CFLAGS)
 isolators_libiso_la_LDFLAGS += $(OPENMP_CFLAGS)
@@ -24,3 +25,9 @@ cli_isocont_LDFLAGS = $(AM_LDFLAGS) $(OPENMP_CFLAGS)
 noinst_PROGRAMS += bench/bench_maps
 bench_bench_maps_SOURCES = bench/bench_maps.c
 bench_bench_maps_LDADD = $(TEST_LIBS_ISO)
+
+check_PROGRAMS += tests/t_map_folds
+TESTS += tests/t_map_folds
+tests_t_map_folds_SOURCES = tests/t_map_folds.c
+tests_t_map_folds_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_t_map_folds_LDADD = $(TEST_LIBS_ISO)
