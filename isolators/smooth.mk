@@ -26,8 +26,9 @@ cli_isocont_SOURCES += cli/cmd_identify.c
 
 # Examples (thesis figure families, see examples/README.md)
 noinst_PROGRAMS += examples/ex_rubber_identify examples/ex_qzs_frf examples/ex_qzs_validate \
-	examples/ex_rubber_frf
+	examples/ex_rubber_frf examples/ex_rubber_compare
 examples_ex_rubber_identify_LDADD = $(TEST_LIBS_ISO)
 examples_ex_qzs_frf_LDADD = $(TEST_LIBS_ISO)
 examples_ex_qzs_validate_LDADD = $(TEST_LIBS_ISO)
 examples_ex_rubber_frf_LDADD = $(TEST_LIBS_ISO)
+examples_ex_rubber_compare_LDADD = $(TEST_LIBS_ISO)
