@@ -1,11 +1,366 @@
-/* cli/cmd_folds.c -- placeholder (being written). */
+/* cli/cmd_folds.c -- "isocont folds": fold curves (boundaries of the jump
+ * region) of an FRF continued in a second parameter, and the cusps where
+ * the jump disappears (SPEC §2, issue 9).
+ *
+ * Part of isocont.  Licence: GPL (as GSL). */
+#define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <jansson.h>
 #include "cli.h"
+#include "cmd_maps.h"
+#include "out.h"
+
+static void
+folds_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont folds MODEL --param NAME --range A:B [options]\n"
+"\n"
+"Traces the FRF of MODEL at NAME = start, then continues each of its folds\n"
+"(limit points in Omega, where the response jumps) in the group NAME over\n"
+"[A, B] with the extended system R = 0, R_x v = 0, c.v = 1 (SPEC §2).  The\n"
+"fold curves (Omega_fold and A1 vs NAME) bound the jump region; where two\n"
+"folds meet (a cusp) the jump disappears, and that value is reported.\n"
+"\n"
+"  --param NAME        second parameter: a dimensionless group (Zhat, F, xi,\n"
+"                      delta, gamma, Fs, ...; see isocont models)\n"
+"  --range A:B         its range (A < B)\n"
+"  --start V           value of NAME for the start FRF (default: the model's,\n"
+"                      clipped into the range)\n"
+"  --set NAME=VALUE, --preset NAME   model settings (in order)\n"
+"  --harmonics H       harmonics (default 1)\n"
+"  --omega W0:W1       Omega range of the start FRF (default 0.01:3)\n"
+"  --ds X, --ds-max X  steps of the fold continuation (default 0.01, 0.05)\n"
+"  --max-points N      per curve and direction (default 2000)\n"
+"  --omega-max W       stop a fold that escapes beyond this Omega (default 20)\n"
+"  --csv FILE          rows curve,param,Omega,A1,cusp\n"
+"  --json FILE|-       JSON {\"curves\": [{\"points\": [...]}], \"cusps\": [...]}\n"
+"  --plot FILE         Omega_fold and A1 vs NAME, cusps marked\n"
+"  --quiet             no summary\n"
+"\n"
+"Example: isocont folds duffing --set zeta=0.05 --param F --range 0.001:0.2\n"
+"Exit status: 0 ok, 1 bad input, 2 a curve stopped early, 3 I/O error.\n");
+}
+
+static json_t *
+jpt (const iso_map_fold_point *p)
+{
+  json_t *o = json_object ();
+  json_object_set_new (o, "param", isfinite (p->param) ? json_real (p->param) : json_null ());
+  json_object_set_new (o, "Omega", isfinite (p->Omega) ? json_real (p->Omega) : json_null ());
+  json_object_set_new (o, "A1", isfinite (p->A1) ? json_real (p->A1) : json_null ());
+  return o;
+}
+
+static int
+folds_json (const char *path, const iso_map_folds_result *r, const char *model,
+            size_t nh)
+{
+  json_t *root = json_object (), *curves = json_array (), *cusps = json_array ();
+  size_t c, i;
+  int st;
+  json_object_set_new (root, "model", json_string (model));
+  json_object_set_new (root, "param", json_string (r->param));
+  json_object_set_new (root, "range", json_pack ("[f, f]", r->q0, r->q1));
+  json_object_set_new (root, "start", json_real (r->qstart));
+  json_object_set_new (root, "harmonics", json_integer ((json_int_t) nh));
+  json_object_set_new (root, "folds_at_start",
+                       json_integer ((json_int_t) r->nfolds_start));
+  for (c = 0; c < r->ncurves; c++)
+    {
+      json_t *o = json_object (), *pts = json_array ();
+      for (i = 0; i < r->curves[c].npoints; i++)
+        json_array_append_new (pts, jpt (&r->curves[c].points[i]));
+      json_object_set_new (o, "points", pts);
+      json_object_set_new (o, "status",
+                           json_string (cont_strerror (r->curves[c].status)));
+      json_array_append_new (curves, o);
+    }
+  for (i = 0; i < r->ncusps; i++)
+    json_array_append_new (cusps, jpt (&r->cusps[i]));
+  json_object_set_new (root, "curves", curves);
+  json_object_set_new (root, "cusps", cusps);
+  json_object_set_new (root, "time_s", json_real (r->time_s));
+  if (strcmp (path, "-") == 0)
+    {
+      st = json_dumpf (root, stdout, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+      fputc ('\n', stdout);
+    }
+  else
+    st = json_dump_file (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+  json_decref (root);
+  return st == 0 ? 0 : -1;
+}
+
+static int
+folds_csv (const char *path, const iso_map_folds_result *r)
+{
+  FILE *fp = fopen (path, "w");
+  size_t c, i;
+  if (fp == NULL)
+    return -1;
+  fprintf (fp, "curve,%s,Omega,A1,cusp\n", r->param);
+  for (c = 0; c < r->ncurves; c++)
+    for (i = 0; i < r->curves[c].npoints; i++)
+      {
+        const iso_map_fold_point *p = &r->curves[c].points[i];
+        fprintf (fp, "%zu,%.12g,%.12g,%.12g,%d\n", c, p->param, p->Omega, p->A1,
+                 p->cusp);
+      }
+  return fclose (fp) == 0 ? 0 : -1;
+}
+
+static int
+folds_plot (const char *image, const iso_map_folds_result *r, const char *model)
+{
+  int svg, rendered, k;
+  char *script = cmap_script_path (image, &svg);
+  FILE *fp;
+  size_t c, i;
+  if (script == NULL)
+    return -1;
+  fp = fopen (script, "w");
+  if (fp == NULL)
+    {
+      free (script);
+      return -1;
+    }
+  fprintf (fp, "# isocont folds: fold curves of %s in %s\n", model, r->param);
+  cmap_terminal (fp, image, svg, 1100, 480);
+  fprintf (fp, "$F << EOD\n");
+  for (c = 0; c < r->ncurves; c++)
+    {
+      for (i = 0; i < r->curves[c].npoints; i++)
+        fprintf (fp, "%.10g %.10g %.10g\n", r->curves[c].points[i].param,
+                 r->curves[c].points[i].Omega, r->curves[c].points[i].A1);
+      fprintf (fp, "\n");
+    }
+  fprintf (fp, "NaN NaN NaN\nEOD\n$C << EOD\n");
+  for (i = 0; i < r->ncusps; i++)
+    fprintf (fp, "%.10g %.10g %.10g\n", r->cusps[i].param, r->cusps[i].Omega,
+             r->cusps[i].A1);
+  fprintf (fp, "NaN NaN NaN\nEOD\n");
+  fprintf (fp, "set multiplot layout 1,2 title 'fold curves (jump-region "
+           "boundary) of %s'\nset xlabel '%s'\nset key top left\nset grid\n",
+           model, r->param);
+  for (k = 0; k < 2; k++)
+    fprintf (fp, "set ylabel '%s'\nplot $F using 1:%d with lines lw 2 title "
+             "'fold', $C using 1:%d with points pt 7 ps 1.5 title 'cusp'\n",
+             k == 0 ? "{/Symbol W}_{fold}" : "A1 at the fold", k + 2, k + 2);
+  fprintf (fp, "unset multiplot\n");
+  if (fclose (fp) != 0 || cmap_render (script, &rendered) != 0)
+    {
+      fprintf (stderr, "isocont folds: cannot render %s\n", script);
+      free (script);
+      return -1;
+    }
+  free (script);
+  return 0;
+}
+
 int
 cli_folds (int argc, char **argv)
 {
-  (void) argc;
-  (void) argv;
-  fprintf (stderr, "isocont folds: not yet available\n");
-  return CLI_EUSAGE;
+  const char *model = NULL, *param = NULL, *csv = NULL, *json = NULL;
+  const char *plot = NULL;
+  cli_setting *set;
+  size_t nset = 0, c, i;
+  double q0 = NAN, q1 = NAN, qs = NAN;
+  int quiet = 0, ret = CLI_OK, st;
+  iso_map_folds_params par = iso_map_folds_params_default ();
+  iso_map_folds_result *r = NULL;
+  iso_model *m = NULL;
+
+  gsl_set_error_handler_off ();
+  par.map.omega_start = 0.01;
+  set = calloc ((size_t) argc + 1, sizeof *set);
+  if (set == NULL)
+    return CLI_EUSAGE;
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      int missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          folds_usage (stdout);
+          free (set);
+          return CLI_OK;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
+        set[nset].is_preset = 0, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
+        set[nset].is_preset = 1, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--param", &missing)))
+        param = v;
+      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
+        {
+          const char *colon = strchr (v, ':');
+          char buf[64];
+          if (colon == NULL || (size_t) (colon - v) >= sizeof buf)
+            {
+              fprintf (stderr, "isocont folds: --range: expected A:B\n");
+              goto usage_err;
+            }
+          memcpy (buf, v, (size_t) (colon - v));
+          buf[colon - v] = '\0';
+          if (cli_parse_double (buf, "--range", &q0) != 0
+              || cli_parse_double (colon + 1, "--range", &q1) != 0)
+            goto usage_err;
+          if (!(q0 < q1))
+            {
+              fprintf (stderr, "isocont folds: --range: need A < B\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--start", &missing)))
+        {
+          if (cli_parse_double (v, "--start", &qs) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
+        {
+          if (cli_parse_size (v, "--harmonics", &par.map.nh) != 0
+              || par.map.nh == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--omega-max", &missing)))
+        {
+          if (cli_parse_double (v, "--omega-max", &par.omega_max) != 0
+              || !(par.omega_max > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--omega", &missing)))
+        {
+          if (cli_parse_range (v, &par.map.omega_start, &par.map.omega_end))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
+        {
+          if (cli_parse_double (v, "--ds-max", &par.ds_max) != 0
+              || !(par.ds_max > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
+        {
+          if (cli_parse_double (v, "--ds", &par.ds) != 0 || !(par.ds > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
+        {
+          if (cli_parse_size (v, "--max-points", &par.max_points) != 0
+              || par.max_points == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
+        csv = v;
+      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
+        json = v;
+      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
+        plot = v;
+      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
+        quiet = 1;
+      else if (missing)
+        {
+          fprintf (stderr, "isocont folds: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+      else if (argv[a][0] == '-' && argv[a][1] != '\0')
+        {
+          fprintf (stderr, "isocont folds: unknown option '%s' (see isocont "
+                   "folds --help)\n", argv[a]);
+          goto usage_err;
+        }
+      else if (model == NULL)
+        model = argv[a];
+      else
+        {
+          fprintf (stderr, "isocont folds: unexpected argument '%s'\n", argv[a]);
+          goto usage_err;
+        }
+    }
+  if (model == NULL || param == NULL || !isfinite (q0))
+    {
+      fprintf (stderr, "isocont folds: need MODEL, --param NAME and --range "
+               "A:B (see isocont folds --help)\n");
+      goto usage_err;
+    }
+  m = cli_make_model ("folds", model, set, nset);
+  if (m == NULL)
+    goto usage_err;
+  st = iso_map_folds (m, param, q0, q1, qs, &par, &r);
+  if (r == NULL)
+    {
+      fprintf (stderr, "isocont folds: %s\n", cont_strerror (st));
+      ret = CLI_EUSAGE;
+      goto out;
+    }
+  if (st == ISO_EUNKNOWN || st == CONT_EINVAL)
+    {
+      fprintf (stderr, "isocont folds: %s\n", r->message);
+      goto usage_err;
+    }
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont folds: %s\n", r->message);
+      ret = CLI_ENUMERIC;
+    }
+  if (!quiet && !(json && strcmp (json, "-") == 0))
+    {
+      printf ("%s: FRF at %s = %g has %zu fold(s); %zu fold curve(s) in %s "
+              "[%g, %g] (%.3f s)\n", model, param, r->qstart, r->nfolds_start,
+              r->ncurves, param, q0, q1, r->time_s);
+      for (c = 0; c < r->ncurves; c++)
+        {
+          const iso_map_fold_curve *cv = &r->curves[c];
+          double lo = HUGE_VAL, hi = -HUGE_VAL;
+          for (i = 0; i < cv->npoints; i++)
+            {
+              lo = fmin (lo, cv->points[i].param);
+              hi = fmax (hi, cv->points[i].param);
+            }
+          printf ("  curve %zu: %zu points, %s in [%.8g, %.8g], ends at "
+                  "(%s = %.8g, Omega = %.8g) and (%.8g, %.8g)%s\n", c,
+                  cv->npoints, param, lo, hi, param, cv->points[0].param,
+                  cv->points[0].Omega, cv->points[cv->npoints - 1].param,
+                  cv->points[cv->npoints - 1].Omega,
+                  cv->status == CONT_OK ? "" : " (stopped early)");
+        }
+      for (i = 0; i < r->ncusps; i++)
+        printf ("  cusp: %s = %.10g, Omega = %.10g, A1 = %.10g (the jump "
+                "disappears here)\n", param, r->cusps[i].param,
+                r->cusps[i].Omega, r->cusps[i].A1);
+      if (r->ncusps == 0)
+        printf ("  no cusp in the range\n");
+    }
+  if (csv && (cli_ensure_dir (csv) != 0 || folds_csv (csv, r) != 0))
+    {
+      fprintf (stderr, "isocont folds: cannot write %s\n", csv);
+      ret = CLI_EIO;
+    }
+  if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
+               || folds_json (json, r, model, par.map.nh) != 0))
+    {
+      fprintf (stderr, "isocont folds: cannot write %s\n", json);
+      ret = CLI_EIO;
+    }
+  if (plot && (cli_ensure_dir (plot) != 0 || folds_plot (plot, r, model) != 0))
+    {
+      fprintf (stderr, "isocont folds: cannot write %s\n", plot);
+      ret = CLI_EIO;
+    }
+  goto out;
+usage_err:
+  ret = CLI_EUSAGE;
+out:
+  iso_map_folds_free (r);
+  iso_model_free (m);
+  free (set);
+  return ret;
 }
