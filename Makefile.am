@@ -26,8 +26,8 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 include libcont/local.mk
 include libcont/stab.mk
 include isolators/local.mk
-include optim/local.mk
 include cli/local.mk
+include optim/local.mk
 include tests/local.mk
 include bench/local.mk
 include examples/local.mk

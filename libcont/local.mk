@@ -22,3 +22,9 @@ tests_t_cont_LDADD = $(TEST_LIBS_CONT)
 check_PROGRAMS += tests/t_hb
 TESTS += tests/t_hb
 tests_t_hb_LDADD = $(TEST_LIBS_CONT)
+
+# public headers as C++
+check_PROGRAMS += tests/t_headers
+TESTS += tests/t_headers
+tests_t_headers_SOURCES = tests/t_headers.cc
+tests_t_headers_LDADD = $(TEST_LIBS_ISO)

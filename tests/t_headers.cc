@@ -1,0 +1,20 @@
+// tests/t_headers.cc -- every public header compiles as C++ and links.
+#include "cont.h"
+#include "hb.h"
+#include "flq.h"
+#include "td.h"
+#include "iso.h"
+#include "iso_frf.h"
+
+#include <cstdio>
+
+int
+main ()
+{
+  cont_params p = cont_params_default ();
+  int ok = p.ds > 0 && cont_strerror (CONT_EINVAL) != 0;
+  std::printf ("%sok 1 - public headers compile as C++ and link\n",
+               ok ? "" : "not ");
+  std::printf ("1..1\n");
+  return ok ? 0 : 1;
+}
