@@ -68,6 +68,7 @@ AS_IF([test "x$with_mpi" != xno], [
     [AC_MSG_ERROR([--with-mpi: OpenMPI not found (apt-get install libopenmpi-dev openmpi-bin)])])
   AC_DEFINE([HAVE_MPI], [1], [Define to 1 to build the MPI drivers of the maps])
   AC_PATH_PROG([MPIRUN], [mpirun], [])
+  AC_DEFINE_UNQUOTED([MPIRUN_PATH], ["$MPIRUN"], [mpirun of the MPI build (tests)])
 ])
 AC_SUBST([MPI_CFLAGS])
 AC_SUBST([MPI_LIBS])

@@ -1,11 +1,360 @@
-/* cli/cmd_sweep.c -- placeholder (being written). */
+/* cli/cmd_sweep.c -- "isocont sweep": FRF summaries (peak, folds,
+ * stability) over the Cartesian product of parameter lists, in parallel
+ * (OpenMP; MPI ranks when built with --with-mpi and run under mpirun).
+ *
+ * Part of isocont.  Licence: GPL (as GSL). */
+#define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <jansson.h>
 #include "cli.h"
+#include "cmd_maps.h"
+#include "out.h"
+
+static void
+sweep_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont sweep MODEL --param NAME=LIST|A:B:N [--param ...] [options]\n"
+"\n"
+"For every combination of the parameter values (the last --param varies\n"
+"fastest) traces the FRF of MODEL (harmonic balance, continuation, Hill\n"
+"stability) and reports its peak (located exactly), the folds (jumps) and\n"
+"the stability at the peak.  Any model parameter can be swept (groups,\n"
+"physical parameters, options); the cells run in parallel and the result\n"
+"does not depend on the number of threads or MPI ranks.\n"
+"\n"
+"  --param NAME=LIST   values \"v1,v2,...\" or \"A:B:N\" (repeatable)\n"
+"  --set NAME=VALUE, --preset NAME   base settings (in order)\n"
+"  --harmonics H       harmonics (default 7)\n"
+"  --range W0:W1       Omega range (default 0.5:3)\n"
+"  --stability hill|none   (default hill)\n"
+"  --max-points N      per FRF (default 2000)\n"
+"  --csv FILE          one row per cell\n"
+"  --json FILE|-       JSON {\"cells\": [...]}\n"
+"  --threads N         OpenMP threads (default: all)\n"
+"  --quiet             no table, no progress\n"
+"\n"
+"Example: isocont sweep duffing --param zeta=0.01,0.02,0.05 --param F=0.05:0.2:4\n"
+"Exit status: 0 ok, 1 bad input, 2 some FRF stopped early, 3 I/O error.\n");
+}
+
+static json_t *
+jnum (double v)
+{
+  return isfinite (v) ? json_real (v) : json_null ();
+}
+
+static int
+sweep_json (const char *path, const iso_sweep_result *r, const char *model,
+            const iso_frf_params *par, int ranks)
+{
+  json_t *root = json_object (), *cells = json_array (), *names = json_array ();
+  json_t *run = json_object ();
+  size_t i, k;
+  int st;
+  json_object_set_new (root, "model", json_string (model));
+  for (k = 0; k < r->nparams; k++)
+    json_array_append_new (names, json_string (r->names[k]));
+  json_object_set_new (root, "params", names);
+  json_object_set_new (root, "harmonics", json_integer ((json_int_t) par->nh));
+  json_object_set_new (root, "range",
+                       json_pack ("[f, f]", par->omega_start, par->omega_end));
+  for (i = 0; i < r->ncells; i++)
+    {
+      const iso_sweep_cell *c = &r->cells[i];
+      json_t *o = json_object (), *v = json_object (), *f = json_array ();
+      for (k = 0; k < r->nparams; k++)
+        json_object_set_new (v, r->names[k],
+                             jnum (r->values[i * r->nparams + k]));
+      json_object_set_new (o, "values", v);
+      json_object_set_new (o, "status", json_string (cont_strerror (c->status)));
+      json_object_set_new (o, "Tmax", jnum (c->Tmax));
+      json_object_set_new (o, "Omega", jnum (c->Omega));
+      json_object_set_new (o, "located", json_boolean (c->exact));
+      json_object_set_new (o, "stable",
+                           c->stable < 0 ? json_null () : json_boolean (c->stable));
+      for (k = 0; k < c->nfolds && k < 4; k++)
+        json_array_append_new (f, jnum (c->fold[k]));
+      json_object_set_new (o, "nfolds", json_integer ((json_int_t) c->nfolds));
+      json_object_set_new (o, "folds", f);
+      json_object_set_new (o, "unstable_ranges",
+                           json_integer ((json_int_t) c->nunstable));
+      json_array_append_new (cells, o);
+    }
+  json_object_set_new (root, "cells", cells);
+  json_object_set_new (run, "threads", json_integer (r->threads));
+  json_object_set_new (run, "ranks", json_integer (ranks));
+  json_object_set_new (run, "time_s", json_real (r->time_s));
+  json_object_set_new (root, "run", run);
+  if (strcmp (path, "-") == 0)
+    {
+      st = json_dumpf (root, stdout, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+      fputc ('\n', stdout);
+    }
+  else
+    st = json_dump_file (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+  json_decref (root);
+  return st == 0 ? 0 : -1;
+}
+
+static void
+sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
+{
+  size_t i, k;
+  const char *sep = csv ? "," : "  ";
+  for (k = 0; k < r->nparams; k++)
+    fprintf (fp, csv ? "%s%s" : "%12s%s", r->names[k], sep);
+  fprintf (fp, csv ? "Tmax,Omega,located,stable,nfolds,fold1,fold2,status\n"
+                   : "%14s  %12s  %3s  %6s  %6s  %s\n",
+           "Tmax", "Omega", "loc", "stable", "folds", "fold Omegas / status");
+  for (i = 0; i < r->ncells; i++)
+    {
+      const iso_sweep_cell *c = &r->cells[i];
+      for (k = 0; k < r->nparams; k++)
+        fprintf (fp, csv ? "%.10g%s" : "%12.6g%s",
+                 r->values[i * r->nparams + k], sep);
+      if (csv)
+        fprintf (fp, "%.12g,%.12g,%d,%d,%zu,%.12g,%.12g,%s\n", c->Tmax,
+                 c->Omega, c->exact, c->stable, c->nfolds, c->fold[0],
+                 c->fold[1], cont_strerror (c->status));
+      else
+        {
+          fprintf (fp, "%14.8g  %12.8g  %3s  %6s  %6zu ", c->Tmax, c->Omega,
+                   c->exact ? "yes" : "no",
+                   c->stable < 0 ? "-" : c->stable ? "yes" : "no", c->nfolds);
+          for (k = 0; k < c->nfolds && k < 4; k++)
+            fprintf (fp, " %.6g", c->fold[k]);
+          if (c->status != CONT_OK)
+            fprintf (fp, " [%s]", cont_strerror (c->status));
+          fprintf (fp, "\n");
+        }
+    }
+}
+
 int
 cli_sweep (int argc, char **argv)
 {
-  (void) argc;
-  (void) argv;
-  fprintf (stderr, "isocont sweep: not yet available\n");
-  return CLI_EUSAGE;
+  const char *model = NULL, *csv = NULL, *json = NULL;
+  const char **sets = NULL, **names = NULL;
+  char **owned = NULL;
+  double **vals = NULL;
+  size_t *nvals = NULL, nset = 0, np = 0, nowned = 0, i;
+  int quiet = 0, threads = 0, ret = CLI_OK, rank, size, st;
+  iso_frf_params par = iso_frf_params_default ();
+  iso_sweep_spec sp;
+  iso_sweep_result *r = NULL;
+  cmap_progress prog;
+  char err[512];
+
+  gsl_set_error_handler_off ();
+  sets = calloc ((size_t) argc + 1, sizeof *sets);
+  names = calloc ((size_t) argc + 1, sizeof *names);
+  owned = calloc (2 * (size_t) argc + 1, sizeof *owned);
+  vals = calloc ((size_t) argc + 1, sizeof *vals);
+  nvals = calloc ((size_t) argc + 1, sizeof *nvals);
+  if (!sets || !names || !owned || !vals || !nvals)
+    goto usage_err;
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      int missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          sweep_usage (stdout);
+          goto out;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
+        sets[nset++] = v;
+      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
+        {
+          char *s = malloc (strlen (v) + 2);
+          if (s == NULL)
+            goto usage_err;
+          s[0] = '@';
+          strcpy (s + 1, v);
+          owned[nowned++] = s;
+          sets[nset++] = s;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--param", &missing)))
+        {
+          const char *eq = strchr (v, '=');
+          char *nm;
+          if (eq == NULL || eq == v)
+            {
+              fprintf (stderr, "isocont sweep: --param: expected NAME=LIST, "
+                       "got '%s'\n", v);
+              goto usage_err;
+            }
+          nm = malloc ((size_t) (eq - v) + 1);
+          if (nm == NULL)
+            goto usage_err;
+          memcpy (nm, v, (size_t) (eq - v));
+          nm[eq - v] = '\0';
+          owned[nowned++] = nm;
+          names[np] = nm;
+          if (cmap_parse_list (eq + 1, nm, &vals[np], &nvals[np]) != 0)
+            goto usage_err;
+          np++;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
+        {
+          if (cli_parse_size (v, "--harmonics", &par.nh) != 0 || par.nh == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
+        {
+          if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
+        {
+          if (strcmp (v, "hill") == 0)
+            par.stability = ISO_FRF_STAB_HILL;
+          else if (strcmp (v, "none") == 0)
+            par.stability = ISO_FRF_STAB_NONE;
+          else
+            {
+              fprintf (stderr, "isocont sweep: --stability: hill or none\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
+        {
+          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0
+              || par.cont.max_points == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--threads", &missing)))
+        {
+          size_t t;
+          if (cli_parse_size (v, "--threads", &t) != 0 || t > 1024)
+            goto usage_err;
+          threads = (int) t;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
+        csv = v;
+      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
+        json = v;
+      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
+        quiet = 1;
+      else if (missing)
+        {
+          fprintf (stderr, "isocont sweep: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+      else if (argv[a][0] == '-' && argv[a][1] != '\0')
+        {
+          fprintf (stderr, "isocont sweep: unknown option '%s' (see isocont "
+                   "sweep --help)\n", argv[a]);
+          goto usage_err;
+        }
+      else if (model == NULL)
+        model = argv[a];
+      else
+        {
+          fprintf (stderr, "isocont sweep: unexpected argument '%s'\n", argv[a]);
+          goto usage_err;
+        }
+    }
+  if (model == NULL || np == 0)
+    {
+      fprintf (stderr, "isocont sweep: need MODEL and at least one --param "
+               "NAME=LIST (see isocont sweep --help)\n");
+      goto usage_err;
+    }
+  memset (&sp, 0, sizeof sp);
+  sp.model = model;
+  sp.nset = nset;
+  sp.set_args = sets;
+  sp.nparams = np;
+  sp.names = names;
+  sp.nvalues = nvals;
+  sp.values = (const double *const *) vals;
+  sp.threads = threads;
+  st = iso_sweep_alloc (&sp, &r, err, sizeof err);
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont sweep: %s\n", err);
+      goto usage_err;
+    }
+  cmap_mpi_begin (&rank, &size);
+  cmap_progress_init (&prog, "sweep", quiet || rank != 0);
+  st = iso_sweep_cells (&sp, &par, r, (size_t) rank, (size_t) size,
+                        cmap_progress_fn, &prog);
+  cmap_progress_end (&prog);
+  if (size > 1)
+    {
+      size_t per = iso_sweep_packsize ();
+      double *buf = calloc (r->ncells * per + 1, sizeof *buf);
+      if (buf == NULL)
+        st = CONT_ENOMEM;
+      else
+        {
+          for (i = (size_t) rank; i < r->ncells; i += (size_t) size)
+            iso_sweep_pack (r, i, buf + i * per);
+          if (cmap_mpi_gather (buf, per, r->ncells, rank, size) != 0)
+            st = CONT_ENOMEM;
+          else if (rank == 0)
+            for (i = 0; i < r->ncells; i++)
+              iso_sweep_unpack (r, i, buf + i * per);
+          free (buf);
+        }
+      st = cmap_mpi_max (st == CONT_OK ? 0 : 1, size) ? CONT_ENOCONV : CONT_OK;
+    }
+  if (rank == 0)
+    {
+      if (st != CONT_OK)
+        {
+          fprintf (stderr, "isocont sweep: some FRF stopped early: %s\n",
+                   r->message[0] ? r->message : "(on another rank)");
+          ret = CLI_ENUMERIC;
+        }
+      if (!quiet && !(json && strcmp (json, "-") == 0))
+        {
+          sweep_print (stdout, r, 0);
+          printf ("%zu cells in %.3f s (%d thread%s%s)\n", r->ncells,
+                  r->time_s, r->threads, r->threads == 1 ? "" : "s",
+                  size > 1 ? ", MPI" : "");
+        }
+      if (csv)
+        {
+          FILE *fp = (cli_ensure_dir (csv) == 0) ? fopen (csv, "w") : NULL;
+          if (fp)
+            sweep_print (fp, r, 1);
+          if (fp == NULL || fclose (fp) != 0)
+            {
+              fprintf (stderr, "isocont sweep: cannot write %s\n", csv);
+              ret = CLI_EIO;
+            }
+        }
+      if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
+                   || sweep_json (json, r, model, &par, size) != 0))
+        {
+          fprintf (stderr, "isocont sweep: cannot write %s\n", json);
+          ret = CLI_EIO;
+        }
+    }
+  cmap_mpi_end (size);
+  goto out;
+usage_err:
+  ret = CLI_EUSAGE;
+out:
+  iso_sweep_free (r);
+  for (i = 0; owned && i < nowned; i++)
+    free (owned[i]);
+  for (i = 0; vals && i < np; i++)
+    free (vals[i]);
+  free (owned);
+  free ((void *) sets);
+  free ((void *) names);
+  free (vals);
+  free (nvals);
+  return ret;
 }

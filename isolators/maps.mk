@@ -5,6 +5,7 @@
 isolators_libiso_la_SOURCES += \
 	isolators/iso_map_taylor.c \
 	isolators/iso_map_folds.c \
+	isolators/iso_sweep.c \
 	isolators/iso_map_internal.h
 isolators_libiso_la_CFLAGS += $(OPENMP_CFLAGS)
 isolators_libiso_la_LDFLAGS += $(OPENMP_CFLAGS)
@@ -31,3 +32,12 @@ TESTS += tests/t_map_folds
 tests_t_map_folds_SOURCES = tests/t_map_folds.c
 tests_t_map_folds_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 tests_t_map_folds_LDADD = $(TEST_LIBS_ISO)
+
+check_PROGRAMS += tests/t_map_sweep tests/t_map_mpi
+TESTS += tests/t_map_sweep tests/t_map_mpi
+tests_t_map_sweep_SOURCES = tests/t_map_sweep.c
+tests_t_map_sweep_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_t_map_sweep_LDADD = $(TEST_LIBS_ISO)
+# runs cli/isocont under mpirun when configured --with-mpi, else # SKIP
+tests_t_map_mpi_SOURCES = tests/t_map_mpi.c
+tests_t_map_mpi_LDADD = $(TEST_LIBS_ISO)
