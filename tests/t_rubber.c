@@ -153,6 +153,15 @@ main (void)
     check_bad (s5, 1, "xi", "negative damping");
     check_bad (s6, 1, "a", "zero length a");
   }
+  {
+    const iso_model_type *T = iso_model_lookup ("rubber");
+    const char *names[] = { "kstc" };
+    double vals[] = { NAN }, g[8], opt[16];
+    char err[256], warn[256];
+    st = T->resolve (1, names, vals, g, opt, err, warn, sizeof err);
+    tap_ok (st == ISO_EPARAM && strstr (err, "kstc"),
+            "resolve rejects NaN naming the parameter (\"%s\")", err);
+  }
 
   /* ---- frequency-domain force vs independent evaluation --------------- */
   {
