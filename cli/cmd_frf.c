@@ -261,9 +261,15 @@ cli_frf (int argc, char **argv)
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     {
-      fprintf (stderr, "isocont frf: cannot set up the continuation: %s\n",
-               cont_strerror (st));
-      ret = (st == CONT_EINVAL) ? CLI_EUSAGE : CLI_ENUMERIC;
+      if (st == CONT_ENOTSUP)
+        fprintf (stderr, "isocont frf: monodromy stability needs a pointwise "
+                 "time-domain force (this model is hysteretic or "
+                 "frequency-domain); use --stability hill\n");
+      else
+        fprintf (stderr, "isocont frf: cannot set up the continuation: %s\n",
+                 cont_strerror (st));
+      ret = (st == CONT_EINVAL || st == CONT_ENOTSUP) ? CLI_EUSAGE
+                                                     : CLI_ENUMERIC;
       goto out;
     }
   ps.tty = !quiet && isatty (2);

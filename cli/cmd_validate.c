@@ -259,9 +259,17 @@ cli_validate (int argc, char **argv)
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     {
-      fprintf (stderr, "isocont validate: cannot set up harmonic balance: "
-               "%s\n", cont_strerror (st));
-      ret = CLI_ENUMERIC;
+      if (st == CONT_ENOTSUP)
+        fprintf (stderr, "isocont validate: monodromy stability needs a "
+                 "pointwise "
+                 "time-domain force (this model is hysteretic or "
+                 "frequency-domain); use --stability hill\n");
+      else
+        fprintf (stderr, "isocont validate: cannot set up the "
+                 "continuation: %s\n",
+                 cont_strerror (st));
+      ret = (st == CONT_EINVAL || st == CONT_ENOTSUP) ? CLI_EUSAGE
+                                                     : CLI_ENUMERIC;
       goto out;
     }
   n = iso_frf_n (f);

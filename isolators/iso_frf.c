@@ -233,6 +233,15 @@ iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
       || !(P.omega_start >= 0) || P.stability < ISO_FRF_STAB_NONE
       || P.stability > ISO_FRF_STAB_MONODROMY || P.cont.max_points == 0)
     return NULL;
+  if (P.stability == ISO_FRF_STAB_MONODROMY
+      && (sys->fdres != NULL || sys->force_jac == HB_JAC_DENSE
+          || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL)))
+    {
+      /* flq_monodromy integrates pointwise forces with local derivatives */
+      if (status)
+        *status = CONT_ENOTSUP;
+      return NULL;
+    }
   f = calloc (1, sizeof *f);
   if (f == NULL)
     {

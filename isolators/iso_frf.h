@@ -123,7 +123,9 @@ typedef struct iso_frf iso_frf;
  * outlive the object) and options par (copied; NULL = defaults).  Returns
  * NULL on error; *status (may be NULL) receives CONT_EINVAL (bad options:
  * nh = 0, omega_start >= omega_end, non-finite values, model not built),
- * CONT_ENOMEM, or the allocation error of libcont. */
+ * CONT_ENOTSUP (monodromy asked for a model without a pointwise force with
+ * local derivatives: hysteretic or frequency-domain models), CONT_ENOMEM,
+ * or the allocation error of libcont. */
 iso_frf *iso_frf_alloc (const iso_model *m, const iso_frf_params *par,
                         int *status);
 void iso_frf_free (iso_frf *f); /* NULL-safe */

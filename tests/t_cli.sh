@@ -92,6 +92,12 @@ grep -q "zeta" err.txt; ok $? "message names zeta"
 expect 1 "negative mass" -- frf linear --set m=-1
 expect 1 "H = 0" -- frf duffing --harmonics 0
 expect 1 "W0 >= W1" -- frf duffing --range 2:1
+if "$ISOCONT" models friction2 > /dev/null 2>&1; then
+  expect 1 "monodromy on a hysteretic model" -- frf friction2 --stability monodromy
+  grep -q "monodromy" err.txt; ok $? "message says monodromy is not available"
+else
+  n=$((n + 1)); echo "ok $n - monodromy on a hysteretic model # SKIP no friction2"
+fi
 expect 1 "too few samples" -- frf duffing --harmonics 7 --samples 10
 expect 1 "negative ds" -- frf duffing --ds -1
 expect 1 "H = -1" -- frf duffing --harmonics -1
