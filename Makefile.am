@@ -35,3 +35,4 @@ include isolators/mount.mk
 include isolators/smooth.mk
 include isolators/friction.mk
 include isolators/maps.mk
+include optim/cli.mk

@@ -1,0 +1,639 @@
+/* cli/cmd_optimise.c -- "isocont optimise": NLopt optimisation of an
+ * isolator design against transmissibility and phase objectives (SPEC §7,
+ * issue 4). */
+#define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <errno.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <gsl/gsl_errno.h>
+#include <jansson.h>
+#include "cli.h"
+#include "out.h"
+#include "opt.h"
+
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
+
+extern char **environ;
+
+static void
+optimise_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont optimise MODEL --vars NAME:LO:HI[,...] --objective SPEC\n"
+"         [--constraint SPEC]... [--algorithm NAME] [--multistart K] [--seed S]\n"
+"         [--Zhat LIST] [--harmonics H] [--range W0:W1] [--json FILE|-]\n"
+"         [--history FILE.csv] [--plot FILE.png|.svg] [--set NAME=VALUE]\n"
+"         [--preset NAME] ...\n"
+"\n"
+"Minimises SPEC over the design variables (model groups such as Fs_hat,\n"
+"delta, gamma, xi, or physical parameters such as Fs in N; every\n"
+"evaluation re-resolves the model settings, so a physical variable is\n"
+"converted exactly as --set NAME=VALUE would be).  Each evaluation\n"
+"continues the FRF over the Omega range warm-started from the nearest\n"
+"earlier design, or solves the peak directly from it when that is valid.\n"
+"\n"
+"SPEC: an expression of numbers, + - * / ( ) and\n"
+"  peak            max T_a over the range (whole curve, unstable parts too)\n"
+"  peak-stable     max T_a over stable points\n"
+"  robust-peak     max of peak over the --Zhat levels (robust-mean: mean)\n"
+"  phase@W         phase of T_a at Omega = W, degrees (negative = lag)\n"
+"  lag@W           -phase@W;  phase-band@W / lag-band@W: min phase / max lag\n"
+"                  over the traced branch from the range start to W\n"
+"  isolation@W     T_a at Omega = W;  onset: first Omega where T_a < 1\n"
+"  folds           number of folds in the range\n"
+"  parameters by name (design variables, settings, groups), g, pi\n"
+"  e.g. --objective 'peak+0.05*lag@0.3'\n"
+"Constraints: 'EXPR>=EXPR' or 'EXPR<=EXPR', e.g. 'phase@0.3>=-5', 'Fs>=m*g',\n"
+"  or the keywords no-fold and not-bistable (1+gamma*(1-delta)>=0).\n"
+"\n"
+"  --algorithm NAME    NLopt algorithm (LN_COBYLA default, LN_BOBYQA, LN_SBPLX,\n"
+"                      GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, G_MLSL_LDS, ...);\n"
+"                      algorithms without constraint support get a penalty\n"
+"  --local-algorithm NAME   local optimiser of G_MLSL* / AUGLAG (LN_COBYLA)\n"
+"  --multistart K      K starts (first: --x0 or the box centre; others\n"
+"                      uniform from --seed); --seed S (default 1)\n"
+"  --x0 V[,V...]       start of the first run\n"
+"  --maxeval N         evaluations per start (default 100 local, 200 global)\n"
+"  --xtol X            tolerance in normalised variables (default 1e-5)\n"
+"  --Zhat LIST         excitation levels Z/a for robust-peak, e.g. 0.02,0.045\n"
+"  --harmonics H       highest harmonic (default 7); --samples N AFT samples\n"
+"  --range W0:W1       Omega range of every evaluation (default 0.5:3)\n"
+"  --eval auto|trace   direct peak solves where valid (default) or always trace\n"
+"  --on-failure penalty|stop   a failed evaluation is penalised (default) or\n"
+"                      ends the run (nlopt_force_stop)\n"
+"  --set NAME=VALUE, --preset NAME   model settings, as for isocont frf\n"
+"  --json FILE|-       JSON summary; --history FILE.csv one row per evaluation\n"
+"  --csv FILE          FRF of the optimum (CSV, as isocont frf --csv)\n"
+"  --plot FILE         FRF of the optimum, T_a and phase (.png or .svg)\n"
+"  --quiet             no summary\n"
+"Exit status: 0 converged, 1 bad input, 2 the optimisation failed or stopped\n"
+"(what was found is still written), 3 I/O error.\n");
+}
+
+static json_t *
+jnum (double v)
+{
+  return isfinite (v) ? json_real (v) : json_null ();
+}
+
+static int
+write_history (const char *path, const opt_problem *op, char *err,
+               size_t errlen)
+{
+  FILE *fp = fopen (path, "w");
+  size_t i, j, nv = opt_problem_nvar (op), nc = opt_problem_ncons (op);
+  int bad = 0;
+  if (fp == NULL)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
+      return -1;
+    }
+  fprintf (fp, "eval,start");
+  for (j = 0; j < nv; j++)
+    fprintf (fp, ",%s", opt_problem_var_name (op, j));
+  fprintf (fp, ",objective,fvalue");
+  for (j = 0; j < nc; j++)
+    fprintf (fp, ",c%zu", j);
+  fprintf (fp, ",status,mode,time_s,message\n");
+  for (i = 0; i < opt_problem_nhistory (op); i++)
+    {
+      const opt_record *r = opt_problem_history (op, i);
+      const char *m;
+      fprintf (fp, "%zu,%zu", r->index, r->start);
+      for (j = 0; j < nv; j++)
+        fprintf (fp, ",%.12g", r->x[j]);
+      fprintf (fp, ",%.12g,%.12g", r->objective, r->fvalue);
+      for (j = 0; j < nc; j++)
+        fprintf (fp, ",%.12g", r->c[j]);
+      fprintf (fp, ",%d,%s,%.6f,\"", r->status, r->mode, r->time_s);
+      for (m = r->message; *m; m++)
+        fputc (*m == '"' ? '\'' : *m, fp);
+      fprintf (fp, "\"\n");
+    }
+  if (ferror (fp))
+    bad = 1;
+  if (fclose (fp) != 0)
+    bad = 1;
+  if (bad)
+    {
+      snprintf (err, errlen, "error writing '%s'", path);
+      return -1;
+    }
+  return 0;
+}
+
+static int
+write_json (const char *path, const opt_problem *op, const char *algname,
+            char *err, size_t errlen)
+{
+  const opt_result *r = opt_problem_result (op);
+  const iso_frf_result *fr = opt_problem_best_frf (op);
+  const iso_model *m = opt_problem_model (op);
+  json_t *root = json_object (), *d = json_object (), *arr = json_array ();
+  json_t *g = json_object ();
+  size_t i;
+  int st;
+  for (i = 0; i < opt_problem_nvar (op); i++)
+    json_object_set_new (d, opt_problem_var_name (op, i), jnum (r->x[i]));
+  json_object_set_new (root, "model",
+                       json_string (iso_model_type_of (m)->name));
+  json_object_set_new (root, "algorithm", json_string (algname));
+  json_object_set_new (root, "design", d);
+  if (opt_problem_best_p (op))
+    {
+      const char *const *pn = iso_model_pnames (m);
+      for (i = 1; i < iso_model_np (m); i++)
+        json_object_set_new (g, pn[i], jnum (opt_problem_best_p (op)[i]));
+    }
+  json_object_set_new (root, "groups", g);
+  json_object_set_new (root, "objective_spec",
+                       json_string (opt_problem_objective_spec (op)));
+  json_object_set_new (root, "objective", jnum (r->objective));
+  json_object_set_new (root, "objective_optimiser", jnum (r->objective_opt));
+  for (i = 0; i < opt_problem_ncons (op); i++)
+    {
+      json_t *c = json_object ();
+      json_object_set_new (c, "spec", json_string (opt_problem_cons_spec (op, i)));
+      json_object_set_new (c, "value", jnum (r->c[i]));
+      json_object_set_new (c, "satisfied", json_boolean (r->satisfied[i]));
+      json_array_append_new (arr, c);
+    }
+  json_object_set_new (root, "constraints", arr);
+  json_object_set_new (root, "evaluations", json_integer ((json_int_t) r->evaluations));
+  json_object_set_new (root, "failed_evaluations", json_integer ((json_int_t) r->failed));
+  json_object_set_new (root, "traces", json_integer ((json_int_t) r->traces));
+  json_object_set_new (root, "direct_solves", json_integer ((json_int_t) r->direct));
+  json_object_set_new (root, "status", json_string (r->status_text));
+  json_object_set_new (root, "nlopt_result", json_integer ((json_int_t) r->status));
+  json_object_set_new (root, "verified", json_boolean (r->verified));
+  json_object_set_new (root, "time_s", json_real (r->time_s));
+  if (fr != NULL && fr->has_peak)
+    {
+      json_t *pk = json_object ();
+      json_object_set_new (pk, "Omega", jnum (fr->peak.omega));
+      json_object_set_new (pk, "A1", jnum (fr->peak.A1));
+      json_object_set_new (pk, "stable", fr->peak.stable < 0
+                                             ? json_null ()
+                                             : json_boolean (fr->peak.stable));
+      json_object_set_new (root, "peak", pk);
+      json_object_set_new (root, "folds", json_integer ((json_int_t) fr->nfolds));
+    }
+  if (strcmp (path, "-") == 0)
+    {
+      st = json_dumpf (root, stdout, JSON_INDENT (2) | JSON_REAL_PRECISION (12));
+      fputc ('\n', stdout);
+    }
+  else
+    st = json_dump_file (root, path, JSON_INDENT (2) | JSON_REAL_PRECISION (12));
+  json_decref (root);
+  if (st != 0)
+    {
+      snprintf (err, errlen, "cannot write '%s'", path);
+      return -1;
+    }
+  return 0;
+}
+
+/* T_a and phase of the optimum's FRF, two panels. */
+static int
+write_plot (const char *image, const opt_problem *op, int *rendered,
+            char *err, size_t errlen)
+{
+  const iso_frf_result *r = opt_problem_best_frf (op);
+  const char *dot = strrchr (image, '.');
+  char script[4096];
+  size_t i;
+  int svg, bad = 0;
+  FILE *fp;
+  *rendered = 0;
+  if (r == NULL)
+    {
+      snprintf (err, errlen, "--plot: no FRF of the optimum");
+      return -1;
+    }
+  if (dot == NULL || (strcmp (dot, ".png") != 0 && strcmp (dot, ".svg") != 0)
+      || (size_t) (dot - image) + 4 > sizeof script)
+    {
+      snprintf (err, errlen, "--plot: '%s' must end in .png or .svg", image);
+      return -1;
+    }
+  svg = strcmp (dot, ".svg") == 0;
+  memcpy (script, image, (size_t) (dot - image));
+  strcpy (script + (dot - image), ".gp");
+  fp = fopen (script, "w");
+  if (fp == NULL)
+    {
+      snprintf (err, errlen, "cannot write '%.300s': %s", script, strerror (errno));
+      return -1;
+    }
+  fprintf (fp, "# gnuplot script written by isocont optimise\n");
+  if (svg)
+    fprintf (fp, "set terminal svg size 900,800 dynamic enhanced font 'Sans,12'\n");
+  else
+    fprintf (fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+                 "  set terminal pngcairo size 900,800 enhanced font 'Sans,11'\n"
+                 "} else {\n  set terminal png size 900,800\n}\n");
+  fprintf (fp, "set output '");
+  for (i = 0; image[i]; i++)
+    {
+      if (image[i] == '\'')
+        fputc ('\'', fp);
+      fputc (image[i], fp);
+    }
+  fprintf (fp, "'\n$d << EOD\n");
+  for (i = 0; i < r->npoints; i++)
+    fprintf (fp, "%.10g %.10g %.10g %d\n", r->omega[i], r->A1[i],
+             r->phase_deg[i], r->stable[i]);
+  fprintf (fp, "EOD\nset grid\nset multiplot layout 2,1 title 'optimum: %s = %.6g%s' noenhanced\n",
+           opt_problem_var_name (op, 0), opt_problem_result (op)->x[0],
+           opt_problem_nvar (op) > 1 ? ", ..." : "");
+  fprintf (fp, "set ylabel 'T_a'\nunset xlabel\n"
+               "plot $d using 1:2 with lines lw 2 lc rgb '#1f60b4' title 'T_a', "
+               "$d using 1:($4==0?$2:NaN) with lines lw 2 dt 2 lc rgb '#d62728' title 'unstable'\n");
+  fprintf (fp, "set ylabel 'phase (deg)'\nset xlabel 'Omega'\n"
+               "plot $d using 1:3 with lines lw 2 lc rgb '#2ca02c' title 'phase of T_a'\n"
+               "unset multiplot\n");
+  if (ferror (fp))
+    bad = 1;
+  if (fclose (fp) != 0)
+    bad = 1;
+  if (bad)
+    {
+      snprintf (err, errlen, "error writing '%.300s'", script);
+      return -1;
+    }
+  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
+    {
+      pid_t pid;
+      int wst;
+      char *argv[3];
+      argv[0] = (char *) "gnuplot";
+      argv[1] = script;
+      argv[2] = NULL;
+      if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
+        {
+          snprintf (err, errlen, "cannot run %s", GNUPLOT_PATH);
+          return -1;
+        }
+      if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst)
+          || WEXITSTATUS (wst) != 0)
+        {
+          snprintf (err, errlen, "gnuplot failed on '%.300s'", script);
+          return -1;
+        }
+      *rendered = 1;
+    }
+  return 0;
+}
+
+/* Comma-separated doubles into a[] (at most max); returns the count or -1. */
+static int
+parse_list (const char *s, const char *what, double a[], size_t max)
+{
+  size_t n = 0;
+  while (*s)
+    {
+      char buf[64], *end;
+      size_t len = strcspn (s, ",");
+      if (len == 0 || len >= sizeof buf || n >= max)
+        {
+          fprintf (stderr, "isocont optimise: %s: bad list '%s'\n", what, s);
+          return -1;
+        }
+      memcpy (buf, s, len);
+      buf[len] = '\0';
+      a[n] = strtod (buf, &end);
+      if (*end != '\0' || end == buf || !isfinite (a[n]))
+        {
+          fprintf (stderr, "isocont optimise: %s: '%s' is not a number\n",
+                   what, buf);
+          return -1;
+        }
+      n++;
+      s += len;
+      if (*s == ',')
+        s++;
+    }
+  return (int) n;
+}
+
+#define MAXLIST 64
+
+int
+cli_optimise (int argc, char **argv)
+{
+  const char *model_name = NULL, *vars = NULL, *objective = NULL;
+  const char *json = NULL, *history = NULL, *plot = NULL, *csv = NULL;
+  const char *algname = "LN_COBYLA", *x0s = NULL, *zhats = NULL;
+  const char **cons;
+  cli_setting *set;
+  size_t nset = 0, ncons = 0, i;
+  int missing = 0, quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0;
+  double zl[MAXLIST], x0[MAXLIST];
+  opt_params par = opt_params_default ();
+  const iso_model_type *T;
+  opt_problem *op = NULL;
+  const opt_result *r;
+  nlopt_result nr;
+  char err[512];
+
+  gsl_set_error_handler_off ();
+  set = calloc ((size_t) argc + 1, sizeof *set);
+  cons = calloc ((size_t) argc + 1, sizeof *cons);
+  if (set == NULL || cons == NULL)
+    {
+      free (set);
+      free (cons);
+      return CLI_EUSAGE;
+    }
+  par.frf.stability = ISO_FRF_STAB_NONE;
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          optimise_usage (stdout);
+          free (set);
+          free (cons);
+          return CLI_OK;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
+        set[nset].is_preset = 0, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
+        set[nset].is_preset = 1, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--vars", &missing)))
+        vars = v;
+      else if ((v = cli_optval (argc, argv, &a, "--objective", &missing)))
+        objective = v;
+      else if ((v = cli_optval (argc, argv, &a, "--constraint", &missing)))
+        cons[ncons++] = v;
+      else if ((v = cli_optval (argc, argv, &a, "--algorithm", &missing)))
+        {
+          par.algorithm = nlopt_algorithm_from_string (v);
+          if ((int) par.algorithm < 0)
+            {
+              fprintf (stderr, "isocont optimise: unknown NLopt algorithm "
+                       "'%s' (e.g. LN_COBYLA, LN_BOBYQA, GN_DIRECT_L)\n", v);
+              goto usage_err;
+            }
+          algname = v;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--local-algorithm", &missing)))
+        {
+          par.local_algorithm = nlopt_algorithm_from_string (v);
+          if ((int) par.local_algorithm < 0)
+            {
+              fprintf (stderr, "isocont optimise: unknown NLopt algorithm "
+                       "'%s'\n", v);
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--multistart", &missing)))
+        {
+          if (cli_parse_size (v, "--multistart", &par.multistart) != 0
+              || par.multistart == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--seed", &missing)))
+        {
+          size_t s;
+          if (cli_parse_size (v, "--seed", &s) != 0)
+            goto usage_err;
+          par.seed = (unsigned long) s;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--maxeval", &missing)))
+        {
+          size_t s;
+          if (cli_parse_size (v, "--maxeval", &s) != 0)
+            goto usage_err;
+          par.maxeval = (int) s;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--xtol", &missing)))
+        {
+          if (cli_parse_double (v, "--xtol", &par.xtol_abs) != 0
+              || !(par.xtol_abs > 0))
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--x0", &missing)))
+        x0s = v;
+      else if ((v = cli_optval (argc, argv, &a, "--Zhat", &missing)))
+        zhats = v;
+      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
+        {
+          if (cli_parse_size (v, "--harmonics", &par.frf.nh) != 0
+              || par.frf.nh == 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
+        {
+          if (cli_parse_size (v, "--samples", &par.frf.nt) != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
+        {
+          if (cli_parse_range (v, &par.frf.omega_start, &par.frf.omega_end)
+              != 0)
+            goto usage_err;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--eval", &missing)))
+        {
+          if (strcmp (v, "auto") == 0)
+            par.eval_mode = OPT_EVAL_AUTO;
+          else if (strcmp (v, "trace") == 0)
+            par.eval_mode = OPT_EVAL_TRACE;
+          else
+            {
+              fprintf (stderr, "isocont optimise: --eval: auto or trace\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--on-failure", &missing)))
+        {
+          if (strcmp (v, "penalty") == 0)
+            par.on_failure = OPT_FAIL_PENALTY;
+          else if (strcmp (v, "stop") == 0)
+            par.on_failure = OPT_FAIL_STOP;
+          else
+            {
+              fprintf (stderr, "isocont optimise: --on-failure: penalty or "
+                       "stop\n");
+              goto usage_err;
+            }
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
+        json = v;
+      else if ((v = cli_optval (argc, argv, &a, "--history", &missing)))
+        history = v;
+      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
+        plot = v;
+      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
+        csv = v;
+      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
+        quiet = 1;
+      else if (missing)
+        ;
+      else if (argv[a][0] == '-' && argv[a][1] != '\0')
+        {
+          fprintf (stderr, "isocont optimise: unknown option '%s' (see "
+                   "isocont optimise --help)\n", argv[a]);
+          goto usage_err;
+        }
+      else if (model_name == NULL)
+        model_name = argv[a];
+      else
+        {
+          fprintf (stderr, "isocont optimise: unexpected argument '%s'\n",
+                   argv[a]);
+          goto usage_err;
+        }
+      if (missing)
+        {
+          fprintf (stderr, "isocont optimise: %s needs a value\n", argv[a]);
+          goto usage_err;
+        }
+    }
+  if (model_name == NULL || vars == NULL || objective == NULL)
+    {
+      fprintf (stderr, "isocont optimise: MODEL, --vars and --objective are "
+               "required (see isocont optimise --help)\n");
+      goto usage_err;
+    }
+  T = iso_model_lookup (model_name);
+  if (T == NULL)
+    {
+      fprintf (stderr, "isocont optimise: unknown model '%s'; known models:",
+               model_name);
+      for (i = 0; i < iso_model_count (); i++)
+        fprintf (stderr, " %s", iso_model_nth (i)->name);
+      fprintf (stderr, "\n");
+      goto usage_err;
+    }
+  if (zhats && (nz = parse_list (zhats, "--Zhat", zl, MAXLIST)) < 0)
+    goto usage_err;
+  if (x0s && (nx0 = parse_list (x0s, "--x0", x0, MAXLIST)) < 0)
+    goto usage_err;
+  op = opt_problem_alloc (T, &par, &st);
+  if (op == NULL)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", cont_strerror (st));
+      goto usage_err;
+    }
+  for (i = 0; i < nset; i++)
+    {
+      st = set[i].is_preset ? opt_problem_preset (op, set[i].arg)
+                            : opt_problem_set (op, set[i].arg);
+      if (st != CONT_OK)
+        {
+          fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
+          goto usage_err;
+        }
+    }
+  if (opt_problem_add_vars (op, vars) != CONT_OK
+      || opt_problem_set_objective (op, objective) != CONT_OK)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
+      goto usage_err;
+    }
+  for (i = 0; i < ncons; i++)
+    if (opt_problem_add_constraint (op, cons[i]) != CONT_OK)
+      {
+        fprintf (stderr, "isocont optimise: constraint %s\n",
+                 opt_problem_errmsg (op));
+        goto usage_err;
+      }
+  if (nz > 0 && opt_problem_set_levels (op, (size_t) nz, zl) != CONT_OK)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
+      goto usage_err;
+    }
+  if (x0s && (size_t) nx0 != opt_problem_nvar (op))
+    {
+      fprintf (stderr, "isocont optimise: --x0 needs %zu values\n",
+               opt_problem_nvar (op));
+      goto usage_err;
+    }
+  nr = opt_problem_solve (op, x0s ? x0 : NULL);
+  r = opt_problem_result (op);
+  if (r == NULL)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
+      ret = (nr == NLOPT_INVALID_ARGS) ? CLI_EUSAGE : CLI_ENUMERIC;
+      goto out;
+    }
+  if (nr <= 0 || !r->verified)
+    {
+      fprintf (stderr, "isocont optimise: %s%s%s\n", r->status_text,
+               opt_problem_errmsg (op)[0] ? "; " : "", opt_problem_errmsg (op));
+      ret = CLI_ENUMERIC;
+    }
+  if (history && write_history (history, op, err, sizeof err) != 0)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", err);
+      ret = CLI_EIO;
+    }
+  if (json && write_json (json, op, algname, err, sizeof err) != 0)
+    {
+      fprintf (stderr, "isocont optimise: %s\n", err);
+      ret = CLI_EIO;
+    }
+  if (csv && opt_problem_best_frf (op))
+    {
+      if (cli_write_csv (csv, opt_problem_best_frf (op), opt_problem_plan (op),
+                         0, err, sizeof err) != 0)
+        {
+          fprintf (stderr, "isocont optimise: %s\n", err);
+          ret = CLI_EIO;
+        }
+    }
+  if (plot)
+    {
+      int rendered = 0;
+      if (write_plot (plot, op, &rendered, err, sizeof err) != 0)
+        {
+          fprintf (stderr, "isocont optimise: %s\n", err);
+          ret = CLI_EIO;
+        }
+      else if (!rendered && !quiet)
+        fprintf (stderr, "isocont optimise: gnuplot not found; wrote the "
+                 "script beside %s\n", plot);
+    }
+  if (!quiet)
+    {
+      FILE *o = (json && strcmp (json, "-") == 0) ? stderr : stdout;
+      fprintf (o, "%s, %s: %s\n", T->name, algname, r->status_text);
+      for (i = 0; i < opt_problem_nvar (op); i++)
+        fprintf (o, "  %-10s = %.10g\n", opt_problem_var_name (op, i),
+                 r->x[i]);
+      fprintf (o, "  objective %s = %.10g (optimiser: %.10g)\n",
+               opt_problem_objective_spec (op), r->objective,
+               r->objective_opt);
+      for (i = 0; i < opt_problem_ncons (op); i++)
+        fprintf (o, "  constraint %s: value %.6g (%s)\n",
+                 opt_problem_cons_spec (op, i), r->c[i],
+                 r->satisfied[i] ? "satisfied" : "VIOLATED");
+      fprintf (o, "  %zu evaluations (%zu traces, %zu direct peak solves, "
+               "%zu failed), %.3g s\n", r->evaluations, r->traces, r->direct,
+               r->failed, r->time_s);
+    }
+out:
+  opt_problem_free (op);
+  free (set);
+  free (cons);
+  return ret;
+usage_err:
+  opt_problem_free (op);
+  free (set);
+  free (cons);
+  return CLI_EUSAGE;
+}

@@ -1,0 +1,153 @@
+/* tests/t_opt_fail.c -- issue 4, acceptance check 5: deliberately failing
+ * evaluations are reported and the run ends with a clear status.
+ *   (a) friction2, minimise peak over delta in [1.5, 2.4] from 1.8: the
+ *       peak falls as the stuck stiffness 1 + gamma (1 - delta) -> 0, and
+ *       beyond delta = 1 + 1/gamma = 2.1111 the model rejects the design
+ *       as bistable (outside its domain).  Penalty mode: the failures are
+ *       recorded with the model's message, the run goes on and returns the
+ *       valid design at the domain boundary.
+ *   (b) delta in [0.6, 1.6] started at delta = 0.8 (the model rejects
+ *       delta <= 1) with OPT_FAIL_STOP: the first evaluation fails, the
+ *       run ends by nlopt_force_stop with NLOPT_FORCED_STOP and a status
+ *       text naming the reason; nothing is verified, nothing crashes.
+ *   (c) a measure that is undefined everywhere (onset of the linear
+ *       isolator in a range ending below sqrt(2)): every evaluation fails
+ *       with its reason and the run reports "no successful evaluation".
+ *   (d) the CLI exits with status 2 and says why. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <sys/wait.h>
+#include <gsl/gsl_errno.h>
+#include "opt.h"
+#include "tap.h"
+
+static opt_problem *
+f2_problem (int on_failure, const char *vars, double w0)
+{
+  opt_params par = opt_params_default ();
+  opt_problem *op;
+  par.algorithm = NLOPT_LN_COBYLA;
+  par.on_failure = on_failure;
+  par.maxeval = 60;
+  par.xtol_abs = 1e-4;
+  par.frf.nh = 1;
+  par.frf.omega_start = w0;
+  par.frf.omega_end = 0.8;
+  op = opt_problem_alloc (iso_model_lookup ("friction2"), &par, NULL);
+  if (op == NULL || opt_problem_preset (op, "table3-6") != CONT_OK
+      || opt_problem_set (op, "df=1") != CONT_OK
+      || opt_problem_add_vars (op, vars) != CONT_OK
+      || opt_problem_set_objective (op, "peak") != CONT_OK)
+    {
+      opt_problem_free (op);
+      return NULL;
+    }
+  return op;
+}
+
+int
+main (void)
+{
+  opt_problem *op;
+  const opt_result *r;
+  double x0[1] = { 0.8 }, x1[1] = { 1.8 };
+  size_t i, nfail = 0, nmsg = 0;
+  const char *first = "";
+  nlopt_result nr;
+  gsl_set_error_handler_off ();
+
+  /* (a) */
+  op = f2_problem (OPT_FAIL_PENALTY, "delta:1.5:2.4", 0.05);
+  nr = op ? opt_problem_solve (op, x1) : NLOPT_FAILURE;
+  r = op ? opt_problem_result (op) : NULL;
+  for (i = 0; op && i < opt_problem_nhistory (op); i++)
+    {
+      const opt_record *h = opt_problem_history (op, i);
+      if (h->status != CONT_OK)
+        {
+          nfail++;
+          if (first[0] == '\0')
+            first = h->message;
+          if (strstr (h->message, "bistable") != NULL && isnan (h->objective))
+            nmsg++;
+        }
+    }
+  tap_ok (r != NULL && nr > 0, "penalty mode: run finishes (%s)",
+          r ? r->status_text : "no result");
+  tap_ok (nfail > 0 && nfail == nmsg && r && r->failed == nfail,
+          "%zu failed evaluations recorded with the model's message ('%s')",
+          nfail, first);
+  tap_ok (r && r->verified && isfinite (r->objective),
+          "returned design valid and verified: delta = %.6f, peak %.4f",
+          r ? r->x[0] : NAN, r ? r->objective : NAN);
+  tap_close (r ? r->x[0] : NAN, 1 + 1 / 0.9, 1e-3, "at the boundary of the "
+             "model's domain delta = 1 + 1/gamma");
+  opt_problem_free (op);
+
+  /* (b) */
+  op = f2_problem (OPT_FAIL_STOP, "delta:0.6:1.6", 0.2);
+  nr = op ? opt_problem_solve (op, x0) : NLOPT_FAILURE;
+  r = op ? opt_problem_result (op) : NULL;
+  tap_ok (nr == NLOPT_FORCED_STOP && r && r->status == NLOPT_FORCED_STOP,
+          "stop mode: NLOPT_FORCED_STOP (%d)", (int) nr);
+  tap_ok (r && strstr (r->status_text, "forced stop") != NULL
+              && strstr (r->status_text, "delta") != NULL,
+          "status text says why: '%s'", r ? r->status_text : "");
+  tap_ok (r && r->evaluations == 1 && r->failed == 1 && !r->verified
+              && isnan (r->objective),
+          "one evaluation, failed, nothing verified");
+  opt_problem_free (op);
+
+  /* (c) */
+  {
+    opt_params par = opt_params_default ();
+    par.frf.nh = 1;
+    par.frf.omega_start = 0.1;
+    par.frf.omega_end = 1.3;
+    par.maxeval = 10;
+    op = opt_problem_alloc (iso_model_lookup ("linear"), &par, NULL);
+    if (op && opt_problem_add_vars (op, "xi:0.02:0.2") == CONT_OK
+        && opt_problem_set_objective (op, "onset") == CONT_OK)
+      nr = opt_problem_solve (op, NULL);
+    else
+      nr = NLOPT_SUCCESS;
+    r = op ? opt_problem_result (op) : NULL;
+    tap_ok (nr < 0 && r && r->failed == r->evaluations && r->evaluations > 0,
+            "undefined measure: all %zu evaluations failed, status %d",
+            r ? r->evaluations : 0, (int) nr);
+    tap_ok (r && strstr (r->status_text, "no successful evaluation") != NULL
+                && strstr (r->status_text, "below 1") != NULL,
+            "status text: '%s'", r ? r->status_text : "");
+    opt_problem_free (op);
+  }
+
+  /* (d) the command line */
+  if (access ("cli/isocont", X_OK) == 0)
+    {
+      int ws = system ("cli/isocont optimise friction2 --preset table3-6 "
+                       "--set df=1 --harmonics 1 --range 0.2:0.8 --vars "
+                       "delta:0.6:1.6 --x0 0.8 --objective peak --on-failure "
+                       "stop --quiet 2> t_opt_fail.err");
+      FILE *fp = fopen ("t_opt_fail.err", "r");
+      char line[1024] = "";
+      if (fp)
+        {
+          if (fgets (line, sizeof line, fp) == NULL)
+            line[0] = '\0';
+          fclose (fp);
+        }
+      remove ("t_opt_fail.err");
+      tap_ok (ws != -1 && WIFEXITED (ws) && WEXITSTATUS (ws) == 2,
+              "isocont optimise exits with status 2");
+      tap_ok (strstr (line, "forced stop") != NULL, "and says why: %s", line);
+    }
+  else
+    {
+      tap_skip ("isocont optimise exit status", "cli/isocont not built");
+      tap_skip ("isocont optimise message", "cli/isocont not built");
+    }
+  return tap_done ();
+}
