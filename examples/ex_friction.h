@@ -66,6 +66,7 @@ exf_trace_from (FILE *csv, const char *label, const iso_model *m, size_t nh,
   fp.nh = nh;
   fp.omega_start = w0;
   fp.omega_end = w1;
+  fp.cont.ds_max = 0.03; /* smooth curves for plotting */
   f = iso_frf_alloc (m, &fp, &st);
   X0 = f ? calloc (iso_frf_n (f), sizeof *X0) : NULL;
   if (X0)
@@ -97,11 +98,12 @@ exf_trace_from (FILE *csv, const char *label, const iso_model *m, size_t nh,
 }
 
 /* Writes OUT.gp plotting column ycol (3 = Ta, 4 = phase, 5 = Tr) of the
- * ncurves blocks of BASE.csv against Omega (log y if logy), and runs
- * gnuplot on it when configure found one (OUT.png). */
+ * ncurves blocks of BASE.csv against Omega (log y if logy), plus block
+ * ncurves as points if 'points' (time integration), and runs gnuplot on it
+ * when configure found one (OUT.png). */
 EXF_UNUSED static void
-exf_plot (const char *base, const char *out, int ncurves, int ycol,
-          const char *ylabel, int logy, const char *title)
+exf_plot (const char *base, const char *out, int ncurves, int points,
+          int ycol, const char *ylabel, int logy, const char *title)
 {
   char fn[512];
   FILE *g;
@@ -118,6 +120,9 @@ exf_plot (const char *base, const char *out, int ncurves, int ycol,
   for (i = 0; i < ncurves; i++)
     fprintf (g, "%s'%s.csv' index %d using 2:%d with lines title columnhead(1)",
              i ? ", \\\n     " : "", base, i, ycol);
+  if (points)
+    fprintf (g, ", \\\n     '%s.csv' index %d using 2:%d with points pt 6 "
+             "title columnhead(1)", base, ncurves, ycol);
   fprintf (g, "\n");
   fclose (g);
   if (GNUPLOT_PATH[0] != '\0')

@@ -42,6 +42,10 @@
 #include <stddef.h>
 #include "hb.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Kind of series spring. */
 enum
 {
@@ -152,5 +156,9 @@ int fric_td_steady (const fric_sys *S, double Omega, double y[3],
  * CONT_ENOMEM / CONT_EINVAL. */
 int fric_state_from_hb (const fric_sys *S, double Omega, const hb_plan *hp,
                         const double X[], double y[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* ISO_FRICTION_H */
