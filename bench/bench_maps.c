@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <gsl/gsl_errno.h>
 #include "iso_map.h"
 
@@ -95,13 +96,23 @@ main (int argc, char **argv)
   size_t N = argc > 1 ? (size_t) atol (argv[1]) : 100, nu, nf;
   int nthr = iso_map_threads (0);
   double t;
+  clock_t c0;
   gsl_set_error_handler_off ();
+  /* wall-clock time (the target) and process CPU time (all threads; on a
+   * loaded machine the wall time is inflated, the CPU time is not) */
+  c0 = clock ();
   t = run_tables (1, &nu);
-  printf ("thesis tables 3-2..3-4 (56 cells, H = 1), 1 thread:  %.3f s  (%zu unbounded)\n", t, nu);
+  printf ("thesis tables 3-2..3-4 (56 cells, H = 1), 1 thread:  %.3f s wall, "
+          "%.3f s CPU  (%zu unbounded)\n", t,
+          (double) (clock () - c0) / CLOCKS_PER_SEC, nu);
+  c0 = clock ();
   t = run_tables (0, &nu);
-  printf ("thesis tables 3-2..3-4 (56 cells, H = 1), %d threads: %.3f s\n", nthr, t);
+  printf ("thesis tables 3-2..3-4 (56 cells, H = 1), %d threads: %.3f s wall, "
+          "%.3f s CPU\n", nthr, t, (double) (clock () - c0) / CLOCKS_PER_SEC);
+  c0 = clock ();
   t = run_map (N, 0, &nu, &nf);
-  printf ("%zu x %zu map, orders 3,5,7, H = 1, %d threads: %.2f s  (%zu unbounded, %zu failed cells)\n",
-          N, N, nthr, t, nu, nf);
+  printf ("%zu x %zu map, orders 3,5,7, H = 1, %d threads: %.2f s wall, %.2f s "
+          "CPU  (%zu unbounded order-cells, %zu failed cells)\n",
+          N, N, nthr, t, (double) (clock () - c0) / CLOCKS_PER_SEC, nu, nf);
   return 0;
 }

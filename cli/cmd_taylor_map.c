@@ -355,7 +355,9 @@ tm_usage (FILE *fp)
 static void
 fmt_E (const iso_map_cell *c, size_t j, char *buf, size_t len)
 {
-  if (c->exact.status != CONT_OK || c->order[j].status != CONT_OK)
+  if (c->exact.status == ISO_EPARAM)
+    snprintf (buf, len, "invalid");
+  else if (c->exact.status != CONT_OK || c->order[j].status != CONT_OK)
     snprintf (buf, len, "failed");
   else if (c->order[j].unbounded)
     snprintf (buf, len, "> 100");
@@ -467,7 +469,8 @@ print_tables (FILE *fp, const iso_map_taylor_result *r, size_t nh,
           }
       }
   fprintf (fp, "\n> 100: the Taylor branch grows without bound in the Omega "
-           "range (unbounded); ~0: E < 1e-4 %%\n");
+           "range (unbounded); ~0: E < 1e-4 %%; invalid: parameters rejected by "
+           "the model (e.g. bistable)\n");
 }
 
 static int

@@ -562,6 +562,38 @@ iso_map_taylor_alloc (const iso_map_taylor_spec *spec,
   return CONT_OK;
 }
 
+/* Checks the cell's groups by resolving the exact model with them (e.g. a
+ * bistable delta, gamma or a non-positive Zhat is rejected there).
+ * Returns CONT_OK or the model's error with its message in err. */
+static int
+cell_check (const iso_map_taylor_spec *spec, const iso_map_cell *c, char *err,
+            size_t errlen)
+{
+  const iso_model_type *T
+      = iso_model_lookup (spec->model ? spec->model : "qzs");
+  iso_model *m = T ? iso_model_alloc (T) : NULL;
+  size_t i;
+  int st = CONT_OK;
+  if (m == NULL)
+    return CONT_ENOMEM;
+  for (i = 0; i < spec->nset && st == CONT_OK; i++)
+    st = iso_model_set (m, spec->set_names[i], spec->set_values[i]);
+  if (st == CONT_OK && isfinite (c->delta))
+    st = iso_model_set (m, "delta", c->delta);
+  if (st == CONT_OK && isfinite (c->gamma))
+    st = iso_model_set (m, "gamma", c->gamma);
+  if (st == CONT_OK && isfinite (c->xi))
+    st = iso_model_set (m, "xi", c->xi);
+  if (st == CONT_OK && isfinite (c->Zhat))
+    st = iso_model_set (m, "Zhat", c->Zhat);
+  if (st == CONT_OK)
+    st = iso_model_build (m);
+  if (st != CONT_OK)
+    snprintf (err, errlen, "%s", iso_model_errmsg (m));
+  iso_model_free (m);
+  return st;
+}
+
 /* Parameter vector of cell c for model m (base p copied into p). */
 static void
 cell_p (const iso_model *m, const iso_map_cell *c, double p[])
@@ -647,11 +679,15 @@ iso_map_taylor_cells (const iso_map_taylor_spec *spec,
         halt = stop;
         if (halt)
           continue;
+        if (ok)
+          err[0] = '\0';
         if (!ok)
           {
             cell->exact.status = (st == CONT_OK) ? CONT_ENOMEM : st;
             cs = cell->exact.status;
           }
+        else if ((cs = cell_check (spec, cell, err, sizeof err)) != CONT_OK)
+          cell->exact.status = cs;
         else
           {
             for (j = 0; j <= K; j++)
@@ -685,8 +721,10 @@ iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                 {
                   ret = cs;
                   snprintf (res->message, sizeof res->message,
-                            "cell %zu (xi = %g, Zhat = %g): %s%s%s", i,
-                            cell->xi, cell->Zhat, cont_strerror (cs),
+                            "cell %zu (xi = %g, Zhat = %g): %s%s%.150s", i,
+                            cell->xi, cell->Zhat,
+                            cs == ISO_EPARAM ? "invalid parameters"
+                                             : cont_strerror (cs),
                             err[0] ? ": " : "", err);
                 }
             }
