@@ -76,7 +76,7 @@ struct cont_stepper
   double gpend[4];
   int have_pend, nunst_pend;
   /* work */
-  double *yw, *ypr, *tsph, *yanchor, *r, *A, *rhs, *tw, *fdw, *dp, *Jw, *ytry, *ttry;
+  double *yw, *ypr, *tsph, *yanchor, *evsave, *evbest, *r, *A, *rhs, *tw, *fdw, *dp, *Jw, *ytry, *ttry;
   int *ipiv;
   double ds, s_arc;
   size_t npoints, nfailed, nfev, njev, nconsec_fail, ncorners;

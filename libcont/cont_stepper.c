@@ -24,6 +24,7 @@
 #include <lapacke.h>
 
 #include "cont_internal.h"
+#include "flq.h"
 
 enum
 {
@@ -70,6 +71,8 @@ cont_stepper_free (cont_stepper *s)
   free (s->ypr);
   free (s->tsph);
   free (s->yanchor);
+  free (s->evsave);
+  free (s->evbest);
   free (s->r);
   free (s->A);
   free (s->rhs);
@@ -133,6 +136,8 @@ cont_stepper_alloc (const cont_model *m, const cont_params *par, int *status)
   s->ypr = calloc (N, sizeof (double));
   s->tsph = calloc (N, sizeof (double));
   s->yanchor = calloc (N, sizeof (double));
+  s->evsave = calloc (2 * N + n * n + 2 * (nmu + 1), sizeof (double));
+  s->evbest = calloc (2 * N + n * n + 2 * (nmu + 1), sizeof (double));
   s->r = calloc (N, sizeof (double));
   s->A = calloc (N * N, sizeof (double));
   s->rhs = calloc (N, sizeof (double));
@@ -148,7 +153,7 @@ cont_stepper_alloc (const cont_model *m, const cont_params *par, int *status)
   s->mu_re_prev = calloc (nmu, sizeof (double));
   s->mu_im_prev = calloc (nmu, sizeof (double));
   if (!s->y || !s->t || !s->p || !s->J || !s->yprev || !s->tprev || !s->ypend
-      || !s->tpend || !s->Jpend || !s->mupend_re || !s->mupend_im || !s->yw || !s->ypr || !s->tsph || !s->yanchor
+      || !s->tpend || !s->Jpend || !s->mupend_re || !s->mupend_im || !s->yw || !s->ypr || !s->tsph || !s->yanchor || !s->evsave || !s->evbest
       || !s->r || !s->A || !s->rhs || !s->tw || !s->fdw || !s->dp || !s->Jw
       || !s->ytry || !s->ttry || !s->ipiv || !s->mu_re || !s->mu_im
       || !s->mu_re_prev || !s->mu_im_prev)
@@ -423,47 +428,6 @@ user_test (cont_stepper *s, const double y[], const double t[], double *g)
   if (st > 0 || !isfinite (*g))
     *g = 0.0;
   return 0;
-}
-
-/* Classifies a change of the number of multipliers outside the unit
- * circle between two sets. */
-static cont_event
-classify (const cont_stepper *s, const double r0[], const double i0[],
-          const double r1[], const double i1[])
-{
-  size_t m = s->m.nmu, i;
-  double tol = s->par.stab_tol;
-  int pos0 = 0, neg0 = 0, cx0 = 0, pos1 = 0, neg1 = 0, cx1 = 0;
-  for (i = 0; i < m; i++)
-    {
-      double a0 = hypot (r0[i], i0[i]), a1 = hypot (r1[i], i1[i]);
-      double sc0 = 1e-6 * (1.0 + a0), sc1 = 1e-6 * (1.0 + a1);
-      if (a0 > 1.0 + tol)
-        {
-          if (fabs (i0[i]) > sc0)
-            cx0++;
-          else if (r0[i] > 0)
-            pos0++;
-          else
-            neg0++;
-        }
-      if (a1 > 1.0 + tol)
-        {
-          if (fabs (i1[i]) > sc1)
-            cx1++;
-          else if (r1[i] > 0)
-            pos1++;
-          else
-            neg1++;
-        }
-    }
-  if (cx0 != cx1 && pos0 == pos1 && neg0 == neg1)
-    return CONT_EV_NS;
-  if (neg0 != neg1)
-    return CONT_EV_PD;
-  if (pos0 != pos1)
-    return CONT_EV_FOLD;
-  return CONT_EV_STAB;
 }
 
 int
@@ -904,11 +868,8 @@ events:
     /* Copy the new regular point aside: locate() overwrites Jpend/mupend. */
     {
       static const int order[4] = { G_FOLD, G_BP, G_STAB, G_USER };
-      double *ysave = malloc (2 * N * sizeof (double) + n * n * sizeof (double)
-                              + 2 * (s->m.nmu + 1) * sizeof (double));
-      double *tsave, *Jsave, *mrs, *mis, *ybest, *tbest;
-      if (!ysave)
-        return s->status = CONT_ENOMEM;
+      double *ysave = s->evsave, *ybest = s->evbest;
+      double *tsave, *Jsave, *mrs, *mis, *tbest;
       tsave = ysave + N;
       Jsave = tsave + N;
       mrs = Jsave + n * n;
@@ -920,13 +881,6 @@ events:
         {
           memcpy (mrs, s->mupend_re, s->m.nmu * sizeof (double));
           memcpy (mis, s->mupend_im, s->m.nmu * sizeof (double));
-        }
-      ybest = malloc (2 * N * sizeof (double) + n * n * sizeof (double)
-                      + 2 * (s->m.nmu + 1) * sizeof (double));
-      if (!ybest)
-        {
-          free (ysave);
-          return s->status = CONT_ENOMEM;
         }
       tbest = ybest + N;
       fold_here = (s->par.detect & CONT_DETECT_FOLD) && s->gcur[G_FOLD] * g1[G_FOLD] < 0;
@@ -965,8 +919,6 @@ events:
           st = locate (s, s->y, s->t, sigma1, w, rstab, ga, gb, &sig);
           if (st < 0)
             {
-              free (ysave);
-              free (ybest);
               return s->status = st;
             }
           if (st == 0 && sig < sig_best)
@@ -988,8 +940,6 @@ events:
           st = stability_at (s, ybest, Jev, mre_ev, mim_ev, &nu_ev);
           if (st)
             {
-              free (ysave);
-              free (ybest);
               return s->status = st;
             }
           gev[G_FOLD] = tbest[n];
@@ -998,8 +948,6 @@ events:
           st = user_test (s, ybest, tbest, &gev[G_USER]);
           if (st)
             {
-              free (ysave);
-              free (ybest);
               return s->status = st;
             }
           /* queue the regular point */
@@ -1030,14 +978,17 @@ events:
             else if (found == G_USER)
               ev = CONT_EV_USER;
             else
-              ev = classify (s, s->mu_re, s->mu_im, mrs, mis);
+              {
+                ev = flq_classify (s->m.nmu, s->mu_re, s->mu_im, mrs, mis,
+                                   s->par.stab_tol);
+                if (ev == CONT_EV_NONE)
+                  ev = CONT_EV_STAB;
+              }
             accept_point (s, ybest, tbest, Jev, mre_ev, mim_ev, nu_ev, gev, ev);
             if (found == G_STAB || found == G_FOLD)
               s->nunstable = nu_ev;
           }
           s->have_pend = 1;
-          free (ysave);
-          free (ybest);
           return s->status = CONT_EVENT;
         }
       /* restore the regular point (locate may have clobbered nothing, but
@@ -1050,8 +1001,6 @@ events:
           memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
           memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
         }
-      free (ysave);
-      free (ybest);
     }
   }
   accept_point (s, s->ypend, s->tpend, s->Jpend, s->mupend_re, s->mupend_im,
