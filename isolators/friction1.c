@@ -52,6 +52,7 @@ static const iso_param_info f1_params[] = {
   { "Fs", ISO_PHYSICAL, "N", 20.0, "slip force of the slider (sets Fs_hat; must exceed m g)" },
   { "Z", ISO_PHYSICAL, "m", NAN, "base amplitude (sets Zhat)" },
   { "df", ISO_OPTION, "1", 0.0, "1: H = 1 describing function instead of the AFT (needs nh = 1)" },
+  { "fdjac", ISO_OPTION, "1", 0.0, "1: finite-difference AFT Jacobian (checked fallback) instead of the exact one" },
 };
 
 static const iso_preset f1_presets[] = {
@@ -88,6 +89,7 @@ f1_resolve (size_t nset, const char *const names[], const double values[],
   for (k = 0; k < NPH; k++)
     ph[k] = f1_params[NG + k].def;
   opt[0] = 0.0;
+  opt[1] = 0.0;
   warn[0] = '\0';
   for (i = 0; i < nset; i++)
     {
@@ -114,6 +116,13 @@ f1_resolve (size_t nset, const char *const names[], const double values[],
           if (v != 0 && v != 1)
             return ERR ("friction1: option 'df' must be 0 or 1 (got %g)", v);
           opt[0] = v, found = 1;
+        }
+      if (!found && strcmp (nm, "fdjac") == 0)
+        {
+          if (v != 0 && v != 1)
+            return ERR ("friction1: option 'fdjac' must be 0 or 1 (got %g)",
+                        v);
+          opt[1] = v, found = 1;
         }
       if (!found)
         {
@@ -322,7 +331,7 @@ f1_system (const double g[], const double opt[], void *data, hb_system *sys)
   else
     {
       sys->force = f1_force;
-      sys->force_jac = HB_JAC_DENSE;
+      sys->force_jac = opt[1] != 0 ? HB_JAC_NONE : HB_JAC_DENSE;
     }
   sys->excite = f1_excite;
   sys->params = d;

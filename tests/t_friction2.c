@@ -216,6 +216,23 @@ main (void)
             st = cont_check_jacobian (&c7, X7, p, 0, &err);
             tap_ok (st == CONT_OK && err < 1e-6,
                     "H=7 AFT Jacobian = finite differences (%.2e)", err);
+            /* the finite-difference fallback (fdjac=1) agrees */
+            {
+              iso_model *mf = make ("fdjac=1", NULL);
+              hb_model *hf = hb_model_alloc (iso_model_system (mf), 7, 1024,
+                                             HB_ODD, NULL);
+              double Ja[64], Jf[64], e = 0;
+              int k, s1, s2;
+              s1 = hb_model_jacobian (h7, X7, p, 0, Ja, NULL);
+              s2 = hb_model_jacobian (hf, X7, p, 0, Jf, NULL);
+              for (k = 0; k < 64; k++)
+                if (fabs (Ja[k] - Jf[k]) / (1 + fabs (Ja[k])) > e)
+                  e = fabs (Ja[k] - Jf[k]) / (1 + fabs (Ja[k]));
+              tap_ok (s1 == 0 && s2 == 0 && e < 1e-5,
+                      "fdjac=1 fallback Jacobian = exact Jacobian (%.2e)", e);
+              hb_model_free (hf);
+              iso_model_free (mf);
+            }
           }
         (void) Z;
       }
