@@ -24,10 +24,19 @@ tests_t_opt_phase_LDADD = $(TEST_LIBS_OPT)
 tests_t_opt_three_LDADD = $(TEST_LIBS_OPT)
 tests_t_opt_robust_LDADD = $(TEST_LIBS_OPT)
 tests_t_opt_fail_LDADD = $(TEST_LIBS_OPT)
+TEST_CFLAGS_OPT = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_opt_spec_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_fs_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_phase_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_three_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_robust_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_fail_CFLAGS = $(TEST_CFLAGS_OPT)
 
 # benchmark (built, not run by make check) and example
 noinst_PROGRAMS += bench/bench_opt examples/ex_opt_isolator
 bench_bench_opt_SOURCES = bench/bench_opt.c
 bench_bench_opt_LDADD = $(TEST_LIBS_OPT)
+bench_bench_opt_CFLAGS = $(TEST_CFLAGS_OPT)
 examples_ex_opt_isolator_SOURCES = examples/ex_opt_isolator.c
 examples_ex_opt_isolator_LDADD = $(TEST_LIBS_OPT)
+examples_ex_opt_isolator_CFLAGS = $(TEST_CFLAGS_OPT)

@@ -35,10 +35,15 @@
  *     peak of the nearest earlier design.  Used (OPT_EVAL_AUTO) only when
  *     every measure allows it and the nearest design was traced or
  *     solved with no fold and a single located maximum in the range; a
- *     failed direct solve falls back to a trace.
+ *     failed direct solve falls back to a trace.  It assumes the branch
+ *     keeps that shape between neighbouring designs; the final trace of
+ *     the best design checks this (a difference is reported in the
+ *     status text), and OPT_EVAL_TRACE avoids the assumption.
  *   - point measures (phase@W, isolation@W) are Newton solves at Omega =
  *     W, warm-started from the trace point where the branch first
- *     crosses W, or the nearest earlier design's solution at W.
+ *     crosses W, or the nearest earlier design's solution at W; with a
+ *     trace the phase is unwrapped against the branch (otherwise it is the
+ *     model's value in (-180, 180]).
  * A failed evaluation (the model rejects the parameters, the continuation
  * or a solve fails, a measure is undefined) is recorded in the history
  * with its reason; with OPT_FAIL_PENALTY its objective is the worst
@@ -216,9 +221,10 @@ int opt_problem_set_levels (opt_problem *op, size_t n, const double zhat[]);
  * with the reason in opt_problem_errmsg when the setup is invalid. */
 nlopt_result opt_problem_solve (opt_problem *op, const double x[]);
 
-/* Evaluates one design x (nvar values) by a trace (no optimiser): value
- * of the objective in *f and constraint values in c (ncons, may be
- * NULL).  Returns CONT_OK or the failure status (message in errmsg). */
+/* Evaluates one design x (nvar values, nvar <= 64) by a trace with Hill
+ * stability (no optimiser, no warm start from earlier solves): value of
+ * the objective in *f and constraint values in c (ncons, may be NULL).
+ * Returns CONT_OK or the failure status (message in errmsg). */
 int opt_problem_evaluate (opt_problem *op, const double x[], double *f,
                           double c[]);
 

@@ -150,8 +150,6 @@ now_s (void)
 static int
 is_algo_global (nlopt_algorithm a)
 {
-  const char *s = nlopt_algorithm_to_string (a);
-  (void) s;
   switch (a)
     {
     case NLOPT_GN_DIRECT:
@@ -686,7 +684,6 @@ setup (opt_problem *op)
   size_t i, l, nrs = op->nset + op->nvar + 1;
   iso_frf_params fp;
   int st;
-  char msg[OPT_MSGLEN];
 
   if (!op->has_obj)
     {
@@ -742,9 +739,6 @@ setup (opt_problem *op)
                 "excitation levels (--Zhat LIST)");
       return OPT_ESPEC;
     }
-  if (op->pf.n > 0 && !op->T->base_excited)
-    for (i = 0; i < op->pf.n; i++)
-      (void) i; /* phase/isolation measures work on A1/phase of any model */
 
   fp = op->par.frf;
   fp.store_coeffs = 1;
@@ -805,8 +799,6 @@ setup (opt_problem *op)
   if (!op->ct || !op->cx || !op->cc || !op->dp_X || !op->dp_work
       || !op->dp_pv)
     return CONT_ENOMEM;
-  /* base design resolvable at the box centre? (only a warning source) */
-  (void) msg;
   return CONT_OK;
 }
 
@@ -1221,6 +1213,17 @@ point_eval (opt_evalctx *ctx, size_t l, size_t ipf)
       snprintf (s->msg, sizeof s->msg, "no solution at Omega = %g: %s", w,
                 cont_strerror (st));
       return st;
+    }
+  /* the model's phase is wrapped to (-180, 180]: unwrap it against the
+   * traced branch where that crosses w */
+  if (s->res != NULL && trace_crossing (s->res, w) != (size_t) -1
+      && isfinite (o.phase_deg))
+    {
+      double ref = s->res->phase_deg[trace_crossing (s->res, w)];
+      while (o.phase_deg - ref > 180.0)
+        o.phase_deg -= 360.0;
+      while (o.phase_deg - ref < -180.0)
+        o.phase_deg += 360.0;
     }
   s->pt_phase[ipf] = o.phase_deg;
   s->pt_A1[ipf] = o.A1;
@@ -1778,8 +1781,6 @@ opt_problem_solve (opt_problem *op, const double x0[])
         }
       op->start = k;
       op->nl = nl;
-      lb = op->dp_work; /* n >= ... not guaranteed: use tstart-sized bufs */
-      (void) lb;
       lb = calloc (3 * op->nvar, sizeof *lb);
       if (lb == NULL)
         {
@@ -1892,6 +1893,22 @@ opt_problem_solve (opt_problem *op, const double x0[])
         {
           st = verify_best (op, op->bx);
           op->res.verified = (st == CONT_OK);
+          if (op->res.verified
+              && !(fabs (op->res.objective - op->res.objective_opt)
+                   <= 1e-6 * (1.0 + fabs (op->res.objective))))
+            {
+              size_t len = strlen (op->status_text);
+              snprintf (op->status_text + len, sizeof op->status_text - len,
+                        "; warning: the verifying trace gives %.10g, the "
+                        "optimiser saw %.10g (branch changed?)",
+                        op->res.objective, op->res.objective_opt);
+            }
+          else if (!op->res.verified)
+            {
+              size_t len = strlen (op->status_text);
+              snprintf (op->status_text + len, sizeof op->status_text - len,
+                        "; the verifying trace failed");
+            }
         }
       else
         {

@@ -13,7 +13,9 @@
  *   (c) a measure that is undefined everywhere (onset of the linear
  *       isolator in a range ending below sqrt(2)): every evaluation fails
  *       with its reason and the run reports "no successful evaluation".
- *   (d) the CLI exits with status 2 and says why. */
+ *   (d) the CLI exits with status 2 and says why; a successful CLI run
+ *       writes the JSON summary with the contract's keys and the history
+ *       CSV (one row per evaluation). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +23,7 @@
 #include <unistd.h>
 #include <sys/wait.h>
 #include <gsl/gsl_errno.h>
+#include <jansson.h>
 #include "opt.h"
 #include "tap.h"
 
@@ -143,11 +146,54 @@ main (void)
       tap_ok (ws != -1 && WIFEXITED (ws) && WEXITSTATUS (ws) == 2,
               "isocont optimise exits with status 2");
       tap_ok (strstr (line, "forced stop") != NULL, "and says why: %s", line);
+      ws = system ("cli/isocont optimise friction2 --preset table3-6 "
+                   "--set df=1 --harmonics 1 --range 0.25:0.7 --vars Fs:1:40 "
+                   "--objective peak --constraint 'phase@0.3>=-5' "
+                   "--algorithm LN_COBYLA --json t_opt_fail.json --history "
+                   "t_opt_fail.csv --quiet");
+      {
+        json_error_t je;
+        json_t *root = json_load_file ("t_opt_fail.json", 0, &je), *c;
+        FILE *hp = fopen ("t_opt_fail.csv", "r");
+        size_t rows = 0;
+        int ch;
+        tap_ok (ws != -1 && WIFEXITED (ws) && WEXITSTATUS (ws) == 0,
+                "successful CLI run exits 0");
+        c = root ? json_object_get (root, "constraints") : NULL;
+        tap_ok (root && json_is_number (json_object_get (json_object_get (root, "design"), "Fs"))
+                    && json_is_number (json_object_get (root, "objective"))
+                    && json_is_array (c) && json_array_size (c) == 1
+                    && json_is_string (json_object_get (json_array_get (c, 0), "spec"))
+                    && json_is_number (json_object_get (json_array_get (c, 0), "value"))
+                    && json_is_true (json_object_get (json_array_get (c, 0), "satisfied"))
+                    && json_is_integer (json_object_get (root, "evaluations"))
+                    && json_is_string (json_object_get (root, "status"))
+                    && json_is_number (json_object_get (root, "time_s")),
+                "JSON has design, objective, constraints[spec,value,"
+                "satisfied], evaluations, status, time_s");
+        if (hp)
+          {
+            while ((ch = fgetc (hp)) != EOF)
+              if (ch == '\n')
+                rows++;
+            fclose (hp);
+          }
+        tap_ok (root && rows == 1 + (size_t) json_integer_value (
+                                    json_object_get (root, "evaluations")),
+                "history CSV: header + one row per evaluation (%zu rows)",
+                rows);
+        json_decref (root);
+        remove ("t_opt_fail.json");
+        remove ("t_opt_fail.csv");
+      }
     }
   else
     {
       tap_skip ("isocont optimise exit status", "cli/isocont not built");
       tap_skip ("isocont optimise message", "cli/isocont not built");
+      tap_skip ("isocont optimise exit 0", "cli/isocont not built");
+      tap_skip ("isocont optimise JSON", "cli/isocont not built");
+      tap_skip ("isocont optimise history", "cli/isocont not built");
     }
   return tap_done ();
 }

@@ -124,7 +124,7 @@ main (void)
   /* global, stochastic: visits bistable designs */
   par.algorithm = NLOPT_GN_ISRES;
   par.multistart = 1;
-  par.maxeval = 150;
+  par.maxeval = 100;
   op = opt_problem_alloc (iso_model_lookup ("friction2"), &par, NULL);
   if (op == NULL || opt_problem_preset (op, "table3-6") != CONT_OK
       || opt_problem_set (op, "df=1") != CONT_OK
