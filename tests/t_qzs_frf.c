@@ -281,9 +281,10 @@ main (void)
   /* ---- check 3: cubic Taylor model, unbounded iff Zhat > 2 xi /
      sqrt(3 gamma delta / 8) --------------------------------------------- */
   {
-    double zc = 2 * 0.015 / sqrt (3.0 * 1.0 * 2.0 / 8.0), fac[2] = { 0.95, 1.05 };
+    double zc = 2 * 0.015 / sqrt (3.0 * 1.0 * 2.0 / 8.0);
+    static const double fac[4] = { 0.95, 0.98, 1.02, 1.05 };
     int k;
-    for (k = 0; k < 2; k++)
+    for (k = 0; k < 4; k++)
       {
         char s[32];
         const char *sets[] = { "delta=2", "gamma=1", "xi=0.015", "taylor=3",
@@ -296,19 +297,19 @@ main (void)
         last = r ? r->npoints - 1 : 0;
         U = r ? r->Tr[last] * fac[k] * zc : NAN;
         Ubb = 10.0 / sqrt (0.75 * 1.0); /* backbone U at Omega = 10 */
-        if (k == 0)
+        if (fac[k] < 1.0)
           tap_ok (r && r->status == CONT_OK && r->peak_exact
                       && r->peak.A1 < 5.0 && U < 0.1,
-                  "Zhat = 0.95 Zc = %.5f: bounded (peak T_a %.3f at %.4f, "
+                  "Zhat = %.2f Zc = %.5f: bounded (peak T_a %.3f at %.4f, "
                   "U(10) = %.3g)",
-                  fac[k] * zc, r ? r->peak.A1 : NAN, r ? r->peak.omega : NAN,
-                  U);
+                  fac[k], fac[k] * zc, r ? r->peak.A1 : NAN,
+                  r ? r->peak.omega : NAN, U);
         else
           tap_ok (r && r->status == CONT_OK && r->nmaxima == 0
                       && fabs (U / Ubb - 1.0) < 0.05,
-                  "Zhat = 1.05 Zc = %.5f: unbounded (rides the backbone: "
+                  "Zhat = %.2f Zc = %.5f: unbounded (rides the backbone: "
                   "U(10) = %.3f, backbone %.3f)",
-                  fac[k] * zc, U, Ubb);
+                  fac[k], fac[k] * zc, U, Ubb);
         iso_frf_result_free (r);
         iso_model_free (m);
       }
