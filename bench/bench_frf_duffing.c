@@ -136,6 +136,8 @@ main (int argc, char **argv)
   printf ("repetitions: %zu\n", N);
   printf ("median time per FRF: %.3f ms (trace, reused machinery); %.3f ms "
           "(with allocation)\n", 1e3 * t[N / 2], 1e3 * ta[N / 2]);
+  printf ("fastest FRF: %.3f ms wall, %.3f ms CPU (closest to an idle "
+          "machine)\n", 1e3 * t[0], 1e3 * tc[0]);
   printf ("median CPU time per FRF: %.3f ms (less sensitive to other load)\n",
           1e3 * tc[N / 2]);
   printf ("median time per point: %.2f us\n", 1e6 * t[N / 2] / (double) npts);
