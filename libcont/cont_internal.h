@@ -42,6 +42,7 @@ typedef struct
   double *Fex;         /* n                                       */
   double *r0, *r1;     /* n: FD temps                             */
   double *Xt;          /* n: FD temp                              */
+  double *tsave;       /* 2 nt ndof: saved samples (FD Galerkin)  */
 } hb_scratch;
 
 struct hb_model

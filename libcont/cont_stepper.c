@@ -699,7 +699,7 @@ cont_step (cont_stepper *s)
       for (i = 0; i < N; i++)
         s->yw[i] = s->y[i] + ds * s->t[i];
       memcpy (s->ypend, s->yw, N * sizeof (double));
-      /* ypend holds the corrected point, tw the predictor */
+      /* ypend: the point being corrected; ytry: the predictor */
       memcpy (s->ytry, s->yw, N * sizeof (double));
       st = correct (s, s->ypend, s->ytry, s->t, s->tpend, s->Jpend, &sg, &nit);
       if (st < 0)

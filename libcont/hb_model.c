@@ -29,6 +29,7 @@ scratch_free (hb_scratch *s)
   free (s->r0);
   free (s->r1);
   free (s->Xt);
+  free (s->tsave);
   memset (s, 0, sizeof *s);
 }
 
@@ -57,9 +58,10 @@ scratch_alloc (hb_scratch *s, const hb_plan *hp, const hb_system *sys)
   s->r0 = malloc (n * sizeof (double));
   s->r1 = malloc (n * sizeof (double));
   s->Xt = malloc (n * sizeof (double));
+  s->tsave = malloc (2 * nt * nd * sizeof (double));
   if (!s->q || !s->dq || !s->qd || !s->f || !s->dfq || !s->dfv
       || !s->G || !s->F || !s->Ffd
-      || !s->Jfd || !s->Fex || !s->r0 || !s->r1 || !s->Xt)
+      || !s->Jfd || !s->Fex || !s->r0 || !s->r1 || !s->Xt || !s->tsave)
     {
       scratch_free (s);
       return CONT_ENOMEM;
@@ -392,21 +394,10 @@ add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
            * basis function with q held fixed. */
           double *f0 = s->r0, *F0 = s->r1;
           size_t m = nt * nd;
-          double *fsave = malloc (m * sizeof (double));
-          double *qdsave = malloc (m * sizeof (double));
-          if (!fsave || !qdsave)
-            {
-              free (fsave);
-              free (qdsave);
-              return CONT_ENOMEM;
-            }
+          double *fsave = s->tsave, *qdsave = s->tsave + m;
           st = aft_force (hm, s, w, X, p, 0);
           if (st)
-            {
-              free (fsave);
-              free (qdsave);
-              return st;
-            }
+            return st;
           memcpy (fsave, s->f, m * sizeof (double));
           memcpy (qdsave, s->qd, m * sizeof (double));
           hb_from_time (hp, fsave, f0);
@@ -421,17 +412,11 @@ add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
                                     hm->sys.params);
                 memcpy (s->qd, qdsave, m * sizeof (double));
                 if (st)
-                  {
-                    free (fsave);
-                    free (qdsave);
-                    return st;
-                  }
+                  return st;
                 hb_from_time (hp, s->f, F0);
                 for (i = 0; i < n; i++)
                   Vel[i * n + c * nd + l] = (F0[i] - f0[i]) / h;
               }
-          free (fsave);
-          free (qdsave);
         }
       return 0;
     }

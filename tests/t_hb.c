@@ -448,6 +448,73 @@ test_dense_jacobian (void)
     }
 }
 
+/* Velocity-dependent local force f = q^3 + 0.2 q^2 q' with and without
+ * derivatives: the finite-difference Jacobian and velocity Galerkin matrix
+ * (HB_JAC_NONE) must equal the chain rule (HB_JAC_LOCAL). */
+static int
+vel_force (size_t nd, size_t nt, const double th[], const double q[],
+           const double qd[], size_t np, const double p[], double f[],
+           double dfq[], double dfv[], void *params)
+{
+  size_t j;
+  (void) nd;
+  (void) th;
+  (void) np;
+  (void) p;
+  (void) params;
+  for (j = 0; j < nt; j++)
+    {
+      f[j] = q[j] * q[j] * q[j] + 0.2 * q[j] * q[j] * qd[j];
+      if (dfq)
+        {
+          dfq[j] = 3 * q[j] * q[j] + 0.4 * q[j] * qd[j];
+          dfv[j] = 0.2 * q[j] * q[j];
+        }
+    }
+  return 0;
+}
+
+static void
+test_hill_matrices_fd (void)
+{
+  sysdata d = { 0 };
+  hb_system sys;
+  hb_model *ha, *hn;
+  double p[4] = { 1.3, 0.05, 1.0, 0.1 }, X[15];
+  const double *Ja, *D1a, *D2a, *Jn, *D1n, *D2n;
+  size_t nf, i;
+  double ej = 0, e1 = 0, e2 = 0;
+  int st;
+  memset (&sys, 0, sizeof sys);
+  sys.ndof = 1;
+  sys.np = 4;
+  sys.mck = mck;
+  sys.force = vel_force;
+  sys.force_jac = HB_JAC_LOCAL;
+  sys.excite = excite;
+  sys.params = &d;
+  ha = hb_model_alloc (&sys, 7, 0, HB_ODD, &st);
+  sys.force_jac = HB_JAC_NONE;
+  hn = hb_model_alloc (&sys, 7, 0, HB_ODD, &st);
+  for (i = 0; i < 8; i++)
+    X[i] = 0.4 * cos (1.1 * (double) i + 0.3) / (1.0 + (double) i);
+  st = hb_model_hill_matrices (ha, X, p, &Ja, &D1a, &D2a, &nf);
+  tap_ok (st == 0 && nf == 15, "Hill matrices on the full set for an odd plan");
+  st = hb_model_hill_matrices (hn, X, p, &Jn, &D1n, &D2n, &nf);
+  tap_ok (st == 0, "Hill matrices by finite differences");
+  for (i = 0; i < nf * nf; i++)
+    {
+      ej = fmax (ej, fabs (Ja[i] - Jn[i]));
+      e1 = fmax (e1, fabs (D1a[i] - D1n[i]));
+      e2 = fmax (e2, fabs (D2a[i] - D2n[i]));
+    }
+  tap_close (ej, 0.0, 1e-6, "Hill J: chain rule = finite differences");
+  tap_close (e1, 0.0, 1e-6, "Hill D1 (velocity Galerkin): chain rule = finite differences");
+  tap_close (e2, 0.0, 0.0, "Hill D2 identical");
+  hb_model_free (ha);
+  hb_model_free (hn);
+}
+
 int
 main (void)
 {
@@ -457,5 +524,6 @@ main (void)
   test_duffing ();
   test_fold_curve ();
   test_dense_jacobian ();
+  test_hill_matrices_fd ();
   return tap_done ();
 }
