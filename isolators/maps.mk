@@ -41,3 +41,10 @@ tests_t_map_sweep_LDADD = $(TEST_LIBS_ISO)
 # runs cli/isocont under mpirun when configured --with-mpi, else # SKIP
 tests_t_map_mpi_SOURCES = tests/t_map_mpi.c
 tests_t_map_mpi_LDADD = $(TEST_LIBS_ISO)
+
+# CLI contracts (runs ./cli/isocont from the build directory)
+check_PROGRAMS += tests/t_map_cli
+TESTS += tests/t_map_cli
+tests_t_map_cli_SOURCES = tests/t_map_cli.c
+tests_t_map_cli_CFLAGS = $(AM_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_map_cli_LDADD = $(JANSSON_LIBS) -lm
