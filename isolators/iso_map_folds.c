@@ -444,7 +444,7 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
       if (s2 != CONT_OK && st == CONT_OK)
         {
           st = s2;
-          snprintf (r->message, sizeof r->message, "fold %zu: %s", k, msg);
+          snprintf (r->message, sizeof r->message, "fold %zu: %.200s", k, msg);
         }
     }
 out:
