@@ -849,6 +849,13 @@ cli_taylor_map (int argc, char **argv)
         {
           if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
             goto usage_err;
+          if (!(par.omega_start > 0))
+            {
+              fprintf (stderr, "isocont taylor-map: --range: W0 must be > 0 "
+                       "(the main branch is started at a small Omega; at 0 "
+                       "a QZS spring has no stiffness)\n");
+              goto usage_err;
+            }
         }
       else if ((v = cli_optval (argc, argv, &a, "--threads", &missing)))
         {
