@@ -31,7 +31,17 @@
  * In both, a candidate that is a shifted copy lambda +- i omega of an
  * exponent already selected (the two copies of a negative real
  * multiplier sit at |Im lambda| = omega / 2) is skipped, once per
- * selected exponent.
+ * selected exponent.  The selected exponents are reported on the principal
+ * strip, Im lambda in (-omega/2, omega/2] (the multipliers do not change),
+ * as flq_monodromy reports them.
+ * When the rows of J, D1, D2 split into uncoupled sets (the harmonics of
+ * a linear system, independent DOFs; see FLQ_DECOUPLE_TOL), each set is
+ * solved on its own: the union of their spectra is the spectrum of the
+ * whole.  When they split into exactly the even and the odd harmonics
+ * (a symmetric orbit), the two spectra are copies of each other shifted
+ * by i omega and only the set holding harmonic nh is solved (see
+ * parity_split): a 16-square companion instead of a 30-square one for
+ * the Duffing oscillator at H = 7, a quarter of the dgeev time.
  */
 #include <float.h>
 #include <math.h>
@@ -100,10 +110,10 @@ flq_multipliers (size_t m, const double re[], const double im[], double T,
 /* Orders the nc candidates by ascending key (stable insertion sort) and
  * keeps the first nexp distinct exponents in out_re/out_im. */
 static void
-select_exponents (flq_workspace *w, double omega, double out_re[],
+select_exponents (flq_workspace *w, size_t nc, double omega, double out_re[],
                   double out_im[])
 {
-  size_t nc = w->nc, i, j, s, nsel = 0;
+  size_t i, j, s, nsel = 0;
   size_t *ord = w->order;
   const double *key = w->key;
 
@@ -138,45 +148,26 @@ select_exponents (flq_workspace *w, double omega, double out_re[],
     }
 }
 
-/* Centroid of eigenvector j's displacement part on harmonics -nh..nh. */
+/* Centroid on harmonics -nh..nh of the full-set vector (sre + i sim). */
 static double
-centroid (const flq_workspace *w, size_t j)
+centroid (const flq_workspace *w)
 {
-  const size_t nc = w->nc, ndof = w->ndof, nh = w->nh;
-  const double *vre, *vim;
-  double sign = 1.0, num = 0.0, den = 0.0;
+  const size_t ndof = w->ndof, nh = w->nh;
+  const double *vre = w->sre, *vim = w->sim;
+  double num = 0.0, den = 0.0;
   size_t i, k;
-
-  if (w->wi[j] > 0.0)
-    {
-      vre = w->vr + j * nc;
-      vim = w->vr + (j + 1) * nc;
-    }
-  else if (w->wi[j] < 0.0)
-    {
-      vre = w->vr + (j - 1) * nc;
-      vim = w->vr + j * nc;
-      sign = -1.0;
-    }
-  else
-    {
-      vre = w->vr + j * nc;
-      vim = NULL;
-    }
 
   for (i = 0; i < ndof; i++)
     {
       size_t r = w->imean[i];
-      double x = vre[r], y = vim ? sign * vim[r] : 0.0;
-      den += x * x + y * y;
+      den += vre[r] * vre[r] + vim[r] * vim[r];
     }
   for (k = 1; k <= nh; k++)
     for (i = 0; i < ndof; i++)
       {
         size_t rc = w->icos[(k - 1) * ndof + i];
         size_t rs = w->isin[(k - 1) * ndof + i];
-        double ar = vre[rc], ai = vim ? sign * vim[rc] : 0.0;
-        double br = vre[rs], bi = vim ? sign * vim[rs] : 0.0;
+        double ar = vre[rc], ai = vim[rc], br = vre[rs], bi = vim[rs];
         /* 2 c_k = a - i b, 2 c_-k = a + i b */
         double pr = ar + bi, pi = ai - br;
         double mr = ar - bi, mi = ai + br;
@@ -188,92 +179,241 @@ centroid (const flq_workspace *w, size_t j)
   return den > 0.0 ? num / den : 0.0;
 }
 
-/* ---- D2^-1 [J D1] ------------------------------------------------------ */
+/* Scatters the displacement part of eigenvector j of a component (rows
+ * R[0..m-1], companion order 2m, vectors vr with leading dimension 2m,
+ * imaginary parts wi) into w->sre, w->sim. */
+static void
+scatter (flq_workspace *w, const size_t R[], size_t m, const double vr[],
+         const double wi[], size_t j)
+{
+  const size_t ld = 2 * m;
+  const double *vre, *vim = NULL;
+  double sign = 1.0;
+  size_t i;
+
+  if (wi[j] > 0.0)
+    {
+      vre = vr + j * ld;
+      vim = vr + (j + 1) * ld;
+    }
+  else if (wi[j] < 0.0)
+    {
+      vre = vr + (j - 1) * ld;
+      vim = vr + j * ld;
+      sign = -1.0;
+    }
+  else
+    vre = vr + j * ld;
+  for (i = 0; i < m; i++)
+    {
+      w->sre[R[i]] = vre[i];
+      w->sim[R[i]] = vim ? sign * vim[i] : 0.0;
+    }
+}
+
+/* ---- Decoupled components ---------------------------------------------- */
+
+static size_t
+uf_find (size_t parent[], size_t a)
+{
+  while (parent[a] != a)
+    {
+      parent[a] = parent[parent[a]];
+      a = parent[a];
+    }
+  return a;
+}
+
+static double
+max_abs (const double a[], size_t m)
+{
+  double v = 0.0;
+  size_t i;
+  for (i = 0; i < m; i++)
+    v = fmax (v, fabs (a[i]));
+  return v;
+}
+
+/* Groups the nf rows into components of the coupling graph of J, D1, D2:
+ * w->rows[w->cstart[c] .. w->cstart[c+1]-1], rows in increasing order
+ * within a component.  Returns the number of components. */
+static size_t
+components (flq_workspace *w, const double J[], const double D1[],
+            const double D2[])
+{
+  const size_t nf = w->nf;
+  const double tj = FLQ_DECOUPLE_TOL * max_abs (J, nf * nf);
+  const double t1 = FLQ_DECOUPLE_TOL * max_abs (D1, nf * nf);
+  const double t2 = FLQ_DECOUPLE_TOL * max_abs (D2, nf * nf);
+  size_t *parent = w->parent, r, c, ncomp = 0, pos;
+
+  for (r = 0; r < nf; r++)
+    parent[r] = r;
+  for (r = 0; r < nf; r++)
+    for (c = r + 1; c < nf; c++)
+      {
+        size_t rc = r * nf + c, cr = c * nf + r;
+        if (fabs (J[rc]) > tj || fabs (J[cr]) > tj || fabs (D1[rc]) > t1
+            || fabs (D1[cr]) > t1 || fabs (D2[rc]) > t2 || fabs (D2[cr]) > t2)
+          {
+            size_t a = uf_find (parent, r), b = uf_find (parent, c);
+            if (a != b)
+              parent[a < b ? b : a] = a < b ? a : b;
+          }
+      }
+  /* Roots are the smallest row of their component; list components in
+   * the order of their roots, rows in increasing order. */
+  for (r = 0; r < nf; r++)
+    parent[r] = uf_find (parent, r);
+  pos = 0;
+  for (r = 0; r < nf; r++)
+    if (parent[r] == r)
+      {
+        w->cstart[ncomp++] = pos;
+        for (c = r; c < nf; c++)
+          if (parent[c] == r)
+            w->rows[pos++] = c;
+      }
+  w->cstart[ncomp] = pos;
+  return ncomp;
+}
+
+/* ---- One component: D2^-1 [J D1], companion, dgeev ----------------------- */
 
 static int
-is_block_diagonal (const double D2[], size_t nf, size_t ndof)
+is_block_diagonal (const double a[], size_t m, size_t b)
 {
   size_t r, c;
-  for (r = 0; r < nf; r++)
-    for (c = 0; c < nf; c++)
-      if (r / ndof != c / ndof && D2[r * nf + c] != 0.0)
+  if (m % b != 0)
+    return 0;
+  for (c = 0; c < m; c++)
+    for (r = 0; r < m; r++)
+      if (r / b != c / b && a[r + c * m] != 0.0)
         return 0;
   return 1;
 }
 
-/* dgetrf on an m x m column-major matrix; CONT_ESING also for pivots
- * negligible against scale (the largest entry of the whole D2). */
+/* dgetrf on an m x m column-major matrix (leading dimension lda);
+ * CONT_ESING also for pivots negligible against scale (the largest entry
+ * of the whole D2). */
 static int
-lu_factor (double a[], size_t m, lapack_int ipiv[], double scale)
+lu_factor (double a[], size_t m, size_t lda, lapack_int ipiv[], double scale)
 {
   lapack_int info;
   double umin = HUGE_VAL;
   size_t i;
   info = LAPACKE_dgetrf_work (LAPACK_COL_MAJOR, (lapack_int) m,
-                              (lapack_int) m, a, (lapack_int) m, ipiv);
+                              (lapack_int) m, a, (lapack_int) lda, ipiv);
   if (info < 0)
     return CONT_ELAPACK;
   if (info > 0 || !(scale > 0.0))
     return CONT_ESING;
   for (i = 0; i < m; i++)
-    umin = fmin (umin, fabs (a[i + i * m]));
+    umin = fmin (umin, fabs (a[i + i * lda]));
   if (umin <= 16.0 * DBL_EPSILON * scale)
     return CONT_ESING;
   return CONT_OK;
 }
 
+/* Factorises D2 on the rows R[0..m-1] (block by block when it is block
+ * diagonal in ndof blocks) into w->lu and, if B != NULL, overwrites the
+ * m x 2m column-major B by D2_c^-1 B. */
 static int
-solve_d2 (flq_workspace *w, const double J[], const double D1[],
-          const double D2[])
+factor_d2 (flq_workspace *w, const size_t R[], size_t m, const double D2[],
+           double scale2, double B[])
 {
-  const size_t nf = w->nf, nc = w->nc, ndof = w->ndof;
+  const size_t nf = w->nf, ndof = w->ndof, mc = 2 * m;
+  double *lu = w->lu;
   size_t r, c;
   lapack_int info;
-  double scale = 0.0;
   int st;
 
-  for (r = 0; r < nf * nf; r++)
-    scale = fmax (scale, fabs (D2[r]));
-  for (c = 0; c < nf; c++)
-    for (r = 0; r < nf; r++)
-      {
-        w->B[r + c * nf] = J[r * nf + c];
-        w->B[r + (c + nf) * nf] = D1[r * nf + c];
-      }
-
-  if (is_block_diagonal (D2, nf, ndof))
+  for (c = 0; c < m; c++)
+    for (r = 0; r < m; r++)
+      lu[r + c * m] = D2[R[r] * nf + R[c]];
+  if (is_block_diagonal (lu, m, ndof))
     {
-      size_t b, nb = nf / ndof;
+      size_t b, nb = m / ndof;
       for (b = 0; b < nb; b++)
         {
           size_t r0 = b * ndof;
-          double *lub = w->lu + b * ndof * ndof;
-          for (c = 0; c < ndof; c++)
-            for (r = 0; r < ndof; r++)
-              lub[r + c * ndof] = D2[(r0 + r) * nf + r0 + c];
-          st = lu_factor (lub, ndof, w->ipiv + r0, scale);
+          double *blk = lu + r0 + r0 * m;
+          st = lu_factor (blk, ndof, m, w->ipiv + r0, scale2);
           if (st != CONT_OK)
             return st;
+          if (B == NULL)
+            continue;
           info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'N',
-                                      (lapack_int) ndof, (lapack_int) nc, lub,
-                                      (lapack_int) ndof, w->ipiv + r0,
-                                      w->B + r0, (lapack_int) nf);
+                                      (lapack_int) ndof, (lapack_int) mc, blk,
+                                      (lapack_int) m, w->ipiv + r0, B + r0,
+                                      (lapack_int) m);
           if (info != 0)
             return CONT_ELAPACK;
         }
       return CONT_OK;
     }
+  st = lu_factor (lu, m, m, w->ipiv, scale2);
+  if (st != CONT_OK || B == NULL)
+    return st;
+  info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'N', (lapack_int) m,
+                              (lapack_int) mc, lu, (lapack_int) m, w->ipiv,
+                              B, (lapack_int) m);
+  return info == 0 ? CONT_OK : CONT_ELAPACK;
+}
 
-  for (c = 0; c < nf; c++)
-    for (r = 0; r < nf; r++)
-      w->lu[r + c * nf] = D2[r * nf + c];
-  st = lu_factor (w->lu, nf, w->ipiv, scale);
+/* Eigenvalues (appended at wr/wi + off) and, if want_b, centroids of the
+ * component with rows R[0..m-1]. */
+static int
+solve_component (flq_workspace *w, const size_t R[], size_t m,
+                 const double J[], const double D1[], const double D2[],
+                 double scale2, int want_b, size_t off)
+{
+  const size_t nf = w->nf, mc = 2 * m;
+  double *B = w->B, dummy = 0.0;
+  size_t r, c, i;
+  lapack_int info;
+  int st;
+
+  /* B = [J_c D1_c] (m x 2m), lu = D2_c (m x m), column-major */
+  for (c = 0; c < m; c++)
+    for (r = 0; r < m; r++)
+      {
+        size_t g = R[r] * nf + R[c];
+        B[r + c * m] = J[g];
+        B[r + (c + m) * m] = D1[g];
+      }
+  st = factor_d2 (w, R, m, D2, scale2, B);
   if (st != CONT_OK)
     return st;
-  info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'N', (lapack_int) nf,
-                              (lapack_int) nc, w->lu, (lapack_int) nf,
-                              w->ipiv, w->B, (lapack_int) nf);
-  return info == 0 ? CONT_OK : CONT_ELAPACK;
+
+  /* A = [[0, I], [-B]] (2m x 2m), column-major */
+  memset (w->A, 0, mc * mc * sizeof (double));
+  for (i = 0; i < m; i++)
+    w->A[i + (m + i) * mc] = 1.0;
+  for (c = 0; c < mc; c++)
+    for (r = 0; r < m; r++)
+      w->A[(m + r) + c * mc] = -B[r + c * m];
+
+  info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', want_b ? 'V' : 'N',
+                             (lapack_int) mc, w->A, (lapack_int) mc,
+                             w->wr + off, w->wi + off, &dummy, 1,
+                             want_b ? w->vr : &dummy,
+                             want_b ? (lapack_int) mc : 1, w->work, w->lwork);
+  if (info < 0)
+    return CONT_ELAPACK;
+  if (info > 0)
+    return CONT_ENOCONV;
+  if (want_b)
+    {
+      for (i = 0; i < nf; i++)
+        w->sre[i] = w->sim[i] = 0.0;
+      for (i = 0; i < mc; i++)
+        {
+          scatter (w, R, m, w->vr, w->wi + off, i);
+          w->cent[off + i] = centroid (w);
+        }
+    }
+  return CONT_OK;
 }
 
 static int
@@ -286,6 +426,69 @@ all_finite (const double a[], size_t m)
   return 1;
 }
 
+/* Imaginary parts to the principal strip (-omega/2, omega/2]; those
+ * within rounding of a multiple of omega become exactly 0 (the copies
+ * lambda + i k omega of a real exponent). */
+static void
+canonical (size_t m, const double re[], double im[], double omega)
+{
+  size_t i;
+  for (i = 0; i < m; i++)
+    {
+      double k = nearbyint (im[i] / omega), d = im[i] - k * omega;
+      if (d <= -0.5 * omega)
+        d += omega;
+      if (fabs (d) <= 16.0 * DBL_EPSILON * (fabs (im[i]) + fabs (re[i]) + omega))
+        d = 0.0;
+      im[i] = d;
+    }
+}
+
+/* 1 if the two components are exactly the rows of the even harmonics
+ * (with the mean) and of the odd harmonics (a symmetric orbit of a
+ * system odd under q -> -q, theta -> theta + pi); then component 0 is the
+ * even set (it holds row imean[0], the smallest).  The spectrum on the
+ * odd harmonics is that on the even ones shifted by i omega (multiply the
+ * eigenvector by e^{i theta}), so either set alone carries every exponent
+ * once per 2 omega.  flq_hill solves the set that holds the top harmonic
+ * nh: an exponent whose eigenvector lives on the other set appears there
+ * shifted by one harmonic, resolved up to nh - 1 as in the other set
+ * itself, while one of its own keeps the full resolution. */
+static int
+parity_split (const flq_workspace *w, size_t ncomp)
+{
+  const size_t ndof = w->ndof, nh = w->nh;
+  size_t i, k, r, n0;
+  if (ncomp != 2)
+    return 0;
+  n0 = w->cstart[1];
+  if (n0 != ndof * (1 + 2 * (nh / 2)))
+    return 0;
+  for (i = 0; i < ndof; i++)
+    for (k = 0; k <= nh; k++)
+      {
+        size_t idx[2];
+        int nk = 0, t;
+        if (k == 0)
+          idx[nk++] = w->imean[i];
+        else
+          {
+            idx[nk++] = w->icos[(k - 1) * ndof + i];
+            idx[nk++] = w->isin[(k - 1) * ndof + i];
+          }
+        for (t = 0; t < nk; t++)
+          {
+            int in0 = 0;
+            for (r = 0; r < n0; r++)
+              if (w->rows[r] == idx[t])
+                in0 = 1;
+            if (in0 != (k % 2 == 0))
+              return 0;
+          }
+      }
+  return 1;
+}
+
 /* ---- flq_hill ----------------------------------------------------------- */
 
 int
@@ -293,10 +496,9 @@ flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
           const double D1[], const double D2[], double omega,
           unsigned method, double tol, flq_result *res)
 {
-  size_t nf, nc, ndof, nexp, r, c, i, k;
+  size_t nf, ndof, nexp, i, k, ncomp, comp, ncand;
   int st, want_a, want_b;
-  lapack_int info;
-  double dummy = 0.0, T;
+  double T, scale2;
   const double *re, *im;
 
   if (w == NULL || hp == NULL || J == NULL || D1 == NULL || D2 == NULL
@@ -306,7 +508,6 @@ flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
       || method == 0 || (method & ~(unsigned) FLQ_BOTH) != 0)
     return CONT_EINVAL;
   nf = w->nf;
-  nc = w->nc;
   ndof = w->ndof;
   nexp = w->nexp;
   if (hb_plan_ndof (hp) != ndof || hb_plan_nh (hp) != w->nh
@@ -319,59 +520,69 @@ flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
   want_a = (method & FLQ_IMAG) != 0;
   want_b = (method & FLQ_VECTOR) != 0;
 
-  if (want_b)
+  for (i = 0; i < ndof; i++)
     {
-      for (i = 0; i < ndof; i++)
+      w->imean[i] = hb_plan_index (hp, 0, HB_MEAN, i);
+      if (w->imean[i] >= nf)
+        return CONT_EINVAL;
+      for (k = 1; k <= w->nh; k++)
         {
-          w->imean[i] = hb_plan_index (hp, 0, HB_MEAN, i);
-          if (w->imean[i] >= nf)
+          size_t a = hb_plan_index (hp, k, HB_COS, i);
+          size_t b = hb_plan_index (hp, k, HB_SIN, i);
+          if (a >= nf || b >= nf)
             return CONT_EINVAL;
-          for (k = 1; k <= w->nh; k++)
-            {
-              size_t a = hb_plan_index (hp, k, HB_COS, i);
-              size_t b = hb_plan_index (hp, k, HB_SIN, i);
-              if (a >= nf || b >= nf)
-                return CONT_EINVAL;
-              w->icos[(k - 1) * ndof + i] = a;
-              w->isin[(k - 1) * ndof + i] = b;
-            }
+          w->icos[(k - 1) * ndof + i] = a;
+          w->isin[(k - 1) * ndof + i] = b;
         }
     }
 
-  st = solve_d2 (w, J, D1, D2);
-  if (st != CONT_OK)
-    return st;
-
-  memset (w->A, 0, nc * nc * sizeof (double));
-  for (i = 0; i < nf; i++)
-    w->A[i + (nf + i) * nc] = 1.0;
-  for (c = 0; c < nc; c++)
-    for (r = 0; r < nf; r++)
-      w->A[(nf + r) + c * nc] = -w->B[r + c * nf];
-
-  info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', want_b ? 'V' : 'N',
-                             (lapack_int) nc, w->A, (lapack_int) nc, w->wr,
-                             w->wi, &dummy, 1, want_b ? w->vr : &dummy,
-                             want_b ? (lapack_int) nc : 1, w->work, w->lwork);
-  if (info < 0)
-    return CONT_ELAPACK;
-  if (info > 0)
-    return CONT_ENOCONV;
-  if (!all_finite (w->wr, nc) || !all_finite (w->wi, nc))
+  scale2 = max_abs (D2, nf * nf);
+  ncomp = components (w, J, D1, D2);
+  if (parity_split (w, ncomp))
+    {
+      /* one parity suffices: the one with the top harmonic nh (the other
+       * is only checked for a singular D2) */
+      size_t use = w->nh % 2, other = 1 - use;
+      size_t c0 = w->cstart[use], m = w->cstart[use + 1] - c0;
+      st = factor_d2 (w, w->rows + w->cstart[other],
+                      w->cstart[other + 1] - w->cstart[other], D2, scale2,
+                      NULL);
+      if (st != CONT_OK)
+        return st;
+      st = solve_component (w, w->rows + c0, m, J, D1, D2, scale2, want_b, 0);
+      if (st != CONT_OK)
+        return st;
+      ncand = 2 * m;
+    }
+  else
+    {
+      for (comp = 0; comp < ncomp; comp++)
+        {
+          size_t c0 = w->cstart[comp], m = w->cstart[comp + 1] - c0;
+          st = solve_component (w, w->rows + c0, m, J, D1, D2, scale2,
+                                want_b, 2 * c0);
+          if (st != CONT_OK)
+            return st;
+        }
+      ncand = 2 * w->nf;
+    }
+  if (!all_finite (w->wr, ncand) || !all_finite (w->wi, ncand))
     return CONT_ENAN;
 
   if (want_a)
     {
-      for (i = 0; i < nc; i++)
+      for (i = 0; i < ncand; i++)
         w->key[i] = fabs (w->wi[i]);
-      select_exponents (w, omega, w->re_a, w->im_a);
+      select_exponents (w, ncand, omega, w->re_a, w->im_a);
+      canonical (nexp, w->re_a, w->im_a, omega);
       flq_sort_by_re (nexp, w->re_a, w->im_a);
     }
   if (want_b)
     {
-      for (i = 0; i < nc; i++)
-        w->key[i] = fabs (centroid (w, i));
-      select_exponents (w, omega, w->re_b, w->im_b);
+      for (i = 0; i < ncand; i++)
+        w->key[i] = fabs (w->cent[i]);
+      select_exponents (w, ncand, omega, w->re_b, w->im_b);
+      canonical (nexp, w->re_b, w->im_b, omega);
       flq_sort_by_re (nexp, w->re_b, w->im_b);
     }
 

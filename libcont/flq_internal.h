@@ -23,6 +23,13 @@
  * (negative real multipliers) and to compare criteria (a) and (b). */
 #define FLQ_SAME_TOL 1e-6
 
+/* Rows r, c of the Hill matrices are coupled when |X[r,c]| or |X[c,r]|
+ * exceeds FLQ_DECOUPLE_TOL max|X| for X = J, D1 or D2.  Uncoupled sets
+ * (even and odd harmonics of a symmetric orbit, the harmonics of a linear
+ * system, independent DOFs) are solved as separate, smaller eigenproblems
+ * whose union is the spectrum of the whole. */
+#define FLQ_DECOUPLE_TOL 1e-13
+
 /* A multiplier is taken as real in flq_classify when
  * |Im mu| <= FLQ_REAL_TOL * (1 + |mu|). */
 #define FLQ_REAL_TOL 1e-6
@@ -55,6 +62,11 @@ struct flq_workspace
   size_t *sel;     /* nexp selected indices                               */
   int *paired;     /* nexp: selected exponent already absorbed a copy     */
   size_t *icos, *isin, *imean; /* layout of the full set                 */
+  size_t *parent;  /* nf: union-find over coupled rows                    */
+  size_t *rows;    /* nf: rows grouped by decoupled component             */
+  size_t *cstart;  /* nf + 1: start of each component in rows             */
+  double *cent;    /* nc: eigenvector centroids (criterion (b))           */
+  double *sre, *sim; /* nf: an eigenvector scattered to the full set      */
 
   /* Results (views handed out through flq_result). */
   double *re_a, *im_a, *re_b, *im_b, *mu_re, *mu_im; /* nexp each        */
@@ -69,6 +81,9 @@ struct flq_workspace
   double *y;                /* 4 ndof^2 state: Y = [Phi; Phi'], row-major */
   double *mono;             /* (2 ndof)^2 monodromy matrix, column-major  */
   double *wr2, *wi2;        /* 2 ndof                                     */
+  size_t nhk;               /* harmonics k >= 1 of the orbit's plan       */
+  size_t *hk, *hcos, *hsin; /* nh: k and offsets of its cos/sin blocks    */
+  size_t hmean;             /* offset of the mean, (size_t) -1 if none    */
   double *work2;
   lapack_int lwork2;
   gsl_odeiv2_step *step;

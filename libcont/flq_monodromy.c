@@ -6,8 +6,10 @@
  *     Phi(0) = I, Phi'(0) = 0   (and Phi(0) = 0, Phi'(0) = I),
  * i.e. Y' = [[0, I], [-M^-1 Kt, -M^-1 Ct]] Y, Y(0) = I (2 ndof square),
  * are integrated over one period T = 2 pi / omega with GSL odeiv2 rk8pd.
- * q and q' come from the coefficients X through hb_eval, df/dq and df/dq'
- * from the system's force at one sample (nt = 1, HB_JAC_LOCAL).  The
+ * q and q' are summed from the coefficients X (layout of hb.h, cos k theta
+ * and sin k theta by the angle-addition recurrence from one cos/sin
+ * pair), df/dq and df/dq' come from the system's force at one sample
+ * (nt = 1, HB_JAC_LOCAL).  The
  * multipliers are the eigenvalues of Y(T) (dgeev), the exponents
  * lambda = log(mu) / T on the principal branch, Im lambda in
  * (-omega/2, omega/2].
@@ -18,6 +20,62 @@
 #include <gsl/gsl_errno.h>
 #include "flq_internal.h"
 
+/* Records where the harmonics of the orbit's plan sit in X. */
+static void
+orbit_layout (flq_workspace *w, const hb_plan *hp)
+{
+  size_t j, nharm = hb_plan_nharm (hp);
+  w->nhk = 0;
+  w->hmean = (size_t) -1;
+  for (j = 0; j < nharm; j++)
+    {
+      size_t k = hb_plan_harmonic (hp, j);
+      if (k == 0)
+        w->hmean = hb_plan_index (hp, 0, HB_MEAN, 0);
+      else if (w->nhk < w->nh)
+        {
+          w->hk[w->nhk] = k;
+          w->hcos[w->nhk] = hb_plan_index (hp, k, HB_COS, 0);
+          w->hsin[w->nhk] = hb_plan_index (hp, k, HB_SIN, 0);
+          w->nhk++;
+        }
+    }
+}
+
+/* q(theta) and dq/dtheta of the orbit (w->q, w->dq). */
+static void
+orbit_eval (flq_workspace *w, double theta)
+{
+  const size_t ndof = w->ndof;
+  const double *X = w->X;
+  double c1 = cos (theta), s1 = sin (theta), ck = 1.0, sk = 0.0;
+  size_t i, j, k = 0;
+
+  for (i = 0; i < ndof; i++)
+    {
+      w->q[i] = (w->hmean != (size_t) -1) ? X[w->hmean + i] : 0.0;
+      w->dq[i] = 0.0;
+    }
+  for (j = 0; j < w->nhk; j++)
+    {
+      double kk;
+      while (k < w->hk[j]) /* (ck, sk) = (cos k theta, sin k theta) */
+        {
+          double cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
+          k++;
+        }
+      kk = (double) k;
+      for (i = 0; i < ndof; i++)
+        {
+          double a = X[w->hcos[j] + i], b = X[w->hsin[j] + i];
+          w->q[i] += a * ck + b * sk;
+          w->dq[i] += kk * (b * ck - a * sk);
+        }
+    }
+}
+
 static int
 mono_rhs (double t, const double y[], double dydt[], void *params)
 {
@@ -27,11 +85,7 @@ mono_rhs (double t, const double y[], double dydt[], void *params)
   double theta = w->omega * t;
   size_t r, c, l;
 
-  if (hb_eval (w->hp, w->X, theta, w->q, w->dq) != CONT_OK)
-    {
-      w->cb_status = CONT_EINVAL;
-      return GSL_EBADFUNC;
-    }
+  orbit_eval (w, theta);
   memcpy (w->Kt, w->Km, ndof * ndof * sizeof (double));
   memcpy (w->Ct, w->Cm, ndof * ndof * sizeof (double));
   if (sys->force != NULL)
@@ -183,6 +237,7 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
 
   w->sys = sys;
   w->hp = hp;
+  orbit_layout (w, hp);
   w->X = X;
   w->p = p;
   w->omega = omega;

@@ -41,6 +41,12 @@ flq_workspace_free (flq_workspace *w)
   free (w->icos);
   free (w->isin);
   free (w->imean);
+  free (w->parent);
+  free (w->rows);
+  free (w->cstart);
+  free (w->cent);
+  free (w->sre);
+  free (w->sim);
   free (w->re_a);
   free (w->im_a);
   free (w->re_b);
@@ -66,6 +72,9 @@ flq_workspace_free (flq_workspace *w)
   free (w->y);
   free (w->mono);
   free (w->wr2);
+  free (w->hk);
+  free (w->hcos);
+  free (w->hsin);
   free (w->wi2);
   free (w->work2);
   if (w->evolve != NULL)
@@ -145,6 +154,12 @@ flq_workspace_alloc (size_t ndof, size_t nh, int *status)
   w->icos = xcalloc (ndof * nh, sizeof (size_t), &bad);
   w->isin = xcalloc (ndof * nh, sizeof (size_t), &bad);
   w->imean = xcalloc (ndof, sizeof (size_t), &bad);
+  w->parent = xcalloc (nf, sizeof (size_t), &bad);
+  w->rows = xcalloc (nf, sizeof (size_t), &bad);
+  w->cstart = xcalloc (nf + 1, sizeof (size_t), &bad);
+  w->cent = xcalloc (nc, sizeof (double), &bad);
+  w->sre = xcalloc (nf, sizeof (double), &bad);
+  w->sim = xcalloc (nf, sizeof (double), &bad);
   w->re_a = xcalloc (nexp, sizeof (double), &bad);
   w->im_a = xcalloc (nexp, sizeof (double), &bad);
   w->re_b = xcalloc (nexp, sizeof (double), &bad);
@@ -172,6 +187,9 @@ flq_workspace_alloc (size_t ndof, size_t nh, int *status)
   w->mono = xcalloc (m, sizeof (double), &bad);
   w->wr2 = xcalloc (nexp, sizeof (double), &bad);
   w->wi2 = xcalloc (nexp, sizeof (double), &bad);
+  w->hk = xcalloc (nh, sizeof (size_t), &bad);
+  w->hcos = xcalloc (nh, sizeof (size_t), &bad);
+  w->hsin = xcalloc (nh, sizeof (size_t), &bad);
   if (bad)
     goto nomem;
 

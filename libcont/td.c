@@ -5,9 +5,10 @@
  * y = (q, q'), y' = (q', M^-1 (f_ex - C q' - K q - f_nl)), is integrated
  * with GSL odeiv2 rk8pd under the standard error control (epsabs,
  * epsrel on y).  M is factorised once per call (LU); f_ex is
- * synthesised with hb_eval from the system's excitation coefficients on
- * a plan (the caller's for td_steady and td_sweep, a private HB_ALL plan
- * with harmonics up to TD_EXCITE_NH for td_integrate); f_nl is the
+ * synthesised from the system's excitation coefficients on a plan (the
+ * caller's for td_steady and td_sweep, a private HB_ALL plan with
+ * harmonics up to TD_EXCITE_NH for td_integrate), summing only the
+ * blocks that are not zero (one cosine for a harmonic force); f_nl is the
  * system's force called with nt = 1.  Time restarts at tau = 0 every
  * period (the equations are T-periodic), so long runs lose no phase.
  *
@@ -51,6 +52,10 @@ typedef struct
   double *Fex;               /* excitation coefficients on hp, or NULL   */
   double *Minv, *C, *K;      /* ndof * ndof, row-major                   */
   double *fex, *f, *r;       /* ndof                                     */
+  double *yprev;             /* 2 ndof                                   */
+  size_t nact;               /* non-zero excitation blocks               */
+  size_t *act_k, *act_off;   /* their harmonic and offset in Fex         */
+  int *act_kind;             /* HB_MEAN, HB_COS or HB_SIN                */
   double *mem;
   gsl_odeiv2_step *step;
   gsl_odeiv2_control *ctrl;
@@ -111,16 +116,16 @@ td_rhs (double t, const double y[], double dydt[], void *params)
   double theta = c->omega * t;
   size_t i, l;
 
-  if (c->Fex != NULL)
+  memset (c->fex, 0, n * sizeof (double));
+  for (i = 0; i < c->nact; i++)
     {
-      if (hb_eval (c->hp, c->Fex, theta, c->fex, NULL) != CONT_OK)
-        {
-          c->cb_status = CONT_EINVAL;
-          return GSL_EBADFUNC;
-        }
+      const double *F = c->Fex + c->act_off[i];
+      double e = c->act_kind[i] == HB_MEAN  ? 1.0
+                 : c->act_kind[i] == HB_COS ? cos ((double) c->act_k[i] * theta)
+                                            : sin ((double) c->act_k[i] * theta);
+      for (l = 0; l < n; l++)
+        c->fex[l] += e * F[l];
     }
-  else
-    memset (c->fex, 0, n * sizeof (double));
   if (sys->force != NULL)
     {
       int st = sys->force (n, 1, &theta, y, y + n, sys->np, c->p, c->f, NULL,
@@ -161,7 +166,50 @@ ctx_free (td_ctx *c)
   if (c->step != NULL)
     gsl_odeiv2_step_free (c->step);
   free (c->mem);
+  free (c->act_k);
+  free (c->act_off);
+  free (c->act_kind);
   memset (c, 0, sizeof *c);
+}
+
+/* Lists the blocks of c->Fex with a non-zero coefficient. */
+static int
+active_blocks (td_ctx *c)
+{
+  const hb_plan *hp = c->hp;
+  const size_t n = c->ndof, nharm = hb_plan_nharm (hp);
+  size_t j, i, m = 2 * nharm;
+  c->act_k = calloc (m, sizeof (size_t));
+  c->act_off = calloc (m, sizeof (size_t));
+  c->act_kind = calloc (m, sizeof (int));
+  if (c->act_k == NULL || c->act_off == NULL || c->act_kind == NULL)
+    return CONT_ENOMEM;
+  c->nact = 0;
+  for (j = 0; j < nharm; j++)
+    {
+      size_t k = hb_plan_harmonic (hp, j);
+      int kinds[2], nk, t;
+      if (k == 0)
+        kinds[0] = HB_MEAN, nk = 1;
+      else
+        kinds[0] = HB_COS, kinds[1] = HB_SIN, nk = 2;
+      for (t = 0; t < nk; t++)
+        {
+          size_t off = hb_plan_index (hp, k, kinds[t], 0);
+          int nz = 0;
+          for (i = 0; i < n; i++)
+            if (c->Fex[off + i] != 0.0)
+              nz = 1;
+          if (nz)
+            {
+              c->act_k[c->nact] = k;
+              c->act_kind[c->nact] = kinds[t];
+              c->act_off[c->nact] = off;
+              c->nact++;
+            }
+        }
+    }
+  return CONT_OK;
 }
 
 /* Sets up c for sys at (p, omega) with excitation on hp (may be NULL only
@@ -174,6 +222,7 @@ ctx_init (td_ctx *c, const hb_system *sys, const double p[], double omega,
   size_t nx = hp != NULL ? hb_plan_size (hp) : 0, i, j;
   double *M, *lu, amax = 0.0, umin = HUGE_VAL;
   lapack_int *ipiv, info;
+  int st;
 
   memset (c, 0, sizeof *c);
   c->sys = sys;
@@ -183,8 +232,9 @@ ctx_init (td_ctx *c, const hb_system *sys, const double p[], double omega,
   c->h = c->T / 64.0;
   c->hp = hp;
   c->ndof = n;
-  /* Minv, C, K, M, lu: 5 n^2; fex, f, r: 3 n; Fex: nx; ipiv: n ints. */
-  c->mem = calloc (5 * n * n + 3 * n + nx + n, sizeof (double));
+  /* Minv, C, K, M, lu: 5 n^2; fex, f, r: 3 n; Fex: nx; ipiv: n ints;
+   * yprev: 2 n. */
+  c->mem = calloc (5 * n * n + 3 * n + nx + n + 2 * n, sizeof (double));
   if (c->mem == NULL)
     return CONT_ENOMEM;
   c->Minv = c->mem;
@@ -196,6 +246,7 @@ ctx_init (td_ctx *c, const hb_system *sys, const double p[], double omega,
   c->f = c->fex + n;
   c->r = c->f + n;
   ipiv = (lapack_int *) (c->r + n + nx);
+  c->yprev = c->r + n + nx + n;
   c->Fex = (sys->excite != NULL) ? c->r + n : NULL;
 
   if (sys->mck (n, sys->np, p, M, c->C, c->K, sys->params) != 0)
@@ -241,6 +292,9 @@ ctx_init (td_ctx *c, const hb_system *sys, const double p[], double omega,
       for (i = 0; i < nx; i++)
         if (!isfinite (c->Fex[i]))
           return CONT_ENAN;
+      st = active_blocks (c);
+      if (st != CONT_OK)
+        return st;
     }
 
   c->step = gsl_odeiv2_step_alloc (gsl_odeiv2_step_rk8pd, 2 * n);
@@ -395,17 +449,10 @@ steady (td_ctx *c, double y[], const td_params *par, double X[],
         size_t *periods)
 {
   const size_t m = 2 * c->ndof;
-  double yprev[64], *yp = yprev, *heap = NULL;
+  double *yp = c->yprev;
   size_t k, i;
   int st, is_steady = 0;
 
-  if (m > sizeof yprev / sizeof yprev[0])
-    {
-      heap = malloc (m * sizeof (double));
-      if (heap == NULL)
-        return CONT_ENOMEM;
-      yp = heap;
-    }
   memcpy (yp, y, m * sizeof (double));
   for (k = 1; k <= par->max_periods; k++)
     {
@@ -413,7 +460,6 @@ steady (td_ctx *c, double y[], const td_params *par, double X[],
       st = run_periods (c, y, 1.0);
       if (st != CONT_OK)
         {
-          free (heap);
           if (periods != NULL)
             *periods = k;
           return st;
@@ -430,7 +476,6 @@ steady (td_ctx *c, double y[], const td_params *par, double X[],
           break;
         }
     }
-  free (heap);
   if (!is_steady)
     k = par->max_periods;
   st = record_period (c, y, par->samples, X);

@@ -181,6 +181,11 @@ test_hill (hb_model *hm, const double X[], double p[])
   D2b[2 * NX + 2] = 0.0;
   tap_ok (flq_hill (w, hf, Jb, D1b, D2b, w0, 3, 0, &res) == CONT_ESING,
           "hill: singular block of D2 -> ESING");
+  D2b[2 * NX + 2] = 1.0;
+  D2b[0] = 0.0;
+  tap_ok (flq_hill (w, hf, Jb, D1b, D2b, w0, 3, 0, &res) == CONT_ESING,
+          "hill: singular D2 on the mean (other parity) -> ESING");
+  D2b[0] = 1.0;
   D2b[2 * NX + 2] = 1e-300;
   tap_ok (flq_hill (w, hf, Jb, D1b, D2b, w0, 3, 0, &res) == CONT_ESING,
           "hill: negligible pivot of D2 -> ESING");

@@ -10,7 +10,11 @@
  * rest (1.1 -> 2.0, steps 0.1 then 0.05: the upper branch's basin
  * narrows towards its fold) rides the upper branch and a down sweep
  * (2.4 -> 1.6) the lower one, so that at 1.6 and 2.0 the two sweeps land on the two
- * coexisting HB branches (first harmonic to 1e-5). */
+ * coexisting HB branches (first harmonic to 1e-5).  The sweeps use
+ * epsabs 1e-10, epsrel 1e-9, steady_tol 1e-8 (first-harmonic error about
+ * 1e-6) and take most of the run time (about 1 s; minutes under
+ * valgrind): ISOCONT_SKIP_SLOW=1 in the environment reports them as
+ * skipped. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -190,6 +194,11 @@ main (void)
   tap_ok (st == CONT_OK && y[0] == q, "td_integrate over 0 periods is a no-op");
 
   /* Sweeps from rest. */
+  if (getenv ("ISOCONT_SKIP_SLOW") != NULL
+      && strcmp (getenv ("ISOCONT_SKIP_SLOW"), "0") != 0)
+    tap_skip ("up and down sweeps land on the two coexisting branches",
+              "ISOCONT_SKIP_SLOW is set");
+  else
   {
     enum { NUP = 14, NDN = 5, UP16 = 5, UP20 = 13, DN20 = 2, DN16 = 4 };
     double up[NUP], down[NDN], *Xup, *Xdn;
@@ -201,6 +210,9 @@ main (void)
       down[j] = 2.4 - 0.2 * (double) j;
     Xup = malloc (NUP * NX * sizeof (double));
     Xdn = malloc (NDN * NX * sizeof (double));
+    tp.epsabs = 1e-10;
+    tp.epsrel = 1e-9;
+    tp.steady_tol = 1e-8;
     y[0] = y[1] = 0.0;
     st = td_sweep (&sys, p, up, NUP, y, hp, &tp, Xup);
     tap_ok (st == CONT_OK, "up sweep 1.1 -> 2.0 (%s)", cont_strerror (st));
