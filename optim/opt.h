@@ -240,18 +240,27 @@ const iso_model *opt_problem_model (const opt_problem *op);
 /* Groups vector p (np values) of the best design (nominal level). */
 const double *opt_problem_best_p (const opt_problem *op);
 
-/* Accessors. */
+/* Number of design variables. */
 size_t opt_problem_nvar (const opt_problem *op);
+/* Name of variable i (owned by op; NULL if i is out of range). */
 const char *opt_problem_var_name (const opt_problem *op, size_t i);
+/* Bounds of variable i (either pointer may be NULL; untouched if i is out
+ * of range). */
 void opt_problem_var_bounds (const opt_problem *op, size_t i, double *lo,
                              double *hi);
+/* Number of constraints. */
 size_t opt_problem_ncons (const opt_problem *op);
+/* Constraint i as given (owned by op; NULL if out of range). */
 const char *opt_problem_cons_spec (const opt_problem *op, size_t i);
+/* The objective as given (owned by op; NULL if none set). */
 const char *opt_problem_objective_spec (const opt_problem *op);
+/* Number of history records (evaluations of the last solve). */
 size_t opt_problem_nhistory (const opt_problem *op);
-/* Record i of the history (view valid until the next solve/free). */
+/* Record i of the history (view valid until the next solve/free; NULL if
+ * out of range). */
 const opt_record *opt_problem_history (const opt_problem *op, size_t i);
-const char *opt_problem_errmsg (const opt_problem *op); /* "" if none */
+/* Last error message ("" if none; owned by op). */
+const char *opt_problem_errmsg (const opt_problem *op);
 
 #ifdef __cplusplus
 }

@@ -1785,6 +1785,7 @@ opt_problem_solve (opt_problem *op, const double x0[])
       if (lb == NULL)
         {
           nlopt_destroy (nl);
+          op->nl = NULL;
           free (tstart);
           return NLOPT_OUT_OF_MEMORY;
         }
@@ -1806,16 +1807,37 @@ opt_problem_solve (opt_problem *op, const double x0[])
             tstart[i] = 1;
         }
       nlopt_srand (op->par.seed + k);
-      nlopt_set_lower_bounds (nl, lb);
-      nlopt_set_upper_bounds (nl, ub);
-      nlopt_set_initial_step (nl, step);
-      nlopt_set_xtol_abs1 (nl, op->par.xtol_abs);
-      if (op->par.ftol_abs > 0)
-        nlopt_set_ftol_abs (nl, op->par.ftol_abs);
-      nlopt_set_maxeval (nl, maxeval);
-      if (op->par.maxtime > 0)
-        nlopt_set_maxtime (nl, op->par.maxtime);
-      nlopt_set_min_objective (nl, nl_objective, op);
+      {
+        nlopt_result sr = NLOPT_SUCCESS;
+#define OPT_NL(call)                                                        \
+  do                                                                        \
+    {                                                                       \
+      if (sr > 0)                                                           \
+        sr = (call);                                                        \
+    }                                                                       \
+  while (0)
+        OPT_NL (nlopt_set_lower_bounds (nl, lb));
+        OPT_NL (nlopt_set_upper_bounds (nl, ub));
+        OPT_NL (nlopt_set_initial_step (nl, step));
+        OPT_NL (nlopt_set_xtol_abs1 (nl, op->par.xtol_abs));
+        if (op->par.ftol_abs > 0)
+          OPT_NL (nlopt_set_ftol_abs (nl, op->par.ftol_abs));
+        OPT_NL (nlopt_set_maxeval (nl, maxeval));
+        if (op->par.maxtime > 0)
+          OPT_NL (nlopt_set_maxtime (nl, op->par.maxtime));
+        OPT_NL (nlopt_set_min_objective (nl, nl_objective, op));
+        if (sr <= 0)
+          {
+            snprintf (op->err, sizeof op->err, "NLopt rejected the options "
+                      "of %s: %s", nlopt_algorithm_to_string (alg),
+                      nlopt_result_to_string (sr));
+            free (lb);
+            nlopt_destroy (nl);
+            op->nl = NULL;
+            free (tstart);
+            return sr;
+          }
+      }
       if (alg == NLOPT_G_MLSL || alg == NLOPT_G_MLSL_LDS
           || alg == NLOPT_AUGLAG || alg == NLOPT_AUGLAG_EQ)
         {
@@ -1824,15 +1846,28 @@ opt_problem_solve (opt_problem *op, const double x0[])
             {
               free (lb);
               nlopt_destroy (nl);
+              op->nl = NULL;
               free (tstart);
               snprintf (op->err, sizeof op->err, "NLopt cannot create the "
                         "local optimiser");
               return NLOPT_INVALID_ARGS;
             }
-          nlopt_set_xtol_abs1 (loc, op->par.xtol_abs);
-          nlopt_set_initial_step (loc, step);
-          nlopt_set_maxeval (loc, maxeval);
-          nlopt_set_local_optimizer (nl, loc);
+          if (nlopt_set_xtol_abs1 (loc, op->par.xtol_abs) <= 0
+              || nlopt_set_initial_step (loc, step) <= 0
+              || nlopt_set_maxeval (loc, maxeval) <= 0
+              || nlopt_set_local_optimizer (nl, loc) <= 0)
+            {
+              snprintf (op->err, sizeof op->err, "NLopt rejected the local "
+                        "optimiser %s",
+                        nlopt_algorithm_to_string (op->par.local_algorithm));
+              free (lb);
+              nlopt_destroy (loc);
+              nlopt_destroy (nl);
+              op->nl = NULL;
+              free (tstart);
+              return NLOPT_INVALID_ARGS;
+            }
+#undef OPT_NL
         }
       op->constraints_in_nlopt = 0;
       if (op->ncons > 0)
@@ -1862,9 +1897,9 @@ opt_problem_solve (opt_problem *op, const double x0[])
                   nlopt_result_to_string (ret),
                   nlopt_get_errmsg (nl) ? ": " : "",
                   nlopt_get_errmsg (nl) ? nlopt_get_errmsg (nl) : "");
-      op->nl = NULL;
       nlopt_destroy (loc);
       nlopt_destroy (nl);
+      op->nl = NULL;
       free (lb);
     }
   free (tstart);
