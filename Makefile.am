@@ -36,3 +36,5 @@ include isolators/smooth.mk
 include isolators/friction.mk
 include isolators/maps.mk
 include optim/cli.mk
+include tests/fuzz/fuzz.mk
+include tests/stress.mk
