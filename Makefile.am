@@ -38,3 +38,4 @@ include isolators/maps.mk
 include optim/cli.mk
 include tests/fuzz/fuzz.mk
 include tests/stress.mk
+include doc/doc.mk

@@ -55,6 +55,8 @@ static const struct
   { "folds", cli_folds, "fold curves / jump regions in a second parameter" },
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
   { "identify", cli_identify, "rubber: k_dyn(U), eta(U) fits from measured t,y,F" },
+  { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },
+  { "report", cli_report, "run analyses and write a self-contained HTML report" },
 };
 
 static void

@@ -1,0 +1,560 @@
+/* cli/cmd_plot.c -- "isocont plot": several FRF CSV files overlaid in one
+ * figure, T_a (log scale) above and the phase below, stable parts solid,
+ * unstable parts dashed, folds and peaks marked.
+ *
+ * Part of isocont.  The input is the CSV of "isocont frf --csv" (cli/out_csv.c):
+ * header Omega,A1,phase_deg,xmax,stable,event[,coefficients...]; columns are
+ * found by name, so extra columns are ignored.  The data go inline into a
+ * gnuplot script FILE.gp written beside the image; the image is rendered
+ * when gnuplot (GNUPLOT_PATH) is installed, otherwise the command says so
+ * and the script is kept for later. */
+#define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <errno.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include "cli.h"
+#include "out.h"
+
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
+
+extern char **environ;
+
+/* One FRF read from a CSV file. */
+typedef struct
+{
+  size_t n, cap;
+  double *omega, *A1, *phase;
+  int *stable;   /* 1, 0, -1 (not computed) */
+  char (*event)[8];
+} plot_curve;
+
+static const char *const palette[] = { "#1f60b4", "#d62728", "#2ca02c",
+                                       "#9467bd", "#ff7f0e", "#17becf",
+                                       "#8c564b", "#e377c2" };
+
+static void
+plot_usage (FILE *fp)
+{
+  fprintf (fp,
+"usage: isocont plot A.csv [B.csv ...] --out FILE.png|FILE.svg|FILE.pdf\n"
+"                    [--label TEXT]... [options]\n"
+"\n"
+"Overlays frequency responses written by 'isocont frf --csv' (or any CSV\n"
+"with the columns Omega,A1,phase_deg,stable,event) in one figure of two\n"
+"panels: A1 (T_a for base-excited models) on a log scale above, the phase\n"
+"in degrees below.  Stable parts are solid, unstable parts (stable = 0)\n"
+"dashed in the same colour; folds are marked by filled circles and located\n"
+"peaks by open circles (from the event column).  The gnuplot script\n"
+"FILE.gp, with the data inline, is written beside the image and rendered\n"
+"when gnuplot is installed; without gnuplot only the script is written.\n"
+"\n"
+"  --out FILE          image to write (.png, .svg or .pdf; required)\n"
+"  --label TEXT        legend of the next input file, in order (repeatable;\n"
+"                      default: the file name)\n"
+"  --title TEXT        figure title\n"
+"  --ylabel TEXT       label of the amplitude axis (default T_a)\n"
+"  --xrange W0:W1      Omega range of both panels (default: the data)\n"
+"  --linear            linear amplitude axis instead of log scale\n"
+"  --help              this text\n"
+"\n"
+"Example: isocont frf qzs --set Zhat=0.03 --csv a.csv; isocont frf qzs\n"
+"  --set Zhat=0.04 --csv b.csv; isocont plot a.csv b.csv --label 'Z/a 0.03'\n"
+"  --label 'Z/a 0.04' --out cmp.png\n"
+"Exit status: 0 ok (also when gnuplot is absent), 1 bad input, 3 I/O error.\n");
+}
+
+static void
+curve_free (plot_curve *c)
+{
+  free (c->omega);
+  free (c->A1);
+  free (c->phase);
+  free (c->stable);
+  free (c->event);
+  memset (c, 0, sizeof *c);
+}
+
+static int
+curve_push (plot_curve *c, double w, double a, double ph, int st,
+            const char *ev)
+{
+  if (c->n == c->cap)
+    {
+      size_t cap = c->cap ? 2 * c->cap : 256;
+      double *w1 = realloc (c->omega, cap * sizeof *w1);
+      double *a1, *p1;
+      int *s1;
+      char (*e1)[8];
+      if (w1 == NULL)
+        return -1;
+      c->omega = w1;
+      if ((a1 = realloc (c->A1, cap * sizeof *a1)) == NULL)
+        return -1;
+      c->A1 = a1;
+      if ((p1 = realloc (c->phase, cap * sizeof *p1)) == NULL)
+        return -1;
+      c->phase = p1;
+      if ((s1 = realloc (c->stable, cap * sizeof *s1)) == NULL)
+        return -1;
+      c->stable = s1;
+      if ((e1 = realloc (c->event, cap * sizeof *e1)) == NULL)
+        return -1;
+      c->event = e1;
+      c->cap = cap;
+    }
+  c->omega[c->n] = w;
+  c->A1[c->n] = a;
+  c->phase[c->n] = ph;
+  c->stable[c->n] = st;
+  snprintf (c->event[c->n], sizeof c->event[0], "%s", ev);
+  c->n++;
+  return 0;
+}
+
+/* Splits line (modified in place) at commas into at most nmax fields. */
+static size_t
+split_fields (char *line, char **f, size_t nmax)
+{
+  size_t n = 0;
+  char *p = line;
+  size_t len = strlen (line);
+  while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
+    line[--len] = '\0';
+  while (n < nmax)
+    {
+      char *c = strchr (p, ',');
+      f[n++] = p;
+      if (c == NULL)
+        break;
+      *c = '\0';
+      p = c + 1;
+    }
+  return n;
+}
+
+static int
+parse_num (const char *s, double *v)
+{
+  char *end;
+  errno = 0;
+  *v = strtod (s, &end);
+  return (end == s || *end != '\0') ? -1 : 0;
+}
+
+#define PLOT_MAXF 512
+
+/* Reads one CSV; returns 0, 1 (bad content, message printed) or 3 (I/O). */
+static int
+curve_read (const char *path, plot_curve *c)
+{
+  FILE *fp = fopen (path, "r");
+  char *line = NULL, *f[PLOT_MAXF];
+  size_t cap = 0, nf, lineno = 0, k;
+  long iw = -1, ia = -1, ip = -1, is = -1, ie = -1;
+  int ret = 0;
+  if (fp == NULL)
+    {
+      fprintf (stderr, "isocont plot: cannot read '%s': %s\n", path,
+               strerror (errno));
+      return 3;
+    }
+  if (getline (&line, &cap, fp) < 0)
+    {
+      fprintf (stderr, "isocont plot: '%s' is empty\n", path);
+      ret = 1;
+      goto done;
+    }
+  lineno = 1;
+  nf = split_fields (line, f, PLOT_MAXF);
+  for (k = 0; k < nf; k++)
+    {
+      if (strcmp (f[k], "Omega") == 0)
+        iw = (long) k;
+      else if (strcmp (f[k], "A1") == 0)
+        ia = (long) k;
+      else if (strcmp (f[k], "phase_deg") == 0)
+        ip = (long) k;
+      else if (strcmp (f[k], "stable") == 0)
+        is = (long) k;
+      else if (strcmp (f[k], "event") == 0)
+        ie = (long) k;
+    }
+  if (iw < 0 || ia < 0)
+    {
+      fprintf (stderr, "isocont plot: '%s': header lacks the columns Omega "
+               "and A1 (write it with isocont frf --csv)\n", path);
+      ret = 1;
+      goto done;
+    }
+  while (getline (&line, &cap, fp) >= 0)
+    {
+      double w, a, ph = NAN, sv = 1;
+      lineno++;
+      if (line[0] == '\n' || line[0] == '\0' || line[0] == '#')
+        continue;
+      nf = split_fields (line, f, PLOT_MAXF);
+      if ((long) nf <= iw || (long) nf <= ia || parse_num (f[iw], &w) != 0
+          || parse_num (f[ia], &a) != 0
+          || (ip >= 0 && ((long) nf <= ip || parse_num (f[ip], &ph) != 0))
+          || (is >= 0 && ((long) nf <= is || parse_num (f[is], &sv) != 0)))
+        {
+          fprintf (stderr, "isocont plot: '%s' line %zu: expected numbers in "
+                   "Omega, A1, phase_deg, stable\n", path, lineno);
+          ret = 1;
+          goto done;
+        }
+      if (curve_push (c, w, a, ph, (int) sv,
+                      (ie >= 0 && (long) nf > ie) ? f[ie] : "")
+          != 0)
+        {
+          fprintf (stderr, "isocont plot: out of memory\n");
+          ret = 1;
+          goto done;
+        }
+    }
+  if (ferror (fp))
+    {
+      fprintf (stderr, "isocont plot: error reading '%s'\n", path);
+      ret = 3;
+    }
+  else if (c->n == 0)
+    {
+      fprintf (stderr, "isocont plot: '%s' has no data rows\n", path);
+      ret = 1;
+    }
+done:
+  free (line);
+  fclose (fp);
+  return ret;
+}
+
+static void
+put_quoted (FILE *fp, const char *s)
+{
+  fputc ('\'', fp);
+  for (; *s; s++)
+    {
+      if (*s == '\'')
+        fputc ('\'', fp);
+      if (*s != '\n')
+        fputc (*s, fp);
+    }
+  fputc ('\'', fp);
+}
+
+static double
+yval (const plot_curve *c, size_t i, int phase, int logy)
+{
+  double v = phase ? c->phase[i] : c->A1[i];
+  if (!phase && logy && !(v > 0))
+    return NAN;
+  return v;
+}
+
+/* Chains of segments of one class (want = 1: both ends stable or not
+ * computed; 0: an end unstable), blank lines between chains. */
+static void
+put_segments (FILE *fp, const plot_curve *c, int want, int phase, int logy)
+{
+  size_t i;
+  int open = 0, any = 0;
+  for (i = 1; i < c->n; i++)
+    {
+      int cls = (c->stable[i - 1] != 0) && (c->stable[i] != 0);
+      if (cls == want)
+        {
+          if (!open)
+            fprintf (fp, "%.10g %.10g\n", c->omega[i - 1],
+                     yval (c, i - 1, phase, logy));
+          fprintf (fp, "%.10g %.10g\n", c->omega[i], yval (c, i, phase, logy));
+          open = any = 1;
+        }
+      else if (open)
+        {
+          fprintf (fp, "\n");
+          open = 0;
+        }
+    }
+  if (!any)
+    fprintf (fp, "NaN NaN\n");
+}
+
+static void
+put_events (FILE *fp, const plot_curve *c, const char *ev, int phase,
+            int logy)
+{
+  size_t i;
+  int any = 0;
+  for (i = 0; i < c->n; i++)
+    if (strcmp (c->event[i], ev) == 0)
+      {
+        fprintf (fp, "%.10g %.10g\n", c->omega[i], yval (c, i, phase, logy));
+        any = 1;
+      }
+  if (!any)
+    fprintf (fp, "NaN NaN\n");
+}
+
+static int
+run_gnuplot (const char *script)
+{
+  pid_t pid;
+  int wst;
+  char *argv[3];
+  argv[0] = (char *) "gnuplot";
+  argv[1] = (char *) script;
+  argv[2] = NULL;
+  if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
+    return -1;
+  if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst) || WEXITSTATUS (wst) != 0)
+    return -1;
+  return 0;
+}
+
+static const char *
+base_name (const char *p)
+{
+  const char *s = strrchr (p, '/');
+  return s ? s + 1 : p;
+}
+
+/* Writes the script; returns 0 or 3. */
+static int
+write_script (const char *script, const char *image, const char *kind,
+              plot_curve *cv, const char *const *label, size_t ncv,
+              const char *title, const char *ylabel, int logy,
+              const double *xr)
+{
+  FILE *fp = fopen (script, "w");
+  size_t k;
+  int panel, bad = 0;
+  if (fp == NULL)
+    {
+      fprintf (stderr, "isocont plot: cannot write '%s': %s\n", script,
+               strerror (errno));
+      return 3;
+    }
+  fprintf (fp, "# gnuplot script written by isocont plot (%zu curves)\n", ncv);
+  fprintf (fp, "# top: amplitude, bottom: phase; stable solid, unstable "
+               "dashed, folds filled, peaks open circles\n");
+  if (strcmp (kind, "svg") == 0)
+    fprintf (fp, "set terminal svg size 900,800 dynamic enhanced "
+                 "font 'Sans,12'\n");
+  else if (strcmp (kind, "pdf") == 0)
+    fprintf (fp, "set terminal pdfcairo size 7in,6.2in enhanced "
+                 "font 'Sans,10'\n");
+  else
+    fprintf (fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+                 "  set terminal pngcairo size 900,800 enhanced "
+                 "font 'Sans,11'\n"
+                 "} else {\n  set terminal png size 900,800\n}\n");
+  fprintf (fp, "set output ");
+  put_quoted (fp, image);
+  fprintf (fp, "\n");
+  for (k = 0; k < ncv; k++)
+    for (panel = 0; panel < 2; panel++)
+      {
+        fprintf (fp, "$s%zu_%d << EOD\n", k, panel);
+        put_segments (fp, &cv[k], 1, panel, logy);
+        fprintf (fp, "EOD\n$u%zu_%d << EOD\n", k, panel);
+        put_segments (fp, &cv[k], 0, panel, logy);
+        fprintf (fp, "EOD\n$f%zu_%d << EOD\n", k, panel);
+        put_events (fp, &cv[k], "fold", panel, logy);
+        fprintf (fp, "EOD\n$p%zu_%d << EOD\n", k, panel);
+        put_events (fp, &cv[k], "peak", panel, logy);
+        fprintf (fp, "EOD\n");
+      }
+  fprintf (fp, "set multiplot layout 2,1");
+  if (title != NULL)
+    {
+      fprintf (fp, " title ");
+      put_quoted (fp, title);
+      fprintf (fp, " noenhanced");
+    }
+  fprintf (fp, "\nset grid\nset key top right noenhanced\n");
+  if (xr != NULL)
+    fprintf (fp, "set xrange [%.10g:%.10g]\n", xr[0], xr[1]);
+  for (panel = 0; panel < 2; panel++)
+    {
+      if (panel == 0)
+        {
+          fprintf (fp, "%s\nset ylabel ", logy ? "set logscale y" : "");
+          put_quoted (fp, ylabel);
+          fprintf (fp, "\nset format x ''\nset xlabel ''\n");
+        }
+      else
+        fprintf (fp, "unset logscale y\nset ylabel 'phase (deg)'\n"
+                     "set format x '%%g'\nset xlabel 'Omega'\n"
+                     "set key off\n");
+      fprintf (fp, "plot ");
+      for (k = 0; k < ncv; k++)
+        {
+          const char *col = palette[k % (sizeof palette / sizeof palette[0])];
+          fprintf (fp, "%s$s%zu_%d using 1:2 with lines lw 2 lc rgb '%s' "
+                       "title ", k ? ", \\\n     " : "", k, panel, col);
+          put_quoted (fp, label[k]);
+          fprintf (fp, ", \\\n     $u%zu_%d using 1:2 with lines lw 2 dt 2 "
+                       "lc rgb '%s' notitle", k, panel, col);
+          fprintf (fp, ", \\\n     $f%zu_%d using 1:2 with points pt 7 ps 1.2 "
+                       "lc rgb '%s' %s", k, panel, col,
+                   k == 0 ? "title 'folds'" : "notitle");
+          fprintf (fp, ", \\\n     $p%zu_%d using 1:2 with points pt 6 ps 2 "
+                       "lw 2 lc rgb '%s' %s", k, panel, col,
+                   k == 0 ? "title 'peak'" : "notitle");
+        }
+      fprintf (fp, "\n");
+    }
+  fprintf (fp, "unset multiplot\n");
+  if (ferror (fp))
+    bad = 1;
+  if (fclose (fp) != 0)
+    bad = 1;
+  if (bad)
+    {
+      fprintf (stderr, "isocont plot: error writing '%s'\n", script);
+      return 3;
+    }
+  return 0;
+}
+
+int
+cli_plot (int argc, char **argv)
+{
+  const char **file, **label, *out = NULL, *title = NULL, *ylabel = "T_a";
+  const char *dot, *kind;
+  size_t nfile = 0, nlabel = 0, k;
+  plot_curve *cv = NULL;
+  double xr[2];
+  int have_xr = 0, logy = 1, ret = CLI_OK, missing = 0;
+  char *script = NULL;
+
+  file = calloc ((size_t) argc + 1, sizeof *file);
+  label = calloc ((size_t) argc + 1, sizeof *label);
+  if (file == NULL || label == NULL)
+    {
+      fprintf (stderr, "isocont plot: out of memory\n");
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  for (int a = 1; a < argc; a++)
+    {
+      const char *v;
+      missing = 0;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          plot_usage (stdout);
+          goto done;
+        }
+      else if ((v = cli_optval (argc, argv, &a, "--out", &missing)))
+        out = v;
+      else if ((v = cli_optval (argc, argv, &a, "--label", &missing)))
+        label[nlabel++] = v;
+      else if ((v = cli_optval (argc, argv, &a, "--title", &missing)))
+        title = v;
+      else if ((v = cli_optval (argc, argv, &a, "--ylabel", &missing)))
+        ylabel = v;
+      else if ((v = cli_optval (argc, argv, &a, "--xrange", &missing)))
+        {
+          if (cli_parse_range (v, &xr[0], &xr[1]) != 0)
+            {
+              ret = CLI_EUSAGE;
+              goto done;
+            }
+          have_xr = 1;
+        }
+      else if (strcmp (argv[a], "--linear") == 0)
+        logy = 0;
+      else if (missing || strncmp (argv[a], "--", 2) == 0)
+        {
+          fprintf (stderr, "isocont plot: %s '%s' (see isocont plot --help)\n",
+                   missing ? "missing value for" : "unknown option", argv[a]);
+          ret = CLI_EUSAGE;
+          goto done;
+        }
+      else
+        file[nfile++] = argv[a];
+    }
+  if (nfile == 0 || out == NULL)
+    {
+      fprintf (stderr, "isocont plot: need at least one CSV file and --out "
+               "FILE (see isocont plot --help)\n");
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  if (nlabel > nfile)
+    {
+      fprintf (stderr, "isocont plot: %zu labels for %zu files\n", nlabel,
+               nfile);
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  dot = strrchr (out, '.');
+  if (dot == NULL || strchr (dot, '/') != NULL
+      || (strcmp (dot, ".png") != 0 && strcmp (dot, ".svg") != 0
+          && strcmp (dot, ".pdf") != 0))
+    {
+      fprintf (stderr, "isocont plot: --out '%s' must end in .png, .svg or "
+               ".pdf\n", out);
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  kind = dot + 1;
+  for (k = nlabel; k < nfile; k++)
+    label[k] = base_name (file[k]);
+  cv = calloc (nfile, sizeof *cv);
+  script = malloc (strlen (out) + 4);
+  if (cv == NULL || script == NULL)
+    {
+      fprintf (stderr, "isocont plot: out of memory\n");
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  for (k = 0; k < nfile; k++)
+    if ((ret = curve_read (file[k], &cv[k])) != 0)
+      goto done;
+  memcpy (script, out, (size_t) (dot - out));
+  strcpy (script + (dot - out), ".gp");
+  if (cli_ensure_dir (out) != 0)
+    {
+      fprintf (stderr, "isocont plot: cannot create the directory of '%s'\n",
+               out);
+      ret = CLI_EIO;
+      goto done;
+    }
+  ret = write_script (script, out, kind, cv, label, nfile, title, ylabel,
+                      logy, have_xr ? xr : NULL);
+  if (ret != 0)
+    goto done;
+  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
+    {
+      if (run_gnuplot (script) != 0)
+        {
+          fprintf (stderr, "isocont plot: gnuplot failed on '%s'\n", script);
+          ret = CLI_EIO;
+          goto done;
+        }
+      printf ("wrote %s (gnuplot script %s)\n", out, script);
+    }
+  else
+    printf ("gnuplot not found: wrote the script %s only (render it with "
+            "'gnuplot %s')\n", script, script);
+done:
+  if (cv != NULL)
+    for (k = 0; k < nfile; k++)
+      curve_free (&cv[k]);
+  free (cv);
+  free (script);
+  free (file);
+  free (label);
+  return ret;
+}
