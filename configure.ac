@@ -23,6 +23,9 @@ AC_SUBST([OPT_LT_VERSION], [0:0:0])
 
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl >= 2.6])
+# GSL's pkg-config pulls in its reference CBLAS; OpenBLAS provides the same
+# symbols, optimised, so link that one only.
+GSL_LIBS=`echo "$GSL_LIBS" | sed 's/-lgslcblas//g'`
 PKG_CHECK_MODULES([LAPACKE], [lapacke])
 PKG_CHECK_MODULES([OPENBLAS], [openblas])
 PKG_CHECK_MODULES([NLOPT], [nlopt >= 2.6])

@@ -22,6 +22,10 @@
 #include "flq.h"
 #include "hb.h"
 
+/* OpenBLAS (the BLAS this project links): small matrices run fastest on one
+ * thread; threads only add overhead on 2 cores. */
+void openblas_set_num_threads (int num_threads);
+
 enum { P_OMEGA = 0, P_ZETA, P_BETA, P_F, NP };
 #define NH 7
 #define NX (2 * NH + 1)
@@ -148,6 +152,7 @@ main (int argc, char **argv)
   int st;
 
   gsl_set_error_handler_off ();
+  openblas_set_num_threads (1);
   use_wall = getenv ("BENCH_WALL") != NULL && atoi (getenv ("BENCH_WALL")) != 0;
   if (reps == 0)
     reps = 1;

@@ -56,8 +56,12 @@ cont_newton (const cont_model *m, const cont_params *par, double x[],
           st = cs < 0 ? CONT_EMODEL : CONT_ENOCONV;
           goto out;
         }
-      info = LAPACKE_dgesv (LAPACK_ROW_MAJOR, (lapack_int) n, 1, J,
-                            (lapack_int) n, ipiv, r, 1);
+      /* row-major J = column-major J^T: solve J^T^T dx = r */
+      info = LAPACKE_dgetrf_work (LAPACK_COL_MAJOR, (lapack_int) n,
+                                  (lapack_int) n, J, (lapack_int) n, ipiv);
+      if (info == 0)
+        info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'T', (lapack_int) n, 1,
+                                    J, (lapack_int) n, ipiv, r, (lapack_int) n);
       if (info < 0)
         {
           st = CONT_ELAPACK;

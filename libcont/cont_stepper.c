@@ -248,8 +248,10 @@ factor_bordered (cont_stepper *s, const double tb[], int *detsign)
   for (j = 0; j < n; j++)
     s->A[n * N + j] = tb[j];
   s->A[n * N + n] = th2 * tb[n];
-  info = LAPACKE_dgetrf (LAPACK_ROW_MAJOR, (lapack_int) N, (lapack_int) N,
-                         s->A, (lapack_int) N, s->ipiv);
+  /* The row-major A is the column-major A^T: factor that (no transposed
+   * copy inside LAPACKE) and solve with trans = 'T'; det A = det A^T. */
+  info = LAPACKE_dgetrf_work (LAPACK_COL_MAJOR, (lapack_int) N, (lapack_int) N,
+                              s->A, (lapack_int) N, s->ipiv);
   if (info < 0)
     return CONT_ELAPACK;
   if (info > 0)
@@ -269,8 +271,10 @@ factor_bordered (cont_stepper *s, const double tb[], int *detsign)
 static int
 solve_factored (cont_stepper *s, double b[])
 {
-  lapack_int info = LAPACKE_dgetrs (LAPACK_ROW_MAJOR, 'N', (lapack_int) s->N,
-                                    1, s->A, (lapack_int) s->N, s->ipiv, b, 1);
+  lapack_int info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'T',
+                                         (lapack_int) s->N, 1, s->A,
+                                         (lapack_int) s->N, s->ipiv, b,
+                                         (lapack_int) s->N);
   return info < 0 ? CONT_ELAPACK : 0;
 }
 
@@ -838,6 +842,18 @@ accepted:
             for (i = 0; i < N; i++)
               s->ttry[i] = -s->ttry[i];
           memcpy (s->tpend, s->ttry, N * sizeof (double));
+        }
+      else
+        {
+          /* No solution exactly on the bound (e.g. the branch turns just
+           * before it): never deliver a point outside the bounds; the
+           * current point is the last one. */
+          s->done = 1;
+          snprintf (s->errmsg, CONT_ERRLEN,
+                    "branch left [%g, %g] near lambda = %.10g; the last point "
+                    "inside is kept", s->par.lambda_min, s->par.lambda_max,
+                    s->y[n]);
+          return s->status = CONT_DONE;
         }
       s->done = 1;
     }

@@ -28,3 +28,9 @@ check_PROGRAMS += tests/t_headers
 TESTS += tests/t_headers
 tests_t_headers_SOURCES = tests/t_headers.cc
 tests_t_headers_LDADD = $(TEST_LIBS_ISO)
+
+# memcheck of the library test programs (valgrind; skipped when absent).
+# Tests run with one OpenBLAS thread: small matrices, 2 cores.
+TESTS += tests/t_valgrind.sh
+EXTRA_DIST += tests/t_valgrind.sh
+AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;
