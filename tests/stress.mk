@@ -24,3 +24,11 @@ check-stress: tests/t_stress$(EXEEXT)
 
 .PHONY: check-stress
 CLEANFILES += tests/stress-*.log
+
+# The error contract of doc/errors.md: every status and exit code provoked.
+check_PROGRAMS += tests/t_errors
+TESTS += tests/t_errors
+tests_t_errors_LDADD = optim/libopt.la $(TEST_LIBS_ISO) $(NLOPT_LIBS)
+tests_t_errors_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
+CLEANFILES += t_errors.csv
+EXTRA_DIST += doc/errors.md
