@@ -36,7 +36,7 @@ $(nodist_man_MANS): cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
 	  "$(DOC_MOUNT_ANALYSES)" > $@.tmp && mv $@.tmp $@
 
 CLEANFILES += doc/cli.md $(nodist_man_MANS) doc/Doxyfile doc/doxygen.log
-EXTRA_DIST += doc/gen-help.sh doc/README.md doc/models.md doc/methods.md \
+EXTRA_DIST += doc/gen-help.sh doc/README.md doc/.gitignore doc/models.md doc/methods.md \
 	doc/errata.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
 
 # ---- API reference: make doc ------------------------------------------
