@@ -983,7 +983,9 @@ events:
             gev[found] = g1[found];
           if (found == G_BP)
             gev[G_BP] = g1[G_BP];
-          if (found == G_STAB)
+          /* a stability change at a fold is explained by the fold: do not
+           * report it again between the fold and the next point */
+          if (found == G_STAB || found == G_FOLD)
             gev[G_STAB] = nunst;
           {
             cont_event ev;
