@@ -29,7 +29,8 @@ frf_usage (FILE *fp)
 "  --harmonics H       highest harmonic (default 7)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
 "  --harmonic-set all|odd   harmonic set (default: the model's)\n"
-"  --range W0:W1       Omega range, 0 <= W0 < W1 (default 0.5:3)\n"
+"  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
+"                      see isocont models; 0.5:3 for duffing)\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
@@ -83,6 +84,7 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, missing = 0, ret = CLI_OK, demo = 0, st;
+  int range_set = 0;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
@@ -141,6 +143,7 @@ cli_frf (int argc, char **argv)
         {
           if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
             goto usage_err;
+          range_set = 1;
         }
       else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
         {
@@ -258,6 +261,17 @@ cli_frf (int argc, char **argv)
   m = cli_make_model ("frf", model_name, set, nset);
   if (m == NULL)
     goto usage_err;
+  if (!range_set)
+    {
+      /* the model's own default range, where its resonance lies */
+      const iso_model_type *T = iso_model_type_of (m);
+      if (T && T->default_range[1] > T->default_range[0]
+          && T->default_range[0] >= 0)
+        {
+          par.omega_start = T->default_range[0];
+          par.omega_end = T->default_range[1];
+        }
+    }
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     {

@@ -49,6 +49,9 @@ print_model (const iso_model_type *T)
           T->base_excited ? "absolute transmissibility T_a"
                           : "first-harmonic amplitude |x1|",
           T->default_flags == HB_ODD ? "odd" : "all");
+  if (T->default_range[1] > T->default_range[0])
+    printf ("  default Omega range of isocont frf: %g:%g\n",
+            T->default_range[0], T->default_range[1]);
   print_kind (T, ISO_GROUP, "dimensionless groups (p[1..])");
   print_kind (T, ISO_PHYSICAL, "physical parameters (SI)");
   print_kind (T, ISO_OPTION, "options");

@@ -280,7 +280,8 @@ const iso_model_type iso_duffing_type = {
   duffing_output,
   NULL,
   0,
-  duffing_omega0
+  duffing_omega0,
+  { 0.5, 3.0 },
 };
 
 /* ---- base-excited ------------------------------------------------------ */
@@ -365,5 +366,6 @@ const iso_model_type iso_duffing_base_type = {
   duffing_base_output,
   NULL,
   0,
-  duffing_base_omega0
+  duffing_base_omega0,
+  { 0.5, 3.0 },
 };

@@ -408,5 +408,6 @@ const iso_model_type iso_friction1_type = {
   f1_output,
   f1_integrate,
   3,
-  f1_omega0
+  f1_omega0,
+  { 0.05, 4.0 },
 };

@@ -444,5 +444,6 @@ const iso_model_type iso_friction2_type = {
   f2_output,
   f2_integrate,
   3,
-  f2_omega0
+  f2_omega0,
+  { 0.1, 1.5 },
 };

@@ -116,6 +116,9 @@ typedef struct iso_model_type
    * physical frequencies can be reported; NaN if not defined. */
   double (*omega0) (size_t nset, const char *const names[],
                     const double values[]);
+  /* Default Omega range [W0, W1] of an FRF for this model (where its
+   * resonance lies for the presets); {0, 0}: the driver's default. */
+  double default_range[2];
 } iso_model_type;
 
 /* ---- Registry -------------------------------------------------------- */

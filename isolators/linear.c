@@ -193,5 +193,6 @@ const iso_model_type iso_linear_type = {
   linear_output,
   NULL,
   0,
-  linear_omega0
+  linear_omega0,
+  { 0.05, 5.0 },
 };

@@ -622,4 +622,5 @@ const iso_model_type iso_qzs_type = {
   NULL,
   2,
   qzs_omega0,
+  { 0.05, 5.0 },
 };

@@ -699,4 +699,5 @@ const iso_model_type iso_rubber_type = {
   NULL,
   2,
   rb_omega0,
+  { 0.1, 1.5 },
 };
