@@ -894,6 +894,17 @@ cli_report (int argc, char **argv)
           run_arg (rp, model);
           run_arg (rp, "--title");
           run_arg (rp, model);
+          {
+            /* the amplitude label the model states (T_a or |x1|) */
+            json_t *js = load_json (&S, "frf.json");
+            const char *what = json_string_value (json_object_get (js, "A1"));
+            if (what != NULL)
+              {
+                run_arg (rp, "--ylabel");
+                run_arg (rp, what);
+              }
+            json_decref (js);
+          }
           snprintf (img, sizeof img, "frf_ta_phase.%s", S.ext);
           run_arg (rp, "--out");
           run_arg (rp, path_in (&S, img, p, sizeof p));
