@@ -64,7 +64,7 @@ doc/Doxyfile: $(top_srcdir)/doc/Doxyfile.in Makefile
 
 clean-local: clean-doc-local
 clean-doc-local:
-	-rm -rf doc/api doc/figures-tmp
+	-rm -rf doc/api doc/figures
 
 # ---- thesis figure gallery: make figures --------------------------------
 # Regenerates the reproducible thesis figures into doc/figures/ (of the
