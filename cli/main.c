@@ -50,11 +50,11 @@ static const struct
   { "models", cli_models, "list models, parameters, units, defaults, presets" },
   { "validate", cli_validate, "HBM vs time integration at given frequencies" },
   { "mount", cli_mount, "six-DOF linear mount analyses" },
+  { "identify", cli_identify, "rubber: k_dyn(U), eta(U) fits from measured t,y,F" },
   { "optimise", cli_optimise, "NLopt optimisation of a design (SPEC 7)" },
   { "taylor-map", cli_taylor_map, "Taylor-series validity maps (SPEC 6)" },
   { "folds", cli_folds, "fold curves / jump regions in a second parameter" },
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
-  { "identify", cli_identify, "rubber: k_dyn(U), eta(U) fits from measured t,y,F" },
   { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },
   { "report", cli_report, "run analyses and write a self-contained HTML report" },
 };
