@@ -67,7 +67,8 @@ optimise_usage (FILE *fp)
 "  --xtol X            tolerance in normalised variables (default 1e-5)\n"
 "  --Zhat LIST         excitation levels Z/a for robust-peak, e.g. 0.02,0.045\n"
 "  --harmonics H       highest harmonic (default 7); --samples N AFT samples\n"
-"  --range W0:W1       Omega range of every evaluation (default 0.5:3)\n"
+"  --range W0:W1       Omega range of every evaluation (default: the\n"
+"                      model's, see isocont models)\n"
 "  --eval auto|trace   direct peak solves where valid (default) or always trace\n"
 "  --on-failure penalty|stop   a failed evaluation is penalised (default) or\n"
 "                      ends the run (nlopt_force_stop)\n"
@@ -338,7 +339,7 @@ cli_optimise (int argc, char **argv)
   const char **cons;
   cli_setting *set;
   size_t nset = 0, ncons = 0, i;
-  int missing = 0, quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0;
+  int missing = 0, quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0, range_set = 0;
   double zl[MAXLIST], x0[MAXLIST];
   opt_params par = opt_params_default ();
   const iso_model_type *T;
@@ -445,6 +446,7 @@ cli_optimise (int argc, char **argv)
           if (cli_parse_range (v, &par.frf.omega_start, &par.frf.omega_end)
               != 0)
             goto usage_err;
+          range_set = 1;
         }
       else if ((v = cli_optval (argc, argv, &a, "--eval", &missing)))
         {
@@ -518,6 +520,13 @@ cli_optimise (int argc, char **argv)
         fprintf (stderr, " %s", iso_model_nth (i)->name);
       fprintf (stderr, "\n");
       goto usage_err;
+    }
+  if (!range_set && T->default_range[1] > T->default_range[0]
+      && T->default_range[0] >= 0)
+    {
+      /* the model's own default range, as for isocont frf */
+      par.frf.omega_start = T->default_range[0];
+      par.frf.omega_end = T->default_range[1];
     }
   if (zhats && (nz = parse_list (zhats, "--Zhat", zl, MAXLIST)) < 0)
     goto usage_err;
