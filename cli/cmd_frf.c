@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "flq.h"
 #include "out.h"
+#include "rubber_identify.h"
 
 static void
 frf_usage (FILE *fp)
@@ -261,6 +262,8 @@ cli_frf (int argc, char **argv)
   m = cli_make_model ("frf", model_name, set, nset);
   if (m == NULL)
     goto usage_err;
+  if (strcmp (iso_model_type_of (m)->name, "rubber") == 0)
+    par.store_coeffs = 1; /* for the fitted-range check below */
   if (!range_set)
     {
       /* the model's own default range, where its resonance lies */
@@ -303,6 +306,26 @@ cli_frf (int argc, char **argv)
       fprintf (stderr, "isocont frf: %s; keeping the %zu points computed\n",
                r->message[0] ? r->message : cont_strerror (st), r->npoints);
       ret = CLI_ENUMERIC;
+    }
+  if (r->X != NULL && strcmp (iso_model_type_of (m)->name, "rubber") == 0)
+    {
+      /* SPEC 5.6: the fitted laws hold for U <= U_fit; say when a
+       * reported solution extrapolates them */
+      size_t k, nout = 0;
+      double Umax = 0.0, U = 0.0, Ufit = 0.0;
+      for (k = 0; k < r->npoints; k++)
+        if (iso_rubber_amplitude_mm (m, iso_frf_plan (f), r->X + k * r->ncoef,
+                                     &U, &Ufit) == 1)
+          {
+            nout++;
+            if (U > Umax)
+              Umax = U;
+          }
+      if (nout > 0)
+        fprintf (stderr, "isocont frf: warning: %zu of %zu points lie beyond "
+                 "the fitted amplitude range of the rubber laws (U up to %.3g "
+                 "mm > U_fit = %.3g mm): the model extrapolates there\n",
+                 nout, r->npoints, Umax, Ufit);
     }
   info.model = m;
   info.par = &par;
