@@ -1,0 +1,218 @@
+/* isolators/nsys.h -- user-defined n-DOF systems (system files).
+ *
+ * Part of isocont (libiso).  An n-DOF system
+ *
+ *   M q'' + C q' + K q + Hs[q] + sum_e w_e f_e(r_e, r_e', history)
+ *       = f_ex(t) + k_b z + c_b z' + Hs_b[z],
+ *
+ * where q (ndof) are the coordinates named by dof_names, t is time in the
+ * units of the file, Omega the excitation frequency in rad per unit time
+ * (p[0]; there is no reference frequency: omega0 = 1), and
+ *   - C is a matrix or Rayleigh damping alpha M + beta K;
+ *   - Hs is an optional hysteretic (structural, loss) matrix: on every
+ *     harmonic k >= 1 it acts as i Hs sgn(k Omega) on the complex amplitude
+ *     (frequency-independent loss, as in the linear six-DOF mount, SPEC
+ *     §5.7); it is not a time-domain force, so time integration of a
+ *     system with Hs != 0 is not offered (CONT_ENOTSUP) and its Hill
+ *     stability uses the harmonic-wise equivalent viscous matrix
+ *     Hs / (k Omega) (documented approximation);
+ *   - base motion z(t) = Z cos(Omega t) or Z sin(Omega t) (optional)
+ *     enters through the coupling vectors k_b, c_b, hs_b and through the
+ *     elements whose relative coordinate contains z;
+ *   - f_ex are harmonic forces F Omega^omega_power cos/sin(Omega t) on DOFs;
+ *   - element e acts on the scalar relative coordinate
+ *       r_e = w_e . q + wb_e z(t)      ("between": [A, B] -> r = q_B - q_A;
+ *                                       "ground": that side is 0;
+ *                                       "base": that side is z(t))
+ *     and its force f_e enters the equations with the weights w_e (the
+ *     reaction on both DOFs; a ground/base side takes no equation).
+ *
+ * Element laws (r, r' = dr/dt; parameters of the element):
+ *   NSYS_POLY_SPRING   f = sum_j c_j r^{p_j}            (integer p_j >= 0)
+ *   NSYS_POLY_DAMPER   f = sum_j c_j |r'|^{p_j - 1} r'  if signed, else
+ *                      sum_j c_j (r')^{p_j}             (integer p_j >= 0)
+ *   NSYS_HSLDS         f = k a [lin rho + gamma (1 - delta/sqrt(rho^2+1)) rho],
+ *                      rho = r / a  (SPEC §5.2; lin = 1 includes the
+ *                      vertical spring, 0 only the two horizontal springs);
+ *                      taylor = n (odd, 1..15) replaces the bracket by its
+ *                      Taylor polynomial of order n (SPEC §5.2), 0 = exact
+ *   NSYS_GEOM_DAMPER   f = 2 c rho^2 / (1 + rho^2) r',  rho = r / a
+ *                      (SPEC §5.3, two horizontal dampers of c each)
+ *   NSYS_JENKINS       spring k in series with a Coulomb slider of slip
+ *                      force fs (SPEC §5.5; friction.h fric_elem kind
+ *                      FRIC_LINEAR): hysteretic, dense AFT Jacobian
+ *   NSYS_HSLDS_SLIDER  HSLDS spring g(e) = k a ghat(e / a),
+ *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
+ *                      in series with a slider fs (SPEC §5.4, isolator 1;
+ *                      friction.h kind FRIC_QZS after scaling by k a)
+ *
+ * Parameters: a system may declare named parameters (nparams, with
+ * defaults).  They are the groups p[1..nparams] of the model (so they can
+ * be continued, mapped and optimised, and set with --set NAME=VALUE), and
+ * every scalar marked nsys_value below may refer to one of them instead of
+ * holding a literal.
+ *
+ * Output: y(t) = w_out . q + wb_out z(t); A1 = |first harmonic of y|,
+ * divided by Z when normalise_base is set (then A1 is a transmissibility,
+ * e.g. the absolute transmissibility T_a of a base-excited isolator).
+ *
+ * Everything here is plain data with owned arrays; nothing prints, exits
+ * or aborts.  Functions return CONT_OK (0) or a negative status
+ * (CONT_EINVAL, CONT_ENOMEM, ISO_EPARAM with a message naming the item).
+ */
+#ifndef ISO_NSYS_H
+#define ISO_NSYS_H
+
+#include <stddef.h>
+#include "hb.h"
+#include "iso.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Maximum length of DOF, parameter and element names, including NUL. */
+#define NSYS_NAME_MAX 64
+
+/* Element kinds (nsys_element.kind). */
+enum
+{
+  NSYS_POLY_SPRING = 1,
+  NSYS_POLY_DAMPER = 2,
+  NSYS_HSLDS = 3,
+  NSYS_GEOM_DAMPER = 4,
+  NSYS_JENKINS = 5,
+  NSYS_HSLDS_SLIDER = 6
+};
+
+/* Harmonic forms (forcing and base motion). */
+enum
+{
+  NSYS_COS = 0, /* amplitude cos(Omega t) */
+  NSYS_SIN = 1  /* amplitude sin(Omega t) */
+};
+
+/* A scalar that is a literal (ip < 0) or parameter ip of the system (its
+ * value is p[1 + ip] at evaluation time). */
+typedef struct
+{
+  double v; /* literal value (ignored when ip >= 0)                 */
+  int ip;   /* -1 or index into nsys.param_*                        */
+} nsys_value;
+
+/* One nonlinear element (plain data; w owned, ndof entries). */
+typedef struct
+{
+  char name[NSYS_NAME_MAX]; /* for messages ("element 2" if unnamed)   */
+  int kind;                 /* NSYS_*                                  */
+  double *w;                /* r = w . q + wb z; ndof entries (owned)  */
+  double wb;                /* weight of the base displacement z(t)    */
+  /* NSYS_POLY_SPRING / NSYS_POLY_DAMPER: nterms terms c_j r^{p_j}. */
+  size_t nterms;
+  int *powers;              /* nterms (owned)                          */
+  nsys_value *coef;         /* nterms (owned)                          */
+  int signed_powers;        /* POLY_DAMPER: |v|^{p-1} v                */
+  /* Scalars of the other kinds (unused ones ignored). */
+  nsys_value k;             /* stiffness scale (force / length)        */
+  nsys_value a;             /* length scale (> 0)                      */
+  nsys_value gamma;         /* HSLDS stiffness ratio                   */
+  nsys_value delta;         /* HSLDS L0 / a (> 1)                      */
+  nsys_value c;             /* GEOM_DAMPER damping coefficient         */
+  nsys_value fs;            /* slip force (> 0)                        */
+  int lin;                  /* HSLDS: include the rho term (1/0)       */
+  int taylor;               /* HSLDS: 0 exact, odd 1..15 Taylor order  */
+} nsys_element;
+
+/* One harmonic force on a DOF: F Omega^omega_power form(Omega t). */
+typedef struct
+{
+  size_t dof;
+  nsys_value amp;   /* F (force units of the file)                    */
+  int form;         /* NSYS_COS / NSYS_SIN                            */
+  int omega_power;  /* 0, 1, 2 (2: -m z'' style base-acceleration load) */
+} nsys_force;
+
+/* The system (plain data, owned arrays; see the header comment). */
+typedef struct
+{
+  size_t ndof;
+  char (*dof_names)[NSYS_NAME_MAX]; /* ndof                               */
+  double *M;          /* ndof*ndof row-major, symmetric positive definite */
+  double *C;          /* ndof*ndof (used when rayleigh == 0)              */
+  double *K;          /* ndof*ndof                                        */
+  double *Hs;         /* ndof*ndof loss matrix, or NULL                   */
+  int rayleigh;       /* 1: C = alpha M + beta K                          */
+  nsys_value alpha, beta;
+  size_t nparams;
+  char (*param_names)[NSYS_NAME_MAX]; /* nparams                          */
+  double *param_def;  /* nparams defaults                                 */
+  size_t nelem;
+  nsys_element *elem; /* nelem                                            */
+  size_t nforce;
+  nsys_force *force;  /* nforce                                           */
+  int has_base;       /* base motion present                              */
+  nsys_value base_amp;/* Z                                                */
+  int base_form;      /* NSYS_COS / NSYS_SIN                              */
+  double *kb, *cb, *hb; /* ndof coupling vectors (owned; zero if unused)  */
+  double *w_out;      /* ndof output weights (owned)                      */
+  double wb_out;      /* output weight of z(t)                            */
+  int normalise_base; /* A1 = |Y1| / Z                                    */
+  char out_name[NSYS_NAME_MAX]; /* what "output" names, for the JSON      */
+  unsigned harmonics; /* HB_ALL (default) or HB_ODD (odd system)          */
+  size_t nt_min;      /* minimum AFT samples (hysteretic elements)        */
+  double range[2];    /* default Omega range, {0, 0}: none                */
+} nsys;
+
+/* Allocates a system of ndof DOFs (M = I, C = K = 0, no Hs), nelem
+ * elements (kind 0 = unset, w zeroed), nforce forces and nparams
+ * parameters, all owned.  NULL on failure or ndof == 0. */
+nsys *nsys_alloc (size_t ndof, size_t nelem, size_t nforce, size_t nparams);
+void nsys_free (nsys *S); /* NULL-safe */
+
+/* Allocates the nterms-term polynomial of element e (previous terms
+ * freed).  CONT_OK, CONT_EINVAL or CONT_ENOMEM. */
+int nsys_element_poly (nsys_element *e, size_t nterms);
+
+/* Checks sizes, finiteness, M positive definite, element parameters
+ * (a > 0, delta > 1, non-bistable HSLDS sliders, fs > 0, powers >= 0,
+ * odd Taylor orders) for the defaults and the harmonic set (HB_ODD needs
+ * an odd system: odd powers, no bias).  ISO_EPARAM with a message naming
+ * the item ("element 'spring1': delta = 0.9 must be > 1"). */
+int nsys_validate (const nsys *S, char *err, size_t errlen);
+
+/* Value of v for the parameter vector p (p[0] = Omega). */
+double nsys_value_eval (nsys_value v, const double p[]);
+
+/* ---- as an isolator model type ---------------------------------------- */
+
+/* Builds a run-time model type (name "system", groups = the parameters,
+ * base_excited = normalise_base, default flags/nt/range from S) that
+ * behaves like the built-in ones (iso_model_alloc, --set, iso_frf_*,
+ * optimiser, maps).  The type keeps a copy of S.  Returns NULL on
+ * failure (message in err). */
+iso_model_type *nsys_model_type (const nsys *S, char *err, size_t errlen);
+void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
+
+/* The system of a type made by nsys_model_type (NULL for other types). */
+const nsys *nsys_of_type (const iso_model_type *T);
+
+/* First-harmonic amplitude (and phase, deg, may be NULL) of every DOF of
+ * solution X of a system model on plan hp: amp[i], phase[i], i < ndof. */
+int nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp,
+                         const double X[], double amp[], double phase[]);
+
+/* ---- system files (JSON) ------------------------------------------------ */
+
+/* Reads a system file (see doc/systems.md for the format).  On error
+ * returns ISO_EPARAM (or CONT_ENOMEM) with "FILE:LINE:COL: key PATH:
+ * message" in err.  *out owned by the caller (nsys_free). */
+int nsys_read_file (const char *path, nsys **out, char *err, size_t errlen);
+/* Same from a NUL-terminated text; source names it in messages. */
+int nsys_read_string (const char *text, const char *source, nsys **out,
+                      char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ISO_NSYS_H */
