@@ -282,6 +282,7 @@ const iso_model_type iso_duffing_type = {
   0,
   duffing_omega0,
   { 0.5, 3.0 },
+  NULL, NULL, NULL,
 };
 
 /* ---- base-excited ------------------------------------------------------ */
@@ -368,4 +369,5 @@ const iso_model_type iso_duffing_base_type = {
   0,
   duffing_base_omega0,
   { 0.5, 3.0 },
+  NULL, NULL, NULL,
 };

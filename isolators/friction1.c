@@ -410,4 +410,5 @@ const iso_model_type iso_friction1_type = {
   3,
   f1_omega0,
   { 0.05, 4.0 },
+  NULL, NULL, NULL,
 };

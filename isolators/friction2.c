@@ -446,4 +446,5 @@ const iso_model_type iso_friction2_type = {
   3,
   f2_omega0,
   { 0.1, 1.5 },
+  NULL, NULL, NULL,
 };

@@ -119,7 +119,33 @@ typedef struct iso_model_type
   /* Default Omega range [W0, W1] of an FRF for this model (where its
    * resonance lies for the presets); {0, 0}: the driver's default. */
   double default_range[2];
+  /* ---- run-time types (e.g. system files, nsys.h) ---------------------
+   * Trailing fields, so positional initialisers of the built-in types
+   * stay valid (they leave these NULL).  type_data is the type's own
+   * constant data (e.g. its nsys); when resolve_t / system_t are
+   * non-NULL they are used instead of resolve / system (which may then
+   * be NULL) and receive the type itself.  Callers dispatch through
+   * iso_model_type_resolve / iso_model_type_system. */
+  const void *type_data;
+  int (*resolve_t) (const struct iso_model_type *T, size_t nset,
+                    const char *const names[], const double values[],
+                    double g[], double opt[], char *err, char *warn,
+                    size_t errlen);
+  int (*system_t) (const struct iso_model_type *T, const double g[],
+                   const double opt[], void *data, hb_system *sys);
 } iso_model_type;
+
+/* Resolves settings for type T: resolve_t (T, ...) when set, else
+ * resolve (...); same contract as iso_model_type.resolve.  CONT_EINVAL
+ * if T has neither. */
+int iso_model_type_resolve (const iso_model_type *T, size_t nset,
+                            const char *const names[], const double values[],
+                            double g[], double opt[], char *err, char *warn,
+                            size_t errlen);
+/* Fills sys for type T: system_t (T, ...) when set, else system (...).
+ * CONT_EINVAL if T has neither. */
+int iso_model_type_system (const iso_model_type *T, const double g[],
+                           const double opt[], void *data, hb_system *sys);
 
 /* ---- Registry -------------------------------------------------------- */
 size_t iso_model_count (void);

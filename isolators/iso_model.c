@@ -37,12 +37,41 @@ struct iso_model
   char warn[ISO_MSGLEN];
 };
 
+int
+iso_model_type_resolve (const iso_model_type *T, size_t nset,
+                        const char *const names[], const double values[],
+                        double g[], double opt[], char *err, char *warn,
+                        size_t errlen)
+{
+  if (T == NULL)
+    return CONT_EINVAL;
+  if (T->resolve_t != NULL)
+    return T->resolve_t (T, nset, names, values, g, opt, err, warn, errlen);
+  if (T->resolve != NULL)
+    return T->resolve (nset, names, values, g, opt, err, warn, errlen);
+  return CONT_EINVAL;
+}
+
+int
+iso_model_type_system (const iso_model_type *T, const double g[],
+                       const double opt[], void *data, hb_system *sys)
+{
+  if (T == NULL)
+    return CONT_EINVAL;
+  if (T->system_t != NULL)
+    return T->system_t (T, g, opt, data, sys);
+  if (T->system != NULL)
+    return T->system (g, opt, data, sys);
+  return CONT_EINVAL;
+}
+
 iso_model *
 iso_model_alloc (const iso_model_type *T)
 {
   iso_model *m;
   size_t i, ig;
-  if (T == NULL || T->resolve == NULL || T->system == NULL)
+  if (T == NULL || (T->resolve == NULL && T->resolve_t == NULL)
+      || (T->system == NULL && T->system_t == NULL))
     return NULL;
   m = calloc (1, sizeof *m);
   if (m == NULL)
@@ -244,8 +273,10 @@ iso_model_build (iso_model *m)
   m->err[0] = '\0';
   m->warn[0] = '\0';
   m->built = 0;
-  st = m->T->resolve (m->nset, (const char *const *) m->nameptr, m->values,
-                      m->p + 1, m->opt, m->err, m->warn, sizeof m->err);
+  st = iso_model_type_resolve (m->T, m->nset,
+                               (const char *const *) m->nameptr, m->values,
+                               m->p + 1, m->opt, m->err, m->warn,
+                               sizeof m->err);
   if (st != CONT_OK)
     {
       if (m->err[0] == '\0')
@@ -262,7 +293,7 @@ iso_model_build (iso_model *m)
         return ISO_EPARAM;
       }
   memset (&m->sys, 0, sizeof m->sys);
-  st = m->T->system (m->p + 1, m->opt, m->data, &m->sys);
+  st = iso_model_type_system (m->T, m->p + 1, m->opt, m->data, &m->sys);
   if (st != CONT_OK)
     {
       if (m->err[0] == '\0')

@@ -195,4 +195,5 @@ const iso_model_type iso_linear_type = {
   0,
   linear_omega0,
   { 0.05, 5.0 },
+  NULL, NULL, NULL,
 };

@@ -623,4 +623,5 @@ const iso_model_type iso_qzs_type = {
   2,
   qzs_omega0,
   { 0.05, 5.0 },
+  NULL, NULL, NULL,
 };

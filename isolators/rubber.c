@@ -700,4 +700,5 @@ const iso_model_type iso_rubber_type = {
   2,
   rb_omega0,
   { 0.1, 1.5 },
+  NULL, NULL, NULL,
 };
