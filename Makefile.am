@@ -39,3 +39,4 @@ include optim/cli.mk
 include tests/fuzz/fuzz.mk
 include tests/stress.mk
 include doc/doc.mk
+include isolators/nsys.mk

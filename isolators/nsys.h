@@ -183,6 +183,27 @@ int nsys_validate (const nsys *S, char *err, size_t errlen);
 /* Value of v for the parameter vector p (p[0] = Omega). */
 double nsys_value_eval (nsys_value v, const double p[]);
 
+/* nsys_validate for the parameter vector p (p[0] = Omega, p[1 + i] =
+ * parameter i) instead of the defaults (p == NULL: literals only); used
+ * when --set changes a parameter.  Same returns as nsys_validate. */
+int nsys_validate_p (const nsys *S, const double p[], char *err,
+                     size_t errlen);
+
+/* Deep copy of S (all arrays duplicated); NULL on allocation failure.
+ * Free with nsys_free. */
+nsys *nsys_copy (const nsys *S);
+
+/* Fills sys with the harmonic-balance callbacks of S (borrowed: S must
+ * outlive sys; sys->params = S): ndof, np = 1 + nparams, iomega = 0, mck
+ * (M, C or Rayleigh, K), force (all elements at all samples; force_jac
+ * HB_JAC_LOCAL with analytic derivatives when every element is smooth,
+ * HB_JAC_DENSE with the exact AFT Jacobian of friction.h when a Jenkins
+ * or HSLDS-slider element exists; NULL without elements), fdres (the loss
+ * matrix Hs, exact Jacobian; NULL without Hs) and excite (forces and the
+ * base coupling k_b z + c_b z' + Hs_b[z]).  S should have passed
+ * nsys_validate.  Returns CONT_OK or CONT_EINVAL. */
+int nsys_hb_system (const nsys *S, hb_system *sys);
+
 /* ---- as an isolator model type ---------------------------------------- */
 
 /* Builds a run-time model type (name "system", groups = the parameters,

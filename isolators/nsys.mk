@@ -1,0 +1,7 @@
+# isolators/nsys.mk -- fragment of the top-level Makefile.am (owner: core, issue 8)
+# User-defined n-DOF systems (nsys.h): plain-data system, validation, the
+# hb_system callbacks (smooth and hysteretic elements, loss matrix, base
+# coupling) and the run-time model type "system".
+isolators_libiso_la_SOURCES += isolators/nsys.c isolators/nsys_force.c \
+	isolators/nsys_model.c isolators/nsys_internal.h
+pkginclude_HEADERS += isolators/nsys.h
