@@ -5,3 +5,7 @@
 isolators_libiso_la_SOURCES += isolators/nsys.c isolators/nsys_force.c \
 	isolators/nsys_model.c isolators/nsys_internal.h
 pkginclude_HEADERS += isolators/nsys.h
+
+check_PROGRAMS += tests/t_nsys_sdof
+TESTS += tests/t_nsys_sdof
+tests_t_nsys_sdof_LDADD = $(TEST_LIBS_ISO)

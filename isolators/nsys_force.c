@@ -235,8 +235,8 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                double df_dq[], double df_dqd[], void *params)
 {
   const nsys *S = params;
-  size_t n, j, i, l, m, ie, N;
-  int dense, st = 0;
+  size_t n, j, i, l, m, pass, N;
+  int dense, st = 0, touched = 0;
   double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL, *B = NULL;
   if (S == NULL || ndof != S->ndof || np < 1 + S->nparams || nt == 0)
     return CONT_EINVAL;
@@ -263,10 +263,15 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
   fe = work + 4 * nt;
   for (j = 0; j < nt; j++)
     nsys_base_motion (S, p, theta[j], &zs[j], &dzs[j]);
-  for (ie = 0; ie < S->nelem && st == 0; ie++)
+  /* hysteretic elements first (pass 0), so that with one DOF the first
+   * of them can write its AFT Jacobian straight into the still-zero
+   * df_dq and scale it in place; smooth elements after (pass 1) */
+  for (pass = 0; pass < 2 * S->nelem && st == 0; pass++)
     {
-      const nsys_element *e = &S->elem[ie];
+      const nsys_element *e = &S->elem[pass % S->nelem];
       const double *w = e->w;
+      if ((pass < S->nelem) != (nsys_elem_hysteretic (e) != 0))
+        continue;
       for (j = 0; j < nt; j++)
         {
           double rr = e->wb * zs[j], vv = e->wb * dzs[j];
@@ -324,8 +329,10 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
               r[j] /= ls;
               rd[j] /= ls;
             }
-        /* one DOF with unit chain factor: fric_aft adds into df_dq */
-        direct = n == 1 && jsc * w[0] * w[0] == 1.0 && df_dqd != NULL;
+        /* one DOF, first Jacobian contribution: fric_aft adds into the
+         * zeroed df_dq, scaled below by the chain factor jsc w0^2 */
+        direct = n == 1 && !touched && df_dqd != NULL;
+        touched = 1;
         if (df_dq != NULL && !direct && A == NULL)
           {
             A = malloc (2 * nt * nt * sizeof *A);
@@ -349,8 +356,19 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
               if (w[i] != 0.0)
                 f[j * n + i] += w[i] * fsc * fe[j];
           }
-        if (df_dq == NULL || direct)
+        if (df_dq == NULL)
           continue;
+        if (direct)
+          {
+            double fac = jsc * w[0] * w[0];
+            if (fac != 1.0)
+              for (j = 0; j < nt * nt; j++)
+                {
+                  df_dq[j] *= fac;
+                  df_dqd[j] *= fac;
+                }
+            continue;
+          }
         /* d f_i(theta_j) / d q_m(theta_l) = w_i jsc A[j][l] w_m (the
          * 1/ls of u = r/ls cancels against the ls in fsc = jsc ls) */
         for (j = 0; j < nt; j++)
