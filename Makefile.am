@@ -40,3 +40,4 @@ include tests/fuzz/fuzz.mk
 include tests/stress.mk
 include doc/doc.mk
 include isolators/nsys.mk
+include isolators/sysfile.mk
