@@ -9,3 +9,6 @@ pkginclude_HEADERS += isolators/nsys.h
 check_PROGRAMS += tests/t_nsys_sdof
 TESTS += tests/t_nsys_sdof
 tests_t_nsys_sdof_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_nsys_linear
+TESTS += tests/t_nsys_linear
+tests_t_nsys_linear_LDADD = $(TEST_LIBS_ISO)

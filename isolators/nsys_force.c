@@ -18,14 +18,26 @@
  *           fs / k) in file units; the HSLDS slider runs dimensionless,
  *           u = r / a, slip force fs / (k a), force k a f^(u), so
  *           df/dr = k df^/du.
- *   fdres:  the loss matrix on harmonic k >= 1 of the complex amplitude
- *           Q = a - i b (x = a cos + b sin = Re(Q e^{i theta})):
- *           i sgn(Omega) Hs Q is the real series sgn(Omega) Hs (b cos -
- *           a sin), i.e. F_cos += s Hs b, F_sin -= s Hs a (exact, linear
- *           Jacobian), as in (-w^2 M + i w C + K + i Hs) Q = F.
+ *   loss:   the loss matrix acts on harmonic k >= 1 of the complex
+ *           amplitude Q = a - i b (x = a cos + b sin = Re(Q e^{i theta}))
+ *           as i sgn(Omega) Hs Q, i.e. as the real series sgn(Omega) Hs
+ *           (b cos - a sin), as in (-w^2 M + i w C + K + i Hs) Q = F.  It
+ *           is applied as the linear, period-wide velocity operator
+ *             f_Hs(theta_j) = Hs sum_l c(theta_j - theta_l) q'(theta_l),
+ *             c(d) = sum_{k=1}^{(nt-1)/2} 2 cos(k d) / (nt k Omega),
+ *           (the projection of q' on harmonic k divided by k Omega: on
+ *           q' = k Omega (b cos - a sin) it gives exactly the term above),
+ *           with the exact Jacobian df/dq' = c(theta_j - theta_l) Hs
+ *           (HB_JAC_DENSE).  So the residual is exact, and Hill's D1,
+ *           which contains the Galerkin projection of df/dq', receives
+ *           Hs / (|k| Omega) on harmonic k: the harmonic-wise equivalent
+ *           viscous damping (a frequency-domain term in J alone would
+ *           give the non-causal i Hs sgn(k) to perturbations of either
+ *           sign of frequency and spurious unstable Hill exponents).
  *   excite: forces F Omega^omega_power cos/sin(theta) and the base
- *           coupling k_b z + c_b z' + i Hs_b z (the last by the same rule
- *           as fdres, on the known z).
+ *           coupling k_b z + c_b z' + i Hs_b z (the last by the rule of
+ *           the loss matrix, sgn(Omega) h_b (b_z cos - a_z sin), on the
+ *           known z).
  *
  * Scratch: the hysteretic AFT needs per-period arrays (3 nt values per
  * element and, for the Jacobian, 2 nt^2); the callbacks have no object to
@@ -42,6 +54,10 @@
 #include "friction.h"
 
 #define NSYS_TAYLOR_MAX 15
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 void
 nsys_base_motion (const nsys *S, const double p[], double theta, double *z,
@@ -229,6 +245,61 @@ hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
     }
 }
 
+/* The loss operator (see the header comment): f += Hs (c * q') with
+ * the circular convolution c * over the nt samples; dfv (dense layout,
+ * may be NULL) += c(theta_j - theta_l) Hs. */
+static int
+add_loss (const nsys *S, size_t nt, const double qd[], double Omega,
+          double f[], double dfv[])
+{
+  size_t n = S->ndof, N = nt * n, K = (nt - 1) / 2, d, k, j, l, i, m;
+  double *c, *cs, *g, h = 2.0 * M_PI / (double) nt;
+  if (!(Omega != 0.0) || !isfinite (Omega))
+    return 1;
+  c = malloc ((2 * nt + N) * sizeof *c);
+  if (c == NULL)
+    return CONT_ENOMEM;
+  cs = c + nt;
+  g = c + 2 * nt;
+  for (d = 0; d < nt; d++)
+    cs[d] = cos (h * (double) d);
+  for (d = 0; d < nt; d++)
+    {
+      double acc = 0.0;
+      for (k = K; k >= 1; k--)
+        acc += cs[(k * d) % nt] / (double) k;
+      c[d] = 2.0 * acc / ((double) nt * Omega);
+    }
+  /* g_j = sum_l c[(j - l) mod nt] q'_l, then f_j += Hs g_j */
+  for (j = 0; j < nt; j++)
+    for (m = 0; m < n; m++)
+      {
+        double acc = 0.0;
+        for (l = 0; l < nt; l++)
+          acc += c[(j + nt - l) % nt] * qd[l * n + m];
+        g[j * n + m] = acc;
+      }
+  for (j = 0; j < nt; j++)
+    for (i = 0; i < n; i++)
+      {
+        double acc = 0.0;
+        for (m = 0; m < n; m++)
+          acc += S->Hs[i * n + m] * g[j * n + m];
+        f[j * n + i] += acc;
+      }
+  if (dfv != NULL)
+    for (j = 0; j < nt; j++)
+      for (l = 0; l < nt; l++)
+        {
+          double cj = c[(j + nt - l) % nt];
+          for (i = 0; i < n; i++)
+            for (m = 0; m < n; m++)
+              dfv[(j * n + i) * N + l * n + m] += cj * S->Hs[i * n + m];
+        }
+  free (c);
+  return 0;
+}
+
 static int
 nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                const double qd[], size_t np, const double p[], double f[],
@@ -242,7 +313,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     return CONT_EINVAL;
   n = ndof;
   N = nt * n;
-  dense = nsys_has_hysteresis (S);
+  dense = nsys_has_hysteresis (S) || S->Hs != NULL;
   memset (f, 0, N * sizeof *f);
   if (df_dq != NULL)
     {
@@ -252,7 +323,9 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
         memset (df_dqd, 0, sz * sizeof *df_dqd);
     }
   if (dense && (nt < 4 || !(p[0] > 0)))
-    return 1; /* the hysteretic AFT needs a period of samples */
+    return 1; /* the period-wide operators need a period of samples */
+  if (dense && fabs (theta[1] - theta[0] - 2.0 * M_PI / (double) nt) > 1e-9)
+    return CONT_ENOTSUP; /* not the equidistant samples of an HB plan */
   work = malloc (5 * nt * sizeof *work);
   if (work == NULL)
     return CONT_ENOMEM;
@@ -398,52 +471,9 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     }
   free (A);
   free (work);
+  if (st == 0 && S->Hs != NULL)
+    st = add_loss (S, nt, qd, p[0], f, df_dq == NULL ? NULL : df_dqd);
   return st;
-}
-
-/* Adds s Hs (b cos - a sin) of x = (a, b) on every harmonic k >= 1 of hp
- * to F and, if J != NULL, its Jacobian. */
-static int
-nsys_fdres_cb (const hb_plan *hp, const double X[], double omega, size_t np,
-               const double p[], double F[], double dF_dX[], void *params)
-{
-  const nsys *S = params;
-  size_t nsz, nd, jh, i, l;
-  double s = omega > 0 ? 1.0 : omega < 0 ? -1.0 : 0.0;
-  (void) p;
-  if (S == NULL || hp == NULL || np < 1 + S->nparams
-      || hb_plan_ndof (hp) != S->ndof)
-    return CONT_EINVAL;
-  nsz = hb_plan_size (hp);
-  nd = S->ndof;
-  memset (F, 0, nsz * sizeof *F);
-  if (dF_dX != NULL)
-    memset (dF_dX, 0, nsz * nsz * sizeof *dF_dX);
-  if (S->Hs == NULL)
-    return 0;
-  for (jh = 0; jh < hb_plan_nharm (hp); jh++)
-    {
-      size_t k = hb_plan_harmonic (hp, jh), ic, is;
-      if (k == 0)
-        continue;
-      ic = hb_plan_index (hp, k, HB_COS, 0);
-      is = hb_plan_index (hp, k, HB_SIN, 0);
-      for (i = 0; i < nd; i++)
-        for (l = 0; l < nd; l++)
-          {
-            double h = s * S->Hs[i * nd + l];
-            if (h == 0.0)
-              continue;
-            F[ic + i] += h * X[is + l];
-            F[is + i] -= h * X[ic + l];
-            if (dF_dX != NULL)
-              {
-                dF_dX[(ic + i) * nsz + is + l] += h;
-                dF_dX[(is + i) * nsz + ic + l] -= h;
-              }
-          }
-    }
-  return 0;
 }
 
 static int
@@ -503,15 +533,12 @@ nsys_hb_system (const nsys *S, hb_system *sys)
   sys->np = 1 + S->nparams;
   sys->iomega = 0;
   sys->mck = nsys_mck;
-  if (S->nelem > 0)
+  if (S->nelem > 0 || S->Hs != NULL)
     {
       sys->force = nsys_force_cb;
-      sys->force_jac = nsys_has_hysteresis (S) ? HB_JAC_DENSE : HB_JAC_LOCAL;
-    }
-  if (S->Hs != NULL)
-    {
-      sys->fdres = nsys_fdres_cb;
-      sys->fdres_jac = 1;
+      sys->force_jac = (nsys_has_hysteresis (S) || S->Hs != NULL)
+                           ? HB_JAC_DENSE
+                           : HB_JAC_LOCAL;
     }
   sys->excite = nsys_excite_cb;
   sys->params = (void *) S;

@@ -19,9 +19,9 @@
  *     samples refined by bisection on d|y|/dtheta),
  *   Tr = NaN, mean = harmonic 0 of y (same normalisation).
  * Time integration: smooth systems without Hs use td_steady on the
- * hb_system (integrate = NULL); hysteretic systems return CONT_ENOTSUP
- * (no hybrid stick/slip integrator for n DOF yet), as do systems with a
- * loss matrix (frequency-domain term, iso_model_integrate refuses).
+ * hb_system (integrate = NULL); hysteretic systems (no hybrid stick/slip
+ * integrator for n DOF yet) and systems with a loss matrix (no causal
+ * time-domain form) return CONT_ENOTSUP.
  */
 #include <math.h>
 #include <stdio.h>
@@ -293,7 +293,7 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
 }
 
 static int
-nsys_integrate_hyst (const void *data, const double p[], const hb_plan *hp,
+nsys_integrate_none (const void *data, const double p[], const hb_plan *hp,
                      double y[], double X[])
 {
   (void) data;
@@ -387,8 +387,11 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.data_size = sizeof (nsys_mdata);
   t->T.system = NULL;
   t->T.output = nsys_output;
-  t->T.integrate = nsys_has_hysteresis (S) ? nsys_integrate_hyst : NULL;
-  t->T.nstate = nsys_has_hysteresis (S) ? 2 * S->ndof : 0;
+  if (nsys_has_hysteresis (S) || S->Hs != NULL)
+    {
+      t->T.integrate = nsys_integrate_none;
+      t->T.nstate = 2 * S->ndof;
+    }
   t->T.omega0 = nsys_omega0;
   t->T.default_range[0] = S->range[0];
   t->T.default_range[1] = S->range[1];
