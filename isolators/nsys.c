@@ -270,6 +270,18 @@ nsys_has_hysteresis (const nsys *S)
   return 0;
 }
 
+int
+nsys_has_loss (const nsys *S)
+{
+  size_t i;
+  if (S == NULL || S->Hs == NULL)
+    return 0;
+  for (i = 0; i < S->ndof * S->ndof; i++)
+    if (S->Hs[i] != 0.0)
+      return 1;
+  return 0;
+}
+
 void
 nsys_elem_label (const nsys *S, size_t ie, char *buf, size_t len)
 {

@@ -203,9 +203,10 @@ nsys *nsys_copy (const nsys *S);
  * outlive sys; sys->params = S): ndof, np = 1 + nparams, iomega = 0, mck
  * (M, C or Rayleigh, K), force (all elements and the loss matrix at all
  * samples; force_jac HB_JAC_LOCAL with analytic derivatives when every
- * element is smooth and Hs == NULL, HB_JAC_DENSE with the exact AFT
+ * element is smooth and there is no loss, HB_JAC_DENSE with the exact AFT
  * Jacobian of friction.h when a Jenkins or HSLDS-slider element exists
- * and with the exact Jacobian of the loss operator when Hs != NULL; NULL
+ * and with the exact Jacobian of the loss operator when Hs has a nonzero
+ * entry (an all-zero Hs counts as none: HB_JAC_LOCAL stays); NULL
  * without elements and Hs), no fdres, and excite (forces and the base
  * coupling k_b z + c_b z' + Hs_b[z]).  S should have passed
  * nsys_validate.  Returns CONT_OK or CONT_EINVAL. */

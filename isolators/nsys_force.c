@@ -313,7 +313,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     return CONT_EINVAL;
   n = ndof;
   N = nt * n;
-  dense = nsys_has_hysteresis (S) || S->Hs != NULL;
+  dense = nsys_has_hysteresis (S) || nsys_has_loss (S);
   memset (f, 0, N * sizeof *f);
   if (df_dq != NULL)
     {
@@ -471,7 +471,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     }
   free (A);
   free (work);
-  if (st == 0 && S->Hs != NULL)
+  if (st == 0 && nsys_has_loss (S))
     st = add_loss (S, nt, qd, p[0], f, df_dq == NULL ? NULL : df_dqd);
   return st;
 }
@@ -533,10 +533,10 @@ nsys_hb_system (const nsys *S, hb_system *sys)
   sys->np = 1 + S->nparams;
   sys->iomega = 0;
   sys->mck = nsys_mck;
-  if (S->nelem > 0 || S->Hs != NULL)
+  if (S->nelem > 0 || nsys_has_loss (S))
     {
       sys->force = nsys_force_cb;
-      sys->force_jac = (nsys_has_hysteresis (S) || S->Hs != NULL)
+      sys->force_jac = (nsys_has_hysteresis (S) || nsys_has_loss (S))
                            ? HB_JAC_DENSE
                            : HB_JAC_LOCAL;
     }

@@ -387,7 +387,7 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.data_size = sizeof (nsys_mdata);
   t->T.system = NULL;
   t->T.output = nsys_output;
-  if (nsys_has_hysteresis (S) || S->Hs != NULL)
+  if (nsys_has_hysteresis (S) || nsys_has_loss (S))
     {
       t->T.integrate = nsys_integrate_none;
       t->T.nstate = 2 * S->ndof;
