@@ -12,3 +12,6 @@ tests_t_nsys_sdof_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_nsys_linear
 TESTS += tests/t_nsys_linear
 tests_t_nsys_linear_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_nsys_jac
+TESTS += tests/t_nsys_jac
+tests_t_nsys_jac_LDADD = $(TEST_LIBS_ISO)

@@ -24,9 +24,10 @@
  *           (b cos - a sin), as in (-w^2 M + i w C + K + i Hs) Q = F.  It
  *           is applied as the linear, period-wide velocity operator
  *             f_Hs(theta_j) = Hs sum_l c(theta_j - theta_l) q'(theta_l),
- *             c(d) = sum_{k=1}^{(nt-1)/2} 2 cos(k d) / (nt k Omega),
- *           (the projection of q' on harmonic k divided by k Omega: on
- *           q' = k Omega (b cos - a sin) it gives exactly the term above),
+ *             c(d) = sum_{k=1}^{(nt-1)/2} 2 cos(k d) / (nt k |Omega|),
+ *           (the projection of q' on harmonic k divided by k |Omega|: on
+ *           q' = k Omega (b cos - a sin) it gives exactly the term above;
+ *           it is dissipative, f . q' >= 0, for either sign of Omega),
  *           with the exact Jacobian df/dq' = c(theta_j - theta_l) Hs
  *           (HB_JAC_DENSE).  So the residual is exact, and Hill's D1,
  *           which contains the Galerkin projection of df/dq', receives
@@ -268,7 +269,7 @@ add_loss (const nsys *S, size_t nt, const double qd[], double Omega,
       double acc = 0.0;
       for (k = K; k >= 1; k--)
         acc += cs[(k * d) % nt] / (double) k;
-      c[d] = 2.0 * acc / ((double) nt * Omega);
+      c[d] = 2.0 * acc / ((double) nt * fabs (Omega));
     }
   /* g_j = sum_l c[(j - l) mod nt] q'_l, then f_j += Hs g_j */
   for (j = 0; j < nt; j++)
@@ -322,7 +323,8 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
       if (df_dqd != NULL)
         memset (df_dqd, 0, sz * sizeof *df_dqd);
     }
-  if (dense && (nt < 4 || !(p[0] > 0)))
+  if (dense && (nt < 4 || !(p[0] != 0.0)
+                || (nsys_has_hysteresis (S) && !(p[0] > 0))))
     return 1; /* the period-wide operators need a period of samples */
   if (dense && fabs (theta[1] - theta[0] - 2.0 * M_PI / (double) nt) > 1e-9)
     return CONT_ENOTSUP; /* not the equidistant samples of an HB plan */
