@@ -27,7 +27,7 @@
 /* Largest power of a polynomial element. */
 #define NSYS_JSON_MAX_POWER 99
 /* Largest number of DOFs (the matrices are dense). */
-#define NSYS_JSON_MAX_DOF 10000
+#define NSYS_JSON_MAX_DOF 1000
 
 typedef struct
 {

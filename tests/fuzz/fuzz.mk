@@ -3,7 +3,8 @@
 #   make fuzz                      builds tests/fuzz/fuzz_* with clang
 #   make fuzz-run [FUZZ_SECONDS=N] builds and runs each target N s (60)
 # Included last from Makefile.am so the library source lists are complete.
-FUZZ_TARGETS = fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args
+FUZZ_TARGETS = fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args \
+	fuzz_system_json
 FUZZ_LIBS = $(NLOPT_LIBS) $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) $(JANSSON_LIBS)
 FUZZ_CLI_SRC = cli/common.c cli/cmd_identify.c cli/cmd_mount.c \
 	cli/cmd_taylor_map.c cli/plot.c cli/out_csv.c cli/out_json.c
@@ -21,11 +22,11 @@ fuzz-run: fuzz
 EXTRA_DIST += tests/fuzz/fuzz.mk tests/fuzz/build.sh tests/fuzz/run.sh \
 	tests/fuzz/fuzz_common.h tests/fuzz/fuzz_mount_json.c tests/fuzz/fuzz_psd.c \
 	tests/fuzz/fuzz_identify_csv.c tests/fuzz/fuzz_set.c \
-	tests/fuzz/fuzz_cli_args.c tests/fuzz/corpus
+	tests/fuzz/fuzz_cli_args.c tests/fuzz/fuzz_system_json.c tests/fuzz/corpus
 
 # "make clean-fuzz" removes the instrumented objects, targets and run logs.
 clean-fuzz:
 	rm -rf tests/fuzz/obj tests/fuzz/fuzz_mount_json tests/fuzz/fuzz_psd \
 	  tests/fuzz/fuzz_identify_csv tests/fuzz/fuzz_set tests/fuzz/fuzz_cli_args \
-	  tests/fuzz/run
+	  tests/fuzz/fuzz_system_json tests/fuzz/run
 .PHONY: clean-fuzz

@@ -14,7 +14,7 @@ bin=${FUZZ_BIN:-.}
 secs=${FUZZ_SECONDS:-60}
 tmo=${FUZZ_TIMEOUT:-10}
 work=${FUZZ_WORK:-$bin/run}
-targets=${FUZZ_TARGETS:-"fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args"}
+targets=${FUZZ_TARGETS:-"fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args fuzz_system_json"}
 FUZZ_MOUNT_MODEL=${FUZZ_MOUNT_MODEL:-$here/../../examples/mount/thesis_table2.json}
 export FUZZ_MOUNT_MODEL
 # Leaks are errors; UBSan findings abort (the targets are built with
