@@ -15,3 +15,6 @@ tests_t_nsys_linear_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_nsys_jac
 TESTS += tests/t_nsys_jac
 tests_t_nsys_jac_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_nsys_chain
+TESTS += tests/t_nsys_chain
+tests_t_nsys_chain_LDADD = $(TEST_LIBS_ISO)
