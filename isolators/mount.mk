@@ -8,7 +8,8 @@ isolators_libiso_la_SOURCES += \
 	isolators/mount6_static.c \
 	isolators/mount6_harmonic.c \
 	isolators/mount6_random.c \
-	isolators/mount6_shock.c
+	isolators/mount6_shock.c \
+	isolators/mount6_nl.c
 pkginclude_HEADERS += isolators/mount6.h
 cli_isocont_SOURCES += cli/cmd_mount.c
 
@@ -33,6 +34,16 @@ tests_t_mount_stiffness_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_sdof_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_shock_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_errors_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+# issue 8: the nonlinear six-DOF mount (mount6_nl.c, an nsys from a mount)
+MOUNT_NL_TESTS = \
+	tests/t_mount_nl_linear \
+	tests/t_mount_nl_qzs
+check_PROGRAMS += $(MOUNT_NL_TESTS)
+TESTS += $(MOUNT_NL_TESTS)
+tests_t_mount_nl_linear_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_qzs_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_linear_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_nl_qzs_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 # the CLI test links cli/cmd_mount.c itself (no dependency on cli/main.c)
 tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c
 tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
@@ -43,4 +54,6 @@ CLEANFILES += t_mount_cli.*
 EXTRA_DIST += \
 	examples/mount/thesis_table2.json \
 	examples/mount/imu_4mount.json \
+	examples/mount/thesis_nonlinear.json \
+	doc/mount-nonlinear.md \
 	examples/mount/psd_mil810_example.txt

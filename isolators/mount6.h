@@ -28,6 +28,8 @@
 
 #include <stddef.h>
 
+#include "nsys.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -46,6 +48,40 @@ enum
   ISO_MOUNT_Z = 2
 };
 
+/* Terms of a polynomial element of an isolator axis (iso_mount_nl). */
+#define ISO_MOUNT_NL_MAXTERMS 8
+
+/* Nonlinear elements per principal axis of an isolator. */
+#define ISO_MOUNT_NL_PER_AXIS 2
+
+/* A nonlinear element on one principal axis of an isolator (plain data;
+ * kind 0 = unused slot).  The law is that of the nsys element of the same
+ * kind (nsys.h: NSYS_POLY_SPRING, NSYS_POLY_DAMPER, NSYS_HSLDS,
+ * NSYS_GEOM_DAMPER, NSYS_JENKINS, NSYS_HSLDS_SLIDER), in SI units, acting
+ * on the axial relative displacement r = n . (T(a) q - e_base z) of the
+ * mount point (n the axis, small rotations).  Spring-type kinds (all but
+ * the two dampers) REPLACE the linear spring k of their axis in the
+ * nonlinear system (at most one per axis); dampers act in parallel with
+ * whatever spring the axis has. */
+typedef struct
+{
+  int kind;                            /* NSYS_* or 0 (none)            */
+  size_t nterms;                       /* polynomial terms (<= MAXTERMS) */
+  int powers[ISO_MOUNT_NL_MAXTERMS];   /* integer powers >= 0            */
+  double coef[ISO_MOUNT_NL_MAXTERMS];  /* N/m^p (spring), N (s/m)^p     */
+  int signed_powers;                   /* POLY_DAMPER: |r'|^{p-1} r'     */
+  double k;      /* stiffness scale (N/m): HSLDS vertical spring k_v,
+                    JENKINS / HSLDS_SLIDER spring                        */
+  double a;      /* length scale (m) > 0                                 */
+  double gamma;  /* HSLDS stiffness ratio 2 k_h / k_v                    */
+  double delta;  /* HSLDS L0 / a > 1                                     */
+  double c;      /* GEOM_DAMPER coefficient of each horizontal damper
+                    (N s/m)                                              */
+  double fs;     /* slip force (N) > 0                                   */
+  int lin;       /* HSLDS: 1 includes the vertical spring k_v            */
+  int taylor;    /* HSLDS: 0 exact law, odd 1..15 Taylor order           */
+} iso_mount_nl;
+
 /* One isolator (plain data). */
 typedef struct
 {
@@ -63,6 +99,16 @@ typedef struct
   double *tab_f;
   double *tab_k;
   double *tab_eta;
+  /* Optional viscous dampers along P, Q, R (N s/m, >= 0, default 0):
+   * used by the nonlinear system (iso_mount_nsys) only; the linear
+   * analyses keep their loss-factor (or modal viscous) damping. */
+  double c[3];
+  /* Optional nonlinear elements per axis (kind 0: none).  An axis with a
+   * spring-type element has its linear spring replaced by the element in
+   * iso_mount_nsys; k[axis] is then the small-amplitude tangent stiffness
+   * (iso_mount_nl_tangent) used by the linear analyses and by the loss
+   * term eta k of that axis (the mount file reader sets it). */
+  iso_mount_nl nl[3][ISO_MOUNT_NL_PER_AXIS];
 } iso_mount_isolator;
 
 /* One output point (plain data). */
@@ -323,6 +369,76 @@ double iso_mount_halfsine_accel (double t, void *data);
 int iso_mount_srs (const iso_mount_halfsine *pulse, double zeta,
                    const double fn[], size_t n, double srs[],
                    const iso_mount_ode_params *op);
+
+/* ---- Nonlinear six-DOF mount (mount6_nl.c) -------------------------- */
+
+/* What the nonlinear system excites and outputs (plain data; get the
+ * defaults from iso_mount_nlfrf_default). */
+typedef struct
+{
+  int base_axis;     /* ISO_MOUNT_X/Y/Z: the base translates along it      */
+  double base_amp;   /* Z (m) > 0: base motion z(t) = Z form(Omega t)      */
+  int form;          /* NSYS_COS / NSYS_SIN                                */
+  char out_point[ISO_MOUNT_NAME_MAX]; /* "" or "cg": the C.G.; else a
+                        point name, or an isolator name (its mount point)  */
+  int out_axis;      /* ISO_MOUNT_X/Y/Z: output direction (global axes)    */
+  int normalise;     /* 1: A1 = |Y1| / Z (transmissibility), 0: |Y1| (m)   */
+  int harmonics;     /* HB_ALL or HB_ODD (odd system only)                 */
+  double range[2];   /* default Omega range (rad/s); {0, 0}: from the
+                        tangent natural frequencies (0.5 w1 .. 1.5 w6)     */
+} iso_mount_nlfrf;
+
+/* Defaults: base along Z, Z = 1e-3 m, sin, output the C.G. along Z,
+ * normalised, HB_ALL, range {0, 0}. */
+iso_mount_nlfrf iso_mount_nlfrf_default (void);
+
+/* 1 if isolator s has a spring-type nonlinear element on axis j (0..2). */
+int iso_mount_nl_has_spring (const iso_mount_isolator *s, int j);
+
+/* Small-amplitude tangent stiffness d f / d r at r = 0 of element e
+ * (N/m): POLY_SPRING the coefficient of r^1; HSLDS
+ * k (lin + gamma (1 - delta)); JENKINS k (stuck slider); HSLDS_SLIDER
+ * k (1 + gamma (1 - delta)); dampers 0. */
+double iso_mount_nl_tangent (const iso_mount_nl *e);
+
+/* Builds the six-DOF nonlinear system of mount m for the excitation and
+ * output of spec (NULL: defaults), in ABSOLUTE coordinates q = [x, y, z,
+ * alpha, beta, gamma] of the C.G. (SI units, time in s, Omega in rad/s):
+ *
+ *   M q'' + C q' + K q + Hs[q] + sum_e w_e f_e(r_e, r_e')
+ *       = k_b z + c_b z' + Hs_b[z],        z(t) = Z form(Omega t),
+ *
+ * M = iso_mount_mass; for isolator i at a_i and axis j with unit vector
+ * n = R_i[:, j] and w = T(a_i)^T n, n_b = n . e_base:
+ *   linear spring (no spring-type element): K += k w w^T, k_b += k n_b w;
+ *   loss factor:  Hs += eta k w w^T, Hs_b += eta k n_b w;
+ *   viscous c:    C += c w w^T, c_b += c n_b w;
+ *   element:      weights w, wb = -n_b (r = w . q - n_b z).
+ * Output y = T(a_p)^T e_out . q (wb_out = 0), A1 = |Y1| / Z when
+ * normalise.  The system has one parameter, "Z" (the base amplitude, m,
+ * p[1] of the model).  Frequency tables are refused (harmonic balance
+ * needs frequency-independent k and eta).  On success *out (owned by the
+ * caller, nsys_free) passes nsys_validate.  Returns CONT_OK, CONT_EINVAL,
+ * CONT_ENOMEM or ISO_EPARAM with a message naming the isolator/axis. */
+int iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
+                    nsys **out, char *err, size_t errlen);
+
+/* Reads a mount file (iso_mount_read_string; per isolator optional
+ * "damping": c | [cP, cQ, cR] and "nonlinear": {"P"|"Q"|"R": element |
+ * [element, ...]}) with its top-level "frf" block:
+ *   {"base_axis": "x"|"y"|"z", "base_amplitude": Z (m, required),
+ *    "form": "cos"|"sin", "output": {"point": NAME | "cg", "axis": "z"},
+ *    "normalise": true|false, "harmonics": "all"|"odd",
+ *    "range_hz": [f0, f1] | "range": [W0, W1] (rad/s)}
+ * (see doc/mount-nonlinear.md), and builds the system (iso_mount_nsys).
+ * Errors name source:line:col and the key.  *out owned by the caller.
+ * Returns CONT_OK, ISO_EPARAM or CONT_ENOMEM. */
+int iso_mount_nsys_read_string (const char *text, const char *source,
+                                nsys **out, char *err, size_t errlen);
+
+/* The same from a file (CONT_EINVAL with a message if unreadable). */
+int iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
+                              size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -16,6 +16,11 @@
 #include "iso.h"
 #include "mount6.h"
 #include "mount6_internal.h"
+#include "nsys.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 #define MAXDEPTH 8
 
@@ -503,6 +508,284 @@ read_orientation (ctx *c, const json_t *o, double R[9])
   return fail (c, "needs \"zyx_deg\" or \"axes\"");
 }
 
+/* ---- nonlinear elements of an isolator axis (issue 8) ----------------- */
+
+typedef struct
+{
+  const char *name;
+  int kind;
+  const char *keys; /* allowed keys besides "type", space-separated */
+} nl_type;
+
+static const nl_type nl_types[] = {
+  { "polynomial_spring", NSYS_POLY_SPRING, "coefficients" },
+  { "polynomial_damper", NSYS_POLY_DAMPER, "coefficients signed" },
+  { "hslds", NSYS_HSLDS, "k a gamma delta linear taylor" },
+  { "qzs", NSYS_HSLDS, "k a gamma delta linear taylor" },
+  { "geometric_damper", NSYS_GEOM_DAMPER, "c a" },
+  { "jenkins", NSYS_JENKINS, "k fs" },
+  { "hslds_slider", NSYS_HSLDS_SLIDER, "k a gamma delta fs" },
+};
+
+/* 1 if key is one of the space-separated words of list. */
+static int
+key_in (const char *key, const char *list)
+{
+  size_t kl = strlen (key);
+  const char *p = list;
+  while (*p)
+    {
+      const char *e = strchr (p, ' ');
+      size_t wl = e ? (size_t) (e - p) : strlen (p);
+      if (wl == kl && strncmp (p, key, kl) == 0)
+        return 1;
+      if (!e)
+        break;
+      p = e + 1;
+    }
+  return 0;
+}
+
+/* A required number of element object o under key (pushed here). */
+static int
+el_number (ctx *c, const json_t *o, const char *key, double *x, int required,
+           double lo, int strict, const char *what)
+{
+  const json_t *v = json_object_get (o, key);
+  int st;
+  if (!v && !required)
+    return CONT_OK;
+  push_key (c, key);
+  st = get_number (c, v, x);
+  if (st)
+    return st;
+  if (strict ? !(*x > lo) : !(*x >= lo))
+    return fail (c, "%s must be %s %g (got %g)", what, strict ? ">" : ">=",
+                 lo, *x);
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+el_bool (ctx *c, const json_t *o, const char *key, int *b)
+{
+  const json_t *v = json_object_get (o, key);
+  if (!v)
+    return CONT_OK;
+  push_key (c, key);
+  if (json_is_boolean (v))
+    *b = json_is_true (v) ? 1 : 0;
+  else if (json_is_integer (v)
+           && (json_integer_value (v) == 0 || json_integer_value (v) == 1))
+    *b = (int) json_integer_value (v);
+  else
+    return fail (c, "must be true or false");
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+read_nl_element (ctx *c, const json_t *o, iso_mount_nl *e)
+{
+  const json_t *ty, *v;
+  const nl_type *T = NULL;
+  const char *key;
+  size_t i;
+  int st;
+  if (!json_is_object (o))
+    return fail (c, "must be an element object {\"type\": ..., ...}");
+  ty = json_object_get (o, "type");
+  push_key (c, "type");
+  if (!ty || !json_is_string (ty))
+    return fail (c, "%s", ty ? "must be a string"
+                             : "missing (polynomial_spring, "
+                               "polynomial_damper, hslds, qzs, "
+                               "geometric_damper, jenkins, hslds_slider)");
+  for (i = 0; i < sizeof nl_types / sizeof nl_types[0]; i++)
+    if (strcmp (json_string_value (ty), nl_types[i].name) == 0)
+      T = &nl_types[i];
+  if (!T)
+    return fail (c, "unknown element type \"%s\" (polynomial_spring, "
+                    "polynomial_damper, hslds, qzs, geometric_damper, "
+                    "jenkins, hslds_slider)",
+                 json_string_value (ty));
+  pop (c);
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    if (strcmp (key, "type") != 0 && strcmp (key, "name") != 0
+        && !key_in (key, T->keys))
+      {
+        push_key (c, key);
+        return fail (c, "unknown key for a %s element (allowed: type, %s)",
+                     T->name, T->keys);
+      }
+  }
+  memset (e, 0, sizeof *e);
+  e->kind = T->kind;
+  e->lin = 1;
+  switch (T->kind)
+    {
+    case NSYS_POLY_SPRING:
+    case NSYS_POLY_DAMPER:
+      {
+        const json_t *co = json_object_get (o, "coefficients");
+        const json_t *cv;
+        const char *pk;
+        push_key (c, "coefficients");
+        if (!co || !json_is_object (co) || json_object_size (co) == 0)
+          return fail (c, "%s", co ? "must be an object {\"POWER\": "
+                                     "coefficient, ...}"
+                                   : "missing (an object {\"POWER\": "
+                                     "coefficient, ...})");
+        if (json_object_size (co) > ISO_MOUNT_NL_MAXTERMS)
+          return fail (c, "at most %d terms", ISO_MOUNT_NL_MAXTERMS);
+        json_object_foreach ((json_t *) co, pk, cv)
+        {
+          char *end;
+          long pw;
+          push_key (c, pk);
+          pw = strtol (pk, &end, 10);
+          if (end == pk || *end != '\0' || pw < 0 || pw > 99)
+            return fail (c, "the power must be an integer 0..99");
+          e->powers[e->nterms] = (int) pw;
+          st = get_number (c, cv, &e->coef[e->nterms]);
+          if (st)
+            return st;
+          e->nterms++;
+          pop (c);
+        }
+        pop (c);
+        if (T->kind == NSYS_POLY_DAMPER)
+          {
+            st = el_bool (c, o, "signed", &e->signed_powers);
+            if (st)
+              return st;
+          }
+        break;
+      }
+    case NSYS_HSLDS:
+    case NSYS_HSLDS_SLIDER:
+      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
+          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)"))
+          || (st = el_number (c, o, "gamma", &e->gamma, 1, 0, 0, "gamma"))
+          || (st = el_number (c, o, "delta", &e->delta, 1, 1, 1, "delta")))
+        return st;
+      if (T->kind == NSYS_HSLDS_SLIDER)
+        {
+          st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)");
+          if (st)
+            return st;
+          if (!(1.0 + e->gamma * (1.0 - e->delta) > 0))
+            return fail (c, "gamma (delta - 1) = %g must be < 1 (the spring "
+                            "of a slider must not be bistable or "
+                            "quasi-zero)",
+                         e->gamma * (e->delta - 1.0));
+          break;
+        }
+      if ((st = el_bool (c, o, "linear", &e->lin)))
+        return st;
+      v = json_object_get (o, "taylor");
+      if (v)
+        {
+          push_key (c, "taylor");
+          if (!json_is_integer (v) || json_integer_value (v) < 0
+              || json_integer_value (v) > 15
+              || (json_integer_value (v) != 0
+                  && json_integer_value (v) % 2 == 0))
+            return fail (c, "must be 0 (exact law) or an odd order 1..15");
+          e->taylor = (int) json_integer_value (v);
+          pop (c);
+        }
+      break;
+    case NSYS_GEOM_DAMPER:
+      if ((st = el_number (c, o, "c", &e->c, 1, 0, 0, "c (N s/m)"))
+          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)")))
+        return st;
+      break;
+    case NSYS_JENKINS:
+      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
+          || (st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)")))
+        return st;
+      break;
+    default:
+      break;
+    }
+  return CONT_OK;
+}
+
+/* "nonlinear": {"P"|"Q"|"R": element | [element, ...]} */
+static int
+read_nonlinear (ctx *c, const json_t *o, iso_mount_isolator *s)
+{
+  static const char *const ax[3] = { "P", "Q", "R" };
+  const char *key;
+  const json_t *v;
+  int j, st;
+  if (!json_is_object (o))
+    return fail (c, "must be an object {\"P\"|\"Q\"|\"R\": element or "
+                    "[elements]}");
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    int found = 0;
+    (void) v;
+    for (j = 0; j < 3; j++)
+      found |= strcmp (key, ax[j]) == 0;
+    if (!found)
+      {
+        push_key (c, key);
+        return fail (c, "unknown axis (the principal axes are P, Q, R)");
+      }
+  }
+  for (j = 0; j < 3; j++)
+    {
+      size_t n, l;
+      int nspring = 0;
+      v = json_object_get (o, ax[j]);
+      if (!v)
+        continue;
+      push_key (c, ax[j]);
+      if (json_is_array (v))
+        {
+          n = json_array_size (v);
+          if (n == 0 || n > ISO_MOUNT_NL_PER_AXIS)
+            return fail (c, "must hold 1..%d elements",
+                         ISO_MOUNT_NL_PER_AXIS);
+          for (l = 0; l < n; l++)
+            {
+              push_index (c, l);
+              st = read_nl_element (c, json_array_get (v, l), &s->nl[j][l]);
+              if (st)
+                return st;
+              pop (c);
+            }
+        }
+      else
+        {
+          n = 1;
+          st = read_nl_element (c, v, &s->nl[j][0]);
+          if (st)
+            return st;
+        }
+      for (l = 0; l < n; l++)
+        if (s->nl[j][l].kind != NSYS_POLY_DAMPER
+            && s->nl[j][l].kind != NSYS_GEOM_DAMPER)
+          {
+            nspring++;
+            /* the linear analyses use the small-amplitude tangent */
+            s->k[j] = iso_mount_nl_tangent (&s->nl[j][l]);
+          }
+      if (nspring > 1)
+        return fail (c, "at most one nonlinear spring per axis (it "
+                        "replaces the linear spring of the axis)");
+      if (!(s->k[j] >= 0))
+        return fail (c, "the small-amplitude stiffness of this axis is "
+                        "negative (%g N/m): a bistable spring cannot be "
+                        "linearised about r = 0", s->k[j]);
+      pop (c);
+    }
+  return CONT_OK;
+}
+
 static int
 read_isolator (ctx *c, const json_t *v, iso_mount_isolator *s)
 {
@@ -554,6 +837,28 @@ read_isolator (ctx *c, const json_t *v, iso_mount_isolator *s)
     {
       push_key (c, "table");
       st = read_table (c, x, s);
+      if (st)
+        return st;
+      pop (c);
+    }
+  x = json_object_get (v, "damping");
+  if (x)
+    {
+      push_key (c, "damping");
+      st = get_num_or_vec3 (c, x, s->c);
+      if (st)
+        return st;
+      for (a = 0; a < 3; a++)
+        if (s->c[a] < 0)
+          return fail (c, "viscous damping must be >= 0 N s/m (got %g)",
+                       s->c[a]);
+      pop (c);
+    }
+  x = json_object_get (v, "nonlinear");
+  if (x)
+    {
+      push_key (c, "nonlinear");
+      st = read_nonlinear (c, x, s);
       if (st)
         return st;
       pop (c);
@@ -626,9 +931,17 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
   {
     char msg[400];
     size_t idx;
+    int any_spring = 0, j;
+    size_t ii;
     st = iso_mount_validate_where (m, msg, sizeof msg, &what, &idx);
     if (st == CONT_OK)
       return CONT_OK;
+    for (ii = 0; ii < m->niso; ii++)
+      for (j = 0; j < 3; j++)
+        any_spring |= iso_mount_nl_has_spring (&m->iso[ii], j);
+    if (what == ISO_MOUNT_WHERE_K && any_spring)
+      return CONT_OK; /* e.g. exact QZS: zero tangent stiffness; the
+                         linear analyses refuse the singular K later */
     c->depth = 0;
     switch (what)
       {
@@ -696,19 +1009,14 @@ iso_mount_read_string (const char *text, const char *source,
   return CONT_OK;
 }
 
-int
-iso_mount_read_file (const char *path, iso_mount **out, char *err,
-                     size_t errlen)
+/* Reads the whole file into a NUL-terminated buffer (free()). */
+static int
+slurp (const char *path, char **text, char *err, size_t errlen)
 {
   FILE *fp;
   char *buf = NULL;
   size_t len = 0, cap = 0;
-  int st;
-  if (!out)
-    return CONT_EINVAL;
-  *out = NULL;
-  if (!path)
-    return CONT_EINVAL;
+  *text = NULL;
   fp = fopen (path, "rb");
   if (!fp)
     {
@@ -747,7 +1055,289 @@ iso_mount_read_file (const char *path, iso_mount **out, char *err,
     }
   fclose (fp);
   buf[len] = '\0';
+  *text = buf;
+  return CONT_OK;
+}
+
+int
+iso_mount_read_file (const char *path, iso_mount **out, char *err,
+                     size_t errlen)
+{
+  char *buf;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!path)
+    return CONT_EINVAL;
+  st = slurp (path, &buf, err, errlen);
+  if (st)
+    return st;
   st = iso_mount_read_string (buf, path, out, err, errlen);
+  free (buf);
+  return st;
+}
+
+/* ---- the "frf" block and the nonlinear system (issue 8) ------------------ */
+
+static int
+get_axis (ctx *c, const json_t *v, int *axis)
+{
+  const char *t;
+  if (!v)
+    return CONT_OK;
+  if (!json_is_string (v))
+    return fail (c, "must be \"x\", \"y\" or \"z\"");
+  t = json_string_value (v);
+  if ((t[0] == 'x' || t[0] == 'X') && !t[1])
+    *axis = ISO_MOUNT_X;
+  else if ((t[0] == 'y' || t[0] == 'Y') && !t[1])
+    *axis = ISO_MOUNT_Y;
+  else if ((t[0] == 'z' || t[0] == 'Z') && !t[1])
+    *axis = ISO_MOUNT_Z;
+  else
+    return fail (c, "must be \"x\", \"y\" or \"z\" (got \"%s\")", t);
+  return CONT_OK;
+}
+
+static int
+check_keys (ctx *c, const json_t *o, const char *allowed)
+{
+  const char *key;
+  const json_t *v;
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    (void) v;
+    if (!key_in (key, allowed))
+      {
+        push_key (c, key);
+        return fail (c, "unknown key (allowed: %s)", allowed);
+      }
+  }
+  return CONT_OK;
+}
+
+static int
+read_frf (ctx *c, const json_t *root, const iso_mount *m,
+          iso_mount_nlfrf *sp)
+{
+  const json_t *f, *v, *o;
+  int st;
+  *sp = iso_mount_nlfrf_default ();
+  c->depth = 0;
+  push_key (c, "frf");
+  f = json_object_get (root, "frf");
+  if (!f)
+    return fail (c, "missing: a nonlinear FRF needs {\"base_amplitude\": Z "
+                    "(m)[, \"base_axis\", \"form\", \"output\", "
+                    "\"range_hz\"]}");
+  if (!json_is_object (f))
+    return fail (c, "must be an object");
+  st = check_keys (c, f, "base_axis base_amplitude form output normalise "
+                         "harmonics range range_hz");
+  if (st)
+    return st;
+  push_key (c, "base_axis");
+  st = get_axis (c, json_object_get (f, "base_axis"), &sp->base_axis);
+  if (st)
+    return st;
+  pop (c);
+  push_key (c, "base_amplitude");
+  st = get_number (c, json_object_get (f, "base_amplitude"), &sp->base_amp);
+  if (st)
+    return st;
+  if (!(sp->base_amp > 0))
+    return fail (c, "must be > 0 m (got %g)", sp->base_amp);
+  pop (c);
+  v = json_object_get (f, "form");
+  if (v)
+    {
+      push_key (c, "form");
+      if (json_is_string (v) && strcmp (json_string_value (v), "cos") == 0)
+        sp->form = NSYS_COS;
+      else if (json_is_string (v)
+               && strcmp (json_string_value (v), "sin") == 0)
+        sp->form = NSYS_SIN;
+      else
+        return fail (c, "must be \"cos\" or \"sin\"");
+      pop (c);
+    }
+  v = json_object_get (f, "normalise");
+  if (v)
+    {
+      push_key (c, "normalise");
+      if (!json_is_boolean (v))
+        return fail (c, "must be true or false");
+      sp->normalise = json_is_true (v) ? 1 : 0;
+      pop (c);
+    }
+  v = json_object_get (f, "harmonics");
+  if (v)
+    {
+      push_key (c, "harmonics");
+      if (json_is_string (v) && strcmp (json_string_value (v), "all") == 0)
+        sp->harmonics = HB_ALL;
+      else if (json_is_string (v)
+               && strcmp (json_string_value (v), "odd") == 0)
+        sp->harmonics = HB_ODD;
+      else
+        return fail (c, "must be \"all\" or \"odd\"");
+      pop (c);
+    }
+  o = json_object_get (f, "output");
+  if (o)
+    {
+      push_key (c, "output");
+      if (json_is_string (o))
+        {
+          st = get_name (c, o, sp->out_point, sizeof sp->out_point);
+          if (st)
+            return st;
+        }
+      else if (json_is_object (o))
+        {
+          st = check_keys (c, o, "point axis");
+          if (st)
+            return st;
+          push_key (c, "point");
+          st = get_name (c, json_object_get (o, "point"), sp->out_point,
+                         sizeof sp->out_point);
+          if (st)
+            return st;
+          pop (c);
+          push_key (c, "axis");
+          st = get_axis (c, json_object_get (o, "axis"), &sp->out_axis);
+          if (st)
+            return st;
+          pop (c);
+        }
+      else
+        return fail (c, "must be {\"point\": NAME | \"cg\", \"axis\": "
+                        "\"x\"|\"y\"|\"z\"}");
+      if (sp->out_point[0] && strcmp (sp->out_point, "cg") != 0)
+        {
+          size_t i;
+          int found = 0;
+          for (i = 0; i < m->npts; i++)
+            found |= strcmp (m->pts[i].name, sp->out_point) == 0;
+          for (i = 0; i < m->niso; i++)
+            found |= strcmp (m->iso[i].name, sp->out_point) == 0;
+          if (!found)
+            {
+              push_key (c, "point");
+              return fail (c, "\"%s\" is not \"cg\", a point or an "
+                              "isolator of the mount",
+                           sp->out_point);
+            }
+        }
+      pop (c);
+    }
+  {
+    const json_t *rh = json_object_get (f, "range_hz");
+    const json_t *rr = json_object_get (f, "range");
+    if (rh && rr)
+      {
+        push_key (c, "range");
+        return fail (c, "give \"range_hz\" or \"range\", not both");
+      }
+    if (rh || rr)
+      {
+        double w[2];
+        size_t i;
+        const json_t *r = rh ? rh : rr;
+        push_key (c, rh ? "range_hz" : "range");
+        if (!json_is_array (r) || json_array_size (r) != 2)
+          return fail (c, "must be [from, to]");
+        for (i = 0; i < 2; i++)
+          {
+            push_index (c, i);
+            st = get_number (c, json_array_get (r, i), &w[i]);
+            if (st)
+              return st;
+            pop (c);
+          }
+        if (!(w[0] >= 0 && w[1] > w[0]))
+          return fail (c, "must be 0 <= from < to");
+        sp->range[0] = rh ? 2.0 * M_PI * w[0] : w[0];
+        sp->range[1] = rh ? 2.0 * M_PI * w[1] : w[1];
+        pop (c);
+      }
+  }
+  pop (c);
+  return CONT_OK;
+}
+
+int
+iso_mount_nsys_read_string (const char *text, const char *source,
+                            nsys **out, char *err, size_t errlen)
+{
+  json_error_t je;
+  json_t *root;
+  ctx c;
+  iso_mount *m = NULL;
+  iso_mount_nlfrf sp;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!text)
+    return CONT_EINVAL;
+  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  if (!root)
+    {
+      iso_mount_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
+                      source ? source : "<json>", je.line, je.column,
+                      je.text);
+      return ISO_EPARAM;
+    }
+  c.text = text;
+  c.source = source;
+  c.err = err;
+  c.errlen = errlen;
+  c.depth = 0;
+  st = read_all (&c, root, &m);
+  if (st == CONT_OK && json_is_object (root))
+    st = read_frf (&c, root, m, &sp);
+  if (st == CONT_OK)
+    {
+      char msg[400];
+      st = iso_mount_nsys (m, &sp, out, msg, sizeof msg);
+      if (st != CONT_OK && st != CONT_ENOMEM)
+        {
+          /* locate at the part the message concerns */
+          c.depth = 0;
+          push_key (&c, strncmp (msg, "frf", 3) == 0 ? "frf" : "isolators");
+          st = fail (&c, "%s", msg);
+        }
+    }
+  json_decref (root);
+  iso_mount_free (m);
+  if (st != CONT_OK)
+    {
+      if (st == CONT_ENOMEM)
+        iso_mount_errf (err, errlen, "out of memory");
+      nsys_free (*out);
+      *out = NULL;
+      return st;
+    }
+  return CONT_OK;
+}
+
+int
+iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
+                          size_t errlen)
+{
+  char *buf;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!path)
+    return CONT_EINVAL;
+  st = slurp (path, &buf, err, errlen);
+  if (st)
+    return st;
+  st = iso_mount_nsys_read_string (buf, path, out, err, errlen);
   free (buf);
   return st;
 }
