@@ -1,6 +1,7 @@
 /* tests/t_nsys_sdof.c -- issue 8 acceptance 1: n-DOF system descriptions
  * of the SDOF qzs (exact and Taylor), friction2 and duffing models
- * reproduce the built-in models' FRFs to 1e-9.
+ * reproduce the built-in models' FRFs to 1e-9 (and friction1, for the
+ * HSLDS spring-slider element).
  *
  * The systems are written in ABSOLUTE coordinates x with the base motion
  * z = Zhat sin(Omega t) entering through the relative coordinate r = x - z
@@ -160,6 +161,40 @@ make_friction2 (void)
   return S;
 }
 
+/* friction1 (defaults delta 2, gamma 1, xi 0.015, Zhat 0.035, Fs_hat
+ * 0.0125) in file units x = a (x^): M = k, C = c_b = 2 xi k, HSLDS
+ * spring-slider (k, a, fs = Fs_hat k a) on r = x - z, Z = Zhat a; divided
+ * by k a this is the dimensionless friction1 equation.  Parameter gamma. */
+static nsys *
+make_friction1 (double k, double a)
+{
+  nsys *S = nsys_alloc (1, 1, 0, 1);
+  nsys_element *e;
+  const double xi = 0.015, Zhat = 0.035, Fs_hat = 0.0125;
+  if (S == NULL)
+    return NULL;
+  strcpy (S->param_names[0], "gamma");
+  S->param_def[0] = 1.0;
+  S->M[0] = k;
+  S->C[0] = S->cb[0] = 2.0 * xi * k;
+  e = &S->elem[0];
+  e->kind = NSYS_HSLDS_SLIDER;
+  e->w[0] = 1.0;
+  e->wb = -1.0;
+  e->k = lit (k);
+  e->a = lit (a);
+  e->delta = lit (2.0);
+  e->gamma = par (0);
+  e->fs = lit (Fs_hat * k * a);
+  S->has_base = 1;
+  S->base_amp = lit (Zhat * a);
+  S->base_form = NSYS_SIN;
+  S->normalise_base = 1;
+  S->w_out[0] = 1.0;
+  S->harmonics = HB_ODD;
+  return S;
+}
+
 /* duffing (zeta 0.01, beta 1, F 0.1): M = 1, C = 2 zeta, K = 1, cubic
  * spring to ground, force F cos.  Parameters beta, F. */
 static nsys *
@@ -235,16 +270,18 @@ close_rel (double a, double b, double tol)
 }
 
 /* Compares the traces of the built-in model mb and the system model mn.
- * zb: p index of Zhat in mb (0: force-excited, no coordinate shift). */
+ * zb: p index of Zhat in mb (0: force-excited, no coordinate shift);
+ * the system's coordinates are xscale (x^ + z^) (file units). */
 static void
 compare (const char *label, iso_model *mb, iso_model *mn, size_t nh,
-         size_t nt, double w0, double w1, size_t zb, double *peak_omega)
+         size_t nt, double w0, double w1, size_t zb, double *peak_omega,
+         double xscale)
 {
   iso_frf_params fp = iso_frf_params_default ();
   iso_frf *fb, *fn;
   iso_frf_result *rb = NULL, *rn = NULL;
   int st, stb, stn;
-  size_t i, n, nchk = 0, nbad = 0;
+  size_t i, k, n, nchk = 0, nbad = 0;
   double worst = 0.0, *X = NULL, *Xn = NULL, *pb = NULL, *pn = NULL;
   fp.nh = nh;
   fp.nt = nt;
@@ -256,8 +293,18 @@ compare (const char *label, iso_model *mb, iso_model *mn, size_t nh,
   fn = iso_frf_alloc (mn, &fp, &st);
   if (!tap_ok (fb != NULL && fn != NULL, "%s: both traces allocate", label))
     goto done;
+  /* the same Newton start: u = 0 of the built-in is x = z (scaled) */
+  n = iso_frf_n (fn);
+  X = calloc (n, sizeof *X);
+  if (X == NULL)
+    goto done;
+  if (zb > 0)
+    X[hb_plan_index (iso_frf_plan (fn), 1, HB_SIN, 0)]
+        = xscale * iso_model_p (mb)[zb];
   stb = iso_frf_trace (fb, NULL, NULL, NULL, NULL, &rb);
-  stn = iso_frf_trace (fn, NULL, NULL, NULL, NULL, &rn);
+  stn = iso_frf_trace (fn, NULL, X, NULL, NULL, &rn);
+  free (X);
+  X = NULL;
   if (!tap_ok (rb != NULL && rn != NULL && stb == CONT_OK && stn == CONT_OK,
                "%s: both traces cover [%g, %g] (%zu and %zu points)", label,
                w0, w1, rb ? rb->npoints : 0, rn ? rn->npoints : 0))
@@ -309,6 +356,8 @@ compare (const char *label, iso_model *mb, iso_model *mn, size_t nh,
       memcpy (Xn, X, n * sizeof *X);
       if (zb > 0)
         Xn[is] += pb[zb];
+      for (k = 0; k < n; k++)
+        Xn[k] *= xscale;
       pb[0] = pn[0] = rb->omega[i];
       if (iso_frf_solve (fb, pb, X) != CONT_OK
           || iso_frf_solve (fn, pn, Xn) != CONT_OK
@@ -345,7 +394,7 @@ static void
 run_case (const char *label, const char *builtin, nsys *S,
           const char *common, const char *bonly, const char *setname,
           double setval, size_t nh, size_t nt, double w0, double w1,
-          size_t zb)
+          size_t zb, double xscale)
 {
   char err[256], lab2[128];
   iso_model_type *T;
@@ -363,7 +412,7 @@ run_case (const char *label, const char *builtin, nsys *S,
   mb = build (TB, common, bonly, NULL, 0);
   mn = build (T, common, NULL, NULL, 0);
   if (tap_ok (mb != NULL && mn != NULL, "%s: both models build", label))
-    compare (label, mb, mn, nh, nt, w0, w1, zb, &pk0);
+    compare (label, mb, mn, nh, nt, w0, w1, zb, &pk0, xscale);
   iso_model_free (mb);
   iso_model_free (mn);
   /* a parameter changed by --set: equivalent, and it matters */
@@ -371,7 +420,7 @@ run_case (const char *label, const char *builtin, nsys *S,
   mb = build (TB, common, bonly, setname, setval);
   mn = build (T, common, NULL, setname, setval);
   if (tap_ok (mb != NULL && mn != NULL, "%s: both models build", lab2))
-    compare (lab2, mb, mn, nh, nt, w0, w1, zb, &pk1);
+    compare (lab2, mb, mn, nh, nt, w0, w1, zb, &pk1, xscale);
   tap_ok (isfinite (pk0) && isfinite (pk1) && fabs (pk1 - pk0) > 1e-3,
           "%s: the setting moves the peak (%.6f -> %.6f)", label, pk0, pk1);
   iso_model_free (mb);
@@ -388,15 +437,21 @@ main (void)
   /* qzs exact: delta 2, gamma 0.8 (HSLDS, hardening peak with folds),
    * xi 0.015, Zhat 0.03 */
   run_case ("qzs exact", "qzs", make_qzs (0, 0.015), "gamma=0.8", NULL,
-            "gamma", 0.7, 5, 64, 0.05, 3.0, 4);
+            "gamma", 0.7, 5, 64, 0.05, 3.0, 4, 1.0);
   /* qzs Taylor order 3 (taylor is an option of the built-in model) */
   run_case ("qzs taylor 3", "qzs", make_qzs (3, 0.015), "gamma=0.8",
-            "taylor=3", "delta", 2.1, 5, 64, 0.05, 3.0, 4);
+            "taylor=3", "delta", 2.1, 5, 64, 0.05, 3.0, 4, 1.0);
   /* friction2 defaults (thesis Table 3-6 groups) */
   run_case ("friction2", "friction2", make_friction2 (), NULL, NULL,
-            "Fs_hat", 0.004, 3, 256, 0.1, 1.5, 5);
+            "Fs_hat", 0.004, 3, 256, 0.1, 1.5, 5, 1.0);
+  /* friction1 (delta 2, xi 0.015, Zhat 0.035, Fs_hat 0.0125; gamma 0.8:
+   * at the QZS gamma = 1 the peak sits on a stick-slip corner and is only
+   * a grid value, so traces with other steps differ) in file units with
+   * k = 2, a = 0.5 (checks the slider's k a scaling) */
+  run_case ("friction1 (k 2, a 0.5)", "friction1", make_friction1 (2.0, 0.5),
+            "gamma=0.8", NULL, "gamma", 0.6, 3, 256, 0.05, 2.0, 4, 0.5);
   /* duffing defaults zeta 0.01, beta 1, F 0.1 (folds) */
   run_case ("duffing", "duffing", make_duffing (), NULL, NULL, "beta", 0.5,
-            5, 0, 0.5, 3.0, 0);
+            5, 0, 0.5, 3.0, 0, 1.0);
   return tap_done ();
 }
