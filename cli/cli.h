@@ -4,7 +4,11 @@
  * subcommand name) and returns the process exit status:
  *   0 success, 1 usage or input error (message on stderr),
  *   2 numerical failure (what was computed is still written),
- *   3 I/O error.  (The full table lives in doc/.) */
+ *   3 I/O error (no truncated file is left: outputs are written to a
+ *     temporary name and renamed on success),
+ *   130 / 143 interrupted by SIGINT / SIGTERM (128 + signal number): the
+ *     run stopped cleanly and what it finished is written.
+ * (The full table lives in doc/errors.md.) */
 #ifndef ISOCONT_CLI_H
 #define ISOCONT_CLI_H
 
@@ -17,7 +21,9 @@ enum
   CLI_OK = 0,
   CLI_EUSAGE = 1,
   CLI_ENUMERIC = 2,
-  CLI_EIO = 3
+  CLI_EIO = 3,
+  CLI_EINTR = 130, /* stopped by SIGINT (128 + 2); finished part written  */
+  CLI_ETERM = 143  /* stopped by SIGTERM (128 + 15); finished part written */
 };
 
 int cli_frf (int argc, char **argv);      /* isocont frf MODEL ...        */

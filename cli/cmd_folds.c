@@ -46,7 +46,11 @@ folds_usage (FILE *fp)
 "  --quiet             no summary\n"
 "\n"
 "Example: isocont folds duffing --set zeta=0.05 --param F --range 0.001:0.2\n"
-"Exit status: 0 ok, 1 bad input, 2 a curve stopped early, 3 I/O error.\n");
+"Exit status: 0 ok, 1 bad input, 2 a curve stopped early, 3 I/O error,\n"
+"130/143 SIGINT/SIGTERM (the fold map has no stop hook: it runs to its end,\n"
+"writes its files, then exits with that status; a second signal kills).\n"
+"Files go to a temporary .NAME.XXXXXX beside them and are renamed when\n"
+"complete: no truncated file is ever left.\n");
 }
 
 static json_t *
@@ -61,7 +65,7 @@ jpt (const iso_map_fold_point *p)
 
 static int
 folds_json (const char *path, const iso_map_folds_result *r, const char *model,
-            size_t nh)
+            size_t nh, char *err, size_t errlen)
 {
   json_t *root = json_object (), *curves = json_array (), *cusps = json_array ();
   size_t c, i;
@@ -88,21 +92,23 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
   json_object_set_new (root, "curves", curves);
   json_object_set_new (root, "cusps", cusps);
   json_object_set_new (root, "time_s", json_real (r->time_s));
-  if (strcmp (path, "-") == 0)
-    {
-      st = json_dumpf (root, stdout, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
-      fputc ('\n', stdout);
-    }
-  else
-    st = json_dump_file (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+  json_object_set_new (root, "status",
+                       json_string (cli_interrupted () ? "interrupted"
+                                    : r->status == CONT_OK
+                                        ? "ok"
+                                        : cont_strerror (r->status)));
+  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
+                       err, errlen);
   json_decref (root);
   return st == 0 ? 0 : -1;
 }
 
 static int
-folds_csv (const char *path, const iso_map_folds_result *r)
+folds_csv (const char *path, const iso_map_folds_result *r, char *err,
+           size_t errlen)
 {
-  FILE *fp = fopen (path, "w");
+  cli_atomic a;
+  FILE *fp = cli_open_atomic (path, &a, err, errlen);
   size_t c, i;
   if (fp == NULL)
     return -1;
@@ -114,19 +120,29 @@ folds_csv (const char *path, const iso_map_folds_result *r)
         fprintf (fp, "%zu,%.12g,%.12g,%.12g,%d\n", c, p->param, p->Omega, p->A1,
                  p->cusp);
       }
-  return fclose (fp) == 0 ? 0 : -1;
+  if (cli_commit_atomic (&a, 1) != 0)
+    {
+      snprintf (err, errlen, "%s", a.err);
+      return -1;
+    }
+  return 0;
 }
 
 static int
-folds_plot (const char *image, const iso_map_folds_result *r, const char *model)
+folds_plot (const char *image, const iso_map_folds_result *r, const char *model,
+            char *err, size_t errlen)
 {
   int svg, rendered, k;
   char *script = cmap_script_path (image, &svg);
+  cli_atomic a;
   FILE *fp;
   size_t c, i;
   if (script == NULL)
-    return -1;
-  fp = fopen (script, "w");
+    {
+      snprintf (err, errlen, "bad --plot name");
+      return -1;
+    }
+  fp = cli_open_atomic (script, &a, err, errlen);
   if (fp == NULL)
     {
       free (script);
@@ -155,9 +171,14 @@ folds_plot (const char *image, const iso_map_folds_result *r, const char *model)
              "'fold', $C using 1:%d with points pt 7 ps 1.5 title 'cusp'\n",
              k == 0 ? "{/Symbol W}_{fold}" : "A1 at the fold", k + 2, k + 2);
   fprintf (fp, "unset multiplot\n");
-  if (fclose (fp) != 0 || cmap_render (script, &rendered) != 0)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
-      fprintf (stderr, "isocont folds: cannot render %s\n", script);
+      snprintf (err, errlen, "%s", a.err);
+      free (script);
+      return -1;
+    }
+  if (cli_gnuplot_render (script, image, &rendered, err, errlen) != 0)
+    {
       free (script);
       return -1;
     }
@@ -177,6 +198,7 @@ cli_folds (int argc, char **argv)
   iso_map_folds_params par = iso_map_folds_params_default ();
   iso_map_folds_result *r = NULL;
   iso_model *m = NULL;
+  char err[512];
 
   gsl_set_error_handler_off ();
   par.map.omega_start = 0.01;
@@ -339,21 +361,38 @@ cli_folds (int argc, char **argv)
       if (r->ncusps == 0)
         printf ("  no cusp in the range\n");
     }
-  if (csv && (cli_ensure_dir (csv) != 0 || folds_csv (csv, r) != 0))
+  err[0] = '\0';
+  if (csv && (cli_ensure_dir (csv) != 0
+              || folds_csv (csv, r, err, sizeof err) != 0))
     {
-      fprintf (stderr, "isocont folds: cannot write %s\n", csv);
+      fprintf (stderr, "isocont folds: cannot write %s%s%s\n", csv,
+               err[0] ? ": " : "", err);
       ret = CLI_EIO;
     }
+  err[0] = '\0';
   if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
-               || folds_json (json, r, model, par.map.nh) != 0))
+               || folds_json (json, r, model, par.map.nh, err, sizeof err)
+                      != 0))
     {
-      fprintf (stderr, "isocont folds: cannot write %s\n", json);
+      fprintf (stderr, "isocont folds: cannot write %s%s%s\n", json,
+               err[0] ? ": " : "", err);
       ret = CLI_EIO;
     }
-  if (plot && (cli_ensure_dir (plot) != 0 || folds_plot (plot, r, model) != 0))
+  err[0] = '\0';
+  if (plot && (cli_ensure_dir (plot) != 0
+               || folds_plot (plot, r, model, err, sizeof err) != 0))
     {
-      fprintf (stderr, "isocont folds: cannot write %s\n", plot);
+      fprintf (stderr, "isocont folds: cannot write %s%s%s\n", plot,
+               err[0] ? ": " : "", err);
       ret = CLI_EIO;
+    }
+  if (cli_interrupted () && ret != CLI_EIO)
+    {
+      /* iso_map_folds has no progress hook: the map ran to its end */
+      size_t npts = 0;
+      for (c = 0; c < r->ncurves; c++)
+        npts += r->curves[c].npoints;
+      ret = cli_interrupt_exit ("folds", npts, "fold-curve points");
     }
   goto out;
 usage_err:

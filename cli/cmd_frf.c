@@ -45,7 +45,11 @@ frf_usage (FILE *fp)
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
 "first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
 "Exit status: 0 ok, 1 bad input, 2 the continuation stopped early (the\n"
-"points computed are still written), 3 I/O error.\n");
+"points computed are still written), 3 I/O error, 130/143 interrupted by\n"
+"SIGINT/SIGTERM: the trace stops at the next point and the points traced\n"
+"so far are written (JSON \"status\": \"interrupted\"); a second signal\n"
+"kills at once.  Files are written to a temporary .NAME.XXXXXX beside them\n"
+"and renamed when complete, so no truncated file is ever left.\n");
 }
 
 typedef struct
@@ -74,7 +78,7 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
                omega, A1);
       ps->last = t;
     }
-  return 0;
+  return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
 
 int
@@ -301,7 +305,9 @@ cli_frf (int argc, char **argv)
       ret = CLI_ENUMERIC;
       goto out;
     }
-  if (st != CONT_OK)
+  if (st == CONT_ESTOPPED && cli_interrupted ())
+    ret = CLI_EINTR; /* the exact code (130/143) is set below */
+  else if (st != CONT_OK)
     {
       fprintf (stderr, "isocont frf: %s; keeping the %zu points computed\n",
                r->message[0] ? r->message : cont_strerror (st), r->npoints);
@@ -391,6 +397,8 @@ cli_frf (int argc, char **argv)
       if (demo)
         fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);
     }
+  if (ret == CLI_EINTR) /* an I/O error (3) takes precedence */
+    ret = cli_interrupt_exit ("frf", r->npoints, NULL);
 out:
   iso_frf_result_free (r);
   iso_frf_free (f);

@@ -23,6 +23,7 @@
 #include "cont.h"
 #include "iso.h"
 #include "mount6.h"
+#include "atomic.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -419,17 +420,17 @@ write_json (const opts *o, json_t *root)
   int st = CLI_OK;
   if (!o->json)
     return CLI_OK;
-  if (strcmp (o->json, "-") == 0)
-    {
-      if (json_dumpf (root, stdout, JSON_INDENT (2) | JSON_REAL_PRECISION (12)) != 0)
+  {
+    char err[512];
+    if (atomic_json_write (root, o->json,
+                        JSON_INDENT (2) | JSON_REAL_PRECISION (12), err,
+                        sizeof err) != 0)
+      {
         st = CLI_EIO;
-      fputc ('\n', stdout);
-    }
-  else if (json_dump_file (root, o->json,
-                           JSON_INDENT (2) | JSON_REAL_PRECISION (12)) != 0)
-    st = CLI_EIO;
-  if (st != CLI_OK)
-    fprintf (stderr, "isocont mount: cannot write JSON to '%s'\n", o->json);
+        fprintf (stderr, "isocont mount: cannot write JSON to '%s': %s\n",
+                 o->json, err);
+      }
+  }
   return st;
 }
 
@@ -483,22 +484,25 @@ csv_name (const opts *o, const char *suffix)
   return s;
 }
 
+/* Output files are atomic (atomic_open): written to a temporary
+ * beside path and renamed onto it by close_out when complete. */
 static FILE *
-open_out (const char *path)
+open_out (const char *path, cli_atomic *a)
 {
-  FILE *fp = fopen (path, "w");
+  char err[512];
+  FILE *fp = atomic_open (path, a, err, sizeof err);
   if (!fp)
-    fprintf (stderr, "isocont mount: cannot write '%s': %s\n", path,
-             strerror (errno));
+    fprintf (stderr, "isocont mount: %s\n", err);
   return fp;
 }
 
 static int
-close_out (FILE *fp, const char *path)
+close_out (cli_atomic *a, const char *path)
 {
-  if (fclose (fp) != 0)
+  if (atomic_commit (a, 1) != 0)
     {
-      fprintf (stderr, "isocont mount: error writing '%s'\n", path);
+      fprintf (stderr, "isocont mount: error writing '%s': %s\n", path,
+               a->err);
       return CLI_EIO;
     }
   return CLI_OK;
@@ -512,6 +516,7 @@ make_plot (const opts *o, const char *csv, const char *title,
            const char *plotcmd)
 {
   char *gp;
+  cli_atomic ga;
   FILE *fp;
   const char *dot;
   size_t n;
@@ -531,7 +536,7 @@ make_plot (const opts *o, const char *csv, const char *title,
     return CLI_EIO;
   memcpy (gp, csv, n);
   strcpy (gp + n, ".gp");
-  fp = open_out (gp);
+  fp = open_out (gp, &ga);
   if (!fp)
     {
       free (gp);
@@ -542,7 +547,7 @@ make_plot (const opts *o, const char *csv, const char *title,
            an_names[o->analysis]);
   fprintf (fp, "set terminal %s noenhanced size 1000,650\n",
            svg ? "svg" : "pngcairo");
-  fprintf (fp, "set output '%s'\n", o->plot);
+  atomic_gp_output (fp, o->plot);
   fprintf (fp, "set datafile separator ','\nset key outside right\n");
   fprintf (fp, "set grid\nset title '%s'\nset xlabel '%s'\nset ylabel '%s'\n",
            title, xlabel, ylabel);
@@ -551,12 +556,12 @@ make_plot (const opts *o, const char *csv, const char *title,
   if (logy)
     fprintf (fp, "set logscale y\nset format y '%%g'\n");
   fprintf (fp, "%s\n", plotcmd);
-  if (close_out (fp, gp) != CLI_OK)
+  if (close_out (&ga, gp) != CLI_OK)
     {
       free (gp);
       return CLI_EIO;
     }
-  if (GNUPLOT_PATH[0] == '\0')
+  if (!atomic_gp_available ())
     {
       fprintf (stderr, "mount: gnuplot not found at configure time; wrote "
                        "%s (run: gnuplot %s)\n", gp, gp);
@@ -564,20 +569,11 @@ make_plot (const opts *o, const char *csv, const char *title,
       return CLI_OK;
     }
   {
-    size_t len = strlen (GNUPLOT_PATH) + strlen (gp) + 16;
-    char *cmd = malloc (len);
-    int rc;
-    if (!cmd)
+    char err[512];
+    int rendered = 0;
+    if (atomic_gp_render (gp, o->plot, &rendered, err, sizeof err) != 0)
       {
-        free (gp);
-        return CLI_EIO;
-      }
-    snprintf (cmd, len, "'%s' '%s'", GNUPLOT_PATH, gp);
-    rc = system (cmd);
-    free (cmd);
-    if (rc != 0)
-      {
-        fprintf (stderr, "isocont mount: gnuplot failed on %s\n", gp);
+        fprintf (stderr, "isocont mount: %s\n", err);
         free (gp);
         return CLI_EIO;
       }
@@ -644,7 +640,8 @@ run_modal (const opts *o, const iso_mount *m)
   csv = csv_name (o, "");
   if (csv)
     {
-      FILE *fp = open_out (csv);
+      cli_atomic ca;
+      FILE *fp = open_out (csv, &ca);
       if (!fp)
         {
           free (csv);
@@ -662,7 +659,7 @@ run_modal (const opts *o, const iso_mount *m)
             fprintf (fp, ",%.10g", r.eff_frac[6 * j + d]);
           fprintf (fp, "\n");
         }
-      st = close_out (fp, csv);
+      st = close_out (&ca, csv);
       free (csv);
       if (st != CLI_OK)
         return st;
@@ -707,6 +704,7 @@ run_static (const opts *o, const iso_mount *m)
   double q[6];
   char err[512];
   FILE *out = summary (o), *fp = NULL;
+  cli_atomic ca;
   json_t *root, *pts, *isos;
   char *csv;
   size_t i;
@@ -722,7 +720,7 @@ run_static (const opts *o, const iso_mount *m)
   csv = csv_name (o, "");
   if (csv)
     {
-      fp = open_out (csv);
+      fp = open_out (csv, &ca);
       if (!fp)
         {
           free (csv);
@@ -776,7 +774,7 @@ run_static (const opts *o, const iso_mount *m)
   json_object_set_new (root, "isolators", isos);
   st = CLI_OK;
   if (fp)
-    st = close_out (fp, csv);
+    st = close_out (&ca, csv);
   free (csv);
   if (st == CLI_OK)
     st = write_json (o, root);
@@ -888,7 +886,8 @@ run_harmonic (const opts *o, const iso_mount *m)
   csv = csv_name (o, "");
   if (csv)
     {
-      FILE *fp = open_out (csv);
+      cli_atomic ca;
+      FILE *fp = open_out (csv, &ca);
       if (!fp)
         st = CLI_EIO;
       else
@@ -910,7 +909,7 @@ run_harmonic (const opts *o, const iso_mount *m)
                   }
               fprintf (fp, "\n");
             }
-          st = close_out (fp, csv);
+          st = close_out (&ca, csv);
           if (st == CLI_OK && o->plot)
             {
               /* the magnitudes along the excitation axis */
@@ -1042,7 +1041,8 @@ run_random (const opts *o, const iso_mount *m)
   csv = csv_name (o, "");
   if (csv)
     {
-      FILE *fp = open_out (csv);
+      cli_atomic ca;
+      FILE *fp = open_out (csv, &ca);
       if (!fp)
         st = CLI_EIO;
       else
@@ -1061,7 +1061,7 @@ run_random (const opts *o, const iso_mount *m)
                   fprintf (fp, ",%.8g", so[nf * (3 * l + (size_t) a) + k]);
               fprintf (fp, "\n");
             }
-          st = close_out (fp, csv);
+          st = close_out (&ca, csv);
           if (st == CLI_OK && o->plot)
             {
               /* the input and the responses along the excitation axis */
@@ -1219,7 +1219,8 @@ run_shock (const opts *o, const iso_mount *m)
   csv = csv_name (o, "");
   if (csv)
     {
-      FILE *fp = open_out (csv);
+      cli_atomic ca;
+      FILE *fp = open_out (csv, &ca);
       if (!fp)
         st = CLI_EIO;
       else
@@ -1259,12 +1260,13 @@ run_shock (const opts *o, const iso_mount *m)
                 }
               fprintf (fp, "\n");
             }
-          st = close_out (fp, csv);
+          st = close_out (&ca, csv);
         }
       if (st == CLI_OK)
         {
           char *scsv = csv_name (o, "_srs");
-          FILE *sp = scsv ? open_out (scsv) : NULL;
+          cli_atomic sa;
+          FILE *sp = scsv ? open_out (scsv, &sa) : NULL;
           if (!sp)
             st = CLI_EIO;
           else
@@ -1272,7 +1274,7 @@ run_shock (const opts *o, const iso_mount *m)
               fprintf (sp, "freq_hz,srs_accel_g\n");
               for (k = 0; k < 100; k++)
                 fprintf (sp, "%.8g,%.8g\n", fn[k], srs[k]);
-              st = close_out (sp, scsv);
+              st = close_out (&sa, scsv);
             }
           free (scsv);
         }

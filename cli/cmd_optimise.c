@@ -78,7 +78,11 @@ optimise_usage (FILE *fp)
 "  --plot FILE         FRF of the optimum, T_a and phase (.png or .svg)\n"
 "  --quiet             no summary\n"
 "Exit status: 0 converged, 1 bad input, 2 the optimisation failed or stopped\n"
-"(what was found is still written), 3 I/O error.\n");
+"(what was found is still written), 3 I/O error, 130/143 SIGINT/SIGTERM: the\n"
+"run ends after the evaluation running (nlopt_force_stop), the best design\n"
+"so far is verified and the history of the finished evaluations, the JSON\n"
+"(\"status\": \"interrupted\") and the plot are written.  Files go to a\n"
+"temporary .NAME.XXXXXX beside them and are renamed when complete.\n");
 }
 
 static json_t *
@@ -87,18 +91,24 @@ jnum (double v)
   return isfinite (v) ? json_real (v) : json_null ();
 }
 
+/* opt_params.stop: ends the optimisation on SIGINT/SIGTERM (after the
+ * evaluation running). */
+static int
+opt_stop (void *data)
+{
+  (void) data;
+  return cli_progress_stop ();
+}
+
 static int
 write_history (const char *path, const opt_problem *op, char *err,
                size_t errlen)
 {
-  FILE *fp = fopen (path, "w");
+  cli_atomic a;
+  FILE *fp = cli_open_atomic (path, &a, err, errlen);
   size_t i, j, nv = opt_problem_nvar (op), nc = opt_problem_ncons (op);
-  int bad = 0;
   if (fp == NULL)
-    {
-      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
-      return -1;
-    }
+    return -1;
   fprintf (fp, "eval,start");
   for (j = 0; j < nv; j++)
     fprintf (fp, ",%s", opt_problem_var_name (op, j));
@@ -121,13 +131,9 @@ write_history (const char *path, const opt_problem *op, char *err,
         fputc (*m == '"' ? '\'' : *m, fp);
       fprintf (fp, "\"\n");
     }
-  if (ferror (fp))
-    bad = 1;
-  if (fclose (fp) != 0)
-    bad = 1;
-  if (bad)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
-      snprintf (err, errlen, "error writing '%s'", path);
+      snprintf (err, errlen, "%s", a.err);
       return -1;
     }
   return 0;
@@ -174,7 +180,10 @@ write_json (const char *path, const opt_problem *op, const char *algname,
   json_object_set_new (root, "failed_evaluations", json_integer ((json_int_t) r->failed));
   json_object_set_new (root, "traces", json_integer ((json_int_t) r->traces));
   json_object_set_new (root, "direct_solves", json_integer ((json_int_t) r->direct));
-  json_object_set_new (root, "status", json_string (r->status_text));
+  json_object_set_new (root, "status",
+                       json_string (cli_interrupted () ? "interrupted"
+                                                       : r->status_text));
+  json_object_set_new (root, "status_text", json_string (r->status_text));
   json_object_set_new (root, "nlopt_result", json_integer ((json_int_t) r->status));
   json_object_set_new (root, "verified", json_boolean (r->verified));
   json_object_set_new (root, "time_s", json_real (r->time_s));
@@ -189,20 +198,10 @@ write_json (const char *path, const opt_problem *op, const char *algname,
       json_object_set_new (root, "peak", pk);
       json_object_set_new (root, "folds", json_integer ((json_int_t) fr->nfolds));
     }
-  if (strcmp (path, "-") == 0)
-    {
-      st = json_dumpf (root, stdout, JSON_INDENT (2) | JSON_REAL_PRECISION (12));
-      fputc ('\n', stdout);
-    }
-  else
-    st = json_dump_file (root, path, JSON_INDENT (2) | JSON_REAL_PRECISION (12));
+  st = cli_json_write (root, path, JSON_INDENT (2) | JSON_REAL_PRECISION (12),
+                       err, errlen);
   json_decref (root);
-  if (st != 0)
-    {
-      snprintf (err, errlen, "cannot write '%s'", path);
-      return -1;
-    }
-  return 0;
+  return st == 0 ? 0 : -1;
 }
 
 /* T_a and phase of the optimum's FRF, two panels. */
@@ -214,7 +213,8 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   const char *dot = strrchr (image, '.');
   char script[4096];
   size_t i;
-  int svg, bad = 0;
+  int svg;
+  cli_atomic a;
   FILE *fp;
   *rendered = 0;
   if (r == NULL)
@@ -231,12 +231,9 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   svg = strcmp (dot, ".svg") == 0;
   memcpy (script, image, (size_t) (dot - image));
   strcpy (script + (dot - image), ".gp");
-  fp = fopen (script, "w");
+  fp = cli_open_atomic (script, &a, err, errlen);
   if (fp == NULL)
-    {
-      snprintf (err, errlen, "cannot write '%.300s': %s", script, strerror (errno));
-      return -1;
-    }
+    return -1;
   fprintf (fp, "# gnuplot script written by isocont optimise\n");
   if (svg)
     fprintf (fp, "set terminal svg size 900,800 dynamic enhanced font 'Sans,12'\n");
@@ -244,14 +241,8 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
     fprintf (fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
                  "  set terminal pngcairo size 900,800 enhanced font 'Sans,11'\n"
                  "} else {\n  set terminal png size 900,800\n}\n");
-  fprintf (fp, "set output '");
-  for (i = 0; image[i]; i++)
-    {
-      if (image[i] == '\'')
-        fputc ('\'', fp);
-      fputc (image[i], fp);
-    }
-  fprintf (fp, "'\n$d << EOD\n");
+  cli_gnuplot_output (fp, image);
+  fprintf (fp, "$d << EOD\n");
   for (i = 0; i < r->npoints; i++)
     fprintf (fp, "%.10g %.10g %.10g %d\n", r->omega[i], r->A1[i],
              r->phase_deg[i], r->stable[i]);
@@ -264,37 +255,12 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   fprintf (fp, "set ylabel 'phase (deg)'\nset xlabel 'Omega'\n"
                "plot $d using 1:3 with lines lw 2 lc rgb '#2ca02c' title 'phase of T_a'\n"
                "unset multiplot\n");
-  if (ferror (fp))
-    bad = 1;
-  if (fclose (fp) != 0)
-    bad = 1;
-  if (bad)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
-      snprintf (err, errlen, "error writing '%.300s'", script);
+      snprintf (err, errlen, "%s", a.err);
       return -1;
     }
-  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
-    {
-      pid_t pid;
-      int wst;
-      char *argv[3];
-      argv[0] = (char *) "gnuplot";
-      argv[1] = script;
-      argv[2] = NULL;
-      if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
-        {
-          snprintf (err, errlen, "cannot run %s", GNUPLOT_PATH);
-          return -1;
-        }
-      if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst)
-          || WEXITSTATUS (wst) != 0)
-        {
-          snprintf (err, errlen, "gnuplot failed on '%.300s'", script);
-          return -1;
-        }
-      *rendered = 1;
-    }
-  return 0;
+  return cli_gnuplot_render (script, image, rendered, err, errlen);
 }
 
 /* Comma-separated doubles into a[] (at most max); returns the count or -1. */
@@ -358,6 +324,7 @@ cli_optimise (int argc, char **argv)
       return CLI_EUSAGE;
     }
   par.frf.stability = ISO_FRF_STAB_NONE;
+  par.stop = opt_stop; /* SIGINT/SIGTERM end the run cleanly */
   for (int a = 1; a < argc; a++)
     {
       const char *v;
@@ -580,7 +547,9 @@ cli_optimise (int argc, char **argv)
       ret = (nr == NLOPT_INVALID_ARGS) ? CLI_EUSAGE : CLI_ENUMERIC;
       goto out;
     }
-  if (nr <= 0 || !r->verified)
+  if (cli_interrupted ())
+    ret = CLI_EINTR; /* exact code (130/143) below */
+  else if (nr <= 0 || !r->verified)
     {
       fprintf (stderr, "isocont optimise: %s%s%s\n", r->status_text,
                opt_problem_errmsg (op)[0] ? "; " : "", opt_problem_errmsg (op));
@@ -635,6 +604,8 @@ cli_optimise (int argc, char **argv)
                "%zu failed), %.3g s\n", r->evaluations, r->traces, r->direct,
                r->failed, r->time_s);
     }
+  if (ret == CLI_EINTR) /* an I/O error (3) takes precedence */
+    ret = cli_interrupt_exit ("optimise", r->evaluations, "evaluations");
 out:
   opt_problem_free (op);
   free (set);

@@ -305,22 +305,6 @@ put_events (FILE *fp, const plot_curve *c, const char *ev, int phase,
     fprintf (fp, "NaN NaN\n");
 }
 
-static int
-run_gnuplot (const char *script)
-{
-  pid_t pid;
-  int wst;
-  char *argv[3];
-  argv[0] = (char *) "gnuplot";
-  argv[1] = (char *) script;
-  argv[2] = NULL;
-  if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
-    return -1;
-  if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst) || WEXITSTATUS (wst) != 0)
-    return -1;
-  return 0;
-}
-
 static const char *
 base_name (const char *p)
 {
@@ -335,13 +319,14 @@ write_script (const char *script, const char *image, const char *kind,
               const char *title, const char *ylabel, int logy,
               const double *xr)
 {
-  FILE *fp = fopen (script, "w");
+  cli_atomic a;
+  char err[512];
+  FILE *fp = cli_open_atomic (script, &a, err, sizeof err);
   size_t k;
-  int panel, bad = 0;
+  int panel;
   if (fp == NULL)
     {
-      fprintf (stderr, "isocont plot: cannot write '%s': %s\n", script,
-               strerror (errno));
+      fprintf (stderr, "isocont plot: %s\n", err);
       return 3;
     }
   fprintf (fp, "# gnuplot script written by isocont plot (%zu curves)\n", ncv);
@@ -358,9 +343,7 @@ write_script (const char *script, const char *image, const char *kind,
                  "  set terminal pngcairo size 900,800 enhanced "
                  "font 'Sans,11'\n"
                  "} else {\n  set terminal png size 900,800\n}\n");
-  fprintf (fp, "set output ");
-  put_quoted (fp, image);
-  fprintf (fp, "\n");
+  cli_gnuplot_output (fp, image);
   for (k = 0; k < ncv; k++)
     for (panel = 0; panel < 2; panel++)
       {
@@ -415,13 +398,9 @@ write_script (const char *script, const char *image, const char *kind,
       fprintf (fp, "\n");
     }
   fprintf (fp, "unset multiplot\n");
-  if (ferror (fp))
-    bad = 1;
-  if (fclose (fp) != 0)
-    bad = 1;
-  if (bad)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
-      fprintf (stderr, "isocont plot: error writing '%s'\n", script);
+      fprintf (stderr, "isocont plot: %s\n", a.err);
       return 3;
     }
   return 0;
@@ -535,11 +514,13 @@ cli_plot (int argc, char **argv)
                       logy, have_xr ? xr : NULL);
   if (ret != 0)
     goto done;
-  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
+  if (cli_gnuplot_available ())
     {
-      if (run_gnuplot (script) != 0)
+      char err[512];
+      int rendered = 0;
+      if (cli_gnuplot_render (script, out, &rendered, err, sizeof err) != 0)
         {
-          fprintf (stderr, "isocont plot: gnuplot failed on '%s'\n", script);
+          fprintf (stderr, "isocont plot: %s\n", err);
           ret = CLI_EIO;
           goto done;
         }

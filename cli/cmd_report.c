@@ -97,7 +97,10 @@ report_usage (FILE *fp)
 "  --help              this text\n"
 "\n"
 "Exit status: 0 ok, 1 bad input, 2 an analysis failed (the page is still\n"
-"written and says which), 3 I/O error.\n");
+"written and says which), 3 I/O error, 130/143 SIGINT/SIGTERM: no further\n"
+"analyses are started (one running finishes or stops with what it traced),\n"
+"and the page is written with what was done.  Every file of DIR is written\n"
+"to a temporary .NAME.XXXXXX and renamed when complete.\n");
 }
 
 static double
@@ -155,9 +158,11 @@ static void
 run_exec (rpt_state *S, rpt_run *r, const char *out_name)
 {
   posix_spawn_file_actions_t fa;
-  char outp[4200], errp[4200];
+  char outp[4200], errp[4200], err[512];
+  cli_atomic ao, ae;
+  FILE *fo = NULL, *fe;
   pid_t pid;
-  int wst, i;
+  int wst, i, w;
   double t0 = wall ();
   for (i = 0; i < r->argc; i++)
     if (r->argv[i] == NULL)
@@ -166,21 +171,52 @@ run_exec (rpt_state *S, rpt_run *r, const char *out_name)
         return;
       }
   r->argv[r->argc] = NULL;
-  if (out_name != NULL)
-    path_in (S, out_name, outp, sizeof outp);
-  else
-    snprintf (outp, sizeof outp, "/dev/null");
+  if (cli_interrupted ())
+    {
+      /* SIGINT/SIGTERM: no further analyses; the page says so */
+      r->status = cli_interrupt_status ();
+      return;
+    }
+  /* stdout and stderr of the run go to temporaries renamed when it ends */
   path_in (S, r->log, errp, sizeof errp);
-  if (posix_spawn_file_actions_init (&fa) != 0)
+  fe = cli_open_atomic (errp, &ae, err, sizeof err);
+  if (fe == NULL)
     return;
-  posix_spawn_file_actions_addopen (&fa, 1, outp, O_WRONLY | O_CREAT | O_TRUNC,
-                                    0666);
-  posix_spawn_file_actions_addopen (&fa, 2, errp, O_WRONLY | O_CREAT | O_TRUNC,
-                                    0666);
-  if (posix_spawn (&pid, S->exe, &fa, NULL, r->argv, environ) == 0
-      && waitpid (pid, &wst, 0) >= 0)
-    r->status = WIFEXITED (wst) ? WEXITSTATUS (wst) : 128;
+  if (out_name != NULL)
+    {
+      path_in (S, out_name, outp, sizeof outp);
+      fo = cli_open_atomic (outp, &ao, err, sizeof err);
+      if (fo == NULL)
+        {
+          cli_commit_atomic (&ae, 0);
+          return;
+        }
+    }
+  if (posix_spawn_file_actions_init (&fa) != 0)
+    {
+      cli_commit_atomic (&ae, 0);
+      if (fo)
+        cli_commit_atomic (&ao, 0);
+      return;
+    }
+  if (fo)
+    posix_spawn_file_actions_adddup2 (&fa, fileno (fo), 1);
+  else
+    posix_spawn_file_actions_addopen (&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2 (&fa, fileno (fe), 2);
+  if (posix_spawn (&pid, S->exe, &fa, NULL, r->argv, environ) == 0)
+    {
+      while ((w = (int) waitpid (pid, &wst, 0)) < 0 && errno == EINTR)
+        ;
+      if (w >= 0)
+        r->status = WIFEXITED (wst) ? WEXITSTATUS (wst)
+                    : WIFSIGNALED (wst) ? 128 + WTERMSIG (wst)
+                                        : 128;
+    }
   posix_spawn_file_actions_destroy (&fa);
+  if (fo)
+    cli_commit_atomic (&ao, 1);
+  cli_commit_atomic (&ae, 1);
   r->time_s = wall () - t0;
 }
 
@@ -725,6 +761,8 @@ cli_report (int argc, char **argv)
   char p[4200], img[64];
   ssize_t len;
   FILE *fp;
+  cli_atomic ahtml;
+  char aerr[512];
   time_t now;
   char stamp[64];
 
@@ -940,11 +978,11 @@ cli_report (int argc, char **argv)
       run_exec (&S, rh, "harmonic.txt");
     }
 
-  fp = fopen (path_in (&S, "index.html", p, sizeof p), "w");
+  fp = cli_open_atomic (path_in (&S, "index.html", p, sizeof p), &ahtml, aerr,
+                        sizeof aerr);
   if (fp == NULL)
     {
-      fprintf (stderr, "isocont report: cannot write '%s': %s\n", p,
-               strerror (errno));
+      fprintf (stderr, "isocont report: %s\n", aerr);
       ret = CLI_EIO;
       goto done;
     }
@@ -1011,15 +1049,22 @@ cli_report (int argc, char **argv)
   fprintf (fp, "<p class=\"meta\">isocont %s; gnuplot %s.</p>\n</section>\n"
                "</body>\n</html>\n", PACKAGE_VERSION,
            S.have_gnuplot ? GNUPLOT_PATH : "not installed");
-  if (ferror (fp) | (fclose (fp) != 0))
+  if (cli_commit_atomic (&ahtml, 1) != 0)
     {
-      fprintf (stderr, "isocont report: error writing '%s'\n", p);
+      fprintf (stderr, "isocont report: %s\n", ahtml.err);
       ret = CLI_EIO;
       goto done;
     }
   printf ("wrote %s%s\n", p, bad ? " (an analysis failed; see the page)" : "");
   if (bad)
     ret = CLI_ENUMERIC;
+  if (cli_interrupted ())
+    {
+      size_t ndone = 0;
+      for (i = 0; i < S.nrun; i++)
+        ndone += S.run[i].status != cli_interrupt_status ();
+      ret = cli_interrupt_exit ("report", ndone, "analyses (and index.html)");
+    }
 done:
   for (i = 0; i < S.nrun; i++)
     for (int k = 0; k < S.run[i].argc; k++)

@@ -42,7 +42,11 @@ sweep_usage (FILE *fp)
 "  --quiet             no table, no progress\n"
 "\n"
 "Example: isocont sweep duffing --param zeta=0.01,0.02,0.05 --param F=0.05:0.2:4\n"
-"Exit status: 0 ok, 1 bad input, 2 some FRF stopped early, 3 I/O error.\n");
+"Exit status: 0 ok, 1 bad input, 2 some FRF stopped early, 3 I/O error,\n"
+"130/143 interrupted by SIGINT/SIGTERM: the cells running are finished, the\n"
+"others are not computed (their status in the CSV says so; JSON \"status\":\n"
+"\"interrupted\"), and the files are written.  Files go to a temporary\n"
+".NAME.XXXXXX beside them and are renamed when complete.\n");
 }
 
 static json_t *
@@ -51,9 +55,20 @@ jnum (double v)
   return isfinite (v) ? json_real (v) : json_null ();
 }
 
+/* Cells computed (not left at CONT_ESTOPPED by an interruption). */
+static size_t
+cells_done (const iso_sweep_result *r)
+{
+  size_t i, n = 0;
+  for (i = 0; i < r->ncells; i++)
+    n += r->cells[i].status != CONT_ESTOPPED;
+  return n;
+}
+
 static int
 sweep_json (const char *path, const iso_sweep_result *r, const char *model,
-            const iso_frf_params *par, int ranks)
+            const iso_frf_params *par, int ranks, int status, char *err,
+            size_t errlen)
 {
   json_t *root = json_object (), *cells = json_array (), *names = json_array ();
   json_t *run = json_object ();
@@ -66,6 +81,13 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
   json_object_set_new (root, "harmonics", json_integer ((json_int_t) par->nh));
   json_object_set_new (root, "range",
                        json_pack ("[f, f]", par->omega_start, par->omega_end));
+  json_object_set_new (root, "status",
+                       json_string (cli_interrupted () ? "interrupted"
+                                    : status == CONT_OK
+                                        ? "ok"
+                                        : cont_strerror (status)));
+  json_object_set_new (root, "cells_done",
+                       json_integer ((json_int_t) cells_done (r)));
   for (i = 0; i < r->ncells; i++)
     {
       const iso_sweep_cell *c = &r->cells[i];
@@ -93,13 +115,8 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
   json_object_set_new (run, "ranks", json_integer (ranks));
   json_object_set_new (run, "time_s", json_real (r->time_s));
   json_object_set_new (root, "run", run);
-  if (strcmp (path, "-") == 0)
-    {
-      st = json_dumpf (root, stdout, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
-      fputc ('\n', stdout);
-    }
-  else
-    st = json_dump_file (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
+                       err, errlen);
   json_decref (root);
   return st == 0 ? 0 : -1;
 }
@@ -310,7 +327,9 @@ cli_sweep (int argc, char **argv)
     }
   if (rank == 0)
     {
-      if (st != CONT_OK)
+      if (cli_interrupted ())
+        ret = CLI_EINTR; /* exact code (130/143) below */
+      else if (st != CONT_OK)
         {
           fprintf (stderr, "isocont sweep: some FRF stopped early: %s\n",
                    r->message[0] ? r->message : "(on another rank)");
@@ -323,23 +342,33 @@ cli_sweep (int argc, char **argv)
                   r->time_s, r->threads, r->threads == 1 ? "" : "s",
                   size > 1 ? ", MPI" : "");
         }
+      err[0] = '\0';
       if (csv)
         {
-          FILE *fp = (cli_ensure_dir (csv) == 0) ? fopen (csv, "w") : NULL;
+          cli_atomic at;
+          FILE *fp = (cli_ensure_dir (csv) == 0)
+                         ? cli_open_atomic (csv, &at, err, sizeof err)
+                         : NULL;
           if (fp)
             sweep_print (fp, r, 1);
-          if (fp == NULL || fclose (fp) != 0)
+          if (fp == NULL || cli_commit_atomic (&at, 1) != 0)
             {
-              fprintf (stderr, "isocont sweep: cannot write %s\n", csv);
+              fprintf (stderr, "isocont sweep: cannot write %s%s%s\n", csv,
+                       fp ? ": " : (err[0] ? ": " : ""), fp ? at.err : err);
               ret = CLI_EIO;
             }
         }
+      err[0] = '\0';
       if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
-                   || sweep_json (json, r, model, &par, size) != 0))
+                   || sweep_json (json, r, model, &par, size, st, err,
+                                  sizeof err) != 0))
         {
-          fprintf (stderr, "isocont sweep: cannot write %s\n", json);
+          fprintf (stderr, "isocont sweep: cannot write %s%s%s\n", json,
+                   err[0] ? ": " : "", err);
           ret = CLI_EIO;
         }
+      if (ret == CLI_EINTR)
+        ret = cli_interrupt_exit ("sweep", cells_done (r), "cells");
     }
   cmap_mpi_end (size);
   goto out;

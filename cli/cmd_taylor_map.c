@@ -130,7 +130,7 @@ cmap_progress_fn (size_t done, size_t total, void *data)
                p->what, done, total, rate, eta);
       p->last = t;
     }
-  return 0;
+  return cli_progress_stop (); /* SIGINT/SIGTERM: stop after this cell */
 }
 
 void
@@ -172,9 +172,11 @@ cmap_terminal (FILE *fp, const char *image, int svg, int width, int height)
              "  set terminal pngcairo size %d,%d enhanced font 'Sans,11'\n"
              "} else {\n  set terminal png size %d,%d\n}\n",
              width, height, width, height);
-  fprintf (fp, "set output '%s'\n", image);
+  cli_gnuplot_output (fp, image);
 }
 
+/* (The subcommands render with cli_gnuplot_render, which writes the image
+ * to a temporary and renames it; this one lets the script write it.) */
 int
 cmap_render (const char *script, int *rendered)
 {
@@ -348,7 +350,11 @@ tm_usage (FILE *fp)
 "      --xi 0.015,0.017,0.02,0.022 --harmonics 1\n"
 "With an MPI build, 'mpirun -np R isocont taylor-map ...' distributes the cells\n"
 "over the ranks; rank 0 writes the (identical) output.\n"
-"Exit status: 0 ok, 1 bad input, 2 some cell failed, 3 I/O error.\n");
+"Exit status: 0 ok, 1 bad input, 2 some cell failed, 3 I/O error, 130/143\n"
+"interrupted by SIGINT/SIGTERM: the cells running are finished, the others\n"
+"are left out (status -6 in the CSV, JSON \"status\": \"interrupted\"), and\n"
+"the files are written.  Files go to a temporary .NAME.XXXXXX beside them\n"
+"and are renamed when complete: no truncated file is ever left.\n");
 }
 
 /* E_n as printed in the tables. */
@@ -474,9 +480,11 @@ print_tables (FILE *fp, const iso_map_taylor_result *r, size_t nh,
 }
 
 static int
-write_csv (const char *path, const iso_map_taylor_result *r)
+write_csv (const char *path, const iso_map_taylor_result *r, char *err,
+           size_t errlen)
 {
-  FILE *fp = fopen (path, "w");
+  cli_atomic a;
+  FILE *fp = cli_open_atomic (path, &a, err, errlen);
   size_t i, j;
   if (fp == NULL)
     return -1;
@@ -496,7 +504,22 @@ write_csv (const char *path, const iso_map_taylor_result *r)
                  c->order[j].Omega, c->E[j], c->order[j].unbounded);
       fprintf (fp, "\n");
     }
-  return fclose (fp) == 0 ? 0 : -1;
+  if (cli_commit_atomic (&a, 1) != 0)
+    {
+      snprintf (err, errlen, "%s", a.err);
+      return -1;
+    }
+  return 0;
+}
+
+/* Cells computed (not left at CONT_ESTOPPED by an interruption). */
+static size_t
+cells_done (const iso_map_taylor_result *r)
+{
+  size_t i, n = 0;
+  for (i = 0; i < r->ncells; i++)
+    n += r->cells[i].exact.status != CONT_ESTOPPED;
+  return n;
 }
 
 /* JSON number, null if not finite. */
@@ -531,7 +554,8 @@ peak_json (const iso_map_peak *pk, double E, int with_E)
 
 static int
 write_json (const char *path, const iso_map_taylor_result *r,
-            const char *model, size_t nh, double w0, double w1, int ranks)
+            const char *model, size_t nh, double w0, double w1, int ranks,
+            int status, char *err, size_t errlen)
 {
   json_t *root = json_object (), *cells = json_array (), *ord = json_array ();
   json_t *run = json_object ();
@@ -543,6 +567,13 @@ write_json (const char *path, const iso_map_taylor_result *r,
   json_object_set_new (root, "harmonics", json_integer ((json_int_t) nh));
   json_object_set_new (root, "range", json_pack ("[f, f]", w0, w1));
   json_object_set_new (root, "orders", ord);
+  json_object_set_new (root, "status",
+                       json_string (cli_interrupted () ? "interrupted"
+                                    : status == CONT_OK
+                                        ? "ok"
+                                        : cont_strerror (status)));
+  json_object_set_new (root, "cells_done",
+                       json_integer ((json_int_t) cells_done (r)));
   for (i = 0; i < r->ncells; i++)
     {
       const iso_map_cell *c = &r->cells[i];
@@ -569,13 +600,8 @@ write_json (const char *path, const iso_map_taylor_result *r,
   json_object_set_new (run, "ranks", json_integer (ranks));
   json_object_set_new (run, "time_s", json_real (r->time_s));
   json_object_set_new (root, "run", run);
-  if (strcmp (path, "-") == 0)
-    {
-      st = json_dumpf (root, stdout, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
-      fputc ('\n', stdout);
-    }
-  else
-    st = json_dump_file (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12));
+  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
+                       err, errlen);
   json_decref (root);
   return st == 0 ? 0 : -1;
 }
@@ -602,16 +628,21 @@ half_widths (const iso_map_taylor_result *r, int a, size_t i, double *lo,
 }
 
 static int
-write_plot (const char *image, const iso_map_taylor_result *r)
+write_plot (const char *image, const iso_map_taylor_result *r, char *err,
+            size_t errlen)
 {
   int svg, rendered, row, col;
   char *script = cmap_script_path (image, &svg);
+  cli_atomic a;
   FILE *fp;
   size_t j, i;
   if (script == NULL)
-    return -1;
+    {
+      snprintf (err, errlen, "bad --plot name");
+      return -1;
+    }
   table_axes (r, &row, &col);
-  fp = fopen (script, "w");
+  fp = cli_open_atomic (script, &a, err, errlen);
   if (fp == NULL)
     {
       free (script);
@@ -689,14 +720,14 @@ write_plot (const char *image, const iso_map_taylor_result *r)
       fprintf (fp, "\n");
     }
   fprintf (fp, "unset multiplot\n");
-  if (fclose (fp) != 0)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
+      snprintf (err, errlen, "%s", a.err);
       free (script);
       return -1;
     }
-  if (cmap_render (script, &rendered) != 0)
+  if (cli_gnuplot_render (script, image, &rendered, err, errlen) != 0)
     {
-      fprintf (stderr, "isocont taylor-map: gnuplot failed on %s\n", script);
       free (script);
       return -1;
     }
@@ -951,7 +982,9 @@ cli_taylor_map (int argc, char **argv)
     }
   if (rank == 0)
     {
-      if (st != CONT_OK)
+      if (cli_interrupted ())
+        ret = CLI_EINTR; /* exact code (130/143) below */
+      else if (st != CONT_OK)
         {
           fprintf (stderr, "isocont taylor-map: %zu cell(s) failed: %s\n",
                    r->nfailed, r->message);
@@ -964,23 +997,34 @@ cli_taylor_map (int argc, char **argv)
                   r->ncells, r->norders, r->time_s, r->threads,
                   r->threads == 1 ? "" : "s", size > 1 ? ", MPI" : "");
         }
-      if (csv && (cli_ensure_dir (csv) != 0 || write_csv (csv, r) != 0))
+      err[0] = '\0';
+      if (csv && (cli_ensure_dir (csv) != 0
+                  || write_csv (csv, r, err, sizeof err) != 0))
         {
-          fprintf (stderr, "isocont taylor-map: cannot write %s\n", csv);
+          fprintf (stderr, "isocont taylor-map: cannot write %s%s%s\n", csv,
+                   err[0] ? ": " : "", err);
           ret = CLI_EIO;
         }
+      err[0] = '\0';
       if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
                    || write_json (json, r, model, par.nh, par.omega_start,
-                                  par.omega_end, size) != 0))
+                                  par.omega_end, size, st, err, sizeof err)
+                          != 0))
         {
-          fprintf (stderr, "isocont taylor-map: cannot write %s\n", json);
+          fprintf (stderr, "isocont taylor-map: cannot write %s%s%s\n", json,
+                   err[0] ? ": " : "", err);
           ret = CLI_EIO;
         }
-      if (plot && (cli_ensure_dir (plot) != 0 || write_plot (plot, r) != 0))
+      err[0] = '\0';
+      if (plot && (cli_ensure_dir (plot) != 0
+                   || write_plot (plot, r, err, sizeof err) != 0))
         {
-          fprintf (stderr, "isocont taylor-map: cannot write %s\n", plot);
+          fprintf (stderr, "isocont taylor-map: cannot write %s%s%s\n", plot,
+                   err[0] ? ": " : "", err);
           ret = CLI_EIO;
         }
+      if (ret == CLI_EINTR)
+        ret = cli_interrupt_exit ("taylor-map", cells_done (r), "cells");
     }
   cmap_mpi_end (size);
   goto out;

@@ -33,7 +33,12 @@ validate_usage (FILE *fp)
 "  --harmonic-set all|odd\n"
 "  --stability hill|monodromy|none   stability of the HBM points (default hill)\n"
 "  --csv FILE          also write the table as CSV\n"
-"  --help              this text\n");
+"  --help              this text\n"
+"\n"
+"Exit status: 0 ok, 1 bad input, 2 a solve failed (the rows done are kept),\n"
+"3 I/O error, 130/143 SIGINT/SIGTERM (stops before the next frequency and\n"
+"writes the rows done).  The CSV goes to a temporary .NAME.XXXXXX beside it\n"
+"and is renamed when complete.\n");
 }
 
 static int
@@ -147,6 +152,9 @@ cli_validate (int argc, char **argv)
   iso_model *m = NULL;
   iso_frf *f = NULL;
   FILE *fc = NULL;
+  cli_atomic fca;
+  size_t nrows = 0;
+  char err[512];
 
   gsl_set_error_handler_off ();
   set = calloc ((size_t) argc + 1, sizeof *set);
@@ -287,11 +295,10 @@ cli_validate (int argc, char **argv)
   memcpy (p, iso_model_p (m), iso_model_np (m) * sizeof *p);
   if (csv != NULL)
     {
-      fc = fopen (csv, "w");
+      fc = cli_open_atomic (csv, &fca, err, sizeof err);
       if (fc == NULL)
         {
-          fprintf (stderr, "isocont validate: cannot write '%s': %s\n", csv,
-                   strerror (errno));
+          fprintf (stderr, "isocont validate: %s\n", err);
           ret = CLI_EIO;
           goto out;
         }
@@ -311,6 +318,12 @@ cli_validate (int argc, char **argv)
         iso_output oh, ot;
         int stable = -1, sth, stt;
         const char *status = "ok";
+        if (cli_interrupted ())
+          {
+            /* SIGINT/SIGTERM: keep the rows finished */
+            ret = CLI_EINTR;
+            goto out;
+          }
         p[0] = w[j];
         stt = iso_model_integrate (m, p, iso_frf_plan (f), y, Xtd);
         if (stt == CONT_EMAXITER)
@@ -353,13 +366,17 @@ cli_validate (int argc, char **argv)
           fprintf (fc, "%s,%.12g,%.12g,%.12g,%.10g,%.10g,%d,%s\n",
                    sweep ? "down" : "up", w[j], oh.A1, ot.A1, oh.phase_deg,
                    ot.phase_deg, stable, status);
+        nrows++;
       }
 out:
-  if (fc && fclose (fc) != 0)
+  /* the rows written are complete (an early numerical stop keeps them) */
+  if (fc && cli_commit_atomic (&fca, 1) != 0)
     {
-      fprintf (stderr, "isocont validate: error writing '%s'\n", csv);
+      fprintf (stderr, "isocont validate: %s\n", fca.err);
       ret = CLI_EIO;
     }
+  if (ret == CLI_EINTR)
+    ret = cli_interrupt_exit ("validate", nrows, "rows");
   free (y);
   free (Xtd);
   free (Xhb);

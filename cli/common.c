@@ -1,11 +1,26 @@
-/* cli/common.c -- argument helpers shared by the isocont subcommands. */
+/* cli/common.c -- helpers shared by the isocont subcommands: arguments,
+ * the SIGINT/SIGTERM flag polled by the long runs, and the cli_* wrappers
+ * of the atomic output files (atomic.h).
+ *
+ * The interrupt flag is the one global of the program (the libraries have
+ * none): the signal handler only sets a volatile sig_atomic_t. */
 #define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <jansson.h>
+#include "cli.h"
 #include "out.h"
 
 const char *
@@ -153,4 +168,96 @@ cli_ensure_dir (const char *path)
   if (stat (dir, &sb) == 0)
     return S_ISDIR (sb.st_mode) ? 0 : -1;
   return mkdir (dir, 0777) == 0 ? 0 : -1;
+}
+
+
+/* ---- SIGINT / SIGTERM -------------------------------------------------- */
+
+static volatile sig_atomic_t cli_signal_caught = 0;
+
+static void
+cli_on_signal (int sig)
+{
+  cli_signal_caught = sig;
+}
+
+int
+cli_signals_install (void)
+{
+  struct sigaction sa;
+  memset (&sa, 0, sizeof sa);
+  sa.sa_handler = cli_on_signal;
+  sigemptyset (&sa.sa_mask);
+  /* one-shot: a second ^C takes the default action and kills at once */
+  sa.sa_flags = (int) SA_RESETHAND;
+  if (sigaction (SIGINT, &sa, NULL) != 0 || sigaction (SIGTERM, &sa, NULL) != 0)
+    return -1;
+  return 0;
+}
+
+int
+cli_interrupted (void)
+{
+  return (int) cli_signal_caught;
+}
+
+int
+cli_interrupt_status (void)
+{
+  int sig = (int) cli_signal_caught;
+  return sig ? 128 + sig : CLI_OK;
+}
+
+int
+cli_interrupt_exit (const char *cmd, size_t npoints, const char *what)
+{
+  fprintf (stderr, "isocont %s: interrupted by signal, wrote %zu %s\n", cmd,
+           npoints, what ? what : "points");
+  return cli_interrupt_status ();
+}
+
+int
+cli_progress_stop (void)
+{
+  return cli_signal_caught != 0;
+}
+
+/* ---- output safety: the cli_* wrappers of atomic.h ------------------- */
+
+FILE *
+cli_open_atomic (const char *path, cli_atomic *a, char *err, size_t errlen)
+{
+  return atomic_open (path, a, err, errlen);
+}
+
+int
+cli_commit_atomic (cli_atomic *a, int ok)
+{
+  return atomic_commit (a, ok);
+}
+
+int
+cli_json_write (json_t *root, const char *path, size_t flags, char *err,
+                size_t errlen)
+{
+  return atomic_json_write (root, path, flags, err, errlen);
+}
+
+void
+cli_gnuplot_output (FILE *fp, const char *image)
+{
+  atomic_gp_output (fp, image);
+}
+
+int
+cli_gnuplot_available (void)
+{
+  return atomic_gp_available ();
+}
+
+int
+cli_gnuplot_render (const char *script, const char *image, int *rendered,
+                    char *err, size_t errlen)
+{
+  return atomic_gp_render (script, image, rendered, err, errlen);
 }

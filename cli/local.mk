@@ -4,6 +4,7 @@ bin_PROGRAMS += cli/isocont
 cli_isocont_SOURCES = \
 	cli/cli.h \
 	cli/out.h \
+	cli/atomic.h \
 	cli/main.c \
 	cli/common.c \
 	cli/cmd_frf.c \

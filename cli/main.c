@@ -9,6 +9,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
+#include "out.h"
 
 #ifndef PACKAGE_VERSION
 #define PACKAGE_VERSION "unknown"
@@ -95,7 +96,27 @@ main (int argc, char **argv)
     }
   for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp (argv[1], commands[i].name) == 0)
-      return commands[i].run (argc - 1, argv + 1);
+      {
+        int ret;
+        /* SIGINT/SIGTERM only set a flag (a second one kills at once): the
+         * long runs stop at their next progress callback and write what
+         * they finished; outputs are renamed into place only when
+         * complete */
+        if (cli_signals_install () != 0)
+          fprintf (stderr, "isocont: warning: cannot install the signal "
+                   "handlers\n");
+        ret = commands[i].run (argc - 1, argv + 1);
+        if (cli_interrupted () && ret != CLI_EUSAGE && ret != CLI_EIO
+            && ret != CLI_EINTR && ret != CLI_ETERM)
+          {
+            /* a command without a stop hook ran to its end: its outputs
+             * are complete, the exit status still says it was signalled */
+            fprintf (stderr, "isocont %s: interrupted by signal (after the "
+                     "run had finished)\n", argv[1]);
+            ret = cli_interrupt_status ();
+          }
+        return ret;
+      }
   fprintf (stderr, "isocont: unknown command '%s' (see isocont --help)\n",
            argv[1]);
   return CLI_EUSAGE;

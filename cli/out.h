@@ -8,6 +8,9 @@
 #define ISOCONT_CLI_OUT_H
 
 #include <stddef.h>
+#include <stdio.h>
+#include <jansson.h>
+#include "atomic.h"
 #include "iso.h"
 #include "iso_frf.h"
 
@@ -75,5 +78,71 @@ iso_model *cli_make_model (const char *cmd, const char *name,
 /* Creates the directory part of path if missing (one level, like mkdir).
  * Returns 0 or -1. */
 int cli_ensure_dir (const char *path);
+
+/* ---- output safety (common.c) ------------------------------------------
+ *
+ * Every file the tool writes goes to a temporary DIR/.NAME.XXXXXX in the
+ * directory of the final name (mkstemp, then mode 0666 & ~umask as fopen
+ * "w" would give) and is renamed onto NAME only when it was written
+ * completely (fflush, fsync, fclose all succeeded): an interrupted or
+ * failing run never leaves a truncated file under the final name, and an
+ * older file of that name stays until the new one is complete.  "-" is
+ * stdout, and an existing non-regular file (/dev/null, /dev/stdout, a
+ * FIFO) is written in place; for a symbolic link the file it points to
+ * is replaced. */
+/* (cli_atomic: see atomic.h) */
+
+/* Opens the temporary for path ("-" = stdout) and fills *a.  Returns the
+ * stream, or NULL with a message in err (errlen) and nothing created. */
+FILE *cli_open_atomic (const char *path, cli_atomic *a, char *err,
+                       size_t errlen);
+
+/* Finishes a: with ok != 0 flushes, syncs and closes the temporary and
+ * renames it onto the final name; with ok == 0, or on any write error,
+ * removes the temporary.  Returns 0 when the file is in place, -1
+ * otherwise (a->err says why when it was a write error). */
+int cli_commit_atomic (cli_atomic *a, int ok);
+
+/* json_dumpf of root (flags as for jansson) plus a newline into path
+ * ("-" = stdout) through cli_open_atomic.  Returns 0 or -1 (message in
+ * err). */
+int cli_json_write (json_t *root, const char *path, size_t flags, char *err,
+                    size_t errlen);
+
+/* Writes the "set output" of a gnuplot script for image: the variable
+ * isocont_output when it is defined (cli_gnuplot_render sets it to a
+ * temporary name), else image itself, so the script also renders by hand. */
+void cli_gnuplot_output (FILE *fp, const char *image);
+
+/* 1 if gnuplot (GNUPLOT_PATH from configure) can be run. */
+int cli_gnuplot_available (void);
+
+/* Renders script (already written, its output set by cli_gnuplot_output)
+ * into a temporary DIR/.IMAGE.XXXXXX and renames it onto image when
+ * gnuplot succeeded.  *rendered = 1 when the image was produced; when
+ * gnuplot is not installed returns 0 with *rendered = 0.  Returns -1 with
+ * a message in err on failure (then no image and no temporary is left). */
+int cli_gnuplot_render (const char *script, const char *image, int *rendered,
+                        char *err, size_t errlen);
+
+/* ---- SIGINT / SIGTERM (common.c) ----------------------------------------
+ *
+ * main() installs one-shot handlers (SA_RESETHAND: a second signal kills
+ * at once) that only record the signal.  Long runs poll cli_interrupted()
+ * in their progress callbacks, stop, write what they finished and return
+ * cli_interrupt_status() = 128 + signal number (130 SIGINT, 143 SIGTERM). */
+
+/* Installs the handlers for SIGINT and SIGTERM.  Returns 0 or -1. */
+int cli_signals_install (void);
+/* The signal number caught (SIGINT, SIGTERM) or 0. */
+int cli_interrupted (void);
+/* 1 if a signal was caught: the return value for progress callbacks that
+ * stop the library run (CONT_ESTOPPED) on a signal. */
+int cli_progress_stop (void);
+/* CLI_EINTR / CLI_ETERM for the signal caught (CLI_OK if none). */
+int cli_interrupt_status (void);
+/* Prints "isocont CMD: interrupted by signal, wrote N WHAT" on stderr
+ * (WHAT NULL = "points") and returns cli_interrupt_status(). */
+int cli_interrupt_exit (const char *cmd, size_t npoints, const char *what);
 
 #endif /* ISOCONT_CLI_OUT_H */

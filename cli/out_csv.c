@@ -1,5 +1,4 @@
 /* cli/out_csv.c -- CSV writer of FRF results. */
-#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include "out.h"
@@ -50,15 +49,12 @@ cli_write_csv (const char *path, const iso_frf_result *r, const hb_plan *hp,
                int coeffs, char *err, size_t errlen)
 {
   FILE *fp;
+  cli_atomic a;
   size_t i, j;
   char name[64];
-  int bad = 0;
-  fp = fopen (path, "w");
+  fp = cli_open_atomic (path, &a, err, errlen);
   if (fp == NULL)
-    {
-      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
-      return -1;
-    }
+    return -1;
   coeffs = coeffs && r->X != NULL && hp != NULL;
   fprintf (fp, "Omega,A1,phase_deg,xmax,stable,event");
   if (coeffs)
@@ -78,13 +74,9 @@ cli_write_csv (const char *path, const iso_frf_result *r, const hb_plan *hp,
           fprintf (fp, ",%.12g", r->X[i * r->ncoef + j]);
       fputc ('\n', fp);
     }
-  if (ferror (fp))
-    bad = 1;
-  if (fclose (fp) != 0)
-    bad = 1;
-  if (bad)
+  if (cli_commit_atomic (&a, 1) != 0)
     {
-      snprintf (err, errlen, "error writing '%s': %s", path, strerror (errno));
+      snprintf (err, errlen, "%s", a.err);
       return -1;
     }
   return 0;

@@ -1,5 +1,4 @@
 /* cli/out_json.c -- JSON summary of an FRF (jansson). */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -97,8 +96,10 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "unstable", arr);
   json_object_set_new (root, "time_s", json_real (r->time_s));
   json_object_set_new (root, "status",
-                       json_string (r->status == CONT_OK
-                                        ? "ok"
+                       json_string (r->status == CONT_OK ? "ok"
+                                    : (r->status == CONT_ESTOPPED
+                                       && cli_interrupted ())
+                                        ? "interrupted"
                                         : cont_strerror (r->status)));
   json_object_set_new (root, "message", json_string (r->message));
   json_object_set_new (root, "warning",
@@ -106,24 +107,11 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "hill_disagreements",
                        json_integer (r->hill_disagreements));
 
-  if (strcmp (path, "-") == 0)
-    {
-      st = json_dumpf (root, stdout, JSON_INDENT (2) | JSON_PRESERVE_ORDER
-                                         | JSON_REAL_PRECISION (12));
-      if (st == 0)
-        fputc ('\n', stdout);
-      if (fflush (stdout) != 0)
-        st = -1;
-    }
-  else
-    st = json_dump_file (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
-                                         | JSON_REAL_PRECISION (12));
+  st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
+                                      | JSON_REAL_PRECISION (12),
+                       err, errlen);
   json_decref (root);
   if (st != 0)
-    {
-      snprintf (err, errlen, "cannot write JSON to '%s': %s", path,
-                errno ? strerror (errno) : "write error");
-      return -1;
-    }
+    return -1;
   return 0;
 }

@@ -1,37 +1,14 @@
 /* cli/plot.c -- gnuplot script beside the image, rendered if gnuplot is
- * installed (GNUPLOT_PATH from configure). */
+ * installed (GNUPLOT_PATH from configure); script and image are written
+ * to temporaries and renamed into place when complete. */
 #define _POSIX_C_SOURCE 200809L
 #ifdef HAVE_CONFIG_H
 #include "config.h"
 #endif
-#include <errno.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include "out.h"
-
-#ifndef GNUPLOT_PATH
-#define GNUPLOT_PATH ""
-#endif
-
-extern char **environ;
-
-/* Quotes s for a gnuplot single-quoted string ('' escapes '). */
-static void
-put_quoted (FILE *fp, const char *s)
-{
-  fputc ('\'', fp);
-  for (; *s; s++)
-    {
-      if (*s == '\'')
-        fputc ('\'', fp);
-      fputc (*s, fp);
-    }
-  fputc ('\'', fp);
-}
 
 /* Writes the branch as chains of segments of one class (want = 1: both
  * ends stable or unknown; 0: at least one end unstable), blank lines
@@ -71,7 +48,8 @@ cli_write_plot (const char *image, const cli_run_info *info,
   const iso_model_type *T = iso_model_type_of (info->model);
   char *script;
   size_t len = strlen (image), i;
-  int svg, bad = 0;
+  int svg;
+  cli_atomic at;
   FILE *fp;
 
   *rendered = 0;
@@ -89,10 +67,9 @@ cli_write_plot (const char *image, const cli_run_info *info,
     }
   memcpy (script, image, (size_t) (dot - image));
   strcpy (script + (dot - image), ".gp");
-  fp = fopen (script, "w");
+  fp = cli_open_atomic (script, &at, err, errlen);
   if (fp == NULL)
     {
-      snprintf (err, errlen, "cannot write '%s': %s", script, strerror (errno));
       free (script);
       return -1;
     }
@@ -104,9 +81,8 @@ cli_write_plot (const char *image, const cli_run_info *info,
     fprintf (fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
                  "  set terminal pngcairo size 900,600 enhanced font 'Sans,11'\n"
                  "} else {\n  set terminal png size 900,600\n}\n");
-  fprintf (fp, "set output ");
-  put_quoted (fp, image);
-  fprintf (fp, "\nset title '%s, H = %zu' noenhanced\n", T->name, info->par->nh);
+  cli_gnuplot_output (fp, image);
+  fprintf (fp, "set title '%s, H = %zu' noenhanced\n", T->name, info->par->nh);
   fprintf (fp, "set xlabel 'Omega'\nset ylabel '%s'\n",
            T->base_excited ? "T_a" : "|x_1|");
   fprintf (fp, "set grid\nset key top right\n");
@@ -131,38 +107,16 @@ cli_write_plot (const char *image, const cli_run_info *info,
            "     $folds using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'folds', \\\n"
            "     $peak using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'\n",
            (info->par->stability == ISO_FRF_STAB_NONE) ? "branch" : "stable");
-  if (ferror (fp))
-    bad = 1;
-  if (fclose (fp) != 0)
-    bad = 1;
-  if (bad)
+  if (cli_commit_atomic (&at, 1) != 0)
     {
-      snprintf (err, errlen, "error writing '%s'", script);
+      snprintf (err, errlen, "%s", at.err);
       free (script);
       return -1;
     }
-  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
+  if (cli_gnuplot_render (script, image, rendered, err, errlen) != 0)
     {
-      pid_t pid;
-      int wst;
-      char *argv[3];
-      argv[0] = (char *) "gnuplot";
-      argv[1] = script;
-      argv[2] = NULL;
-      if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
-        {
-          snprintf (err, errlen, "cannot run %s", GNUPLOT_PATH);
-          free (script);
-          return -1;
-        }
-      if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst)
-          || WEXITSTATUS (wst) != 0)
-        {
-          snprintf (err, errlen, "gnuplot failed on '%s'", script);
-          free (script);
-          return -1;
-        }
-      *rendered = 1;
+      free (script);
+      return -1;
     }
   free (script);
   return 0;

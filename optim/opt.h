@@ -124,6 +124,14 @@ typedef struct
                                       stability of evaluations is set
                                       from the specs (Hill only when
                                       peak-stable is used)               */
+  int (*stop) (void *data);        /* NULL (default), or polled after every
+                                      evaluation: nonzero ends the run like
+                                      OPT_FAIL_STOP (nlopt_force_stop, no
+                                      further starts, status text "forced
+                                      stop: stopped by the caller ..."); the
+                                      best design so far is still verified
+                                      and reported                       */
+  void *stop_data;                 /* handed to stop                      */
 } opt_params;
 
 opt_params opt_params_default (void);

@@ -1608,6 +1608,15 @@ cached_eval (opt_problem *op, const double t[])
       if (op->nl)
         nlopt_force_stop (op->nl);
     }
+  if (!op->fatal && op->par.stop != NULL && op->par.stop (op->par.stop_data))
+    {
+      /* the caller's stop hook (e.g. the CLI on SIGINT) */
+      op->fatal = 1;
+      snprintf (op->fatal_msg, sizeof op->fatal_msg, "stopped by the caller "
+                "after %zu evaluations", op->nhist);
+      if (op->nl)
+        nlopt_force_stop (op->nl);
+    }
   return st;
 }
 
