@@ -184,14 +184,26 @@ cli_on_signal (int sig)
 int
 cli_signals_install (void)
 {
+  static const int sigs[2] = { SIGINT, SIGTERM };
   struct sigaction sa;
+  int i;
   memset (&sa, 0, sizeof sa);
   sa.sa_handler = cli_on_signal;
   sigemptyset (&sa.sa_mask);
   /* one-shot: a second ^C takes the default action and kills at once */
   sa.sa_flags = (int) SA_RESETHAND;
-  if (sigaction (SIGINT, &sa, NULL) != 0 || sigaction (SIGTERM, &sa, NULL) != 0)
-    return -1;
+  for (i = 0; i < 2; i++)
+    {
+      struct sigaction old;
+      /* a signal ignored on entry (nohup, a background job of a
+       * non-interactive shell) stays ignored, as the convention is */
+      if (sigaction (sigs[i], NULL, &old) != 0)
+        return -1;
+      if (old.sa_handler == SIG_IGN)
+        continue;
+      if (sigaction (sigs[i], &sa, NULL) != 0)
+        return -1;
+    }
   return 0;
 }
 

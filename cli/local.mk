@@ -15,3 +15,7 @@ cli_isocont_SOURCES = \
 	cli/plot.c
 cli_isocont_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 cli_isocont_LDADD = isolators/libiso.la libcont/libcont.la $(GSL_LIBS) $(JANSSON_LIBS) $(NLOPT_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
+
+# output safety (issue 7): SIGINT/SIGTERM and atomic output files
+TESTS += tests/t_interrupt.sh
+EXTRA_DIST += tests/t_interrupt.sh

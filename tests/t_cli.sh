@@ -123,5 +123,27 @@ ok $? "validate prints the up and the down sweep"
 awk '$1 == "up" || $1 == "down" { if ($5 + 0 > 1e-5) bad = 1 } END { exit bad }' out.txt
 ok $? "validate: HBM and time integration agree to 1e-5"
 
+# output safety (issue 7): atomic files, devices in place, links kept
+expect 0 "frf --help" -- frf --help
+grep -q "130/143" out.txt && grep -q "renamed" out.txt
+ok $? "frf --help mentions the exit statuses 130/143 and the atomic files"
+for c in sweep taylor-map optimise validate folds report; do
+  "$ISOCONT" $c --help > out.txt 2>&1
+  grep -q "130/143" out.txt; ok $? "$c --help mentions 130/143"
+done
+echo old > target.csv
+ln -s target.csv link.csv
+expect 0 "frf --csv through a symbolic link" -- frf duffing --quiet --csv link.csv
+[ -L link.csv ] && head -1 target.csv | grep -q "^Omega,A1"
+ok $? "a symbolic link stays a link; the file it points to is replaced"
+"$ISOCONT" frf duffing --quiet --json /dev/stdout > dev.json 2> err.txt
+python3 -c 'import json, sys; json.load(open(sys.argv[1]))' dev.json 2> /dev/null
+ok $? "--json /dev/stdout is written in place (valid JSON)"
+( umask 027; "$ISOCONT" frf duffing --quiet --csv mode.csv > /dev/null 2>&1 )
+[ "$(stat -c %a mode.csv 2> /dev/null)" = 640 ]
+ok $? "a new file has mode 0666 less the umask (027 -> 640)"
+[ -z "$(ls -A | grep -E '^\..+\.[A-Za-z0-9]{6}$')" ]
+ok $? "no temporary .NAME.XXXXXX left"
+
 echo "1..$n"
 exit $fail
