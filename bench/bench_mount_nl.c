@@ -89,7 +89,8 @@ main (int argc, char **argv)
   iso_frf_params par;
   iso_frf_result *res = NULL;
   double wall_h[MAXREP], cpu_h[MAXREP], wall_n[MAXREP], cpu_n[MAXREP];
-  double wall_d[MAXREP], cpu_d[MAXREP], xref, wref, fref = 0;
+  double wall_d[MAXREP], cpu_d[MAXREP], cpu_m[MAXREP], xref, wref;
+  double fref = 0;
   size_t npts = 0, npts_n = 0, nfolds = 0, nunst = 0, e;
   int st;
 
@@ -185,15 +186,27 @@ main (int argc, char **argv)
         memcpy (p, iso_model_p (mod), iso_model_np (mod) * sizeof *p);
         w0 = clk (CLOCK_MONOTONIC);
         c0 = clk (CLOCK_PROCESS_CPUTIME_ID);
+        cpu_m[r] = 0;
         for (k = 0; k < res->npoints; k++)
           {
             flq_result fr;
+            const double *J, *D1, *D2;
+            size_t nf;
+            double cm = clk (CLOCK_PROCESS_CPUTIME_ID);
             p[0] = res->omega[k];
-            if (flq_hill_model (w, hm, res->X + k * n, p, FLQ_IMAG,
-                                par.stab_tol, &fr)
+            if (hb_model_hill_matrices (hm, res->X + k * n, p, &J, &D1, &D2,
+                                        &nf)
                 != CONT_OK)
               {
-                fprintf (stderr, "bench_mount_nl: flq_hill_model failed\n");
+                fprintf (stderr, "bench_mount_nl: Hill matrices failed\n");
+                return 1;
+              }
+            cpu_m[r] += clk (CLOCK_PROCESS_CPUTIME_ID) - cm;
+            if (flq_hill (w, hb_model_full_plan (hm), J, D1, D2, p[0],
+                          FLQ_IMAG, par.stab_tol, &fr)
+                != CONT_OK)
+              {
+                fprintf (stderr, "bench_mount_nl: flq_hill failed\n");
                 return 1;
               }
           }
@@ -210,6 +223,7 @@ main (int argc, char **argv)
     double wh = median (wall_h, reps), ch = median (cpu_h, reps);
     double wn = median (wall_n, reps), cn = median (cpu_n, reps);
     double wd = median (wall_d, reps), cd = median (cpu_d, reps);
+    double cm = median (cpu_m, reps);
     printf ("nonlinear six-DOF mount FRF (%s)\n", path);
     printf ("  H = %d, HB_ALL, nt = %zu: %zu unknowns, %zu HSLDS/other "
             "elements, Omega %.2f .. %.2f rad/s (%.2f .. %.2f Hz)\n",
@@ -220,7 +234,18 @@ main (int argc, char **argv)
             "ranges %zu, peak A1 %.4f at %.3f Hz\n",
             npts, npts_n, nfolds, nunst, res->peak.A1,
             res->peak.omega / (2 * M_PI));
-    printf ("  median of %zu repetitions:\n", reps);
+    {
+      FILE *la = fopen ("/proc/loadavg", "r");
+      double l1 = NAN;
+      if (la)
+        {
+          if (fscanf (la, "%lf", &l1) != 1)
+            l1 = NAN;
+          fclose (la);
+        }
+      printf ("  median of %zu repetitions (load average %.2f):\n", reps,
+              l1);
+    }
     printf ("    trace with Hill at every point: wall %.3f s, CPU %.3f s "
             "(%.2f ms CPU per point)\n",
             wh, ch, 1e3 * ch / (double) npts);
@@ -229,6 +254,9 @@ main (int argc, char **argv)
     printf ("    Hill step alone on the %zu points: wall %.3f s, CPU %.3f s "
             "(%.3f ms per point)\n",
             npts, wd, cd, 1e3 * cd / (double) npts);
+    printf ("      of which the Hill matrices (J, D1, D2 on the full set) "
+            "%.3f s CPU, the eigenproblem (flq_hill) %.3f s CPU\n",
+            cm, cd - cm);
     printf ("  share of the Hill step: %.1f %% of the CPU time "
             "(direct timing), %.1f %% (difference of the two traces)\n",
             100 * cd / ch, 100 * (ch - cn) / ch);

@@ -52,17 +52,18 @@ enum
 #define ISO_MOUNT_NL_MAXTERMS 8
 
 /* Nonlinear elements per principal axis of an isolator. */
-#define ISO_MOUNT_NL_PER_AXIS 2
+#define ISO_MOUNT_NL_PER_AXIS 3
 
 /* A nonlinear element on one principal axis of an isolator (plain data;
  * kind 0 = unused slot).  The law is that of the nsys element of the same
  * kind (nsys.h: NSYS_POLY_SPRING, NSYS_POLY_DAMPER, NSYS_HSLDS,
  * NSYS_GEOM_DAMPER, NSYS_JENKINS, NSYS_HSLDS_SLIDER), in SI units, acting
  * on the axial relative displacement r = n . (T(a) q - e_base z) of the
- * mount point (n the axis, small rotations).  Spring-type kinds (all but
- * the two dampers) REPLACE the linear spring k of their axis in the
- * nonlinear system (at most one per axis); dampers act in parallel with
- * whatever spring the axis has. */
+ * mount point (n the axis, small rotations).  The elements of an axis act
+ * in parallel; if one of them is of a spring type (all kinds but the two
+ * dampers), they REPLACE the linear spring k of the axis in the nonlinear
+ * system (add a POLY_SPRING with r^1 to keep a linear spring in parallel,
+ * e.g. with a JENKINS element); dampers alone add to the linear spring. */
 typedef struct
 {
   int kind;                            /* NSYS_* or 0 (none)            */
@@ -106,8 +107,9 @@ typedef struct
   /* Optional nonlinear elements per axis (kind 0: none).  An axis with a
    * spring-type element has its linear spring replaced by the element in
    * iso_mount_nsys; k[axis] is then the small-amplitude tangent stiffness
-   * (iso_mount_nl_tangent) used by the linear analyses and by the loss
-   * term eta k of that axis (the mount file reader sets it). */
+   * (the sum of iso_mount_nl_tangent over the axis's elements) used by the
+   * linear analyses and by the loss term eta k of that axis (the mount
+   * file reader sets it). */
   iso_mount_nl nl[3][ISO_MOUNT_NL_PER_AXIS];
 } iso_mount_isolator;
 

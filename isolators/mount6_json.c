@@ -739,7 +739,6 @@ read_nonlinear (ctx *c, const json_t *o, iso_mount_isolator *s)
   for (j = 0; j < 3; j++)
     {
       size_t n, l;
-      int nspring = 0;
       v = json_object_get (o, ax[j]);
       if (!v)
         continue;
@@ -766,17 +765,14 @@ read_nonlinear (ctx *c, const json_t *o, iso_mount_isolator *s)
           if (st)
             return st;
         }
-      for (l = 0; l < n; l++)
-        if (s->nl[j][l].kind != NSYS_POLY_DAMPER
-            && s->nl[j][l].kind != NSYS_GEOM_DAMPER)
-          {
-            nspring++;
-            /* the linear analyses use the small-amplitude tangent */
-            s->k[j] = iso_mount_nl_tangent (&s->nl[j][l]);
-          }
-      if (nspring > 1)
-        return fail (c, "at most one nonlinear spring per axis (it "
-                        "replaces the linear spring of the axis)");
+      if (iso_mount_nl_has_spring (s, j))
+        {
+          /* the linear analyses use the small-amplitude tangent of the
+           * elements, which replace the axis's linear spring */
+          s->k[j] = 0;
+          for (l = 0; l < n; l++)
+            s->k[j] += iso_mount_nl_tangent (&s->nl[j][l]);
+        }
       if (!(s->k[j] >= 0))
         return fail (c, "the small-amplitude stiffness of this axis is "
                         "negative (%g N/m): a bistable spring cannot be "
@@ -1300,13 +1296,56 @@ iso_mount_nsys_read_string (const char *text, const char *source,
     st = read_frf (&c, root, m, &sp);
   if (st == CONT_OK)
     {
+      size_t i;
+      for (i = 0; i < m->niso && st == CONT_OK; i++)
+        if (m->iso[i].ntab)
+          {
+            c.depth = 0;
+            push_key (&c, "isolators");
+            push_index (&c, i);
+            push_key (&c, "table");
+            st = fail (&c, "frequency tables are not supported by the "
+                           "nonlinear system (harmonic balance needs "
+                           "frequency-independent stiffness and loss "
+                           "factors)");
+          }
+    }
+  if (st == CONT_OK)
+    {
       char msg[400];
       st = iso_mount_nsys (m, &sp, out, msg, sizeof msg);
       if (st != CONT_OK && st != CONT_ENOMEM)
         {
-          /* locate at the part the message concerns */
+          /* locate at the part the message concerns: the frf block, or
+           * the element "isolator NAME axis X" it names */
+          const char *q = strstr (msg, "isolator ");
+          char axkey[2] = "?";
+          size_t i, best = (size_t) -1;
           c.depth = 0;
-          push_key (&c, strncmp (msg, "frf", 3) == 0 ? "frf" : "isolators");
+          if (strncmp (msg, "frf", 3) == 0)
+            push_key (&c, "frf");
+          else
+            {
+              push_key (&c, "isolators");
+              for (i = 0; q && i < m->niso; i++)
+                {
+                  size_t nl = strlen (m->iso[i].name);
+                  if (strncmp (q + 9, m->iso[i].name, nl) == 0
+                      && strncmp (q + 9 + nl, " axis ", 6) == 0)
+                    best = i;
+                }
+              if (best != (size_t) -1)
+                {
+                  const char *ax = q + 9 + strlen (m->iso[best].name) + 6;
+                  push_index (&c, best);
+                  if (*ax == 'P' || *ax == 'Q' || *ax == 'R')
+                    {
+                      axkey[0] = *ax;
+                      push_key (&c, "nonlinear");
+                      push_key (&c, axkey);
+                    }
+                }
+            }
           st = fail (&c, "%s", msg);
         }
     }

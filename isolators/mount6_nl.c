@@ -287,7 +287,6 @@ iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
         }
       for (j = 0; j < 3; j++)
         {
-          int nspring = 0;
           if (!isfinite (s->c[j]) || s->c[j] < 0)
             {
               iso_mount_errf (err, errlen, "isolator \"%s\": damping[%c] "
@@ -307,16 +306,7 @@ iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
                                   s->name, axis_names[j], kind);
                   return ISO_EPARAM;
                 }
-              nspring += is_spring_kind (kind);
               nel++;
-            }
-          if (nspring > 1)
-            {
-              iso_mount_errf (err, errlen, "isolator \"%s\" axis %c: at "
-                              "most one nonlinear spring per axis (it "
-                              "replaces the linear spring)", s->name,
-                              axis_names[j]);
-              return ISO_EPARAM;
             }
         }
     }
