@@ -3,7 +3,7 @@
 # hb_system callbacks (smooth and hysteretic elements, loss matrix, base
 # coupling) and the run-time model type "system".
 isolators_libiso_la_SOURCES += isolators/nsys.c isolators/nsys_force.c \
-	isolators/nsys_model.c isolators/nsys_internal.h
+	isolators/nsys_model.c isolators/nsys_td.c isolators/nsys_internal.h
 pkginclude_HEADERS += isolators/nsys.h
 
 check_PROGRAMS += tests/t_nsys_sdof
@@ -18,3 +18,6 @@ tests_t_nsys_jac_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_nsys_chain
 TESTS += tests/t_nsys_chain
 tests_t_nsys_chain_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_nsys_td
+TESTS += tests/t_nsys_td
+tests_t_nsys_td_LDADD = $(TEST_LIBS_ISO)

@@ -120,11 +120,9 @@ ipow (double x, int p)
   return r;
 }
 
-/* Smooth element law at (r, v = r'): f, df/dr, df/dv.  Returns 0, or 1
- * when the parameters at p are outside the domain. */
-static int
-smooth_eval (const nsys_element *e, const double p[], double r, double v,
-             double *f, double *dfr, double *dfv)
+int
+nsys_smooth_eval (const nsys_element *e, const double p[], double r,
+                  double v, double *f, double *dfr, double *dfv)
 {
   size_t j;
   *f = *dfr = *dfv = 0.0;
@@ -220,11 +218,9 @@ smooth_eval (const nsys_element *e, const double p[], double r, double v,
     }
 }
 
-/* Friction element of a hysteretic element at p, with the scales:
- * input u = r / lscale, force = fscale * f_aft, df/dr = jscale * df_aft/du. */
-static int
-hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
-           double *lscale, double *fscale, double *jscale)
+int
+nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
+                double *lscale, double *fscale, double *jscale)
 {
   double k = nsys_value_eval (e->k, p), fs = nsys_value_eval (e->fs, p);
   if (e->kind == NSYS_JENKINS)
@@ -364,7 +360,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
           for (j = 0; j < nt; j++)
             {
               double fv, dfr, dfv;
-              if (smooth_eval (e, p, r[j], rd[j], &fv, &dfr, &dfv))
+              if (nsys_smooth_eval (e, p, r[j], rd[j], &fv, &dfr, &dfv))
                 {
                   st = 1;
                   break;
@@ -393,7 +389,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
         fric_elem el;
         double ls, fsc, jsc;
         int direct;
-        if (hyst_elem (e, p, &el, &ls, &fsc, &jsc))
+        if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc))
           {
             st = 1;
             break;
@@ -476,6 +472,30 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
   if (st == 0 && nsys_has_loss (S))
     st = add_loss (S, nt, qd, p[0], f, df_dq == NULL ? NULL : df_dqd);
   return st;
+}
+
+void
+nsys_excitation_time (const nsys *S, const double p[], double theta,
+                      double fex[])
+{
+  size_t i, n = S->ndof;
+  double Om = p[0], c = cos (theta), sn = sin (theta);
+  for (i = 0; i < n; i++)
+    fex[i] = 0.0;
+  for (i = 0; i < S->nforce; i++)
+    {
+      const nsys_force *F = &S->force[i];
+      double a = nsys_value_eval (F->amp, p) * ipow (Om, F->omega_power);
+      if (F->dof < n)
+        fex[F->dof] += a * (F->form == NSYS_COS ? c : sn);
+    }
+  if (S->has_base)
+    {
+      double z, dz;
+      nsys_base_motion (S, p, theta, &z, &dz);
+      for (i = 0; i < n; i++)
+        fex[i] += (S->kb ? S->kb[i] : 0.0) * z + (S->cb ? S->cb[i] : 0.0) * dz;
+    }
 }
 
 static int

@@ -18,9 +18,10 @@
  *   xmax = max over a period of |y(theta)| (same normalisation; 256
  *     samples refined by bisection on d|y|/dtheta),
  *   Tr = NaN, mean = harmonic 0 of y (same normalisation).
- * Time integration: smooth systems without Hs use td_steady on the
- * hb_system (integrate = NULL); hysteretic systems (no hybrid stick/slip
- * integrator for n DOF yet) and systems with a loss matrix (no causal
+ * Time integration: smooth systems use td_steady on the hb_system
+ * (integrate = NULL); hysteretic systems the hybrid stick/slip
+ * integrator of nsys_td.c (state (q, q', s_1..s_m), y[0] NaN = start
+ * from the HB solution); systems with a loss matrix (no causal
  * time-domain form) return CONT_ENOTSUP.
  */
 #include <math.h>
@@ -387,10 +388,18 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.data_size = sizeof (nsys_mdata);
   t->T.system = NULL;
   t->T.output = nsys_output;
-  if (nsys_has_hysteresis (S) || nsys_has_loss (S))
+  if (nsys_has_loss (S))
     {
       t->T.integrate = nsys_integrate_none;
       t->T.nstate = 2 * S->ndof;
+    }
+  else if (nsys_has_hysteresis (S))
+    {
+      size_t m = 0;
+      for (i = 0; i < S->nelem; i++)
+        m += nsys_elem_hysteretic (&S->elem[i]) != 0;
+      t->T.integrate = nsys_td_integrate;
+      t->T.nstate = 2 * S->ndof + m;
     }
   t->T.omega0 = nsys_omega0;
   t->T.default_range[0] = S->range[0];

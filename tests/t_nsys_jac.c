@@ -517,9 +517,11 @@ check_validation (void)
   }
   nsys_free (S);
 
-  /* hysteretic and loss systems are not time-integrated */
+  /* systems with a loss matrix are not time-integrated */
   {
     nsys *H = make_one (NSYS_JENKINS, 0, 0, 0);
+    if (H != NULL && (H->Hs = calloc (4, sizeof *H->Hs)) != NULL)
+      H->Hs[0] = 0.01;
     iso_model_type *T = H ? nsys_model_type (H, err, sizeof err) : NULL;
     iso_model *m = T ? iso_model_alloc (T) : NULL;
     iso_frf_params fp = iso_frf_params_default ();
@@ -532,8 +534,8 @@ check_validation (void)
     st = X ? iso_model_integrate (m, iso_model_p (m), iso_frf_plan (f), y, X)
            : -1;
     tap_ok (st == CONT_ENOTSUP && T->default_nt_min >= 1024,
-            "hysteretic system: integrate is CONT_ENOTSUP, nt_min %zu",
-            T ? T->default_nt_min : 0);
+            "hysteretic system with loss: integrate is CONT_ENOTSUP, nt_min "
+            "%zu", T ? T->default_nt_min : 0);
     free (X);
     iso_frf_free (f);
     iso_model_free (m);
