@@ -217,8 +217,23 @@ int nsys_hb_system (const nsys *S, hb_system *sys);
 /* Builds a run-time model type (name "system", groups = the parameters,
  * base_excited = normalise_base, default flags/nt/range from S) that
  * behaves like the built-in ones (iso_model_alloc, --set, iso_frf_*,
- * optimiser, maps).  The type keeps a copy of S.  Returns NULL on
- * failure (message in err). */
+ * optimiser, maps; callers that resolve a type directly must use
+ * iso_model_type_resolve, since resolve is NULL).  S is validated first
+ * (nsys_validate); --set re-validates at the new values (nsys_validate_p).
+ * default_nt_min is S->nt_min raised to 1024 with hysteretic elements and
+ * to 64 with exact HSLDS or geometric dampers (as friction1/2 and qzs).
+ * Output of a solution (y = w_out . q + wb_out z, Y1 = a - i b its first
+ * harmonic): A1 = |Y1| (/ |Z| if normalise_base), phase_deg = arg Y1 -
+ * arg R with R the phasor of the base motion, else of the first force,
+ * else cos (cos: R = 1, sin: R = -i; the built-in conventions), xmax =
+ * max |y| over a period, Tr = NaN, mean = harmonic 0 of y (same
+ * normalisation as A1).  Time integration (iso_model_integrate): smooth
+ * systems by td_steady, hysteretic ones by a hybrid stick/slip
+ * integrator with state (q, q', s_1..s_m) (m hysteretic elements in
+ * element order, s the slider displacement; nstate = 2 ndof + m; y[0]
+ * NaN starts from the HB solution), CONT_ENOTSUP with a loss matrix.
+ * The type keeps a deep copy of S.  Returns NULL on failure (message in
+ * err). */
 iso_model_type *nsys_model_type (const nsys *S, char *err, size_t errlen);
 void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
 
@@ -226,7 +241,11 @@ void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
 const nsys *nsys_of_type (const iso_model_type *T);
 
 /* First-harmonic amplitude (and phase, deg, may be NULL) of every DOF of
- * solution X of a system model on plan hp: amp[i], phase[i], i < ndof. */
+ * solution X of a system model on plan hp: amp[i], phase[i], i < ndof,
+ * with the normalisation and phase reference of A1 (amplitudes divided
+ * by |Z| of the model's current parameters when normalise_base), so the
+ * output DOF of a plain "output": "x2" has amp = A1.  CONT_EINVAL if m
+ * is not a system model or hp does not fit. */
 int nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp,
                          const double X[], double amp[], double phase[]);
 
