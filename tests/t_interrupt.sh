@@ -55,27 +55,39 @@ interrupt () {
   ok $running "$3: still running when SIG$sig was sent"
 }
 
-# csv_ok FILE: a header and rows (none if the signal came before the first
-# point: possible on a loaded machine), every row with the header's column
-# count, the last line ends with a newline; prints the row count.
-csv_ok () {
-  python3 - "$1" <<'EOF'
-import sys
-d = open(sys.argv[1], newline="").read()
-assert d.endswith("\n"), "last line without newline"
-lines = d.split("\n")[:-1]
-assert len(lines) >= 1, "no header"
-nc = lines[0].count(",")
-for l in lines[1:]:
-    # message fields of the history are quoted and contain no commas here
-    assert l.count(",") == nc, "row with %d columns: %r" % (l.count(",") + 1, l)
-print(len(lines) - 1)
+# check CSV JSON KEY: one python3 run (they are slow to start on a loaded
+# machine) sets rows, status, value: rows the data rows of CSV if it is
+# complete (a header, every row with the header's column count, the last
+# line ends with a newline; 0 rows if the signal came before the first
+# point) else "bad", status the JSON's "status" ("bad" if it does not
+# parse), value its KEY ("-" if none).
+cat > check.py <<'EOF'
+import json, sys
+def rows(path):
+    try:
+        d = open(path, newline="").read()
+    except OSError:
+        return "bad"
+    lines = d.split("\n")[:-1]
+    if not d.endswith("\n") or not lines:
+        return "bad"
+    nc = lines[0].count(",")
+    # (message fields of the history contain no commas here)
+    if any(l.count(",") != nc for l in lines[1:]):
+        return "bad"
+    return str(len(lines) - 1)
+try:
+    j = json.load(open(sys.argv[2]))
+    st, v = j.get("status", "-"), j.get(sys.argv[3], "-")
+except (OSError, ValueError):
+    st, v = "bad", "-"
+print(rows(sys.argv[1]), st, v)
 EOF
+check () {
+  set -- $(python3 "$tmp/check.py" "$@")
+  rows=$1; status=$2; value=$3
 }
-
-json_status () {
-  python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["status"])' "$1"
-}
+num () { [ "$1" -eq "$1" ] 2> /dev/null; }
 
 no_temps () {   # no temporary .NAME.XXXXXX left in the directory
   [ -z "$(ls -A | grep -E '^\..+\.[A-Za-z0-9]{6}$')" ]
@@ -85,14 +97,14 @@ no_temps () {   # no temporary .NAME.XXXXXX left in the directory
 mkdir frf && cd frf || exit 1
 bg_run frf friction1 --harmonics 15 --ds-max 0.001 --max-points 100000 \
   --csv f.csv --json f.json --plot f.svg --quiet
-interrupt INT 2 "frf friction1 H=15"
+interrupt INT 1 "frf friction1 H=15"
 [ "$rc" -eq 130 ]; ok $? "frf: SIGINT exits 130 (got $rc)"
-rows=$(csv_ok f.csv 2> csv.err); ok $? "frf: the CSV is complete ($rows rows)"
-[ "$(json_status f.json 2> /dev/null)" = interrupted ]
+check f.csv f.json points
+num "$rows"; ok $? "frf: the CSV is complete ($rows rows)"
+[ "$status" = interrupted ]
 ok $? "frf: the JSON parses and says \"status\": \"interrupted\""
-pts=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["points"])' f.json 2> /dev/null)
-[ -n "$rows" ] && [ "$pts" = "$rows" ]; ok $? "frf: JSON points ($pts) = CSV rows ($rows)"
-grep -q "isocont frf: interrupted by signal, wrote $rows points" ../frf/err.txt
+[ "$value" = "$rows" ]; ok $? "frf: JSON points ($value) = CSV rows ($rows)"
+grep -q "isocont frf: interrupted by signal, wrote $rows points" err.txt
 ok $? "frf: says 'interrupted by signal, wrote $rows points'"
 [ -s f.gp ] && grep -q "^EOD" f.gp; ok $? "frf: the gnuplot script is complete"
 if grep -q "gnuplot not found" err.txt; then
@@ -107,11 +119,12 @@ cd .. || exit 1
 mkdir term && cd term || exit 1
 bg_run frf friction1 --harmonics 15 --ds-max 0.001 --max-points 100000 \
   --csv t.csv --json t.json --quiet
-interrupt TERM 1.5 "frf (SIGTERM)"
+interrupt TERM 1 "frf (SIGTERM)"
 [ "$rc" -eq 143 ]; ok $? "frf: SIGTERM exits 143 (got $rc)"
-rows=$(csv_ok t.csv 2> /dev/null); ok $? "frf: after SIGTERM the CSV is complete ($rows rows)"
-[ "$(json_status t.json 2> /dev/null)" = interrupted ]
-ok $? "frf: after SIGTERM the JSON says interrupted"
+check t.csv t.json points
+num "$rows" && [ "$value" = "$rows" ]
+ok $? "frf: after SIGTERM the CSV is complete ($rows rows)"
+[ "$status" = interrupted ]; ok $? "frf: after SIGTERM the JSON says interrupted"
 no_temps; ok $? "frf (SIGTERM): no temporary file left"
 cd .. || exit 1
 
@@ -119,14 +132,16 @@ cd .. || exit 1
 mkdir sweep && cd sweep || exit 1
 bg_run sweep friction1 --param xi=0.01:0.05:8 --param Fs_hat=0.1:0.5:8 \
   --harmonics 15 --quiet --csv s.csv --json s.json
-interrupt INT 2 "sweep friction1 64 cells"
+interrupt INT 1 "sweep friction1 64 cells"
 [ "$rc" -eq 130 ]; ok $? "sweep: SIGINT exits 130 (got $rc)"
-rows=$(csv_ok s.csv 2> /dev/null); ok $? "sweep: the CSV is complete ($rows rows)"
+check s.csv s.json cells_done
+num "$rows"; ok $? "sweep: the CSV is complete ($rows rows)"
 [ "$rows" = 64 ]; ok $? "sweep: one row per cell (64)"
-done_cells=$(python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["status"] == "interrupted"; print(d["cells_done"])' s.json 2> /dev/null)
+done_cells=$value
+[ "$status" = interrupted ] && num "$done_cells"
 ok $? "sweep: the JSON parses and says interrupted ($done_cells cells done)"
 stopped=$(grep -c "stopped by request" s.csv)
-[ -n "$done_cells" ] && [ "$done_cells" -lt 64 ] \
+num "$done_cells" && [ "$done_cells" -lt 64 ] \
   && [ $((done_cells + stopped)) -eq 64 ]
 ok $? "sweep: cells not computed are marked in the CSV ($stopped)"
 grep -q "isocont sweep: interrupted by signal, wrote $done_cells cells" err.txt
@@ -138,12 +153,12 @@ cd .. || exit 1
 mkdir map && cd map || exit 1
 bg_run taylor-map --Zhat 0.01:0.05:40 --xi 0.01:0.03:40 --harmonics 9 \
   --quiet --csv m.csv --json m.json --plot m.png
-interrupt INT 1.5 "taylor-map 1600 cells"
+interrupt INT 1 "taylor-map 1600 cells"
 [ "$rc" -eq 130 ]; ok $? "taylor-map: SIGINT exits 130 (got $rc)"
-rows=$(csv_ok m.csv 2> /dev/null); [ "$rows" = 1600 ]
-ok $? "taylor-map: the CSV is complete, one row per cell ($rows)"
-[ "$(json_status m.json 2> /dev/null)" = interrupted ]
-ok $? "taylor-map: the JSON parses and says interrupted"
+check m.csv m.json cells_done
+[ "$rows" = 1600 ]; ok $? "taylor-map: the CSV is complete, one row per cell ($rows)"
+[ "$status" = interrupted ] && num "$value" && [ "$value" -lt 1600 ]
+ok $? "taylor-map: the JSON parses and says interrupted ($value cells done)"
 no_temps; ok $? "taylor-map: no temporary file left"
 cd .. || exit 1
 
@@ -152,13 +167,14 @@ mkdir opt && cd opt || exit 1
 bg_run optimise qzs --vars xi:0.01:0.1,Zhat:0.01:0.05 --objective peak \
   --eval trace --maxeval 5000 --multistart 10 --harmonics 15 --quiet \
   --history h.csv --json o.json --csv o.csv
-interrupt INT 2 "optimise qzs"
+interrupt INT 1 "optimise qzs"
 [ "$rc" -eq 130 ]; ok $? "optimise: SIGINT exits 130 (got $rc)"
-rows=$(csv_ok h.csv 2> /dev/null); ok $? "optimise: the history is complete ($rows evaluations)"
-ev=$(python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["status"] == "interrupted"; print(d["evaluations"])' o.json 2> /dev/null)
-ok $? "optimise: the JSON parses and says interrupted"
-[ -n "$rows" ] && [ "$ev" = "$rows" ]; ok $? "optimise: JSON evaluations ($ev) = history rows"
-csv_ok o.csv > /dev/null 2>&1; ok $? "optimise: the FRF of the best design so far is complete"
+check h.csv o.json evaluations
+num "$rows"; ok $? "optimise: the history is complete ($rows evaluations)"
+[ "$status" = interrupted ]; ok $? "optimise: the JSON parses and says interrupted"
+[ "$value" = "$rows" ]; ok $? "optimise: JSON evaluations ($value) = history rows"
+check o.csv o.json evaluations
+num "$rows"; ok $? "optimise: the FRF of the best design so far is complete"
 no_temps; ok $? "optimise: no temporary file left"
 cd .. || exit 1
 
@@ -172,7 +188,8 @@ cp keep.csv keep.orig
 rc=$?
 [ "$rc" -eq 3 ]; ok $? "a write error (EFBIG) exits 3 (got $rc)"
 [ ! -e big.csv ]; ok $? "a failed CSV write leaves no file"
-[ "$(json_status small.json 2> /dev/null)" = ok ]; ok $? "the other output is still written"
+check keep.csv small.json points
+[ "$status" = ok ]; ok $? "the other output is still written"
 ( trap '' XFSZ; ulimit -f 2; exec "$ISOCONT" frf duffing --quiet --csv keep.csv ) \
   > /dev/null 2>&1
 [ $? -eq 3 ] && cmp -s keep.csv keep.orig
