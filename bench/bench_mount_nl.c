@@ -10,8 +10,10 @@
  * points, folds, wall and CPU time (medians over the repetitions) and the
  * share of the Hill step.
  *
- * Usage: bench_mount_nl [repetitions [FILE.json]]   (default 3, the
- * example file of the source tree) */
+ * Usage: [BENCH_NT=nt] [BENCH_XREF=m] [BENCH_WREF=rad/s] bench_mount_nl
+ *        [repetitions [FILE.json]]   (default 3, the example file of the
+ * source tree; nt AFT samples, default the model's; continuation scales,
+ * default the elements' length a and the centre of the range) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -135,6 +137,8 @@ main (int argc, char **argv)
   fref *= xref;
   par = iso_frf_params_default ();
   par.nh = NH;
+  if (getenv ("BENCH_NT"))
+    par.nt = (size_t) strtoul (getenv ("BENCH_NT"), NULL, 10);
   par.flags = HB_ALL;
   par.omega_start = S->range[0];
   par.omega_end = S->range[1];

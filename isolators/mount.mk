@@ -38,10 +38,12 @@ tests_t_mount_errors_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 MOUNT_NL_TESTS = \
 	tests/t_mount_nl_file \
 	tests/t_mount_nl_linear \
-	tests/t_mount_nl_qzs
+	tests/t_mount_nl_qzs \
+	tests/t_mount_nl_friction
 check_PROGRAMS += $(MOUNT_NL_TESTS)
 TESTS += $(MOUNT_NL_TESTS)
 tests_t_mount_nl_file_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_friction_LDADD = $(TEST_LIBS_ISO)
 tests_t_mount_nl_file_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_nl_linear_LDADD = $(TEST_LIBS_ISO)
 tests_t_mount_nl_qzs_LDADD = $(TEST_LIBS_ISO)

@@ -173,6 +173,7 @@ main (void)
           iso_mount_nlfrf sp = iso_mount_nlfrf_default ();
           nlsys s;
           double a[3] = { 0, 0, 0 }, emag = 0, eph = 0, ea1 = 0;
+          double eph_out = 0;
           size_t k, n, i;
           double *X, *p;
           int ok = 1;
@@ -220,6 +221,13 @@ main (void)
                 eph = fabs (dphase (y, q));
               if (fabs (out.A1 - cabs (q)) / fmax (1.0, cabs (q)) > ea1)
                 ea1 = fabs (out.A1 - cabs (q)) / fmax (1.0, cabs (q));
+              if (cabs (q) > 1e-6)
+                {
+                  double d = out.phase_deg - carg (q) * 180.0 / M_PI;
+                  d = fmod (d + 540.0, 360.0) - 180.0;
+                  if (fabs (d) > eph_out)
+                    eph_out = fabs (d);
+                }
             }
           if (!tap_ok (ok, "base %c, %s.%c: HB solves at %zu frequencies",
                        axn[base], pnames[ip], axn[ax], (size_t) NF))
@@ -232,6 +240,9 @@ main (void)
                      axn[ax], eph);
           tap_close (ea1, 0, 1e-8, "base %c, %s.%c: model output A1 = |Q| "
                      "(error %.2g)", axn[base], pnames[ip], axn[ax], ea1);
+          tap_close (eph_out, 0, 1e-6, "base %c, %s.%c: model output phase "
+                     "= arg Q (error %.2g deg)", axn[base], pnames[ip],
+                     axn[ax], eph_out);
           if (emag > worst_mag)
             worst_mag = emag;
           if (eph > worst_ph)
@@ -251,7 +262,7 @@ main (void)
     iso_frf_params tp = iso_frf_params_default ();
     iso_frf_result *res = NULL;
     nlsys s;
-    double e = 0, a[3];
+    double e = 0, eph = 0, a[3];
     size_t k, nst = 0;
     memcpy (a, m->pts[0].pos, sizeof a);
     sp.base_axis = ISO_MOUNT_Z;
@@ -276,14 +287,20 @@ main (void)
       {
         for (k = 0; k < res->npoints; k++)
           {
-            double q = cabs (reference (m, ISO_MOUNT_Z, a, ISO_MOUNT_Z,
-                                        res->omega[k] / (2 * M_PI)));
+            double complex qc = reference (m, ISO_MOUNT_Z, a, ISO_MOUNT_Z,
+                                           res->omega[k] / (2 * M_PI));
+            double q = cabs (qc);
+            double d = res->phase_deg[k] - carg (qc) * 180.0 / M_PI;
+            d = fmod (fmod (d + 180.0, 360.0) + 360.0, 360.0) - 180.0;
+            eph = fmax (eph, fabs (d));
             if (fabs (res->A1[k] - q) / fmax (1.0, q) > e)
               e = fabs (res->A1[k] - q) / fmax (1.0, q);
             nst += res->stable[k] == 1;
           }
         tap_close (e, 0, 1e-8, "traced A1 = |Q(omega)| at every point "
                    "(worst relative error %.2g)", e);
+        tap_close (eph, 0, 1e-6, "traced phase (sin base: relative to the "
+                   "base motion) = arg Q (worst %.2g deg)", eph);
         tap_ok (nst == res->npoints, "Hill: every point of the damped "
                 "linear mount stable (%zu of %zu)", nst, res->npoints);
         tap_ok (res->nfolds == 0, "no folds on a linear FRF");
