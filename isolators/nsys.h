@@ -212,6 +212,19 @@ nsys *nsys_copy (const nsys *S);
  * nsys_validate.  Returns CONT_OK or CONT_EINVAL. */
 int nsys_hb_system (const nsys *S, hb_system *sys);
 
+/* Start guess for harmonic balance at p (p[0] = Omega) on plan hp: X = 0
+ * except harmonic 1, the solution of the system with every element
+ * replaced by its tangent at r = r' = 0 (hysteretic elements stuck),
+ *   (K_l - w^2 M + i w C_l + i Hs) Q = F_c + (k_b + i w c_b + i h_b) Zc
+ *                                     - sum_e (k_e + i w c_e) wb_e w_e Zc,
+ * a = Re Q, b = -Im Q.  Base-excited systems in absolute coordinates
+ * should start there rather than at X = 0 (which puts every element at
+ * r = -z: sliders slipping).  For a linear system X is the HB solution.
+ * Returns CONT_OK, CONT_ESING (singular linearisation), CONT_EINVAL,
+ * CONT_ENOMEM or CONT_ELAPACK. */
+int nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
+                       double X[]);
+
 /* ---- as an isolator model type ---------------------------------------- */
 
 /* Builds a run-time model type (name "system", groups = the parameters,

@@ -3,7 +3,7 @@
 # hb_system callbacks (smooth and hysteretic elements, loss matrix, base
 # coupling) and the run-time model type "system".
 isolators_libiso_la_SOURCES += isolators/nsys.c isolators/nsys_force.c \
-	isolators/nsys_model.c isolators/nsys_td.c isolators/nsys_internal.h
+	isolators/nsys_model.c isolators/nsys_td.c isolators/nsys_guess.c isolators/nsys_internal.h
 pkginclude_HEADERS += isolators/nsys.h
 
 check_PROGRAMS += tests/t_nsys_sdof

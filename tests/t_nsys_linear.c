@@ -175,7 +175,7 @@ run (const char *label, nsys *S, size_t nh, unsigned flags)
   iso_frf *f = NULL;
   iso_frf_params fp = iso_frf_params_default ();
   double *X = NULL, p[5], worst_A = 0, worst_ph = 0, worst_dof = 0,
-                            worst_h = 0;
+                            worst_h = 0, worst_guess = 0;
   size_t k, n, i, nw = 60, nok = 0, nstab = 0;
   int st;
   if (!tap_ok (S != NULL, "%s: system allocates", label))
@@ -212,6 +212,21 @@ run (const char *label, nsys *S, size_t nh, unsigned flags)
         continue;
       nok++;
       nstab += stable == 1;
+      {
+        /* the linearised start guess is the solution of a linear system */
+        double *G = malloc (n * sizeof *G);
+        size_t ii;
+        if (G != NULL
+            && nsys_linear_guess (nsys_of_type (T), hp, p, G) == CONT_OK)
+          {
+            for (ii = 0; ii < n; ii++)
+              if (fabs (G[ii] - X[ii]) > worst_guess)
+                worst_guess = fabs (G[ii] - X[ii]);
+          }
+        else
+          worst_guess = INFINITY;
+        free (G);
+      }
       Y = Q[2] - 0.5 * (S->base_form == NSYS_COS ? Z : -I * Z);
       A1e = cabs (Y) / Z;
       /* reference phasor: the base motion (cos: 1, sin: -i) */
@@ -253,6 +268,8 @@ run (const char *label, nsys *S, size_t nh, unsigned flags)
   tap_ok (worst_h <= 1e-13, "%s: higher harmonics and mean vanish (max "
           "%.2e)", label, worst_h);
   tap_ok (nstab == nok, "%s: Hill: stable at all %zu points", label, nstab);
+  tap_ok (worst_guess <= 1e-12, "%s: nsys_linear_guess = the HB solution "
+          "(max diff %.2e)", label, worst_guess);
 done:
   free (X);
   iso_frf_free (f);

@@ -450,6 +450,42 @@ main (void)
    * k = 2, a = 0.5 (checks the slider's k a scaling) */
   run_case ("friction1 (k 2, a 0.5)", "friction1", make_friction1 (2.0, 0.5),
             "gamma=0.8", NULL, "gamma", 0.6, 3, 256, 0.05, 2.0, 4, 0.5);
+  /* base-excited friction system from the linearised start guess: X = 0
+   * (x = 0, the slider slipping at r = -z) fails to start friction1 at
+   * gamma 0.6; nsys_linear_guess starts it */
+  {
+    char err[256];
+    nsys *S = make_friction1 (2.0, 0.5);
+    iso_model_type *T = S ? nsys_model_type (S, err, sizeof err) : NULL;
+    iso_model *m = build (T, "gamma=0.6", NULL, NULL, 0);
+    iso_frf_params fp = iso_frf_params_default ();
+    iso_frf *f;
+    iso_frf_result *r = NULL;
+    double *X = NULL, p[2];
+    int st = -1;
+    fp.nh = 3;
+    fp.nt = 256;
+    fp.omega_start = 0.05;
+    fp.omega_end = 2.0;
+    f = m ? iso_frf_alloc (m, &fp, NULL) : NULL;
+    if (f != NULL && (X = calloc (iso_frf_n (f), sizeof *X)) != NULL)
+      {
+        memcpy (p, iso_model_p (m), sizeof p);
+        p[0] = fp.omega_start;
+        st = nsys_linear_guess (S, iso_frf_plan (f), p, X);
+        if (st == CONT_OK)
+          st = iso_frf_trace (f, NULL, X, NULL, NULL, &r);
+      }
+    tap_ok (st == CONT_OK && r != NULL && r->npoints > 20,
+            "friction1 (gamma 0.6) system traced from nsys_linear_guess "
+            "(%zu points)", r ? r->npoints : 0);
+    free (X);
+    iso_frf_result_free (r);
+    iso_frf_free (f);
+    iso_model_free (m);
+    nsys_model_type_free (T);
+    nsys_free (S);
+  }
   /* duffing defaults zeta 0.01, beta 1, F 0.1 (folds) */
   run_case ("duffing", "duffing", make_duffing (), NULL, NULL, "beta", 0.5,
             5, 0, 0.5, 3.0, 0, 1.0);
