@@ -181,9 +181,16 @@ int iso_mount_validate (const iso_mount *m, char *err, size_t errlen);
  *                   "orientation": {"zyx_deg": [psi, theta, phi]} |
  *                                  {"axes": [[P],[Q],[R]]},
  *                   "table": {"freq_hz": [..], "stiffness": [..],
- *                             "loss_factor": [..]}}, ...],
+ *                             "loss_factor": [..]},
+ *                   "damping": c | [3] (viscous, N s/m; nonlinear system
+ *                              only),
+ *                   "nonlinear": {"P"|"Q"|"R": element | [elements]}},
+ *                  ...],
  *    "points": [{"name", "position": [3]}, ...]}
- * and validates it (iso_mount_validate).  'source' names the input in
+ * (elements and the top-level "frf" block: iso_mount_nsys_read_string;
+ * an axis with a nonlinear spring gets k = its tangent stiffness) and
+ * validates it (iso_mount_validate; a singular K is accepted when
+ * nonlinear springs carry the load, e.g. exact QZS).  'source' names the input in
  * messages (file name, may be NULL).  On success *out owns a new system
  * (free with iso_mount_free); on error *out = NULL, err holds a message
  * with line, column and key, and the return is ISO_EPARAM (or
