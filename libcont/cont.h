@@ -151,6 +151,13 @@ typedef struct
   int stability;              /* 1: call model.stability at every point    */
   double stab_tol;            /* |mu| > 1 + stab_tol counts as unstable    */
   size_t max_event_iter;      /* bisection/secant iterations per event     */
+  size_t max_evals;           /* residual evaluations per run (from
+                                 cont_stepper_init) at most; more ends the
+                                 run with CONT_EMAXITER, keeping the points
+                                 accepted so far; 0: no limit              */
+  size_t max_step_evals;      /* residual evaluations within one cont_step
+                                 (retries, corner fallback, events) at
+                                 most, else CONT_EMAXITER; 0: no limit     */
 } cont_params;
 
 /* Returns the defaults (documented in cont_params.c). */

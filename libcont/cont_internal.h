@@ -57,6 +57,14 @@ struct hb_model
   double *HJ, *HD1, *HD2; /* nf^2 Hill matrices                     */
 };
 
+/* Events located between two regular points of cont_step at most (the
+ * rest of the step is then delivered without further event search). */
+#define CONT_MAX_EVENTS_STEP 4
+
+/* Largest distance of a point inside a step with events from the chord,
+ * relative to the chord length (else the step jumped over a loop). */
+#define CONT_CHORD_DEV 0.1
+
 /* Error message helper (per-object buffer). */
 #define CONT_ERRLEN 256
 
@@ -81,6 +89,12 @@ struct cont_stepper
   int *ipiv;
   double ds, s_arc;
   size_t npoints, nfailed, nfev, njev, nconsec_fail, ncorners;
+  size_t nfev_run0;   /* nfev at cont_stepper_init (max_evals)     */
+  size_t nfev_step;   /* nfev at the start of the step (max_step_evals) */
+  size_t nev_step;    /* events delivered since the last regular point */
+  int loc_nu0;        /* locating a stability change: count and sign */
+  double loc_sg0;     /* of the test function at the start point,     */
+  int loc_bisect;     /* and 1 to bisect on the count alone           */
   cont_event event;
   int nunstable, nunst_prev;
   double *mu_re, *mu_im, *mu_re_prev, *mu_im_prev;

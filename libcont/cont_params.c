@@ -34,6 +34,9 @@ cont_params_default (void)
   p.stability = 0;
   p.stab_tol = 1e-7;
   p.max_event_iter = 60;
+  /* generous work bounds: a step normally costs < 100 evaluations */
+  p.max_evals = 10000000;
+  p.max_step_evals = 20000;
   return p;
 }
 

@@ -8,14 +8,30 @@
  * Tangent:    A z = e_N with A from the last corrector iteration,
  *   t_{k+1} = z / |z|, so that <t_k, t_{k+1}> > 0 (orientation).
  * Step size:  grown when the corrector needed <= newton_target iterations,
- *   shrunk when it needed more, when the tangent turned by more than
- *   max_angle, or on failure (halving down to ds_min).
+ *   shrunk when it needed more, or on failure (halving down to ds_min),
+ *   or when the step is inconsistent (step_check): the angles between
+ *   t_k, t_{k+1} and the secant y_{k+1} - y_k exceed max_angle, or lambda
+ *   moved against the sign of t_lambda at both ends (two hidden folds, or
+ *   a jump onto another part of the branch).  Still inconsistent at
+ *   ds_min after the corner fallback: accepted only if t_{k+1} points
+ *   along the secant (else CONT_ENOCONV; a flipped tangent is never
+ *   accepted).  A step whose test functions change sign must not have
+ *   jumped over a loop (sharp resonance): its midpoint and event points
+ *   must lie near the chord, else it is retried shorter.
+ * Work bounds: max_evals residuals per run, max_step_evals per step
+ *   (CONT_EMAXITER, the points so far are kept).
  * Events between y_k and y_{k+1}: sign changes of test functions
  *   fold: t_lambda;  BP: sign det A;  stability: the number of
  *   multipliers outside the unit circle;  user: g(x, p, t);
- * located by Illinois-secant (bisection for BP) in the arclength sigma of
- * the secondary predictor y_k + sigma t_k, each trial point corrected on
- * the hyperplane <t_k, y - y_k - sigma t_k> = 0. */
+ * located by Illinois-secant (bisection for BP, and for a stability count
+ * that changes while |mu| - 1 does not) in the arclength sigma of the
+ * secondary predictor y_k + sigma t_k, each trial point corrected on
+ * the hyperplane <t_k, y - y_k - sigma t_k> = 0; the count of unstable
+ * multipliers decides the side of a stability bracket.  Labels: a fold
+ * only where t_lambda changes sign; a real multiplier through +1 without
+ * it is a branch point (BP); an event that cannot be located, or lies
+ * across a corner, is reported at the point after it; at most
+ * CONT_MAX_EVENTS_STEP events between two regular points. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -182,6 +198,16 @@ eval_residual (cont_stepper *s, const double y[])
   int st;
   sync_p (s, y);
   s->nfev++;
+  if (s->par.max_evals > 0 && s->nfev - s->nfev_run0 > s->par.max_evals)
+    return cont_set_error (s->errmsg, CONT_EMAXITER,
+                           "more than max_evals = %zu residual evaluations "
+                           "(at lambda = %.10g)", s->par.max_evals, y[s->n]);
+  if (s->par.max_step_evals > 0
+      && s->nfev - s->nfev_step > s->par.max_step_evals)
+    return cont_set_error (s->errmsg, CONT_EMAXITER,
+                           "one step needed more than max_step_evals = %zu "
+                           "residual evaluations (at lambda = %.10g)",
+                           s->par.max_step_evals, y[s->n]);
   st = cont_call_residual (&s->m, y, s->p, s->r);
   if (st < 0)
     return cont_set_error (s->errmsg, CONT_EMODEL,
@@ -453,6 +479,8 @@ cont_stepper_init (cont_stepper *s, const double x0[], const double p0[],
     if (!isfinite (x0[i]))
       return s->status = cont_set_error (s->errmsg, CONT_EINVAL,
                                          "start x[%zu] is not finite", i);
+  s->nfev_run0 = s->nfev; /* budgets of this run and of its steps */
+  s->nfev_step = s->nfev;
   memcpy (s->p, p0, s->m.np * sizeof (double));
   memcpy (s->y, x0, n * sizeof (double));
   s->y[n] = p0[s->par.ip];
@@ -483,6 +511,7 @@ cont_stepper_init (cont_stepper *s, const double x0[], const double p0[],
   s->npoints = 1;
   s->nfailed = 0;
   s->nconsec_fail = 0;
+  s->nev_step = 0;
   s->s_arc = 0.0;
   s->ds = s->par.ds;
   s->have_prev = 0;
@@ -535,6 +564,13 @@ trial_point (cont_stepper *s, const double y0[], const double t0[],
       if (st)
         return st;
       *g = stab_test (s, s->mupend_re, s->mupend_im, rstab);
+      /* The count of unstable multipliers decides the side of the
+       * bracket (the continuous test only sets the magnitude): with
+       * inaccurate multipliers the two can disagree, and an event must
+       * never be located where the reported stability does not change. */
+      if (nu >= 0 && s->loc_nu0 >= 0)
+        *g = (nu == s->loc_nu0 ? s->loc_sg0 : -s->loc_sg0)
+             * (s->loc_bisect ? 1.0 : fmax (fabs (*g), 1e-300));
       break;
     default:
       st = user_test (s, s->ytry, s->ttry, g);
@@ -556,9 +592,11 @@ locate (cont_stepper *s, const double y0[], const double t0[], double sigma1,
   double a = 0.0, b = sigma1, ga = g0, gb = g1, c = b, gc;
   size_t it;
   int side = 0, st;
+  /* bisection for sign tests (BP: sign det A; a stability count) */
+  int bis = which == G_BP || (which == G_STAB && s->loc_bisect);
   for (it = 0; it < s->par.max_event_iter; it++)
     {
-      if (which == G_BP)
+      if (bis)
         c = 0.5 * (a + b);
       else
         {
@@ -578,7 +616,8 @@ locate (cont_stepper *s, const double y0[], const double t0[], double sigma1,
             return st;
         }
       if (gc == 0.0 || fabs (b - a) <= s->par.eps_event
-          || (which != G_BP && fabs (gc) < 1e-14))
+          || (!bis && fabs (gc) < 1e-14)
+          || (bis && which != G_BP && fabs (b - a) <= 1e-7 * fabs (sigma1)))
         break;
       if ((gc > 0) == (gb > 0))
         {
@@ -661,12 +700,90 @@ backward_point (const cont_stepper *s, const double y[])
   return along < 0.0 && e2 - along * along < 0.04 * e2;
 }
 
+/* The event of test function w between the current point (multipliers
+ * s->mu_re/mu_im) and a point with multipliers mre1/mim1.  A stability
+ * change is typed by the multipliers that cross the unit circle; a real
+ * multiplier through +1 where t_lambda keeps its sign (no fold in the
+ * step: the fold test has priority) is a branch point, e.g. the
+ * symmetry-breaking pitchfork of a branch with odd harmonics only, and is
+ * reported as CONT_EV_BRANCH, never as a fold. */
+static cont_event
+event_type (const cont_stepper *s, int w, const double mre1[],
+            const double mim1[])
+{
+  cont_event ev;
+  switch (w)
+    {
+    case G_FOLD:
+      return CONT_EV_FOLD;
+    case G_BP:
+      return CONT_EV_BRANCH;
+    case G_USER:
+      return CONT_EV_USER;
+    default:
+      break;
+    }
+  ev = flq_classify (s->m.nmu, s->mu_re, s->mu_im, mre1, mim1,
+                     s->par.stab_tol);
+  if (ev == CONT_EV_NONE)
+    ev = CONT_EV_STAB;
+  else if (ev == CONT_EV_FOLD)
+    ev = CONT_EV_BRANCH;
+  return ev;
+}
+
+/* Consistency of the corrected step y_k -> ypend (tangent tpend, oriented
+ * along t_k by the bordered solve).  With the secant q = ypend - y_k:
+ * the angles between t_k and tpend, between q and t_k and between q and
+ * tpend must not exceed max_angle (on a smooth arc whose tangent turns by
+ * theta each secant angle is about theta / 2); and lambda must not move
+ * against the common sign of t_lambda at both ends, which needs two folds
+ * inside the step or a jump onto another part of the branch (e.g. from
+ * the outgoing onto the incoming side of a sharp resonance loop).
+ * *flip = 1 if tpend points against the secant (the curve turned by more
+ * than 90 degrees).  Returns 0 (consistent), 1 (angle), 2 (lambda). */
+static int
+step_check (cont_stepper *s, int *flip)
+{
+  size_t n = s->n, N = s->N, i;
+  double qn, ct, c0, c1, ca = cos (s->par.max_angle), tol;
+  for (i = 0; i < N; i++)
+    s->yw[i] = s->ypend[i] - s->y[i];
+  qn = sqrt (wdot (s, s->yw, s->yw));
+  *flip = 0;
+  if (!(qn > 0.0))
+    return 1;
+  ct = wdot (s, s->t, s->tpend);
+  c0 = wdot (s, s->yw, s->t) / qn;
+  c1 = wdot (s, s->yw, s->tpend) / qn;
+  *flip = c1 < 0.0;
+  if (!(ct >= ca) || !(c0 >= ca) || !(c1 >= ca))
+    return 1;
+  tol = 10.0 * s->par.epsrel_x * (1.0 + cont_norm_inf (N, s->y));
+  if (s->t[n] * s->tpend[n] > 0.0 && s->yw[n] * s->t[n] < 0.0
+      && fabs (s->yw[n]) > tol)
+    return 2;
+  return 0;
+}
+
+static int step_body (cont_stepper *s);
+
 int
 cont_step (cont_stepper *s)
 {
+  int st = step_body (s);
+  if (s && s->npoints > 0)
+    sync_p (s, s->y); /* p of the current point, also after an error */
+  return st;
+}
+
+static int
+step_body (cont_stepper *s)
+{
   size_t n, N, i, nit = 0;
-  int st, sg = 1, nunst = -1, corner_tried = 0;
-  double g1[4];
+  int st, sg = 1, nunst = -1, corner_tried = 0, corner_step = 0;
+  int pend_path = 0;
+  double g1[4], ds_used = 0.0;
 
   if (!s)
     return CONT_EINVAL;
@@ -685,6 +802,7 @@ cont_step (cont_stepper *s)
       s->have_pend = 0;
       nunst = s->nunst_pend;
       memcpy (g1, s->gpend, sizeof g1);
+      pend_path = 1;
       goto events;
     }
   if (s->done)
@@ -697,9 +815,16 @@ cont_step (cont_stepper *s)
 
   /* ---- predictor-corrector with step control ---- */
   corner_tried = 0;
+  s->nfev_step = s->nfev;
+  s->nev_step = 0;
+retry:
+  corner_step = 0;
+  s->done = 0;
   for (;;)
     {
-      double ds = s->ds, cosang;
+      double ds = s->ds;
+      int bad = 0, flip = 0;
+      ds_used = ds;
       for (i = 0; i < N; i++)
         s->yw[i] = s->y[i] + ds * s->t[i];
       memcpy (s->ypend, s->yw, N * sizeof (double));
@@ -708,10 +833,26 @@ cont_step (cont_stepper *s)
       st = correct (s, s->ypend, s->ytry, s->t, s->tpend, s->Jpend, &sg, &nit);
       if (st < 0)
         return s->status = st;
-      cosang = st == 0 ? wdot (s, s->t, s->tpend) : -1.0;
-      if (st == 0 && (acos (fmin (1.0, cosang)) <= s->par.max_angle
-                      || ds <= s->par.ds_min * 1.0000001))
+      if (st == 0)
+        bad = step_check (s, &flip);
+      if (st == 0 && !bad)
         break;
+      if (st == 0 && ds <= s->par.ds_min * 1.0000001
+          && (corner_tried || !(s->par.ds_corner > 0.0)))
+        {
+          /* The tangent still turns by more than max_angle at ds_min
+           * (a corner the corner fallback could not pass): accept the
+           * step only if the new tangent, oriented along t_k, also points
+           * along the secant; a flipped tangent would send the branch
+           * back on itself. */
+          if (!flip)
+            break;
+          return s->status = cont_set_error (
+                     s->errmsg, CONT_ENOCONV,
+                     "the tangent reverses within ds_min = %.3g after "
+                     "lambda = %.10g (a corner the stepper cannot pass)",
+                     s->par.ds_min, s->y[n]);
+        }
       /* rejected: shrink */
       s->nfailed++;
       s->nconsec_fail++;
@@ -799,7 +940,9 @@ cont_step (cont_stepper *s)
               if ((mode == 0 || !backward_point (s, s->ypend)) && d2 > 0.0)
                 {
                   s->ds = rr;
+                  ds_used = rr;
                   s->ncorners++;
+                  corner_step = 1;
                   goto accepted;
                 }
             }
@@ -843,18 +986,26 @@ accepted:
               s->ttry[i] = -s->ttry[i];
           memcpy (s->tpend, s->ttry, N * sizeof (double));
         }
-      else
+      else if (ds_used > s->par.ds_min * 1.0000001 && !corner_step)
         {
           /* No solution exactly on the bound (e.g. the branch turns just
-           * before it): never deliver a point outside the bounds; the
-           * current point is the last one. */
-          s->done = 1;
-          snprintf (s->errmsg, CONT_ERRLEN,
-                    "branch left [%g, %g] near lambda = %.10g; the last point "
-                    "inside is kept", s->par.lambda_min, s->par.lambda_max,
-                    s->y[n]);
-          return s->status = CONT_DONE;
+           * before it): never deliver a point outside the bounds; retry
+           * with a shorter step, which finds the turn inside. */
+          s->nfailed++;
+          if (++s->nconsec_fail > s->par.max_fail)
+            return s->status = cont_set_error (
+                       s->errmsg, CONT_ENOCONV,
+                       "too many rejected steps after lambda = %.10g",
+                       s->y[n]);
+          s->ds = fmax (s->par.ds_min, ds_used * s->par.shrink);
+          goto retry;
         }
+      else
+        return s->status = cont_set_error (
+                   s->errmsg, CONT_ENOCONV,
+                   "no solution on the bound lambda = %g although the "
+                   "branch crosses it after lambda = %.10g",
+                   lb, s->y[n]);
       s->done = 1;
     }
 
@@ -873,153 +1024,268 @@ events:
 
   /* ---- events: locate the first sign change along the step ---- */
   {
-    int which, found = -1, rstab = 1;
-    double sig_best = HUGE_VAL, sig;
-    double sigma1;
-    int fold_here = 0;
+    static const int order[4] = { G_FOLD, G_BP, G_STAB, G_USER };
+    int which, found = -1, unloc = -1, rstab = 1, any = 0, check;
+    int stab_bisect = 0;
+    int chg[4] = { 0, 0, 0, 0 };
+    double ga4[4] = { 0, 0, 0, 0 }, gb4[4] = { 0, 0, 0, 0 };
+    double sig_best = HUGE_VAL, sig = 0.0, sigma1, qn;
+    double *ysave = s->evsave, *ybest = s->evbest;
+    double *tsave, *Jsave, *mrs, *mis, *tbest;
+    int fold_here;
     /* secondary arclength of the new point along t_k */
     for (i = 0; i < N; i++)
       s->yw[i] = s->ypend[i] - s->y[i];
     sigma1 = wdot (s, s->t, s->yw);
+    qn = sqrt (wdot (s, s->yw, s->yw));
     /* Copy the new regular point aside: locate() overwrites Jpend/mupend. */
-    {
-      static const int order[4] = { G_FOLD, G_BP, G_STAB, G_USER };
-      double *ysave = s->evsave, *ybest = s->evbest;
-      double *tsave, *Jsave, *mrs, *mis, *tbest;
-      tsave = ysave + N;
-      Jsave = tsave + N;
-      mrs = Jsave + n * n;
-      mis = mrs + s->m.nmu + 1;
-      memcpy (ysave, s->ypend, N * sizeof (double));
-      memcpy (tsave, s->tpend, N * sizeof (double));
-      memcpy (Jsave, s->Jpend, n * n * sizeof (double));
-      if (s->m.nmu)
-        {
-          memcpy (mrs, s->mupend_re, s->m.nmu * sizeof (double));
-          memcpy (mis, s->mupend_im, s->m.nmu * sizeof (double));
-        }
-      tbest = ybest + N;
-      fold_here = (s->par.detect & CONT_DETECT_FOLD) && s->gcur[G_FOLD] * g1[G_FOLD] < 0;
-      for (which = 0; which < 4; which++)
-        {
-          int w = order[which], change = 0;
-          double ga = s->gcur[w], gb = g1[w];
-          switch (w)
-            {
-            case G_FOLD:
-              change = fold_here;
-              break;
-            case G_BP:
-              change = (s->par.detect & CONT_DETECT_BRANCH) && ga * gb < 0
-                       && !fold_here;
-              break;
-            case G_STAB:
-              change = (s->par.detect & CONT_DETECT_STAB) && s->par.stability
-                       && ga >= 0 && gb >= 0 && ga != gb && !fold_here;
-              if (change)
-                {
-                  rstab = (int) fmax (ga, gb);
-                  ga = stab_test (s, s->mu_re, s->mu_im, rstab);
-                  gb = stab_test (s, mrs, mis, rstab);
-                  if (ga * gb >= 0)
-                    change = 0;
-                }
-              break;
-            default:
-              change = (s->par.detect & CONT_DETECT_USER) && s->m.user
-                       && ga * gb < 0;
-              break;
-            }
-          if (!change)
-            continue;
-          st = locate (s, s->y, s->t, sigma1, w, rstab, ga, gb, &sig);
-          if (st < 0)
-            {
-              return s->status = st;
-            }
-          if (st == 0 && sig < sig_best)
-            {
-              sig_best = sig;
-              found = w;
-              memcpy (ybest, s->ytry, N * sizeof (double));
-              memcpy (tbest, s->ttry, N * sizeof (double));
-              memcpy (tbest + N, s->Jpend, n * n * sizeof (double));
-            }
-        }
-      if (found >= 0)
-        {
-          /* deliver the event point now, the regular point next call */
-          double gev[4];
-          int nu_ev = -1;
-          double *Jev = tbest + N;
-          double *mre_ev = Jev + n * n, *mim_ev = mre_ev + s->m.nmu + 1;
-          st = stability_at (s, ybest, Jev, mre_ev, mim_ev, &nu_ev);
-          if (st)
-            {
-              return s->status = st;
-            }
-          gev[G_FOLD] = tbest[n];
-          gev[G_BP] = s->gcur[G_BP];
-          gev[G_STAB] = nu_ev;
-          st = user_test (s, ybest, tbest, &gev[G_USER]);
-          if (st)
-            {
-              return s->status = st;
-            }
-          /* queue the regular point */
-          memcpy (s->ypend, ysave, N * sizeof (double));
-          memcpy (s->tpend, tsave, N * sizeof (double));
-          memcpy (s->Jpend, Jsave, n * n * sizeof (double));
-          if (s->m.nmu)
-            {
-              memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
-              memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
-            }
-          s->nunst_pend = nunst;
-          memcpy (s->gpend, g1, sizeof g1);
-          /* event test values: make the located function "crossed" so
-           * that it is not detected again between event and regular point */
-          if (found == G_FOLD || found == G_USER)
-            gev[found] = g1[found];
-          if (found == G_BP)
-            gev[G_BP] = g1[G_BP];
-          /* a stability change at a fold is explained by the fold: do not
-           * report it again between the fold and the next point */
-          if (found == G_STAB || found == G_FOLD)
-            gev[G_STAB] = nunst;
+    tsave = ysave + N;
+    Jsave = tsave + N;
+    mrs = Jsave + n * n;
+    mis = mrs + s->m.nmu + 1;
+    memcpy (ysave, s->ypend, N * sizeof (double));
+    memcpy (tsave, s->tpend, N * sizeof (double));
+    memcpy (Jsave, s->Jpend, n * n * sizeof (double));
+    if (s->m.nmu)
+      {
+        memcpy (mrs, s->mupend_re, s->m.nmu * sizeof (double));
+        memcpy (mis, s->mupend_im, s->m.nmu * sizeof (double));
+      }
+    tbest = ybest + N;
+    fold_here = (s->par.detect & CONT_DETECT_FOLD)
+                && s->gcur[G_FOLD] * g1[G_FOLD] < 0;
+    for (which = 0; which < 4; which++)
+      {
+        int w = order[which], change = 0;
+        double ga = s->gcur[w], gb = g1[w];
+        switch (w)
           {
-            cont_event ev;
-            if (found == G_FOLD)
-              ev = CONT_EV_FOLD;
-            else if (found == G_BP)
-              ev = CONT_EV_BRANCH;
-            else if (found == G_USER)
-              ev = CONT_EV_USER;
-            else
+          case G_FOLD:
+            change = fold_here;
+            break;
+          case G_BP:
+            change = (s->par.detect & CONT_DETECT_BRANCH) && ga * gb < 0
+                     && !fold_here;
+            break;
+          case G_STAB:
+            change = (s->par.detect & CONT_DETECT_STAB) && s->par.stability
+                     && ga >= 0 && gb >= 0 && ga != gb && !fold_here;
+            if (change)
               {
-                ev = flq_classify (s->m.nmu, s->mu_re, s->mu_im, mrs, mis,
-                                   s->par.stab_tol);
-                if (ev == CONT_EV_NONE)
-                  ev = CONT_EV_STAB;
+                rstab = (int) fmax (ga, gb);
+                ga = stab_test (s, s->mu_re, s->mu_im, rstab);
+                gb = stab_test (s, mrs, mis, rstab);
+                stab_bisect = !(ga * gb < 0);
+                if (stab_bisect)
+                  {
+                    /* the count changed but the continuous test did not
+                     * (a multiplier within the count's tolerance of the
+                     * unit circle): bisect on the count */
+                    ga = -1.0;
+                    gb = 1.0;
+                  }
               }
-            accept_point (s, ybest, tbest, Jev, mre_ev, mim_ev, nu_ev, gev, ev);
-            if (found == G_STAB || found == G_FOLD)
-              s->nunstable = nu_ev;
+            break;
+          default:
+            change = (s->par.detect & CONT_DETECT_USER) && s->m.user
+                     && ga * gb < 0;
+            break;
           }
-          s->have_pend = 1;
-          return s->status = CONT_EVENT;
-        }
-      /* restore the regular point (locate may have clobbered nothing, but
-       * be safe) */
-      memcpy (s->ypend, ysave, N * sizeof (double));
-      memcpy (s->tpend, tsave, N * sizeof (double));
-      memcpy (s->Jpend, Jsave, n * n * sizeof (double));
-      if (s->m.nmu)
-        {
-          memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
-          memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
-        }
-    }
+        chg[w] = change;
+        ga4[w] = ga;
+        gb4[w] = gb;
+        any |= change;
+      }
+    /* Between an event point and its queued regular point: stop after a
+     * few events, or when the two coincide (no ping-pong between test
+     * functions that flip on a vanishing interval). */
+    if (any && pend_path
+        && (s->nev_step >= CONT_MAX_EVENTS_STEP
+            || !(fabs (sigma1) > s->par.eps_event)))
+      any = 0;
+    /* A step with a sign change must not have jumped over a loop of the
+     * branch (a sharp resonance passed in one step: its ends look
+     * smooth, but the test functions changed on the loop in between).
+     * The point at half the step and the located event points must lie
+     * near the chord (within CONT_CHORD_DEV of its length; a smooth arc
+     * whose tangent turns by theta deviates by about theta / 8), with a
+     * tangent within 2 max_angle of t_k; else the step is rejected. */
+    check = any && !pend_path && !corner_step
+            && ds_used > s->par.ds_min * 1.0000001 && qn > s->par.ds_corner;
+    if (check)
+      {
+        double gd, dev = 0.0;
+        st = trial_point (s, s->y, s->t, 0.5 * sigma1, G_FOLD, 1, &gd);
+        if (st < 0)
+          return s->status = st;
+        if (st == 0)
+          {
+            for (i = 0; i < N; i++)
+              s->yw[i] = s->ytry[i] - 0.5 * (s->y[i] + ysave[i]);
+            dev = sqrt (wdot (s, s->yw, s->yw));
+          }
+        if (st != 0 || dev > CONT_CHORD_DEV * qn)
+          {
+          reject:
+            s->nfailed++;
+            if (++s->nconsec_fail > s->par.max_fail)
+              return s->status = cont_set_error (
+                         s->errmsg, CONT_ENOCONV,
+                         "too many rejected steps after lambda = %.10g",
+                         s->y[n]);
+            s->ds = fmax (s->par.ds_min, ds_used * s->par.shrink);
+            goto retry;
+          }
+      }
+    for (which = 0; any && which < 4; which++)
+      {
+        int w = order[which];
+        if (!chg[w])
+          continue;
+        if (corner_step)
+          {
+            /* across a corner the secondary predictor along t_k does not
+             * follow the branch: the event is reported at the new point */
+            if (unloc < 0)
+              unloc = w;
+            continue;
+          }
+        s->loc_nu0 = (int) s->gcur[G_STAB];
+        s->loc_sg0 = ga4[G_STAB] > 0.0 ? 1.0 : -1.0;
+        s->loc_bisect = stab_bisect;
+        st = locate (s, s->y, s->t, sigma1, w, rstab, ga4[w], gb4[w], &sig);
+        s->loc_bisect = 0;
+        if (st < 0)
+          return s->status = st;
+        if (st == 0 && check)
+          {
+            /* the event point must lie near the chord, too */
+            double dev;
+            for (i = 0; i < N; i++)
+              s->yw[i] = s->ytry[i] - s->y[i]
+                         - sig / sigma1 * (ysave[i] - s->y[i]);
+            dev = sqrt (wdot (s, s->yw, s->yw));
+            if (dev > CONT_CHORD_DEV * qn
+                || !(wdot (s, s->ttry, s->t) >= cos (2.0 * s->par.max_angle)))
+              goto reject;
+          }
+        if (st > 0 && check)
+          goto reject; /* not locatable: try a shorter step first */
+        if (st > 0)
+          {
+            if (unloc < 0)
+              unloc = w;
+            continue;
+          }
+        if (sig < sig_best)
+          {
+            sig_best = sig;
+            found = w;
+            memcpy (ybest, s->ytry, N * sizeof (double));
+            memcpy (tbest, s->ttry, N * sizeof (double));
+            memcpy (tbest + N, s->Jpend, n * n * sizeof (double));
+          }
+      }
+    if (found >= 0)
+      {
+        /* deliver the event point now, the regular point next call */
+        double gev[4];
+        int nu_ev = -1;
+        double *Jev = tbest + N;
+        double *mre_ev = Jev + n * n, *mim_ev = mre_ev + s->m.nmu + 1;
+        cont_event ev;
+        st = stability_at (s, ybest, Jev, mre_ev, mim_ev, &nu_ev);
+        if (st)
+          return s->status = st;
+        if (found != G_STAB && found != G_FOLD
+            && (s->par.detect & CONT_DETECT_STAB) && s->par.stability
+            && nu_ev >= 0 && s->gcur[G_STAB] >= 0
+            && nu_ev != (int) s->gcur[G_STAB])
+          {
+            /* The stability already changed before this event (the
+             * stability test may change more than once in the step, e.g.
+             * with multipliers near the unit circle): locate that change
+             * between y_k and the event and deliver it first. */
+            int r2 = (int) fmax (s->gcur[G_STAB], nu_ev);
+            double ga = stab_test (s, s->mu_re, s->mu_im, r2);
+            double gb = stab_test (s, mre_ev, mim_ev, r2), sg2 = 0.0;
+            s->loc_nu0 = (int) s->gcur[G_STAB];
+            s->loc_bisect = !(ga * gb < 0);
+            if (s->loc_bisect)
+              {
+                ga = -1.0;
+                gb = 1.0;
+              }
+            s->loc_sg0 = ga > 0.0 ? 1.0 : -1.0;
+            st = locate (s, s->y, s->t, sig_best, G_STAB, r2, ga, gb, &sg2);
+            s->loc_bisect = 0;
+            if (st < 0)
+              return s->status = st;
+            if (st == 0)
+              {
+                found = G_STAB;
+                sig_best = sg2;
+                memcpy (ybest, s->ytry, N * sizeof (double));
+                memcpy (tbest, s->ttry, N * sizeof (double));
+                memcpy (Jev, s->Jpend, n * n * sizeof (double));
+                st = stability_at (s, ybest, Jev, mre_ev, mim_ev, &nu_ev);
+                if (st)
+                  return s->status = st;
+              }
+          }
+        gev[G_FOLD] = tbest[n];
+        gev[G_BP] = s->gcur[G_BP];
+        gev[G_STAB] = nu_ev;
+        st = user_test (s, ybest, tbest, &gev[G_USER]);
+        if (st)
+          return s->status = st;
+        /* queue the regular point */
+        memcpy (s->ypend, ysave, N * sizeof (double));
+        memcpy (s->tpend, tsave, N * sizeof (double));
+        memcpy (s->Jpend, Jsave, n * n * sizeof (double));
+        if (s->m.nmu)
+          {
+            memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
+            memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
+          }
+        s->nunst_pend = nunst;
+        memcpy (s->gpend, g1, sizeof g1);
+        /* event test values: make the located function "crossed" so
+         * that it is not detected again between event and regular point */
+        if (found == G_FOLD || found == G_USER)
+          gev[found] = g1[found];
+        if (found == G_BP)
+          gev[G_BP] = g1[G_BP];
+        /* a stability change at a fold is explained by the fold: do not
+         * report it again between the fold and the next point */
+        if (found == G_STAB || found == G_FOLD)
+          gev[G_STAB] = nunst;
+        ev = event_type (s, found, mrs, mis);
+        accept_point (s, ybest, tbest, Jev, mre_ev, mim_ev, nu_ev, gev, ev);
+        if (found == G_STAB || found == G_FOLD)
+          s->nunstable = nu_ev;
+        s->have_pend = 1;
+        s->nev_step++;
+        return s->status = CONT_EVENT;
+      }
+    /* restore the regular point (locate clobbered Jpend and mupend) */
+    memcpy (s->ypend, ysave, N * sizeof (double));
+    memcpy (s->tpend, tsave, N * sizeof (double));
+    memcpy (s->Jpend, Jsave, n * n * sizeof (double));
+    if (s->m.nmu)
+      {
+        memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
+        memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
+      }
+    if (unloc >= 0)
+      {
+        /* an event that could not be located (or lies across a corner):
+         * reported at the regular point that follows it */
+        cont_event ev = event_type (s, unloc, mrs, mis);
+        accept_point (s, s->ypend, s->tpend, s->Jpend, s->mupend_re,
+                      s->mupend_im, nunst, g1, ev);
+        return s->status = CONT_EVENT;
+      }
   }
   accept_point (s, s->ypend, s->tpend, s->Jpend, s->mupend_re, s->mupend_im,
                 nunst, g1, CONT_EV_NONE);

@@ -554,7 +554,9 @@ fake_stab (size_t n, const double x[], size_t np, const double p[],
 static void
 test_stability_events (void)
 {
-  static const cont_event want[3] = { CONT_EV_PD, CONT_EV_NS, CONT_EV_FOLD };
+  /* a real multiplier through +1 where lambda does not turn (the branch
+   * x = lambda has no fold) is a branch point, not a fold */
+  static const cont_event want[3] = { CONT_EV_PD, CONT_EV_NS, CONT_EV_BRANCH };
   static const char *const name[3] = { "PD", "NS", "real +1" };
   int kind;
   for (kind = 0; kind < 3; kind++)
@@ -631,6 +633,216 @@ test_run (void)
   cont_stepper_free (s);
 }
 
+/* Linear oscillator at one harmonic in (a, b) = (cos, sin) coefficients:
+ *   (1 - l^2) a + 2 xi l b = F,   (1 - l^2) b - 2 xi l a = 0,
+ * a graph over lambda (no fold), |x| = F / sqrt((1 - l^2)^2 + (2 xi l)^2)
+ * with its maximum F / (2 xi sqrt(1 - xi^2)) at l^2 = 1 - 2 xi^2.  With
+ * tiny xi the branch is a circle of diameter ~ F / (2 xi) traversed within
+ * Delta lambda ~ 2 xi: a sharp resonance loop. */
+typedef struct
+{
+  double xi, F;
+} osc_par;
+
+static int
+osc_r (size_t n, const double x[], size_t np, const double p[], double r[],
+       void *params)
+{
+  const osc_par *o = params;
+  double k = 1.0 - p[0] * p[0], c = 2.0 * o->xi * p[0];
+  (void) n;
+  (void) np;
+  r[0] = k * x[0] + c * x[1] - o->F;
+  r[1] = k * x[1] - c * x[0];
+  return 0;
+}
+
+/* the peak: d(a^2 + b^2)/ds */
+static int
+osc_user (size_t n, const double x[], size_t np, const double p[],
+          const double t[], double *g, void *params)
+{
+  (void) n;
+  (void) np;
+  (void) p;
+  (void) params;
+  *g = 2.0 * (x[0] * t[0] + x[1] * t[1]);
+  return 0;
+}
+
+static void
+test_sharp_resonance (void)
+{
+  /* the two loops of the stress cases linear 4492 and 6778 */
+  static const double xis[2] = { 0.0035, 1e-4 }, Fs[2] = { 0.0036, 0.0022 };
+  static const double l0[2] = { 0.583, 0.9517 }, l1[2] = { 2.744, 2.805 };
+  int k;
+  for (k = 0; k < 2; k++)
+    {
+      osc_par o;
+      cont_model m;
+      cont_params par = cont_params_default ();
+      cont_stepper *s;
+      double x0[2], p0[1], lprev, lpeak = NAN, apeak = NAN, want_l, want_a;
+      int st, nfold = 0, npeak = 0, nrev = 0;
+      o.xi = xis[k];
+      o.F = Fs[k];
+      memset (&m, 0, sizeof m);
+      m.n = 2;
+      m.np = 1;
+      m.residual = osc_r;
+      m.user = osc_user;
+      m.params = &o;
+      par.ds = 0.1;
+      par.ds_max = 0.5;
+      par.lambda_min = l0[k] - 1e-9;
+      par.lambda_max = l1[k];
+      p0[0] = l0[k];
+      x0[0] = o.F / (1.0 - l0[k] * l0[k]);
+      x0[1] = 0.0;
+      s = cont_stepper_alloc (&m, &par, NULL);
+      st = cont_stepper_init (s, x0, p0, 1);
+      lprev = cont_stepper_lambda (s);
+      while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+        {
+          double l = cont_stepper_lambda (s);
+          if (l < lprev)
+            nrev++;
+          lprev = l;
+          if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD)
+            nfold++;
+          if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_USER)
+            {
+              const double *x = cont_stepper_x (s);
+              npeak++;
+              lpeak = l;
+              apeak = hypot (x[0], x[1]);
+            }
+        }
+      want_l = sqrt (1.0 - 2.0 * o.xi * o.xi);
+      want_a = o.F / (2.0 * o.xi * sqrt (1.0 - o.xi * o.xi));
+      tap_ok (st == CONT_DONE && cont_stepper_lambda (s) == l1[k],
+              "sharp resonance xi = %g: traced to the end (%s: %s)", o.xi,
+              cont_strerror (st), cont_stepper_errmsg (s));
+      tap_ok (nfold == 0 && nrev == 0,
+              "sharp resonance xi = %g: no fold, lambda never decreases "
+              "(%d folds, %d reversals)", o.xi, nfold, nrev);
+      tap_ok (npeak == 1, "sharp resonance xi = %g: one peak (%d)", o.xi,
+              npeak);
+      tap_close (lpeak, want_l, 1e-9, "sharp resonance xi = %g: peak at "
+                 "lambda = sqrt(1 - 2 xi^2)", o.xi);
+      tap_close (apeak / want_a, 1.0, 1e-9, "sharp resonance xi = %g: peak "
+                 "amplitude F / (2 xi sqrt(1 - xi^2))", o.xi);
+      tap_ok (cont_stepper_nfev (s) < 20000,
+              "sharp resonance xi = %g: bounded work (%zu residuals)", o.xi,
+              cont_stepper_nfev (s));
+      cont_stepper_free (s);
+    }
+}
+
+/* max_evals ends the run with CONT_EMAXITER and keeps the last point. */
+static void
+test_max_evals (void)
+{
+  osc_par o = { 0.0035, 0.0036 };
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[2], p0[1] = { 0.583 }, r[2];
+  const double *x;
+  int st;
+  size_t np;
+  memset (&m, 0, sizeof m);
+  m.n = 2;
+  m.np = 1;
+  m.residual = osc_r;
+  m.params = &o;
+  par.max_evals = 60;
+  par.lambda_max = 2.744;
+  x0[0] = o.F / (1.0 - p0[0] * p0[0]);
+  x0[1] = 0.0;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  cont_stepper_init (s, x0, p0, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    ;
+  np = cont_stepper_npoints (s);
+  tap_ok (st == CONT_EMAXITER && strstr (cont_stepper_errmsg (s), "max_evals"),
+          "max_evals: CONT_EMAXITER (%s: %s)", cont_strerror (st),
+          cont_stepper_errmsg (s));
+  tap_ok (cont_stepper_nfev (s) <= 61 && np > 1,
+          "max_evals: at most max_evals residuals (%zu), %zu points kept",
+          cont_stepper_nfev (s), np);
+  x = cont_stepper_x (s);
+  osc_r (2, x, 1, cont_stepper_p (s), r, &o);
+  tap_ok (fabs (r[0]) < 1e-9 && fabs (r[1]) < 1e-9
+              && cont_stepper_lambda (s) < 2.744,
+          "max_evals: the kept last point is a solution (|R| = %.1e, "
+          "lambda = %g)", fmax (fabs (r[0]), fabs (r[1])),
+          cont_stepper_lambda (s));
+  tap_ok (cont_step (s) == CONT_EMAXITER, "max_evals: the error sticks");
+  cont_stepper_free (s);
+}
+
+/* A multiplier that stays within the count's tolerance of the unit
+ * circle: |mu| = 1 + 1e-3 (0.7 + lambda), counted unstable above
+ * 1 + 1e-3, i.e. from lambda = 0.3 on, while |mu| - 1 > 0 everywhere. */
+static int
+tol_stab (size_t n, const double x[], size_t np, const double p[],
+          const double J[], double mre[], double mim[], int *nun, void *data)
+{
+  (void) n;
+  (void) x;
+  (void) np;
+  (void) J;
+  (void) data;
+  mre[0] = 1.0 + 1e-3 * (0.7 + p[0]);
+  mim[0] = 0.0;
+  mre[1] = 0.5;
+  mim[1] = 0.0;
+  *nun = mre[0] > 1.0 + 1e-3;
+  return 0;
+}
+
+static void
+test_stability_within_tol (void)
+{
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[1] = { 0.0 }, p0[1] = { 0.0 }, lev = NAN;
+  int st, nev = 0;
+  cont_event ev = CONT_EV_NONE;
+  memset (&m, 0, sizeof m);
+  m.n = 1;
+  m.np = 1;
+  m.residual = line_r;
+  m.stability = tol_stab;
+  m.nmu = 2;
+  par.stability = 1;
+  par.lambda_max = 1.0;
+  par.ds = 0.13;
+  par.ds_max = 0.13;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  cont_stepper_init (s, x0, p0, 1);
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    if (st == CONT_EVENT)
+      {
+        nev++;
+        ev = cont_stepper_event (s);
+        lev = cont_stepper_lambda (s);
+      }
+  /* the multipliers at both ends lie outside 1 + stab_tol: their type
+   * cannot be told from them, "stab" (never "fold") */
+  tap_ok (st == CONT_DONE && nev == 1 && ev == CONT_EV_STAB,
+          "count-only stability change: one event, stab (%d, %s)", nev,
+          cont_event_name (ev));
+  tap_close (lev, 0.3, 1e-6, "count-only stability change: located where "
+             "the count changes");
+  tap_ok (cont_stepper_nunstable (s) == 1, "count-only stability change: "
+          "unstable after it");
+  cont_stepper_free (s);
+}
+
 int
 main (void)
 {
@@ -644,5 +856,8 @@ main (void)
   test_corner ();
   test_roof ();
   test_stability_events ();
+  test_sharp_resonance ();
+  test_max_evals ();
+  test_stability_within_tol ();
   return tap_done ();
 }

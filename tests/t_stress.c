@@ -22,10 +22,17 @@
  *             trace ends beyond omega_end.
  * One TAP line per model and criterion; diagnostics name the failing
  * cases.  Count per model: argv[1] / --count N, else $ISOCONT_STRESS_N,
- * else a small default for "make check" (make check-stress runs 10 000).
+ * else a small default for "make check" (make check-stress runs 10 000),
+ * which also replays the regression cases listed in regress[].  Every
+ * trace is capped at MAX_EVALS residual evaluations (cont_params
+ * max_evals; reaching it is an early stop with CONT_EMAXITER).
  *
  * Usage: t_stress [--count N] [--model NAME] [--case C] [--verbose|--dump]
- * (--dump lists the points of the trace). */
+ *                 [--first F] [--cases C1,C2,...] [--report R]
+ * (--dump lists the points of the trace; --first F runs cases F ..
+ * F + N - 1 (chunks of a long run); --cases runs only the listed
+ * cases of the selected model(s); --report R prints up to R
+ * failing cases per model and criterion, default 5). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -45,7 +52,10 @@
 #define DEFAULT_COUNT 40
 #define TIME_BOUND_S 30.0 /* per trace */
 #define MAX_POINTS 200
-#define MAX_REPORT 5 /* diagnostics printed per model and criterion */
+#define MAX_EVALS 300000 /* residual evaluations per trace (cont_params) */
+#define BOUND_EVALS 400000 /* more is a failure of the cap */
+#define MAX_LIST 4096 /* cases in a --cases list */
+static size_t max_report = 5; /* diagnostics per model and criterion */
 
 enum
 {
@@ -78,6 +88,27 @@ static const variant variants[] = {
   { "rubber", "rubber" },
 };
 #define NVAR (sizeof variants / sizeof variants[0])
+
+/* Regression cases (>= DEFAULT_COUNT) replayed by "make check" besides
+ * cases 0..DEFAULT_COUNT-1: each failed with the stepper of 277434f.
+ * linear: steps over a sharp resonance loop (spurious fold/peak pairs,
+ * an endless event ping-pong: 4492), jumps from the outgoing onto the
+ * incoming side of the loop (6778); duffing: a stability change located
+ * after a peak that already had the new stability (3140), a fold next to
+ * a peak dropped as its duplicate (5252), multiplier through +1 without
+ * a fold labelled "fold" (class of cases 3, 21); qzs, rubber: spurious
+ * folds at sharp peaks; friction1: stability changes within the count's
+ * tolerance of |mu| = 1 not located (104, 102, 140, 163), CONT_OK inside
+ * the range when the branch turned just before the end (8577). */
+static const char *const regress[NVAR] = {
+  "1692,2000,2399,3519,4492,4870,6778,6822",
+  "371,400,404,455,3140,5252",
+  "2506,2786,3774,4561",
+  "244,364,434,445",
+  "102,104,140,163,8577",
+  "",
+  "69,138,169,203",
+};
 
 typedef struct
 {
@@ -182,6 +213,7 @@ draw_case (gsl_rng *r, size_t k, const char *names[], double values[],
   if (par->cont.ds_max > 0.5)
     par->cont.ds_max = 0.5;
   par->cont.max_points = MAX_POINTS;
+  par->cont.max_evals = MAX_EVALS; /* ends with CONT_EMAXITER */
   par->store_coeffs = 1;
   par->stability = ISO_FRF_STAB_HILL;
   switch (k)
@@ -260,7 +292,7 @@ fail (stats *S, int c, const char *label, size_t cs, const char *fmt, ...)
 {
   va_list ap;
   S->fails[c]++;
-  if (S->reported[c]++ >= MAX_REPORT)
+  if (S->reported[c]++ >= max_report)
     return;
   printf ("# %s case %zu (t_stress --model %s --case %zu): ", label, cs,
           label, cs);
@@ -374,6 +406,10 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
       goto done;
     }
   S->points += res->npoints;
+  if (verbose)
+    printf ("# status %d (%s), %zu points, %zu evaluations, %d Hill "
+            "disagreements, %.2f s\n", res->status, res->message,
+            res->npoints, res->nfev, res->hill_disagreements, dt);
   if (S->dump)
     for (i = 0; i < res->npoints; i++)
       printf ("# %4zu Omega %.12g A1 %.12g stable %d event %d\n", i,
@@ -381,7 +417,7 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
 
   /* bound */
   if (wd.hit || res->npoints > MAX_POINTS + 64
-      || res->nfev > 400000)
+      || res->nfev > BOUND_EVALS)
     fail (S, C_BOUND, V->label, cs,
           "%s: %zu points, %zu evaluations, %.1f s [%s]",
           wd.hit ? "stopped by the time bound" : "too much work",
@@ -542,29 +578,60 @@ int
 main (int argc, char **argv)
 {
   size_t count = DEFAULT_COUNT, only_case = (size_t) -1, k, c, i;
+  static size_t cases[MAX_LIST];
+  size_t ncases = 0;
+  int use_regress = 1; /* no count, model or case given: make check */
+  size_t first = 0;    /* --first F: cases F .. F + count - 1 */
   const char *only = NULL, *env = getenv ("ISOCONT_STRESS_N");
   int verbose = 0, a;
   gsl_set_error_handler_off ();
   if (env != NULL && atol (env) > 0)
-    count = (size_t) atol (env);
+    {
+      count = (size_t) atol (env);
+      use_regress = 0;
+    }
   for (a = 1; a < argc; a++)
     {
       if (strcmp (argv[a], "--count") == 0 && a + 1 < argc)
-        count = (size_t) atol (argv[++a]);
+        {
+          count = (size_t) atol (argv[++a]);
+          use_regress = 0;
+        }
       else if (strcmp (argv[a], "--model") == 0 && a + 1 < argc)
         only = argv[++a];
       else if (strcmp (argv[a], "--case") == 0 && a + 1 < argc)
         only_case = (size_t) atol (argv[++a]);
+      else if (strcmp (argv[a], "--first") == 0 && a + 1 < argc)
+        first = (size_t) atol (argv[++a]);
+      else if (strcmp (argv[a], "--cases") == 0 && a + 1 < argc)
+        {
+          /* comma-separated list of cases of the selected model(s) */
+          char *e = argv[++a];
+          ncases = 0;
+          while (*e && ncases < MAX_LIST)
+            {
+              cases[ncases++] = (size_t) strtoul (e, &e, 10);
+              while (*e == ',' || *e == ' ')
+                e++;
+            }
+        }
       else if (strcmp (argv[a], "--verbose") == 0)
         verbose = 1;
       else if (strcmp (argv[a], "--dump") == 0)
         verbose = 2;
+      else if (strcmp (argv[a], "--report") == 0 && a + 1 < argc)
+        max_report = (size_t) atol (argv[++a]);
       else if (atol (argv[a]) > 0)
-        count = (size_t) atol (argv[a]);
+        {
+          count = (size_t) atol (argv[a]);
+          use_regress = 0;
+        }
       else
         {
           fprintf (stderr, "usage: t_stress [--count N] [--model NAME] "
-                           "[--case C] [--verbose]\n");
+                           "[--case C] [--first F] [--cases C1,C2,..] "
+                           "[--verbose|--dump] "
+                           "[--report R]\n");
           return 2;
         }
     }
@@ -575,10 +642,29 @@ main (int argc, char **argv)
       if (only != NULL && strcmp (only, variants[k].label) != 0)
         continue;
       memset (&S, 0, sizeof S);
-      for (c = 0; c < (only_case != (size_t) -1 ? only_case + 1 : count);
-           c++)
-        if (only_case == (size_t) -1 || c == only_case)
-          run_case (k, c, &S, verbose ? verbose : only_case != (size_t) -1);
+      if (ncases > 0)
+        for (c = 0; c < ncases; c++)
+          run_case (k, cases[c], &S, verbose);
+      else if (use_regress && only_case == (size_t) -1)
+        {
+          const char *e = regress[k];
+          for (c = 0; c < count; c++)
+            run_case (k, c, &S, verbose);
+          while (*e)
+            {
+              char *end;
+              size_t cs = (size_t) strtoul (e, &end, 10);
+              if (end == e)
+                break;
+              run_case (k, cs, &S, verbose);
+              e = *end == ',' ? end + 1 : end;
+            }
+        }
+      else if (only_case != (size_t) -1)
+        run_case (k, only_case, &S, verbose ? verbose : 1);
+      else
+        for (c = first; c < first + count; c++)
+          run_case (k, c, &S, verbose);
       tap_diag ("%s: %zu cases, %zu points, %zu early stops, worst scaled "
                 "residual %.2g, slowest trace %.2f s, total %.1f s",
                 variants[k].label, S.cases, S.points, S.early, S.max_resid,
@@ -594,22 +680,8 @@ main (int argc, char **argv)
                   variants[k].label, S.fold_extra, S.fold_missed,
                   S.fold_nostab, S.stab_unexplained);
       for (i = 0; i < NCRIT; i++)
-        {
-          /* Known libcont issue (reported, not ours to fix): at very sharp
-           * peaks (tiny damping) a fold is sometimes reported where Omega
-           * does not reverse.  Counted and listed, but TODO in TAP so
-           * that the suite stays green until the stepper is fixed. */
-          if (i == C_FOLDS && S.fails[i] > 0)
-            {
-              tap_g.n++; /* not ok + TODO = expected failure (XFAIL) */
-              printf ("not ok %d - %s: %s (%zu of %zu cases fail) # TODO "
-                      "fold detection at sharp peaks (libcont)\n", tap_g.n,
-                      variants[k].label, crit_name[i], S.fails[i], S.cases);
-              continue;
-            }
-          tap_ok (S.fails[i] == 0, "%s: %s (%zu of %zu cases fail)",
-                  variants[k].label, crit_name[i], S.fails[i], S.cases);
-        }
+        tap_ok (S.fails[i] == 0, "%s: %s (%zu of %zu cases fail)",
+                variants[k].label, crit_name[i], S.fails[i], S.cases);
     }
   return tap_done ();
 }
