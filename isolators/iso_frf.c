@@ -462,7 +462,12 @@ record_point (iso_frf *f, iso_frf_result *r, size_t *cap, int ev)
              <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (p[0]))
       && fabs (o.A1 - r->A1[k - 1])
              <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (o.A1)))
-    return CONT_OK;
+    {
+      /* a fold outranks the peak or stability change it coincides with */
+      if (ev == CONT_EV_FOLD)
+        r->event[k - 1] = ev;
+      return CONT_OK;
+    }
   r->omega[k] = p[0];
   r->A1[k] = o.A1;
   r->phase_deg[k] = o.phase_deg;
