@@ -238,6 +238,9 @@ main (int argc, char **argv)
             "ranges %zu, peak A1 %.4f at %.3f Hz\n",
             npts, npts_n, nfolds, nunst, res->peak.A1,
             res->peak.omega / (2 * M_PI));
+    printf ("  residuals %zu, Jacobians %zu, failed steps %zu, other "
+            "events (BP/PD/NS/stab) %zu\n",
+            res->nfev, res->njev, res->nfailed, res->nbif);
     {
       FILE *la = fopen ("/proc/loadavg", "r");
       double l1 = NAN;

@@ -63,7 +63,7 @@ omega0 (void)
 }
 
 static iso_mount *
-qzs_mount (double dx)
+qzs_mount (double dx, double eta_lat)
 {
   static const double sx[4] = { 1, -1, 1, -1 }, sy[4] = { 1, 1, -1, -1 };
   iso_mount *m = iso_mount_alloc (4, 0);
@@ -84,7 +84,7 @@ qzs_mount (double dx)
       s->pos[1] = BY * sy[i];
       s->pos[2] = 0.0;
       s->k[0] = s->k[1] = 3 * KV;
-      s->eta[0] = s->eta[1] = 0.05;
+      s->eta[0] = s->eta[1] = eta_lat;
       s->c[0] = s->c[1] = s->c[2] = c;
       e->kind = NSYS_HSLDS;
       e->k = KV;
@@ -305,7 +305,7 @@ main (void)
     }
 
   /* ---- the symmetric mount: point by point --------------------------- */
-  m = qzs_mount (0.0);
+  m = qzs_mount (0.0, 0.05);
   mp = mount_params (0.3, 1.2, ISO_FRF_STAB_HILL);
   st = nl_make (&s6, m, Z, &mp, err, sizeof err);
   if (!tap_ok (st == CONT_OK, "symmetric mount: nsys with 4 HSLDS elements "
@@ -468,7 +468,7 @@ main (void)
     rr = NULL;
     nl_free (&a);
 
-    mc = qzs_mount (dx);
+    mc = qzs_mount (dx, 0.0); /* viscous only: monodromy applies */
     pp = mount_params (0.25, 0.8, ISO_FRF_STAB_NONE);
     st = nl_make (&a, mc, zs, &pp, err, sizeof err);
     npl = st == CONT_OK ? lin_peaks (a.S, 0.25 * w0, 0.8 * w0, pl, 8) : 0;
@@ -566,6 +566,49 @@ main (void)
         tap_ok (rr->nfolds >= 2 && rr->nunstable >= 1 && bad == 0,
                 "unstable ranges are bounded by folds (%zu ranges, %zu "
                 "not)", rr->nunstable, bad);
+        /* Hill against the monodromy matrix (variational equations
+         * integrated over one period) at every point of the trace */
+        {
+          iso_frf_params mp2 = pp;
+          iso_frf *fm;
+          size_t ndis = 0, nnear = 0, nerr = 0;
+          mp2.stability = ISO_FRF_STAB_MONODROMY;
+          fm = iso_frf_alloc (a.mod, &mp2, &st);
+          if (tap_ok (fm != NULL, "monodromy cross-check available (no "
+                      "loss matrix)"))
+            {
+              double p[2];
+              p[1] = Z;
+              for (k = 0; k < rr->npoints; k++)
+                {
+                  iso_output out;
+                  int sm = -1, near = 0;
+                  size_t f;
+                  p[0] = rr->omega[k];
+                  if (iso_frf_point (fm, rr->X + k * n, p, &out, &sm)
+                      != CONT_OK)
+                    {
+                      nerr++;
+                      continue;
+                    }
+                  for (f = 0; f < rr->nfolds; f++)
+                    near |= fabs (rr->omega[k] / rr->folds[f].omega - 1)
+                            < 1e-4;
+                  if (sm != rr->stable[k])
+                    {
+                      if (near)
+                        nnear++;
+                      else
+                        ndis++;
+                    }
+                }
+              tap_ok (nerr == 0 && ndis == 0, "Hill = monodromy stability "
+                      "at all %zu points of the coupled trace (%zu "
+                      "disagreements, %zu within 1e-4 of a fold, %zu "
+                      "errors)", rr->npoints, ndis, nnear, nerr);
+            }
+          iso_frf_free (fm);
+        }
       }
     else
       tap_diag ("status %d %s %s", st, err, rr ? rr->message : "");
