@@ -270,6 +270,11 @@ typedef struct
   const size_t *nvalues;        /* values per parameter                  */
   const double *const *values;
   int threads;                  /* 0 = runtime default                   */
+  /* Optional (trailing, so zero-initialised specs keep working): the
+   * model type itself, used instead of looking 'model' up in the
+   * registry (run-time types, e.g. a system file's nsys_model_type;
+   * borrowed, must outlive the sweep). */
+  const iso_model_type *type;
 } iso_sweep_spec;
 
 /* Summary of one cell. */

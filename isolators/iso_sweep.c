@@ -33,7 +33,7 @@ static iso_model *
 sweep_model (const iso_sweep_spec *sp, const double *vals, char *err,
              size_t errlen)
 {
-  const iso_model_type *T = iso_model_lookup (sp->model);
+  const iso_model_type *T = sp->type ? sp->type : iso_model_lookup (sp->model);
   iso_model *m;
   size_t i;
   int st;
