@@ -236,7 +236,7 @@ opt_problem_alloc (const iso_model_type *T, const opt_params *par,
   size_t i;
   if (status)
     *status = CONT_EINVAL;
-  if (T == NULL || T->resolve == NULL)
+  if (T == NULL || (T->resolve == NULL && T->resolve_t == NULL))
     return NULL;
   op = calloc (1, sizeof *op);
   if (op == NULL)
@@ -648,8 +648,8 @@ resolve_p (opt_problem *op, const double x[], int with_zhat, double zhat,
       op->rvals[k++] = zhat;
     }
   msg[0] = '\0';
-  st = op->T->resolve (k, op->rnames, op->rvals, op->gbuf, op->obuf, msg,
-                       warn, msglen);
+  st = iso_model_type_resolve (op->T, k, op->rnames, op->rvals, op->gbuf,
+                               op->obuf, msg, warn, msglen);
   if (st != CONT_OK)
     {
       if (msg[0] == '\0')
