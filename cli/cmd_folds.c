@@ -22,6 +22,7 @@ folds_usage (FILE *fp)
 {
   fprintf (fp,
 "usage: isocont folds MODEL --param NAME --range A:B [options]\n"
+"       isocont folds system --model FILE.json --param NAME --range A:B ...\n"
 "\n"
 "Traces the FRF of MODEL at NAME = start, then continues each of its folds\n"
 "(limit points in Omega, where the response jumps) in the group NAME over\n"
@@ -34,6 +35,8 @@ folds_usage (FILE *fp)
 "  --range A:B         its range (A < B)\n"
 "  --start V           value of NAME for the start FRF (default: the model's,\n"
 "                      clipped into the range)\n"
+"  --model FILE.json   a system file (doc/systems.md; MODEL 'system'); NAME\n"
+"                      may be one of its \"parameters\"\n"
 "  --set NAME=VALUE, --preset NAME   model settings (in order)\n"
 "  --harmonics H       harmonics (default 1)\n"
 "  --omega W0:W1       Omega range of the start FRF (default 0.01:3)\n"
@@ -190,7 +193,8 @@ int
 cli_folds (int argc, char **argv)
 {
   const char *model = NULL, *param = NULL, *csv = NULL, *json = NULL;
-  const char *plot = NULL;
+  const char *plot = NULL, *model_file = NULL;
+  iso_model_type *owned = NULL;
   cli_setting *set;
   size_t nset = 0, c, i;
   double q0 = NAN, q1 = NAN, qs = NAN;
@@ -215,6 +219,8 @@ cli_folds (int argc, char **argv)
           free (set);
           return CLI_OK;
         }
+      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
+        model_file = v;
       else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
         set[nset].is_preset = 0, set[nset++].arg = v;
       else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
@@ -307,13 +313,15 @@ cli_folds (int argc, char **argv)
           goto usage_err;
         }
     }
+  if (model == NULL && model_file != NULL)
+    model = "system";
   if (model == NULL || param == NULL || !isfinite (q0))
     {
       fprintf (stderr, "isocont folds: need MODEL, --param NAME and --range "
                "A:B (see isocont folds --help)\n");
       goto usage_err;
     }
-  m = cli_make_model ("folds", model, set, nset);
+  m = cli_open_model ("folds", model, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
   st = iso_map_folds (m, param, q0, q1, qs, &par, &r);
@@ -399,7 +407,7 @@ usage_err:
   ret = CLI_EUSAGE;
 out:
   iso_map_folds_free (r);
-  iso_model_free (m);
+  cli_close_model (m, owned);
   free (set);
   return ret;
 }

@@ -9,6 +9,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 #include "flq.h"
+#include "nsys.h"
 #include "out.h"
 #include "rubber_identify.h"
 
@@ -17,6 +18,7 @@ frf_usage (FILE *fp)
 {
   fprintf (fp,
 "usage: isocont frf [MODEL] [options]\n"
+"       isocont frf system --model FILE.json [options]\n"
 "\n"
 "Traces the periodic response of MODEL over Omega by multi-harmonic balance\n"
 "and pseudo-arclength continuation, with Floquet stability at every point,\n"
@@ -24,6 +26,9 @@ frf_usage (FILE *fp)
 "it runs the built-in default: the zeta = 0.01 Duffing oscillator from\n"
 "Omega 0.5 to 3 with H = 7, writing out/frf.csv, out/frf.json, out/frf.png.\n"
 "\n"
+"  --model FILE.json   a system file (doc/systems.md): your own n-DOF system\n"
+"                      or a six-DOF mount file; MODEL is then 'system' (or\n"
+"                      left out), and --set sets the file's \"parameters\"\n"
 "  --set NAME=VALUE    set a parameter (repeatable; dimensionless groups and\n"
 "                      physical parameters may be mixed; later settings win)\n"
 "  --preset NAME       apply a named preset (in order with --set)\n"
@@ -35,6 +40,8 @@ frf_usage (FILE *fp)
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
+"  --per-dof           system models: add the first harmonic of every DOF to\n"
+"                      the CSV (columns A1_<dof>,phase_<dof>)\n"
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
@@ -85,7 +92,9 @@ int
 cli_frf (int argc, char **argv)
 {
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
-  const char *stab = "hill";
+  const char *stab = "hill", *model_file = NULL;
+  iso_model_type *owned = NULL;
+  int per_dof = 0;
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, missing = 0, ret = CLI_OK, demo = 0, st;
@@ -114,6 +123,8 @@ cli_frf (int argc, char **argv)
         }
       else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
         set[nset].is_preset = 0, set[nset++].arg = v;
+      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
+        model_file = v;
       else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
         set[nset].is_preset = 1, set[nset++].arg = v;
       else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
@@ -214,6 +225,8 @@ cli_frf (int argc, char **argv)
         }
       else if (strcmp (argv[a], "--coeffs") == 0)
         coeffs = 1;
+      else if (strcmp (argv[a], "--per-dof") == 0)
+        per_dof = 1;
       else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
         quiet = 1;
       else if (missing)
@@ -240,7 +253,7 @@ cli_frf (int argc, char **argv)
           goto usage_err;
         }
     }
-  if (model_name == NULL)
+  if (model_name == NULL && model_file == NULL)
     {
       /* the built-in default job */
       demo = 1;
@@ -261,11 +274,17 @@ cli_frf (int argc, char **argv)
     }
   if (par.cont.ds > par.cont.ds_max)
     par.cont.ds = par.cont.ds_max;
-  par.store_coeffs = coeffs;
+  par.store_coeffs = coeffs || per_dof;
 
-  m = cli_make_model ("frf", model_name, set, nset);
+  m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  if (per_dof && nsys_of_type (iso_model_type_of (m)) == NULL)
+    {
+      fprintf (stderr, "isocont frf: --per-dof is for system models "
+               "(system --model FILE.json)\n");
+      goto usage_err;
+    }
   if (strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     par.store_coeffs = 1; /* for the fitted-range check below */
   if (!range_set)
@@ -337,11 +356,13 @@ cli_frf (int argc, char **argv)
   info.par = &par;
   info.hp = iso_frf_plan (f);
   info.stability = stab;
+  info.model_file = model_file;
   if (csv != NULL)
     {
       if (demo)
         cli_ensure_dir (csv);
-      if (cli_write_csv (csv, r, info.hp, coeffs, err, sizeof err) != 0)
+      if (cli_write_csv_dofs (csv, r, info.hp, coeffs, per_dof ? m : NULL,
+                              err, sizeof err) != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
@@ -375,8 +396,9 @@ cli_frf (int argc, char **argv)
     {
       FILE *o = (json && strcmp (json, "-") == 0) ? stderr : stdout;
       const iso_model_type *T = iso_model_type_of (m);
-      fprintf (o, "%s: %zu points, H = %zu, %zu samples, Omega %g..%g, "
-               "%.3g s\n", T->name, r->npoints, par.nh,
+      fprintf (o, "%s%s%s: %zu points, H = %zu, %zu samples, Omega %g..%g, "
+               "%.3g s\n", T->name, model_file ? " " : "",
+               model_file ? model_file : "", r->npoints, par.nh,
                hb_plan_nt (info.hp), par.omega_start, par.omega_end, r->time_s);
       if (r->has_peak)
         fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s)\n",
@@ -402,11 +424,11 @@ cli_frf (int argc, char **argv)
 out:
   iso_frf_result_free (r);
   iso_frf_free (f);
-  iso_model_free (m);
+  cli_close_model (m, owned);
   free (set);
   return ret;
 usage_err:
-  iso_model_free (m);
+  cli_close_model (m, owned);
   free (set);
   return CLI_EUSAGE;
 }

@@ -16,6 +16,7 @@
 #include <gsl/gsl_errno.h>
 #include <jansson.h>
 #include "cli.h"
+#include "nsys.h"
 #include "out.h"
 #include "opt.h"
 
@@ -34,6 +35,7 @@ optimise_usage (FILE *fp)
 "         [--Zhat LIST] [--harmonics H] [--range W0:W1] [--json FILE|-]\n"
 "         [--history FILE.csv] [--plot FILE.png|.svg] [--set NAME=VALUE]\n"
 "         [--preset NAME] ...\n"
+"       isocont optimise system --model FILE.json --vars ... --objective ...\n"
 "\n"
 "Minimises SPEC over the design variables (model groups such as Fs_hat,\n"
 "delta, gamma, xi, or physical parameters such as Fs in N; every\n"
@@ -72,6 +74,8 @@ optimise_usage (FILE *fp)
 "  --eval auto|trace   direct peak solves where valid (default) or always trace\n"
 "  --on-failure penalty|stop   a failed evaluation is penalised (default) or\n"
 "                      ends the run (nlopt_force_stop)\n"
+"  --model FILE.json   a system file (doc/systems.md; MODEL 'system'): its\n"
+"                      \"parameters\" can be design variables\n"
 "  --set NAME=VALUE, --preset NAME   model settings, as for isocont frf\n"
 "  --json FILE|-       JSON summary; --history FILE.csv one row per evaluation\n"
 "  --csv FILE          FRF of the optimum (CSV, as isocont frf --csv)\n"
@@ -141,7 +145,7 @@ write_history (const char *path, const opt_problem *op, char *err,
 
 static int
 write_json (const char *path, const opt_problem *op, const char *algname,
-            char *err, size_t errlen)
+            const char *model_file, char *err, size_t errlen)
 {
   const opt_result *r = opt_problem_result (op);
   const iso_frf_result *fr = opt_problem_best_frf (op);
@@ -154,6 +158,14 @@ write_json (const char *path, const opt_problem *op, const char *algname,
     json_object_set_new (d, opt_problem_var_name (op, i), jnum (r->x[i]));
   json_object_set_new (root, "model",
                        json_string (iso_model_type_of (m)->name));
+  if (nsys_of_type (iso_model_type_of (m)) != NULL)
+    {
+      const nsys *S = nsys_of_type (iso_model_type_of (m));
+      json_object_set_new (root, "output", json_string (S->out_name));
+      json_object_set_new (root, "model_file", model_file
+                                                 ? json_string (model_file)
+                                                 : json_null ());
+    }
   json_object_set_new (root, "algorithm", json_string (algname));
   json_object_set_new (root, "design", d);
   if (opt_problem_best_p (op))
@@ -302,6 +314,8 @@ cli_optimise (int argc, char **argv)
   const char *model_name = NULL, *vars = NULL, *objective = NULL;
   const char *json = NULL, *history = NULL, *plot = NULL, *csv = NULL;
   const char *algname = "LN_COBYLA", *x0s = NULL, *zhats = NULL;
+  const char *model_file = NULL;
+  iso_model_type *owned = NULL;
   const char **cons;
   cli_setting *set;
   size_t nset = 0, ncons = 0, i;
@@ -336,6 +350,8 @@ cli_optimise (int argc, char **argv)
           free (cons);
           return CLI_OK;
         }
+      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
+        model_file = v;
       else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
         set[nset].is_preset = 0, set[nset++].arg = v;
       else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
@@ -472,22 +488,17 @@ cli_optimise (int argc, char **argv)
           goto usage_err;
         }
     }
+  if (model_name == NULL && model_file != NULL)
+    model_name = "system";
   if (model_name == NULL || vars == NULL || objective == NULL)
     {
       fprintf (stderr, "isocont optimise: MODEL, --vars and --objective are "
                "required (see isocont optimise --help)\n");
       goto usage_err;
     }
-  T = iso_model_lookup (model_name);
+  T = cli_model_type_open ("optimise", model_name, model_file, &owned);
   if (T == NULL)
-    {
-      fprintf (stderr, "isocont optimise: unknown model '%s'; known models:",
-               model_name);
-      for (i = 0; i < iso_model_count (); i++)
-        fprintf (stderr, " %s", iso_model_nth (i)->name);
-      fprintf (stderr, "\n");
-      goto usage_err;
-    }
+    goto usage_err;
   if (!range_set && T->default_range[1] > T->default_range[0]
       && T->default_range[0] >= 0)
     {
@@ -560,7 +571,7 @@ cli_optimise (int argc, char **argv)
       fprintf (stderr, "isocont optimise: %s\n", err);
       ret = CLI_EIO;
     }
-  if (json && write_json (json, op, algname, err, sizeof err) != 0)
+  if (json && write_json (json, op, algname, model_file, err, sizeof err) != 0)
     {
       fprintf (stderr, "isocont optimise: %s\n", err);
       ret = CLI_EIO;
@@ -608,11 +619,13 @@ cli_optimise (int argc, char **argv)
     ret = cli_interrupt_exit ("optimise", r->evaluations, "evaluations");
 out:
   opt_problem_free (op);
+  cli_model_type_close (owned); /* after the problem, which borrows it */
   free (set);
   free (cons);
   return ret;
 usage_err:
   opt_problem_free (op);
+  cli_model_type_close (owned);
   free (set);
   free (cons);
   return CLI_EUSAGE;

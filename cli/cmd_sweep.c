@@ -22,6 +22,7 @@ sweep_usage (FILE *fp)
 {
   fprintf (fp,
 "usage: isocont sweep MODEL --param NAME=LIST|A:B:N [--param ...] [options]\n"
+"       isocont sweep system --model FILE.json --param NAME=LIST ...\n"
 "\n"
 "For every combination of the parameter values (the last --param varies\n"
 "fastest) traces the FRF of MODEL (harmonic balance, continuation, Hill\n"
@@ -31,6 +32,8 @@ sweep_usage (FILE *fp)
 "does not depend on the number of threads or MPI ranks.\n"
 "\n"
 "  --param NAME=LIST   values \"v1,v2,...\" or \"A:B:N\" (repeatable)\n"
+"  --model FILE.json   a system file (doc/systems.md; MODEL 'system'): its\n"
+"                      \"parameters\" can be swept\n"
 "  --set NAME=VALUE, --preset NAME   base settings (in order)\n"
 "  --harmonics H       harmonics (default 7)\n"
 "  --range W0:W1       Omega range (default 0.5:3)\n"
@@ -158,7 +161,9 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
 int
 cli_sweep (int argc, char **argv)
 {
-  const char *model = NULL, *csv = NULL, *json = NULL;
+  const char *model = NULL, *csv = NULL, *json = NULL, *model_file = NULL;
+  const iso_model_type *T = NULL;
+  iso_model_type *otype = NULL;
   const char **sets = NULL, **names = NULL;
   char **owned = NULL;
   double **vals = NULL;
@@ -187,6 +192,8 @@ cli_sweep (int argc, char **argv)
           sweep_usage (stdout);
           goto out;
         }
+      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
+        model_file = v;
       else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
         sets[nset++] = v;
       else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
@@ -280,14 +287,20 @@ cli_sweep (int argc, char **argv)
           goto usage_err;
         }
     }
+  if (model == NULL && model_file != NULL)
+    model = "system";
   if (model == NULL || np == 0)
     {
       fprintf (stderr, "isocont sweep: need MODEL and at least one --param "
                "NAME=LIST (see isocont sweep --help)\n");
       goto usage_err;
     }
+  T = cli_model_type_open ("sweep", model, model_file, &otype);
+  if (T == NULL)
+    goto usage_err;
   memset (&sp, 0, sizeof sp);
   sp.model = model;
+  sp.type = T;
   sp.nset = nset;
   sp.set_args = sets;
   sp.nparams = np;
@@ -385,5 +398,6 @@ out:
   free ((void *) names);
   free (vals);
   free (nvals);
+  cli_model_type_close (otype); /* after the sweep, which borrows it */
   return ret;
 }

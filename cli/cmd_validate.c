@@ -21,12 +21,14 @@ validate_usage (FILE *fp)
 {
   fprintf (fp,
 "usage: isocont validate MODEL --omega LIST [options]\n"
+"       isocont validate system --model FILE.json --omega LIST [options]\n"
 "\n"
 "Compares harmonic balance with time integration (first-harmonic amplitude\n"
 "A1 and phase) at the frequencies of LIST, sweeping up, then down, each step\n"
 "starting from the state of the previous frequency.\n"
 "\n"
 "  --omega LIST        comma-separated Omegas (e.g. 1.2,1.6,2.0) or W0:W1:N\n"
+"  --model FILE.json   a system file (doc/systems.md; MODEL 'system')\n"
 "  --set NAME=VALUE, --preset NAME   model settings (as for isocont frf)\n"
 "  --harmonics H       highest harmonic (default 7)\n"
 "  --samples N         AFT samples per period\n"
@@ -144,6 +146,8 @@ int
 cli_validate (int argc, char **argv)
 {
   const char *model_name = NULL, *list = NULL, *csv = NULL;
+  const char *model_file = NULL;
+  iso_model_type *owned = NULL;
   cli_setting *set;
   size_t nset = 0, nw = 0, i, n, ny;
   int missing, ret = CLI_OK, st, sweep;
@@ -170,6 +174,8 @@ cli_validate (int argc, char **argv)
           free (set);
           return CLI_OK;
         }
+      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
+        model_file = v;
       else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
         set[nset].is_preset = 0, set[nset++].arg = v;
       else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
@@ -242,6 +248,8 @@ cli_validate (int argc, char **argv)
           goto usage_err;
         }
     }
+  if (model_name == NULL && model_file != NULL)
+    model_name = "system";
   if (model_name == NULL || list == NULL)
     {
       fprintf (stderr, "isocont validate: need MODEL and --omega LIST (see "
@@ -258,7 +266,7 @@ cli_validate (int argc, char **argv)
   if (nw == 0)
     goto usage_err;
   qsort (w, nw, sizeof *w, cmp_double);
-  m = cli_make_model ("validate", model_name, set, nset);
+  m = cli_open_model ("validate", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
   par.omega_start = w[0];
@@ -383,12 +391,12 @@ out:
   free (p);
   free (w);
   iso_frf_free (f);
-  iso_model_free (m);
+  cli_close_model (m, owned);
   free (set);
   return ret;
 usage_err:
   free (w);
-  iso_model_free (m);
+  cli_close_model (m, owned);
   free (set);
   return CLI_EUSAGE;
 }

@@ -7,6 +7,7 @@ cli_isocont_SOURCES = \
 	cli/atomic.h \
 	cli/main.c \
 	cli/common.c \
+	cli/model_file.c \
 	cli/cmd_frf.c \
 	cli/cmd_models.c \
 	cli/cmd_validate.c \

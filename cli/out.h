@@ -21,6 +21,7 @@ typedef struct
   const iso_frf_params *par;
   const hb_plan *hp;
   const char *stability; /* "hill", "monodromy" or "none" */
+  const char *model_file; /* the system file of --model, or NULL */
 } cli_run_info;
 
 /* Event label of point i: "" (regular), "peak" (a located maximum),
@@ -33,7 +34,16 @@ const char *cli_point_label (const iso_frf_result *r, size_t i);
 int cli_write_csv (const char *path, const iso_frf_result *r,
                    const hb_plan *hp, int coeffs, char *err, size_t errlen);
 
-/* JSON summary to path ("-" = stdout). */
+/* The same with, when m is a system model (nsys_of_type) and r has the
+ * coefficients, the first harmonic of every DOF after the event column:
+ * A1_<dof>,phase_<dof> (nsys_dof_amplitudes, normalised like A1).  m NULL
+ * is cli_write_csv. */
+int cli_write_csv_dofs (const char *path, const iso_frf_result *r,
+                        const hb_plan *hp, int coeffs, const iso_model *m,
+                        char *err, size_t errlen);
+
+/* JSON summary to path ("-" = stdout); for a system model it also names
+ * the output ("output") and the file ("model_file"). */
 int cli_write_json (const char *path, const cli_run_info *info,
                     const iso_frf_result *r, char *err, size_t errlen);
 
@@ -74,6 +84,28 @@ int cli_parse_range (const char *s, double *w0, double *w1);
  * warning of the model is printed too. */
 iso_model *cli_make_model (const char *cmd, const char *name,
                            const cli_setting *set, size_t nset);
+
+/* ---- models from system files (model_file.c) --------------------------- */
+
+/* The model type of "MODEL [--model FILE]": with file (name NULL or
+ * "system"), the run-time type of the system file (nsys_read_file, also
+ * six-DOF mount files; nsys_model_type), stored in *owned for the caller
+ * to release with cli_model_type_close after its models; without, the
+ * registry's type of name (*owned = NULL).  "system" without a file, a
+ * file with another model name, unknown names and bad files print
+ * "isocont CMD: message" on stderr and give NULL. */
+const iso_model_type *cli_model_type_open (const char *cmd, const char *name,
+                                           const char *file,
+                                           iso_model_type **owned);
+void cli_model_type_close (iso_model_type *owned); /* NULL-safe */
+
+/* cli_make_model for "MODEL [--model FILE]": the type as above, then the
+ * settings in order and the build.  NULL (message printed, *owned
+ * released) on error.  Release with cli_close_model (m, *owned). */
+iso_model *cli_open_model (const char *cmd, const char *name,
+                           const char *file, const cli_setting *set,
+                           size_t nset, iso_model_type **owned);
+void cli_close_model (iso_model *m, iso_model_type *owned); /* NULL-safe */
 
 /* Creates the directory part of path if missing (one level, like mkdir).
  * Returns 0 or -1. */

@@ -1,6 +1,9 @@
 /* cli/out_csv.c -- CSV writer of FRF results. */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include "nsys.h"
 #include "out.h"
 
 const char *
@@ -48,15 +51,41 @@ int
 cli_write_csv (const char *path, const iso_frf_result *r, const hb_plan *hp,
                int coeffs, char *err, size_t errlen)
 {
+  return cli_write_csv_dofs (path, r, hp, coeffs, NULL, err, errlen);
+}
+
+int
+cli_write_csv_dofs (const char *path, const iso_frf_result *r,
+                    const hb_plan *hp, int coeffs, const iso_model *m,
+                    char *err, size_t errlen)
+{
   FILE *fp;
   cli_atomic a;
-  size_t i, j;
+  size_t i, j, ndof = 0;
   char name[64];
+  const nsys *S = m ? nsys_of_type (iso_model_type_of (m)) : NULL;
+  double *amp = NULL, *ph = NULL;
+  if (S != NULL && r->X != NULL && hp != NULL)
+    {
+      ndof = S->ndof;
+      amp = malloc (2 * ndof * sizeof (double));
+      if (amp == NULL)
+        {
+          snprintf (err, errlen, "out of memory");
+          return -1;
+        }
+      ph = amp + ndof;
+    }
   fp = cli_open_atomic (path, &a, err, errlen);
   if (fp == NULL)
-    return -1;
+    {
+      free (amp);
+      return -1;
+    }
   coeffs = coeffs && r->X != NULL && hp != NULL;
   fprintf (fp, "Omega,A1,phase_deg,xmax,stable,event");
+  for (j = 0; j < ndof; j++)
+    fprintf (fp, ",A1_%s,phase_%s", S->dof_names[j], S->dof_names[j]);
   if (coeffs)
     for (j = 0; j < r->ncoef; j++)
       {
@@ -69,11 +98,21 @@ cli_write_csv (const char *path, const iso_frf_result *r, const hb_plan *hp,
       fprintf (fp, "%.12g,%.12g,%.10g,%.12g,%d,%s", r->omega[i], r->A1[i],
                r->phase_deg[i], r->xmax[i], r->stable[i],
                cli_point_label (r, i));
+      if (ndof > 0)
+        {
+          if (nsys_dof_amplitudes (m, hp, r->X + i * r->ncoef, amp, ph)
+              != CONT_OK)
+            for (j = 0; j < ndof; j++)
+              amp[j] = ph[j] = NAN;
+          for (j = 0; j < ndof; j++)
+            fprintf (fp, ",%.12g,%.10g", amp[j], ph[j]);
+        }
       if (coeffs)
         for (j = 0; j < r->ncoef; j++)
           fprintf (fp, ",%.12g", r->X[i * r->ncoef + j]);
       fputc ('\n', fp);
     }
+  free (amp);
   if (cli_commit_atomic (&a, 1) != 0)
     {
       snprintf (err, errlen, "%s", a.err);

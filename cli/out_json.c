@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <jansson.h>
+#include "nsys.h"
 #include "out.h"
 
 /* A number, or null if not finite (JSON has no NaN). */
@@ -42,8 +43,17 @@ cli_write_json (const char *path, const cli_run_info *info,
   const double *opt = iso_model_options (info->model);
   size_t i, k;
   int st;
+  const nsys *S = nsys_of_type (T);
 
   json_object_set_new (root, "model", json_string (T->name));
+  if (S != NULL)
+    {
+      /* a system file: what A1 is, and where the system came from */
+      json_object_set_new (root, "output", json_string (S->out_name));
+      json_object_set_new (root, "model_file",
+                           info->model_file ? json_string (info->model_file)
+                                            : json_null ());
+    }
   for (i = 1; i < iso_model_np (info->model); i++)
     json_object_set_new (params, pn[i], jnum (p[i]));
   for (i = 0, k = 0; i < T->nparams; i++)
@@ -61,9 +71,16 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_array_append_new (arr, json_real (info->par->omega_start));
   json_array_append_new (arr, json_real (info->par->omega_end));
   json_object_set_new (root, "range", arr);
-  json_object_set_new (root, "A1", json_string (T->base_excited
-                                                ? "absolute transmissibility T_a"
-                                                : "first-harmonic amplitude |x1|"));
+  if (S != NULL)
+    json_object_set_new (root, "A1", json_string (S->normalise_base
+                                                  ? "first-harmonic amplitude "
+                                                    "of the output / Z"
+                                                  : "first-harmonic amplitude "
+                                                    "of the output"));
+  else
+    json_object_set_new (root, "A1", json_string (T->base_excited
+                                                  ? "absolute transmissibility T_a"
+                                                  : "first-harmonic amplitude |x1|"));
   json_object_set_new (root, "points", json_integer ((json_int_t) r->npoints));
   if (r->has_peak)
     {

@@ -8,7 +8,9 @@
  * "_comment" are allowed, and ignored, in every object).  The semantics
  * of the values (M positive definite, element parameter ranges, ...) are
  * nsys_validate's; the checks repeated here only locate the literal or
- * parameter that fails in the file.
+ * parameter that fails in the file.  A file whose top level has
+ * "isolators" is a six-DOF mount file: iso_mount_nsys_read_string reads
+ * it (mount6.h).
  */
 #include <errno.h>
 #include <math.h>
@@ -22,6 +24,7 @@
 #include "cont.h"
 #include "iso.h"
 #include "json_pos.h"
+#include "mount6.h"
 #include "nsys.h"
 
 /* Largest power of a polynomial element. */
@@ -1421,8 +1424,12 @@ nsys_read_string (const char *text, const char *source, nsys **out,
     st = fail (&r, "a system file is a JSON object {\"dofs\", \"M\", "
                    "\"K\", ...}");
   else if (json_object_get (root, "isolators"))
-    st = fail (&r, "mount files: not supported yet (a file with "
-                   "\"isolators\" is a six-DOF mount)");
+    {
+      /* a six-DOF mount file (isolators/mount6.h): its own reader builds
+       * the nonlinear system */
+      json_decref (root);
+      return iso_mount_nsys_read_string (text, source, out, err, errlen);
+    }
   else
     st = read_system (&r, root, &S);
   json_decref (root);

@@ -9,7 +9,8 @@ check_PROGRAMS += tests/t_nsys_json
 TESTS += tests/t_nsys_json
 tests_t_nsys_json_LDADD = $(TEST_LIBS_ISO)
 tests_t_nsys_json_CPPFLAGS = $(AM_CPPFLAGS) \
-	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"' \
+	-DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
 
 SYSTEM_EXAMPLE_FILES = \
 	examples/systems/two_mass_cubic.json \
@@ -17,3 +18,8 @@ SYSTEM_EXAMPLE_FILES = \
 	examples/systems/friction2_sdof.json \
 	examples/systems/duffing.json
 EXTRA_DIST += $(SYSTEM_EXAMPLE_FILES) doc/systems.md
+
+# isocont on system files: frf (CSV per DOF, JSON output/model_file),
+# validate, folds, sweep, optimise, and the error paths (TAP script).
+TESTS += tests/t_system_cli.sh
+EXTRA_DIST += tests/t_system_cli.sh

@@ -16,11 +16,15 @@
 
 #include "iso.h"
 #include "iso_frf.h"
+#include "mount6.h"
 #include "nsys.h"
 #include "tap.h"
 
 #ifndef SYSTEM_EXAMPLES
 #define SYSTEM_EXAMPLES "examples/systems"
+#endif
+#ifndef MOUNT_EXAMPLES
+#define MOUNT_EXAMPLES "examples/mount"
 #endif
 
 static nsys *
@@ -806,6 +810,34 @@ test_errors (void)
   tap_ok (st == CONT_EINVAL, "NULL out: CONT_EINVAL");
 }
 
+/* ---- mount files: read by the mount reader ------------------------------ */
+
+static void
+test_mount (void)
+{
+  char err[600], err2[600], why[64] = "";
+  const char *path = MOUNT_EXAMPLES "/thesis_nonlinear.json";
+  nsys *S = NULL, *R = NULL;
+  int st = nsys_read_file (path, &S, err, sizeof err);
+  int st2 = iso_mount_nsys_read_file (path, &R, err2, sizeof err2);
+  tap_ok (st == CONT_OK && S && S->ndof == 6 && S->nelem == 4
+          && S->has_base, "a mount file (\"isolators\") reads as a six-DOF "
+          "system (%s)", st ? err : "6 DOFs, 4 elements, base motion");
+  tap_ok (st == CONT_OK && st2 == CONT_OK
+          && systems_same (S, R, why, sizeof why),
+          "it is the system of iso_mount_nsys_read_file%s%s",
+          why[0] ? ": differs in " : "", why);
+  nsys_free (S);
+  nsys_free (R);
+  S = (nsys *) 1;
+  st = nsys_read_string ("{\"isolators\": [],\n \"body\": {\"mass\": 1}}",
+                         "mount.json", &S, err, sizeof err);
+  tap_ok (st == ISO_EPARAM && S == NULL
+          && strncmp (err, "mount.json:1:", 13) == 0
+          && strstr (err, "isolators"),
+          "a bad mount file: the mount reader's located error (%s)", err);
+}
+
 /* ---- acceptance 1: the example files reproduce the built-in FRFs -------- */
 
 static void
@@ -893,6 +925,7 @@ main (void)
   all = test_all_keys ();
   test_variants ();
   test_errors ();
+  test_mount ();
   for (i = 0; i < 4; i++)
     round_trip (names[i], ex[i]);
   round_trip ("the every-key system", all);

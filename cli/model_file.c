@@ -1,0 +1,130 @@
+/* cli/model_file.c -- "MODEL --model FILE": the model type of a command,
+ * from the built-in registry or from a system file (doc/systems.md).
+ *
+ * Part of isocont.  One helper for frf, validate, folds, sweep and
+ * optimise: "system --model FILE.json" (or "--model FILE.json" alone)
+ * reads the file (nsys_read_file, which also takes six-DOF mount files)
+ * and turns it into a run-time model type (nsys_model_type) that the
+ * caller frees after its models; any other name is looked up in the
+ * registry, and "--model" with it is a usage error. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "nsys.h"
+#include "out.h"
+
+const iso_model_type *
+cli_model_type_open (const char *cmd, const char *name, const char *file,
+                     iso_model_type **owned)
+{
+  const iso_model_type *T;
+  char err[1024];
+  nsys *S = NULL;
+  iso_model_type *N;
+  size_t i;
+  int st;
+  *owned = NULL;
+  if (file != NULL)
+    {
+      if (name != NULL && strcmp (name, "system") != 0)
+        {
+          fprintf (stderr, "isocont %s: --model FILE describes a system: use "
+                   "'isocont %s system --model %s' (not model '%s')\n", cmd,
+                   cmd, file, name);
+          return NULL;
+        }
+      st = nsys_read_file (file, &S, err, sizeof err);
+      if (st != CONT_OK)
+        {
+          fprintf (stderr, "isocont %s: %s\n", cmd, err);
+          return NULL;
+        }
+      N = nsys_model_type (S, err, sizeof err);
+      nsys_free (S); /* the type keeps a copy */
+      if (N == NULL)
+        {
+          fprintf (stderr, "isocont %s: %s: %s\n", cmd, file, err);
+          return NULL;
+        }
+      *owned = N;
+      return N;
+    }
+  if (name == NULL)
+    {
+      fprintf (stderr, "isocont %s: no model given (see isocont models, or "
+               "'system --model FILE.json')\n", cmd);
+      return NULL;
+    }
+  if (strcmp (name, "system") == 0)
+    {
+      fprintf (stderr, "isocont %s: model 'system' needs --model FILE.json "
+               "(a system file, see doc/systems.md)\n", cmd);
+      return NULL;
+    }
+  T = iso_model_lookup (name);
+  if (T == NULL)
+    {
+      fprintf (stderr, "isocont %s: unknown model '%s'; known models:", cmd,
+               name);
+      for (i = 0; i < iso_model_count (); i++)
+        fprintf (stderr, " %s", iso_model_nth (i)->name);
+      fprintf (stderr, " (or system --model FILE.json)\n");
+      return NULL;
+    }
+  return T;
+}
+
+void
+cli_model_type_close (iso_model_type *owned)
+{
+  nsys_model_type_free (owned);
+}
+
+iso_model *
+cli_open_model (const char *cmd, const char *name, const char *file,
+                const cli_setting *set, size_t nset, iso_model_type **owned)
+{
+  const iso_model_type *T = cli_model_type_open (cmd, name, file, owned);
+  iso_model *m;
+  size_t i;
+  int st;
+  if (T == NULL)
+    return NULL;
+  m = iso_model_alloc (T);
+  if (m == NULL)
+    {
+      fprintf (stderr, "isocont %s: out of memory\n", cmd);
+      goto fail;
+    }
+  for (i = 0; i < nset; i++)
+    {
+      st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
+                            : iso_model_set_str (m, set[i].arg);
+      if (st != CONT_OK)
+        {
+          fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
+          goto fail;
+        }
+    }
+  st = iso_model_build (m);
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
+      goto fail;
+    }
+  if (iso_model_warning (m)[0] != '\0')
+    fprintf (stderr, "isocont %s: warning: %s\n", cmd, iso_model_warning (m));
+  return m;
+fail:
+  iso_model_free (m);
+  cli_model_type_close (*owned);
+  *owned = NULL;
+  return NULL;
+}
+
+void
+cli_close_model (iso_model *m, iso_model_type *owned)
+{
+  iso_model_free (m);
+  cli_model_type_close (owned);
+}
