@@ -28,6 +28,7 @@ check_PROGRAMS += tests/t_headers
 TESTS += tests/t_headers
 tests_t_headers_SOURCES = tests/t_headers.cc
 tests_t_headers_LDADD = $(TEST_LIBS_ISO)
+tests_t_headers_CXXFLAGS = $(AM_CXXFLAGS) $(NLOPT_CFLAGS)
 
 # memcheck of the library test programs (valgrind; skipped when absent).
 # Tests run with one OpenBLAS thread: small matrices, 2 cores.

@@ -5,6 +5,11 @@
 #include "td.h"
 #include "iso.h"
 #include "iso_frf.h"
+#include "iso_map.h"
+#include "mount6.h"
+#include "nsys.h"
+#include "rubber_identify.h"
+#include "opt.h"
 
 #include <cstdio>
 
