@@ -136,7 +136,25 @@ typedef int (*hb_fdres_fn) (const hb_plan *hp, const double X[],
 typedef int (*hb_excite_fn) (const hb_plan *hp, double omega, size_t np,
                              const double p[], double Fex[], void *params);
 
-/* A second-order system.  All pointers borrowed. */
+/* Optional model-specific velocity terms of the Hill matrix D1: adds
+ * them to D1 (nf*nf row-major, nf = hb_plan_size (hpf)), which already
+ * holds I (x) C + Galerkin(df/dq') + 2 omega (D (x) M), at the solution X
+ * given on the full harmonic set hpf (hb_model_full_plan; HB_ODD
+ * solutions embedded with zero even harmonics), frequency omega and
+ * parameters p.  For frequency-domain terms F_fd that stand for a
+ * velocity dependence the time-domain force cannot express, e.g. a loss
+ * matrix i sgn(omega) Hs on harmonic k >= 1, which Hill's method must
+ * see as the equivalent viscous matrix Hs / (|k| |omega|) on the cos and
+ * sin blocks of harmonic k (then J contains that matrix times i k omega,
+ * i.e. the F_fd Jacobian; the term i Hs sgn(k) in J alone has exponents
+ * with Re s > 0).  Same 0 / > 0 / < 0 return rule as cont_residual_fn. */
+typedef int (*hb_hill_fn) (const hb_plan *hpf, const double X[],
+                           double omega, size_t np, const double p[],
+                           double D1[], void *params);
+
+/* A second-order system.  All pointers borrowed.  Users zero-initialise
+ * it (memset or = { 0 }) and set the members they need, so members added
+ * at the end stay optional. */
 typedef struct
 {
   size_t ndof;
@@ -150,6 +168,8 @@ typedef struct
   hb_excite_fn excite;       /* optional (NULL: autonomous/unforced)      */
   const char *const *pnames; /* optional: np names                        */
   void *params;              /* passed to every callback                  */
+  hb_hill_fn hill_d1;        /* optional (NULL: none): extra D1 terms of
+                                hb_model_hill_matrices                    */
 } hb_system;
 
 /* ---- The harmonic-balance model ------------------------------------- */
@@ -178,8 +198,8 @@ int hb_model_jacobian (hb_model *hm, const double X[], const double p[],
 
 /* Hill matrices of SPEC §3 at (X, p) on the FULL harmonic set 0..nh (for
  * HB_ODD plans, X is embedded with zero even harmonics): J = dR/dX,
- * D1 = I (x) C + Galerkin(df/dq') + 2 omega (D (x) M), D2 = I (x) M, each
- * nf*nf with nf = ndof (2 nh + 1).  *nf receives nf.  The matrices are
+ * D1 = I (x) C + Galerkin(df/dq') + 2 omega (D (x) M) [+ the terms of
+ * sys->hill_d1], D2 = I (x) M, each nf*nf with nf = ndof (2 nh + 1).  *nf receives nf.  The matrices are
  * views into model storage valid until the next call. */
 int hb_model_hill_matrices (hb_model *hm, const double X[], const double p[],
                             const double **J, const double **D1,

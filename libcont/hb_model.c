@@ -695,6 +695,15 @@ hb_model_hill_matrices (hb_model *hm, const double X[], const double p[],
               }
         }
     }
+  if (hm->sys.hill_d1)
+    {
+      st = hm->sys.hill_d1 (hf, Xuse, w, hm->sys.np, p, hm->HD1,
+                            hm->sys.params);
+      if (st)
+        return st;
+      if (!all_finite (n * n, hm->HD1))
+        return 1;
+    }
   if (J)
     *J = hm->HJ;
   if (D1)
