@@ -14,14 +14,14 @@
  *     (frequency-independent loss, as in the linear six-DOF mount, SPEC
  *     §5.7: x = Re(Q e^{i Omega t}), (-w^2 M + i w C + K + i Hs) Q = F);
  *     it is not a causal time-domain force, so time integration of a
- *     system with Hs != 0 is not offered (CONT_ENOTSUP).  It is applied
- *     as the period-wide linear operator on q' that divides harmonic k of
- *     q' by k Omega (the harmonic-wise equivalent viscous matrix
- *     Hs / (k Omega)): the HB residual is exact, and Hill stability sees
- *     that equivalent viscous damping on each harmonic of the
- *     perturbation (documented approximation; a term i Hs sgn(k) in J
- *     alone would be non-causal for perturbations and give spurious
- *     unstable exponents);
+ *     system with Hs != 0 is not offered (CONT_ENOTSUP).  It is the
+ *     frequency-domain term sgn(Omega) Hs (b_k cos - a_k sin) of every
+ *     harmonic k >= 1 (hb_system.fdres, exact, constant Jacobian), and
+ *     Hill stability sees the harmonic-wise equivalent viscous matrix
+ *     Hs / (k |Omega|) on each harmonic of the perturbation
+ *     (hb_system.hill_d1; documented approximation: a term i Hs sgn(k)
+ *     in J alone would be non-causal for perturbations and give spurious
+ *     unstable exponents).  The loss matrix costs no dense Jacobian;
  *   - base motion z(t) = Z cos(Omega t) or Z sin(Omega t) (optional)
  *     enters through the coupling vectors k_b, c_b, hs_b and through the
  *     elements whose relative coordinate contains z;
@@ -201,14 +201,14 @@ nsys *nsys_copy (const nsys *S);
 
 /* Fills sys with the harmonic-balance callbacks of S (borrowed: S must
  * outlive sys; sys->params = S): ndof, np = 1 + nparams, iomega = 0, mck
- * (M, C or Rayleigh, K), force (all elements and the loss matrix at all
- * samples; force_jac HB_JAC_LOCAL with analytic derivatives when every
- * element is smooth and there is no loss, HB_JAC_DENSE with the exact AFT
- * Jacobian of friction.h when a Jenkins or HSLDS-slider element exists
- * and with the exact Jacobian of the loss operator when Hs has a nonzero
- * entry (an all-zero Hs counts as none: HB_JAC_LOCAL stays); NULL
- * without elements and Hs), no fdres, and excite (forces and the base
- * coupling k_b z + c_b z' + Hs_b[z]).  S should have passed
+ * (M, C or Rayleigh, K), force (all elements at all samples; force_jac
+ * HB_JAC_LOCAL with analytic derivatives when every element is smooth,
+ * HB_JAC_DENSE with the exact AFT Jacobian of friction.h when a Jenkins
+ * or HSLDS-slider element exists; NULL without elements), fdres (the
+ * loss matrix, exact Jacobian, fdres_jac = 1) and hill_d1 (its
+ * equivalent viscous matrix Hs / (k |Omega|) in Hill's D1) when Hs has a
+ * nonzero entry (an all-zero Hs counts as none), and excite (forces and
+ * the base coupling k_b z + c_b z' + Hs_b[z]).  S should have passed
  * nsys_validate.  Returns CONT_OK or CONT_EINVAL. */
 int nsys_hb_system (const nsys *S, hb_system *sys);
 

@@ -22,19 +22,22 @@
  *           amplitude Q = a - i b (x = a cos + b sin = Re(Q e^{i theta}))
  *           as i sgn(Omega) Hs Q, i.e. as the real series sgn(Omega) Hs
  *           (b cos - a sin), as in (-w^2 M + i w C + K + i Hs) Q = F.  It
- *           is applied as the linear, period-wide velocity operator
- *             f_Hs(theta_j) = Hs sum_l c(theta_j - theta_l) q'(theta_l),
- *             c(d) = sum_{k=1}^{(nt-1)/2} 2 cos(k d) / (nt k |Omega|),
- *           (the projection of q' on harmonic k divided by k |Omega|: on
- *           q' = k Omega (b cos - a sin) it gives exactly the term above;
- *           it is dissipative, f . q' >= 0, for either sign of Omega),
- *           with the exact Jacobian df/dq' = c(theta_j - theta_l) Hs
- *           (HB_JAC_DENSE).  So the residual is exact, and Hill's D1,
- *           which contains the Galerkin projection of df/dq', receives
- *           Hs / (|k| Omega) on harmonic k: the harmonic-wise equivalent
- *           viscous damping (a frequency-domain term in J alone would
- *           give the non-causal i Hs sgn(k) to perturbations of either
- *           sign of frequency and spurious unstable Hill exponents).
+ *           is the frequency-domain term (fdres, exact, constant
+ *           Jacobian) on the cos/sin blocks of harmonic k >= 1
+ *             F_c += s Hs b_k,  F_s -= s Hs a_k,  s = sgn(Omega)
+ *           (0 on the mean), and hill_d1 adds the harmonic-wise
+ *           equivalent viscous matrix Hs / (k |Omega|) to the cos-cos and
+ *           sin-sin blocks of harmonic k of Hill's D1, so that J carries
+ *           that matrix times i k Omega (= the fdres Jacobian): the
+ *           perturbation sees a causal viscous damping on each harmonic
+ *           (the term i Hs sgn(k) in J alone would give the non-causal
+ *           block (s + ikW)^2 M + K + i Hs, with roots Re s > 0, i.e.
+ *           spurious unstable Hill exponents).  Residual, Jacobian and
+ *           Hill matrices equal those of the former period-wide
+ *           operator on q' (f_Hs = Hs c * q', c(d) = sum_k 2 cos(k d) /
+ *           (nt k |Omega|), dense Jacobian), which cost every mount with
+ *           loss factors the dense AFT chain rule; the time-domain force
+ *           is now LOCAL unless a hysteretic element exists.
  *   excite: forces F Omega^omega_power cos/sin(theta) and the base
  *           coupling k_b z + c_b z' + i Hs_b z (the last by the rule of
  *           the loss matrix, sgn(Omega) h_b (b_z cos - a_z sin), on the
@@ -242,61 +245,6 @@ nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
     }
 }
 
-/* The loss operator (see the header comment): f += Hs (c * q') with
- * the circular convolution c * over the nt samples; dfv (dense layout,
- * may be NULL) += c(theta_j - theta_l) Hs. */
-static int
-add_loss (const nsys *S, size_t nt, const double qd[], double Omega,
-          double f[], double dfv[])
-{
-  size_t n = S->ndof, N = nt * n, K = (nt - 1) / 2, d, k, j, l, i, m;
-  double *c, *cs, *g, h = 2.0 * M_PI / (double) nt;
-  if (!(Omega != 0.0) || !isfinite (Omega))
-    return 1;
-  c = malloc ((2 * nt + N) * sizeof *c);
-  if (c == NULL)
-    return CONT_ENOMEM;
-  cs = c + nt;
-  g = c + 2 * nt;
-  for (d = 0; d < nt; d++)
-    cs[d] = cos (h * (double) d);
-  for (d = 0; d < nt; d++)
-    {
-      double acc = 0.0;
-      for (k = K; k >= 1; k--)
-        acc += cs[(k * d) % nt] / (double) k;
-      c[d] = 2.0 * acc / ((double) nt * fabs (Omega));
-    }
-  /* g_j = sum_l c[(j - l) mod nt] q'_l, then f_j += Hs g_j */
-  for (j = 0; j < nt; j++)
-    for (m = 0; m < n; m++)
-      {
-        double acc = 0.0;
-        for (l = 0; l < nt; l++)
-          acc += c[(j + nt - l) % nt] * qd[l * n + m];
-        g[j * n + m] = acc;
-      }
-  for (j = 0; j < nt; j++)
-    for (i = 0; i < n; i++)
-      {
-        double acc = 0.0;
-        for (m = 0; m < n; m++)
-          acc += S->Hs[i * n + m] * g[j * n + m];
-        f[j * n + i] += acc;
-      }
-  if (dfv != NULL)
-    for (j = 0; j < nt; j++)
-      for (l = 0; l < nt; l++)
-        {
-          double cj = c[(j + nt - l) % nt];
-          for (i = 0; i < n; i++)
-            for (m = 0; m < n; m++)
-              dfv[(j * n + i) * N + l * n + m] += cj * S->Hs[i * n + m];
-        }
-  free (c);
-  return 0;
-}
-
 static int
 nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                const double qd[], size_t np, const double p[], double f[],
@@ -310,7 +258,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     return CONT_EINVAL;
   n = ndof;
   N = nt * n;
-  dense = nsys_has_hysteresis (S) || nsys_has_loss (S);
+  dense = nsys_has_hysteresis (S);
   memset (f, 0, N * sizeof *f);
   if (df_dq != NULL)
     {
@@ -319,9 +267,8 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
       if (df_dqd != NULL)
         memset (df_dqd, 0, sz * sizeof *df_dqd);
     }
-  if (dense && (nt < 4 || !(p[0] != 0.0)
-                || (nsys_has_hysteresis (S) && !(p[0] > 0))))
-    return 1; /* the period-wide operators need a period of samples */
+  if (dense && (nt < 4 || !(p[0] > 0)))
+    return 1; /* the hysteretic AFT needs a period of samples */
   if (dense && fabs (theta[1] - theta[0] - 2.0 * M_PI / (double) nt) > 1e-9)
     return CONT_ENOTSUP; /* not the equidistant samples of an HB plan */
   work = malloc (5 * nt * sizeof *work);
@@ -469,8 +416,6 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
     }
   free (A);
   free (work);
-  if (st == 0 && nsys_has_loss (S))
-    st = add_loss (S, nt, qd, p[0], f, df_dq == NULL ? NULL : df_dqd);
   return st;
 }
 
@@ -545,6 +490,100 @@ nsys_excite_cb (const hb_plan *hp, double omega, size_t np, const double p[],
   return 0;
 }
 
+/* The loss matrix as a frequency-domain term (see the header comment):
+ * F = 0 except F_c(k) = s Hs b_k, F_s(k) = -s Hs a_k on harmonic k >= 1,
+ * s = sgn(omega); dF_dX (n*n, may be NULL) its constant matrix.  The
+ * system has Hs (nsys_hb_system sets fdres only then). */
+static int
+nsys_loss_fdres (const hb_plan *hp, const double X[], double omega,
+                 size_t np, const double p[], double F[], double dF_dX[],
+                 void *params)
+{
+  const nsys *S = params;
+  size_t n, nd, j, i, l, nh;
+  double s;
+  (void) p;
+  if (S == NULL || hp == NULL || X == NULL || F == NULL
+      || np < 1 + S->nparams || hb_plan_ndof (hp) != S->ndof
+      || S->Hs == NULL)
+    return CONT_EINVAL;
+  if (!(omega != 0.0) || !isfinite (omega))
+    return 1; /* sgn(Omega) undefined: outside the domain */
+  n = hb_plan_size (hp);
+  nd = S->ndof;
+  nh = hb_plan_nharm (hp);
+  s = omega > 0 ? 1.0 : -1.0;
+  memset (F, 0, n * sizeof *F);
+  if (dF_dX != NULL)
+    memset (dF_dX, 0, n * n * sizeof *dF_dX);
+  for (j = 0; j < nh; j++)
+    {
+      size_t k = hb_plan_harmonic (hp, j), ic, is;
+      if (k == 0)
+        continue;
+      ic = hb_plan_index (hp, k, HB_COS, 0);
+      is = hb_plan_index (hp, k, HB_SIN, 0);
+      if (ic == (size_t) -1 || is == (size_t) -1)
+        return CONT_EINVAL;
+      for (i = 0; i < nd; i++)
+        for (l = 0; l < nd; l++)
+          {
+            double h = s * S->Hs[i * nd + l];
+            if (h == 0.0)
+              continue;
+            F[ic + i] += h * X[is + l];
+            F[is + i] -= h * X[ic + l];
+            if (dF_dX != NULL)
+              {
+                dF_dX[(ic + i) * n + is + l] += h;
+                dF_dX[(is + i) * n + ic + l] -= h;
+              }
+          }
+    }
+  return 0;
+}
+
+/* Hill's D1 += Hs / (k |omega|) on the cos-cos and sin-sin blocks of
+ * every harmonic k >= 1 of the full plan (the equivalent viscous matrix
+ * of the loss term; see the header comment). */
+static int
+nsys_loss_hill_d1 (const hb_plan *hpf, const double X[], double omega,
+                   size_t np, const double p[], double D1[], void *params)
+{
+  const nsys *S = params;
+  size_t n, nd, j, i, l, nh;
+  (void) X;
+  (void) p;
+  if (S == NULL || hpf == NULL || D1 == NULL || np < 1 + S->nparams
+      || hb_plan_ndof (hpf) != S->ndof || S->Hs == NULL)
+    return CONT_EINVAL;
+  if (!(omega != 0.0) || !isfinite (omega))
+    return 1;
+  n = hb_plan_size (hpf);
+  nd = S->ndof;
+  nh = hb_plan_nharm (hpf);
+  for (j = 0; j < nh; j++)
+    {
+      size_t k = hb_plan_harmonic (hpf, j), ic, is;
+      double sc;
+      if (k == 0)
+        continue;
+      ic = hb_plan_index (hpf, k, HB_COS, 0);
+      is = hb_plan_index (hpf, k, HB_SIN, 0);
+      if (ic == (size_t) -1 || is == (size_t) -1)
+        return CONT_EINVAL;
+      sc = 1.0 / ((double) k * fabs (omega));
+      for (i = 0; i < nd; i++)
+        for (l = 0; l < nd; l++)
+          {
+            double c = sc * S->Hs[i * nd + l];
+            D1[(ic + i) * n + ic + l] += c;
+            D1[(is + i) * n + is + l] += c;
+          }
+    }
+  return 0;
+}
+
 int
 nsys_hb_system (const nsys *S, hb_system *sys)
 {
@@ -555,12 +594,17 @@ nsys_hb_system (const nsys *S, hb_system *sys)
   sys->np = 1 + S->nparams;
   sys->iomega = 0;
   sys->mck = nsys_mck;
-  if (S->nelem > 0 || nsys_has_loss (S))
+  if (S->nelem > 0)
     {
       sys->force = nsys_force_cb;
-      sys->force_jac = (nsys_has_hysteresis (S) || nsys_has_loss (S))
-                           ? HB_JAC_DENSE
-                           : HB_JAC_LOCAL;
+      sys->force_jac
+          = nsys_has_hysteresis (S) ? HB_JAC_DENSE : HB_JAC_LOCAL;
+    }
+  if (nsys_has_loss (S))
+    {
+      sys->fdres = nsys_loss_fdres;
+      sys->fdres_jac = 1;
+      sys->hill_d1 = nsys_loss_hill_d1;
     }
   sys->excite = nsys_excite_cb;
   sys->params = (void *) S;
