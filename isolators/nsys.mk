@@ -21,3 +21,6 @@ tests_t_nsys_chain_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_nsys_td
 TESTS += tests/t_nsys_td
 tests_t_nsys_td_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_nsys_loss
+TESTS += tests/t_nsys_loss
+tests_t_nsys_loss_LDADD = $(TEST_LIBS_ISO)
