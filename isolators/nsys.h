@@ -233,8 +233,12 @@ int nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
  * optimiser, maps; callers that resolve a type directly must use
  * iso_model_type_resolve, since resolve is NULL).  S is validated first
  * (nsys_validate); --set re-validates at the new values (nsys_validate_p).
- * default_nt_min is S->nt_min raised to 1024 with hysteretic elements and
- * to 64 with exact HSLDS or geometric dampers (as friction1/2 and qzs).
+ * default_nt_min is S->nt_min raised, with hysteretic elements, to 1024
+ * (as friction1/2) halved while the dense AFT Jacobian, 2 (ndof nt)^2
+ * doubles, exceeds 64 MB (1024 for 1 and 2 DOFs, 512 for 3 and 4, 256
+ * for 5..8, e.g. a six-DOF mount), else to 64 with exact HSLDS or
+ * geometric dampers (as qzs); nt with more than 1 GB of dense Jacobian
+ * are refused (nsys_check_samples; the force then returns ISO_EPARAM).
  * Output of a solution (y = w_out . q + wb_out z, Y1 = a - i b its first
  * harmonic): A1 = |Y1| (/ |Z| if normalise_base), phase_deg = arg Y1 -
  * arg R with R the phasor of the base motion, else of the first force,
@@ -249,6 +253,15 @@ int nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
  * err). */
 iso_model_type *nsys_model_type (const nsys *S, char *err, size_t errlen);
 void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
+
+/* Checks that nt AFT samples per period are affordable for S: a system
+ * with hysteretic elements needs 2 (ndof nt)^2 doubles for its dense AFT
+ * Jacobian; above 1 GB returns ISO_EPARAM with "--samples N needs X MB
+ * for the dense Jacobian of a hysteretic N-DOF system; use --samples
+ * <= M" in err (the force callback returns ISO_EPARAM at such nt instead
+ * of thrashing).  CONT_OK otherwise, CONT_EINVAL for S == NULL.  For
+ * drivers taking an explicit --samples. */
+int nsys_check_samples (const nsys *S, size_t nt, char *err, size_t errlen);
 
 /* The system of a type made by nsys_model_type (NULL for other types). */
 const nsys *nsys_of_type (const iso_model_type *T);

@@ -259,6 +259,9 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
   n = ndof;
   N = nt * n;
   dense = nsys_has_hysteresis (S);
+  if (dense && df_dq != NULL
+      && nsys_dense_bytes (ndof, nt) > NSYS_DENSE_MAX_BYTES)
+    return ISO_EPARAM; /* refuse rather than thrash (nsys_check_samples) */
   memset (f, 0, N * sizeof *f);
   if (df_dq != NULL)
     {

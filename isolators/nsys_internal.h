@@ -41,4 +41,18 @@ void nsys_excitation_time (const nsys *S, const double p[], double theta,
 int nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
                        double y[], double X[]);
 
+/* Memory budgets of the dense AFT Jacobian (df/dq and df/dq', each
+ * (ndof nt)^2 doubles) of hysteretic systems: the default nt_min keeps
+ * it within NSYS_DENSE_DEFAULT_BYTES, larger nt beyond
+ * NSYS_DENSE_MAX_BYTES are refused (nsys_check_samples, and the force
+ * callback with ISO_EPARAM before it touches the arrays). */
+#define NSYS_DENSE_DEFAULT_BYTES (64.0 * 1048576.0)
+#define NSYS_DENSE_MAX_BYTES (1024.0 * 1048576.0)
+/* 2 (ndof nt)^2 sizeof(double): bytes of the dense df/dq and df/dq'. */
+double nsys_dense_bytes (size_t ndof, size_t nt);
+/* Default nt_min of a hysteretic system with ndof DOFs: 1024 halved
+ * until nsys_dense_bytes <= NSYS_DENSE_DEFAULT_BYTES (1024 for 1 and 2
+ * DOFs, 512 for 3 and 4, 256 for 5..8, 128 for 9..16, ...; >= 16). */
+size_t nsys_hyst_nt_default (size_t ndof);
+
 #endif /* ISO_NSYS_INTERNAL_H */

@@ -38,7 +38,8 @@
 
 #define NSYS_XMAX_SAMPLES 256
 #define NSYS_XMAX_ITER 60
-/* default minimum AFT samples: hysteretic elements as friction1/2, the
+/* default minimum AFT samples: hysteretic elements as friction1/2 (one
+ * DOF; fewer with more DOFs, see nsys_hyst_nt_default), the
  * non-polynomial smooth laws as qzs */
 #define NSYS_NT_HYST 1024
 #define NSYS_NT_SMOOTH 64
@@ -314,6 +315,51 @@ nsys_omega0 (size_t nset, const char *const names[], const double values[])
   return 1.0; /* frequencies are in rad per unit time of the file */
 }
 
+size_t
+nsys_hyst_nt_default (size_t ndof)
+{
+  size_t nt = NSYS_NT_HYST;
+  /* (ndof nt)^2 * 16 bytes (df/dq, df/dq') <= NSYS_DENSE_DEFAULT_BYTES */
+  while (nt > 16 && ndof > 0
+         && nsys_dense_bytes (ndof, nt) > NSYS_DENSE_DEFAULT_BYTES)
+    nt /= 2;
+  return nt;
+}
+
+double
+nsys_dense_bytes (size_t ndof, size_t nt)
+{
+  double m = (double) ndof * (double) nt;
+  return 2.0 * m * m * (double) sizeof (double);
+}
+
+int
+nsys_check_samples (const nsys *S, size_t nt, char *err, size_t errlen)
+{
+  double b;
+  if (err != NULL && errlen > 0)
+    err[0] = '\0';
+  if (S == NULL)
+    return CONT_EINVAL;
+  if (!nsys_has_hysteresis (S))
+    return CONT_OK;
+  b = nsys_dense_bytes (S->ndof, nt);
+  if (b <= NSYS_DENSE_MAX_BYTES)
+    return CONT_OK;
+  if (err != NULL && errlen > 0)
+    {
+      /* the largest nt within the limit: ndof nt <= sqrt(limit / 16) */
+      size_t mx = (size_t) floor (
+          sqrt (NSYS_DENSE_MAX_BYTES / (2.0 * sizeof (double)))
+          / (double) S->ndof);
+      snprintf (err, errlen,
+                "--samples %zu needs %.0f MB for the dense Jacobian of a "
+                "hysteretic %zu-DOF system; use --samples <= %zu",
+                nt, b / 1048576.0, S->ndof, mx);
+    }
+  return ISO_EPARAM;
+}
+
 static int
 needs_smooth_nt (const nsys *S)
 {
@@ -380,8 +426,9 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.base_excited = S->normalise_base ? 1 : 0;
   t->T.default_flags = S->harmonics;
   t->T.default_nt_min = S->nt_min;
-  if (nsys_has_hysteresis (S) && t->T.default_nt_min < NSYS_NT_HYST)
-    t->T.default_nt_min = NSYS_NT_HYST;
+  if (nsys_has_hysteresis (S)
+      && t->T.default_nt_min < nsys_hyst_nt_default (S->ndof))
+    t->T.default_nt_min = nsys_hyst_nt_default (S->ndof);
   else if (needs_smooth_nt (S) && t->T.default_nt_min < NSYS_NT_SMOOTH)
     t->T.default_nt_min = NSYS_NT_SMOOTH;
   t->T.resolve = NULL;

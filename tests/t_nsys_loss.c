@@ -24,6 +24,9 @@
  *    (s + ikW)^2 M + (s + ikW) C + K + i sgn(k) Hs, whose selected
  *    exponents differ (their anti-damped roots, Re s > 0, sit at
  *    |Im s| = omega_n + |k| W and are not selected in this linear case).
+ * 3. Hysteretic systems: default nt_min by the 64 MB budget of the dense
+ *    AFT Jacobian (1024 for 1 and 2 DOFs, 256 for 6), nsys_check_samples
+ *    refuses nt beyond 1 GB with the message, and so does the force.
  */
 #include <complex.h>
 #include <math.h>
@@ -37,6 +40,7 @@
 #include "cont.h"
 #include "flq.h"
 #include "hb.h"
+#include "iso.h"
 #include "nsys.h"
 
 #ifndef M_PI
@@ -388,6 +392,75 @@ done:
   nsys_free (S);
 }
 
+/* Part 3: memory budget of the dense AFT Jacobian of hysteretic systems
+ * (2 (ndof nt)^2 doubles): default nt_min 1024 for 1 and 2 DOFs, 256
+ * for 6; nt beyond 1 GB refused with a message, also by the force. */
+static void
+check_budget (void)
+{
+  size_t nd[3] = { 1, 2, 6 }, want[3] = { 1024, 1024, 256 }, i, j;
+  char err[256];
+  for (i = 0; i < 3; i++)
+    {
+      nsys *S = nsys_alloc (nd[i], 1, 1, 0);
+      iso_model_type *T = NULL;
+      double dense_mb = 0.0;
+      int st1 = -1, st2 = -1, st3 = -1;
+      if (S != NULL)
+        {
+          nsys_element *e = &S->elem[0];
+          for (j = 0; j < nd[i]; j++)
+            S->K[j * nd[i] + j] = 1.0;
+          S->force[0].dof = 0;
+          S->force[0].amp = lit (0.1);
+          S->w_out[0] = 1.0;
+          e->kind = NSYS_JENKINS;
+          e->w[0] = 1.0;
+          e->k = lit (1.0);
+          e->fs = lit (0.05);
+          T = nsys_model_type (S, err, sizeof err);
+          st1 = nsys_check_samples (S, want[i], err, sizeof err);
+          st2 = nsys_check_samples (S, 16384 / nd[i], err, sizeof err);
+          dense_mb = (double) nd[i] * (double) (16384 / nd[i]);
+          dense_mb = 16.0 * dense_mb * dense_mb / 1048576.0;
+        }
+      tap_ok (T != NULL && T->default_nt_min == want[i],
+              "%zu-DOF Jenkins system: default nt_min %zu (want %zu)", nd[i],
+              T ? T->default_nt_min : 0, want[i]);
+      {
+        char msg[256];
+        snprintf (msg, sizeof msg,
+                  "--samples %zu needs %.0f MB for the dense Jacobian of a "
+                  "hysteretic %zu-DOF system; use --samples <= %zu",
+                  16384 / nd[i], dense_mb, nd[i], 8192 / nd[i]);
+        tap_ok (st1 == CONT_OK && st2 == ISO_EPARAM
+                    && strcmp (err, msg) == 0,
+                "%zu-DOF: nt %zu accepted, %zu refused (%s)", nd[i], want[i],
+                16384 / nd[i], err);
+      }
+      if (T != NULL && nd[i] == 6)
+        {
+          /* the force refuses before touching df_dq */
+          hb_system sys;
+          size_t nt = 2048, m = nt * 6;
+          double *q = calloc (3 * m + nt, sizeof *q), dummy[1], p[1] = { 1.0 };
+          if (q != NULL && nsys_hb_system (S, &sys) == CONT_OK)
+            {
+              for (j = 0; j < nt; j++)
+                q[3 * m + j] = 2.0 * M_PI * (double) j / (double) nt;
+              st3 = sys.force (6, nt, q + 3 * m, q, q + m, 1, p, q + 2 * m,
+                               dummy, dummy, sys.params);
+            }
+          free (q);
+          tap_ok (st3 == ISO_EPARAM && sys.force_jac == HB_JAC_DENSE,
+                  "6-DOF Jenkins at nt 2048 (2304 MB): the force returns "
+                  "ISO_EPARAM (%d)", st3);
+        }
+      nsys_model_type_free (T);
+      nsys_free (S);
+    }
+}
+
 int
 main (void)
 {
@@ -401,5 +474,6 @@ main (void)
     check_hill (Ws[i], 4, HB_ALL, 0);
   check_hill (1.2, 5, HB_ODD, 0);
   check_hill (1.2, 4, HB_ALL, 1);
+  check_budget ();
   return tap_done ();
 }
