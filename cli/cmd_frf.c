@@ -98,7 +98,7 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, missing = 0, ret = CLI_OK, demo = 0, st;
-  int range_set = 0;
+  int range_set = 0, ds_set = 0;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
@@ -195,6 +195,7 @@ cli_frf (int argc, char **argv)
         }
       else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
         {
+          ds_set = 1;
           if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0)
             goto usage_err;
           if (!(par.cont.ds_max > 0))
@@ -205,6 +206,7 @@ cli_frf (int argc, char **argv)
         }
       else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
         {
+          ds_set = 1;
           if (cli_parse_double (v, "--ds", &par.cont.ds) != 0)
             goto usage_err;
           if (!(par.cont.ds > 0))
@@ -297,6 +299,14 @@ cli_frf (int argc, char **argv)
           par.omega_start = T->default_range[0];
           par.omega_end = T->default_range[1];
         }
+    }
+  if (!ds_set)
+    {
+      double xref, wref;
+      if (cli_system_scale (m, &par, &xref, &wref) && !quiet)
+        fprintf (stderr, "isocont frf: continuation scaled to the system's "
+                 "units: x_ref = %.3g, Omega_ref = %.3g (steps ds, --ds and "
+                 "--ds-max given explicitly are used unscaled)\n", xref, wref);
     }
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)

@@ -7,6 +7,7 @@
  * and turns it into a run-time model type (nsys_model_type) that the
  * caller frees after its models; any other name is looked up in the
  * registry, and "--model" with it is a usage error. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -127,4 +128,42 @@ cli_close_model (iso_model *m, iso_model_type *owned)
 {
   iso_model_free (m);
   cli_model_type_close (owned);
+}
+
+int
+cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
+                  double *wref)
+{
+  const nsys *S = m ? nsys_of_type (iso_model_type_of (m)) : NULL;
+  const double *p;
+  double x, w, mmax = 0.0;
+  size_t i;
+  if (S == NULL || par == NULL)
+    return 0;
+  p = iso_model_p (m);
+  w = par->omega_start > 0 ? sqrt (par->omega_start * par->omega_end)
+                           : 0.5 * par->omega_end;
+  for (i = 0; i < S->ndof; i++)
+    mmax = fmax (mmax, S->M[i * S->ndof + i]);
+  if (!S->has_base)
+    return 0; /* force-excited: no reliable displacement scale */
+  x = 10 * fabs (nsys_value_eval (S->base_amp, p));
+  if (!(x > 0) || !isfinite (x) || !(w > 0) || !isfinite (w)
+      || !(mmax > 0))
+    return 0;
+  if (x >= 0.1 && x <= 10 && w >= 0.1 && w <= 10)
+    return 0;
+  par->cont.ds *= x;
+  par->cont.ds_min *= x;
+  par->cont.ds_max *= x;
+  par->cont.ds_corner *= x;
+  par->cont.eps_event *= x;
+  par->cont.lambda_scale = x / w;
+  par->cont.epsabs_r = 1e-10 * mmax * w * w * x;
+  par->cont.epsrel_x = 1e-10 * x;
+  if (xref)
+    *xref = x;
+  if (wref)
+    *wref = w;
+  return 1;
 }

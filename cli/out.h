@@ -107,6 +107,19 @@ iso_model *cli_open_model (const char *cmd, const char *name,
                            size_t nset, iso_model_type **owned);
 void cli_close_model (iso_model *m, iso_model_type *owned); /* NULL-safe */
 
+/* Continuation in the physical units of a system file: for a base-excited
+ * system model (nsys) whose natural scales are far from 1 (a six-DOF mount
+ * in metres and rad/s), scales the step sizes ds, ds_min, ds_max,
+ * ds_corner and eps_event by a reference displacement x_ref = 10 Z (Z the
+ * base amplitude: the response near resonance is several Z), sets
+ * lambda_scale = x_ref / w_ref with w_ref = sqrt(W0 W1) (W1 / 2 if W0 = 0)
+ * and the corrector tolerances epsabs_r = 1e-10 max M_ii w_ref^2 x_ref,
+ * epsrel_x = 1e-10 x_ref.  Does nothing (returns 0) for built-in models,
+ * force-excited systems and systems with x_ref and w_ref both in
+ * [0.1, 10]; returns 1 when it scaled and stores x_ref and w_ref. */
+int cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
+                      double *wref);
+
 /* Creates the directory part of path if missing (one level, like mkdir).
  * Returns 0 or -1. */
 int cli_ensure_dir (const char *path);

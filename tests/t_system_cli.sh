@@ -102,6 +102,19 @@ expect 0 "frf system --model a nonlinear mount file" -- frf system \
   --per-dof --csv m.csv --json m.json
 grep -q '"output": "P.z"' m.json; ok $? "mount: the output is point P along z"
 head -n 1 m.csv | grep -q ',A1_z,phase_z,' ; ok $? "mount: --per-dof names the six DOFs (A1_z)"
+# Continuation in the mount's units (metres, rad/s): scaled automatically,
+# the resonance range gives 4 folds and no spurious branch points (the
+# unscaled norm reported a BP next to every fold, in ~1300 points).
+expect 0 "frf of the nonlinear mount over its resonance" -- frf system \
+  --model "$MOUNT/thesis_nonlinear.json" --harmonics 5 --range 40:70 --json s.json
+grep -q "continuation scaled to the system's units" err.txt
+ok $? "mount: the continuation is scaled (x_ref, Omega_ref printed)"
+nf=$(grep -c '^  fold at' out.txt); nb=$(grep -c '^  BP at' out.txt)
+[ "$nf" -eq 4 ] && [ "$nb" -eq 0 ]
+ok $? "mount: 4 folds, no branch points ($nf folds, $nb BP)"
+np=$(sed -n 's/.*"points": *\([0-9]*\).*/\1/p' s.json)
+[ -n "$np" ] && [ "$np" -lt 400 ]
+ok $? "mount: a scaled trace needs few points ($np < 400)"
 
 # ---- the other analyses on a system file ------------------------------
 expect 0 "validate system (time integration)" -- validate system \
