@@ -1026,7 +1026,7 @@ events:
   {
     static const int order[4] = { G_FOLD, G_BP, G_STAB, G_USER };
     int which, found = -1, unloc = -1, rstab = 1, any = 0, check;
-    int stab_bisect = 0;
+    int stab_bisect = 0, nolocate = 0;
     int chg[4] = { 0, 0, 0, 0 };
     double ga4[4] = { 0, 0, 0, 0 }, gb4[4] = { 0, 0, 0, 0 };
     double sig_best = HUGE_VAL, sig = 0.0, sigma1, qn;
@@ -1096,13 +1096,14 @@ events:
         gb4[w] = gb;
         any |= change;
       }
-    /* Between an event point and its queued regular point: stop after a
-     * few events, or when the two coincide (no ping-pong between test
-     * functions that flip on a vanishing interval). */
+    /* Between an event point and its queued regular point: locate no
+     * more after a few events, or when the two coincide (no ping-pong
+     * between test functions that flip on a vanishing interval); a change
+     * left is reported at the regular point. */
     if (any && pend_path
         && (s->nev_step >= CONT_MAX_EVENTS_STEP
             || !(fabs (sigma1) > s->par.eps_event)))
-      any = 0;
+      nolocate = 1; /* reported at the regular point (a fold first) */
     /* A step with a sign change must not have jumped over a loop of the
      * branch (a sharp resonance passed in one step: its ends look
      * smooth, but the test functions changed on the loop in between).
@@ -1142,7 +1143,7 @@ events:
         int w = order[which];
         if (!chg[w])
           continue;
-        if (corner_step)
+        if (corner_step || nolocate)
           {
             /* across a corner the secondary predictor along t_k does not
              * follow the branch: the event is reported at the new point */

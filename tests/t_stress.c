@@ -99,7 +99,9 @@ static const variant variants[] = {
  * a fold labelled "fold" (class of cases 3, 21); qzs, rubber: spurious
  * folds at sharp peaks; friction1: stability changes within the count's
  * tolerance of |mu| = 1 not located (104, 102, 140, 163), CONT_OK inside
- * the range when the branch turned just before the end (8577). */
+ * the range when the branch turned just before the end (8577); rubber
+ * 4955 (found with the new stepper): flickering NS events exhausted the
+ * events per step and the fold behind them went unlabelled. */
 static const char *const regress[NVAR] = {
   "1692,2000,2399,3519,4492,4870,6778,6822",
   "371,400,404,455,3140,5252",
@@ -107,7 +109,7 @@ static const char *const regress[NVAR] = {
   "244,364,434,445",
   "102,104,140,163,8577",
   "",
-  "69,138,169,203",
+  "69,138,169,203,4955",
 };
 
 typedef struct
