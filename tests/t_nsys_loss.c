@@ -444,6 +444,7 @@ check_budget (void)
           hb_system sys;
           size_t nt = 2048, m = nt * 6;
           double *q = calloc (3 * m + nt, sizeof *q), dummy[1], p[1] = { 1.0 };
+          memset (&sys, 0, sizeof sys);
           if (q != NULL && nsys_hb_system (S, &sys) == CONT_OK)
             {
               for (j = 0; j < nt; j++)
