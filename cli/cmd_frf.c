@@ -281,6 +281,13 @@ cli_frf (int argc, char **argv)
   m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  if (nsys_of_type (iso_model_type_of (m)) != NULL && par.nt > 0
+      && nsys_check_samples (nsys_of_type (iso_model_type_of (m)), par.nt,
+                             err, sizeof err) != CONT_OK)
+    {
+      fprintf (stderr, "isocont frf: %s\n", err);
+      goto usage_err;
+    }
   if (per_dof && nsys_of_type (iso_model_type_of (m)) == NULL)
     {
       fprintf (stderr, "isocont frf: --per-dof is for system models "

@@ -168,6 +168,10 @@ grep -q "needs --model" err.txt; ok $? "the message asks for --model"
 expect 1 "--set of an unknown parameter" -- frf system \
   --model "$EX/duffing.json" --set Fhat=1
 expect 1 "--per-dof on a built-in model" -- frf duffing --per-dof
+expect 1 "hysteretic system with a dense Jacobian beyond 1 GB" -- frf system \
+  --model "$EX/friction2_sdof.json" --samples 16384
+grep -q "needs .* MB for the dense Jacobian" err.txt
+ok $? "the message gives the memory and the largest --samples"
 expect 1 "validate system without --model" -- validate system --omega 1
 expect 1 "folds with a bad file" -- folds system --model bad.json --param F --range 0:1
 for c in frf validate folds sweep optimise; do
