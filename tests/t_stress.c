@@ -514,8 +514,13 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
         nfold_pts++;
     for (i = 0; i + 1 < res->npoints; i++)
       {
+        /* moves below the corrector's accuracy in Omega (it stops at
+         * |dy| <= 1e-10 (1 + |y|)) carry no direction: event points are
+         * corrected on other hyperplanes than the regular points, and
+         * near a fold they differ in Omega by ~1e-11 either way */
         double d = res->omega[i + 1] - res->omega[i];
-        int s = d > 1e-12 * scale ? 1 : d < -1e-12 * scale ? -1 : 0;
+        double tol = 1e-9 * (1.0 + fabs (res->omega[i])) + 1e-12 * scale;
+        int s = d > tol ? 1 : d < -tol ? -1 : 0;
         if (s != 0 && dir != 0 && s != dir)
           nrev++;
         if (s != 0)
