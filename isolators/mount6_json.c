@@ -16,6 +16,7 @@
 #include "iso.h"
 #include "mount6.h"
 #include "mount6_internal.h"
+#include "json_pos.h"
 #include "nsys.h"
 
 #ifndef M_PI
@@ -24,12 +25,8 @@
 
 #define MAXDEPTH 8
 
-/* One element of a key path: object key (key != NULL) or array index. */
-typedef struct
-{
-  const char *key;
-  size_t index;
-} path_elem;
+/* One element of a key path (the shared locator of json_pos.h). */
+typedef iso_json_elem path_elem;
 
 typedef struct
 {
@@ -40,140 +37,6 @@ typedef struct
   path_elem path[MAXDEPTH];
   size_t depth;
 } ctx;
-
-/* ---- a minimal scanner to locate a key path in the text --------------- */
-
-static const char *
-skip_ws (const char *p)
-{
-  while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
-    p++;
-  return p;
-}
-
-static const char *
-skip_string (const char *p)
-{
-  /* p at the opening quote */
-  p++;
-  while (*p && *p != '"')
-    {
-      if (*p == '\\' && p[1])
-        p++;
-      p++;
-    }
-  return *p ? p + 1 : p;
-}
-
-static const char *
-skip_value (const char *p)
-{
-  p = skip_ws (p);
-  if (*p == '"')
-    return skip_string (p);
-  if (*p == '{' || *p == '[')
-    {
-      int level = 0;
-      while (*p)
-        {
-          if (*p == '"')
-            {
-              p = skip_string (p);
-              continue;
-            }
-          if (*p == '{' || *p == '[')
-            level++;
-          else if (*p == '}' || *p == ']')
-            {
-              level--;
-              if (level == 0)
-                return p + 1;
-            }
-          p++;
-        }
-      return p;
-    }
-  while (*p && *p != ',' && *p != '}' && *p != ']' && *p != ' '
-         && *p != '\n' && *p != '\r' && *p != '\t')
-    p++;
-  return p;
-}
-
-/* Position of the value at path[0..n-1]; if an element is missing, the
- * position of the deepest enclosing value that exists. */
-static const char *
-locate (const char *text, const path_elem *path, size_t n)
-{
-  const char *p = skip_ws (text);
-  size_t i;
-  for (i = 0; i < n; i++)
-    {
-      const char *start = p;
-      if (path[i].key)
-        {
-          size_t klen = strlen (path[i].key);
-          int found = 0;
-          if (*p != '{')
-            return start;
-          p = skip_ws (p + 1);
-          while (*p == '"')
-            {
-              const char *k0 = p + 1, *k1 = skip_string (p) - 1;
-              int match = (size_t) (k1 - k0) == klen
-                          && strncmp (k0, path[i].key, klen) == 0;
-              p = skip_ws (k1 + 1);
-              if (*p == ':')
-                p = skip_ws (p + 1);
-              if (match)
-                {
-                  found = 1;
-                  break;
-                }
-              p = skip_ws (skip_value (p));
-              if (*p == ',')
-                p = skip_ws (p + 1);
-            }
-          if (!found)
-            return start;
-        }
-      else
-        {
-          size_t j;
-          if (*p != '[')
-            return start;
-          p = skip_ws (p + 1);
-          for (j = 0; j < path[i].index; j++)
-            {
-              if (*p == ']' || !*p)
-                return start;
-              p = skip_ws (skip_value (p));
-              if (*p == ',')
-                p = skip_ws (p + 1);
-            }
-          if (*p == ']' || !*p)
-            return start;
-        }
-    }
-  return p;
-}
-
-static void
-line_col (const char *text, const char *p, int *line, int *col)
-{
-  const char *c;
-  *line = 1;
-  *col = 1;
-  for (c = text; c < p && *c; c++)
-    {
-      if (*c == '\n')
-        {
-          (*line)++;
-          *col = 1;
-        }
-      else
-        (*col)++;
-    }
-}
 
 static void
 path_string (const path_elem *path, size_t n, char *buf, size_t len)
@@ -208,7 +71,11 @@ fail (ctx *c, const char *fmt, ...)
   va_start (ap, fmt);
   vsnprintf (msg, sizeof msg, fmt, ap);
   va_end (ap);
-  line_col (c->text, locate (c->text, c->path, c->depth), &line, &col);
+  iso_json_line_col (c->text,
+                     iso_json_locate (c->text, c->path,
+                                      c->depth < MAXDEPTH ? c->depth : MAXDEPTH,
+                                      0),
+                     &line, &col);
   path_string (c->path, c->depth, key, sizeof key);
   iso_mount_errf (c->err, c->errlen, "%s:%d:%d: key '%s': %s",
                   c->source ? c->source : "<json>", line, col, key, msg);
