@@ -17,7 +17,9 @@
  *   along the secant (else CONT_ENOCONV; a flipped tangent is never
  *   accepted).  A step whose test functions change sign must not have
  *   jumped over a loop (sharp resonance): its midpoint and event points
- *   must lie near the chord, else it is retried shorter.
+ *   must lie near the chord, else it is retried shorter; it is retried
+ *   shorter, too, when t_lambda at one of them has the opposite sign to
+ *   both ends (two folds hidden in the step, e.g. a small S-bend).
  * Work bounds: max_evals residuals per run, max_step_evals per step
  *   (CONT_EMAXITER, the points so far are kept).
  * Events between y_k and y_{k+1}: sign changes of test functions
@@ -1125,6 +1127,12 @@ events:
               s->yw[i] = s->ytry[i] - 0.5 * (s->y[i] + ysave[i]);
             dev = sqrt (wdot (s, s->yw, s->yw));
           }
+        /* t_lambda of the opposite sign to both ends: the step hides two
+         * folds (an S-bend shorter than the step), which the end values
+         * cannot see; shorter steps separate them */
+        if (st == 0 && !fold_here && (s->par.detect & CONT_DETECT_FOLD)
+            && s->ttry[n] * g1[G_FOLD] < 0)
+          goto reject;
         if (st != 0 || dev > CONT_CHORD_DEV * qn)
           {
           reject:
@@ -1168,6 +1176,10 @@ events:
             dev = sqrt (wdot (s, s->yw, s->yw));
             if (dev > CONT_CHORD_DEV * qn
                 || !(wdot (s, s->ttry, s->t) >= cos (2.0 * s->par.max_angle)))
+              goto reject;
+            /* and must not reveal two hidden folds (see the midpoint) */
+            if (!fold_here && (s->par.detect & CONT_DETECT_FOLD)
+                && s->ttry[n] * g1[G_FOLD] < 0)
               goto reject;
           }
         if (st > 0 && check)

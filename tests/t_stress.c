@@ -101,15 +101,19 @@ static const variant variants[] = {
  * tolerance of |mu| = 1 not located (104, 102, 140, 163), CONT_OK inside
  * the range when the branch turned just before the end (8577); rubber
  * 4955 (found with the new stepper): flickering NS events exhausted the
- * events per step and the fold behind them went unlabelled. */
+ * events per step and the fold behind them went unlabelled; rubber 6119:
+ * an S-bend inside one step (t_lambda of one sign at both ends, of the
+ * other at the NS event point between), its first fold unlabelled;
+ * friction2 7599: the trace ends 2e-10 past a fold (a fold at the end
+ * of the data, not a missing reversal). */
 static const char *const regress[NVAR] = {
   "1692,2000,2399,3519,4492,4870,6778,6822",
   "371,400,404,455,3140,5252",
   "2506,2786,3774,4561",
   "244,364,434,445",
   "102,104,140,163,8577",
-  "",
-  "69,138,169,203,4955",
+  "7599",
+  "69,138,169,203,4955,6119",
 };
 
 typedef struct
@@ -119,6 +123,7 @@ typedef struct
   double max_resid, max_time, time;
   int dump;
   size_t fold_extra, fold_missed, fold_nostab, stab_unexplained;
+  size_t fold_unresolved; /* folds at a trace end, not checked */
 } stats;
 
 typedef struct
@@ -508,10 +513,8 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
     size_t nfold_pts = 0;
     double scale = par.omega_end - par.omega_start;
     char why[160] = "";
+    size_t first_mv = (size_t) -1, last_mv = (size_t) -1;
     nrev = 0;
-    for (i = 0; i < res->npoints; i++)
-      if (res->event[i] == CONT_EV_FOLD)
-        nfold_pts++;
     for (i = 0; i + 1 < res->npoints; i++)
       {
         /* moves below the corrector's accuracy in Omega (it stops at
@@ -524,8 +527,23 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
         if (s != 0 && dir != 0 && s != dir)
           nrev++;
         if (s != 0)
-          dir = s;
+          {
+            dir = s;
+            if (first_mv == (size_t) -1)
+              first_mv = i;
+            last_mv = i;
+          }
       }
+    /* A fold with no resolvable move of Omega after it (the trace ends
+     * there, e.g. at the point budget) or before it shows no reversal in
+     * the data: it is not counted (friction2 7599 ends 2e-10 past a
+     * fold). */
+    for (i = 0; i < res->npoints; i++)
+      if (res->event[i] == CONT_EV_FOLD
+          && !(last_mv != (size_t) -1 && last_mv >= i && first_mv < i))
+        S->fold_unresolved++;
+      else if (res->event[i] == CONT_EV_FOLD)
+        nfold_pts++;
     if (nrev != nfold_pts && !bad)
       {
         bad = 1;
@@ -676,6 +694,10 @@ main (int argc, char **argv)
                 "residual %.2g, slowest trace %.2f s, total %.1f s",
                 variants[k].label, S.cases, S.points, S.early, S.max_resid,
                 S.max_time, wall () - t0);
+      if (S.fold_unresolved)
+        tap_diag ("%s:   %zu folds at a trace end (no resolvable Omega move "
+                  "on one side) not checked for a reversal",
+                  variants[k].label, S.fold_unresolved);
       for (i = 1; i < 16; i++)
         if (S.stopped_by_status[i])
           tap_diag ("%s:   %zu stopped with %s", variants[k].label,
