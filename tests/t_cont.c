@@ -1,6 +1,7 @@
 /* tests/t_cont.c -- the continuation engine on problems with known answers:
  * a circle (two folds), a transcritical crossing (branch point), user
- * events, bounds, and every error path of the public API. */
+ * events, bounds, an S-bend hidden inside one step, and every error path
+ * of the public API. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -843,6 +844,79 @@ test_stability_within_tol (void)
   cont_stepper_free (s);
 }
 
+/* S-bend: R = lambda - (x^3 - A x), folds at x = +-sqrt(A/3), lambda =
+ * -+(2A/3) sqrt(A/3); with g = x a user event lies in the middle.  A
+ * step of 0.1 from x = -0.0537 passes the whole bend (width 0.02 in x):
+ * t_lambda has the same sign at both ends, and only the event point
+ * between them (t_lambda < 0) shows the two folds. */
+#define SB_A 3e-4
+static int
+sbend_r (size_t n, const double x[], size_t np, const double p[], double r[],
+         void *params)
+{
+  (void) n;
+  (void) np;
+  (void) params;
+  r[0] = p[0] - (x[0] * x[0] * x[0] - SB_A * x[0]);
+  return 0;
+}
+
+static int
+user_x0 (size_t n, const double x[], size_t np, const double p[],
+         const double t[], double *g, void *params)
+{
+  (void) n;
+  (void) np;
+  (void) p;
+  (void) t;
+  (void) params;
+  *g = x[0];
+  return 0;
+}
+
+static void
+test_sbend (void)
+{
+  cont_model m;
+  cont_params par = cont_params_default ();
+  cont_stepper *s;
+  double x0[1] = { -0.0537 }, p0[1], folds[4], xf = sqrt (SB_A / 3.0);
+  double lf = 2.0 * SB_A / 3.0 * xf;
+  int st, nf = 0, nuser = 0;
+  memset (&m, 0, sizeof m);
+  m.n = 1;
+  m.np = 1;
+  m.residual = sbend_r;
+  m.user = user_x0;
+  p0[0] = x0[0] * x0[0] * x0[0] - SB_A * x0[0];
+  par.ds = 0.1;
+  par.ds_max = 0.1;
+  par.lambda_min = -1.0;
+  par.lambda_max = 0.01;
+  s = cont_stepper_alloc (&m, &par, NULL);
+  st = cont_stepper_init (s, x0, p0, +1);
+  tap_ok (st == CONT_OK, "S-bend: init");
+  while ((st = cont_step (s)) == CONT_POINT || st == CONT_EVENT)
+    {
+      if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD && nf < 4)
+        folds[nf++] = cont_stepper_lambda (s);
+      if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_USER)
+        nuser++;
+    }
+  tap_ok (st == CONT_DONE, "S-bend: reaches lambda_max (%s)",
+          cont_strerror (st));
+  tap_ok (nf == 2 && nuser == 1, "S-bend hidden in one step: both folds and "
+          "the event between them found (%d folds, %d events)", nf, nuser);
+  if (nf == 2)
+    {
+      tap_close (folds[0], lf, 1e-12, "S-bend: first fold at lambda = "
+                 "(2A/3) sqrt(A/3)");
+      tap_close (folds[1], -lf, 1e-12, "S-bend: second fold at lambda = "
+                 "-(2A/3) sqrt(A/3)");
+    }
+  cont_stepper_free (s);
+}
+
 int
 main (void)
 {
@@ -859,5 +933,6 @@ main (void)
   test_sharp_resonance ();
   test_max_evals ();
   test_stability_within_tol ();
+  test_sbend ();
   return tap_done ();
 }
