@@ -50,10 +50,25 @@ folds_usage (FILE *fp)
 "\n"
 "Example: isocont folds duffing --set zeta=0.05 --param F --range 0.001:0.2\n"
 "Exit status: 0 ok, 1 bad input, 2 a curve stopped early, 3 I/O error,\n"
-"130/143 SIGINT/SIGTERM (the fold map has no stop hook: it runs to its end,\n"
-"writes its files, then exits with that status; a second signal kills).\n"
+"130/143 SIGINT/SIGTERM (the map stops after the current point and writes\n"
+"the curves traced so far; a second signal kills).\n"
 "Files go to a temporary .NAME.XXXXXX beside them and are renamed when\n"
 "complete: no truncated file is ever left.\n");
+}
+
+/* SIGINT/SIGTERM stop the map after the current point (the curves so far
+ * are kept); on a terminal, the points so far every 50 points. */
+static int
+folds_progress (size_t done, size_t total, void *data)
+{
+  cmap_progress *p = data;
+  if (p->tty && done > 0 && done % 50 == 0)
+    {
+      fprintf (stderr, "\r  folds: %zu fold-curve points (budget %zu)   ",
+               done, total);
+      p->last = p->t0 + 1.0; /* cmap_progress_end clears the line */
+    }
+  return cli_progress_stop ();
 }
 
 static json_t *
@@ -202,6 +217,7 @@ cli_folds (int argc, char **argv)
   iso_map_folds_params par = iso_map_folds_params_default ();
   iso_map_folds_result *r = NULL;
   iso_model *m = NULL;
+  cmap_progress prog;
   char err[512];
 
   gsl_set_error_handler_off ();
@@ -324,7 +340,11 @@ cli_folds (int argc, char **argv)
   m = cli_open_model ("folds", model, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  cmap_progress_init (&prog, "folds", quiet);
+  par.progress = folds_progress;
+  par.progress_data = &prog;
   st = iso_map_folds (m, param, q0, q1, qs, &par, &r);
+  cmap_progress_end (&prog);
   if (r == NULL)
     {
       fprintf (stderr, "isocont folds: %s\n", cont_strerror (st));
@@ -336,7 +356,7 @@ cli_folds (int argc, char **argv)
       fprintf (stderr, "isocont folds: %s\n", r->message);
       goto usage_err;
     }
-  if (st != CONT_OK)
+  if (st != CONT_OK && !(st == CONT_ESTOPPED && cli_interrupted ()))
     {
       fprintf (stderr, "isocont folds: %s\n", r->message);
       ret = CLI_ENUMERIC;
@@ -396,7 +416,7 @@ cli_folds (int argc, char **argv)
     }
   if (cli_interrupted () && ret != CLI_EIO)
     {
-      /* iso_map_folds has no progress hook: the map ran to its end */
+      /* the map stopped after the current point: the curves so far */
       size_t npts = 0;
       for (c = 0; c < r->ncurves; c++)
         npts += r->curves[c].npoints;

@@ -237,6 +237,14 @@ typedef struct
   size_t max_points;        /* per direction and curve (default 2000)    */
   double omega_max;         /* stop a curve when Omega exceeds this
                                (default 20: fold escaping to infinity)   */
+  iso_map_progress_fn progress; /* optional (NULL): called during the
+                               start FRF with done = 0, total = 0, then
+                               after every fold-curve point with the
+                               points so far and the budget (2 max_points
+                               per fold of the start FRF); nonzero stops
+                               the map with CONT_ESTOPPED, keeping the
+                               points traced                             */
+  void *progress_data;      /* passed to progress                       */
 } iso_map_folds_params;
 
 iso_map_folds_params iso_map_folds_params_default (void);

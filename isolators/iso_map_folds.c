@@ -97,6 +97,7 @@ typedef struct
   const hb_plan *hp;
   size_t n, np, iq;
   double *pp;
+  size_t done, total; /* fold-curve points so far, budget (progress) */
 } fold_out;
 
 /* Output point of extended state z at continuation value q. */
@@ -132,7 +133,7 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
   double *z = NULL, *z0 = NULL, *pc = NULL, *xc = NULL;
   iso_map_fold_point *half[2] = { NULL, NULL }, start;
   size_t nh[2] = { 0, 0 }, caps[2] = { 0, 0 }, N = 2 * fo->n + 1, cap = 0, k;
-  int st, ret = CONT_OK, d;
+  int st, ret = CONT_OK, d, stop = 0;
 
   fd = cont_fold_alloc (base, 0, &st);
   if (fd == NULL)
@@ -184,7 +185,7 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
       goto done;
     }
   memcpy (z0, z, N * sizeof *z);
-  for (d = 0; d < 2; d++)
+  for (d = 0; d < 2 && !stop; d++)
     {
       size_t total = 0;
       memcpy (pc, p, fo->np * sizeof *p);
@@ -229,6 +230,15 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
           if (push_point (&half[d], &nh[d], &caps[d], &pt))
             {
               ret = CONT_ENOMEM;
+              break;
+            }
+          if (P->progress
+              && P->progress (++fo->done, fo->total, P->progress_data) != 0)
+            {
+              ret = CONT_ESTOPPED;
+              snprintf (msg, msglen, "stopped by the progress callback at "
+                        "%s = %g", r->param, pt.param);
+              stop = 1;
               break;
             }
           if (!(pt.Omega > 0) || pt.Omega > P->omega_max
@@ -323,6 +333,17 @@ done:
   return ret;
 }
 
+/* The start FRF reports to the map's progress callback as (0, 0). */
+static int
+frf_progress (size_t npoints, double omega, double A1, void *data)
+{
+  const iso_map_folds_params *P = data;
+  (void) npoints;
+  (void) omega;
+  (void) A1;
+  return P->progress (0, 0, P->progress_data);
+}
+
 int
 iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
                double qstart, const iso_map_folds_params *par,
@@ -391,9 +412,15 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
     }
   memcpy (p, iso_model_p (m), iso_model_np (m) * sizeof *p);
   p[iq] = qstart;
-  st = iso_frf_trace (f, p, NULL, NULL, NULL, &fr);
+  st = iso_frf_trace (f, p, NULL, P.progress ? frf_progress : NULL, &P, &fr);
   if (fr == NULL)
     goto out;
+  if (st == CONT_ESTOPPED)
+    {
+      snprintf (r->message, sizeof r->message, "FRF at %s = %g: stopped by "
+                "the progress callback", param, qstart);
+      goto out;
+    }
   if (st != CONT_OK && fr->nfolds == 0)
     {
       snprintf (r->message, sizeof r->message, "FRF at %s = %g: %.200s", param,
@@ -410,6 +437,8 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
   fo.n = iso_frf_n (f);
   fo.np = iso_model_np (m);
   fo.iq = iq;
+  fo.done = 0;
+  fo.total = 2 * P.max_points * fr->nfolds;
   for (k = 0; k < fr->nfolds; k++)
     {
       size_t i = fr->folds[k].index, j;
@@ -446,6 +475,8 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
           st = s2;
           snprintf (r->message, sizeof r->message, "fold %zu: %.200s", k, msg);
         }
+      if (s2 == CONT_ESTOPPED)
+        break;
     }
 out:
   if (st != CONT_OK && r->message[0] == '\0')

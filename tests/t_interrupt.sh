@@ -149,6 +149,23 @@ ok $? "sweep: says 'interrupted by signal, wrote $done_cells cells'"
 no_temps; ok $? "sweep: no temporary file left"
 cd .. || exit 1
 
+# ---- folds: SIGINT during a fold curve -------------------------------------
+mkdir folds && cd folds || exit 1
+bg_run folds duffing --set zeta=0.05 --harmonics 9 --param F --range 0.001:0.5 \
+  --ds 0.0002 --ds-max 0.0002 --max-points 100000 --csv d.csv --json d.json \
+  --quiet
+interrupt INT 1 "folds duffing H=9 (about 39 000 points)"
+[ "$rc" -eq 130 ]; ok $? "folds: SIGINT exits 130 (got $rc)"
+check d.csv d.json param
+num "$rows"; ok $? "folds: the CSV is complete ($rows rows)"
+[ "$status" = interrupted ]; ok $? "folds: the JSON parses and says interrupted"
+grep -q "isocont folds: interrupted by signal, wrote $rows fold-curve points" err.txt
+ok $? "folds: says 'interrupted by signal, wrote $rows fold-curve points'"
+grep -q '"stopped by request"' d.json
+ok $? "folds: the map stopped inside a curve (a curve's status is 'stopped by request')"
+no_temps; ok $? "folds: no temporary file left"
+cd .. || exit 1
+
 # ---- taylor-map: SIGINT between cells --------------------------------------
 mkdir map && cd map || exit 1
 bg_run taylor-map --Zhat 0.01:0.05:40 --xi 0.01:0.03:40 --harmonics 9 \

@@ -168,6 +168,84 @@ test_qzs (void)
   iso_model_free (m);
 }
 
+/* The progress hook: called with (0, 0) during the start FRF, then once per
+ * fold-curve point with the budget; a nonzero return stops the map with
+ * CONT_ESTOPPED and keeps the points traced. */
+typedef struct
+{
+  size_t calls, frf_calls, last_done, last_total, stop_at;
+} prog_rec;
+
+static int
+prog_stop (size_t done, size_t total, void *data)
+{
+  prog_rec *p = data;
+  p->calls++;
+  if (done == 0 && total == 0)
+    p->frf_calls++;
+  else
+    {
+      p->last_done = done;
+      p->last_total = total;
+    }
+  return p->stop_at > 0 && done >= p->stop_at;
+}
+
+static int
+prog_frf_stop (size_t done, size_t total, void *data)
+{
+  (void) done;
+  (void) total;
+  (void) data;
+  return 1;
+}
+
+static void
+test_progress (void)
+{
+  static const char *const set[] = { "zeta=0.05", "beta=1", "F=0.1" };
+  iso_model *m = make ("duffing", set, 3);
+  iso_map_folds_params par = iso_map_folds_params_default ();
+  iso_map_folds_result *r = NULL;
+  prog_rec pr;
+  size_t c, npts = 0;
+  int st;
+  par.map.omega_start = 0.5;
+  par.map.omega_end = 3.0;
+  par.progress = prog_stop;
+  par.progress_data = &pr;
+  memset (&pr, 0, sizeof pr);
+  st = iso_map_folds (m, "F", 0.001, 0.2, NAN, &par, &r);
+  for (c = 0; r && c < r->ncurves; c++)
+    npts += r->curves[c].npoints;
+  tap_ok (st == CONT_OK && pr.frf_calls > 0 && pr.last_done + 1 == npts
+          && pr.last_total == 2 * par.max_points * r->nfolds_start,
+          "progress: called during the start FRF (%zu) and once per curve "
+          "point (%zu + the start = %zu points, budget %zu)", pr.frf_calls,
+          pr.last_done, npts, pr.last_total);
+  iso_map_folds_free (r);
+  memset (&pr, 0, sizeof pr);
+  pr.stop_at = 10;
+  st = iso_map_folds (m, "F", 0.001, 0.2, NAN, &par, &r);
+  tap_ok (st == CONT_ESTOPPED && r && r->status == CONT_ESTOPPED
+          && r->ncurves == 1 && r->curves[0].npoints == 11
+          && r->curves[0].status == CONT_ESTOPPED
+          && strstr (r->message, "stopped") != NULL,
+          "progress: a nonzero return stops the map with CONT_ESTOPPED and "
+          "keeps the 10 points + the start (%s; %zu points)",
+          r ? r->message : "no result",
+          r && r->ncurves ? r->curves[0].npoints : 0);
+  iso_map_folds_free (r);
+  /* a callback that stops at once: the start FRF ends, no curve */
+  par.progress = prog_frf_stop;
+  st = iso_map_folds (m, "F", 0.001, 0.2, NAN, &par, &r);
+  tap_ok (st == CONT_ESTOPPED && r && r->ncurves == 0,
+          "progress: stopping during the start FRF returns CONT_ESTOPPED "
+          "with no curve (%s)", r ? r->message : "no result");
+  iso_map_folds_free (r);
+  iso_model_free (m);
+}
+
 static void
 test_errors (void)
 {
@@ -192,6 +270,7 @@ main (void)
   gsl_set_error_handler_off ();
   test_duffing ();
   test_qzs ();
+  test_progress ();
   test_errors ();
   return tap_done ();
 }
