@@ -506,6 +506,13 @@ cli_optimise (int argc, char **argv)
       par.frf.omega_start = T->default_range[0];
       par.frf.omega_end = T->default_range[1];
     }
+  {
+    /* a system file in physical units: scaled as for isocont frf */
+    double xr, wr;
+    if (cli_system_scale_type (T, set, nset, &par.frf, &xr, &wr) && !quiet)
+      fprintf (stderr, "isocont optimise: continuation scaled to the "
+               "system's units: x_ref = %.3g, Omega_ref = %.3g\n", xr, wr);
+  }
   if (zhats && (nz = parse_list (zhats, "--Zhat", zl, MAXLIST)) < 0)
     goto usage_err;
   if (x0s && (nx0 = parse_list (x0s, "--x0", x0, MAXLIST)) < 0)

@@ -298,6 +298,22 @@ cli_sweep (int argc, char **argv)
   T = cli_model_type_open ("sweep", model, model_file, &otype);
   if (T == NULL)
     goto usage_err;
+  {
+    /* a system file in physical units (a six-DOF mount): the continuation
+     * scaled as for isocont frf, from the base settings */
+    cli_setting *cs = calloc (nset + 1, sizeof *cs);
+    double xr, wr;
+    for (i = 0; cs != NULL && i < nset; i++)
+      {
+        cs[i].is_preset = sets[i][0] == '@';
+        cs[i].arg = sets[i] + cs[i].is_preset;
+      }
+    if (cs != NULL && cli_system_scale_type (T, cs, nset, &par, &xr, &wr)
+        && !quiet)
+      fprintf (stderr, "isocont sweep: continuation scaled to the system's "
+               "units: x_ref = %.3g, Omega_ref = %.3g\n", xr, wr);
+    free (cs);
+  }
   memset (&sp, 0, sizeof sp);
   sp.model = model;
   sp.type = T;

@@ -167,3 +167,25 @@ cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
     *wref = w;
   return 1;
 }
+
+int
+cli_system_scale_type (const iso_model_type *T, const cli_setting *set,
+                       size_t nset, iso_frf_params *par, double *xref,
+                       double *wref)
+{
+  iso_model *m;
+  size_t i;
+  int st = CONT_OK, scaled = 0;
+  if (T == NULL || par == NULL || nsys_of_type (T) == NULL)
+    return 0;
+  m = iso_model_alloc (T);
+  if (m == NULL)
+    return 0;
+  for (i = 0; i < nset && st == CONT_OK; i++)
+    st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
+                          : iso_model_set_str (m, set[i].arg);
+  if (st == CONT_OK && iso_model_build (m) == CONT_OK)
+    scaled = cli_system_scale (m, par, xref, wref);
+  iso_model_free (m);
+  return scaled;
+}

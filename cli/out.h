@@ -120,6 +120,15 @@ void cli_close_model (iso_model *m, iso_model_type *owned); /* NULL-safe */
 int cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
                       double *wref);
 
+/* cli_system_scale for commands that build their models later (sweep,
+ * optimise): a temporary model of T with the settings set[0..nset-1]
+ * gives the base amplitude.  Returns 1 when par was scaled (x_ref, w_ref
+ * stored), 0 otherwise, also when the settings do not build (the command
+ * reports that itself when it builds its models); prints nothing. */
+int cli_system_scale_type (const iso_model_type *T, const cli_setting *set,
+                           size_t nset, iso_frf_params *par, double *xref,
+                           double *wref);
+
 /* Creates the directory part of path if missing (one level, like mkdir).
  * Returns 0 or -1. */
 int cli_ensure_dir (const char *path);

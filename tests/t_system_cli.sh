@@ -115,6 +115,21 @@ ok $? "mount: 4 folds, no branch points ($nf folds, $nb BP)"
 np=$(sed -n 's/.*"points": *\([0-9]*\).*/\1/p' s.json)
 [ -n "$np" ] && [ "$np" -lt 400 ]
 ok $? "mount: a scaled trace needs few points ($np < 400)"
+pk=$(sed -n 's/^  peak T_a = \([^ ]*\) at.*/\1/p' out.txt)
+# sweep and optimise scale the same way (cli_system_scale_type)
+expect 0 "sweep of the nonlinear mount" -- sweep system \
+  --model "$MOUNT/thesis_nonlinear.json" --param Z=0.0005 --harmonics 5 \
+  --range 40:70 --csv sw.csv
+grep -q "isocont sweep: continuation scaled to the system's units" err.txt
+ok $? "mount: sweep scales the continuation"
+spk=$(awk -F, 'NR == 2 { printf "%.10g", $2 }' sw.csv)
+[ -n "$pk" ] && [ "$spk" = "$pk" ]
+ok $? "mount: the sweep cell's peak equals the frf peak ($spk, $pk)"
+expect 0 "optimise on the nonlinear mount" -- optimise system \
+  --model "$MOUNT/thesis_nonlinear.json" --vars Z:0.0003:0.0006 \
+  --objective peak --harmonics 3 --range 40:70 --maxeval 3
+grep -q "isocont optimise: continuation scaled to the system's units" err.txt
+ok $? "mount: optimise scales the continuation"
 
 # ---- the other analyses on a system file ------------------------------
 expect 0 "validate system (time integration)" -- validate system \
