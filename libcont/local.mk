@@ -34,4 +34,5 @@ tests_t_headers_CXXFLAGS = $(AM_CXXFLAGS) $(NLOPT_CFLAGS)
 # Tests run with one OpenBLAS thread: small matrices, 2 cores.
 TESTS += tests/t_valgrind.sh
 EXTRA_DIST += tests/t_valgrind.sh
+CLEANFILES += tests/valgrind-*.log
 AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;

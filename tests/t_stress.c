@@ -105,7 +105,9 @@ static const variant variants[] = {
  * an S-bend inside one step (t_lambda of one sign at both ends, of the
  * other at the NS event point between), its first fold unlabelled;
  * friction2 7599: the trace ends 2e-10 past a fold (a fold at the end
- * of the data, not a missing reversal). */
+ * of the data, not a missing reversal); rubber 8151: the trace ends at a
+ * fold reported at the point after it (a corner step), whose reversal the
+ * data do show. */
 static const char *const regress[NVAR] = {
   "1692,2000,2399,3519,4492,4870,6778,6822",
   "371,400,404,455,3140,5252",
@@ -113,7 +115,7 @@ static const char *const regress[NVAR] = {
   "244,364,434,445",
   "102,104,140,163,8577",
   "7599",
-  "69,138,169,203,4955,6119",
+  "69,138,169,203,4955,6119,8151",
 };
 
 typedef struct
@@ -514,6 +516,7 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
     double scale = par.omega_end - par.omega_start;
     char why[160] = "";
     size_t first_mv = (size_t) -1, last_mv = (size_t) -1;
+    size_t last_rev = (size_t) -1; /* move at which the last reversal was */
     nrev = 0;
     for (i = 0; i + 1 < res->npoints; i++)
       {
@@ -525,7 +528,10 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
         double tol = 1e-9 * (1.0 + fabs (res->omega[i])) + 1e-12 * scale;
         int s = d > tol ? 1 : d < -tol ? -1 : 0;
         if (s != 0 && dir != 0 && s != dir)
-          nrev++;
+          {
+            nrev++;
+            last_rev = i;
+          }
         if (s != 0)
           {
             dir = s;
@@ -537,10 +543,14 @@ run_case (size_t k, size_t cs, stats *S, int verbose)
     /* A fold with no resolvable move of Omega after it (the trace ends
      * there, e.g. at the point budget) or before it shows no reversal in
      * the data: it is not counted (friction2 7599 ends 2e-10 past a
-     * fold). */
+     * fold) -- unless the reversal was seen on the move into it (a fold
+     * reported at the point after it, across a corner step: rubber 8151
+     * ends there). */
     for (i = 0; i < res->npoints; i++)
       if (res->event[i] == CONT_EV_FOLD
-          && !(last_mv != (size_t) -1 && last_mv >= i && first_mv < i))
+          && (first_mv == (size_t) -1 || first_mv >= i
+              || (last_mv < i
+                  && !(last_rev != (size_t) -1 && last_rev + 1 >= i))))
         S->fold_unresolved++;
       else if (res->event[i] == CONT_EV_FOLD)
         nfold_pts++;
