@@ -342,7 +342,7 @@ parse_args (int argc, char **argv, opts *o, int *help)
           if (st == CLI_OK && !(n >= 2 && n <= 1e7 && n == floor (n)))
             {
               fprintf (stderr, "isocont mount: --npoints must be an integer "
-                               ">= 2\n");
+                               "from 2 to 10000000\n");
               st = CLI_EUSAGE;
             }
           o->npoints = (size_t) n;

@@ -248,6 +248,12 @@ main (void)
   tap_ok (run ("mount", "modal", "--model", THESIS, "--amplitude", "3", NULL)
               == CLI_EUSAGE,
           "an option of another analysis");
+  tap_ok (run ("mount", "shock", "--model", THESIS, "--npoints", "1e9", NULL)
+              == CLI_EUSAGE
+              && run ("mount", "harmonic", "--model", THESIS, "--npoints",
+                      "1", NULL) == CLI_EUSAGE,
+          "--npoints outside 2..1e7 (the time samples / points per decade "
+          "are bounded, no huge allocation)");
   tap_ok (run ("mount", "shock", "--help", NULL) == 0, "--help exits 0");
 
   iso_mount_free (m);
