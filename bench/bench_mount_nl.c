@@ -64,20 +64,6 @@ median (double v[], size_t n)
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* continuation in physical units (doc/mount-nonlinear.md) */
-static void
-frf_scale (iso_frf_params *par, double xref, double wref, double fref)
-{
-  par->cont.ds *= xref;
-  par->cont.ds_min *= xref;
-  par->cont.ds_max *= xref;
-  par->cont.ds_corner *= xref;
-  par->cont.eps_event *= xref;
-  par->cont.lambda_scale = xref / wref;
-  par->cont.epsabs_r = 1e-10 * fref;
-  par->cont.epsrel_x = 1e-10 * xref;
-}
-
 int
 main (int argc, char **argv)
 {
@@ -144,7 +130,12 @@ main (int argc, char **argv)
   par.omega_end = S->range[1];
   par.stability = ISO_FRF_STAB_HILL;
   par.store_coeffs = 1;
-  frf_scale (&par, xref, wref, fref);
+  if (iso_frf_params_scale (&par, xref, wref, fref) != CONT_OK)
+    {
+      fprintf (stderr, "bench_mount_nl: bad reference scales %g %g %g\n",
+               xref, wref, fref);
+      return 1;
+    }
   fh = iso_frf_alloc (mod, &par, &st);
   par.stability = ISO_FRF_STAB_NONE;
   par.store_coeffs = 0;

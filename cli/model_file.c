@@ -153,14 +153,8 @@ cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
     return 0;
   if (x >= 0.1 && x <= 10 && w >= 0.1 && w <= 10)
     return 0;
-  par->cont.ds *= x;
-  par->cont.ds_min *= x;
-  par->cont.ds_max *= x;
-  par->cont.ds_corner *= x;
-  par->cont.eps_event *= x;
-  par->cont.lambda_scale = x / w;
-  par->cont.epsabs_r = 1e-10 * mmax * w * w * x;
-  par->cont.epsrel_x = 1e-10 * x;
+  if (iso_frf_params_scale (par, x, w, mmax * w * w * x) != CONT_OK)
+    return 0;
   if (xref)
     *xref = x;
   if (wref)

@@ -70,6 +70,24 @@ iso_frf_params_default (void)
   return p;
 }
 
+int
+iso_frf_params_scale (iso_frf_params *par, double xref, double wref,
+                      double fref)
+{
+  if (par == NULL || !(xref > 0) || !(wref > 0) || !(fref > 0)
+      || !isfinite (xref) || !isfinite (wref) || !isfinite (fref))
+    return CONT_EINVAL;
+  par->cont.ds *= xref;
+  par->cont.ds_min *= xref;
+  par->cont.ds_max *= xref;
+  par->cont.ds_corner *= xref;
+  par->cont.eps_event *= xref;
+  par->cont.lambda_scale = xref / wref;
+  par->cont.epsabs_r = 1e-10 * fref;
+  par->cont.epsrel_x = 1e-10 * xref;
+  return CONT_OK;
+}
+
 /* ---- output helpers ------------------------------------------------------ */
 
 /* max over theta of |q(theta) + zamp sin theta| from the plan's samples,

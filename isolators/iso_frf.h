@@ -68,6 +68,16 @@ typedef struct
  * ds_max 0.15, max_points 2000, ...). */
 iso_frf_params iso_frf_params_default (void);
 
+/* Continuation of a problem in physical units (doc/mount-nonlinear.md):
+ * multiplies the steps ds, ds_min, ds_max, ds_corner and eps_event of
+ * par->cont by the reference displacement xref, and sets lambda_scale =
+ * xref / wref (wref a reference frequency, rad/s), epsabs_r = 1e-10 fref
+ * (fref a reference force, N) and epsrel_x = 1e-10 xref.  Returns CONT_OK,
+ * or CONT_EINVAL (par unchanged) unless xref, wref and fref are finite
+ * and > 0. */
+int iso_frf_params_scale (iso_frf_params *par, double xref, double wref,
+                          double fref);
+
 /* A marked point of a trace (fold, bifurcation, maximum). */
 typedef struct
 {

@@ -151,6 +151,43 @@ main (void)
     iso_frf_result_free (r);
   }
   iso_frf_free (f);
+  /* iso_frf_params_scale: the steps in units of xref, lambda weighted by
+   * xref / wref; the same peak (located exactly) with other scales */
+  {
+    iso_frf_params q = iso_frf_params_default (), q0 = q;
+    double pk0 = NAN;
+    tap_ok (iso_frf_params_scale (&q, 0.0, 1.0, 1.0) == CONT_EINVAL
+                && iso_frf_params_scale (&q, 1.0, NAN, 1.0) == CONT_EINVAL
+                && iso_frf_params_scale (NULL, 1.0, 1.0, 1.0) == CONT_EINVAL
+                && memcmp (&q, &q0, sizeof q) == 0,
+            "iso_frf_params_scale: non-positive or non-finite scales -> "
+            "CONT_EINVAL, par unchanged");
+    tap_ok (iso_frf_params_scale (&q, 0.5, 2.0, 0.25) == CONT_OK
+                && q.cont.ds == 0.5 * q0.cont.ds
+                && q.cont.ds_max == 0.5 * q0.cont.ds_max
+                && q.cont.eps_event == 0.5 * q0.cont.eps_event
+                && q.cont.lambda_scale == 0.25
+                && fabs (q.cont.epsabs_r - 2.5e-11) < 1e-25
+                && fabs (q.cont.epsrel_x - 5e-11) < 1e-25,
+            "iso_frf_params_scale: steps times xref, lambda_scale = xref / "
+            "wref, tolerances 1e-10 fref and 1e-10 xref");
+    q0.nh = q.nh = 1;
+    q0.omega_start = q.omega_start = 0.05;
+    q0.omega_end = q.omega_end = 5.0;
+    f = iso_frf_alloc (m, &q0, &st);
+    st = iso_frf_trace (f, NULL, NULL, NULL, NULL, &r);
+    if (st == CONT_OK && r->has_peak)
+      pk0 = r->peak.A1;
+    iso_frf_result_free (r);
+    iso_frf_free (f);
+    f = iso_frf_alloc (m, &q, &st);
+    st = iso_frf_trace (f, NULL, NULL, NULL, NULL, &r);
+    tap_ok (st == CONT_OK && r->has_peak && fabs (r->peak.A1 - pk0) < 1e-9 * pk0,
+            "scaled trace: the same peak T_a %.10g (unscaled %.10g)",
+            st == CONT_OK && r->has_peak ? r->peak.A1 : NAN, pk0);
+    iso_frf_result_free (r);
+    iso_frf_free (f);
+  }
   iso_model_free (m);
   return tap_done ();
 }

@@ -38,21 +38,6 @@ static const double freqs[] = { 2.0,  7.5,  10.4, 10.6, 11.4, 13.0, 14.0,
                                 18.0, 24.0, 24.8, 25.1, 30.0, 45.0, 80.0 };
 #define NF (sizeof freqs / sizeof freqs[0])
 
-/* Continuation scaled to the physical units: displacement xref (m),
- * frequency wref (rad/s), force fref (N). */
-static void
-frf_scale (iso_frf_params *par, double xref, double wref, double fref)
-{
-  par->cont.ds *= xref;
-  par->cont.ds_min *= xref;
-  par->cont.ds_max *= xref;
-  par->cont.ds_corner *= xref;
-  par->cont.eps_event *= xref;
-  par->cont.lambda_scale = xref / wref;
-  par->cont.epsabs_r = 1e-10 * fref;
-  par->cont.epsrel_x = 1e-10 * xref;
-}
-
 /* Complex first harmonic of y = w_out . q (y = Re(Y e^{i Omega t})). */
 static double complex
 first_harmonic (const hb_plan *hp, const nsys *S, const double X[])
@@ -163,7 +148,7 @@ main (void)
   par.flags = HB_ALL;
   par.stability = ISO_FRF_STAB_NONE;
   par.peaks = 0;
-  frf_scale (&par, ZAMP, 2 * M_PI * 15, 1.2e5 * ZAMP);
+  iso_frf_params_scale (&par, ZAMP, 2 * M_PI * 15, 1.2e5 * ZAMP);
 
   /* 1. fixed-frequency HB solutions against the receptance solution */
   for (base = 0; base < 3; base++)
@@ -275,7 +260,7 @@ main (void)
     tp.omega_start = 2 * M_PI * 5;
     tp.omega_end = 2 * M_PI * 40;
     tp.stability = ISO_FRF_STAB_HILL;
-    frf_scale (&tp, ZAMP, 2 * M_PI * 15, 1.2e5 * ZAMP);
+    iso_frf_params_scale (&tp, ZAMP, 2 * M_PI * 15, 1.2e5 * ZAMP);
     st = nl_make (&s, m, &sp, &tp, err, sizeof err);
     if (st == CONT_OK)
       st = iso_frf_trace (s.f, iso_model_p (s.mod), NULL, NULL, NULL, &res);

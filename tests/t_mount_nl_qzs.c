@@ -98,19 +98,6 @@ qzs_mount (double dx, double eta_lat)
   return m;
 }
 
-static void
-frf_scale (iso_frf_params *par, double xref, double wref, double fref)
-{
-  par->cont.ds *= xref;
-  par->cont.ds_min *= xref;
-  par->cont.ds_max *= xref;
-  par->cont.ds_corner *= xref;
-  par->cont.eps_event *= xref;
-  par->cont.lambda_scale = xref / wref;
-  par->cont.epsabs_r = 1e-10 * fref;
-  par->cont.epsrel_x = 1e-10 * xref;
-}
-
 typedef struct
 {
   nsys *S;
@@ -172,7 +159,7 @@ mount_params (double w0, double w1, int stab)
   p.omega_end = w1 * omega0 ();
   p.stability = stab;
   p.store_coeffs = 1;
-  frf_scale (&p, ALEN, omega0 (), 4 * KV * ALEN);
+  iso_frf_params_scale (&p, ALEN, omega0 (), 4 * KV * ALEN);
   return p;
 }
 
