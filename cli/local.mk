@@ -5,6 +5,7 @@ cli_isocont_SOURCES = \
 	cli/cli.h \
 	cli/out.h \
 	cli/atomic.h \
+	cli/atomic.c \
 	cli/main.c \
 	cli/common.c \
 	cli/model_file.c \

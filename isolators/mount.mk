@@ -50,7 +50,7 @@ tests_t_mount_nl_qzs_LDADD = $(TEST_LIBS_ISO)
 tests_t_mount_nl_linear_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 tests_t_mount_nl_qzs_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
 # the CLI test links cli/cmd_mount.c itself (no dependency on cli/main.c)
-tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c
+tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c cli/atomic.c
 tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
 tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)

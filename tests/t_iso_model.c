@@ -116,7 +116,7 @@ static const iso_param_info bad_params[] = {
 static const iso_model_type bad_type = {
   "failing", "test model whose force fails beyond |q| > 0.3", 2, bad_params,
   1, 0, NULL, 0, HB_ODD, 0, bad_resolve, sizeof (int), bad_system,
-  bad_output, NULL, 0, NULL
+  bad_output, NULL, 0, NULL, { 0, 0 }, NULL, NULL, NULL
 };
 
 int

@@ -1,0 +1,387 @@
+/* cli/atomic.c -- atomic output files and gnuplot images rendered into a
+ * temporary (see atomic.h).
+ *
+ * Part of isocont.  Licence: GPL (as GSL). */
+#define _POSIX_C_SOURCE 200809L
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <errno.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <jansson.h>
+
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
+
+extern char **environ;
+
+#include "atomic.h"
+
+/* ---- atomic files ------------------------------------------------------ */
+
+static char *
+atomic_dupstr (const char *s)
+{
+  size_t n = strlen (s) + 1;
+  char *d = malloc (n);
+  if (d)
+    memcpy (d, s, n);
+  return d;
+}
+
+/* "DIR/NAME" + tail -> "DIR/.NAME" + tail + "XXXXXX" (NULL if no memory);
+ * the CLI uses tail ".", giving DIR/.NAME.XXXXXX. */
+static char *
+atomic_temp_template (const char *path, const char *tail)
+{
+  const char *slash = strrchr (path, '/');
+  size_t dlen = slash ? (size_t) (slash - path) + 1 : 0;
+  size_t n = strlen (path) + strlen (tail) + 8;
+  char *t = malloc (n + 1);
+  if (t == NULL)
+    return NULL;
+  memcpy (t, path, dlen);
+  t[dlen] = '.';
+  strcpy (t + dlen + 1, path + dlen);
+  strcat (t, tail);
+  strcat (t, "XXXXXX");
+  return t;
+}
+
+static mode_t
+atomic_file_mode (void)
+{
+  mode_t um = umask (0);
+  umask (um);
+  return (mode_t) (0666 & ~um);
+}
+
+/* Creates the temporary beside path; returns the open descriptor and the
+ * name in *tmp, or -1 (errno set). */
+/* The file a chain of symbolic links (at most 16) ends at, as a new
+ * string; NULL if path is not a link (or on error). */
+static char *
+atomic_resolve_link (const char *path)
+{
+  char *cur = NULL, buf[4096];
+  int depth;
+  struct stat lsb;
+  for (depth = 0; depth < 16; depth++)
+    {
+      const char *p = cur ? cur : path, *slash;
+      char *next;
+      ssize_t n;
+      size_t dlen;
+      if (lstat (p, &lsb) != 0 || !S_ISLNK (lsb.st_mode))
+        break;
+      n = readlink (p, buf, sizeof buf - 1);
+      if (n <= 0)
+        break;
+      buf[n] = '\0';
+      slash = strrchr (p, '/');
+      dlen = (buf[0] != '/' && slash) ? (size_t) (slash - p) + 1 : 0;
+      next = malloc (dlen + (size_t) n + 1);
+      if (next == NULL)
+        break;
+      memcpy (next, p, dlen);
+      memcpy (next + dlen, buf, (size_t) n + 1);
+      free (cur);
+      cur = next;
+    }
+  return cur;
+}
+
+static int
+atomic_make_temp (const char *path, const char *tail, char **tmp)
+{
+  int fd, e;
+  *tmp = atomic_temp_template (path, tail);
+  if (*tmp == NULL)
+    {
+      errno = ENOMEM;
+      return -1;
+    }
+  fd = mkstemp (*tmp);
+  if (fd < 0)
+    {
+      e = errno;
+      free (*tmp);
+      *tmp = NULL;
+      errno = e;
+      return -1;
+    }
+  /* like fopen "w": 0666 less the umask (mkstemp gives 0600) */
+  (void) fchmod (fd, atomic_file_mode ());
+  return fd;
+}
+
+FILE *
+atomic_open (const char *path, cli_atomic *a, char *err, size_t errlen)
+{
+  int fd;
+  memset (a, 0, sizeof *a);
+  if (path == NULL || path[0] == '\0')
+    {
+      snprintf (err, errlen, "empty output file name");
+      return NULL;
+    }
+  if (strcmp (path, "-") == 0)
+    {
+      a->fp = stdout;
+      a->path = NULL;
+      a->tmp = NULL;
+      return stdout;
+    }
+  {
+    /* not a regular file (a device such as /dev/null or /dev/stdout, a
+     * FIFO): write it directly, never rename over it */
+    struct stat sb;
+    if (stat (path, &sb) == 0 && !S_ISREG (sb.st_mode))
+      {
+        a->fp = fopen (path, "w");
+        if (a->fp == NULL)
+          {
+            snprintf (err, errlen, "cannot write '%s': %s", path,
+                      strerror (errno));
+            return NULL;
+          }
+        a->path = atomic_dupstr (path);
+        a->direct = 1;
+        return a->fp;
+      }
+    /* a symbolic link: replace the file it points to, not the link */
+    a->path = atomic_resolve_link (path);
+  }
+  if (a->path == NULL)
+    a->path = atomic_dupstr (path);
+  if (a->path == NULL)
+    {
+      snprintf (err, errlen, "out of memory");
+      return NULL;
+    }
+  fd = atomic_make_temp (a->path, ".", &a->tmp);
+  if (fd < 0)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
+      free (a->path);
+      a->path = NULL;
+      return NULL;
+    }
+  a->fp = fdopen (fd, "w");
+  if (a->fp == NULL)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
+      close (fd);
+      unlink (a->tmp);
+      free (a->tmp);
+      free (a->path);
+      a->tmp = a->path = NULL;
+      return NULL;
+    }
+  return a->fp;
+}
+
+int
+atomic_commit (cli_atomic *a, int ok)
+{
+  int bad = 0, e = 0;
+  if (a->fp == NULL)
+    return -1;
+  if (a->direct)
+    {
+      /* a device or FIFO written in place */
+      if (fflush (a->fp) != 0 || ferror (a->fp))
+        bad = 1, e = errno;
+      if (fclose (a->fp) != 0 && !bad)
+        bad = 1, e = errno;
+      if (bad)
+        snprintf (a->err, sizeof a->err, "error writing '%s': %s",
+                  a->path ? a->path : "?", strerror (e ? e : EIO));
+      a->fp = NULL;
+      free (a->path);
+      a->path = NULL;
+      return (bad || !ok) ? -1 : 0;
+    }
+  if (a->tmp == NULL)
+    {
+      /* stdout: nothing to rename; report a write error */
+      if (fflush (stdout) != 0 || ferror (stdout))
+        {
+          snprintf (a->err, sizeof a->err, "error writing to stdout: %s",
+                    strerror (errno));
+          bad = 1;
+        }
+      a->fp = NULL;
+      return (bad || !ok) ? -1 : 0;
+    }
+  if (fflush (a->fp) != 0 || ferror (a->fp))
+    bad = 1, e = errno;
+  if (!bad && ok && fsync (fileno (a->fp)) != 0 && errno != EINVAL
+      && errno != EROFS)
+    bad = 1, e = errno;
+  if (fclose (a->fp) != 0 && !bad)
+    bad = 1, e = errno;
+  a->fp = NULL;
+  if (bad)
+    snprintf (a->err, sizeof a->err, "error writing '%s': %s", a->path,
+              strerror (e ? e : EIO));
+  if (!bad && ok && rename (a->tmp, a->path) != 0)
+    {
+      snprintf (a->err, sizeof a->err, "cannot rename the temporary file onto "
+                "'%s': %s", a->path, strerror (errno));
+      bad = 1;
+    }
+  if (bad || !ok)
+    unlink (a->tmp);
+  free (a->tmp);
+  free (a->path);
+  a->tmp = a->path = NULL;
+  return (bad || !ok) ? -1 : 0;
+}
+
+int
+atomic_json_write (json_t *root, const char *path, size_t flags, char *err,
+                size_t errlen)
+{
+  cli_atomic a;
+  FILE *fp = atomic_open (path, &a, err, errlen);
+  int st;
+  if (fp == NULL)
+    return -1;
+  st = json_dumpf (root, fp, flags);
+  if (st == 0 && fputc ('\n', fp) == EOF)
+    st = -1;
+  if (atomic_commit (&a, st == 0) != 0)
+    {
+      if (a.err[0])
+        snprintf (err, errlen, "%s", a.err);
+      else
+        snprintf (err, errlen, "cannot write JSON to '%s'", path);
+      return -1;
+    }
+  return 0;
+}
+
+/* ---- gnuplot ----------------------------------------------------------- */
+
+/* s as a gnuplot single-quoted string ('' escapes ') into fp. */
+static void
+atomic_gp_quoted (FILE *fp, const char *s)
+{
+  fputc ('\'', fp);
+  for (; *s; s++)
+    {
+      if (*s == '\'')
+        fputc ('\'', fp);
+      fputc (*s, fp);
+    }
+  fputc ('\'', fp);
+}
+
+void
+atomic_gp_output (FILE *fp, const char *image)
+{
+  /* isocont renders into a temporary (isocont_output, given with -e) and
+   * renames it; run by hand, the script writes the image itself */
+  fprintf (fp, "if (exists(\"isocont_output\")) {\n"
+               "  set output isocont_output\n} else {\n  set output ");
+  atomic_gp_quoted (fp, image);
+  fprintf (fp, "\n}\n");
+}
+
+int
+atomic_gp_available (void)
+{
+  return GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0;
+}
+
+int
+atomic_gp_render (const char *script, const char *image, int *rendered,
+                    char *err, size_t errlen)
+{
+  char *tmp = NULL, *def = NULL, *argv[5];
+  size_t n, k = 0;
+  pid_t pid;
+  int fd, wst, ret = -1;
+  *rendered = 0;
+  if (!atomic_gp_available ())
+    return 0;
+  /* DIR/.NAME.png.XXXXXX: hidden, and no image extension */
+  fd = atomic_make_temp (image, ".", &tmp);
+  if (fd < 0)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", image, strerror (errno));
+      return -1;
+    }
+  close (fd);
+  n = 2 * strlen (tmp) + 32;
+  def = malloc (n);
+  if (def == NULL)
+    {
+      snprintf (err, errlen, "out of memory");
+      goto done;
+    }
+  strcpy (def, "isocont_output='");
+  k = strlen (def);
+  for (const char *s = tmp; *s; s++)
+    {
+      if (*s == '\'')
+        def[k++] = '\'';
+      def[k++] = *s;
+    }
+  def[k++] = '\'';
+  def[k] = '\0';
+  argv[0] = (char *) "gnuplot";
+  argv[1] = (char *) "-e";
+  argv[2] = def;
+  argv[3] = (char *) script;
+  argv[4] = NULL;
+  if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
+    {
+      snprintf (err, errlen, "cannot run %s", GNUPLOT_PATH);
+      goto done;
+    }
+  while (waitpid (pid, &wst, 0) < 0)
+    if (errno != EINTR)
+      {
+        snprintf (err, errlen, "gnuplot failed on '%s'", script);
+        goto done;
+      }
+  if (!WIFEXITED (wst) || WEXITSTATUS (wst) != 0)
+    {
+      snprintf (err, errlen, "gnuplot failed on '%s'", script);
+      goto done;
+    }
+  {
+    struct stat sb;
+    if (stat (tmp, &sb) != 0 || sb.st_size == 0)
+      {
+        snprintf (err, errlen, "gnuplot wrote no image for '%s'", script);
+        goto done;
+      }
+  }
+  (void) chmod (tmp, atomic_file_mode ());
+  if (rename (tmp, image) != 0)
+    {
+      snprintf (err, errlen, "cannot rename the temporary image onto '%s': %s",
+                image, strerror (errno));
+      goto done;
+    }
+  *rendered = 1;
+  ret = 0;
+done:
+  if (ret != 0)
+    unlink (tmp);
+  free (tmp);
+  free (def);
+  return ret;
+}
+
