@@ -105,52 +105,6 @@ cli_parse_range (const char *s, double *w0, double *w1)
   return 0;
 }
 
-iso_model *
-cli_make_model (const char *cmd, const char *name, const cli_setting *set,
-                size_t nset)
-{
-  const iso_model_type *T = iso_model_lookup (name);
-  iso_model *m;
-  size_t i;
-  int st;
-  if (T == NULL)
-    {
-      fprintf (stderr, "isocont %s: unknown model '%s'; known models:", cmd,
-               name);
-      for (i = 0; i < iso_model_count (); i++)
-        fprintf (stderr, " %s", iso_model_nth (i)->name);
-      fprintf (stderr, "\n");
-      return NULL;
-    }
-  m = iso_model_alloc (T);
-  if (m == NULL)
-    {
-      fprintf (stderr, "isocont %s: out of memory\n", cmd);
-      return NULL;
-    }
-  for (i = 0; i < nset; i++)
-    {
-      st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
-                            : iso_model_set_str (m, set[i].arg);
-      if (st != CONT_OK)
-        {
-          fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
-          iso_model_free (m);
-          return NULL;
-        }
-    }
-  st = iso_model_build (m);
-  if (st != CONT_OK)
-    {
-      fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
-      iso_model_free (m);
-      return NULL;
-    }
-  if (iso_model_warning (m)[0] != '\0')
-    fprintf (stderr, "isocont %s: warning: %s\n", cmd, iso_model_warning (m));
-  return m;
-}
-
 int
 cli_ensure_dir (const char *path)
 {

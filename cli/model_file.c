@@ -81,46 +81,56 @@ cli_model_type_close (iso_model_type *owned)
   nsys_model_type_free (owned);
 }
 
+/* The model of type T with the settings in order, built.  NULL on
+ * error, with the message in err (if errlen > 0). */
+static iso_model *
+model_of_type (const iso_model_type *T, const cli_setting *set, size_t nset,
+               char *err, size_t errlen)
+{
+  iso_model *m = iso_model_alloc (T);
+  size_t i;
+  int st = CONT_OK;
+  if (m == NULL)
+    {
+      if (errlen > 0)
+        snprintf (err, errlen, "out of memory");
+      return NULL;
+    }
+  for (i = 0; i < nset && st == CONT_OK; i++)
+    st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
+                          : iso_model_set_str (m, set[i].arg);
+  if (st == CONT_OK)
+    st = iso_model_build (m);
+  if (st != CONT_OK)
+    {
+      if (errlen > 0)
+        snprintf (err, errlen, "%s", iso_model_errmsg (m));
+      iso_model_free (m);
+      return NULL;
+    }
+  return m;
+}
+
 iso_model *
 cli_open_model (const char *cmd, const char *name, const char *file,
                 const cli_setting *set, size_t nset, iso_model_type **owned)
 {
   const iso_model_type *T = cli_model_type_open (cmd, name, file, owned);
   iso_model *m;
-  size_t i;
-  int st;
+  char err[1024];
   if (T == NULL)
     return NULL;
-  m = iso_model_alloc (T);
+  m = model_of_type (T, set, nset, err, sizeof err);
   if (m == NULL)
     {
-      fprintf (stderr, "isocont %s: out of memory\n", cmd);
-      goto fail;
-    }
-  for (i = 0; i < nset; i++)
-    {
-      st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
-                            : iso_model_set_str (m, set[i].arg);
-      if (st != CONT_OK)
-        {
-          fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
-          goto fail;
-        }
-    }
-  st = iso_model_build (m);
-  if (st != CONT_OK)
-    {
-      fprintf (stderr, "isocont %s: %s\n", cmd, iso_model_errmsg (m));
-      goto fail;
+      fprintf (stderr, "isocont %s: %s\n", cmd, err);
+      cli_model_type_close (*owned);
+      *owned = NULL;
+      return NULL;
     }
   if (iso_model_warning (m)[0] != '\0')
     fprintf (stderr, "isocont %s: warning: %s\n", cmd, iso_model_warning (m));
   return m;
-fail:
-  iso_model_free (m);
-  cli_model_type_close (*owned);
-  *owned = NULL;
-  return NULL;
 }
 
 void
@@ -168,18 +178,11 @@ cli_system_scale_type (const iso_model_type *T, const cli_setting *set,
                        double *wref)
 {
   iso_model *m;
-  size_t i;
-  int st = CONT_OK, scaled = 0;
+  int scaled;
   if (T == NULL || par == NULL || nsys_of_type (T) == NULL)
     return 0;
-  m = iso_model_alloc (T);
-  if (m == NULL)
-    return 0;
-  for (i = 0; i < nset && st == CONT_OK; i++)
-    st = set[i].is_preset ? iso_model_preset (m, set[i].arg)
-                          : iso_model_set_str (m, set[i].arg);
-  if (st == CONT_OK && iso_model_build (m) == CONT_OK)
-    scaled = cli_system_scale (m, par, xref, wref);
+  m = model_of_type (T, set, nset, NULL, 0);
+  scaled = m != NULL && cli_system_scale (m, par, xref, wref);
   iso_model_free (m);
   return scaled;
 }

@@ -79,12 +79,6 @@ int cli_parse_size (const char *s, const char *what, size_t *v);
 /* "W0:W1" with finite W0 < W1, W0 >= 0. */
 int cli_parse_range (const char *s, double *w0, double *w1);
 
-/* Looks up the model, applies the settings in order and builds it; on
- * error prints "isocont CMD: message" on stderr and returns NULL.  A
- * warning of the model is printed too. */
-iso_model *cli_make_model (const char *cmd, const char *name,
-                           const cli_setting *set, size_t nset);
-
 /* ---- models from system files (model_file.c) --------------------------- */
 
 /* The model type of "MODEL [--model FILE]": with file (name NULL or
@@ -99,9 +93,10 @@ const iso_model_type *cli_model_type_open (const char *cmd, const char *name,
                                            iso_model_type **owned);
 void cli_model_type_close (iso_model_type *owned); /* NULL-safe */
 
-/* cli_make_model for "MODEL [--model FILE]": the type as above, then the
- * settings in order and the build.  NULL (message printed, *owned
- * released) on error.  Release with cli_close_model (m, *owned). */
+/* The model of "MODEL [--model FILE]": the type as above, then the
+ * settings in order and the build; a warning of the model is printed.
+ * NULL on error ("isocont CMD: message" on stderr, *owned released).
+ * Release with cli_close_model (m, *owned). */
 iso_model *cli_open_model (const char *cmd, const char *name,
                            const char *file, const cli_setting *set,
                            size_t nset, iso_model_type **owned);

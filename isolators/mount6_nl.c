@@ -109,13 +109,6 @@ find_point (const iso_mount *m, const char *name, double a[3])
   return -1;
 }
 
-static void
-lit (nsys_value *v, double x)
-{
-  v->v = x;
-  v->ip = -1;
-}
-
 /* Fills nsys element E (w already allocated) from descriptor d. */
 static int
 fill_element (nsys_element *E, const iso_mount_nl *d, const double w[6],
@@ -133,12 +126,12 @@ fill_element (nsys_element *E, const iso_mount_nl *d, const double w[6],
   E->kind = d->kind;
   memcpy (E->w, w, 6 * sizeof (double));
   E->wb = wb;
-  lit (&E->k, d->k);
-  lit (&E->a, d->a);
-  lit (&E->gamma, d->gamma);
-  lit (&E->delta, d->delta);
-  lit (&E->c, d->c);
-  lit (&E->fs, d->fs);
+  E->k = nsys_value_literal (d->k);
+  E->a = nsys_value_literal (d->a);
+  E->gamma = nsys_value_literal (d->gamma);
+  E->delta = nsys_value_literal (d->delta);
+  E->c = nsys_value_literal (d->c);
+  E->fs = nsys_value_literal (d->fs);
   E->lin = d->lin;
   E->taylor = d->taylor;
   E->signed_powers = d->signed_powers;
@@ -157,7 +150,7 @@ fill_element (nsys_element *E, const iso_mount_nl *d, const double w[6],
       for (t = 0; t < d->nterms; t++)
         {
           E->powers[t] = d->powers[t];
-          lit (&E->coef[t], d->coef[t]);
+          E->coef[t] = nsys_value_literal (d->coef[t]);
         }
     }
   return CONT_OK;

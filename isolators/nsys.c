@@ -149,6 +149,15 @@ nsys_element_poly (nsys_element *e, size_t nterms)
   return CONT_OK;
 }
 
+nsys_value
+nsys_value_literal (double v)
+{
+  nsys_value x;
+  x.v = v;
+  x.ip = -1;
+  return x;
+}
+
 double
 nsys_value_eval (nsys_value v, const double p[])
 {

@@ -189,6 +189,9 @@ int nsys_validate (const nsys *S, char *err, size_t errlen);
 /* Value of v for the parameter vector p (p[0] = Omega). */
 double nsys_value_eval (nsys_value v, const double p[]);
 
+/* The literal value v (ip = -1). */
+nsys_value nsys_value_literal (double v);
+
 /* nsys_validate for the parameter vector p (p[0] = Omega, p[1 + i] =
  * parameter i) instead of the defaults (p == NULL: literals only); used
  * when --set changes a parameter.  Same returns as nsys_validate. */

@@ -768,6 +768,26 @@ step_check (cont_stepper *s, int *flip)
   return 0;
 }
 
+/* Copies the pending point (ypend, tpend, Jpend, mupend) into the save
+ * area 'save' laid out as y (N), t (N), J (n n), mu_re (nmu + 1), mu_im
+ * -- or back into the pending point when restore != 0. */
+static void
+pend_copy (cont_stepper *s, double save[], int restore)
+{
+  size_t N = s->N, n = s->n, nmu = s->m.nmu, k;
+  double *pend[5], *area[5];
+  size_t len[5];
+  pend[0] = s->ypend, pend[1] = s->tpend, pend[2] = s->Jpend;
+  pend[3] = s->mupend_re, pend[4] = s->mupend_im;
+  area[0] = save, area[1] = save + N, area[2] = save + 2 * N;
+  area[3] = area[2] + n * n, area[4] = area[3] + nmu + 1;
+  len[0] = len[1] = N, len[2] = n * n, len[3] = len[4] = nmu;
+  for (k = 0; k < 5; k++)
+    if (len[k] > 0)
+      memcpy (restore ? pend[k] : area[k], restore ? area[k] : pend[k],
+              len[k] * sizeof (double));
+}
+
 static int step_body (cont_stepper *s);
 
 int
@@ -1033,7 +1053,7 @@ events:
     double ga4[4] = { 0, 0, 0, 0 }, gb4[4] = { 0, 0, 0, 0 };
     double sig_best = HUGE_VAL, sig = 0.0, sigma1, qn;
     double *ysave = s->evsave, *ybest = s->evbest;
-    double *tsave, *Jsave, *mrs, *mis, *tbest;
+    double *mrs, *mis, *tbest;
     int fold_here;
     /* secondary arclength of the new point along t_k */
     for (i = 0; i < N; i++)
@@ -1041,18 +1061,9 @@ events:
     sigma1 = wdot (s, s->t, s->yw);
     qn = sqrt (wdot (s, s->yw, s->yw));
     /* Copy the new regular point aside: locate() overwrites Jpend/mupend. */
-    tsave = ysave + N;
-    Jsave = tsave + N;
-    mrs = Jsave + n * n;
+    mrs = ysave + 2 * N + n * n; /* the saved multipliers (pend_copy) */
     mis = mrs + s->m.nmu + 1;
-    memcpy (ysave, s->ypend, N * sizeof (double));
-    memcpy (tsave, s->tpend, N * sizeof (double));
-    memcpy (Jsave, s->Jpend, n * n * sizeof (double));
-    if (s->m.nmu)
-      {
-        memcpy (mrs, s->mupend_re, s->m.nmu * sizeof (double));
-        memcpy (mis, s->mupend_im, s->m.nmu * sizeof (double));
-      }
+    pend_copy (s, ysave, 0);
     tbest = ybest + N;
     fold_here = (s->par.detect & CONT_DETECT_FOLD)
                 && s->gcur[G_FOLD] * g1[G_FOLD] < 0;
@@ -1253,14 +1264,7 @@ events:
         if (st)
           return s->status = st;
         /* queue the regular point */
-        memcpy (s->ypend, ysave, N * sizeof (double));
-        memcpy (s->tpend, tsave, N * sizeof (double));
-        memcpy (s->Jpend, Jsave, n * n * sizeof (double));
-        if (s->m.nmu)
-          {
-            memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
-            memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
-          }
+        pend_copy (s, ysave, 1);
         s->nunst_pend = nunst;
         memcpy (s->gpend, g1, sizeof g1);
         /* event test values: make the located function "crossed" so
@@ -1282,14 +1286,7 @@ events:
         return s->status = CONT_EVENT;
       }
     /* restore the regular point (locate clobbered Jpend and mupend) */
-    memcpy (s->ypend, ysave, N * sizeof (double));
-    memcpy (s->tpend, tsave, N * sizeof (double));
-    memcpy (s->Jpend, Jsave, n * n * sizeof (double));
-    if (s->m.nmu)
-      {
-        memcpy (s->mupend_re, mrs, s->m.nmu * sizeof (double));
-        memcpy (s->mupend_im, mis, s->m.nmu * sizeof (double));
-      }
+    pend_copy (s, ysave, 1);
     if (unloc >= 0)
       {
         /* an event that could not be located (or lies across a corner):

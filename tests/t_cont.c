@@ -54,6 +54,7 @@ circle_j (size_t n, const double x[], size_t np, const double p[], size_t ip,
   return 0;
 }
 
+/* g = x0 - c, c = *(double *) params (0.5 when params is NULL) */
 static int
 user_x (size_t n, const double x[], size_t np, const double p[],
         const double t[], double *g, void *params)
@@ -62,8 +63,7 @@ user_x (size_t n, const double x[], size_t np, const double p[],
   (void) np;
   (void) p;
   (void) t;
-  (void) params;
-  *g = x[0] - 0.5;
+  *g = x[0] - (params ? *(const double *) params : 0.5);
   return 0;
 }
 
@@ -861,19 +861,6 @@ sbend_r (size_t n, const double x[], size_t np, const double p[], double r[],
   return 0;
 }
 
-static int
-user_x0 (size_t n, const double x[], size_t np, const double p[],
-         const double t[], double *g, void *params)
-{
-  (void) n;
-  (void) np;
-  (void) p;
-  (void) t;
-  (void) params;
-  *g = x[0];
-  return 0;
-}
-
 static void
 test_sbend (void)
 {
@@ -881,13 +868,14 @@ test_sbend (void)
   cont_params par = cont_params_default ();
   cont_stepper *s;
   double x0[1] = { -0.0537 }, p0[1], folds[4], xf = sqrt (SB_A / 3.0);
-  double lf = 2.0 * SB_A / 3.0 * xf;
+  double lf = 2.0 * SB_A / 3.0 * xf, zero = 0.0;
   int st, nf = 0, nuser = 0;
   memset (&m, 0, sizeof m);
   m.n = 1;
   m.np = 1;
   m.residual = sbend_r;
-  m.user = user_x0;
+  m.user = user_x;
+  m.user_params = &zero;
   p0[0] = x0[0] * x0[0] * x0[0] - SB_A * x0[0];
   par.ds = 0.1;
   par.ds_max = 0.1;

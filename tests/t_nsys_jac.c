@@ -18,15 +18,6 @@
 #include "nsys.h"
 
 static nsys_value
-lit (double v)
-{
-  nsys_value x;
-  x.v = v;
-  x.ip = -1;
-  return x;
-}
-
-static nsys_value
 par (int ip)
 {
   nsys_value x;
@@ -60,7 +51,7 @@ make_one (int kind, int variant, int taylor, int sgn)
   S->kb[0] = 0.3;
   S->cb[0] = 0.01;
   S->force[0].dof = 1;
-  S->force[0].amp = lit (0.05);
+  S->force[0].amp = nsys_value_literal (0.05);
   S->w_out[1] = 1.0;
   e = &S->elem[0];
   snprintf (e->name, sizeof e->name, "kind%d", kind);
@@ -89,34 +80,34 @@ make_one (int kind, int variant, int taylor, int sgn)
       e->powers[1] = 2;
       e->powers[2] = 3;
       e->powers[3] = 5;
-      e->coef[0] = lit (0.01);
+      e->coef[0] = nsys_value_literal (0.01);
       e->coef[1] = par (1);
-      e->coef[2] = lit (0.4);
-      e->coef[3] = lit (-0.05);
+      e->coef[2] = nsys_value_literal (0.4);
+      e->coef[3] = nsys_value_literal (-0.05);
       e->signed_powers = sgn;
       break;
     case NSYS_HSLDS:
-      e->k = lit (1.2);
-      e->a = lit (0.8);
+      e->k = nsys_value_literal (1.2);
+      e->a = nsys_value_literal (0.8);
       e->gamma = par (1);
-      e->delta = lit (1.9);
+      e->delta = nsys_value_literal (1.9);
       e->lin = variant == 0;
       e->taylor = taylor;
       break;
     case NSYS_GEOM_DAMPER:
-      e->a = lit (0.6);
+      e->a = nsys_value_literal (0.6);
       e->c = par (1);
       break;
     case NSYS_JENKINS:
       e->k = par (1);
-      e->fs = lit (0.05);
+      e->fs = nsys_value_literal (0.05);
       break;
     case NSYS_HSLDS_SLIDER:
-      e->k = lit (1.5);
-      e->a = lit (0.5);
+      e->k = nsys_value_literal (1.5);
+      e->a = nsys_value_literal (0.5);
       e->gamma = par (1);
-      e->delta = lit (2.0);
-      e->fs = lit (0.1);
+      e->delta = nsys_value_literal (2.0);
+      e->fs = nsys_value_literal (0.1);
       break;
     default:
       break;
@@ -226,18 +217,18 @@ check_jacobians (void)
             e1->w[k % 3] = 1.0;
             e1->w[(k + 1) % 3] = -0.7;
             e1->wb = k % 2 ? 0.0 : -0.3;
-            e1->k = lit (0.9);
-            e1->a = lit (0.7);
-            e1->gamma = lit (0.5);
-            e1->delta = lit (1.8);
-            e1->c = lit (0.03);
-            e1->fs = lit (0.04);
+            e1->k = nsys_value_literal (0.9);
+            e1->a = nsys_value_literal (0.7);
+            e1->gamma = nsys_value_literal (0.5);
+            e1->delta = nsys_value_literal (1.8);
+            e1->c = nsys_value_literal (0.03);
+            e1->fs = nsys_value_literal (0.04);
             if (k < 2 && nsys_element_poly (e1, 2) == CONT_OK)
               {
                 e1->powers[0] = 1;
                 e1->powers[1] = 3;
-                e1->coef[0] = lit (0.1);
-                e1->coef[1] = lit (0.2);
+                e1->coef[0] = nsys_value_literal (0.1);
+                e1->coef[1] = nsys_value_literal (0.2);
               }
           }
         if (nsys_validate (S, err, sizeof err) == CONT_OK)
@@ -374,12 +365,12 @@ check_validation (void)
 
   S = make_one (NSYS_HSLDS, 0, 0, 0);
   strcpy (S->elem[0].name, "spring1");
-  S->elem[0].delta = lit (0.9);
+  S->elem[0].delta = nsys_value_literal (0.9);
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "element 'spring1'")
               && msg_has (err, "delta = 0.9 must be > 1"),
           "validate: HSLDS delta <= 1 names the element (%s)", err);
-  S->elem[0].delta = lit (1.5);
+  S->elem[0].delta = nsys_value_literal (1.5);
   S->elem[0].taylor = 4;
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "spring1")
@@ -387,14 +378,14 @@ check_validation (void)
           "validate: even Taylor order (%s)", err);
   S->elem[0].taylor = 0;
   S->elem[0].name[0] = '\0';
-  S->elem[0].a = lit (-1);
+  S->elem[0].a = nsys_value_literal (-1);
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "element 1") && msg_has (err, "a = -1"),
           "validate: unnamed element is 'element 1' (%s)", err);
   nsys_free (S);
 
   S = make_one (NSYS_JENKINS, 0, 0, 0);
-  S->elem[0].fs = lit (0.0);
+  S->elem[0].fs = nsys_value_literal (0.0);
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "kind5") && msg_has (err, "fs"),
           "validate: Jenkins fs <= 0 (%s)", err);
@@ -493,8 +484,8 @@ check_validation (void)
     iso_model_free (m);
     S->elem[0].kind = NSYS_HSLDS;
     S->elem[0].gamma = par (1);
-    S->elem[0].k = S->elem[0].a = lit (1.0);
-    S->elem[0].delta = lit (2.0);
+    S->elem[0].k = S->elem[0].a = nsys_value_literal (1.0);
+    S->elem[0].delta = nsys_value_literal (2.0);
     T = nsys_model_type (S, err, sizeof err);
     m = T ? iso_model_alloc (T) : NULL;
     st = m ? iso_model_set (m, "g", -0.5) : -1;

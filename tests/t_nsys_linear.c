@@ -28,15 +28,6 @@
 #define TOL 1e-10
 
 static nsys_value
-lit (double v)
-{
-  nsys_value x;
-  x.v = v;
-  x.ip = -1;
-  return x;
-}
-
-static nsys_value
 par (int ip)
 {
   nsys_value x;
@@ -108,7 +99,7 @@ make_chain (int rayleigh, int base_form)
   S->force[0].amp = par (1);
   S->force[0].form = NSYS_COS;
   S->force[1].dof = 2;
-  S->force[1].amp = lit (0.01);
+  S->force[1].amp = nsys_value_literal (0.01);
   S->force[1].form = NSYS_SIN;
   S->force[1].omega_power = 2;
   S->w_out[2] = 1.0;

@@ -52,15 +52,6 @@ static const double Cm[4] = { 0.03, -0.01, -0.01, 0.01 };
 static const double Km[4] = { 1.8, -0.8, -0.8, 0.8 };
 static const double Hm[4] = { 0.06, -0.02, -0.02, 0.03 };
 
-static nsys_value
-lit (double v)
-{
-  nsys_value x;
-  x.v = v;
-  x.ip = -1;
-  return x;
-}
-
 /* The 2-DOF system (Hs if with_hs, a cubic spring between x1 and x2 if
  * with_elem, force 0.05 cos on x2). */
 static nsys *
@@ -85,7 +76,7 @@ make_sys (int with_hs, int with_elem)
       memcpy (S->Hs, Hm, sizeof Hm);
     }
   S->force[0].dof = 1;
-  S->force[0].amp = lit (0.05);
+  S->force[0].amp = nsys_value_literal (0.05);
   S->force[0].form = NSYS_COS;
   S->w_out[1] = 1.0;
   if (with_elem)
@@ -100,7 +91,7 @@ make_sys (int with_hs, int with_elem)
           return NULL;
         }
       e->powers[0] = 3;
-      e->coef[0] = lit (0.5);
+      e->coef[0] = nsys_value_literal (0.5);
     }
   return S;
 }
@@ -412,12 +403,12 @@ check_budget (void)
           for (j = 0; j < nd[i]; j++)
             S->K[j * nd[i] + j] = 1.0;
           S->force[0].dof = 0;
-          S->force[0].amp = lit (0.1);
+          S->force[0].amp = nsys_value_literal (0.1);
           S->w_out[0] = 1.0;
           e->kind = NSYS_JENKINS;
           e->w[0] = 1.0;
-          e->k = lit (1.0);
-          e->fs = lit (0.05);
+          e->k = nsys_value_literal (1.0);
+          e->fs = nsys_value_literal (0.05);
           T = nsys_model_type (S, err, sizeof err);
           st1 = nsys_check_samples (S, want[i], err, sizeof err);
           st2 = nsys_check_samples (S, 16384 / nd[i], err, sizeof err);

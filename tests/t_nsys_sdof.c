@@ -29,15 +29,6 @@
 #define TOL 1e-9
 
 static nsys_value
-lit (double v)
-{
-  nsys_value x;
-  x.v = v;
-  x.ip = -1;
-  return x;
-}
-
-static nsys_value
 par (int ip)
 {
   nsys_value x;
@@ -71,8 +62,8 @@ make_qzs (int variant, double xi)
   e->kind = NSYS_HSLDS;
   e->w[0] = 1.0;
   e->wb = -1.0;
-  e->k = lit (1.0);
-  e->a = lit (1.0);
+  e->k = nsys_value_literal (1.0);
+  e->a = nsys_value_literal (1.0);
   e->delta = par (0);
   e->gamma = par (1);
   e->taylor = variant;
@@ -100,7 +91,7 @@ make_qzs (int variant, double xi)
           return NULL;
         }
       d->powers[0] = 1;
-      d->coef[0] = lit (2.0 * xi);
+      d->coef[0] = nsys_value_literal (2.0 * xi);
     }
   S->has_base = 1;
   S->base_amp = par (2);
@@ -150,7 +141,7 @@ make_friction2 (void)
   j->kind = NSYS_JENKINS;
   j->w[0] = 1.0;
   j->wb = -1.0;
-  j->k = lit (kappa);
+  j->k = nsys_value_literal (kappa);
   j->fs = par (3);
   S->has_base = 1;
   S->base_amp = par (2);
@@ -181,13 +172,13 @@ make_friction1 (double k, double a)
   e->kind = NSYS_HSLDS_SLIDER;
   e->w[0] = 1.0;
   e->wb = -1.0;
-  e->k = lit (k);
-  e->a = lit (a);
-  e->delta = lit (2.0);
+  e->k = nsys_value_literal (k);
+  e->a = nsys_value_literal (a);
+  e->delta = nsys_value_literal (2.0);
   e->gamma = par (0);
-  e->fs = lit (Fs_hat * k * a);
+  e->fs = nsys_value_literal (Fs_hat * k * a);
   S->has_base = 1;
-  S->base_amp = lit (Zhat * a);
+  S->base_amp = nsys_value_literal (Zhat * a);
   S->base_form = NSYS_SIN;
   S->normalise_base = 1;
   S->w_out[0] = 1.0;

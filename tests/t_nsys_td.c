@@ -19,15 +19,6 @@
 #include "iso_frf.h"
 #include "nsys.h"
 
-static nsys_value
-lit (double v)
-{
-  nsys_value x;
-  x.v = v;
-  x.ip = -1;
-  return x;
-}
-
 /* friction2 defaults in absolute coordinates (as t_nsys_sdof). */
 static nsys *
 make_friction2 (void)
@@ -42,15 +33,15 @@ make_friction2 (void)
   S->elem[0].w[0] = 1.0;
   S->elem[0].wb = -1.0;
   S->elem[0].lin = 0;
-  S->elem[0].delta = lit (1.875);
-  S->elem[0].gamma = lit (0.9);
+  S->elem[0].delta = nsys_value_literal (1.875);
+  S->elem[0].gamma = nsys_value_literal (0.9);
   S->elem[1].kind = NSYS_JENKINS;
   S->elem[1].w[0] = 1.0;
   S->elem[1].wb = -1.0;
-  S->elem[1].k = lit (kappa);
-  S->elem[1].fs = lit (0.00625);
+  S->elem[1].k = nsys_value_literal (kappa);
+  S->elem[1].fs = nsys_value_literal (0.00625);
   S->has_base = 1;
-  S->base_amp = lit (0.045);
+  S->base_amp = nsys_value_literal (0.045);
   S->normalise_base = 1;
   S->w_out[0] = 1.0;
   S->harmonics = HB_ODD;
@@ -81,20 +72,20 @@ make_two (void)
   e->kind = NSYS_HSLDS_SLIDER;
   e->w[0] = 1.0;
   e->wb = -1.0;
-  e->k = lit (0.5);
-  e->a = lit (1.0);
-  e->gamma = lit (0.6);
-  e->delta = lit (1.5);
-  e->fs = lit (0.02);
+  e->k = nsys_value_literal (0.5);
+  e->a = nsys_value_literal (1.0);
+  e->gamma = nsys_value_literal (0.6);
+  e->delta = nsys_value_literal (1.5);
+  e->fs = nsys_value_literal (0.02);
   e = &S->elem[1];
   strcpy (e->name, "jenkins");
   e->kind = NSYS_JENKINS;
   e->w[0] = -1.0;
   e->w[1] = 1.0;
-  e->k = lit (0.3);
-  e->fs = lit (0.01);
+  e->k = nsys_value_literal (0.3);
+  e->fs = nsys_value_literal (0.01);
   S->has_base = 1;
-  S->base_amp = lit (0.1);
+  S->base_amp = nsys_value_literal (0.1);
   S->normalise_base = 1;
   S->w_out[1] = 1.0;
   S->harmonics = HB_ODD;
