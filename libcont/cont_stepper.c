@@ -788,6 +788,21 @@ pend_copy (cont_stepper *s, double save[], int restore)
               len[k] * sizeof (double));
 }
 
+/* A rejected step of size ds_used: counted, and ds shrunk for the retry.
+ * Returns 0, or CONT_ENOCONV (also in s->status, with a message) after
+ * more than max_fail rejections in a row. */
+static int
+reject_step (cont_stepper *s, double ds_used)
+{
+  s->nfailed++;
+  if (++s->nconsec_fail > s->par.max_fail)
+    return s->status = cont_set_error (
+               s->errmsg, CONT_ENOCONV,
+               "too many rejected steps after lambda = %.10g", s->y[s->n]);
+  s->ds = fmax (s->par.ds_min, ds_used * s->par.shrink);
+  return 0;
+}
+
 static int step_body (cont_stepper *s);
 
 int
@@ -1013,13 +1028,8 @@ accepted:
           /* No solution exactly on the bound (e.g. the branch turns just
            * before it): never deliver a point outside the bounds; retry
            * with a shorter step, which finds the turn inside. */
-          s->nfailed++;
-          if (++s->nconsec_fail > s->par.max_fail)
-            return s->status = cont_set_error (
-                       s->errmsg, CONT_ENOCONV,
-                       "too many rejected steps after lambda = %.10g",
-                       s->y[n]);
-          s->ds = fmax (s->par.ds_min, ds_used * s->par.shrink);
+          if (reject_step (s, ds_used) != 0)
+            return s->status;
           goto retry;
         }
       else
@@ -1147,13 +1157,8 @@ events:
         if (st != 0 || dev > CONT_CHORD_DEV * qn)
           {
           reject:
-            s->nfailed++;
-            if (++s->nconsec_fail > s->par.max_fail)
-              return s->status = cont_set_error (
-                         s->errmsg, CONT_ENOCONV,
-                         "too many rejected steps after lambda = %.10g",
-                         s->y[n]);
-            s->ds = fmax (s->par.ds_min, ds_used * s->par.shrink);
+            if (reject_step (s, ds_used) != 0)
+              return s->status;
             goto retry;
           }
       }
