@@ -2,11 +2,14 @@
 # that only appends to the variables initialised here.
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -I$(top_srcdir)/libcont -I$(top_srcdir)/isolators -I$(top_srcdir)/optim
+# Programs outside the libraries (CLI, tests, examples, benchmarks) see every
+# public header; each library folder sets its own, narrower include paths.
+AM_CPPFLAGS = $(ISO_INC_ALL) -I$(top_srcdir)/optim
 AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
 lib_LTLIBRARIES =
+noinst_LTLIBRARIES =
 bin_PROGRAMS =
 noinst_PROGRAMS =
 check_PROGRAMS =
@@ -23,21 +26,15 @@ pkgconfig_DATA = libcont.pc libiso.pc libopt.pc
 # TAP per assertion: LOG_DRIVER (not TEST_LOG_DRIVER) applies to test binaries.
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 
+# the libraries, in their dependency order: optim -> isolators -> libcont
 include libcont/local.mk
-include libcont/stab.mk
 include isolators/local.mk
-include cli/local.mk
 include optim/local.mk
+# what is built on them
+include cli/local.mk
 include tests/local.mk
+include tests/stress.mk
+include tests/fuzz/fuzz.mk
 include bench/local.mk
 include examples/local.mk
-include isolators/mount.mk
-include isolators/smooth.mk
-include isolators/friction.mk
-include isolators/maps.mk
-include optim/cli.mk
-include tests/fuzz/fuzz.mk
-include tests/stress.mk
 include doc/doc.mk
-include isolators/nsys.mk
-include isolators/sysfile.mk

@@ -55,7 +55,7 @@ AC_DEFINE_UNQUOTED([GNUPLOT_PATH], ["$GNUPLOT"], [gnuplot executable, empty if a
 AC_PATH_PROG([VALGRIND], [valgrind], [])
 AM_CONDITIONAL([HAVE_VALGRIND], [test -n "$VALGRIND"])
 
-# OpenMP for the parameter maps (isolators/maps.mk); on by default when the
+# OpenMP for the parameter maps (isolators/analysis); on by default when the
 # compiler supports it (--disable-openmp turns it off).
 AC_OPENMP
 AC_SUBST([OPENMP_CFLAGS])

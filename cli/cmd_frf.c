@@ -11,7 +11,7 @@
 #include "flq.h"
 #include "nsys.h"
 #include "out.h"
-#include "rubber_identify.h"
+#include "iso_rubber.h"
 
 static void
 frf_usage (FILE *fp)

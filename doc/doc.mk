@@ -1,13 +1,7 @@
-# doc/doc.mk -- fragment of the top-level Makefile.am (owner: doc, issue 6).
+# doc/doc.mk -- fragment of the top-level Makefile.am.
 # What users see: isocont plot / report, the documentation (CLI reference
 # and man pages generated from --help, Doxygen API reference) and the
 # thesis figure gallery (make figures).
-
-cli_isocont_SOURCES += cli/cmd_plot.c cli/cmd_report.c
-
-# The browser test of the HTML report (skips without chromium).
-TESTS += tests/t_report.sh
-EXTRA_DIST += tests/t_report.sh
 
 # ---- CLI reference and man pages, generated from --help ---------------
 # Every subcommand (and every mount analysis) is run with --help at build
@@ -37,7 +31,7 @@ $(nodist_man_MANS): cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
 
 CLEANFILES += doc/cli.md $(nodist_man_MANS) doc/Doxyfile doc/doxygen.log
 EXTRA_DIST += doc/gen-help.sh doc/README.md doc/.gitignore doc/models.md doc/methods.md \
-	doc/errata.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
+	doc/errata.md doc/systems.md doc/mount-nonlinear.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
 
 # ---- API reference: make doc ------------------------------------------
 # Doxygen over the installed headers; warnings are errors.  Without

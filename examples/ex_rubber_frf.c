@@ -19,7 +19,7 @@
 #include "config.h"
 #include "iso.h"
 #include "iso_frf.h"
-#include "rubber_identify.h"
+#include "iso_rubber.h"
 
 static const double zl[4] = { 0.005, 0.008, 0.010, 0.015 };
 static const double th_rub_T[4] = { 19.76, 13.28, 12.26, 11.36 };

@@ -1,13 +1,169 @@
 # tests/local.mk -- the test suite (TAP per assertion, see LOG_DRIVER).
-# Each test program links what it needs; add yours here or in your fragment.
+# One block per library room; every program links what it needs.
 TEST_LIBS_CONT = libcont/libcont.la $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
 TEST_LIBS_ISO = isolators/libiso.la $(TEST_LIBS_CONT) $(JANSSON_LIBS)
+TEST_LIBS_OPT = optim/libopt.la isolators/libiso.la libcont/libcont.la $(NLOPT_LIBS) $(GSL_LIBS) $(JANSSON_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
+TEST_CFLAGS_OPT = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
+# the tests read the example files from the source tree
+MOUNT_TEST_CPPFLAGS = $(AM_CPPFLAGS) -DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
 EXTRA_DIST += tests/tap.h
+AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;
 
-# libiso instances, linear/Duffing FRFs, the command line (owner: cli).
+# ---- libcont: harmonic balance, continuation, stability, time integration
+check_PROGRAMS += tests/t_cont tests/t_hb
+TESTS += tests/t_cont tests/t_hb
+tests_t_cont_LDADD = $(TEST_LIBS_CONT)
+tests_t_hb_LDADD = $(TEST_LIBS_CONT)
+# Hill on the linear oscillator, Hill (a)/(b) against monodromy on the
+# H = 7 Duffing branch, damped Mathieu (PD), error paths; time integration
+# against HBM and up/down sweeps.
+check_PROGRAMS += tests/t_flq_linear tests/t_flq_duffing tests/t_flq_mathieu \
+	tests/t_flq_errors tests/t_td_duffing tests/t_td_errors
+TESTS += tests/t_flq_linear tests/t_flq_duffing tests/t_flq_mathieu \
+	tests/t_flq_errors tests/t_td_duffing tests/t_td_errors
+tests_t_flq_linear_LDADD = $(TEST_LIBS_CONT)
+tests_t_flq_duffing_LDADD = $(TEST_LIBS_CONT)
+tests_t_flq_mathieu_LDADD = $(TEST_LIBS_CONT)
+tests_t_flq_errors_LDADD = $(TEST_LIBS_CONT)
+tests_t_td_duffing_LDADD = $(TEST_LIBS_CONT)
+tests_t_td_errors_LDADD = $(TEST_LIBS_CONT)
+
+# public headers as C++
+check_PROGRAMS += tests/t_headers
+TESTS += tests/t_headers
+tests_t_headers_SOURCES = tests/t_headers.cc
+tests_t_headers_LDADD = $(TEST_LIBS_ISO)
+tests_t_headers_CXXFLAGS = $(AM_CXXFLAGS) $(NLOPT_CFLAGS)
+
+# memcheck of the library test programs (valgrind; skipped when absent).
+# Tests run with one OpenBLAS thread: small matrices, 2 cores.
+TESTS += tests/t_valgrind.sh
+EXTRA_DIST += tests/t_valgrind.sh
+CLEANFILES += tests/valgrind-*.log
+
+# ---- isolators/core and models: instances, the FRFs of every model
 check_PROGRAMS += tests/t_iso_model tests/t_frf_linear tests/t_frf_duffing
-TESTS += tests/t_iso_model tests/t_frf_linear tests/t_frf_duffing tests/t_cli.sh
+TESTS += tests/t_iso_model tests/t_frf_linear tests/t_frf_duffing
 tests_t_iso_model_LDADD = $(TEST_LIBS_ISO)
 tests_t_frf_linear_LDADD = $(TEST_LIBS_ISO)
 tests_t_frf_duffing_LDADD = $(TEST_LIBS_ISO)
-EXTRA_DIST += tests/t_cli.sh
+check_PROGRAMS += tests/t_qzs tests/t_qzs_frf tests/t_qzs_bias tests/t_rubber
+TESTS += tests/t_qzs tests/t_qzs_frf tests/t_qzs_bias tests/t_rubber
+tests_t_qzs_LDADD = $(TEST_LIBS_ISO)
+tests_t_qzs_frf_LDADD = $(TEST_LIBS_ISO)
+tests_t_qzs_bias_LDADD = $(TEST_LIBS_ISO)
+tests_t_rubber_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_friction_aft tests/t_friction2 tests/t_friction1
+TESTS += tests/t_friction_aft tests/t_friction2 tests/t_friction1
+tests_t_friction_aft_LDADD = $(TEST_LIBS_ISO)
+tests_t_friction2_LDADD = $(TEST_LIBS_ISO)
+tests_t_friction1_LDADD = $(TEST_LIBS_ISO)
+
+# ---- isolators/analysis: maps, sweeps, rubber identification
+check_PROGRAMS += tests/t_map_taylor tests/t_map_folds tests/t_map_sweep tests/t_map_mpi
+TESTS += tests/t_map_taylor tests/t_map_folds tests/t_map_sweep tests/t_map_mpi
+tests_t_map_taylor_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(OPENMP_CFLAGS)
+tests_t_map_taylor_LDADD = $(TEST_LIBS_ISO)
+tests_t_map_folds_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_t_map_folds_LDADD = $(TEST_LIBS_ISO)
+tests_t_map_sweep_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_t_map_sweep_LDADD = $(TEST_LIBS_ISO)
+# runs cli/isocont under mpirun when configured --with-mpi, else # SKIP
+tests_t_map_mpi_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_identify
+TESTS += tests/t_identify
+tests_t_identify_LDADD = $(TEST_LIBS_ISO)
+
+# ---- isolators/nsys: user-defined n-DOF systems
+check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \
+	tests/t_nsys_chain tests/t_nsys_td tests/t_nsys_loss
+TESTS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \
+	tests/t_nsys_chain tests/t_nsys_td tests/t_nsys_loss
+tests_t_nsys_sdof_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_linear_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_jac_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_chain_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_td_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_loss_LDADD = $(TEST_LIBS_ISO)
+
+# ---- isolators/mount6: the six-DOF mount, linear and nonlinear
+MOUNT_TESTS = \
+	tests/t_mount_modal \
+	tests/t_mount_stiffness \
+	tests/t_mount_sdof \
+	tests/t_mount_shock \
+	tests/t_mount_errors \
+	tests/t_mount_nl_file \
+	tests/t_mount_nl_linear \
+	tests/t_mount_nl_qzs \
+	tests/t_mount_nl_friction
+check_PROGRAMS += $(MOUNT_TESTS)
+TESTS += $(MOUNT_TESTS)
+tests_t_mount_modal_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_stiffness_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_sdof_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_shock_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_errors_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_file_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_linear_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_qzs_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_nl_friction_LDADD = $(TEST_LIBS_ISO)
+tests_t_mount_modal_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_stiffness_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_sdof_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_shock_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_errors_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_nl_file_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_nl_linear_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+tests_t_mount_nl_qzs_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+
+# ---- isolators/io: system-file and mount-file readers
+check_PROGRAMS += tests/t_nsys_json
+TESTS += tests/t_nsys_json
+tests_t_nsys_json_LDADD = $(TEST_LIBS_ISO)
+tests_t_nsys_json_CPPFLAGS = $(AM_CPPFLAGS) \
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"' \
+	-DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
+
+# ---- optim: design optimisation
+OPT_TESTS = tests/t_opt_spec tests/t_opt_fs tests/t_opt_phase \
+	tests/t_opt_three tests/t_opt_robust tests/t_opt_fail
+check_PROGRAMS += $(OPT_TESTS)
+TESTS += $(OPT_TESTS)
+tests_t_opt_spec_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_fs_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_phase_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_three_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_robust_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_fail_LDADD = $(TEST_LIBS_OPT)
+tests_t_opt_spec_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_fs_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_phase_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_three_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_robust_CFLAGS = $(TEST_CFLAGS_OPT)
+tests_t_opt_fail_CFLAGS = $(TEST_CFLAGS_OPT)
+
+# The error contract of doc/errors.md: every status and exit code provoked.
+check_PROGRAMS += tests/t_errors
+TESTS += tests/t_errors
+tests_t_errors_LDADD = optim/libopt.la $(TEST_LIBS_ISO) $(NLOPT_LIBS)
+tests_t_errors_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
+CLEANFILES += t_errors.csv
+EXTRA_DIST += doc/errors.md
+
+# ---- the command line (runs ./cli/isocont from the build directory)
+TESTS += tests/t_cli.sh tests/t_interrupt.sh tests/t_system_cli.sh tests/t_report.sh
+EXTRA_DIST += tests/t_cli.sh tests/t_interrupt.sh tests/t_system_cli.sh tests/t_report.sh
+check_PROGRAMS += tests/t_map_cli tests/t_identify_cli
+TESTS += tests/t_map_cli tests/t_identify_cli
+tests_t_map_cli_CFLAGS = $(AM_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_map_cli_LDADD = $(JANSSON_LIBS) -lm
+tests_t_identify_cli_LDADD = $(TEST_LIBS_ISO)
+# the mount CLI test links cli/cmd_mount.c itself (no dependency on cli/main.c)
+check_PROGRAMS += tests/t_mount_cli
+TESTS += tests/t_mount_cli
+tests_t_mount_cli_SOURCES = tests/t_mount_cli.c cli/cmd_mount.c cli/atomic.c
+tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
+tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
+CLEANFILES += t_mount_cli.*

@@ -1,6 +1,5 @@
-# tests/stress.mk -- randomized stress of the FRF numerics (owner:
-# reliability, issue 7).  "make check" runs a small count per model (the
-# default of tests/t_stress.c or $ISOCONT_STRESS_N); "make check-stress"
+# tests/stress.mk -- randomized stress of the FRF numerics.  "make check"
+# runs a small count per model (the default of tests/t_stress.c or $ISOCONT_STRESS_N); "make check-stress"
 # runs STRESS_N cases per model (default 10000), STRESS_JOBS models at a
 # time (default 2), one log per model in tests/stress-MODEL.log.
 check_PROGRAMS += tests/t_stress
@@ -24,11 +23,3 @@ check-stress: tests/t_stress$(EXEEXT)
 
 .PHONY: check-stress
 CLEANFILES += tests/stress-*.log
-
-# The error contract of doc/errors.md: every status and exit code provoked.
-check_PROGRAMS += tests/t_errors
-TESTS += tests/t_errors
-tests_t_errors_LDADD = optim/libopt.la $(TEST_LIBS_ISO) $(NLOPT_LIBS)
-tests_t_errors_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
-CLEANFILES += t_errors.csv
-EXTRA_DIST += doc/errors.md

@@ -15,7 +15,7 @@
 #include "hb.h"
 #include "iso.h"
 #include "iso_frf.h"
-#include "rubber_identify.h"
+#include "iso_rubber.h"
 #include "tap.h"
 
 #ifndef M_PI

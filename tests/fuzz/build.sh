@@ -21,7 +21,7 @@ out="$bld/tests/fuzz"
 obj="$out/obj"
 mkdir -p "$obj"
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cflags="-g -O1 -std=c99 $san -I$bld -I$src/libcont -I$src/isolators -I$src/optim -I$src/cli -I$src/tests/fuzz ${FUZZ_CPPFLAGS:-}"
+cflags="-g -O1 -std=c99 $san -I$bld -I$src/tests/fuzz ${FUZZ_CPPFLAGS:-}"
 targets="fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args fuzz_system_json"
 
 # Library and CLI objects (only .c files of the automake source lists).

@@ -1,17 +1,18 @@
 # tests/fuzz/fuzz.mk -- libFuzzer targets for every user-input parser
-# (owner: reliability, issue 7).  Not part of "make all" or "make check":
+# Not part of "make all" or "make check":
 #   make fuzz                      builds tests/fuzz/fuzz_* with clang
 #   make fuzz-run [FUZZ_SECONDS=N] builds and runs each target N s (60)
 # Included last from Makefile.am so the library source lists are complete.
 FUZZ_TARGETS = fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args \
 	fuzz_system_json
+FUZZ_CPPFLAGS = $(ISO_INC_ALL) -I$(top_srcdir)/optim -I$(top_srcdir)/cli
 FUZZ_LIBS = $(NLOPT_LIBS) $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) $(JANSSON_LIBS)
 FUZZ_CLI_SRC = cli/common.c cli/atomic.c cli/cmd_identify.c cli/cmd_mount.c \
 	cli/cmd_taylor_map.c cli/plot.c cli/out_csv.c cli/out_json.c
 
 fuzz:
-	$(SHELL) $(top_srcdir)/tests/fuzz/build.sh '$(top_srcdir)' '$(top_builddir)' \
-	  '$(libcont_libcont_la_SOURCES) $(isolators_libiso_la_SOURCES)' \
+	FUZZ_CPPFLAGS='$(FUZZ_CPPFLAGS)' $(SHELL) $(top_srcdir)/tests/fuzz/build.sh '$(top_srcdir)' '$(top_builddir)' \
+	  '$(libcont_libcont_la_SOURCES) $(ISO_ALL_SRC)' \
 	  '$(FUZZ_CLI_SRC)' '$(FUZZ_LIBS)'
 
 fuzz-run: fuzz

@@ -1,0 +1,740 @@
+/* isolators/analysis/iso_frf.c -- frequency-response driver (see iso_frf.h).
+ *
+ * Part of isocont.  Wraps hb_model + cont_stepper + flq for one model:
+ * solve at Omega = omega_start, continue in Omega, record outputs,
+ * stability and events, post-process maxima, folds and unstable ranges. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "iso_frf.h"
+#include "flq.h"
+
+/* Relative step of the directional difference in the peak test. */
+#define ISO_FRF_DIFF_H 1e-6
+/* Events closer than this (relative, in Omega and A1) are duplicates. */
+#define ISO_FRF_DUP_TOL 1e-7
+/* Samples used for max |x| when the plan's nt is larger than this. */
+
+typedef struct
+{
+  const iso_model *m;
+  const hb_plan *hp;
+  size_t n, np, ip;
+  double *xs, *ps; /* scratch n and np */
+} frf_user_ctx;
+
+struct iso_frf
+{
+  const iso_model *m;
+  iso_frf_params par;
+  hb_model *hm;
+  const hb_plan *hp;
+  size_t n, np, ndof;
+  cont_model cm;
+  cont_params cp;  /* stepper options */
+  cont_params cpn; /* Newton at fixed Omega (more iterations) */
+  cont_stepper *s;
+  flq_workspace *w;
+  flq_ctx fctx;
+  frf_user_ctx u;
+  double *pv, *x, *xs, *ps;
+  char err[256];
+};
+
+iso_frf_params
+iso_frf_params_default (void)
+{
+  iso_frf_params p;
+  memset (&p, 0, sizeof p);
+  p.nh = 7;
+  p.nt = 0;
+  p.flags = -1;
+  p.omega_start = 0.5;
+  p.omega_end = 3.0;
+  p.stability = ISO_FRF_STAB_HILL;
+  p.hill_method = FLQ_IMAG;
+  p.stab_tol = 1e-9;
+  p.mono_eps = 1e-10;
+  p.peaks = 1;
+  p.store_coeffs = 0;
+  p.cont = cont_params_default ();
+  p.cont.ds = 0.02;
+  p.cont.ds_min = 1e-9;
+  p.cont.ds_max = 0.15;
+  p.cont.max_points = 2000;
+  return p;
+}
+
+int
+iso_frf_params_scale (iso_frf_params *par, double xref, double wref,
+                      double fref)
+{
+  if (par == NULL || !(xref > 0) || !(wref > 0) || !(fref > 0)
+      || !isfinite (xref) || !isfinite (wref) || !isfinite (fref))
+    return CONT_EINVAL;
+  par->cont.ds *= xref;
+  par->cont.ds_min *= xref;
+  par->cont.ds_max *= xref;
+  par->cont.ds_corner *= xref;
+  par->cont.eps_event *= xref;
+  par->cont.lambda_scale = xref / wref;
+  par->cont.epsabs_r = 1e-10 * fref;
+  par->cont.epsrel_x = 1e-10 * xref;
+  return CONT_OK;
+}
+
+/* ---- the peak test function ---------------------------------------------- */
+
+/* g = dA1/ds ~ (A1(y + h t) - A1(y - h t)) / (2 h), y = (x, p[ip]). */
+static int
+frf_user (size_t n, const double x[], size_t np, const double p[],
+          const double t[], double *g, void *params)
+{
+  frf_user_ctx *u = params;
+  iso_output op, om;
+  size_t i;
+  double h = ISO_FRF_DIFF_H;
+  int st;
+  (void) np;
+  memcpy (u->ps, p, u->np * sizeof *p);
+  for (i = 0; i < n; i++)
+    u->xs[i] = x[i] + h * t[i];
+  u->ps[u->ip] = p[u->ip] + h * t[n];
+  st = iso_model_output (u->m, u->hp, u->xs, u->ps, &op);
+  if (st != CONT_OK)
+    return st < 0 ? -1 : 1;
+  for (i = 0; i < n; i++)
+    u->xs[i] = x[i] - h * t[i];
+  u->ps[u->ip] = p[u->ip] - h * t[n];
+  st = iso_model_output (u->m, u->hp, u->xs, u->ps, &om);
+  if (st != CONT_OK)
+    return st < 0 ? -1 : 1;
+  *g = (op.A1 - om.A1) / (2.0 * h);
+  return isfinite (*g) ? 0 : 1;
+}
+
+/* ---- alloc / free -------------------------------------------------------- */
+
+static size_t
+default_nt (size_t nh)
+{
+  size_t nt = 16;
+  while (nt < 4 * nh + 1)
+    nt *= 2;
+  return nt;
+}
+
+iso_frf *
+iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
+{
+  iso_frf *f;
+  const hb_system *sys;
+  const iso_model_type *T;
+  size_t nt;
+  unsigned flags;
+  int st = CONT_OK;
+  iso_frf_params P = par ? *par : iso_frf_params_default ();
+
+  if (status)
+    *status = CONT_EINVAL;
+  sys = iso_model_system (m);
+  T = iso_model_type_of (m);
+  if (sys == NULL || T == NULL || P.nh == 0 || !isfinite (P.omega_start)
+      || !isfinite (P.omega_end) || !(P.omega_start < P.omega_end)
+      || !(P.omega_start >= 0) || P.stability < ISO_FRF_STAB_NONE
+      || P.stability > ISO_FRF_STAB_MONODROMY || P.cont.max_points == 0)
+    return NULL;
+  if (P.stability == ISO_FRF_STAB_MONODROMY
+      && (sys->fdres != NULL || sys->force_jac == HB_JAC_DENSE
+          || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL)))
+    {
+      /* flq_monodromy integrates pointwise forces with local derivatives */
+      if (status)
+        *status = CONT_ENOTSUP;
+      return NULL;
+    }
+  f = calloc (1, sizeof *f);
+  if (f == NULL)
+    {
+      if (status)
+        *status = CONT_ENOMEM;
+      return NULL;
+    }
+  f->m = m;
+  f->par = P;
+  nt = P.nt;
+  if (nt == 0)
+    {
+      nt = default_nt (P.nh);
+      if (nt < T->default_nt_min)
+        nt = T->default_nt_min;
+    }
+  flags = (P.flags < 0) ? T->default_flags : (unsigned) P.flags;
+  f->hm = hb_model_alloc (sys, P.nh, nt, flags, &st);
+  if (f->hm == NULL)
+    goto fail;
+  f->hp = hb_model_plan (f->hm);
+  f->n = hb_plan_size (f->hp);
+  f->ndof = sys->ndof;
+  f->np = iso_model_np (m);
+  st = hb_model_cont (f->hm, &f->cm);
+  if (st != CONT_OK)
+    goto fail;
+  f->pv = calloc (f->np, sizeof *f->pv);
+  f->ps = calloc (f->np, sizeof *f->ps);
+  f->x = calloc (f->n, sizeof *f->x);
+  f->xs = calloc (f->n, sizeof *f->xs);
+  if (f->pv == NULL || f->ps == NULL || f->x == NULL || f->xs == NULL)
+    {
+      st = CONT_ENOMEM;
+      goto fail;
+    }
+  if (P.stability != ISO_FRF_STAB_NONE)
+    {
+      f->w = flq_workspace_alloc (f->ndof, P.nh, &st);
+      if (f->w == NULL)
+        goto fail;
+      f->fctx.hm = f->hm;
+      f->fctx.w = f->w;
+      f->fctx.method = (P.stability == ISO_FRF_STAB_HILL)
+                           ? (P.hill_method ? P.hill_method : FLQ_IMAG)
+                           : 0;
+      f->fctx.tol = P.stab_tol;
+      f->fctx.eps = P.mono_eps;
+      f->cm.stability = flq_cont_stability;
+      f->cm.nmu = 2 * f->ndof;
+      f->cm.stab_params = &f->fctx;
+    }
+  f->u.m = m;
+  f->u.hp = f->hp;
+  f->u.n = f->n;
+  f->u.np = f->np;
+  f->u.ip = 0;
+  f->u.xs = f->xs;
+  f->u.ps = f->ps;
+  if (P.peaks)
+    {
+      f->cm.user = frf_user;
+      f->cm.user_params = &f->u;
+    }
+  if (f->cm.pnames == NULL)
+    f->cm.pnames = iso_model_pnames (m);
+
+  f->cp = P.cont;
+  f->cp.ip = 0;
+  f->cp.lambda_min = P.omega_start - 1e-9 * (1.0 + fabs (P.omega_start));
+  f->cp.lambda_max = P.omega_end;
+  f->cp.stability = (P.stability != ISO_FRF_STAB_NONE);
+  f->cp.detect = CONT_DETECT_FOLD | CONT_DETECT_BRANCH;
+  if (P.stability != ISO_FRF_STAB_NONE)
+    f->cp.detect |= CONT_DETECT_STAB;
+  if (P.peaks)
+    f->cp.detect |= CONT_DETECT_USER;
+  f->cpn = f->cp;
+  if (f->cpn.max_newton < 50)
+    f->cpn.max_newton = 50;
+  f->s = cont_stepper_alloc (&f->cm, &f->cp, &st);
+  if (f->s == NULL)
+    goto fail;
+  if (status)
+    *status = CONT_OK;
+  return f;
+fail:
+  if (status)
+    *status = (st == CONT_OK) ? CONT_ENOMEM : st;
+  iso_frf_free (f);
+  return NULL;
+}
+
+void
+iso_frf_free (iso_frf *f)
+{
+  if (f == NULL)
+    return;
+  cont_stepper_free (f->s);
+  flq_workspace_free (f->w);
+  hb_model_free (f->hm);
+  free (f->pv);
+  free (f->ps);
+  free (f->x);
+  free (f->xs);
+  free (f);
+}
+
+const char *
+iso_frf_errmsg (const iso_frf *f)
+{
+  return f ? f->err : "no FRF object";
+}
+
+const hb_plan *
+iso_frf_plan (const iso_frf *f)
+{
+  return f ? f->hp : NULL;
+}
+
+hb_model *
+iso_frf_hb_model (iso_frf *f)
+{
+  return f ? f->hm : NULL;
+}
+
+size_t
+iso_frf_n (const iso_frf *f)
+{
+  return f ? f->n : 0;
+}
+
+/* ---- results ------------------------------------------------------------- */
+
+void
+iso_frf_result_free (iso_frf_result *r)
+{
+  if (r == NULL)
+    return;
+  free (r->omega);
+  free (r->A1);
+  free (r->phase_deg);
+  free (r->xmax);
+  free (r->Tr);
+  free (r->stable);
+  free (r->event);
+  free (r->X);
+  free (r->maxima);
+  free (r->folds);
+  free (r->bif);
+  free (r->unstable);
+  free (r);
+}
+
+/* Grows the point arrays of r to hold cap points.  Returns 0 or -1. */
+static int
+result_reserve (iso_frf_result *r, size_t cap, size_t ncoef, int coeffs)
+{
+  void *a;
+#define GROW(field)                                                         \
+  do                                                                        \
+    {                                                                       \
+      a = realloc (r->field, cap * sizeof *r->field);                       \
+      if (a == NULL)                                                        \
+        return -1;                                                          \
+      r->field = a;                                                         \
+    }                                                                       \
+  while (0)
+  GROW (omega);
+  GROW (A1);
+  GROW (phase_deg);
+  GROW (xmax);
+  GROW (Tr);
+  GROW (stable);
+  GROW (event);
+#undef GROW
+  if (coeffs)
+    {
+      a = realloc (r->X, cap * ncoef * sizeof *r->X);
+      if (a == NULL)
+        return -1;
+      r->X = a;
+    }
+  return 0;
+}
+
+static double
+now_s (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
+/* Appends the stepper's current point.  Returns 0 or a negative status. */
+static int
+record_point (iso_frf *f, iso_frf_result *r, size_t *cap, int ev)
+{
+  const double *x = cont_stepper_x (f->s);
+  const double *p = cont_stepper_p (f->s);
+  iso_output o;
+  size_t k = r->npoints;
+  int nu, st;
+  if (k == *cap)
+    {
+      size_t nc = 2 * *cap;
+      if (result_reserve (r, nc, f->n, f->par.store_coeffs) != 0)
+        return CONT_ENOMEM;
+      *cap = nc;
+    }
+  st = iso_model_output (f->m, f->hp, x, p, &o);
+  if (st != CONT_OK)
+    return st;
+  /* the same event located twice (e.g. a fold found by the tangent and
+   * again as the stability change it causes): keep one point */
+  if (k > 0 && ev != CONT_EV_NONE && r->event[k - 1] != CONT_EV_NONE
+      && fabs (p[0] - r->omega[k - 1])
+             <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (p[0]))
+      && fabs (o.A1 - r->A1[k - 1])
+             <= ISO_FRF_DUP_TOL * 1e-3 * (1.0 + fabs (o.A1)))
+    {
+      /* a fold outranks the peak or stability change it coincides with */
+      if (ev == CONT_EV_FOLD)
+        r->event[k - 1] = ev;
+      return CONT_OK;
+    }
+  r->omega[k] = p[0];
+  r->A1[k] = o.A1;
+  r->phase_deg[k] = o.phase_deg;
+  if (k > 0 && isfinite (o.phase_deg))
+    {
+      double prev = r->phase_deg[k - 1];
+      while (r->phase_deg[k] - prev > 180.0)
+        r->phase_deg[k] -= 360.0;
+      while (r->phase_deg[k] - prev < -180.0)
+        r->phase_deg[k] += 360.0;
+    }
+  r->xmax[k] = o.xmax;
+  r->Tr[k] = o.Tr;
+  nu = cont_stepper_nunstable (f->s);
+  r->stable[k] = (f->par.stability == ISO_FRF_STAB_NONE || nu < 0)
+                     ? -1
+                     : (nu == 0);
+  r->event[k] = ev;
+  if (f->par.store_coeffs)
+    memcpy (r->X + k * f->n, x, f->n * sizeof *x);
+  r->npoints++;
+  return CONT_OK;
+}
+
+static int
+mark_append (iso_frf_mark **arr, size_t *cnt, const iso_frf_result *r,
+             size_t i, int type)
+{
+  iso_frf_mark *a = realloc (*arr, (*cnt + 1) * sizeof **arr);
+  if (a == NULL)
+    return -1;
+  *arr = a;
+  a[*cnt].type = type;
+  a[*cnt].index = i;
+  a[*cnt].omega = r->omega[i];
+  a[*cnt].A1 = r->A1[i];
+  a[*cnt].stable = r->stable[i];
+  (*cnt)++;
+  return 0;
+}
+
+static int
+same_point (const iso_frf_result *r, size_t i, size_t j)
+{
+  return fabs (r->omega[i] - r->omega[j])
+             <= ISO_FRF_DUP_TOL * (1.0 + fabs (r->omega[i]))
+         && fabs (r->A1[i] - r->A1[j])
+                <= ISO_FRF_DUP_TOL * (1.0 + fabs (r->A1[i]));
+}
+
+/* Maxima, peak, folds, bifurcations, unstable ranges. */
+static int
+postprocess (iso_frf_result *r)
+{
+  size_t i, gi = 0;
+  for (i = 0; i < r->npoints; i++)
+    {
+      int ev = r->event[i];
+      if (ev == CONT_EV_NONE)
+        continue;
+      if (ev == CONT_EV_USER)
+        {
+          int ismax = 1;
+          if (i > 0 && r->A1[i - 1] > r->A1[i])
+            ismax = 0;
+          if (i + 1 < r->npoints && r->A1[i + 1] > r->A1[i])
+            ismax = 0;
+          if (ismax && mark_append (&r->maxima, &r->nmaxima, r, i, ev) != 0)
+            return -1;
+        }
+      else if (ev == CONT_EV_FOLD)
+        {
+          size_t k;
+          int dup = 0;
+          for (k = 0; k < r->nfolds; k++)
+            if (same_point (r, r->folds[k].index, i))
+              dup = 1;
+          if (!dup && mark_append (&r->folds, &r->nfolds, r, i, ev) != 0)
+            return -1;
+        }
+      else
+        {
+          size_t k;
+          int dup = 0;
+          for (k = 0; k < r->nfolds; k++)
+            if (same_point (r, r->folds[k].index, i))
+              dup = 1;
+          if (!dup && mark_append (&r->bif, &r->nbif, r, i, ev) != 0)
+            return -1;
+        }
+    }
+  /* A stability event reported before the fold it belongs to. */
+  if (r->nbif > 0 && r->nfolds > 0)
+    {
+      size_t k, j, kept = 0;
+      for (k = 0; k < r->nbif; k++)
+        {
+          int dup = 0;
+          for (j = 0; j < r->nfolds; j++)
+            if (same_point (r, r->folds[j].index, r->bif[k].index))
+              dup = 1;
+          if (!dup)
+            r->bif[kept++] = r->bif[k];
+        }
+      r->nbif = kept;
+    }
+  /* peak: the largest located maximum, or the grid maximum if larger */
+  r->has_peak = 0;
+  for (i = 0; i < r->nmaxima; i++)
+    if (!r->has_peak || r->maxima[i].A1 > r->peak.A1)
+      {
+        r->peak = r->maxima[i];
+        r->has_peak = 1;
+        r->peak_exact = 1;
+      }
+  for (i = 0; i < r->npoints; i++)
+    if (isfinite (r->A1[i]) && r->A1[i] > r->A1[gi])
+      gi = i;
+  if (r->npoints > 0
+      && (!r->has_peak
+          || r->A1[gi] > r->peak.A1 * (1.0 + 1e-9) + 1e-300))
+    {
+      r->peak.type = CONT_EV_NONE;
+      r->peak.index = gi;
+      r->peak.omega = r->omega[gi];
+      r->peak.A1 = r->A1[gi];
+      r->peak.stable = r->stable[gi];
+      r->has_peak = 1;
+      r->peak_exact = 0;
+    }
+  /* unstable intervals */
+  for (i = 0; i < r->npoints;)
+    {
+      size_t j;
+      double a, b;
+      double *u;
+      if (r->stable[i] != 0)
+        {
+          i++;
+          continue;
+        }
+      j = i;
+      while (j + 1 < r->npoints && r->stable[j + 1] == 0)
+        j++;
+      a = r->omega[i];
+      b = r->omega[j];
+      if (i > 0 && r->event[i - 1] != CONT_EV_NONE)
+        a = r->omega[i - 1];
+      if (j + 1 < r->npoints && r->event[j + 1] != CONT_EV_NONE)
+        b = r->omega[j + 1];
+      u = realloc (r->unstable, 2 * (r->nunstable + 1) * sizeof *u);
+      if (u == NULL)
+        return -1;
+      r->unstable = u;
+      u[2 * r->nunstable] = a < b ? a : b;
+      u[2 * r->nunstable + 1] = a < b ? b : a;
+      r->nunstable++;
+      i = j + 1;
+    }
+  return 0;
+}
+
+/* ---- trace ---------------------------------------------------------------- */
+
+int
+iso_frf_solve (iso_frf *f, const double p[], double X[])
+{
+  int st;
+  if (f == NULL || p == NULL || X == NULL)
+    return CONT_EINVAL;
+  st = cont_newton (&f->cm, &f->cpn, X, p);
+  if (st != CONT_OK)
+    snprintf (f->err, sizeof f->err, "Newton at Omega = %g failed: %s",
+              p[0], cont_strerror (st));
+  return st;
+}
+
+int
+iso_frf_point (iso_frf *f, const double X[], const double p[],
+               iso_output *out, int *stable)
+{
+  int st;
+  if (f == NULL || X == NULL || p == NULL || out == NULL)
+    return CONT_EINVAL;
+  st = iso_model_output (f->m, f->hp, X, p, out);
+  if (st != CONT_OK)
+    return st;
+  if (stable == NULL)
+    return CONT_OK;
+  *stable = -1;
+  if (f->par.stability == ISO_FRF_STAB_NONE)
+    return CONT_OK;
+  {
+    flq_result fr;
+    if (f->par.stability == ISO_FRF_STAB_HILL)
+      st = flq_hill_model (f->w, f->hm, X, p, f->fctx.method, f->par.stab_tol,
+                           &fr);
+    else
+      st = flq_monodromy (f->w, f->hm, X, p, f->par.mono_eps,
+                          f->par.stab_tol, &fr);
+    if (st != CONT_OK)
+      return st;
+    *stable = (fr.nunstable == 0);
+  }
+  return CONT_OK;
+}
+
+int
+iso_frf_trace (iso_frf *f, const double p[], const double X0[],
+               iso_frf_progress_fn progress, void *data, iso_frf_result **res)
+{
+  iso_frf_result *r;
+  size_t cap, nfev0, njev0;
+  double t0 = now_s ();
+  int st, ret = CONT_OK;
+
+  if (res)
+    *res = NULL;
+  if (f == NULL || res == NULL)
+    return CONT_EINVAL;
+  r = calloc (1, sizeof *r);
+  if (r == NULL)
+    return CONT_ENOMEM;
+  r->ncoef = f->n;
+  cap = f->cp.max_points + 16;
+  if (result_reserve (r, cap, f->n, f->par.store_coeffs) != 0)
+    {
+      iso_frf_result_free (r);
+      return CONT_ENOMEM;
+    }
+  *res = r;
+  f->err[0] = '\0';
+  memcpy (f->pv, p ? p : iso_model_p (f->m), f->np * sizeof *f->pv);
+  f->pv[0] = f->par.omega_start;
+  if (X0)
+    memcpy (f->x, X0, f->n * sizeof *f->x);
+  else
+    memset (f->x, 0, f->n * sizeof *f->x);
+  f->fctx.disagreements = 0;
+  nfev0 = cont_stepper_nfev (f->s);
+  njev0 = cont_stepper_njev (f->s);
+
+  st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
+  if (st != CONT_OK)
+    {
+      ret = st;
+      snprintf (r->message, sizeof r->message,
+                "no solution at the start Omega = %g: %s", f->pv[0],
+                cont_strerror (st));
+      goto done;
+    }
+  st = cont_stepper_init (f->s, f->x, f->pv, +1);
+  if (st != CONT_OK)
+    {
+      ret = st;
+      snprintf (r->message, sizeof r->message,
+                "cannot start the continuation at Omega = %g: %s (%s)",
+                f->pv[0], cont_strerror (st), cont_stepper_errmsg (f->s));
+      goto done;
+    }
+  st = record_point (f, r, &cap, CONT_EV_NONE);
+  if (st != CONT_OK)
+    {
+      ret = st;
+      snprintf (r->message, sizeof r->message, "output failed: %s",
+                cont_strerror (st));
+      goto done;
+    }
+  if (progress && progress (r->npoints, r->omega[0], r->A1[0], data))
+    {
+      ret = CONT_ESTOPPED;
+      snprintf (r->message, sizeof r->message, "stopped by request");
+      goto done;
+    }
+  for (;;)
+    {
+      size_t k;
+      st = cont_step (f->s);
+      if (st == CONT_DONE)
+        {
+          double lam = cont_stepper_lambda (f->s);
+          if (lam >= f->cp.lambda_min && lam <= f->cp.lambda_max
+              && cont_stepper_npoints (f->s) >= f->cp.max_points)
+            {
+              ret = CONT_EMAXITER;
+              snprintf (r->message, sizeof r->message,
+                        "point budget (%zu) spent at Omega = %g",
+                        f->cp.max_points, lam);
+            }
+          else if (lam < f->cp.lambda_min)
+            {
+              /* the branch turned back below the start */
+              snprintf (r->message, sizeof r->message,
+                        "branch returned below Omega = %g",
+                        f->par.omega_start);
+            }
+          break;
+        }
+      if (st < 0)
+        {
+          ret = st;
+          snprintf (r->message, sizeof r->message,
+                    "continuation stopped at Omega = %.10g: %s (%s)",
+                    cont_stepper_lambda (f->s), cont_strerror (st),
+                    cont_stepper_errmsg (f->s));
+          break;
+        }
+      if (st != CONT_POINT && st != CONT_EVENT)
+        continue;
+      st = record_point (f, r, &cap,
+                         st == CONT_EVENT ? (int) cont_stepper_event (f->s)
+                                          : CONT_EV_NONE);
+      if (st != CONT_OK)
+        {
+          ret = st;
+          snprintf (r->message, sizeof r->message, "output failed: %s",
+                    cont_strerror (st));
+          break;
+        }
+      k = r->npoints - 1;
+      if (progress && progress (r->npoints, r->omega[k], r->A1[k], data))
+        {
+          ret = CONT_ESTOPPED;
+          snprintf (r->message, sizeof r->message,
+                    "stopped by request at Omega = %g", r->omega[k]);
+          break;
+        }
+    }
+done:
+  r->status = ret;
+  /* the stepper's counters may run over several traces */
+  r->nfev = cont_stepper_nfev (f->s) - nfev0;
+  r->njev = cont_stepper_njev (f->s) - njev0;
+  r->nfailed = cont_stepper_nfailed (f->s); /* reset by init */
+  r->hill_disagreements = f->fctx.disagreements;
+  if (postprocess (r) != 0)
+    ret = r->status = CONT_ENOMEM;
+  r->time_s = now_s () - t0;
+  return ret;
+}
+
+int
+iso_frf_run (const iso_model *m, const iso_frf_params *par,
+             iso_frf_progress_fn progress, void *data, iso_frf_result **res)
+{
+  int st;
+  iso_frf *f;
+  if (res)
+    *res = NULL;
+  f = iso_frf_alloc (m, par, &st);
+  if (f == NULL)
+    return st;
+  st = iso_frf_trace (f, NULL, NULL, progress, data, res);
+  iso_frf_free (f);
+  return st;
+}

@@ -1,0 +1,16 @@
+# isolators/analysis/local.mk -- analyses of any model: FRF driver, Taylor and fold maps, sweeps, rubber identification
+ISO_PARTS += isolators/analysis/libiso_analysis.la
+isolators_analysis_libiso_analysis_la_SOURCES = \
+	isolators/analysis/iso_frf.h \
+	isolators/analysis/iso_frf.c \
+	isolators/analysis/iso_map.h \
+	isolators/analysis/iso_map_internal.h \
+	isolators/analysis/iso_map_taylor.c \
+	isolators/analysis/iso_map_folds.c \
+	isolators/analysis/iso_sweep.c \
+	isolators/analysis/rubber_identify.h \
+	isolators/analysis/rubber_identify.c
+ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
+isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
+isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
+pkginclude_HEADERS += isolators/analysis/iso_frf.h isolators/analysis/iso_map.h isolators/analysis/rubber_identify.h

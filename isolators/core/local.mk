@@ -1,0 +1,11 @@
+# isolators/core/local.mk -- the model interface: iso.h, instances and the registry of model types
+ISO_PARTS += isolators/core/libiso_core.la
+isolators_core_libiso_core_la_SOURCES = \
+	isolators/core/iso.h \
+	isolators/core/iso_model.c \
+	isolators/core/iso_registry.c \
+	isolators/core/iso_output.c
+ISO_ALL_SRC += $(isolators_core_libiso_core_la_SOURCES)
+isolators_core_libiso_core_la_CPPFLAGS = $(ISO_INC_CORE)
+isolators_core_libiso_core_la_CFLAGS = $(ISO_LIB_CFLAGS)
+pkginclude_HEADERS += isolators/core/iso.h

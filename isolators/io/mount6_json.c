@@ -1,0 +1,1249 @@
+/* isolators/io/mount6_json.c -- six-DOF mount: reading the model from JSON
+ * (jansson).  Errors name the source, line, column and key path; jansson
+ * reports positions of syntax errors, and a small scanner over the text
+ * finds the position of a key path for semantic errors.
+ * Part of isocont (libiso). */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <jansson.h>
+
+#include "cont.h"
+#include "iso.h"
+#include "mount6.h"
+#include "mount6_internal.h"
+#include "json_pos.h"
+#include "nsys.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define MAXDEPTH 8
+
+/* One element of a key path (the shared locator of json_pos.h). */
+typedef iso_json_elem path_elem;
+
+typedef struct
+{
+  const char *text;
+  const char *source;
+  char *err;
+  size_t errlen;
+  path_elem path[MAXDEPTH];
+  size_t depth;
+} ctx;
+
+static void
+path_string (const path_elem *path, size_t n, char *buf, size_t len)
+{
+  size_t i, used = 0;
+  buf[0] = '\0';
+  for (i = 0; i < n && used < len; i++)
+    {
+      int w;
+      if (path[i].key)
+        w = snprintf (buf + used, len - used, "%s%s", i ? "." : "",
+                      path[i].key);
+      else
+        w = snprintf (buf + used, len - used, "[%zu]", path[i].index);
+      if (w < 0)
+        break;
+      used += (size_t) w;
+    }
+  if (n == 0)
+    snprintf (buf, len, "(top level)");
+}
+
+#if defined(__GNUC__)
+__attribute__ ((format (printf, 2, 3)))
+#endif
+static int
+fail (ctx *c, const char *fmt, ...)
+{
+  char msg[512], key[256];
+  int line, col;
+  va_list ap;
+  va_start (ap, fmt);
+  vsnprintf (msg, sizeof msg, fmt, ap);
+  va_end (ap);
+  iso_json_line_col (c->text,
+                     iso_json_locate (c->text, c->path,
+                                      c->depth < MAXDEPTH ? c->depth : MAXDEPTH,
+                                      0),
+                     &line, &col);
+  path_string (c->path, c->depth, key, sizeof key);
+  iso_mount_errf (c->err, c->errlen, "%s:%d:%d: key '%s': %s",
+                  c->source ? c->source : "<json>", line, col, key, msg);
+  return ISO_EPARAM;
+}
+
+static void
+push_key (ctx *c, const char *key)
+{
+  if (c->depth < MAXDEPTH)
+    {
+      c->path[c->depth].key = key;
+      c->path[c->depth].index = 0;
+    }
+  c->depth++;
+}
+
+static void
+push_index (ctx *c, size_t i)
+{
+  if (c->depth < MAXDEPTH)
+    {
+      c->path[c->depth].key = NULL;
+      c->path[c->depth].index = i;
+    }
+  c->depth++;
+}
+
+static void
+pop (ctx *c)
+{
+  c->depth--;
+}
+
+/* ---- typed getters (path already pushed) ------------------------------ */
+
+static int
+get_number (ctx *c, const json_t *v, double *x)
+{
+  if (!v)
+    return fail (c, "missing (a number is required)");
+  if (!json_is_number (v))
+    return fail (c, "must be a number");
+  *x = json_number_value (v);
+  if (!isfinite (*x))
+    return fail (c, "must be finite");
+  return CONT_OK;
+}
+
+static int
+get_vec3 (ctx *c, const json_t *v, double x[3])
+{
+  size_t i;
+  if (!v)
+    return fail (c, "missing (an array of 3 numbers is required)");
+  if (!json_is_array (v) || json_array_size (v) != 3)
+    return fail (c, "must be an array of 3 numbers");
+  for (i = 0; i < 3; i++)
+    {
+      int st;
+      push_index (c, i);
+      st = get_number (c, json_array_get (v, i), &x[i]);
+      pop (c);
+      if (st)
+        return st;
+    }
+  return CONT_OK;
+}
+
+/* A number (applied to all three axes) or an array of 3. */
+static int
+get_num_or_vec3 (ctx *c, const json_t *v, double x[3])
+{
+  if (v && json_is_number (v))
+    {
+      int st = get_number (c, v, &x[0]);
+      x[1] = x[2] = x[0];
+      return st;
+    }
+  if (v && !json_is_array (v))
+    return fail (c, "must be a number or an array of 3 numbers");
+  return get_vec3 (c, v, x);
+}
+
+static int
+get_name (ctx *c, const json_t *v, char *name, size_t len)
+{
+  if (!v)
+    return CONT_OK; /* default kept */
+  if (json_is_string (v))
+    {
+      if (json_string_length (v) == 0 || json_string_length (v) >= len)
+        return fail (c, "must be a non-empty string of at most %zu "
+                        "characters", len - 1);
+      snprintf (name, len, "%s", json_string_value (v));
+      return CONT_OK;
+    }
+  if (json_is_integer (v))
+    {
+      snprintf (name, len, "%" JSON_INTEGER_FORMAT, json_integer_value (v));
+      return CONT_OK;
+    }
+  return fail (c, "must be a string");
+}
+
+/* ---- the sections ----------------------------------------------------- */
+
+static int
+read_body (ctx *c, const json_t *root, iso_mount *m)
+{
+  static const char *const inames[6] = { "Ixx", "Iyy", "Izz",
+                                         "Ixy", "Iyz", "Ixz" };
+  const json_t *body, *in;
+  int st, i;
+  push_key (c, "body");
+  body = json_object_get (root, "body");
+  if (!body)
+    return fail (c, "missing (an object with \"mass\" and \"inertia\" is "
+                    "required)");
+  if (!json_is_object (body))
+    return fail (c, "must be an object");
+  push_key (c, "mass");
+  st = get_number (c, json_object_get (body, "mass"), &m->mass);
+  if (st)
+    return st;
+  if (!(m->mass > 0))
+    return fail (c, "mass must be positive (got %g kg)", m->mass);
+  pop (c);
+  push_key (c, "inertia");
+  in = json_object_get (body, "inertia");
+  if (!in)
+    return fail (c, "missing (an object with Ixx, Iyy, Izz[, Ixy, Iyz, "
+                    "Ixz] in kg m^2 is required)");
+  if (!json_is_object (in))
+    return fail (c, "must be an object with Ixx, Iyy, Izz, Ixy, Iyz, Ixz");
+  for (i = 0; i < 6; i++)
+    {
+      const json_t *v = json_object_get (in, inames[i]);
+      push_key (c, inames[i]);
+      if (!v && i >= 3)
+        m->inertia[i] = 0.0; /* products of inertia default to 0 */
+      else
+        {
+          st = get_number (c, v, &m->inertia[i]);
+          if (st)
+            return st;
+          if (i < 3 && !(m->inertia[i] > 0))
+            return fail (c, "moment of inertia must be positive (got %g)",
+                         m->inertia[i]);
+        }
+      pop (c);
+    }
+  pop (c);
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+read_table (ctx *c, const json_t *t, iso_mount_isolator *s)
+{
+  const json_t *f, *k, *e;
+  size_t n, j;
+  int st;
+  if (!json_is_object (t))
+    return fail (c, "must be an object {\"freq_hz\", \"stiffness\", "
+                    "\"loss_factor\"}");
+  f = json_object_get (t, "freq_hz");
+  k = json_object_get (t, "stiffness");
+  e = json_object_get (t, "loss_factor");
+  push_key (c, "freq_hz");
+  if (!f || !json_is_array (f) || json_array_size (f) < 1)
+    return fail (c, "%s", f ? "must be a non-empty array of frequencies "
+                              "(Hz)"
+                            : "missing (array of frequencies in Hz)");
+  n = json_array_size (f);
+  pop (c);
+  s->tab_f = malloc (n * sizeof (double));
+  s->tab_k = malloc (3 * n * sizeof (double));
+  s->tab_eta = malloc (3 * n * sizeof (double));
+  if (!s->tab_f || !s->tab_k || !s->tab_eta)
+    return CONT_ENOMEM;
+  s->ntab = n;
+  push_key (c, "freq_hz");
+  for (j = 0; j < n; j++)
+    {
+      push_index (c, j);
+      st = get_number (c, json_array_get (f, j), &s->tab_f[j]);
+      if (st)
+        return st;
+      if (s->tab_f[j] < 0 || (j > 0 && !(s->tab_f[j] > s->tab_f[j - 1])))
+        return fail (c, "frequencies must be >= 0 and increasing");
+      pop (c);
+    }
+  pop (c);
+  push_key (c, "stiffness");
+  if (k && (!json_is_array (k) || json_array_size (k) != n))
+    return fail (c, "must be an array with one entry per frequency (%zu)",
+                 n);
+  for (j = 0; j < n; j++)
+    {
+      if (!k)
+        memcpy (s->tab_k + 3 * j, s->k, 3 * sizeof (double));
+      else
+        {
+          push_index (c, j);
+          st = get_num_or_vec3 (c, json_array_get (k, j), s->tab_k + 3 * j);
+          if (st)
+            return st;
+          if (s->tab_k[3 * j] < 0 || s->tab_k[3 * j + 1] < 0
+              || s->tab_k[3 * j + 2] < 0)
+            return fail (c, "stiffness must be >= 0");
+          pop (c);
+        }
+    }
+  pop (c);
+  push_key (c, "loss_factor");
+  if (e && (!json_is_array (e) || json_array_size (e) != n))
+    return fail (c, "must be an array with one entry per frequency (%zu)",
+                 n);
+  for (j = 0; j < n; j++)
+    {
+      if (!e)
+        memcpy (s->tab_eta + 3 * j, s->eta, 3 * sizeof (double));
+      else
+        {
+          push_index (c, j);
+          st = get_num_or_vec3 (c, json_array_get (e, j),
+                                s->tab_eta + 3 * j);
+          if (st)
+            return st;
+          if (s->tab_eta[3 * j] < 0 || s->tab_eta[3 * j + 1] < 0
+              || s->tab_eta[3 * j + 2] < 0)
+            return fail (c, "loss factor must be >= 0");
+          pop (c);
+        }
+    }
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+read_orientation (ctx *c, const json_t *o, double R[9])
+{
+  const json_t *zyx, *axes;
+  int st;
+  if (!json_is_object (o))
+    return fail (c, "must be an object {\"zyx_deg\": [psi, theta, phi]} "
+                    "or {\"axes\": [[P], [Q], [R]]}");
+  zyx = json_object_get (o, "zyx_deg");
+  axes = json_object_get (o, "axes");
+  if (zyx && axes)
+    return fail (c, "give either \"zyx_deg\" or \"axes\", not both");
+  if (zyx)
+    {
+      double ang[3];
+      push_key (c, "zyx_deg");
+      st = get_vec3 (c, zyx, ang);
+      if (st)
+        return st;
+      pop (c);
+      iso_mount_rotation_zyx (ang[0], ang[1], ang[2], R);
+      return CONT_OK;
+    }
+  if (axes)
+    {
+      size_t j;
+      int r, q;
+      push_key (c, "axes");
+      if (!json_is_array (axes) || json_array_size (axes) != 3)
+        return fail (c, "must be three unit vectors [[P], [Q], [R]]");
+      for (j = 0; j < 3; j++)
+        {
+          double v[3], nv;
+          push_index (c, j);
+          st = get_vec3 (c, json_array_get (axes, j), v);
+          if (st)
+            return st;
+          nv = sqrt (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+          if (fabs (nv - 1) > 1e-6)
+            return fail (c, "axis is not a unit vector (norm %g)", nv);
+          for (r = 0; r < 3; r++)
+            R[3 * r + (int) j] = v[r]; /* column j */
+          pop (c);
+        }
+      for (r = 0; r < 3; r++)
+        for (q = r + 1; q < 3; q++)
+          {
+            double d = R[r] * R[q] + R[3 + r] * R[3 + q]
+                       + R[6 + r] * R[6 + q];
+            if (fabs (d) > 1e-6)
+              return fail (c, "axes %d and %d are not orthogonal (dot %g)",
+                           r, q, d);
+          }
+      pop (c);
+      return CONT_OK;
+    }
+  return fail (c, "needs \"zyx_deg\" or \"axes\"");
+}
+
+/* ---- nonlinear elements of an isolator axis (issue 8) ----------------- */
+
+typedef struct
+{
+  const char *name;
+  int kind;
+  const char *keys; /* allowed keys besides "type", space-separated */
+} nl_type;
+
+static const nl_type nl_types[] = {
+  { "polynomial_spring", NSYS_POLY_SPRING, "coefficients" },
+  { "polynomial_damper", NSYS_POLY_DAMPER, "coefficients signed" },
+  { "hslds", NSYS_HSLDS, "k a gamma delta linear taylor" },
+  { "qzs", NSYS_HSLDS, "k a gamma delta linear taylor" },
+  { "geometric_damper", NSYS_GEOM_DAMPER, "c a" },
+  { "jenkins", NSYS_JENKINS, "k fs" },
+  { "hslds_slider", NSYS_HSLDS_SLIDER, "k a gamma delta fs" },
+};
+
+/* 1 if key is one of the space-separated words of list. */
+static int
+key_in (const char *key, const char *list)
+{
+  size_t kl = strlen (key);
+  const char *p = list;
+  while (*p)
+    {
+      const char *e = strchr (p, ' ');
+      size_t wl = e ? (size_t) (e - p) : strlen (p);
+      if (wl == kl && strncmp (p, key, kl) == 0)
+        return 1;
+      if (!e)
+        break;
+      p = e + 1;
+    }
+  return 0;
+}
+
+/* A required number of element object o under key (pushed here). */
+static int
+el_number (ctx *c, const json_t *o, const char *key, double *x, int required,
+           double lo, int strict, const char *what)
+{
+  const json_t *v = json_object_get (o, key);
+  int st;
+  if (!v && !required)
+    return CONT_OK;
+  push_key (c, key);
+  st = get_number (c, v, x);
+  if (st)
+    return st;
+  if (strict ? !(*x > lo) : !(*x >= lo))
+    return fail (c, "%s must be %s %g (got %g)", what, strict ? ">" : ">=",
+                 lo, *x);
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+el_bool (ctx *c, const json_t *o, const char *key, int *b)
+{
+  const json_t *v = json_object_get (o, key);
+  if (!v)
+    return CONT_OK;
+  push_key (c, key);
+  if (json_is_boolean (v))
+    *b = json_is_true (v) ? 1 : 0;
+  else if (json_is_integer (v)
+           && (json_integer_value (v) == 0 || json_integer_value (v) == 1))
+    *b = (int) json_integer_value (v);
+  else
+    return fail (c, "must be true or false");
+  pop (c);
+  return CONT_OK;
+}
+
+static int
+read_nl_element (ctx *c, const json_t *o, iso_mount_nl *e)
+{
+  const json_t *ty, *v;
+  const nl_type *T = NULL;
+  const char *key;
+  size_t i;
+  int st;
+  if (!json_is_object (o))
+    return fail (c, "must be an element object {\"type\": ..., ...}");
+  ty = json_object_get (o, "type");
+  push_key (c, "type");
+  if (!ty || !json_is_string (ty))
+    return fail (c, "%s", ty ? "must be a string"
+                             : "missing (polynomial_spring, "
+                               "polynomial_damper, hslds, qzs, "
+                               "geometric_damper, jenkins, hslds_slider)");
+  for (i = 0; i < sizeof nl_types / sizeof nl_types[0]; i++)
+    if (strcmp (json_string_value (ty), nl_types[i].name) == 0)
+      T = &nl_types[i];
+  if (!T)
+    return fail (c, "unknown element type \"%s\" (polynomial_spring, "
+                    "polynomial_damper, hslds, qzs, geometric_damper, "
+                    "jenkins, hslds_slider)",
+                 json_string_value (ty));
+  pop (c);
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    if (strcmp (key, "type") != 0 && strcmp (key, "name") != 0
+        && !key_in (key, T->keys))
+      {
+        push_key (c, key);
+        return fail (c, "unknown key for a %s element (allowed: type, %s)",
+                     T->name, T->keys);
+      }
+  }
+  memset (e, 0, sizeof *e);
+  e->kind = T->kind;
+  e->lin = 1;
+  switch (T->kind)
+    {
+    case NSYS_POLY_SPRING:
+    case NSYS_POLY_DAMPER:
+      {
+        const json_t *co = json_object_get (o, "coefficients");
+        const json_t *cv;
+        const char *pk;
+        push_key (c, "coefficients");
+        if (!co || !json_is_object (co) || json_object_size (co) == 0)
+          return fail (c, "%s", co ? "must be an object {\"POWER\": "
+                                     "coefficient, ...}"
+                                   : "missing (an object {\"POWER\": "
+                                     "coefficient, ...})");
+        if (json_object_size (co) > ISO_MOUNT_NL_MAXTERMS)
+          return fail (c, "at most %d terms", ISO_MOUNT_NL_MAXTERMS);
+        json_object_foreach ((json_t *) co, pk, cv)
+        {
+          char *end;
+          long pw;
+          push_key (c, pk);
+          pw = strtol (pk, &end, 10);
+          if (end == pk || *end != '\0' || pw < 0 || pw > 99)
+            return fail (c, "the power must be an integer 0..99");
+          e->powers[e->nterms] = (int) pw;
+          st = get_number (c, cv, &e->coef[e->nterms]);
+          if (st)
+            return st;
+          e->nterms++;
+          pop (c);
+        }
+        pop (c);
+        if (T->kind == NSYS_POLY_DAMPER)
+          {
+            st = el_bool (c, o, "signed", &e->signed_powers);
+            if (st)
+              return st;
+          }
+        break;
+      }
+    case NSYS_HSLDS:
+    case NSYS_HSLDS_SLIDER:
+      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
+          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)"))
+          || (st = el_number (c, o, "gamma", &e->gamma, 1, 0, 0, "gamma"))
+          || (st = el_number (c, o, "delta", &e->delta, 1, 1, 1, "delta")))
+        return st;
+      if (T->kind == NSYS_HSLDS_SLIDER)
+        {
+          st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)");
+          if (st)
+            return st;
+          if (!(1.0 + e->gamma * (1.0 - e->delta) > 0))
+            return fail (c, "gamma (delta - 1) = %g must be < 1 (the spring "
+                            "of a slider must not be bistable or "
+                            "quasi-zero)",
+                         e->gamma * (e->delta - 1.0));
+          break;
+        }
+      if ((st = el_bool (c, o, "linear", &e->lin)))
+        return st;
+      v = json_object_get (o, "taylor");
+      if (v)
+        {
+          push_key (c, "taylor");
+          if (!json_is_integer (v) || json_integer_value (v) < 0
+              || json_integer_value (v) > 15
+              || (json_integer_value (v) != 0
+                  && json_integer_value (v) % 2 == 0))
+            return fail (c, "must be 0 (exact law) or an odd order 1..15");
+          e->taylor = (int) json_integer_value (v);
+          pop (c);
+        }
+      break;
+    case NSYS_GEOM_DAMPER:
+      if ((st = el_number (c, o, "c", &e->c, 1, 0, 0, "c (N s/m)"))
+          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)")))
+        return st;
+      break;
+    case NSYS_JENKINS:
+      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
+          || (st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)")))
+        return st;
+      break;
+    default:
+      break;
+    }
+  return CONT_OK;
+}
+
+/* "nonlinear": {"P"|"Q"|"R": element | [element, ...]} */
+static int
+read_nonlinear (ctx *c, const json_t *o, iso_mount_isolator *s)
+{
+  static const char *const ax[3] = { "P", "Q", "R" };
+  const char *key;
+  const json_t *v;
+  int j, st;
+  if (!json_is_object (o))
+    return fail (c, "must be an object {\"P\"|\"Q\"|\"R\": element or "
+                    "[elements]}");
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    int found = 0;
+    (void) v;
+    for (j = 0; j < 3; j++)
+      found |= strcmp (key, ax[j]) == 0;
+    if (!found)
+      {
+        push_key (c, key);
+        return fail (c, "unknown axis (the principal axes are P, Q, R)");
+      }
+  }
+  for (j = 0; j < 3; j++)
+    {
+      size_t n, l;
+      v = json_object_get (o, ax[j]);
+      if (!v)
+        continue;
+      push_key (c, ax[j]);
+      if (json_is_array (v))
+        {
+          n = json_array_size (v);
+          if (n == 0 || n > ISO_MOUNT_NL_PER_AXIS)
+            return fail (c, "must hold 1..%d elements",
+                         ISO_MOUNT_NL_PER_AXIS);
+          for (l = 0; l < n; l++)
+            {
+              push_index (c, l);
+              st = read_nl_element (c, json_array_get (v, l), &s->nl[j][l]);
+              if (st)
+                return st;
+              pop (c);
+            }
+        }
+      else
+        {
+          n = 1;
+          st = read_nl_element (c, v, &s->nl[j][0]);
+          if (st)
+            return st;
+        }
+      if (iso_mount_nl_has_spring (s, j))
+        {
+          /* the linear analyses use the small-amplitude tangent of the
+           * elements, which replace the axis's linear spring */
+          s->k[j] = 0;
+          for (l = 0; l < n; l++)
+            s->k[j] += iso_mount_nl_tangent (&s->nl[j][l]);
+        }
+      if (!(s->k[j] >= 0))
+        return fail (c, "the small-amplitude stiffness of this axis is "
+                        "negative (%g N/m): a bistable spring cannot be "
+                        "linearised about r = 0", s->k[j]);
+      pop (c);
+    }
+  return CONT_OK;
+}
+
+static int
+read_isolator (ctx *c, const json_t *v, iso_mount_isolator *s)
+{
+  const json_t *x;
+  int st, a;
+  if (!json_is_object (v))
+    return fail (c, "each isolator must be an object");
+  push_key (c, "name");
+  st = get_name (c, json_object_get (v, "name"), s->name, sizeof s->name);
+  if (st)
+    return st;
+  pop (c);
+  push_key (c, "position");
+  st = get_vec3 (c, json_object_get (v, "position"), s->pos);
+  if (st)
+    return st;
+  pop (c);
+  push_key (c, "stiffness");
+  st = get_num_or_vec3 (c, json_object_get (v, "stiffness"), s->k);
+  if (st)
+    return st;
+  for (a = 0; a < 3; a++)
+    if (s->k[a] < 0)
+      return fail (c, "stiffness must be >= 0 N/m (got %g)", s->k[a]);
+  pop (c);
+  push_key (c, "loss_factor");
+  x = json_object_get (v, "loss_factor");
+  if (x)
+    {
+      st = get_num_or_vec3 (c, x, s->eta);
+      if (st)
+        return st;
+      for (a = 0; a < 3; a++)
+        if (s->eta[a] < 0)
+          return fail (c, "loss factor must be >= 0 (got %g)", s->eta[a]);
+    }
+  pop (c);
+  x = json_object_get (v, "orientation");
+  if (x)
+    {
+      push_key (c, "orientation");
+      st = read_orientation (c, x, s->R);
+      if (st)
+        return st;
+      pop (c);
+    }
+  x = json_object_get (v, "table");
+  if (x)
+    {
+      push_key (c, "table");
+      st = read_table (c, x, s);
+      if (st)
+        return st;
+      pop (c);
+    }
+  x = json_object_get (v, "damping");
+  if (x)
+    {
+      push_key (c, "damping");
+      st = get_num_or_vec3 (c, x, s->c);
+      if (st)
+        return st;
+      for (a = 0; a < 3; a++)
+        if (s->c[a] < 0)
+          return fail (c, "viscous damping must be >= 0 N s/m (got %g)",
+                       s->c[a]);
+      pop (c);
+    }
+  x = json_object_get (v, "nonlinear");
+  if (x)
+    {
+      push_key (c, "nonlinear");
+      st = read_nonlinear (c, x, s);
+      if (st)
+        return st;
+      pop (c);
+    }
+  return CONT_OK;
+}
+
+static int
+read_all (ctx *c, const json_t *root, iso_mount **out)
+{
+  const json_t *isos, *pts;
+  iso_mount *m;
+  size_t i, npts;
+  int st, what;
+  if (!json_is_object (root))
+    return fail (c, "the mount file must be a JSON object");
+  push_key (c, "isolators");
+  isos = json_object_get (root, "isolators");
+  if (!isos)
+    return fail (c, "missing (an array of isolators is required)");
+  if (!json_is_array (isos) || json_array_size (isos) == 0)
+    return fail (c, "must be a non-empty array of isolators");
+  pop (c);
+  pts = json_object_get (root, "points");
+  if (pts && !json_is_array (pts))
+    {
+      push_key (c, "points");
+      return fail (c, "must be an array of {\"name\", \"position\"}");
+    }
+  npts = pts ? json_array_size (pts) : 0;
+  m = iso_mount_alloc (json_array_size (isos), npts);
+  if (!m)
+    return CONT_ENOMEM;
+  *out = m;
+  st = read_body (c, root, m);
+  if (st)
+    return st;
+  push_key (c, "isolators");
+  for (i = 0; i < m->niso; i++)
+    {
+      push_index (c, i);
+      st = read_isolator (c, json_array_get (isos, i), &m->iso[i]);
+      if (st)
+        return st;
+      pop (c);
+    }
+  pop (c);
+  push_key (c, "points");
+  for (i = 0; i < npts; i++)
+    {
+      const json_t *p = json_array_get (pts, i);
+      push_index (c, i);
+      if (!json_is_object (p))
+        return fail (c, "each point must be an object");
+      push_key (c, "name");
+      st = get_name (c, json_object_get (p, "name"), m->pts[i].name,
+                     sizeof m->pts[i].name);
+      if (st)
+        return st;
+      pop (c);
+      push_key (c, "position");
+      st = get_vec3 (c, json_object_get (p, "position"), m->pts[i].pos);
+      if (st)
+        return st;
+      pop (c);
+      pop (c);
+    }
+  pop (c);
+  /* whole-model checks, located at the part they concern */
+  {
+    char msg[400];
+    size_t idx;
+    int any_spring = 0, j;
+    size_t ii;
+    st = iso_mount_validate_where (m, msg, sizeof msg, &what, &idx);
+    if (st == CONT_OK)
+      return CONT_OK;
+    for (ii = 0; ii < m->niso; ii++)
+      for (j = 0; j < 3; j++)
+        any_spring |= iso_mount_nl_has_spring (&m->iso[ii], j);
+    if (what == ISO_MOUNT_WHERE_K && any_spring)
+      return CONT_OK; /* e.g. exact QZS: zero tangent stiffness; the
+                         linear analyses refuse the singular K later */
+    c->depth = 0;
+    switch (what)
+      {
+      case ISO_MOUNT_WHERE_MASS:
+        push_key (c, "body");
+        push_key (c, "mass");
+        break;
+      case ISO_MOUNT_WHERE_INERTIA:
+        push_key (c, "body");
+        push_key (c, "inertia");
+        break;
+      case ISO_MOUNT_WHERE_ISOLATOR:
+        push_key (c, "isolators");
+        push_index (c, idx);
+        break;
+      case ISO_MOUNT_WHERE_POINT:
+        push_key (c, "points");
+        push_index (c, idx);
+        break;
+      default:
+        push_key (c, "isolators");
+        break;
+      }
+    return fail (c, "%s", msg);
+  }
+}
+
+int
+iso_mount_read_string (const char *text, const char *source,
+                       iso_mount **out, char *err, size_t errlen)
+{
+  json_error_t je;
+  json_t *root;
+  ctx c;
+  iso_mount *m = NULL;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!text)
+    return CONT_EINVAL;
+  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  if (!root)
+    {
+      iso_mount_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
+                      source ? source : "<json>", je.line, je.column,
+                      je.text);
+      return ISO_EPARAM;
+    }
+  c.text = text;
+  c.source = source;
+  c.err = err;
+  c.errlen = errlen;
+  c.depth = 0;
+  st = read_all (&c, root, &m);
+  json_decref (root);
+  if (st != CONT_OK)
+    {
+      if (st == CONT_ENOMEM)
+        iso_mount_errf (err, errlen, "out of memory");
+      iso_mount_free (m);
+      return st;
+    }
+  *out = m;
+  return CONT_OK;
+}
+
+/* Reads the whole file into a NUL-terminated buffer (free()). */
+static int
+slurp (const char *path, char **text, char *err, size_t errlen)
+{
+  FILE *fp;
+  char *buf = NULL;
+  size_t len = 0, cap = 0;
+  *text = NULL;
+  fp = fopen (path, "rb");
+  if (!fp)
+    {
+      iso_mount_errf (err, errlen, "%s: cannot open: %s", path,
+                      strerror (errno));
+      return CONT_EINVAL;
+    }
+  for (;;)
+    {
+      size_t got;
+      if (len + 4096 + 1 > cap)
+        {
+          size_t ncap = cap ? 2 * cap : 8192;
+          char *nb = realloc (buf, ncap);
+          if (!nb)
+            {
+              free (buf);
+              fclose (fp);
+              iso_mount_errf (err, errlen, "out of memory");
+              return CONT_ENOMEM;
+            }
+          buf = nb;
+          cap = ncap;
+        }
+      got = fread (buf + len, 1, 4096, fp);
+      len += got;
+      if (got < 4096)
+        break;
+    }
+  if (ferror (fp))
+    {
+      free (buf);
+      fclose (fp);
+      iso_mount_errf (err, errlen, "%s: read error", path);
+      return CONT_EINVAL;
+    }
+  fclose (fp);
+  buf[len] = '\0';
+  *text = buf;
+  return CONT_OK;
+}
+
+int
+iso_mount_read_file (const char *path, iso_mount **out, char *err,
+                     size_t errlen)
+{
+  char *buf;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!path)
+    return CONT_EINVAL;
+  st = slurp (path, &buf, err, errlen);
+  if (st)
+    return st;
+  st = iso_mount_read_string (buf, path, out, err, errlen);
+  free (buf);
+  return st;
+}
+
+/* ---- the "frf" block and the nonlinear system (issue 8) ------------------ */
+
+static int
+get_axis (ctx *c, const json_t *v, int *axis)
+{
+  const char *t;
+  if (!v)
+    return CONT_OK;
+  if (!json_is_string (v))
+    return fail (c, "must be \"x\", \"y\" or \"z\"");
+  t = json_string_value (v);
+  if ((t[0] == 'x' || t[0] == 'X') && !t[1])
+    *axis = ISO_MOUNT_X;
+  else if ((t[0] == 'y' || t[0] == 'Y') && !t[1])
+    *axis = ISO_MOUNT_Y;
+  else if ((t[0] == 'z' || t[0] == 'Z') && !t[1])
+    *axis = ISO_MOUNT_Z;
+  else
+    return fail (c, "must be \"x\", \"y\" or \"z\" (got \"%s\")", t);
+  return CONT_OK;
+}
+
+static int
+check_keys (ctx *c, const json_t *o, const char *allowed)
+{
+  const char *key;
+  const json_t *v;
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    (void) v;
+    if (!key_in (key, allowed))
+      {
+        push_key (c, key);
+        return fail (c, "unknown key (allowed: %s)", allowed);
+      }
+  }
+  return CONT_OK;
+}
+
+static int
+read_frf (ctx *c, const json_t *root, const iso_mount *m,
+          iso_mount_nlfrf *sp)
+{
+  const json_t *f, *v, *o;
+  int st;
+  *sp = iso_mount_nlfrf_default ();
+  c->depth = 0;
+  push_key (c, "frf");
+  f = json_object_get (root, "frf");
+  if (!f)
+    return fail (c, "missing: a nonlinear FRF needs {\"base_amplitude\": Z "
+                    "(m)[, \"base_axis\", \"form\", \"output\", "
+                    "\"range_hz\"]}");
+  if (!json_is_object (f))
+    return fail (c, "must be an object");
+  st = check_keys (c, f, "base_axis base_amplitude form output normalise "
+                         "harmonics range range_hz");
+  if (st)
+    return st;
+  push_key (c, "base_axis");
+  st = get_axis (c, json_object_get (f, "base_axis"), &sp->base_axis);
+  if (st)
+    return st;
+  pop (c);
+  push_key (c, "base_amplitude");
+  st = get_number (c, json_object_get (f, "base_amplitude"), &sp->base_amp);
+  if (st)
+    return st;
+  if (!(sp->base_amp > 0))
+    return fail (c, "must be > 0 m (got %g)", sp->base_amp);
+  pop (c);
+  v = json_object_get (f, "form");
+  if (v)
+    {
+      push_key (c, "form");
+      if (json_is_string (v) && strcmp (json_string_value (v), "cos") == 0)
+        sp->form = NSYS_COS;
+      else if (json_is_string (v)
+               && strcmp (json_string_value (v), "sin") == 0)
+        sp->form = NSYS_SIN;
+      else
+        return fail (c, "must be \"cos\" or \"sin\"");
+      pop (c);
+    }
+  v = json_object_get (f, "normalise");
+  if (v)
+    {
+      push_key (c, "normalise");
+      if (!json_is_boolean (v))
+        return fail (c, "must be true or false");
+      sp->normalise = json_is_true (v) ? 1 : 0;
+      pop (c);
+    }
+  v = json_object_get (f, "harmonics");
+  if (v)
+    {
+      push_key (c, "harmonics");
+      if (json_is_string (v) && strcmp (json_string_value (v), "all") == 0)
+        sp->harmonics = HB_ALL;
+      else if (json_is_string (v)
+               && strcmp (json_string_value (v), "odd") == 0)
+        sp->harmonics = HB_ODD;
+      else
+        return fail (c, "must be \"all\" or \"odd\"");
+      pop (c);
+    }
+  o = json_object_get (f, "output");
+  if (o)
+    {
+      push_key (c, "output");
+      if (json_is_string (o))
+        {
+          st = get_name (c, o, sp->out_point, sizeof sp->out_point);
+          if (st)
+            return st;
+        }
+      else if (json_is_object (o))
+        {
+          st = check_keys (c, o, "point axis");
+          if (st)
+            return st;
+          push_key (c, "point");
+          st = get_name (c, json_object_get (o, "point"), sp->out_point,
+                         sizeof sp->out_point);
+          if (st)
+            return st;
+          pop (c);
+          push_key (c, "axis");
+          st = get_axis (c, json_object_get (o, "axis"), &sp->out_axis);
+          if (st)
+            return st;
+          pop (c);
+        }
+      else
+        return fail (c, "must be {\"point\": NAME | \"cg\", \"axis\": "
+                        "\"x\"|\"y\"|\"z\"}");
+      if (sp->out_point[0] && strcmp (sp->out_point, "cg") != 0)
+        {
+          size_t i;
+          int found = 0;
+          for (i = 0; i < m->npts; i++)
+            found |= strcmp (m->pts[i].name, sp->out_point) == 0;
+          for (i = 0; i < m->niso; i++)
+            found |= strcmp (m->iso[i].name, sp->out_point) == 0;
+          if (!found)
+            {
+              push_key (c, "point");
+              return fail (c, "\"%s\" is not \"cg\", a point or an "
+                              "isolator of the mount",
+                           sp->out_point);
+            }
+        }
+      pop (c);
+    }
+  {
+    const json_t *rh = json_object_get (f, "range_hz");
+    const json_t *rr = json_object_get (f, "range");
+    if (rh && rr)
+      {
+        push_key (c, "range");
+        return fail (c, "give \"range_hz\" or \"range\", not both");
+      }
+    if (rh || rr)
+      {
+        double w[2];
+        size_t i;
+        const json_t *r = rh ? rh : rr;
+        push_key (c, rh ? "range_hz" : "range");
+        if (!json_is_array (r) || json_array_size (r) != 2)
+          return fail (c, "must be [from, to]");
+        for (i = 0; i < 2; i++)
+          {
+            push_index (c, i);
+            st = get_number (c, json_array_get (r, i), &w[i]);
+            if (st)
+              return st;
+            pop (c);
+          }
+        if (!(w[0] >= 0 && w[1] > w[0]))
+          return fail (c, "must be 0 <= from < to");
+        sp->range[0] = rh ? 2.0 * M_PI * w[0] : w[0];
+        sp->range[1] = rh ? 2.0 * M_PI * w[1] : w[1];
+        pop (c);
+      }
+  }
+  pop (c);
+  return CONT_OK;
+}
+
+int
+iso_mount_nsys_read_string (const char *text, const char *source,
+                            nsys **out, char *err, size_t errlen)
+{
+  json_error_t je;
+  json_t *root;
+  ctx c;
+  iso_mount *m = NULL;
+  iso_mount_nlfrf sp;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!text)
+    return CONT_EINVAL;
+  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  if (!root)
+    {
+      iso_mount_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
+                      source ? source : "<json>", je.line, je.column,
+                      je.text);
+      return ISO_EPARAM;
+    }
+  c.text = text;
+  c.source = source;
+  c.err = err;
+  c.errlen = errlen;
+  c.depth = 0;
+  st = read_all (&c, root, &m);
+  if (st == CONT_OK && json_is_object (root))
+    st = read_frf (&c, root, m, &sp);
+  if (st == CONT_OK)
+    {
+      size_t i;
+      for (i = 0; i < m->niso && st == CONT_OK; i++)
+        if (m->iso[i].ntab)
+          {
+            c.depth = 0;
+            push_key (&c, "isolators");
+            push_index (&c, i);
+            push_key (&c, "table");
+            st = fail (&c, "frequency tables are not supported by the "
+                           "nonlinear system (harmonic balance needs "
+                           "frequency-independent stiffness and loss "
+                           "factors)");
+          }
+    }
+  if (st == CONT_OK)
+    {
+      char msg[400];
+      st = iso_mount_nsys (m, &sp, out, msg, sizeof msg);
+      if (st != CONT_OK && st != CONT_ENOMEM)
+        {
+          /* locate at the part the message concerns: the frf block, or
+           * the element "isolator NAME axis X" it names */
+          const char *q = strstr (msg, "isolator ");
+          char axkey[2] = "?";
+          size_t i, best = (size_t) -1;
+          c.depth = 0;
+          if (strncmp (msg, "frf", 3) == 0)
+            push_key (&c, "frf");
+          else
+            {
+              push_key (&c, "isolators");
+              for (i = 0; q && i < m->niso; i++)
+                {
+                  size_t nl = strlen (m->iso[i].name);
+                  if (strncmp (q + 9, m->iso[i].name, nl) == 0
+                      && strncmp (q + 9 + nl, " axis ", 6) == 0)
+                    best = i;
+                }
+              if (best != (size_t) -1)
+                {
+                  const char *ax = q + 9 + strlen (m->iso[best].name) + 6;
+                  push_index (&c, best);
+                  if (*ax == 'P' || *ax == 'Q' || *ax == 'R')
+                    {
+                      axkey[0] = *ax;
+                      push_key (&c, "nonlinear");
+                      push_key (&c, axkey);
+                    }
+                }
+            }
+          st = fail (&c, "%s", msg);
+        }
+    }
+  json_decref (root);
+  iso_mount_free (m);
+  if (st != CONT_OK)
+    {
+      if (st == CONT_ENOMEM)
+        iso_mount_errf (err, errlen, "out of memory");
+      nsys_free (*out);
+      *out = NULL;
+      return st;
+    }
+  return CONT_OK;
+}
+
+int
+iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
+                          size_t errlen)
+{
+  char *buf;
+  int st;
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!path)
+    return CONT_EINVAL;
+  st = slurp (path, &buf, err, errlen);
+  if (st)
+    return st;
+  st = iso_mount_nsys_read_string (buf, path, out, err, errlen);
+  free (buf);
+  return st;
+}

@@ -1,0 +1,372 @@
+/* isolators/models/duffing.c -- the Duffing oscillator, force- and base-excited.
+ *
+ * Part of isocont.  Force-excited ("duffing", SPEC §5.1):
+ *
+ *     x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau),
+ *
+ * from m x.. + c x. + k x + k3 x^3 = f0 cos(omega t) with omega0 =
+ * sqrt(k/m), length unit 1 m: zeta = c/(2 sqrt(k m)), beta = k3/k,
+ * F = f0/k.  A1 = |x1| = sqrt(a1^2 + b1^2); phase = atan2(-b1, a1) (phase
+ * of x relative to the force, negative = lag).  Single harmonic:
+ * [(1 - Omega^2 + 3/4 beta A^2)^2 + (2 zeta Omega)^2] A^2 = F^2.
+ *
+ * Base-excited ("duffing-base"): relative displacement u = x - z, base
+ * z = Z sin(omega t), length scale a:
+ *
+ *     u^'' + 2 zeta u^' + u^ + beta u^3 = Omega^2 Zhat sin(Omega tau),
+ *
+ * beta = k3 a^2 / k, Zhat = Z/a; A1 = T_a of SPEC §0.
+ *
+ * Settings: each group is fixed by the last setting among itself and its
+ * physical counterpart (zeta/c, beta/k3, F/f0, Zhat/Z), the counterpart
+ * using the current m, k, a. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "iso.h"
+
+/* ---- force-excited --------------------------------------------------- */
+
+static const iso_param_info duffing_params[] = {
+  { "zeta", ISO_GROUP, "1", 0.01, "damping ratio c / (2 sqrt(k m))" },
+  { "beta", ISO_GROUP, "1", 1.0, "cubic stiffness k3 / k (x in m)" },
+  { "F", ISO_GROUP, "1", 0.1, "force amplitude f0 / k (m)" },
+  { "m", ISO_PHYSICAL, "kg", 1.0, "mass" },
+  { "k", ISO_PHYSICAL, "N/m", 1.0, "linear stiffness" },
+  { "c", ISO_PHYSICAL, "N s/m", NAN, "viscous damping (sets zeta)" },
+  { "k3", ISO_PHYSICAL, "N/m^3", NAN, "cubic stiffness (sets beta)" },
+  { "f0", ISO_PHYSICAL, "N", NAN, "force amplitude (sets F)" },
+};
+
+static const iso_preset duffing_presets[] = {
+  { "spec9-z001", "SPEC §9 peer target: zeta = 0.01, beta = 1, F = 0.1",
+    "zeta=0.01,beta=1,F=0.1" },
+  { "spec9-z005", "SPEC §9 peer target: zeta = 0.05, beta = 1, F = 0.1",
+    "zeta=0.05,beta=1,F=0.1" },
+};
+
+/* Shared resolve: base = 0 force-excited (g = zeta, beta, F), 1 base-
+ * excited (g = zeta, beta, Zhat). */
+static int
+duffing_resolve_any (int base, size_t nset, const char *const names[],
+                     const double values[], double g[], char *err,
+                     size_t errlen)
+{
+  const char *who = base ? "duffing-base" : "duffing";
+  double zeta = 0.01, beta = 1.0, F = 0.1, Zhat = 0.1;
+  double m = 1.0, k = 1.0, c = NAN, k3 = NAN, f0 = NAN, Z = NAN, a = 1.0;
+  int from_c = 0, from_k3 = 0, from_f0 = 0, from_Z = 0;
+  size_t i;
+  if (base)
+    Zhat = 0.1, a = 0.01, k = 10000.0;
+  for (i = 0; i < nset; i++)
+    {
+      const char *nm = names[i];
+      double v = values[i];
+      if (strcmp (nm, "zeta") == 0)
+        zeta = v, from_c = 0;
+      else if (strcmp (nm, "beta") == 0)
+        beta = v, from_k3 = 0;
+      else if (!base && strcmp (nm, "F") == 0)
+        F = v, from_f0 = 0;
+      else if (base && strcmp (nm, "Zhat") == 0)
+        Zhat = v, from_Z = 0;
+      else if (strcmp (nm, "m") == 0)
+        m = v;
+      else if (strcmp (nm, "k") == 0)
+        k = v;
+      else if (strcmp (nm, "c") == 0)
+        c = v, from_c = 1;
+      else if (strcmp (nm, "k3") == 0)
+        k3 = v, from_k3 = 1;
+      else if (!base && strcmp (nm, "f0") == 0)
+        f0 = v, from_f0 = 1;
+      else if (base && strcmp (nm, "Z") == 0)
+        Z = v, from_Z = 1;
+      else if (base && strcmp (nm, "a") == 0)
+        a = v;
+      else
+        {
+          snprintf (err, errlen, "%s: unknown parameter '%s'", who, nm);
+          return ISO_EUNKNOWN;
+        }
+    }
+  if (!(m > 0))
+    return snprintf (err, errlen, "%s: mass m must be > 0 (got %g)", who, m),
+           ISO_EPARAM;
+  if (!(k > 0))
+    return snprintf (err, errlen, "%s: stiffness k must be > 0 (got %g)", who,
+                     k), ISO_EPARAM;
+  if (!(a > 0))
+    return snprintf (err, errlen, "%s: length scale a must be > 0 (got %g)",
+                     who, a), ISO_EPARAM;
+  if (from_c)
+    {
+      if (!(c >= 0))
+        return snprintf (err, errlen, "%s: damping c must be >= 0 (got %g)",
+                         who, c), ISO_EPARAM;
+      zeta = c / (2.0 * sqrt (k * m));
+    }
+  if (from_k3)
+    beta = k3 * a * a / k;
+  if (from_f0)
+    F = f0 / k;
+  if (from_Z)
+    {
+      if (!(Z > 0))
+        return snprintf (err, errlen, "%s: base amplitude Z must be > 0 "
+                         "(got %g)", who, Z), ISO_EPARAM;
+      Zhat = Z / a;
+    }
+  if (!(zeta >= 0) || !isfinite (zeta))
+    return snprintf (err, errlen, "%s: damping ratio zeta must be >= 0 "
+                     "(got %g)", who, zeta), ISO_EPARAM;
+  if (!isfinite (beta))
+    return snprintf (err, errlen, "%s: beta must be finite", who), ISO_EPARAM;
+  if (!base && (!(F >= 0) || !isfinite (F)))
+    return snprintf (err, errlen, "%s: force amplitude F must be >= 0 "
+                     "(got %g)", who, F), ISO_EPARAM;
+  if (base && (!(Zhat > 0) || !isfinite (Zhat)))
+    return snprintf (err, errlen, "%s: base amplitude Zhat must be > 0 "
+                     "(got %g)", who, Zhat), ISO_EPARAM;
+  g[0] = zeta;
+  g[1] = beta;
+  g[2] = base ? Zhat : F;
+  return CONT_OK;
+}
+
+static int
+duffing_resolve (size_t nset, const char *const names[], const double values[],
+                 double g[], double opt[], char *err, char *warn,
+                 size_t errlen)
+{
+  (void) opt;
+  warn[0] = '\0';
+  return duffing_resolve_any (0, nset, names, values, g, err, errlen);
+}
+
+/* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1. */
+static int
+duffing_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
+             double K[], void *params)
+{
+  (void) ndof;
+  (void) np;
+  (void) params;
+  M[0] = 1.0;
+  C[0] = 2.0 * p[1];
+  K[0] = 1.0;
+  return 0;
+}
+
+/* f = beta q^3, df/dq = 3 beta q^2, df/dq' = 0 (pointwise). */
+static int
+duffing_force (size_t ndof, size_t nt, const double theta[], const double q[],
+               const double qd[], size_t np, const double p[], double f[],
+               double df_dq[], double df_dqd[], void *params)
+{
+  size_t j;
+  double beta = p[2];
+  (void) ndof;
+  (void) theta;
+  (void) qd;
+  (void) np;
+  (void) params;
+  for (j = 0; j < nt; j++)
+    {
+      f[j] = beta * q[j] * q[j] * q[j];
+      if (df_dq != NULL)
+        df_dq[j] = 3.0 * beta * q[j] * q[j];
+      if (df_dqd != NULL)
+        df_dqd[j] = 0.0;
+    }
+  return 0;
+}
+
+/* F cos(Omega tau): cos coefficient of harmonic 1. */
+static int
+duffing_excite (const hb_plan *hp, double omega, size_t np, const double p[],
+                double Fex[], void *params)
+{
+  size_t ia = hb_plan_index (hp, 1, HB_COS, 0);
+  (void) omega;
+  (void) np;
+  (void) params;
+  if (ia == (size_t) -1)
+    return -1;
+  Fex[ia] = p[3];
+  return 0;
+}
+
+/* Omega^2 Zhat sin(Omega tau): sin coefficient of harmonic 1. */
+static int
+duffing_base_excite (const hb_plan *hp, double omega, size_t np,
+                     const double p[], double Fex[], void *params)
+{
+  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
+  (void) np;
+  (void) params;
+  if (ib == (size_t) -1)
+    return -1;
+  Fex[ib] = omega * omega * p[3];
+  return 0;
+}
+
+static int
+duffing_system_any (int base, hb_system *sys)
+{
+  memset (sys, 0, sizeof *sys);
+  sys->ndof = 1;
+  sys->np = 4;
+  sys->iomega = 0;
+  sys->mck = duffing_mck;
+  sys->force = duffing_force;
+  sys->force_jac = HB_JAC_LOCAL;
+  sys->excite = base ? duffing_base_excite : duffing_excite;
+  sys->params = NULL;
+  return CONT_OK;
+}
+
+static int
+duffing_system (const double g[], const double opt[], void *data,
+                hb_system *sys)
+{
+  (void) g;
+  (void) opt;
+  (void) data;
+  return duffing_system_any (0, sys);
+}
+
+static int
+duffing_output (const hb_plan *hp, const double X[], const double p[],
+                const void *data, iso_output *out)
+{
+  (void) p;
+  (void) data;
+  return iso_output_force_excited (hp, X, out);
+}
+
+static double
+duffing_omega0 (size_t nset, const char *const names[], const double values[])
+{
+  double m = 1.0, k = 1.0;
+  size_t i;
+  for (i = 0; i < nset; i++)
+    {
+      if (strcmp (names[i], "m") == 0)
+        m = values[i];
+      else if (strcmp (names[i], "k") == 0)
+        k = values[i];
+    }
+  return (m > 0 && k > 0) ? sqrt (k / m) : NAN;
+}
+
+const iso_model_type iso_duffing_type = {
+  "duffing",
+  "Force-excited Duffing oscillator x'' + 2 zeta x' + x + beta x^3 = "
+  "F cos(Omega tau); A1 = |x1|, the first-harmonic amplitude (SPEC §5.1).",
+  sizeof duffing_params / sizeof duffing_params[0],
+  duffing_params,
+  3,
+  sizeof duffing_presets / sizeof duffing_presets[0],
+  duffing_presets,
+  0,
+  HB_ODD,
+  0,
+  duffing_resolve,
+  0,
+  duffing_system,
+  duffing_output,
+  NULL,
+  0,
+  duffing_omega0,
+  { 0.5, 3.0 },
+  NULL, NULL, NULL,
+};
+
+/* ---- base-excited ------------------------------------------------------ */
+
+static const iso_param_info duffing_base_params[] = {
+  { "zeta", ISO_GROUP, "1", 0.01, "damping ratio c / (2 sqrt(k m))" },
+  { "beta", ISO_GROUP, "1", 1.0, "cubic stiffness k3 a^2 / k" },
+  { "Zhat", ISO_GROUP, "1", 0.1, "base amplitude Z / a" },
+  { "m", ISO_PHYSICAL, "kg", 1.0, "mass" },
+  { "k", ISO_PHYSICAL, "N/m", 10000.0, "linear stiffness" },
+  { "c", ISO_PHYSICAL, "N s/m", NAN, "viscous damping (sets zeta)" },
+  { "k3", ISO_PHYSICAL, "N/m^3", NAN, "cubic stiffness (sets beta)" },
+  { "Z", ISO_PHYSICAL, "m", NAN, "base amplitude (sets Zhat = Z / a)" },
+  { "a", ISO_PHYSICAL, "m", 0.01, "length scale of u^ = u / a" },
+};
+
+static const iso_preset duffing_base_presets[] = {
+  { "hardening", "hardening isolator: zeta = 0.05, beta = 1, Zhat = 0.1",
+    "zeta=0.05,beta=1,Zhat=0.1" },
+};
+
+static int
+duffing_base_resolve (size_t nset, const char *const names[],
+                      const double values[], double g[], double opt[],
+                      char *err, char *warn, size_t errlen)
+{
+  (void) opt;
+  warn[0] = '\0';
+  return duffing_resolve_any (1, nset, names, values, g, err, errlen);
+}
+
+static int
+duffing_base_system (const double g[], const double opt[], void *data,
+                     hb_system *sys)
+{
+  (void) g;
+  (void) opt;
+  (void) data;
+  return duffing_system_any (1, sys);
+}
+
+static int
+duffing_base_output (const hb_plan *hp, const double X[], const double p[],
+                     const void *data, iso_output *out)
+{
+  (void) data;
+  return iso_output_base_excited (hp, X, p[3], out);
+}
+
+static double
+duffing_base_omega0 (size_t nset, const char *const names[],
+                     const double values[])
+{
+  double m = 1.0, k = 10000.0;
+  size_t i;
+  for (i = 0; i < nset; i++)
+    {
+      if (strcmp (names[i], "m") == 0)
+        m = values[i];
+      else if (strcmp (names[i], "k") == 0)
+        k = values[i];
+    }
+  return (m > 0 && k > 0) ? sqrt (k / m) : NAN;
+}
+
+const iso_model_type iso_duffing_base_type = {
+  "duffing-base",
+  "Base-excited Duffing isolator u'' + 2 zeta u' + u + beta u^3 = "
+  "Omega^2 Zhat sin(Omega tau) (relative displacement); A1 = absolute "
+  "transmissibility T_a (SPEC §0).",
+  sizeof duffing_base_params / sizeof duffing_base_params[0],
+  duffing_base_params,
+  3,
+  sizeof duffing_base_presets / sizeof duffing_base_presets[0],
+  duffing_base_presets,
+  1,
+  HB_ODD,
+  0,
+  duffing_base_resolve,
+  0,
+  duffing_base_system,
+  duffing_base_output,
+  NULL,
+  0,
+  duffing_base_omega0,
+  { 0.5, 3.0 },
+  NULL, NULL, NULL,
+};

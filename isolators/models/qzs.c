@@ -1,0 +1,627 @@
+/* isolators/models/qzs.c -- the HSLDS / QZS spring (Carrella's mechanism), exact
+ * law or Taylor polynomial, with load deviation and geometrically
+ * nonlinear damping (SPEC §5.2, §5.3).
+ *
+ * Part of isocont.  Base-excited SDOF in dimensionless form (SPEC §0),
+ * k_ref = k_v, a the horizontal length at equilibrium, u = x - z:
+ *
+ *   u'' + 2 xi u' + u + g(u) + f_d(u, u') + p_w = Omega^2 Zhat sin(Omega tau)
+ *
+ *   g(u)   = gamma (1 - delta / sqrt(u^2 + 1)) u                 (exact)
+ *   g_n(u) = gamma (1 - delta) u
+ *            - gamma delta sum_{j=1}^{(n-1)/2} binom(-1/2, j) u^{2j+1}
+ *                                                     (Taylor order n)
+ *   f_d    = 2 xi_h u^2 / (1 + u^2) u'          (geometric damping §5.3)
+ *   p_w    = (w_hat - 1) sqrt(delta^2 - 1)      (load deviation §5.2)
+ *
+ * with delta = L0/a, gamma = 2 k_h/k_v, xi = c/(2 sqrt(k_v m)),
+ * Zhat = Z/a, xi_h = c_h/sqrt(k_v m) (c_h: each of the two horizontal
+ * dampers), w_hat = actual / design weight.  u is positive upwards, so a
+ * heavier load (w_hat > 1) adds the constant downward force p_w on the
+ * left-hand side and the mean of u becomes negative.
+ *
+ * The linear part (M = 1, C = 2 xi, K = 1) goes to hb_mck_fn, g + f_d to
+ * the time-domain force (AFT) with analytic pointwise derivatives
+ * dF/du and dF/du' (HB_JAC_LOCAL; the velocity derivative feeds the Hill
+ * matrix D1), p_w and the base excitation to the excitation vector
+ * (harmonic 0 and the sin coefficient of harmonic 1).
+ *
+ * p = [Omega, delta, gamma, xi, Zhat, w_hat, xi_h]; option taylor
+ * (0 = exact law, odd 1..15 = Taylor order).
+ *
+ * Harmonic set: the default is the odd set (the response to w_hat = 1 is
+ * odd under u -> -u, theta -> theta + pi).  Load deviation needs HB_ALL;
+ * the excitation callback refuses w_hat != 1 on an odd plan.  Note that
+ * at X = 0 an exactly-QZS spring has zero stiffness in the mean equation,
+ * so an HB_ALL solve should not start from X = 0 (start from the static
+ * deflection, or from a small first harmonic).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "iso.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* indices in p[] */
+enum
+{
+  P_OMEGA = 0,
+  P_DELTA,
+  P_GAMMA,
+  P_XI,
+  P_ZHAT,
+  P_WHAT,
+  P_XIH,
+  QZS_NP
+};
+
+/* indices in the parameter table */
+enum
+{
+  T_DELTA = 0,
+  T_GAMMA,
+  T_XI,
+  T_ZHAT,
+  T_WHAT,
+  T_XIH,
+  T_M,
+  T_KV,
+  T_KH,
+  T_L0,
+  T_A,
+  T_C,
+  T_Z,
+  T_CH,
+  T_TAYLOR,
+  QZS_NTAB
+};
+
+#define QZS_NGROUPS 6
+#define QZS_TAYLOR_MAX 15
+/* 1 + gamma (1 - delta) may be this much below 0 (round-off of a QZS
+ * setting such as gamma = 1/(delta - 1)) before it counts as bistable */
+#define QZS_BISTABLE_TOL 1e-12
+/* samples of one period used to locate max |x| (then refined) */
+#define QZS_XMAX_SAMPLES 256
+#define QZS_XMAX_ITER 60
+/* AFT samples at least: the exact law is not a polynomial, and at the
+ * amplitudes of the QZS peaks (|u| ~ 1-3) 16 samples alias at the 1e-4
+ * level; 64 give the single-harmonic peaks of Table 4-2 to 1e-9 */
+#define QZS_NT_MIN 64
+
+static const iso_param_info qzs_params[QZS_NTAB] = {
+  { "delta", ISO_GROUP, "1", 2.0,
+    "L0/a: free / equilibrium length of the horizontal springs (> 1)" },
+  { "gamma", ISO_GROUP, "1", 1.0,
+    "2 kh/kv: horizontal (both springs) / vertical stiffness" },
+  { "xi", ISO_GROUP, "1", 0.015, "c/(2 sqrt(kv m)): viscous damping ratio" },
+  { "Zhat", ISO_GROUP, "1", 0.03, "Z/a: base excitation amplitude" },
+  { "w_hat", ISO_GROUP, "1", 1.0,
+    "actual / design weight (load deviation; != 1 needs all harmonics)" },
+  { "xi_h", ISO_GROUP, "1", 0.0,
+    "ch/sqrt(kv m): geometrically nonlinear damping of the horizontal "
+    "dampers" },
+  { "m", ISO_PHYSICAL, "kg", 1.0, "isolated mass" },
+  { "kv", ISO_PHYSICAL, "N/m", 20000.0, "vertical spring stiffness" },
+  { "kh", ISO_PHYSICAL, "N/m", 10000.0,
+    "stiffness of EACH of the two horizontal springs" },
+  { "L0", ISO_PHYSICAL, "m", 0.16, "free length of the horizontal springs" },
+  { "a", ISO_PHYSICAL, "m", 0.08,
+    "horizontal spring length at the static equilibrium" },
+  { "c", ISO_PHYSICAL, "N s/m", NAN, "vertical viscous damper" },
+  { "Z", ISO_PHYSICAL, "m", NAN, "base displacement amplitude" },
+  { "ch", ISO_PHYSICAL, "N s/m", NAN,
+    "viscous coefficient of EACH horizontal damper" },
+  { "taylor", ISO_OPTION, "1", 0.0,
+    "0: exact law; odd 1..15: Taylor polynomial of that order" },
+};
+
+static const iso_preset qzs_presets[] = {
+  { "table3-1",
+    "Table 3-1 with L0 = 0.16 m (SPEC 12): delta = 2, gamma = 1 (QZS), "
+    "xi = 0.015",
+    "m=1,kv=20000,kh=10000,L0=0.16,a=0.08,xi=0.015" },
+  { "table4-2",
+    "QZS column of Tables 4-2/4-3: Table 4-1 geometry (L0 = 50 mm, "
+    "a = 47.5 mm, kv = 11.5 N/mm, m = 7 kg), gamma = 1/(delta - 1) = 19, "
+    "xi = 0.01",
+    "m=7,kv=11500,kh=109250,L0=0.05,a=0.0475,xi=0.01" },
+};
+
+static const char *const qzs_pnames[QZS_NP]
+    = { "Omega", "delta", "gamma", "xi", "Zhat", "w_hat", "xi_h" };
+
+/* Model data: option and the Taylor binomials b_j = binom(-1/2, j). */
+typedef struct
+{
+  int taylor;                        /* 0 = exact                  */
+  double binom[QZS_TAYLOR_MAX / 2 + 1]; /* b_0 .. b_7                */
+} qzs_data;
+
+/* ---- resolve: ordered settings -> groups ---------------------------- */
+
+static size_t
+qzs_find (const char *name)
+{
+  size_t i;
+  for (i = 0; i < QZS_NTAB; i++)
+    if (strcmp (qzs_params[i].name, name) == 0)
+      return i;
+  return (size_t) -1;
+}
+
+/* Latest setting index among deps (-1 if none set); *avail = 0 if a
+ * dependency has no value. */
+static long
+qzs_latest (const long t[], const double v[], const size_t deps[],
+            size_t nd, int *avail)
+{
+  long tm = -1;
+  size_t i;
+  *avail = 1;
+  for (i = 0; i < nd; i++)
+    {
+      if (t[deps[i]] > tm)
+        tm = t[deps[i]];
+      if (!isfinite (v[deps[i]]))
+        *avail = 0;
+    }
+  return tm;
+}
+
+/* Group gi is derived from the physical parameters deps when one of them
+ * was set after the group itself and all of them have values. */
+static int
+qzs_derived (const long t[], const double v[], size_t gi, const size_t deps[],
+             size_t nd)
+{
+  int avail;
+  long tm = qzs_latest (t, v, deps, nd, &avail);
+  return avail && tm > t[gi];
+}
+
+static int
+qzs_resolve (size_t nset, const char *const names[], const double values[],
+             double g[], double opt[], char *err, char *warn, size_t errlen)
+{
+  double v[QZS_NTAB];
+  long t[QZS_NTAB];
+  size_t i;
+  static const size_t dep_delta[] = { T_L0, T_A };
+  static const size_t dep_gamma[] = { T_KH, T_KV };
+  static const size_t dep_xi[] = { T_C, T_KV, T_M };
+  static const size_t dep_zhat[] = { T_Z, T_A };
+  static const size_t dep_xih[] = { T_CH, T_KV, T_M };
+  double delta, gamma, lin;
+  int tay;
+
+  if (err && errlen)
+    err[0] = '\0';
+  if (warn && errlen)
+    warn[0] = '\0';
+  for (i = 0; i < QZS_NTAB; i++)
+    {
+      v[i] = qzs_params[i].def;
+      t[i] = -1;
+    }
+  for (i = 0; i < nset; i++)
+    {
+      size_t k = names && names[i] ? qzs_find (names[i]) : (size_t) -1;
+      if (k == (size_t) -1)
+        {
+          if (err)
+            snprintf (err, errlen, "qzs: unknown parameter '%s'",
+                      names && names[i] ? names[i] : "(null)");
+          return ISO_EUNKNOWN;
+        }
+      if (!isfinite (values[i]))
+        {
+          if (err)
+            snprintf (err, errlen, "qzs: %s must be a finite number",
+                      qzs_params[k].name);
+          return ISO_EPARAM;
+        }
+      v[k] = values[i];
+      t[k] = (long) i;
+    }
+
+  /* physical parameters that were given must be physical */
+  {
+    static const size_t pos[] = { T_M, T_KV, T_L0, T_A, T_Z };
+    static const size_t nonneg[] = { T_KH, T_C, T_CH };
+    for (i = 0; i < sizeof pos / sizeof pos[0]; i++)
+      if (t[pos[i]] >= 0 && !(v[pos[i]] > 0.0))
+        {
+          if (err)
+            snprintf (err, errlen, "qzs: %s = %g must be > 0",
+                      qzs_params[pos[i]].name, v[pos[i]]);
+          return ISO_EPARAM;
+        }
+    for (i = 0; i < sizeof nonneg / sizeof nonneg[0]; i++)
+      if (t[nonneg[i]] >= 0 && !(v[nonneg[i]] >= 0.0))
+        {
+          if (err)
+            snprintf (err, errlen,
+                      "qzs: %s = %g must be >= 0 (negative %s)",
+                      qzs_params[nonneg[i]].name, v[nonneg[i]],
+                      nonneg[i] == T_KH ? "stiffness" : "damping");
+          return ISO_EPARAM;
+        }
+  }
+
+  /* groups: direct value, or derived when a physical dependency is later */
+  if (qzs_derived (t, v, T_DELTA, dep_delta, 2))
+    v[T_DELTA] = v[T_L0] / v[T_A];
+  if (qzs_derived (t, v, T_GAMMA, dep_gamma, 2))
+    v[T_GAMMA] = 2.0 * v[T_KH] / v[T_KV];
+  if (qzs_derived (t, v, T_XI, dep_xi, 3))
+    v[T_XI] = v[T_C] / (2.0 * sqrt (v[T_KV] * v[T_M]));
+  if (qzs_derived (t, v, T_ZHAT, dep_zhat, 2))
+    v[T_ZHAT] = v[T_Z] / v[T_A];
+  if (qzs_derived (t, v, T_XIH, dep_xih, 3))
+    v[T_XIH] = v[T_CH] / sqrt (v[T_KV] * v[T_M]);
+
+  delta = v[T_DELTA];
+  gamma = v[T_GAMMA];
+  if (!(delta > 1.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: delta = L0/a = %g must be > 1 (the horizontal "
+                  "springs must be compressed at the equilibrium)",
+                  delta);
+      return ISO_EPARAM;
+    }
+  if (!(gamma >= 0.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: gamma = 2 kh/kv = %g must be >= 0 (negative "
+                  "stiffness)",
+                  gamma);
+      return ISO_EPARAM;
+    }
+  lin = 1.0 + gamma * (1.0 - delta);
+  if (lin < -QZS_BISTABLE_TOL)
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: gamma = %g with delta = %g is bistable: "
+                  "1 + gamma (1 - delta) = %g < 0 (need gamma <= "
+                  "1/(delta - 1) = %g)",
+                  gamma, delta, lin, 1.0 / (delta - 1.0));
+      return ISO_EPARAM;
+    }
+  if (!(v[T_XI] >= 0.0))
+    {
+      if (err)
+        snprintf (err, errlen, "qzs: xi = %g must be >= 0 (negative damping)",
+                  v[T_XI]);
+      return ISO_EPARAM;
+    }
+  if (!(v[T_ZHAT] > 0.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: Zhat = Z/a = %g must be > 0 (transmissibility is "
+                  "relative to the base amplitude)",
+                  v[T_ZHAT]);
+      return ISO_EPARAM;
+    }
+  if (!(v[T_WHAT] > 0.0))
+    {
+      if (err)
+        snprintf (err, errlen, "qzs: w_hat = %g must be > 0", v[T_WHAT]);
+      return ISO_EPARAM;
+    }
+  if (!(v[T_XIH] >= 0.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: xi_h = %g must be >= 0 (negative damping)", v[T_XIH]);
+      return ISO_EPARAM;
+    }
+  tay = (int) v[T_TAYLOR];
+  if ((double) tay != v[T_TAYLOR]
+      || (tay != 0 && (tay < 1 || tay > QZS_TAYLOR_MAX || tay % 2 == 0)))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "qzs: taylor = %g must be 0 (exact law) or an odd order "
+                  "1..%d",
+                  v[T_TAYLOR], QZS_TAYLOR_MAX);
+      return ISO_EPARAM;
+    }
+  if (warn && errlen && v[T_WHAT] != 1.0)
+    snprintf (warn, errlen,
+              "qzs: w_hat = %g != 1 makes the response asymmetric: it needs "
+              "all harmonics (HB_ALL, with the mean), not the default odd "
+              "set, and a start near the static deflection",
+              v[T_WHAT]);
+  else if (warn && errlen && tay == 1 && fabs (lin) < 1e-12)
+    snprintf (warn, errlen,
+              "qzs: taylor = 1 at the QZS point is a spring of zero "
+              "stiffness");
+
+  for (i = 0; i < QZS_NGROUPS; i++)
+    g[i] = v[i];
+  opt[0] = (double) tay;
+  return CONT_OK;
+}
+
+/* ---- callbacks ------------------------------------------------------- */
+
+static int
+qzs_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
+         double K[], void *params)
+{
+  (void) params;
+  if (ndof != 1 || np < QZS_NP)
+    return CONT_EINVAL;
+  M[0] = 1.0;
+  C[0] = 2.0 * p[P_XI];
+  K[0] = 1.0;
+  return CONT_OK;
+}
+
+/* Horizontal-spring force g(u) and dg/du. */
+static void
+qzs_spring (const qzs_data *d, double delta, double gamma, double u,
+            double *g, double *dg)
+{
+  if (d->taylor == 0)
+    {
+      double s = u * u + 1.0, r = 1.0 / sqrt (s);
+      *g = gamma * (1.0 - delta * r) * u;
+      *dg = gamma * (1.0 - delta * r / s);
+    }
+  else
+    {
+      /* g = gamma (1 - delta) u - gamma delta sum_j b_j u^(2j+1),
+         Horner in u^2 */
+      int j, J = (d->taylor - 1) / 2;
+      double u2 = u * u, s = 0.0, ds = 0.0;
+      for (j = J; j >= 1; j--)
+        {
+          s = s * u2 + d->binom[j];
+          ds = ds * u2 + (2.0 * j + 1.0) * d->binom[j];
+        }
+      /* s = sum_j b_j u^(2j-2), ds = sum_j (2j+1) b_j u^(2j-2) */
+      *g = gamma * (1.0 - delta) * u - gamma * delta * s * u2 * u;
+      *dg = gamma * (1.0 - delta) - gamma * delta * ds * u2;
+    }
+}
+
+static int
+qzs_force (size_t ndof, size_t nt, const double theta[], const double q[],
+           const double qd[], size_t np, const double p[], double f[],
+           double df_dq[], double df_dqd[], void *params)
+{
+  const qzs_data *d = params;
+  double delta, gamma, xih;
+  size_t j;
+  (void) theta;
+  if (ndof != 1 || np < QZS_NP || !d)
+    return CONT_EINVAL;
+  delta = p[P_DELTA];
+  gamma = p[P_GAMMA];
+  xih = p[P_XIH];
+  for (j = 0; j < nt; j++)
+    {
+      double u = q[j], v = qd[j], g, dg;
+      qzs_spring (d, delta, gamma, u, &g, &dg);
+      if (xih != 0.0)
+        {
+          double s = 1.0 + u * u, w = u * u / s;
+          f[j] = g + 2.0 * xih * w * v;
+          if (df_dq)
+            {
+              df_dq[j] = dg + 2.0 * xih * (2.0 * u / (s * s)) * v;
+              if (df_dqd)
+                df_dqd[j] = 2.0 * xih * w;
+            }
+        }
+      else
+        {
+          f[j] = g;
+          if (df_dq)
+            {
+              df_dq[j] = dg;
+              if (df_dqd)
+                df_dqd[j] = 0.0;
+            }
+        }
+    }
+  return CONT_OK;
+}
+
+static int
+qzs_excite (const hb_plan *hp, double omega, size_t np, const double p[],
+            double Fex[], void *params)
+{
+  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
+  double pw;
+  (void) params;
+  if (np < QZS_NP || is == (size_t) -1)
+    return CONT_EINVAL;
+  Fex[is] = omega * omega * p[P_ZHAT];
+  pw = (p[P_WHAT] - 1.0) * sqrt (p[P_DELTA] * p[P_DELTA] - 1.0);
+  if (pw != 0.0)
+    {
+      size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
+      if (i0 == (size_t) -1)
+        return CONT_EINVAL; /* w_hat != 1 needs harmonic 0 (HB_ALL) */
+      Fex[i0] = -pw;
+    }
+  return CONT_OK;
+}
+
+static int
+qzs_system (const double g[], const double opt[], void *data, hb_system *sys)
+{
+  qzs_data *d = data;
+  int j;
+  (void) g;
+  if (!d || !sys)
+    return CONT_EINVAL;
+  d->taylor = (int) opt[0];
+  d->binom[0] = 1.0;
+  for (j = 1; j <= QZS_TAYLOR_MAX / 2; j++)
+    d->binom[j] = d->binom[j - 1] * (-(2.0 * j - 1.0) / (2.0 * j));
+  memset (sys, 0, sizeof *sys);
+  sys->ndof = 1;
+  sys->np = QZS_NP;
+  sys->iomega = P_OMEGA;
+  sys->mck = qzs_mck;
+  sys->force = qzs_force;
+  sys->force_jac = HB_JAC_LOCAL;
+  sys->fdres = NULL;
+  sys->fdres_jac = 0;
+  sys->excite = qzs_excite;
+  sys->pnames = qzs_pnames;
+  sys->params = d;
+  return CONT_OK;
+}
+
+/* x(theta) = u(theta) + Zhat sin(theta) and its theta-derivative. */
+static int
+qzs_abs (const hb_plan *hp, const double X[], double zhat, double th,
+         double *x, double *dx)
+{
+  double q, dq;
+  int st = hb_eval (hp, X, th, &q, &dq);
+  if (st != CONT_OK)
+    return st;
+  *x = q + zhat * sin (th);
+  *dx = dq + zhat * cos (th);
+  return CONT_OK;
+}
+
+/* max over theta of |x(theta)|: sampled, then refined by bisection on
+ * d|x|/dtheta in the bracket around the best sample. */
+static int
+qzs_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
+{
+  double best = -1.0, tb = 0.0, h = 2.0 * M_PI / QZS_XMAX_SAMPLES;
+  double lo, hi, x, dx, slo;
+  int i, st;
+  for (i = 0; i < QZS_XMAX_SAMPLES; i++)
+    {
+      double th = h * i;
+      st = qzs_abs (hp, X, zhat, th, &x, &dx);
+      if (st != CONT_OK)
+        return st;
+      if (fabs (x) > best)
+        {
+          best = fabs (x);
+          tb = th;
+        }
+    }
+  lo = tb - h;
+  hi = tb + h;
+  st = qzs_abs (hp, X, zhat, lo, &x, &dx);
+  if (st != CONT_OK)
+    return st;
+  slo = (x >= 0 ? dx : -dx);
+  {
+    double xh, dxh, shi;
+    st = qzs_abs (hp, X, zhat, hi, &xh, &dxh);
+    if (st != CONT_OK)
+      return st;
+    shi = (xh >= 0 ? dxh : -dxh);
+    if (slo > 0.0 && shi < 0.0)
+      for (i = 0; i < QZS_XMAX_ITER; i++)
+        {
+          double mid = 0.5 * (lo + hi), sm;
+          st = qzs_abs (hp, X, zhat, mid, &x, &dx);
+          if (st != CONT_OK)
+            return st;
+          if (fabs (x) > best)
+            best = fabs (x);
+          sm = (x >= 0 ? dx : -dx);
+          if (sm > 0.0)
+            lo = mid;
+          else
+            hi = mid;
+        }
+  }
+  *xmax = best;
+  return CONT_OK;
+}
+
+static int
+qzs_output (const hb_plan *hp, const double X[], const double p[],
+            const void *data, iso_output *out)
+{
+  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
+  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
+  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
+  double zh, a1, b1;
+  int st;
+  (void) data;
+  if (!hp || !X || !p || !out || ic == (size_t) -1 || is == (size_t) -1)
+    return CONT_EINVAL;
+  zh = p[P_ZHAT];
+  a1 = X[ic];
+  b1 = X[is];
+  out->A1 = hypot (a1, b1 + zh) / zh;
+  out->phase_deg = atan2 (a1, b1 + zh) * 180.0 / M_PI;
+  out->Tr = hypot (a1, b1) / zh;
+  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / zh;
+  st = qzs_absmax (hp, X, zh, &out->xmax);
+  if (st != CONT_OK)
+    return st;
+  out->xmax /= zh;
+  return CONT_OK;
+}
+
+/* omega0 = sqrt(kv/m) from the settings (defaults of Table 3-1). */
+static double
+qzs_omega0 (size_t nset, const char *const names[], const double values[])
+{
+  double m = qzs_params[T_M].def, kv = qzs_params[T_KV].def;
+  size_t i;
+  for (i = 0; i < nset; i++)
+    {
+      if (!names || !names[i])
+        continue;
+      if (strcmp (names[i], "m") == 0)
+        m = values[i];
+      else if (strcmp (names[i], "kv") == 0)
+        kv = values[i];
+    }
+  if (!(m > 0.0) || !(kv > 0.0))
+    return NAN;
+  return sqrt (kv / m);
+}
+
+const iso_model_type iso_qzs_type = {
+  "qzs",
+  "HSLDS/QZS isolator (SPEC 5.2, 5.3): vertical spring kv in parallel "
+  "with two compressed horizontal springs kh (free length L0, length a "
+  "at the equilibrium), viscous damper c, optional horizontal dampers ch "
+  "(geometric damping xi_h) and load deviation w_hat, base excitation "
+  "Z sin(omega t).  Exact law, or Taylor polynomial with taylor=N.  "
+  "Output: absolute transmissibility T_a.",
+  QZS_NTAB,
+  qzs_params,
+  QZS_NGROUPS,
+  sizeof qzs_presets / sizeof qzs_presets[0],
+  qzs_presets,
+  1,
+  HB_ODD,
+  QZS_NT_MIN,
+  qzs_resolve,
+  sizeof (qzs_data),
+  qzs_system,
+  qzs_output,
+  NULL,
+  2,
+  qzs_omega0,
+  { 0.05, 5.0 },
+  NULL, NULL, NULL,
+};

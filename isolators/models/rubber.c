@@ -1,0 +1,704 @@
+/* isolators/models/rubber.c -- the geometrically and physically nonlinear rubber
+ * isolator (SPEC §5.6, thesis ch. 4).
+ *
+ * Part of isocont.  Two horizontal elastomers (static stiffness k_stc,
+ * amplitude-dependent dynamic stiffness k_dyn(U) and loss factor eta(U)),
+ * compressed from their free length L0 to a at the equilibrium, in
+ * parallel with a vertical spring k_v and a viscous damper c; base
+ * excitation z = Z sin(omega t), u = x - z.  Dimensionless (k_ref = k_v,
+ * length a, tau = sqrt(k_v/m) t):
+ *
+ *   u'' + 2 xi u' + u + f_r[u] = Omega^2 Zhat sin(theta),
+ *   f_r = 2 h(theta) u / sqrt(u^2 + 1),
+ *   h   = gstc Y0 + gdyn(U) (y~ + eta(U) H[y~])   (axial force / (k_v a)),
+ *   y   = sqrt(u^2 + 1) - delta = Y0 + y~       (axial deformation / a,
+ *                                                 Y0 its mean),
+ *
+ * where H shifts every harmonic of y~ by +90 degrees (complex stiffness
+ * k_dyn (1 + i eta) per harmonic: H[cos k th] = -sin k th,
+ * H[sin k th] = cos k th), gstc = k_stc/k_v, gdyn = k_dyn(U)/k_v,
+ * delta = L0/a, xi = c/(2 sqrt(k_v m)), Zhat = Z/a.  U is the amplitude of
+ * the first harmonic of the relative displacement in mm (U = a |u_1|).
+ * The fitted laws (thesis eqs. 4-33, 4-35; U in mm, stiffness in N/mm):
+ *
+ *   k_dyn(U) = clip(kdyn_A ln U + kdyn_B, 0, kdyn_max)     (220 N/mm cap)
+ *   eta(U)   = max(0, eta0 + eta1 U + eta2 U^2 + eta3 U^3 + eta4 U^4).
+ *
+ * Because the properties depend on the response amplitude and the loss
+ * term is defined per harmonic, this is a frequency-domain residual
+ * (hb_fdres_fn): y~ is synthesised at the plan's nt samples, its Hilbert
+ * shift is taken by the discrete kernel
+ *
+ *   H[y~](theta_j) = (2/nt) sum_l y~_l sum_{k=1}^{kmax} sin(k (theta_l - theta_j)),
+ *
+ * kmax = largest k < nt/2, the force is sampled and projected back.  The
+ * Jacobian is exact (chain rule through Y0, H and U).  The fits were
+ * measured for U <= U_fit = 15 mm; iso_rubber_amplitude_mm tells callers
+ * whether a solution lies beyond it.  There is no time-domain form (hysteretic
+ * damping), so iso_model_integrate reports CONT_ENOTSUP.
+ *
+ * p = [Omega, delta, gstc, xi, Zhat]; options kv, a (the scales that
+ * turn u into mm and k_dyn into gdyn) and the coefficients of the laws.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "iso.h"
+#include "iso_rubber.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+enum
+{
+  P_OMEGA = 0,
+  P_DELTA,
+  P_GSTC,
+  P_XI,
+  P_ZHAT,
+  RB_NP
+};
+
+enum
+{
+  T_DELTA = 0,
+  T_GSTC,
+  T_XI,
+  T_ZHAT,
+  T_M,
+  T_KSTC,
+  T_L0,
+  T_C,
+  T_Z,
+  T_KV, /* options from here */
+  T_A,
+  T_KA,
+  T_KB,
+  T_KMAX,
+  T_E0,
+  T_E1,
+  T_E2,
+  T_E3,
+  T_E4,
+  T_UFIT,
+  RB_NTAB
+};
+
+#define RB_NGROUPS 4
+#define RB_FIRST_OPT T_KV
+#define RB_NOPT (RB_NTAB - RB_FIRST_OPT)
+/* largest AFT sample count the callbacks support (stack scratch) */
+#define RB_NT_MAX 512
+#define RB_XMAX_SAMPLES 256
+#define RB_XMAX_ITER 60
+#define RB_BISTABLE_TOL 1e-12
+
+static const iso_param_info rb_params[RB_NTAB] = {
+  { "delta", ISO_GROUP, "1", 50.0 / 47.5,
+    "L0/a: free / equilibrium length of the elastomers (> 1)" },
+  { "gstc", ISO_GROUP, "1", 8.0, "kstc/kv: static stiffness ratio" },
+  { "xi", ISO_GROUP, "1", 0.01, "c/(2 sqrt(kv m)): viscous damping ratio" },
+  { "Zhat", ISO_GROUP, "1", 0.005, "Z/a: base excitation amplitude" },
+  { "m", ISO_PHYSICAL, "kg", 7.0, "isolated mass" },
+  { "kstc", ISO_PHYSICAL, "N/m", 92000.0,
+    "static stiffness of EACH elastomer" },
+  { "L0", ISO_PHYSICAL, "m", 0.05, "free length of the elastomers" },
+  { "c", ISO_PHYSICAL, "N s/m", NAN, "vertical viscous damper" },
+  { "Z", ISO_PHYSICAL, "m", NAN, "base displacement amplitude" },
+  { "kv", ISO_OPTION, "N/m", 11500.0,
+    "vertical spring stiffness (reference stiffness; sets gstc, xi)" },
+  { "a", ISO_OPTION, "m", 0.0475,
+    "elastomer length at the equilibrium (length scale; sets delta, Zhat)" },
+  { "kdyn_A", ISO_OPTION, "N/mm", -67.39,
+    "k_dyn = kdyn_A ln(U/mm) + kdyn_B (thesis eq. 4-33)" },
+  { "kdyn_B", ISO_OPTION, "N/mm", 321.93, "see kdyn_A" },
+  { "kdyn_max", ISO_OPTION, "N/mm", 220.0,
+    "cap of k_dyn (the log fit diverges as U -> 0)" },
+  { "eta0", ISO_OPTION, "1", -0.21,
+    "eta = max(0, sum_i eta_i U^i), U in mm (thesis eq. 4-35)" },
+  { "eta1", ISO_OPTION, "1/mm", 0.15, "see eta0" },
+  { "eta2", ISO_OPTION, "1/mm^2", -0.021, "see eta0" },
+  { "eta3", ISO_OPTION, "1/mm^3", 0.0013, "see eta0" },
+  { "eta4", ISO_OPTION, "1/mm^4", -3.1e-5, "see eta0" },
+  { "U_fit", ISO_OPTION, "mm", 15.0,
+    "largest amplitude of the measurements behind the fits" },
+};
+
+static const iso_preset rb_presets[] = {
+  { "table4-1",
+    "Table 4-1: m = 7 kg, kv = 11.5 N/mm, kstc = 92 N/mm, a = 47.5 mm, "
+    "L0 = 50 mm, xi = 0.01, thesis fits of k_dyn and eta",
+    "m=7,kv=11500,kstc=92000,a=0.0475,L0=0.05,xi=0.01,kdyn_A=-67.39,"
+    "kdyn_B=321.93,kdyn_max=220,eta0=-0.21,eta1=0.15,eta2=-0.021,"
+    "eta3=0.0013,eta4=-3.1e-5,U_fit=15" },
+};
+
+static const char *const rb_pnames[RB_NP]
+    = { "Omega", "delta", "gstc", "xi", "Zhat" };
+
+/* Model data: scales and the laws (copied from the options). */
+typedef struct
+{
+  double a_mm;   /* length scale a in mm        */
+  double kv_mm;  /* k_v in N/mm                 */
+  double kA, kB, kmax;
+  double eta[5];
+  double U_fit;
+} rb_data;
+
+/* ---- the laws ---------------------------------------------------------- */
+
+/* k_dyn(U) in N/mm and its derivative in N/mm^2 (U in mm). */
+static void
+rb_kdyn (const rb_data *d, double U, double *k, double *dk)
+{
+  double v;
+  if (!(U > 0.0))
+    {
+      *k = d->kmax;
+      *dk = 0.0;
+      return;
+    }
+  v = d->kA * log (U) + d->kB;
+  if (v >= d->kmax)
+    {
+      *k = d->kmax;
+      *dk = 0.0;
+    }
+  else if (v <= 0.0)
+    {
+      *k = 0.0;
+      *dk = 0.0;
+    }
+  else
+    {
+      *k = v;
+      *dk = d->kA / U;
+    }
+}
+
+/* eta(U) and its derivative in 1/mm. */
+static void
+rb_eta (const rb_data *d, double U, double *e, double *de)
+{
+  double v = 0.0, dv = 0.0;
+  int i;
+  for (i = 4; i >= 0; i--)
+    {
+      dv = dv * U + v;
+      v = v * U + d->eta[i];
+    }
+  if (v > 0.0)
+    {
+      *e = v;
+      *de = dv;
+    }
+  else
+    {
+      *e = 0.0;
+      *de = 0.0;
+    }
+}
+
+/* ---- resolve ----------------------------------------------------------- */
+
+static size_t
+rb_find (const char *name)
+{
+  size_t i;
+  for (i = 0; i < RB_NTAB; i++)
+    if (strcmp (rb_params[i].name, name) == 0)
+      return i;
+  return (size_t) -1;
+}
+
+static int
+rb_derived (const long t[], const double v[], size_t gi, const size_t deps[],
+            size_t nd)
+{
+  long tm = -1;
+  size_t i;
+  for (i = 0; i < nd; i++)
+    {
+      if (!isfinite (v[deps[i]]))
+        return 0;
+      if (t[deps[i]] > tm)
+        tm = t[deps[i]];
+    }
+  return tm > t[gi];
+}
+
+static int
+rb_resolve (size_t nset, const char *const names[], const double values[],
+            double g[], double opt[], char *err, char *warn, size_t errlen)
+{
+  double v[RB_NTAB];
+  long t[RB_NTAB];
+  size_t i;
+  static const size_t dep_delta[] = { T_L0, T_A };
+  static const size_t dep_gstc[] = { T_KSTC, T_KV };
+  static const size_t dep_xi[] = { T_C, T_KV, T_M };
+  static const size_t dep_zhat[] = { T_Z, T_A };
+  static const size_t pos[] = { T_M, T_L0, T_Z, T_KV, T_A, T_KMAX, T_UFIT };
+  static const size_t nonneg[] = { T_KSTC, T_C };
+  double lin;
+
+  if (err && errlen)
+    err[0] = '\0';
+  if (warn && errlen)
+    warn[0] = '\0';
+  for (i = 0; i < RB_NTAB; i++)
+    {
+      v[i] = rb_params[i].def;
+      t[i] = -1;
+    }
+  for (i = 0; i < nset; i++)
+    {
+      size_t k = names && names[i] ? rb_find (names[i]) : (size_t) -1;
+      if (k == (size_t) -1)
+        {
+          if (err)
+            snprintf (err, errlen, "rubber: unknown parameter '%s'",
+                      names && names[i] ? names[i] : "(null)");
+          return ISO_EUNKNOWN;
+        }
+      if (!isfinite (values[i]))
+        {
+          if (err)
+            snprintf (err, errlen, "rubber: %s must be a finite number",
+                      rb_params[k].name);
+          return ISO_EPARAM;
+        }
+      v[k] = values[i];
+      t[k] = (long) i;
+    }
+  for (i = 0; i < sizeof pos / sizeof pos[0]; i++)
+    if ((t[pos[i]] >= 0 || pos[i] >= RB_FIRST_OPT) && !(v[pos[i]] > 0.0))
+      {
+        if (err)
+          snprintf (err, errlen, "rubber: %s = %g must be > 0",
+                    rb_params[pos[i]].name, v[pos[i]]);
+        return ISO_EPARAM;
+      }
+  for (i = 0; i < sizeof nonneg / sizeof nonneg[0]; i++)
+    if (t[nonneg[i]] >= 0 && !(v[nonneg[i]] >= 0.0))
+      {
+        if (err)
+          snprintf (err, errlen, "rubber: %s = %g must be >= 0 (negative %s)",
+                    rb_params[nonneg[i]].name, v[nonneg[i]],
+                    nonneg[i] == T_KSTC ? "stiffness" : "damping");
+        return ISO_EPARAM;
+      }
+
+  if (rb_derived (t, v, T_DELTA, dep_delta, 2))
+    v[T_DELTA] = v[T_L0] / v[T_A];
+  if (rb_derived (t, v, T_GSTC, dep_gstc, 2))
+    v[T_GSTC] = v[T_KSTC] / v[T_KV];
+  if (rb_derived (t, v, T_XI, dep_xi, 3))
+    v[T_XI] = v[T_C] / (2.0 * sqrt (v[T_KV] * v[T_M]));
+  if (rb_derived (t, v, T_ZHAT, dep_zhat, 2))
+    v[T_ZHAT] = v[T_Z] / v[T_A];
+
+  if (!(v[T_DELTA] > 1.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "rubber: delta = L0/a = %g must be > 1 (the elastomers "
+                  "must be compressed at the equilibrium)",
+                  v[T_DELTA]);
+      return ISO_EPARAM;
+    }
+  if (!(v[T_GSTC] >= 0.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "rubber: gstc = kstc/kv = %g must be >= 0 (negative "
+                  "stiffness)",
+                  v[T_GSTC]);
+      return ISO_EPARAM;
+    }
+  lin = 1.0 + 2.0 * v[T_GSTC] * (1.0 - v[T_DELTA]);
+  if (lin < -RB_BISTABLE_TOL)
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "rubber: gstc = %g with delta = %g is bistable: "
+                  "1 + 2 gstc (1 - delta) = %g < 0 (need gstc <= %g)",
+                  v[T_GSTC], v[T_DELTA], lin,
+                  1.0 / (2.0 * (v[T_DELTA] - 1.0)));
+      return ISO_EPARAM;
+    }
+  if (!(v[T_XI] >= 0.0))
+    {
+      if (err)
+        snprintf (err, errlen,
+                  "rubber: xi = %g must be >= 0 (negative damping)", v[T_XI]);
+      return ISO_EPARAM;
+    }
+  if (!(v[T_ZHAT] > 0.0))
+    {
+      if (err)
+        snprintf (err, errlen, "rubber: Zhat = Z/a = %g must be > 0",
+                  v[T_ZHAT]);
+      return ISO_EPARAM;
+    }
+  if (warn && errlen && v[T_ZHAT] * v[T_A] * 1000.0 > v[T_UFIT])
+    snprintf (warn, errlen,
+              "rubber: Z = %g mm exceeds the fitted range U <= %g mm of "
+              "k_dyn and eta",
+              v[T_ZHAT] * v[T_A] * 1000.0, v[T_UFIT]);
+  for (i = 0; i < RB_NGROUPS; i++)
+    g[i] = v[i];
+  for (i = 0; i < RB_NOPT; i++)
+    opt[i] = v[RB_FIRST_OPT + i];
+  return CONT_OK;
+}
+
+/* ---- callbacks ----------------------------------------------------------- */
+
+static int
+rb_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
+        double K[], void *params)
+{
+  (void) params;
+  if (ndof != 1 || np < RB_NP)
+    return CONT_EINVAL;
+  M[0] = 1.0;
+  C[0] = 2.0 * p[P_XI];
+  K[0] = 1.0;
+  return CONT_OK;
+}
+
+/* kern[m] = (2/nt) sum_{k=1}^{kmax} sin(2 pi k m / nt), so that
+ * H[y](theta_j) = sum_l kern[(l - j) mod nt] y_l. */
+static void
+rb_kernel (size_t nt, double kern[])
+{
+  size_t m, k, kmax = (nt - 1) / 2;
+  for (m = 0; m < nt; m++)
+    {
+      double s = 0.0;
+      for (k = 1; k <= kmax; k++)
+        s += sin (2.0 * M_PI * (double) ((k * m) % nt) / (double) nt);
+      kern[m] = 2.0 * s / (double) nt;
+    }
+}
+
+static void
+rb_hilbert (size_t nt, const double kern[], const double y[], double hy[])
+{
+  size_t j, l;
+  for (j = 0; j < nt; j++)
+    {
+      double s = 0.0;
+      for (l = 0; l < nt; l++)
+        s += kern[(l + nt - j) % nt] * y[l];
+      hy[j] = s;
+    }
+}
+
+static int
+rb_fdres (const hb_plan *hp, const double X[], double omega, size_t np,
+          const double p[], double F[], double dF_dX[], void *params)
+{
+  const rb_data *d = params;
+  size_t nt = hb_plan_nt (hp), n = hb_plan_size (hp), j, l, m;
+  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
+  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
+  double q[RB_NT_MAX], s[RB_NT_MAX], ds[RB_NT_MAX], yt[RB_NT_MAX];
+  double hy[RB_NT_MAX], kern[RB_NT_MAX], f[RB_NT_MAX];
+  double delta, gstc, Y0, U1, U, kd, dkd, eta, deta, gd, dgd;
+  int st;
+  (void) omega;
+  if (!d || !hp || np < RB_NP || nt > RB_NT_MAX || n > RB_NT_MAX
+      || hb_plan_ndof (hp) != 1 || ic == (size_t) -1 || is == (size_t) -1)
+    return CONT_EINVAL;
+  delta = p[P_DELTA];
+  gstc = p[P_GSTC];
+  if ((st = hb_to_time (hp, X, q, NULL)) != CONT_OK)
+    return st;
+  Y0 = 0.0;
+  for (j = 0; j < nt; j++)
+    {
+      double r = sqrt (q[j] * q[j] + 1.0);
+      s[j] = q[j] / r;          /* u / sqrt(u^2 + 1) = dy/du   */
+      ds[j] = 1.0 / (r * r * r); /* d s / du                    */
+      yt[j] = r - delta;
+      Y0 += yt[j];
+    }
+  Y0 /= (double) nt;
+  for (j = 0; j < nt; j++)
+    yt[j] -= Y0;
+  rb_kernel (nt, kern);
+  rb_hilbert (nt, kern, yt, hy);
+  U1 = hypot (X[ic], X[is]);
+  U = d->a_mm * U1;
+  rb_kdyn (d, U, &kd, &dkd);
+  rb_eta (d, U, &eta, &deta);
+  gd = kd / d->kv_mm;
+  dgd = dkd / d->kv_mm;
+  for (j = 0; j < nt; j++)
+    {
+      double h = gstc * Y0 + gd * (yt[j] + eta * hy[j]);
+      f[j] = 2.0 * h * s[j];
+      q[j] = h; /* keep h for the Jacobian */
+    }
+  if ((st = hb_from_time (hp, f, F)) != CONT_OK)
+    return st;
+  if (dF_dX)
+    {
+      double e[RB_NT_MAX], w[RB_NT_MAX], hw[RB_NT_MAX], xm[RB_NT_MAX];
+      double col[RB_NT_MAX], fU[RB_NT_MAX], dU[2];
+      /* df_j/dU (per unit of U in mm) projected: fU */
+      for (j = 0; j < nt; j++)
+        f[j] = 2.0 * s[j] * (dgd * (yt[j] + eta * hy[j]) + gd * deta * hy[j]);
+      if ((st = hb_from_time (hp, f, fU)) != CONT_OK)
+        return st;
+      if (U1 > 0.0)
+        {
+          dU[0] = d->a_mm * X[ic] / U1;
+          dU[1] = d->a_mm * X[is] / U1;
+        }
+      else
+        dU[0] = dU[1] = 0.0;
+      for (m = 0; m < n; m++)
+        xm[m] = 0.0;
+      for (m = 0; m < n; m++)
+        {
+          double S = 0.0;
+          xm[m] = 1.0;
+          st = hb_to_time (hp, xm, e, NULL);
+          xm[m] = 0.0;
+          if (st != CONT_OK)
+            return st;
+          /* w_l = s_l e_l = dy_l/dX_m */
+          for (l = 0; l < nt; l++)
+            {
+              w[l] = s[l] * e[l];
+              S += w[l];
+            }
+          rb_hilbert (nt, kern, w, hw);
+          for (j = 0; j < nt; j++)
+            {
+              /* dh_j = gstc dY0 + gd (dy~_j + eta H[dy~]_j),
+                 dY0 = S/nt, dy~_j = w_j - S/nt, H[const] = 0 */
+              double dh = gstc * S / (double) nt
+                          + gd * (w[j] - S / (double) nt + eta * hw[j]);
+              f[j] = 2.0 * (dh * s[j] + q[j] * ds[j] * e[j]);
+            }
+          if ((st = hb_from_time (hp, f, col)) != CONT_OK)
+            return st;
+          for (j = 0; j < n; j++)
+            {
+              double v = col[j];
+              if (m == ic)
+                v += fU[j] * dU[0];
+              else if (m == is)
+                v += fU[j] * dU[1];
+              dF_dX[j * n + m] = v;
+            }
+        }
+    }
+  return CONT_OK;
+}
+
+static int
+rb_excite (const hb_plan *hp, double omega, size_t np, const double p[],
+           double Fex[], void *params)
+{
+  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
+  (void) params;
+  if (np < RB_NP || is == (size_t) -1)
+    return CONT_EINVAL;
+  Fex[is] = omega * omega * p[P_ZHAT];
+  return CONT_OK;
+}
+
+static int
+rb_system (const double g[], const double opt[], void *data, hb_system *sys)
+{
+  rb_data *d = data;
+  int i;
+  (void) g;
+  if (!d || !sys)
+    return CONT_EINVAL;
+  d->kv_mm = opt[T_KV - RB_FIRST_OPT] / 1000.0;
+  d->a_mm = opt[T_A - RB_FIRST_OPT] * 1000.0;
+  d->kA = opt[T_KA - RB_FIRST_OPT];
+  d->kB = opt[T_KB - RB_FIRST_OPT];
+  d->kmax = opt[T_KMAX - RB_FIRST_OPT];
+  for (i = 0; i < 5; i++)
+    d->eta[i] = opt[T_E0 - RB_FIRST_OPT + (size_t) i];
+  d->U_fit = opt[T_UFIT - RB_FIRST_OPT];
+  memset (sys, 0, sizeof *sys);
+  sys->ndof = 1;
+  sys->np = RB_NP;
+  sys->iomega = P_OMEGA;
+  sys->mck = rb_mck;
+  sys->force = NULL;
+  sys->force_jac = HB_JAC_NONE;
+  sys->fdres = rb_fdres;
+  sys->fdres_jac = 1;
+  sys->excite = rb_excite;
+  sys->pnames = rb_pnames;
+  sys->params = d;
+  return CONT_OK;
+}
+
+static int
+rb_abs (const hb_plan *hp, const double X[], double zhat, double th,
+        double *x, double *dx)
+{
+  double q, dq;
+  int st = hb_eval (hp, X, th, &q, &dq);
+  if (st != CONT_OK)
+    return st;
+  *x = q + zhat * sin (th);
+  *dx = dq + zhat * cos (th);
+  return CONT_OK;
+}
+
+static int
+rb_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
+{
+  double best = -1.0, tb = 0.0, h = 2.0 * M_PI / RB_XMAX_SAMPLES;
+  double lo, hi, x, dx, xh, dxh, slo, shi;
+  int i, st;
+  for (i = 0; i < RB_XMAX_SAMPLES; i++)
+    {
+      double th = h * i;
+      if ((st = rb_abs (hp, X, zhat, th, &x, &dx)) != CONT_OK)
+        return st;
+      if (fabs (x) > best)
+        {
+          best = fabs (x);
+          tb = th;
+        }
+    }
+  lo = tb - h;
+  hi = tb + h;
+  if ((st = rb_abs (hp, X, zhat, lo, &x, &dx)) != CONT_OK
+      || (st = rb_abs (hp, X, zhat, hi, &xh, &dxh)) != CONT_OK)
+    return st;
+  slo = x >= 0 ? dx : -dx;
+  shi = xh >= 0 ? dxh : -dxh;
+  if (slo > 0.0 && shi < 0.0)
+    for (i = 0; i < RB_XMAX_ITER; i++)
+      {
+        double mid = 0.5 * (lo + hi), sm;
+        if ((st = rb_abs (hp, X, zhat, mid, &x, &dx)) != CONT_OK)
+          return st;
+        if (fabs (x) > best)
+          best = fabs (x);
+        sm = x >= 0 ? dx : -dx;
+        if (sm > 0.0)
+          lo = mid;
+        else
+          hi = mid;
+      }
+  *xmax = best;
+  return CONT_OK;
+}
+
+/* T_a etc. as for every base-excited model (SPEC §0).  Whether the
+ * amplitude U = a |u_1| stays in the fitted range U <= U_fit is reported
+ * by iso_rubber_amplitude_mm (iso_rubber.h). */
+static int
+rb_output (const hb_plan *hp, const double X[], const double p[],
+           const void *data, iso_output *out)
+{
+  const rb_data *d = data;
+  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
+  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
+  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
+  double zh, a1, b1;
+  int st;
+  if (!hp || !X || !p || !out || !d || ic == (size_t) -1
+      || is == (size_t) -1 || !(p[P_ZHAT] > 0.0))
+    return CONT_EINVAL;
+  zh = p[P_ZHAT];
+  a1 = X[ic];
+  b1 = X[is];
+  out->A1 = hypot (a1, b1 + zh) / zh;
+  out->phase_deg = atan2 (a1, b1 + zh) * 180.0 / M_PI;
+  out->Tr = hypot (a1, b1) / zh;
+  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / zh;
+  if ((st = rb_absmax (hp, X, zh, &out->xmax)) != CONT_OK)
+    return st;
+  out->xmax /= zh;
+  return CONT_OK;
+}
+
+/* omega0 = sqrt(kv/m) (6.45 Hz * 2 pi for Table 4-1). */
+static double
+rb_omega0 (size_t nset, const char *const names[], const double values[])
+{
+  double m = rb_params[T_M].def, kv = rb_params[T_KV].def;
+  size_t i;
+  for (i = 0; i < nset; i++)
+    {
+      if (!names || !names[i])
+        continue;
+      if (strcmp (names[i], "m") == 0)
+        m = values[i];
+      else if (strcmp (names[i], "kv") == 0)
+        kv = values[i];
+    }
+  if (!(m > 0.0) || !(kv > 0.0))
+    return NAN;
+  return sqrt (kv / m);
+}
+
+extern const iso_model_type iso_rubber_type;
+
+int
+iso_rubber_amplitude_mm (const iso_model *m, const hb_plan *hp,
+                         const double X[], double *U_mm, double *U_fit)
+{
+  const double *opt;
+  size_t ic, is;
+  double U;
+  if (!m || !hp || !X || iso_model_type_of (m) != &iso_rubber_type
+      || !iso_model_system (m) || !(opt = iso_model_options (m)))
+    return CONT_EINVAL;
+  ic = hb_plan_index (hp, 1, HB_COS, 0);
+  is = hb_plan_index (hp, 1, HB_SIN, 0);
+  if (ic == (size_t) -1 || is == (size_t) -1)
+    return CONT_EINVAL;
+  U = 1000.0 * opt[T_A - RB_FIRST_OPT] * hypot (X[ic], X[is]);
+  if (U_mm)
+    *U_mm = U;
+  if (U_fit)
+    *U_fit = opt[T_UFIT - RB_FIRST_OPT];
+  return U > opt[T_UFIT - RB_FIRST_OPT] ? 1 : 0;
+}
+
+const iso_model_type iso_rubber_type = {
+  "rubber",
+  "Geometrically and physically nonlinear rubber isolator (SPEC 5.6): "
+  "vertical spring kv and damper c with two compressed horizontal "
+  "elastomers (free length L0, length a at the equilibrium) of static "
+  "stiffness kstc, dynamic stiffness k_dyn(U) and loss factor eta(U) "
+  "(U = first-harmonic relative amplitude in mm; fits valid for "
+  "U <= U_fit), base excitation Z sin(omega t).  Frequency-domain "
+  "(complex stiffness per harmonic); no time-domain integration.",
+  RB_NTAB,
+  rb_params,
+  RB_NGROUPS,
+  sizeof rb_presets / sizeof rb_presets[0],
+  rb_presets,
+  1,
+  HB_ALL,
+  32,
+  rb_resolve,
+  sizeof (rb_data),
+  rb_system,
+  rb_output,
+  NULL,
+  2,
+  rb_omega0,
+  { 0.1, 1.5 },
+  NULL, NULL, NULL,
+};

@@ -1,0 +1,295 @@
+/* isolators/nsys/nsys.h -- user-defined n-DOF systems (system files).
+ *
+ * Part of isocont (libiso).  An n-DOF system
+ *
+ *   M q'' + C q' + K q + Hs[q] + sum_e w_e f_e(r_e, r_e', history)
+ *       = f_ex(t) + k_b z + c_b z' + Hs_b[z],
+ *
+ * where q (ndof) are the coordinates named by dof_names, t is time in the
+ * units of the file, Omega the excitation frequency in rad per unit time
+ * (p[0]; there is no reference frequency: omega0 = 1), and
+ *   - C is a matrix or Rayleigh damping alpha M + beta K;
+ *   - Hs is an optional hysteretic (structural, loss) matrix: on every
+ *     harmonic k >= 1 it acts as i Hs sgn(k Omega) on the complex amplitude
+ *     (frequency-independent loss, as in the linear six-DOF mount, SPEC
+ *     §5.7: x = Re(Q e^{i Omega t}), (-w^2 M + i w C + K + i Hs) Q = F);
+ *     it is not a causal time-domain force, so time integration of a
+ *     system with Hs != 0 is not offered (CONT_ENOTSUP).  It is the
+ *     frequency-domain term sgn(Omega) Hs (b_k cos - a_k sin) of every
+ *     harmonic k >= 1 (hb_system.fdres, exact, constant Jacobian), and
+ *     Hill stability sees the harmonic-wise equivalent viscous matrix
+ *     Hs / (k |Omega|) on each harmonic of the perturbation
+ *     (hb_system.hill_d1; documented approximation: a term i Hs sgn(k)
+ *     in J alone would be non-causal for perturbations and give spurious
+ *     unstable exponents).  The loss matrix costs no dense Jacobian;
+ *   - base motion z(t) = Z cos(Omega t) or Z sin(Omega t) (optional)
+ *     enters through the coupling vectors k_b, c_b, hs_b and through the
+ *     elements whose relative coordinate contains z;
+ *   - f_ex are harmonic forces F Omega^omega_power cos/sin(Omega t) on DOFs;
+ *   - element e acts on the scalar relative coordinate
+ *       r_e = w_e . q + wb_e z(t)      ("between": [A, B] -> r = q_B - q_A;
+ *                                       "ground": that side is 0;
+ *                                       "base": that side is z(t))
+ *     and its force f_e enters the equations with the weights w_e (the
+ *     reaction on both DOFs; a ground/base side takes no equation).
+ *
+ * Element laws (r, r' = dr/dt; parameters of the element):
+ *   NSYS_POLY_SPRING   f = sum_j c_j r^{p_j}            (integer p_j >= 0)
+ *   NSYS_POLY_DAMPER   f = sum_j c_j |r'|^{p_j - 1} r'  if signed, else
+ *                      sum_j c_j (r')^{p_j}             (integer p_j >= 0)
+ *   NSYS_HSLDS         f = k a [lin rho + gamma (1 - delta/sqrt(rho^2+1)) rho],
+ *                      rho = r / a  (SPEC §5.2; lin = 1 includes the
+ *                      vertical spring, 0 only the two horizontal springs);
+ *                      taylor = n (odd, 1..15) replaces the bracket by its
+ *                      Taylor polynomial of order n (SPEC §5.2), 0 = exact
+ *   NSYS_GEOM_DAMPER   f = 2 c rho^2 / (1 + rho^2) r',  rho = r / a
+ *                      (SPEC §5.3, two horizontal dampers of c each)
+ *   NSYS_JENKINS       spring k in series with a Coulomb slider of slip
+ *                      force fs (SPEC §5.5; friction.h fric_elem kind
+ *                      FRIC_LINEAR): hysteretic, dense AFT Jacobian
+ *   NSYS_HSLDS_SLIDER  HSLDS spring g(e) = k a ghat(e / a),
+ *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
+ *                      in series with a slider fs (SPEC §5.4, isolator 1;
+ *                      friction.h kind FRIC_QZS after scaling by k a)
+ *
+ * Parameters: a system may declare named parameters (nparams, with
+ * defaults).  They are the groups p[1..nparams] of the model (so they can
+ * be continued, mapped and optimised, and set with --set NAME=VALUE), and
+ * every scalar marked nsys_value below may refer to one of them instead of
+ * holding a literal.
+ *
+ * Output: y(t) = w_out . q + wb_out z(t); A1 = |first harmonic of y|,
+ * divided by Z when normalise_base is set (then A1 is a transmissibility,
+ * e.g. the absolute transmissibility T_a of a base-excited isolator).
+ *
+ * Everything here is plain data with owned arrays; nothing prints, exits
+ * or aborts.  Functions return CONT_OK (0) or a negative status
+ * (CONT_EINVAL, CONT_ENOMEM, ISO_EPARAM with a message naming the item).
+ */
+#ifndef ISO_NSYS_H
+#define ISO_NSYS_H
+
+#include <stddef.h>
+#include "hb.h"
+#include "iso.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Maximum length of DOF, parameter and element names, including NUL. */
+#define NSYS_NAME_MAX 64
+
+/* Element kinds (nsys_element.kind). */
+enum
+{
+  NSYS_POLY_SPRING = 1,
+  NSYS_POLY_DAMPER = 2,
+  NSYS_HSLDS = 3,
+  NSYS_GEOM_DAMPER = 4,
+  NSYS_JENKINS = 5,
+  NSYS_HSLDS_SLIDER = 6
+};
+
+/* Harmonic forms (forcing and base motion). */
+enum
+{
+  NSYS_COS = 0, /* amplitude cos(Omega t) */
+  NSYS_SIN = 1  /* amplitude sin(Omega t) */
+};
+
+/* A scalar that is a literal (ip < 0) or parameter ip of the system (its
+ * value is p[1 + ip] at evaluation time). */
+typedef struct
+{
+  double v; /* literal value (ignored when ip >= 0)                 */
+  int ip;   /* -1 or index into nsys.param_*                        */
+} nsys_value;
+
+/* One nonlinear element (plain data; w owned, ndof entries). */
+typedef struct
+{
+  char name[NSYS_NAME_MAX]; /* for messages ("element 2" if unnamed)   */
+  int kind;                 /* NSYS_*                                  */
+  double *w;                /* r = w . q + wb z; ndof entries (owned)  */
+  double wb;                /* weight of the base displacement z(t)    */
+  /* NSYS_POLY_SPRING / NSYS_POLY_DAMPER: nterms terms c_j r^{p_j}. */
+  size_t nterms;
+  int *powers;              /* nterms (owned)                          */
+  nsys_value *coef;         /* nterms (owned)                          */
+  int signed_powers;        /* POLY_DAMPER: |v|^{p-1} v                */
+  /* Scalars of the other kinds (unused ones ignored). */
+  nsys_value k;             /* stiffness scale (force / length)        */
+  nsys_value a;             /* length scale (> 0)                      */
+  nsys_value gamma;         /* HSLDS stiffness ratio                   */
+  nsys_value delta;         /* HSLDS L0 / a (> 1)                      */
+  nsys_value c;             /* GEOM_DAMPER damping coefficient         */
+  nsys_value fs;            /* slip force (> 0)                        */
+  int lin;                  /* HSLDS: include the rho term (1/0)       */
+  int taylor;               /* HSLDS: 0 exact, odd 1..15 Taylor order  */
+} nsys_element;
+
+/* One harmonic force on a DOF: F Omega^omega_power form(Omega t). */
+typedef struct
+{
+  size_t dof;
+  nsys_value amp;   /* F (force units of the file)                    */
+  int form;         /* NSYS_COS / NSYS_SIN                            */
+  int omega_power;  /* 0, 1, 2 (2: -m z'' style base-acceleration load) */
+} nsys_force;
+
+/* The system (plain data, owned arrays; see the header comment). */
+typedef struct
+{
+  size_t ndof;
+  char (*dof_names)[NSYS_NAME_MAX]; /* ndof                               */
+  double *M;          /* ndof*ndof row-major, symmetric positive definite */
+  double *C;          /* ndof*ndof (used when rayleigh == 0)              */
+  double *K;          /* ndof*ndof                                        */
+  double *Hs;         /* ndof*ndof loss matrix, or NULL                   */
+  int rayleigh;       /* 1: C = alpha M + beta K                          */
+  nsys_value alpha, beta;
+  size_t nparams;
+  char (*param_names)[NSYS_NAME_MAX]; /* nparams                          */
+  double *param_def;  /* nparams defaults                                 */
+  size_t nelem;
+  nsys_element *elem; /* nelem                                            */
+  size_t nforce;
+  nsys_force *force;  /* nforce                                           */
+  int has_base;       /* base motion present                              */
+  nsys_value base_amp;/* Z                                                */
+  int base_form;      /* NSYS_COS / NSYS_SIN                              */
+  double *kb, *cb, *hb; /* ndof coupling vectors (owned; zero if unused)  */
+  double *w_out;      /* ndof output weights (owned)                      */
+  double wb_out;      /* output weight of z(t)                            */
+  int normalise_base; /* A1 = |Y1| / Z                                    */
+  char out_name[NSYS_NAME_MAX]; /* what "output" names, for the JSON      */
+  unsigned harmonics; /* HB_ALL (default) or HB_ODD (odd system)          */
+  size_t nt_min;      /* minimum AFT samples (hysteretic elements)        */
+  double range[2];    /* default Omega range, {0, 0}: none                */
+} nsys;
+
+/* Allocates a system of ndof DOFs (M = I, C = K = 0, no Hs), nelem
+ * elements (kind 0 = unset, w zeroed), nforce forces and nparams
+ * parameters, all owned.  NULL on failure or ndof == 0. */
+nsys *nsys_alloc (size_t ndof, size_t nelem, size_t nforce, size_t nparams);
+void nsys_free (nsys *S); /* NULL-safe */
+
+/* Allocates the nterms-term polynomial of element e (previous terms
+ * freed).  CONT_OK, CONT_EINVAL or CONT_ENOMEM. */
+int nsys_element_poly (nsys_element *e, size_t nterms);
+
+/* Checks sizes, finiteness, M positive definite, element parameters
+ * (a > 0, delta > 1, non-bistable HSLDS sliders, fs > 0, powers >= 0,
+ * odd Taylor orders) for the defaults and the harmonic set (HB_ODD needs
+ * an odd system: odd powers, no bias).  ISO_EPARAM with a message naming
+ * the item ("element 'spring1': delta = 0.9 must be > 1"). */
+int nsys_validate (const nsys *S, char *err, size_t errlen);
+
+/* Value of v for the parameter vector p (p[0] = Omega). */
+double nsys_value_eval (nsys_value v, const double p[]);
+
+/* The literal value v (ip = -1). */
+nsys_value nsys_value_literal (double v);
+
+/* nsys_validate for the parameter vector p (p[0] = Omega, p[1 + i] =
+ * parameter i) instead of the defaults (p == NULL: literals only); used
+ * when --set changes a parameter.  Same returns as nsys_validate. */
+int nsys_validate_p (const nsys *S, const double p[], char *err,
+                     size_t errlen);
+
+/* Deep copy of S (all arrays duplicated); NULL on allocation failure.
+ * Free with nsys_free. */
+nsys *nsys_copy (const nsys *S);
+
+/* Fills sys with the harmonic-balance callbacks of S (borrowed: S must
+ * outlive sys; sys->params = S): ndof, np = 1 + nparams, iomega = 0, mck
+ * (M, C or Rayleigh, K), force (all elements at all samples; force_jac
+ * HB_JAC_LOCAL with analytic derivatives when every element is smooth,
+ * HB_JAC_DENSE with the exact AFT Jacobian of friction.h when a Jenkins
+ * or HSLDS-slider element exists; NULL without elements), fdres (the
+ * loss matrix, exact Jacobian, fdres_jac = 1) and hill_d1 (its
+ * equivalent viscous matrix Hs / (k |Omega|) in Hill's D1) when Hs has a
+ * nonzero entry (an all-zero Hs counts as none), and excite (forces and
+ * the base coupling k_b z + c_b z' + Hs_b[z]).  S should have passed
+ * nsys_validate.  Returns CONT_OK or CONT_EINVAL. */
+int nsys_hb_system (const nsys *S, hb_system *sys);
+
+/* Start guess for harmonic balance at p (p[0] = Omega) on plan hp: X = 0
+ * except harmonic 1, the solution of the system with every element
+ * replaced by its tangent at r = r' = 0 (hysteretic elements stuck),
+ *   (K_l - w^2 M + i w C_l + i Hs) Q = F_c + (k_b + i w c_b + i h_b) Zc
+ *                                     - sum_e (k_e + i w c_e) wb_e w_e Zc,
+ * a = Re Q, b = -Im Q.  Base-excited systems in absolute coordinates
+ * should start there rather than at X = 0 (which puts every element at
+ * r = -z: sliders slipping).  For a linear system X is the HB solution.
+ * Returns CONT_OK, CONT_ESING (singular linearisation), CONT_EINVAL,
+ * CONT_ENOMEM or CONT_ELAPACK. */
+int nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
+                       double X[]);
+
+/* ---- as an isolator model type ---------------------------------------- */
+
+/* Builds a run-time model type (name "system", groups = the parameters,
+ * base_excited = normalise_base, default flags/nt/range from S) that
+ * behaves like the built-in ones (iso_model_alloc, --set, iso_frf_*,
+ * optimiser, maps; callers that resolve a type directly must use
+ * iso_model_type_resolve, since resolve is NULL).  S is validated first
+ * (nsys_validate); --set re-validates at the new values (nsys_validate_p).
+ * default_nt_min is S->nt_min raised, with hysteretic elements, to 1024
+ * (as friction1/2) halved while the dense AFT Jacobian, 2 (ndof nt)^2
+ * doubles, exceeds 64 MB (1024 for 1 and 2 DOFs, 512 for 3 and 4, 256
+ * for 5..8, e.g. a six-DOF mount), else to 64 with exact HSLDS or
+ * geometric dampers (as qzs); nt with more than 1 GB of dense Jacobian
+ * are refused (nsys_check_samples; the force then returns ISO_EPARAM).
+ * Output of a solution (y = w_out . q + wb_out z, Y1 = a - i b its first
+ * harmonic): A1 = |Y1| (/ |Z| if normalise_base), phase_deg = arg Y1 -
+ * arg R with R the phasor of the base motion, else of the first force,
+ * else cos (cos: R = 1, sin: R = -i; the built-in conventions), xmax =
+ * max |y| over a period, Tr = NaN, mean = harmonic 0 of y (same
+ * normalisation as A1).  Time integration (iso_model_integrate): smooth
+ * systems by td_steady, hysteretic ones by a hybrid stick/slip
+ * integrator with state (q, q', s_1..s_m) (m hysteretic elements in
+ * element order, s the slider displacement; nstate = 2 ndof + m; y[0]
+ * NaN starts from the HB solution), CONT_ENOTSUP with a loss matrix.
+ * The type keeps a deep copy of S.  Returns NULL on failure (message in
+ * err). */
+iso_model_type *nsys_model_type (const nsys *S, char *err, size_t errlen);
+void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
+
+/* Checks that nt AFT samples per period are affordable for S: a system
+ * with hysteretic elements needs 2 (ndof nt)^2 doubles for its dense AFT
+ * Jacobian; above 1 GB returns ISO_EPARAM with "--samples N needs X MB
+ * for the dense Jacobian of a hysteretic N-DOF system; use --samples
+ * <= M" in err (the force callback returns ISO_EPARAM at such nt instead
+ * of thrashing).  CONT_OK otherwise, CONT_EINVAL for S == NULL.  For
+ * drivers taking an explicit --samples. */
+int nsys_check_samples (const nsys *S, size_t nt, char *err, size_t errlen);
+
+/* The system of a type made by nsys_model_type (NULL for other types). */
+const nsys *nsys_of_type (const iso_model_type *T);
+
+/* First-harmonic amplitude (and phase, deg, may be NULL) of every DOF of
+ * solution X of a system model on plan hp: amp[i], phase[i], i < ndof,
+ * with the normalisation and phase reference of A1 (amplitudes divided
+ * by |Z| of the model's current parameters when normalise_base), so the
+ * output DOF of a plain "output": "x2" has amp = A1.  CONT_EINVAL if m
+ * is not a system model or hp does not fit. */
+int nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp,
+                         const double X[], double amp[], double phase[]);
+
+/* ---- system files (JSON) ------------------------------------------------ */
+
+/* Reads a system file (see doc/systems.md for the format).  On error
+ * returns ISO_EPARAM (or CONT_ENOMEM) with "FILE:LINE:COL: key PATH:
+ * message" in err.  *out owned by the caller (nsys_free). */
+int nsys_read_file (const char *path, nsys **out, char *err, size_t errlen);
+/* Same from a NUL-terminated text; source names it in messages. */
+int nsys_read_string (const char *text, const char *source, nsys **out,
+                      char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ISO_NSYS_H */

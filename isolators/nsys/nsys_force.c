@@ -1,0 +1,615 @@
+/* isolators/nsys/nsys_force.c -- the hb_system of a user-defined n-DOF system.
+ *
+ * Part of isocont (libiso).  Callbacks of nsys_hb_system (nsys.h), with
+ * p = [Omega, params...] and time in the units of the system:
+ *
+ *   mck:    M, C (or alpha M + beta K), K.
+ *   force:  for every element e and sample theta_j
+ *             r_e = w_e . q_j + wb_e z(theta_j),
+ *             r_e' = w_e . q_j' + wb_e z'(theta_j),
+ *             f(theta_j) += w_e f_e(r_e, r_e'),
+ *           smooth elements pointwise with analytic df/dq = w_e f_e,r w_e^T
+ *           and df/dq' = w_e f_e,r' w_e^T (HB_JAC_LOCAL); with a Jenkins
+ *           or HSLDS-slider element the whole period goes through the
+ *           hysteretic AFT of friction.h (fric_aft), whose exact
+ *           d f_j / d r_l, d f_j / d r'_l chain to q with the weights
+ *           (HB_JAC_DENSE; smooth elements then fill the diagonal
+ *           blocks).  The Jenkins element is fric_elem FRIC_LINEAR (k, y =
+ *           fs / k) in file units; the HSLDS slider runs dimensionless,
+ *           u = r / a, slip force fs / (k a), force k a f^(u), so
+ *           df/dr = k df^/du.
+ *   loss:   the loss matrix acts on harmonic k >= 1 of the complex
+ *           amplitude Q = a - i b (x = a cos + b sin = Re(Q e^{i theta}))
+ *           as i sgn(Omega) Hs Q, i.e. as the real series sgn(Omega) Hs
+ *           (b cos - a sin), as in (-w^2 M + i w C + K + i Hs) Q = F.  It
+ *           is the frequency-domain term (fdres, exact, constant
+ *           Jacobian) on the cos/sin blocks of harmonic k >= 1
+ *             F_c += s Hs b_k,  F_s -= s Hs a_k,  s = sgn(Omega)
+ *           (0 on the mean), and hill_d1 adds the harmonic-wise
+ *           equivalent viscous matrix Hs / (k |Omega|) to the cos-cos and
+ *           sin-sin blocks of harmonic k of Hill's D1, so that J carries
+ *           that matrix times i k Omega (= the fdres Jacobian): the
+ *           perturbation sees a causal viscous damping on each harmonic
+ *           (the term i Hs sgn(k) in J alone would give the non-causal
+ *           block (s + ikW)^2 M + K + i Hs, with roots Re s > 0, i.e.
+ *           spurious unstable Hill exponents).  Residual, Jacobian and
+ *           Hill matrices equal those of the former period-wide
+ *           operator on q' (f_Hs = Hs c * q', c(d) = sum_k 2 cos(k d) /
+ *           (nt k |Omega|), dense Jacobian), which cost every mount with
+ *           loss factors the dense AFT chain rule; the time-domain force
+ *           is now LOCAL unless a hysteretic element exists.
+ *   excite: forces F Omega^omega_power cos/sin(theta) and the base
+ *           coupling k_b z + c_b z' + i Hs_b z (the last by the rule of
+ *           the loss matrix, sgn(Omega) h_b (b_z cos - a_z sin), on the
+ *           known z).
+ *
+ * Scratch: the hysteretic AFT needs per-period arrays (3 nt values per
+ * element and, for the Jacobian, 2 nt^2); the callbacks have no object to
+ * keep them in (the hb_system params are the borrowed system), so they
+ * are allocated per call (a deviation from STYLE rule 3, negligible next
+ * to the dense chain rule of hb_model).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nsys.h"
+#include "nsys_internal.h"
+#include "friction.h"
+
+#define NSYS_TAYLOR_MAX 15
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void
+nsys_base_motion (const nsys *S, const double p[], double theta, double *z,
+                  double *dz)
+{
+  double Z, W = p[0];
+  *z = 0.0;
+  *dz = 0.0;
+  if (!S->has_base)
+    return;
+  Z = nsys_value_eval (S->base_amp, p);
+  if (S->base_form == NSYS_COS)
+    {
+      *z = Z * cos (theta);
+      *dz = -Z * W * sin (theta);
+    }
+  else
+    {
+      *z = Z * sin (theta);
+      *dz = Z * W * cos (theta);
+    }
+}
+
+static int
+nsys_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
+          double K[], void *params)
+{
+  const nsys *S = params;
+  size_t n, i;
+  if (S == NULL || ndof != S->ndof || np < 1 + S->nparams)
+    return CONT_EINVAL;
+  n = ndof * ndof;
+  memcpy (M, S->M, n * sizeof *M);
+  memcpy (K, S->K, n * sizeof *K);
+  if (S->rayleigh)
+    {
+      double al = nsys_value_eval (S->alpha, p);
+      double be = nsys_value_eval (S->beta, p);
+      for (i = 0; i < n; i++)
+        C[i] = al * S->M[i] + be * S->K[i];
+    }
+  else
+    memcpy (C, S->C, n * sizeof *C);
+  return 0;
+}
+
+/* Integer power (p >= 0; x^0 = 1). */
+static double
+ipow (double x, int p)
+{
+  double r = 1.0;
+  while (p > 0)
+    {
+      if (p & 1)
+        r *= x;
+      x *= x;
+      p >>= 1;
+    }
+  return r;
+}
+
+int
+nsys_smooth_eval (const nsys_element *e, const double p[], double r,
+                  double v, double *f, double *dfr, double *dfv)
+{
+  size_t j;
+  *f = *dfr = *dfv = 0.0;
+  switch (e->kind)
+    {
+    case NSYS_POLY_SPRING:
+      for (j = 0; j < e->nterms; j++)
+        {
+          double c = nsys_value_eval (e->coef[j], p);
+          int pw = e->powers[j];
+          *f += c * ipow (r, pw);
+          if (pw > 0)
+            *dfr += c * pw * ipow (r, pw - 1);
+        }
+      return 0;
+    case NSYS_POLY_DAMPER:
+      for (j = 0; j < e->nterms; j++)
+        {
+          double c = nsys_value_eval (e->coef[j], p);
+          int pw = e->powers[j];
+          if (e->signed_powers)
+            {
+              /* |v|^(pw-1) v; pw = 0: sgn(v) (derivative 0) */
+              double av = fabs (v);
+              if (pw == 0)
+                *f += c * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+              else
+                {
+                  double t = ipow (av, pw - 1);
+                  *f += c * t * v;
+                  *dfv += c * pw * t;
+                }
+            }
+          else
+            {
+              *f += c * ipow (v, pw);
+              if (pw > 0)
+                *dfv += c * pw * ipow (v, pw - 1);
+            }
+        }
+      return 0;
+    case NSYS_HSLDS:
+      {
+        double k = nsys_value_eval (e->k, p), a = nsys_value_eval (e->a, p);
+        double gam = nsys_value_eval (e->gamma, p);
+        double del = nsys_value_eval (e->delta, p);
+        double rho = r / a, lin = e->lin ? 1.0 : 0.0, B, dB;
+        if (!(a > 0))
+          return 1;
+        if (e->taylor == 0)
+          {
+            double s = rho * rho + 1.0, rs = 1.0 / sqrt (s);
+            B = lin * rho + gam * (1.0 - del * rs) * rho;
+            dB = lin + gam * (1.0 - del * rs / s);
+          }
+        else
+          {
+            /* B = lin rho + gam (1 - del) rho - gam del sum_j b_j
+               rho^(2j+1), b_j = binom(-1/2, j), Horner in rho^2 */
+            double bj[NSYS_TAYLOR_MAX / 2 + 1], r2 = rho * rho, sm = 0.0,
+                                                 ds = 0.0;
+            int jj, J = (e->taylor - 1) / 2;
+            if (J > NSYS_TAYLOR_MAX / 2)
+              return 1;
+            bj[0] = 1.0;
+            for (jj = 1; jj <= J; jj++)
+              bj[jj] = bj[jj - 1] * (-(2.0 * jj - 1.0) / (2.0 * jj));
+            for (jj = J; jj >= 1; jj--)
+              {
+                sm = sm * r2 + bj[jj];
+                ds = ds * r2 + (2.0 * jj + 1.0) * bj[jj];
+              }
+            B = lin * rho + gam * (1.0 - del) * rho - gam * del * sm * r2 * rho;
+            dB = lin + gam * (1.0 - del) - gam * del * ds * r2;
+          }
+        *f = k * a * B;
+        *dfr = k * dB;
+        return 0;
+      }
+    case NSYS_GEOM_DAMPER:
+      {
+        double a = nsys_value_eval (e->a, p), c = nsys_value_eval (e->c, p);
+        double rho = r / a, s = 1.0 + rho * rho, w = rho * rho / s;
+        if (!(a > 0))
+          return 1;
+        *f = 2.0 * c * w * v;
+        *dfv = 2.0 * c * w;
+        *dfr = 2.0 * c * v * (2.0 * rho / (s * s)) / a;
+        return 0;
+      }
+    default:
+      return 1;
+    }
+}
+
+int
+nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
+                double *lscale, double *fscale, double *jscale)
+{
+  double k = nsys_value_eval (e->k, p), fs = nsys_value_eval (e->fs, p);
+  if (e->kind == NSYS_JENKINS)
+    {
+      *lscale = *fscale = *jscale = 1.0;
+      return fric_elem_init (el, FRIC_LINEAR, k, 0.0, 0.0, fs);
+    }
+  else
+    {
+      double a = nsys_value_eval (e->a, p);
+      double gam = nsys_value_eval (e->gamma, p);
+      double del = nsys_value_eval (e->delta, p);
+      if (!(a > 0) || !(k > 0) || !(del > 1) || !(gam >= 0))
+        return 1;
+      *lscale = a;
+      *fscale = k * a;
+      *jscale = k;
+      return fric_elem_init (el, FRIC_QZS, 1.0, gam, del, fs / (k * a));
+    }
+}
+
+static int
+nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
+               const double qd[], size_t np, const double p[], double f[],
+               double df_dq[], double df_dqd[], void *params)
+{
+  const nsys *S = params;
+  size_t n, j, i, l, m, pass, N;
+  int dense, st = 0, touched = 0;
+  double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL, *B = NULL;
+  if (S == NULL || ndof != S->ndof || np < 1 + S->nparams || nt == 0)
+    return CONT_EINVAL;
+  n = ndof;
+  N = nt * n;
+  dense = nsys_has_hysteresis (S);
+  if (dense && df_dq != NULL
+      && nsys_dense_bytes (ndof, nt) > NSYS_DENSE_MAX_BYTES)
+    return ISO_EPARAM; /* refuse rather than thrash (nsys_check_samples) */
+  memset (f, 0, N * sizeof *f);
+  if (df_dq != NULL)
+    {
+      size_t sz = dense ? N * N : N * n;
+      memset (df_dq, 0, sz * sizeof *df_dq);
+      if (df_dqd != NULL)
+        memset (df_dqd, 0, sz * sizeof *df_dqd);
+    }
+  if (dense && (nt < 4 || !(p[0] > 0)))
+    return 1; /* the hysteretic AFT needs a period of samples */
+  if (dense && fabs (theta[1] - theta[0] - 2.0 * M_PI / (double) nt) > 1e-9)
+    return CONT_ENOTSUP; /* not the equidistant samples of an HB plan */
+  work = malloc (5 * nt * sizeof *work);
+  if (work == NULL)
+    return CONT_ENOMEM;
+  zs = work;
+  dzs = work + nt;
+  r = work + 2 * nt;
+  rd = work + 3 * nt;
+  fe = work + 4 * nt;
+  for (j = 0; j < nt; j++)
+    nsys_base_motion (S, p, theta[j], &zs[j], &dzs[j]);
+  /* hysteretic elements first (pass 0), so that with one DOF the first
+   * of them can write its AFT Jacobian straight into the still-zero
+   * df_dq and scale it in place; smooth elements after (pass 1) */
+  for (pass = 0; pass < 2 * S->nelem && st == 0; pass++)
+    {
+      const nsys_element *e = &S->elem[pass % S->nelem];
+      const double *w = e->w;
+      if ((pass < S->nelem) != (nsys_elem_hysteretic (e) != 0))
+        continue;
+      for (j = 0; j < nt; j++)
+        {
+          double rr = e->wb * zs[j], vv = e->wb * dzs[j];
+          for (i = 0; i < n; i++)
+            if (w[i] != 0.0)
+              {
+                rr += w[i] * q[j * n + i];
+                vv += w[i] * qd[j * n + i];
+              }
+          r[j] = rr;
+          rd[j] = vv;
+        }
+      if (!nsys_elem_hysteretic (e))
+        {
+          for (j = 0; j < nt; j++)
+            {
+              double fv, dfr, dfv;
+              if (nsys_smooth_eval (e, p, r[j], rd[j], &fv, &dfr, &dfv))
+                {
+                  st = 1;
+                  break;
+                }
+              for (i = 0; i < n; i++)
+                if (w[i] != 0.0)
+                  f[j * n + i] += w[i] * fv;
+              if (df_dq == NULL)
+                continue;
+              for (i = 0; i < n; i++)
+                for (l = 0; l < n; l++)
+                  {
+                    double ww = w[i] * w[l];
+                    size_t idx = dense ? (j * n + i) * N + j * n + l
+                                       : (j * n + i) * n + l;
+                    if (ww == 0.0)
+                      continue;
+                    df_dq[idx] += ww * dfr;
+                    if (df_dqd != NULL)
+                      df_dqd[idx] += ww * dfv;
+                  }
+            }
+          continue;
+        }
+      {
+        fric_elem el;
+        double ls, fsc, jsc;
+        int direct;
+        if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc))
+          {
+            st = 1;
+            break;
+          }
+        if (ls != 1.0)
+          for (j = 0; j < nt; j++)
+            {
+              r[j] /= ls;
+              rd[j] /= ls;
+            }
+        /* one DOF, first Jacobian contribution: fric_aft adds into the
+         * zeroed df_dq, scaled below by the chain factor jsc w0^2 */
+        direct = n == 1 && !touched && df_dqd != NULL;
+        touched = 1;
+        if (df_dq != NULL && !direct && A == NULL)
+          {
+            A = malloc (2 * nt * nt * sizeof *A);
+            if (A == NULL)
+              {
+                st = CONT_ENOMEM;
+                break;
+              }
+            B = A + nt * nt;
+          }
+        if (df_dq != NULL && !direct)
+          memset (A, 0, 2 * nt * nt * sizeof *A);
+        fric_aft (&el, nt, r, rd, 1.0 / p[0], 1, fe,
+                  df_dq == NULL ? NULL : direct ? df_dq : A,
+                  df_dq == NULL ? NULL : direct ? df_dqd : B, NULL, NULL);
+        for (j = 0; j < nt; j++)
+          {
+            if (!isfinite (fe[j]))
+              st = 1;
+            for (i = 0; i < n; i++)
+              if (w[i] != 0.0)
+                f[j * n + i] += w[i] * fsc * fe[j];
+          }
+        if (df_dq == NULL)
+          continue;
+        if (direct)
+          {
+            double fac = jsc * w[0] * w[0];
+            if (fac != 1.0)
+              for (j = 0; j < nt * nt; j++)
+                {
+                  df_dq[j] *= fac;
+                  df_dqd[j] *= fac;
+                }
+            continue;
+          }
+        /* d f_i(theta_j) / d q_m(theta_l) = w_i jsc A[j][l] w_m (the
+         * 1/ls of u = r/ls cancels against the ls in fsc = jsc ls) */
+        for (j = 0; j < nt; j++)
+          for (l = 0; l < nt; l++)
+            {
+              double aj = A[j * nt + l], bj = B[j * nt + l];
+              if (aj == 0.0 && bj == 0.0)
+                continue;
+              for (i = 0; i < n; i++)
+                {
+                  double wi;
+                  if (w[i] == 0.0)
+                    continue;
+                  wi = w[i] * jsc;
+                  for (m = 0; m < n; m++)
+                    {
+                      size_t idx = (j * n + i) * N + l * n + m;
+                      if (w[m] == 0.0)
+                        continue;
+                      df_dq[idx] += wi * aj * w[m];
+                      if (df_dqd != NULL)
+                        df_dqd[idx] += wi * bj * w[m];
+                    }
+                }
+            }
+      }
+    }
+  free (A);
+  free (work);
+  return st;
+}
+
+void
+nsys_excitation_time (const nsys *S, const double p[], double theta,
+                      double fex[])
+{
+  size_t i, n = S->ndof;
+  double Om = p[0], c = cos (theta), sn = sin (theta);
+  for (i = 0; i < n; i++)
+    fex[i] = 0.0;
+  for (i = 0; i < S->nforce; i++)
+    {
+      const nsys_force *F = &S->force[i];
+      double a = nsys_value_eval (F->amp, p) * ipow (Om, F->omega_power);
+      if (F->dof < n)
+        fex[F->dof] += a * (F->form == NSYS_COS ? c : sn);
+    }
+  if (S->has_base)
+    {
+      double z, dz;
+      nsys_base_motion (S, p, theta, &z, &dz);
+      for (i = 0; i < n; i++)
+        fex[i] += (S->kb ? S->kb[i] : 0.0) * z + (S->cb ? S->cb[i] : 0.0) * dz;
+    }
+}
+
+static int
+nsys_excite_cb (const hb_plan *hp, double omega, size_t np, const double p[],
+                double Fex[], void *params)
+{
+  const nsys *S = params;
+  size_t ic, is, i, nd;
+  if (S == NULL || hp == NULL || np < 1 + S->nparams
+      || hb_plan_ndof (hp) != S->ndof)
+    return CONT_EINVAL;
+  nd = S->ndof;
+  ic = hb_plan_index (hp, 1, HB_COS, 0);
+  is = hb_plan_index (hp, 1, HB_SIN, 0);
+  if (ic == (size_t) -1 || is == (size_t) -1)
+    return CONT_EINVAL;
+  for (i = 0; i < S->nforce; i++)
+    {
+      const nsys_force *F = &S->force[i];
+      double a = nsys_value_eval (F->amp, p) * ipow (omega, F->omega_power);
+      if (F->dof >= nd)
+        return CONT_EINVAL;
+      Fex[(F->form == NSYS_COS ? ic : is) + F->dof] += a;
+    }
+  if (S->has_base)
+    {
+      double Z = nsys_value_eval (S->base_amp, p);
+      double s = omega > 0 ? 1.0 : omega < 0 ? -1.0 : 0.0;
+      for (i = 0; i < nd; i++)
+        {
+          double kb = S->kb ? S->kb[i] : 0.0, cb = S->cb ? S->cb[i] : 0.0;
+          double hb = S->hb ? S->hb[i] : 0.0;
+          if (S->base_form == NSYS_COS)
+            {
+              /* z = Z cos: k_b Z cos - c_b Z w sin - s hb Z sin */
+              Fex[ic + i] += kb * Z;
+              Fex[is + i] += -cb * Z * omega - s * hb * Z;
+            }
+          else
+            {
+              /* z = Z sin: k_b Z sin + c_b Z w cos + s hb Z cos */
+              Fex[is + i] += kb * Z;
+              Fex[ic + i] += cb * Z * omega + s * hb * Z;
+            }
+        }
+    }
+  return 0;
+}
+
+/* The loss matrix as a frequency-domain term (see the header comment):
+ * F = 0 except F_c(k) = s Hs b_k, F_s(k) = -s Hs a_k on harmonic k >= 1,
+ * s = sgn(omega); dF_dX (n*n, may be NULL) its constant matrix.  The
+ * system has Hs (nsys_hb_system sets fdres only then). */
+static int
+nsys_loss_fdres (const hb_plan *hp, const double X[], double omega,
+                 size_t np, const double p[], double F[], double dF_dX[],
+                 void *params)
+{
+  const nsys *S = params;
+  size_t n, nd, j, i, l, nh;
+  double s;
+  (void) p;
+  if (S == NULL || hp == NULL || X == NULL || F == NULL
+      || np < 1 + S->nparams || hb_plan_ndof (hp) != S->ndof
+      || S->Hs == NULL)
+    return CONT_EINVAL;
+  if (!(omega != 0.0) || !isfinite (omega))
+    return 1; /* sgn(Omega) undefined: outside the domain */
+  n = hb_plan_size (hp);
+  nd = S->ndof;
+  nh = hb_plan_nharm (hp);
+  s = omega > 0 ? 1.0 : -1.0;
+  memset (F, 0, n * sizeof *F);
+  if (dF_dX != NULL)
+    memset (dF_dX, 0, n * n * sizeof *dF_dX);
+  for (j = 0; j < nh; j++)
+    {
+      size_t k = hb_plan_harmonic (hp, j), ic, is;
+      if (k == 0)
+        continue;
+      ic = hb_plan_index (hp, k, HB_COS, 0);
+      is = hb_plan_index (hp, k, HB_SIN, 0);
+      if (ic == (size_t) -1 || is == (size_t) -1)
+        return CONT_EINVAL;
+      for (i = 0; i < nd; i++)
+        for (l = 0; l < nd; l++)
+          {
+            double h = s * S->Hs[i * nd + l];
+            if (h == 0.0)
+              continue;
+            F[ic + i] += h * X[is + l];
+            F[is + i] -= h * X[ic + l];
+            if (dF_dX != NULL)
+              {
+                dF_dX[(ic + i) * n + is + l] += h;
+                dF_dX[(is + i) * n + ic + l] -= h;
+              }
+          }
+    }
+  return 0;
+}
+
+/* Hill's D1 += Hs / (k |omega|) on the cos-cos and sin-sin blocks of
+ * every harmonic k >= 1 of the full plan (the equivalent viscous matrix
+ * of the loss term; see the header comment). */
+static int
+nsys_loss_hill_d1 (const hb_plan *hpf, const double X[], double omega,
+                   size_t np, const double p[], double D1[], void *params)
+{
+  const nsys *S = params;
+  size_t n, nd, j, i, l, nh;
+  (void) X;
+  (void) p;
+  if (S == NULL || hpf == NULL || D1 == NULL || np < 1 + S->nparams
+      || hb_plan_ndof (hpf) != S->ndof || S->Hs == NULL)
+    return CONT_EINVAL;
+  if (!(omega != 0.0) || !isfinite (omega))
+    return 1;
+  n = hb_plan_size (hpf);
+  nd = S->ndof;
+  nh = hb_plan_nharm (hpf);
+  for (j = 0; j < nh; j++)
+    {
+      size_t k = hb_plan_harmonic (hpf, j), ic, is;
+      double sc;
+      if (k == 0)
+        continue;
+      ic = hb_plan_index (hpf, k, HB_COS, 0);
+      is = hb_plan_index (hpf, k, HB_SIN, 0);
+      if (ic == (size_t) -1 || is == (size_t) -1)
+        return CONT_EINVAL;
+      sc = 1.0 / ((double) k * fabs (omega));
+      for (i = 0; i < nd; i++)
+        for (l = 0; l < nd; l++)
+          {
+            double c = sc * S->Hs[i * nd + l];
+            D1[(ic + i) * n + ic + l] += c;
+            D1[(is + i) * n + is + l] += c;
+          }
+    }
+  return 0;
+}
+
+int
+nsys_hb_system (const nsys *S, hb_system *sys)
+{
+  if (S == NULL || sys == NULL || S->ndof == 0)
+    return CONT_EINVAL;
+  memset (sys, 0, sizeof *sys);
+  sys->ndof = S->ndof;
+  sys->np = 1 + S->nparams;
+  sys->iomega = 0;
+  sys->mck = nsys_mck;
+  if (S->nelem > 0)
+    {
+      sys->force = nsys_force_cb;
+      sys->force_jac
+          = nsys_has_hysteresis (S) ? HB_JAC_DENSE : HB_JAC_LOCAL;
+    }
+  if (nsys_has_loss (S))
+    {
+      sys->fdres = nsys_loss_fdres;
+      sys->fdres_jac = 1;
+      sys->hill_d1 = nsys_loss_hill_d1;
+    }
+  sys->excite = nsys_excite_cb;
+  sys->params = (void *) S;
+  return CONT_OK;
+}
