@@ -31,7 +31,7 @@ $(nodist_man_MANS): cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
 
 CLEANFILES += doc/cli.md $(nodist_man_MANS) doc/Doxyfile doc/doxygen.log
 EXTRA_DIST += doc/gen-help.sh doc/README.md doc/.gitignore doc/models.md doc/methods.md \
-	doc/errata.md doc/systems.md doc/mount-nonlinear.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
+	doc/errata.md doc/validation.md doc/systems.md doc/mount-nonlinear.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
 
 # ---- API reference: make doc ------------------------------------------
 # Doxygen over the installed headers; warnings are errors.  Without
