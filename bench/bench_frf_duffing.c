@@ -1,5 +1,5 @@
-/* bench/bench_frf_duffing.c -- timing of a full Duffing FRF (issue 2,
- * Performance): zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7,
+/* bench/bench_frf_duffing.c -- timing of a full Duffing FRF:
+ * zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7,
  * Hill stability at every point, folds and the peak located.
  *
  * usage: bench_frf_duffing [N] [monodromy|nostab] [nopeak]

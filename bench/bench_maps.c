@@ -1,4 +1,4 @@
-/* bench/bench_maps.c -- timings of the Taylor validity maps (issue 9):
+/* bench/bench_maps.c -- timings of the Taylor validity maps:
  * the three thesis tables (H = 1) and a N x N (Zhat, xi) map of orders
  * 3, 5, 7 at H = 1, on 1 thread and on all threads.
  *

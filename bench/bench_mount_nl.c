@@ -1,4 +1,4 @@
-/* bench/bench_mount_nl.c -- issue 8, acceptance check 5: the FRF of the
+/* bench/bench_mount_nl.c -- the FRF of the
  * nonlinear six-DOF mount at H = 5 (HB_ALL: 6 (2 5 + 1) = 66 unknowns)
  * with Hill stability at every point.
  *

@@ -1,4 +1,4 @@
-/* bench/bench_opt.c -- timings of libopt (issue 4, performance targets):
+/* bench/bench_opt.c -- timings of libopt (performance targets):
  *   1. friction2 Table 3-6, minimise peak over Fs in [1, 40] N at H = 1
  *      (describing functions), LN_BOBYQA: target <= 1 s;
  *   2. Fs, delta, gamma with not-bistable and a non-negative slipping

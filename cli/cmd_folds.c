@@ -1,6 +1,6 @@
 /* cli/cmd_folds.c -- "isocont folds": fold curves (boundaries of the jump
  * region) of an FRF continued in a second parameter, and the cusps where
- * the jump disappears (SPEC §2, issue 9).
+ * the jump disappears (SPEC §2).
  *
  * Part of isocont.  Licence: GPL (as GSL). */
 #define _POSIX_C_SOURCE 200809L

@@ -1,5 +1,5 @@
 /* cli/cmd_taylor_map.c -- "isocont taylor-map": Taylor-series validity maps
- * (SPEC §6, issue 9), and the helpers shared by the map subcommands
+ * (SPEC §6), and the helpers shared by the map subcommands
  * (cmd_maps.h: lists, progress, gnuplot, MPI).
  *
  * Part of isocont.  Licence: GPL (as GSL). */

@@ -123,7 +123,7 @@ ok $? "validate prints the up and the down sweep"
 awk '$1 == "up" || $1 == "down" { if ($5 + 0 > 1e-5) bad = 1 } END { exit bad }' out.txt
 ok $? "validate: HBM and time integration agree to 1e-5"
 
-# output safety (issue 7): atomic files, devices in place, links kept
+# output safety: atomic files, devices in place, links kept
 expect 0 "frf --help" -- frf --help
 grep -q "130/143" out.txt && grep -q "renamed" out.txt
 ok $? "frf --help mentions the exit statuses 130/143 and the atomic files"

@@ -1,5 +1,5 @@
 /* tests/t_flq_duffing.c -- Hill (both criteria) against monodromy on the
- * H = 7 Duffing branch (acceptance 4).
+ * H = 7 Duffing branch.
  *
  * x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau), zeta = 0.01,
  * beta = 1, F = 0.1.  At Omega = 1.6 and 2.0 (between the folds

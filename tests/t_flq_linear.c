@@ -2,7 +2,7 @@
  *
  * u'' + 2 xi u' + u = Omega^2 Zhat sin(Omega tau): the Floquet exponents
  * of any periodic solution are the eigenvalues -xi +- i sqrt(1 - xi^2),
- * defined modulo i Omega.  Checks (acceptance 1, second half): both Hill
+ * defined modulo i Omega.  Checks: both Hill
  * criteria give real parts -xi to 1e-8 and imaginary parts
  * +-sqrt(1 - xi^2) modulo Omega to 1e-8, on both sides of resonance and
  * for Omega below and above twice the natural frequency; the

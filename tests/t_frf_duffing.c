@@ -1,5 +1,4 @@
-/* tests/t_frf_duffing.c -- Duffing FRFs through the FRF driver (issue 2,
- * acceptance checks 2 and 3):
+/* tests/t_frf_duffing.c -- Duffing FRFs through the FRF driver:
  *   H = 1, zeta = 0.01: the peak and both folds equal the single-harmonic
  *   closed form [(1 - W^2 + 3/4 beta A^2)^2 + (2 zeta W)^2] A^2 = F^2 to
  *   1e-8 in Omega and amplitude;

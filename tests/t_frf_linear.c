@@ -1,5 +1,5 @@
 /* tests/t_frf_linear.c -- the FRF driver on the linear isolator against
- * the closed form of SPEC §0 (acceptance check 1, first half), the
+ * the closed form of SPEC §0, the
  * base-excited Duffing with beta = 0 (same closed form), the exact peak,
  * and early stops that keep their points. */
 #include <math.h>

@@ -1,5 +1,5 @@
-/* tests/t_friction1.c -- dry-friction isolator 1 (SPEC §5.4, issue 3
- * acceptance check 6 and check 8 for this model): Table 3-5 settings and
+/* tests/t_friction1.c -- dry-friction isolator 1 (SPEC §5.4):
+ * Table 3-5 settings and
  * the Fs <= m g warning, H = 1 AFT = describing function, the FRF traced
  * through the slip-onset corner and back (H = 1 and H = 7), H = 7 against
  * hybrid time integration, Jacobians, bad parameters. */

@@ -1,5 +1,5 @@
-/* tests/t_friction2.c -- dry-friction isolator 2 (SPEC §5.5, issue 3
- * acceptance check 5 and check 8 for this model): Table 3-6 linearised
+/* tests/t_friction2.c -- dry-friction isolator 2 (SPEC §5.5):
+ * Table 3-6 linearised
  * frequencies, H = 1 AFT = closed-form describing function, FRF peaks for
  * Fs = 5...15 N, H = 7 against hybrid time integration, stuck phase =
  * linear viscous phase, Jacobians against finite differences, bad
@@ -132,7 +132,7 @@ main (void)
                 hypot (X[0], X[1]) > 0.0625 ? "stick-slip" : "stuck",
                 Xa[0] - X[0], Xa[1] - X[1]);
       }
-    /* Jacobians (check 8) */
+    /* Jacobians */
     {
       double err = 1, Xs[2];
       p[0] = 0.41;

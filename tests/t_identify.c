@@ -1,5 +1,5 @@
 /* tests/t_identify.c -- identification of the elastomer laws from
- * synthetic measurements (issue 3, check 7): records y(t), F(t) generated
+ * synthetic measurements: records y(t), F(t) generated
  * from known k_stc, k_dyn(U), eta(U) by an independent per-harmonic
  * complex-stiffness synthesis; exact data must be recovered to round-off,
  * noisy data within the noise (3 standard errors), and bad records are

@@ -1,5 +1,5 @@
-/* tests/t_identify_cli.c -- "isocont identify rubber" end to end (issue 3,
- * check 7): synthetic noisy records in both CSV layouts (test,t,y,F with
+/* tests/t_identify_cli.c -- "isocont identify rubber" end to end:
+ * synthetic noisy records in both CSV layouts (test,t,y,F with
  * a header; t,y,F with blank-line separated tests) go through the tool,
  * whose fitted coefficients must match the laws that generated the data
  * within their printed standard errors, and whose "--set" line must be

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/t_interrupt.sh -- output safety (issue 7): SIGINT/SIGTERM stop the
+# tests/t_interrupt.sh -- output safety: SIGINT/SIGTERM stop the
 # long runs cleanly (exit 130 / 143, what was finished is written, JSON
 # "status": "interrupted"), every file left is complete, no temporary
 # .NAME.XXXXXX is left behind, and a failing write leaves no file (and

@@ -1,5 +1,5 @@
-/* tests/t_map_cli.c -- the CLI contracts of taylor-map, folds and sweep
- * (issue 9): one command per thesis table, the thesis layout on stdout, the
+/* tests/t_map_cli.c -- the CLI contracts of taylor-map, folds and sweep:
+ * one command per thesis table, the thesis layout on stdout, the
  * JSON keys, exit statuses.  Runs ./cli/isocont from the build directory.
  *
  * Part of isocont.  Licence: GPL (as GSL). */

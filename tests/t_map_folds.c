@@ -1,4 +1,4 @@
-/* tests/t_map_folds.c -- fold (jump-region) maps (issue 9, check 3).
+/* tests/t_map_folds.c -- fold (jump-region) maps.
  *
  * Part of isocont.  Licence: GPL (as GSL).
  *

@@ -1,4 +1,4 @@
-/* tests/t_map_mpi.c -- the MPI build of the map commands (issue 9, check 4):
+/* tests/t_map_mpi.c -- the MPI build of the map commands:
  * "mpirun -np 2 isocont taylor-map / sweep" must write the same JSON as the
  * serial run, apart from the run-time lines (time_s, threads, ranks).
  * Skipped (TAP # SKIP) unless configured with --with-mpi.

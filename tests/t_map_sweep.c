@@ -1,4 +1,4 @@
-/* tests/t_map_sweep.c -- parallel parameter sweeps (issue 9, check 4):
+/* tests/t_map_sweep.c -- parallel parameter sweeps:
  * identical results for 1 and 2 OpenMP threads, the physical-parameter
  * (rebuild) path against the group path, and a cell against the
  * closed-form single-harmonic Duffing peak of SPEC §9.

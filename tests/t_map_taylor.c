@@ -1,5 +1,4 @@
-/* tests/t_map_taylor.c -- Taylor-series validity maps (issue 9, checks 1,
- * 2 and 4): thesis Tables 3-2, 3-3, 3-4 (single harmonic), the analytic
+/* tests/t_map_taylor.c -- Taylor-series validity maps: thesis Tables 3-2, 3-3, 3-4 (single harmonic), the analytic
  * threshold of the cubic model, and identical results for 1 and 2 OpenMP
  * threads.
  *

@@ -1,5 +1,5 @@
 /* tests/t_mount_cli.c -- "isocont mount" end to end (cli/cmd_mount.c linked
- * in): the JSON keys fixed by issue 5 for each analysis, their values
+ * in): the fixed JSON keys of each analysis, their values
  * against the library (and Table 2-4), CSV and plot files, and bad input
  * giving a non-zero status. */
 #ifdef HAVE_CONFIG_H

@@ -1,4 +1,4 @@
-/* tests/t_mount_errors.c -- six-DOF mount, acceptance check 5: bad mount
+/* tests/t_mount_errors.c -- six-DOF mount: bad mount
  * files give clear errors naming the problem, the key and its line and
  * column (missing keys, negative mass, non-positive-definite inertia,
  * singular K with a free direction, syntax errors, wrong types), and bad

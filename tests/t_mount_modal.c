@@ -1,4 +1,4 @@
-/* tests/t_mount_modal.c -- six-DOF mount, acceptance check 1: the thesis's
+/* tests/t_mount_modal.c -- six-DOF mount: the thesis's
  * Table 2-4 natural frequencies of the Tables 2-1..2-3 system (file and
  * programmatic model), mass normalisation, eigen-residual, effective
  * masses, and the elastic centre of identical isotropic mounts (the

@@ -1,4 +1,4 @@
-/* tests/t_mount_nl_file.c -- issue 8: the mount file syntax of the
+/* tests/t_mount_nl_file.c -- the mount file syntax of the
  * nonlinear six-DOF mount ("damping", "nonlinear", "frf"): backwards
  * compatibility, the example file, every element type with its tangent
  * stiffness (closed forms), the kinematic weights against T(a)^T n, and

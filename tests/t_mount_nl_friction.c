@@ -1,4 +1,4 @@
-/* tests/t_mount_nl_friction.c -- issue 8: a symmetric six-DOF mount whose
+/* tests/t_mount_nl_friction.c -- a symmetric six-DOF mount whose
  * isolators carry, on their vertical axis, an HSLDS spring in parallel with
  * a Jenkins element (spring kf + Coulomb slider fs: hysteretic, dense AFT
  * Jacobian), i.e. four "dry-friction isolators 2" (thesis §3.4).  Under

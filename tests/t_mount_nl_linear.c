@@ -1,4 +1,4 @@
-/* tests/t_mount_nl_linear.c -- issue 8, acceptance check 2b: the six-DOF
+/* tests/t_mount_nl_linear.c -- the six-DOF
  * mount of the thesis (Tables 2-1..2-3, loss factors 0.1, examples/mount/
  * thesis_table2.json) with only linear axes, built as an nsys
  * (iso_mount_nsys, absolute coordinates, hysteretic loss matrix Hs) and

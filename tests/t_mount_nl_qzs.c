@@ -1,4 +1,4 @@
-/* tests/t_mount_nl_qzs.c -- issue 8, acceptance check 4: a symmetric
+/* tests/t_mount_nl_qzs.c -- a symmetric
  * six-DOF mount on four identical HSLDS (quasi-zero-stiffness) isolators.
  *
  * Body m = 20 kg with its C.G. centred over four isolators at (+-ax, +-b,

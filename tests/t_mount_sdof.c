@@ -1,4 +1,4 @@
-/* tests/t_mount_sdof.c -- six-DOF mount, acceptance check 2: a body on
+/* tests/t_mount_sdof.c -- six-DOF mount: a body on
  * four identical mounts placed symmetrically about the C.G. decouples;
  * against closed forms: vertical frequency sqrt(4k/m)/2pi, static
  * deflection m g / 4k, hysteretic transmissibility (1 + i eta)/(1 - r^2 +

@@ -1,4 +1,4 @@
-/* tests/t_mount_shock.c -- six-DOF mount, acceptance check 4: the
+/* tests/t_mount_shock.c -- six-DOF mount: the
  * integrated response of an undamped SDOF (decoupled vertical mode) to a
  * half-sine base pulse against the analytic solution (1e-6), the harmonic
  * steady state from time integration of the coupled thesis system

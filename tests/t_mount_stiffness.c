@@ -1,4 +1,4 @@
-/* tests/t_mount_stiffness.c -- six-DOF mount, acceptance check 3: K is
+/* tests/t_mount_stiffness.c -- six-DOF mount: K is
  * symmetric positive semi-definite, equals sum T_i^T k_i T_i built here by
  * an independent routine (cross products and the elastic energy of each
  * spring), and its frequencies are invariant under a rigid rotation of

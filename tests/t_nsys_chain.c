@@ -1,4 +1,4 @@
-/* tests/t_nsys_chain.c -- issue 8 acceptance 3: the two-mass chain of the
+/* tests/t_nsys_chain.c -- the two-mass chain of the
  * issue (M = diag(1, 0.5), C and K as in the example, a cubic coupling
  * spring 0.5 (x2 - x1)^3, force F cos on x2, output x2; F = 0.02 so that
  * both peaks bend over with folds while H = 5 is still converged -- at

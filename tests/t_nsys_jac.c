@@ -1,4 +1,4 @@
-/* tests/t_nsys_jac.c -- n-DOF systems (issue 8): analytic Jacobians of
+/* tests/t_nsys_jac.c -- n-DOF systems: analytic Jacobians of
  * every element kind against central finite differences, the loss
  * operator against the closed-form harmonic term, validation messages
  * that name the element, the run-time type's error paths and the

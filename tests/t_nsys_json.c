@@ -3,7 +3,7 @@
  * field, parameter references, every class of error names the right
  * FILE:LINE:COL and key path, a round trip through an independent writer
  * reproduces every field, and the example files of the built-in SDOF
- * models reproduce their FRFs (issue 8, acceptance 1).  TAP.
+ * models reproduce their FRFs.  TAP.
  *
  * The expected line:column of each error is counted by hand from the
  * text written here (1-based, the first character of the offending
@@ -838,7 +838,7 @@ test_mount (void)
           "a bad mount file: the mount reader's located error (%s)", err);
 }
 
-/* ---- acceptance 1: the example files reproduce the built-in FRFs -------- */
+/* ---- the example files reproduce the built-in FRFs -------- */
 
 static void
 frf_compare (const char *file, const nsys *S, const char *builtin,

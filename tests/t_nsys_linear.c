@@ -1,4 +1,4 @@
-/* tests/t_nsys_linear.c -- issue 8 acceptance 2a: a linear 3-DOF chain
+/* tests/t_nsys_linear.c -- a linear 3-DOF chain
  * with harmonic forces and base motion, Rayleigh damping and a loss
  * matrix, reproduces the complex receptance solution
  *

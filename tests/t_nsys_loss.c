@@ -1,6 +1,6 @@
 /* tests/t_nsys_loss.c -- the loss matrix Hs of n-DOF systems as a
  * frequency-domain term (fdres) plus Hill's equivalent viscous D1 term
- * (hill_d1), issue 8.
+ * (hill_d1).
  *
  * 1. Old = new: the former period-wide time-domain operator
  *      f_Hs(theta_j) = Hs sum_l c(theta_j - theta_l) q'(theta_l),

@@ -1,4 +1,4 @@
-/* tests/t_nsys_sdof.c -- issue 8 acceptance 1: n-DOF system descriptions
+/* tests/t_nsys_sdof.c -- n-DOF system descriptions
  * of the SDOF qzs (exact and Taylor), friction2 and duffing models
  * reproduce the built-in models' FRFs to 1e-9 (and friction1, for the
  * HSLDS spring-slider element).

@@ -1,4 +1,4 @@
-/* tests/t_opt_fail.c -- issue 4, acceptance check 5: deliberately failing
+/* tests/t_opt_fail.c -- deliberately failing
  * evaluations are reported and the run ends with a clear status.
  *   (a) friction2, minimise peak over delta in [1.5, 2.4] from 1.8: the
  *       peak falls as the stuck stiffness 1 + gamma (1 - delta) -> 0, and

@@ -1,4 +1,4 @@
-/* tests/t_opt_phase.c -- issue 4, acceptance check 2: an active phase
+/* tests/t_opt_phase.c -- an active phase
  * constraint.
  *
  * Case: friction2, Table 3-6, Z/a = 0.045, H = 1 (describing functions),

@@ -1,4 +1,4 @@
-/* tests/t_opt_robust.c -- issue 4, acceptance check 4: robust-peak over
+/* tests/t_opt_robust.c -- robust-peak over
  * Zhat in {0.02, 0.035, 0.045} (friction2, Table 3-6, H = 1 describing
  * functions, Fs in [1, 40] N) returns an Fs between the single-level
  * optima.  The thesis (SPEC §7): the optimal slip force moves with the

@@ -1,4 +1,4 @@
-/* tests/t_opt_three.c -- issue 4, acceptance check 3: Fs, delta and gamma
+/* tests/t_opt_three.c -- Fs, delta and gamma
  * of friction2 together (Table 3-6 otherwise, Z/a = 0.045, H = 1
  * describing functions), minimise peak T_a with the bistability
  * constraint 1 + gamma (1 - delta) >= 0 (not-bistable) and a positive

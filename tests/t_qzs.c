@@ -1,7 +1,7 @@
 /* tests/t_qzs.c -- the qzs model: settings and presets, bad parameters,
  * the force law against the physical formula and its Taylor series, AFT
  * of odd polynomials against closed-form first harmonics, analytic
- * Jacobians against finite differences (issue 3, checks 3 and 8). */
+ * Jacobians against finite differences. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -123,7 +123,7 @@ main (void)
              pget (m, "gamma"));
   iso_model_free (m);
 
-  /* ---- bad parameters (check 8) ---------------------------------------- */
+  /* ---- bad parameters ---------------------------------------- */
   {
     const char *s1[] = { "delta=1" };
     const char *s2[] = { "L0=0.07" };
@@ -231,7 +231,7 @@ main (void)
     iso_model_free (m);
   }
 
-  /* ---- AFT of odd polynomials = closed-form first harmonic (check 3) --- */
+  /* ---- AFT of odd polynomials = closed-form first harmonic --- */
   {
     static const int orders[] = { 3, 5, 7, 15 };
     size_t io;
@@ -274,7 +274,7 @@ main (void)
       }
   }
 
-  /* ---- analytic Jacobian vs finite differences (check 8) -------------- */
+  /* ---- analytic Jacobian vs finite differences -------------- */
   {
     static const char *const cases[][5] = {
       { "delta=2", "gamma=1", "xi=0.015", "taylor=0", "xi_h=0" },

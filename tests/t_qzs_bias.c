@@ -1,5 +1,5 @@
 /* tests/t_qzs_bias.c -- load deviation (w_hat != 1: bias and even
- * harmonics, issue 3 check 4) and geometrically nonlinear damping (xi_h)
+ * harmonics) and geometrically nonlinear damping (xi_h)
  * of the qzs model: static deflection, harmonic content, Hill vs
  * monodromy, and stability vs time integration (a stable HB orbit
  * attracts a perturbed start, an unstable one repels it). */

@@ -1,5 +1,5 @@
-/* tests/t_qzs_frf.c -- frequency responses of the qzs model (issue 3,
- * checks 1, 2 and 3): the QZS column of Tables 4-2/4-3 (single harmonic,
+/* tests/t_qzs_frf.c -- frequency responses of the qzs model:
+ * the QZS column of Tables 4-2/4-3 (single harmonic,
  * exact law), the linear column, the converged multi-harmonic peak at
  * Z/a = 0.008 (H = 5 vs H = 9, SPEC §12), Hill vs monodromy, stable points
  * vs time integration, and the unbounded-branch threshold of the cubic
@@ -101,7 +101,7 @@ main (void)
   iso_frf_result *r;
   gsl_set_error_handler_off ();
 
-  /* ---- check 1: Tables 4-2/4-3, QZS column, H = 1 --------------------- */
+  /* ---- Tables 4-2/4-3, QZS column, H = 1 --------------------- */
   {
     static const double zh[] = { 0.008, 0.010, 0.015 };
     static const double T[] = { 71.79, 124.36, 167.93 };
@@ -161,7 +161,7 @@ main (void)
     iso_model_free (m);
   }
 
-  /* ---- check 2: converged peak at Z/a = 0.008 ---------------------------- */
+  /* ---- converged peak at Z/a = 0.008 ---------------------------- */
   {
     const char *sets[] = { "Zhat=0.008" };
     iso_frf_result *r5, *r9;
@@ -278,7 +278,7 @@ main (void)
     iso_model_free (m);
   }
 
-  /* ---- check 3: cubic Taylor model, unbounded iff Zhat > 2 xi /
+  /* ---- cubic Taylor model, unbounded iff Zhat > 2 xi /
      sqrt(3 gamma delta / 8) --------------------------------------------- */
   {
     double zc = 2 * 0.015 / sqrt (3.0 * 1.0 * 2.0 / 8.0);

@@ -1,4 +1,4 @@
-/* tests/t_rubber.c -- the rubber isolator model (issue 3, checks 7 and 8):
+/* tests/t_rubber.c -- the rubber isolator model:
  * Table 4-1 preset, small-amplitude natural frequency 0.397, the
  * frequency-domain force against an independent per-harmonic evaluation
  * of the complex-stiffness law, analytic Jacobian vs finite differences

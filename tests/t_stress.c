@@ -1,4 +1,4 @@
-/* tests/t_stress.c -- randomized stress of the FRF numerics (issue 7).
+/* tests/t_stress.c -- randomized stress of the FRF numerics.
  *
  * Draws random but valid parameter sets per model (fixed seed; case c of
  * model k uses seed STRESS_SEED + 1000003 k + c, so every case can be

@@ -54,7 +54,7 @@ same () {
   fi
 }
 
-# ---- the built-in models as system files (acceptance 1, via the CLI) ----
+# ---- the built-in models as system files, via the CLI ----
 same "duffing.json = frf duffing (H 5)" duffing --harmonics 5 -- \
   system --model "$EX/duffing.json" --harmonics 5
 same "duffing.json --set F=0.05 = frf duffing --set F=0.05" \

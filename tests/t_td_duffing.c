@@ -1,5 +1,5 @@
 /* tests/t_td_duffing.c -- time integration against harmonic balance
- * (acceptance 5).
+ *.
  *
  * x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau), zeta = 0.01,
  * beta = 1, F = 0.1, H = 7.  Checks: started on stable HB solutions

@@ -375,7 +375,7 @@ read_orientation (ctx *c, const json_t *o, double R[9])
   return fail (c, "needs \"zyx_deg\" or \"axes\"");
 }
 
-/* ---- nonlinear elements of an isolator axis (issue 8) ----------------- */
+/* ---- nonlinear elements of an isolator axis ----------------- */
 
 typedef struct
 {
@@ -941,7 +941,7 @@ iso_mount_read_file (const char *path, iso_mount **out, char *err,
   return st;
 }
 
-/* ---- the "frf" block and the nonlinear system (issue 8) ------------------ */
+/* ---- the "frf" block and the nonlinear system ------------------ */
 
 static int
 get_axis (ctx *c, const json_t *v, int *axis)
