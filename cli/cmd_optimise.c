@@ -325,7 +325,6 @@ cli_optimise (int argc, char **argv)
   const iso_model_type *T;
   opt_problem *op = NULL;
   const opt_result *r;
-  nlopt_result nr;
   char err[512];
 
   gsl_set_error_handler_off ();
@@ -520,7 +519,7 @@ cli_optimise (int argc, char **argv)
   op = opt_problem_alloc (T, &par, &st);
   if (op == NULL)
     {
-      fprintf (stderr, "isocont optimise: %s\n", cont_strerror (st));
+      fprintf (stderr, "isocont optimise: %s\n", opt_strerror (st));
       goto usage_err;
     }
   for (i = 0; i < nset; i++)
@@ -557,20 +556,20 @@ cli_optimise (int argc, char **argv)
                opt_problem_nvar (op));
       goto usage_err;
     }
-  nr = opt_problem_solve (op, x0s ? x0 : NULL);
+  st = opt_problem_solve (op, x0s ? x0 : NULL);
   r = opt_problem_result (op);
   if (r == NULL)
     {
+      /* nothing computed: the setup was refused */
       fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
-      ret = (nr == NLOPT_INVALID_ARGS) ? CLI_EUSAGE : CLI_ENUMERIC;
+      ret = (st == CONT_ENOMEM) ? CLI_ENUMERIC : CLI_EUSAGE;
       goto out;
     }
   if (cli_interrupted ())
     ret = CLI_EINTR; /* exact code (130/143) below */
-  else if (nr <= 0 || !r->verified)
+  else if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont optimise: %s%s%s\n", r->status_text,
-               opt_problem_errmsg (op)[0] ? "; " : "", opt_problem_errmsg (op));
+      fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
       ret = CLI_ENUMERIC;
     }
   if (history && write_history (history, op, err, sizeof err) != 0)

@@ -17,7 +17,10 @@
 extern "C" {
 #endif
 
-/* ---- Status codes ---------------------------------------------------- */
+/* ---- Status codes ----------------------------------------------------
+ * The codes of libcont are 3 .. -11; libiso's (iso.h) start at -101 and
+ * libopt's (opt.h) at -201, so a code names its library.  Every code is
+ * listed in doc/errors.md. */
 enum
 {
   CONT_OK = 0,
@@ -37,7 +40,9 @@ enum
   CONT_EMAXITER = -11/* iteration limit reached                             */
 };
 
-/* Returns a static, human-readable string for any status code above. */
+/* Text of a status code of libcont (static; never NULL).  The codes of
+ * libiso and libopt get "unknown status" here: iso_strerror (iso.h) and
+ * opt_strerror (opt.h) know them and those of libcont. */
 const char *cont_strerror (int status);
 
 /* ---- Events (AUTO-07p vocabulary) ------------------------------------ */

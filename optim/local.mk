@@ -5,7 +5,14 @@ lib_LTLIBRARIES += optim/libopt.la
 optim_libopt_la_SOURCES = \
 	optim/opt_internal.h \
 	optim/opt_spec.c \
-	optim/opt_problem.c
+	optim/opt_problem.c \
+	optim/opt_setup.c \
+	optim/opt_archive.c \
+	optim/opt_peak.c \
+	optim/opt_eval.c \
+	optim/opt_history.c \
+	optim/opt_solve.c \
+	optim/opt_strerror.c
 optim_libopt_la_CPPFLAGS = $(ISO_INC_ALL) -I$(top_srcdir)/optim
 optim_libopt_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS)
 optim_libopt_la_LIBADD = isolators/libiso.la libcont/libcont.la $(NLOPT_LIBS) $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm

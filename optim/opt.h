@@ -6,8 +6,9 @@
  * bounds; the objective and the constraints are small expressions over
  * response measures of the frequency response and over parameters
  * (opt_problem_set_objective).  NLopt's own conventions stay visible:
- * algorithms are nlopt_algorithm values (or their names), and
- * opt_problem_solve returns nlopt_result as is.
+ * algorithms are nlopt_algorithm values (or their names), and NLopt's
+ * result of a run is in opt_result.status; the functions return the
+ * library's status codes like those of libcont and libiso.
  *
  * Mapping of a design onto the model.  Every evaluation re-resolves the
  * model's settings: the base settings (opt_problem_set / _preset, in
@@ -67,14 +68,20 @@
 extern "C" {
 #endif
 
-/* ---- Status codes of the optim layer (cont_ and iso_ codes also used) */
+/* ---- Status codes of libopt.  The codes of the three libraries are
+ * disjoint: libcont 3..-11 (cont.h), libiso -101.. (iso.h), libopt
+ * -201..; libopt functions also return codes of the libraries below it.
+ * Every code is listed in doc/errors.md. */
 enum
 {
   OPT_ESPEC = -201,  /* objective/constraint/variable spec invalid      */
   OPT_EEVAL = -202,  /* an evaluation failed (message says why)          */
-  OPT_ENLOPT = -203, /* NLopt rejected the setup (message from NLopt)   */
-  OPT_ESTATE = -204  /* call out of order (e.g. result before solve)    */
+  OPT_ENLOPT = -203  /* NLopt rejected the setup or its run failed      */
 };
+
+/* Text of any status code of libopt, libiso or libcont (static; never
+ * NULL; "unknown status" only for a value that is no code). */
+const char *opt_strerror (int status);
 
 /* Evaluation modes (opt_params.eval_mode). */
 enum
@@ -146,7 +153,7 @@ typedef struct
   double fvalue;      /* value returned to NLopt (penalised if failed)    */
   const double *c;    /* constraint values as specified: lhs - rhs for
                          <=, rhs - lhs for >= (feasible <= 0); ncons     */
-  int status;         /* CONT_OK, or the failure code                     */
+  int status;         /* CONT_OK, or the failure code (opt_strerror)      */
   const char *mode;   /* "trace", "direct", "mixed" or "none"             */
   const char *message;/* "" or the reason of a failure                    */
   double time_s;      /* wall time of this evaluation                     */
@@ -224,15 +231,22 @@ int opt_problem_set_levels (opt_problem *op, size_t n, const double zhat[]);
 
 /* Runs the optimisation.  x (nvar values) is the start of the first run
  * on input (NULL = box centre) -- it is not changed; the best design is in
- * the result.  The history is cleared first.  Returns NLopt's result
- * (also in opt_problem_result), or NLOPT_INVALID_ARGS / NLOPT_FAILURE
- * with the reason in opt_problem_errmsg when the setup is invalid. */
-nlopt_result opt_problem_solve (opt_problem *op, const double x[]);
+ * opt_problem_result, NLopt's result in its status.  The history is
+ * cleared first.  Returns
+ *   CONT_OK     NLopt succeeded and the best design was verified;
+ *   OPT_EEVAL   no evaluation succeeded, or the verifying trace failed;
+ *   OPT_ENLOPT  NLopt rejected the setup (no result) or its run failed;
+ *   CONT_ESTOPPED  the stop hook ended the run (opt_params.stop);
+ *   another code: the specs or the base model are invalid (OPT_ESPEC,
+ *   ISO_EPARAM, ..., no result) or memory ran out (CONT_ENOMEM).
+ * With a result (opt_problem_result not NULL) the best design so far is
+ * reported also on failure.  opt_problem_errmsg says why on failure. */
+int opt_problem_solve (opt_problem *op, const double x[]);
 
-/* Evaluates one design x (nvar values, nvar <= 64) by a trace with Hill
- * stability (no optimiser, no warm start from earlier solves): value of
- * the objective in *f and constraint values in c (ncons, may be NULL).
- * Returns CONT_OK or the failure status (message in errmsg). */
+/* Evaluates one design x (nvar values) by a trace with Hill stability
+ * (no optimiser, no warm start from earlier solves): value of the
+ * objective in *f and constraint values in c (ncons, may be NULL).
+ * Returns CONT_OK or the failure status (message in opt_problem_errmsg). */
 int opt_problem_evaluate (opt_problem *op, const double x[], double *f,
                           double c[]);
 
@@ -267,7 +281,8 @@ size_t opt_problem_nhistory (const opt_problem *op);
 /* Record i of the history (view valid until the next solve/free; NULL if
  * out of range). */
 const opt_record *opt_problem_history (const opt_problem *op, size_t i);
-/* Last error message ("" if none; owned by op). */
+/* Message of the last failure of a call on op, naming the parameter,
+ * spec or reason ("" if none; owned by op). */
 const char *opt_problem_errmsg (const opt_problem *op);
 
 #ifdef __cplusplus

@@ -261,24 +261,22 @@ factor (parser *ps)
   return fail (ps, "expected a number, a measure or a parameter");
 }
 
+/* A left-associative chain next (OP next)* of the operators c1 (node
+ * kind k1) and c2 (k2). */
 static int
-term (parser *ps)
+chain (parser *ps, int (*next) (parser *), char c1, int k1, char c2, int k2)
 {
-  int a = factor (ps);
+  int a = next (ps);
   for (;;)
     {
       skip (ps);
       if (a < 0)
         return -1;
-      if (*ps->p == '*')
+      if (*ps->p == c1 || *ps->p == c2)
         {
+          int kind = (*ps->p == c1) ? k1 : k2;
           ps->p++;
-          a = binary (ps, OPT_N_MUL, a, factor (ps));
-        }
-      else if (*ps->p == '/')
-        {
-          ps->p++;
-          a = binary (ps, OPT_N_DIV, a, factor (ps));
+          a = binary (ps, kind, a, next (ps));
         }
       else
         return a;
@@ -286,27 +284,15 @@ term (parser *ps)
 }
 
 static int
+term (parser *ps)
+{
+  return chain (ps, factor, '*', OPT_N_MUL, '/', OPT_N_DIV);
+}
+
+static int
 expr (parser *ps)
 {
-  int a = term (ps);
-  for (;;)
-    {
-      skip (ps);
-      if (a < 0)
-        return -1;
-      if (*ps->p == '+')
-        {
-          ps->p++;
-          a = binary (ps, OPT_N_ADD, a, term (ps));
-        }
-      else if (*ps->p == '-')
-        {
-          ps->p++;
-          a = binary (ps, OPT_N_SUB, a, term (ps));
-        }
-      else
-        return a;
-    }
+  return chain (ps, term, '+', OPT_N_ADD, '-', OPT_N_SUB);
 }
 
 void
@@ -399,16 +385,6 @@ opt_constraint_parse (opt_expr *e, const char *spec, opt_pfreqs *pf,
   else if (spec != NULL && strcmp (spec, "not-bistable") == 0)
     text = "1+gamma*(1-delta)>=0";
   return parse_into (e, spec, text, pf, is_name, data, err, errlen, 1);
-}
-
-int
-opt_expr_has_measure (const opt_expr *e)
-{
-  size_t i;
-  for (i = 0; i < e->nn; i++)
-    if (e->nodes[i].kind == OPT_N_MEASURE)
-      return 1;
-  return 0;
 }
 
 static double

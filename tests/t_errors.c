@@ -1,7 +1,8 @@
 /* tests/t_errors.c -- the error contract (doc/errors.md): provokes every
  * status code of libcont (cont_*), the isolator layer (iso_*), libopt
  * (opt_*) and every exit code of the isocont tool, and checks that each
- * comes with its documented meaning (a cont_strerror text, a non-empty
+ * comes with its documented meaning (its own text from opt_strerror, the
+ * top strerror that knows the codes of all three libraries; a non-empty
  * message where one is promised).  Codes that no public call can produce
  * on purpose (CONT_ELAPACK: an illegal LAPACK argument, i.e. a bug) are
  * TAP SKIPs with the reason.
@@ -107,8 +108,95 @@ run (const char *cmd)
 static void
 check_code (int got, int want, const char *what)
 {
-  if (!tap_ok (got == want, "%s: %d (%s)", what, want, cont_strerror (want)))
-    tap_diag ("got %d (%s)", got, cont_strerror (got));
+  if (!tap_ok (got == want, "%s: %d (%s)", what, want, opt_strerror (want)))
+    tap_diag ("got %d (%s)", got, opt_strerror (got));
+}
+
+/* ---- every status code of the three libraries ---------------------- */
+
+/* All codes of cont.h, iso.h and opt.h, with the library whose strerror
+ * first knows them (0 libcont, 1 libiso, 2 libopt). */
+static const struct
+{
+  int code, lib;
+  const char *name;
+} codes[] = {
+  { CONT_OK, 0, "CONT_OK" },           { CONT_POINT, 0, "CONT_POINT" },
+  { CONT_DONE, 0, "CONT_DONE" },       { CONT_EVENT, 0, "CONT_EVENT" },
+  { CONT_EINVAL, 0, "CONT_EINVAL" },   { CONT_ENOMEM, 0, "CONT_ENOMEM" },
+  { CONT_EMODEL, 0, "CONT_EMODEL" },   { CONT_ENOCONV, 0, "CONT_ENOCONV" },
+  { CONT_ESING, 0, "CONT_ESING" },     { CONT_ESTOPPED, 0, "CONT_ESTOPPED" },
+  { CONT_ELAPACK, 0, "CONT_ELAPACK" }, { CONT_ENOTSUP, 0, "CONT_ENOTSUP" },
+  { CONT_EGSL, 0, "CONT_EGSL" },       { CONT_ENAN, 0, "CONT_ENAN" },
+  { CONT_EMAXITER, 0, "CONT_EMAXITER" },
+  { ISO_EPARAM, 1, "ISO_EPARAM" },     { ISO_EUNKNOWN, 1, "ISO_EUNKNOWN" },
+  { OPT_ESPEC, 2, "OPT_ESPEC" },       { OPT_EEVAL, 2, "OPT_EEVAL" },
+  { OPT_ENLOPT, 2, "OPT_ENLOPT" }
+};
+#define NCODES (sizeof codes / sizeof codes[0])
+
+/* Every code has its own text from the strerror of its library and of
+ * every library above it (the same text), "unknown status" from those
+ * below; the codes are distinct; no other value in -1000..1000 has a
+ * text (so this table is complete for opt_strerror). */
+static void
+check_code_table (void)
+{
+  const char *unknown = opt_strerror (-9999);
+  size_t i, j, nbad = 0, ndup = 0, nsame = 0, ntext = 0;
+  int v;
+  for (i = 0; i < NCODES; i++)
+    {
+      const char *t = opt_strerror (codes[i].code);
+      const char *ti = iso_strerror (codes[i].code);
+      const char *tc = cont_strerror (codes[i].code);
+      if (t == NULL || t[0] == '\0' || strcmp (t, unknown) == 0
+          || strcmp (t, "unknown") == 0)
+        nbad++, tap_diag ("%s (%d): generic text '%s'", codes[i].name,
+                          codes[i].code, t ? t : "(null)");
+      if ((codes[i].lib <= 1 && strcmp (ti, t) != 0)
+          || (codes[i].lib == 1 && strcmp (tc, unknown) != 0)
+          || (codes[i].lib == 0 && strcmp (tc, t) != 0)
+          || (codes[i].lib == 2 && strcmp (ti, unknown) != 0))
+        nbad++, tap_diag ("%s (%d): texts of the levels disagree: cont '%s'"
+                          ", iso '%s', opt '%s'", codes[i].name,
+                          codes[i].code, tc, ti, t);
+      for (j = 0; j < i; j++)
+        {
+          if (codes[j].code == codes[i].code)
+            ndup++, tap_diag ("%s and %s share the value %d", codes[j].name,
+                              codes[i].name, codes[i].code);
+          if (strcmp (opt_strerror (codes[j].code), t) == 0)
+            nsame++, tap_diag ("%s and %s share the text '%s'",
+                               codes[j].name, codes[i].name, t);
+        }
+    }
+  tap_ok (strcmp (unknown, "unknown status") == 0
+              && strcmp (iso_strerror (-9999), unknown) == 0
+              && strcmp (cont_strerror (-9999), unknown) == 0,
+          "a value that is no code: '%s' at every level", unknown);
+  tap_ok (nbad == 0, "all %zu codes of libcont, libiso and libopt have a "
+          "real text from opt_strerror, the same from iso_strerror and "
+          "cont_strerror where they know the code", (size_t) NCODES);
+  tap_ok (ndup == 0, "the %zu codes are distinct", (size_t) NCODES);
+  tap_ok (nsame == 0, "the %zu texts are distinct", (size_t) NCODES);
+  for (v = -1000; v <= 1000; v++)
+    if (strcmp (opt_strerror (v), unknown) != 0)
+      ntext++;
+  tap_ok (ntext == NCODES, "opt_strerror knows exactly these %zu codes in "
+          "-1000..1000 (%zu have a text)", (size_t) NCODES, ntext);
+  nbad = 0;
+  for (i = 0; i < NCODES; i++)
+    if (codes[i].code < 0)
+      {
+        int lo = codes[i].lib == 0 ? -100 : codes[i].lib == 1 ? -200 : -300;
+        int hi = codes[i].lib == 0 ? 100 : codes[i].lib == 1 ? -101 : -201;
+        if (codes[i].code < lo || codes[i].code > hi)
+          tap_diag ("%s (%d) outside its library's range", codes[i].name,
+                    codes[i].code), nbad++;
+      }
+  tap_ok (nbad == 0, "each error code lies in its library's range "
+          "(libcont > -100, libiso -101..-200, libopt -201..-300)");
 }
 
 int
@@ -124,6 +212,7 @@ main (void)
   char cmd[1024];
   size_t i;
   gsl_set_error_handler_off ();
+  check_code_table ();
 
   /* Every code has its own cont_strerror text. */
   {
@@ -327,10 +416,39 @@ main (void)
         }
       }
     opt_problem_free (op);
-    tap_skip ("OPT_ENLOPT (-203), OPT_ESTATE (-204)",
-              "declared in opt.h but returned by no function: NLopt "
-              "setup errors come back as nlopt_result (NLOPT_INVALID_ARGS) "
-              "and out-of-order calls return NULL");
+  }
+  {
+    /* OPT_ENLOPT: a gradient algorithm (the objectives are
+     * derivative-free); refused before any evaluation, no result */
+    opt_params par = opt_params_default ();
+    int ost;
+    opt_problem *op;
+    par.algorithm = NLOPT_LD_MMA;
+    op = opt_problem_alloc (iso_model_lookup ("linear"), &par, NULL);
+    if (op != NULL && opt_problem_add_vars (op, "xi:0.02:0.2") == CONT_OK
+        && opt_problem_set_objective (op, "peak") == CONT_OK)
+      {
+        check_code (opt_problem_solve (op, NULL), OPT_ENLOPT,
+                    "opt_problem_solve with LD_MMA");
+        tap_ok (opt_problem_result (op) == NULL
+                    && strstr (opt_problem_errmsg (op), "gradients") != NULL,
+                "no result, message '%s'", opt_problem_errmsg (op));
+      }
+    else
+      tap_ok (0, "set up the LD_MMA problem");
+    opt_problem_free (op);
+    /* a solve without an objective: OPT_ESPEC, message */
+    op = opt_problem_alloc (iso_model_lookup ("linear"), NULL, &ost);
+    if (op != NULL && opt_problem_add_vars (op, "xi:0.02:0.2") == CONT_OK)
+      {
+        check_code (opt_problem_solve (op, NULL), OPT_ESPEC,
+                    "opt_problem_solve without an objective");
+        tap_ok (strcmp (opt_problem_errmsg (op), "no objective") == 0,
+                "message '%s'", opt_problem_errmsg (op));
+      }
+    else
+      tap_ok (0, "set up the problem without objective");
+    opt_problem_free (op);
   }
 
   /* isocont exit codes */

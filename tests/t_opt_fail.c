@@ -59,12 +59,12 @@ main (void)
   double x0[1] = { 0.8 }, x1[1] = { 1.8 };
   size_t i, nfail = 0, nmsg = 0;
   const char *first = "";
-  nlopt_result nr;
+  int nr;
   gsl_set_error_handler_off ();
 
   /* (a) */
   op = f2_problem (OPT_FAIL_PENALTY, "delta:1.5:2.4", 0.05);
-  nr = op ? opt_problem_solve (op, x1) : NLOPT_FAILURE;
+  nr = op ? opt_problem_solve (op, x1) : CONT_EINVAL;
   r = op ? opt_problem_result (op) : NULL;
   for (i = 0; op && i < opt_problem_nhistory (op); i++)
     {
@@ -78,7 +78,8 @@ main (void)
             nmsg++;
         }
     }
-  tap_ok (r != NULL && nr > 0, "penalty mode: run finishes (%s)",
+  tap_ok (r != NULL && nr == CONT_OK && r->status > 0,
+          "penalty mode: run finishes (%s)",
           r ? r->status_text : "no result");
   tap_ok (nfail > 0 && nfail == nmsg && r && r->failed == nfail,
           "%zu failed evaluations recorded with the model's message ('%s')",
@@ -92,10 +93,13 @@ main (void)
 
   /* (b) */
   op = f2_problem (OPT_FAIL_STOP, "delta:0.6:1.6", 0.2);
-  nr = op ? opt_problem_solve (op, x0) : NLOPT_FAILURE;
+  nr = op ? opt_problem_solve (op, x0) : CONT_EINVAL;
   r = op ? opt_problem_result (op) : NULL;
-  tap_ok (nr == NLOPT_FORCED_STOP && r && r->status == NLOPT_FORCED_STOP,
-          "stop mode: NLOPT_FORCED_STOP (%d)", (int) nr);
+  tap_ok (nr == OPT_EEVAL && r && r->status == NLOPT_FORCED_STOP,
+          "stop mode: OPT_EEVAL (%d), NLopt's NLOPT_FORCED_STOP (%d)", nr,
+          r ? (int) r->status : 0);
+  tap_ok (op && strstr (opt_problem_errmsg (op), "forced stop") != NULL,
+          "message: '%s'", op ? opt_problem_errmsg (op) : "");
   tap_ok (r && strstr (r->status_text, "forced stop") != NULL
               && strstr (r->status_text, "delta") != NULL,
           "status text says why: '%s'", r ? r->status_text : "");
@@ -116,11 +120,12 @@ main (void)
         && opt_problem_set_objective (op, "onset") == CONT_OK)
       nr = opt_problem_solve (op, NULL);
     else
-      nr = NLOPT_SUCCESS;
+      nr = CONT_OK;
     r = op ? opt_problem_result (op) : NULL;
-    tap_ok (nr < 0 && r && r->failed == r->evaluations && r->evaluations > 0,
-            "undefined measure: all %zu evaluations failed, status %d",
-            r ? r->evaluations : 0, (int) nr);
+    tap_ok (nr == OPT_EEVAL && r && r->status < 0
+                && r->failed == r->evaluations && r->evaluations > 0,
+            "undefined measure: all %zu evaluations failed, status %d (%s)",
+            r ? r->evaluations : 0, nr, opt_strerror (nr));
     tap_ok (r && strstr (r->status_text, "no successful evaluation") != NULL
                 && strstr (r->status_text, "below 1") != NULL,
             "status text: '%s'", r ? r->status_text : "");

@@ -24,12 +24,17 @@
 extern "C" {
 #endif
 
-/* Status codes of the isolator layer (cont_* codes are also used). */
+/* Status codes of libiso, disjoint from libcont's (3 .. -11, also
+ * returned by libiso) and libopt's (-201 ..); doc/errors.md lists them. */
 enum
 {
   ISO_EPARAM = -101,  /* a parameter is invalid: message names it        */
   ISO_EUNKNOWN = -102 /* unknown model, parameter or preset              */
 };
+
+/* Text of a status code of libiso or libcont (static; never NULL;
+ * "unknown status" for other values). */
+const char *iso_strerror (int status);
 
 /* Kinds of parameter. */
 enum

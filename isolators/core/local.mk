@@ -4,6 +4,7 @@ isolators_core_libiso_core_la_SOURCES = \
 	isolators/core/iso.h \
 	isolators/core/iso_model.c \
 	isolators/core/iso_registry.c \
+	isolators/core/iso_strerror.c \
 	isolators/core/iso_output.c
 ISO_ALL_SRC += $(isolators_core_libiso_core_la_SOURCES)
 isolators_core_libiso_core_la_CPPFLAGS = $(ISO_INC_CORE)
