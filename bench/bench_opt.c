@@ -17,6 +17,7 @@ run (int which)
   opt_problem *op;
   const opt_result *r;
   size_t i;
+  int st;
   par.frf.omega_start = which == 1 ? 0.25 : 0.1;
   par.frf.omega_end = which == 1 ? 0.7 : 0.8;
   if (which == 1)
@@ -51,11 +52,12 @@ run (int which)
       opt_problem_free (op);
       return 1;
     }
-  opt_problem_solve (op, NULL);
+  st = opt_problem_solve (op, NULL);
   r = opt_problem_result (op);
   if (r == NULL)
     {
-      fprintf (stderr, "solve: %s\n", opt_problem_errmsg (op));
+      fprintf (stderr, "solve: %s (%s)\n", opt_problem_errmsg (op),
+               opt_strerror (st));
       opt_problem_free (op);
       return 1;
     }

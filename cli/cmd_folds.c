@@ -102,7 +102,7 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
         json_array_append_new (pts, jpt (&r->curves[c].points[i]));
       json_object_set_new (o, "points", pts);
       json_object_set_new (o, "status",
-                           json_string (cont_strerror (r->curves[c].status)));
+                           json_string (iso_strerror (r->curves[c].status)));
       json_array_append_new (curves, o);
     }
   for (i = 0; i < r->ncusps; i++)
@@ -114,7 +114,7 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
                        json_string (cli_interrupted () ? "interrupted"
                                     : r->status == CONT_OK
                                         ? "ok"
-                                        : cont_strerror (r->status)));
+                                        : iso_strerror (r->status)));
   st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
                        err, errlen);
   json_decref (root);
@@ -347,7 +347,7 @@ cli_folds (int argc, char **argv)
   cmap_progress_end (&prog);
   if (r == NULL)
     {
-      fprintf (stderr, "isocont folds: %s\n", cont_strerror (st));
+      fprintf (stderr, "isocont folds: %s\n", iso_strerror (st));
       ret = CLI_EUSAGE;
       goto out;
     }

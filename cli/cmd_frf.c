@@ -324,7 +324,7 @@ cli_frf (int argc, char **argv)
                  "frequency-domain); use --stability hill\n");
       else
         fprintf (stderr, "isocont frf: cannot set up the continuation: %s\n",
-                 cont_strerror (st));
+                 iso_strerror (st));
       ret = (st == CONT_EINVAL || st == CONT_ENOTSUP) ? CLI_EUSAGE
                                                      : CLI_ENUMERIC;
       goto out;
@@ -337,7 +337,7 @@ cli_frf (int argc, char **argv)
     fprintf (stderr, "\r%72s\r", "");
   if (r == NULL)
     {
-      fprintf (stderr, "isocont frf: %s\n", cont_strerror (st));
+      fprintf (stderr, "isocont frf: %s\n", iso_strerror (st));
       ret = CLI_ENUMERIC;
       goto out;
     }
@@ -346,7 +346,7 @@ cli_frf (int argc, char **argv)
   else if (st != CONT_OK)
     {
       fprintf (stderr, "isocont frf: %s; keeping the %zu points computed\n",
-               r->message[0] ? r->message : cont_strerror (st), r->npoints);
+               r->message[0] ? r->message : iso_strerror (st), r->npoints);
       ret = CLI_ENUMERIC;
     }
   if (r->X != NULL && strcmp (iso_model_type_of (m)->name, "rubber") == 0)

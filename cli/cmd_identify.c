@@ -316,7 +316,7 @@ cli_identify (int argc, char **argv)
           fprintf (stderr, "isocont identify: test %zu (%s, %zu samples): "
                            "%s (need increasing t, finite values and at "
                            "least two periods of y)\n", i + 1, set.r[i].src,
-                   set.r[i].n, cont_strerror (st));
+                   set.r[i].n, iso_strerror (st));
           ret = CLI_ENUMERIC;
           goto out;
         }
@@ -332,7 +332,7 @@ cli_identify (int argc, char **argv)
   if (st != CONT_OK)
     {
       fprintf (stderr, "isocont identify: fit failed: %s\n",
-               cont_strerror (st));
+               iso_strerror (st));
       ret = CLI_ENUMERIC;
       goto out;
     }

@@ -833,7 +833,7 @@ run_harmonic (const opts *o, const iso_mount *m)
         {
           fprintf (stderr, "isocont mount harmonic: singular dynamic "
                            "stiffness at %g Hz (%s)\n", f[k],
-                   cont_strerror (st));
+                   iso_strerror (st));
           free (f);
           free (mag);
           free (ph);
@@ -1029,7 +1029,7 @@ run_random (const opts *o, const iso_mount *m)
   st = iso_mount_random (m, o->axis, psd, f, nf, so, grms);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount random: %s\n", cont_strerror (st));
+      fprintf (stderr, "isocont mount random: %s\n", iso_strerror (st));
       st = CLI_ENUMERIC;
       goto done;
     }
@@ -1150,7 +1150,7 @@ run_shock (const opts *o, const iso_mount *m)
   if (st != CONT_OK)
     {
       fprintf (stderr, "isocont mount shock: time integration failed: %s\n",
-               cont_strerror (st));
+               iso_strerror (st));
       st = CLI_ENUMERIC;
       goto done;
     }
@@ -1162,7 +1162,7 @@ run_shock (const opts *o, const iso_mount *m)
   if (st != CONT_OK)
     {
       fprintf (stderr, "isocont mount shock: SRS failed: %s\n",
-               cont_strerror (st));
+               iso_strerror (st));
       st = CLI_ENUMERIC;
       goto done;
     }

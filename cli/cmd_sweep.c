@@ -88,7 +88,7 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
                        json_string (cli_interrupted () ? "interrupted"
                                     : status == CONT_OK
                                         ? "ok"
-                                        : cont_strerror (status)));
+                                        : iso_strerror (status)));
   json_object_set_new (root, "cells_done",
                        json_integer ((json_int_t) cells_done (r)));
   for (i = 0; i < r->ncells; i++)
@@ -99,7 +99,7 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
         json_object_set_new (v, r->names[k],
                              jnum (r->values[i * r->nparams + k]));
       json_object_set_new (o, "values", v);
-      json_object_set_new (o, "status", json_string (cont_strerror (c->status)));
+      json_object_set_new (o, "status", json_string (iso_strerror (c->status)));
       json_object_set_new (o, "Tmax", jnum (c->Tmax));
       json_object_set_new (o, "Omega", jnum (c->Omega));
       json_object_set_new (o, "located", json_boolean (c->exact));
@@ -143,7 +143,7 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
       if (csv)
         fprintf (fp, "%.12g,%.12g,%d,%d,%zu,%.12g,%.12g,%s\n", c->Tmax,
                  c->Omega, c->exact, c->stable, c->nfolds, c->fold[0],
-                 c->fold[1], cont_strerror (c->status));
+                 c->fold[1], iso_strerror (c->status));
       else
         {
           fprintf (fp, "%14.8g  %12.8g  %3s  %6s  %6zu ", c->Tmax, c->Omega,
@@ -152,7 +152,7 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
           for (k = 0; k < c->nfolds && k < 4; k++)
             fprintf (fp, " %.6g", c->fold[k]);
           if (c->status != CONT_OK)
-            fprintf (fp, " [%s]", cont_strerror (c->status));
+            fprintf (fp, " [%s]", iso_strerror (c->status));
           fprintf (fp, "\n");
         }
     }

@@ -536,7 +536,7 @@ peak_json (const iso_map_peak *pk, double E, int with_E)
   if (pk->status != CONT_OK)
     {
       json_object_set_new (o, "failed", json_true ());
-      json_object_set_new (o, "status", json_string (cont_strerror (pk->status)));
+      json_object_set_new (o, "status", json_string (iso_strerror (pk->status)));
       return o;
     }
   if (pk->unbounded)
@@ -571,7 +571,7 @@ write_json (const char *path, const iso_map_taylor_result *r,
                        json_string (cli_interrupted () ? "interrupted"
                                     : status == CONT_OK
                                         ? "ok"
-                                        : cont_strerror (status)));
+                                        : iso_strerror (status)));
   json_object_set_new (root, "cells_done",
                        json_integer ((json_int_t) cells_done (r)));
   for (i = 0; i < r->ncells; i++)

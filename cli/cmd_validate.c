@@ -283,7 +283,7 @@ cli_validate (int argc, char **argv)
       else
         fprintf (stderr, "isocont validate: cannot set up the "
                  "continuation: %s\n",
-                 cont_strerror (st));
+                 iso_strerror (st));
       ret = (st == CONT_EINVAL || st == CONT_ENOTSUP) ? CLI_EUSAGE
                                                      : CLI_ENUMERIC;
       goto out;
@@ -339,7 +339,7 @@ cli_validate (int argc, char **argv)
         else if (stt != CONT_OK)
           {
             fprintf (stderr, "isocont validate: time integration failed at "
-                     "Omega = %g: %s\n", w[j], cont_strerror (stt));
+                     "Omega = %g: %s\n", w[j], iso_strerror (stt));
             ret = CLI_ENUMERIC;
             goto out;
           }

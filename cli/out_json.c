@@ -117,7 +117,7 @@ cli_write_json (const char *path, const cli_run_info *info,
                                     : (r->status == CONT_ESTOPPED
                                        && cli_interrupted ())
                                         ? "interrupted"
-                                        : cont_strerror (r->status)));
+                                        : iso_strerror (r->status)));
   json_object_set_new (root, "message", json_string (r->message));
   json_object_set_new (root, "warning",
                        json_string (iso_model_warning (info->model)));

@@ -18,7 +18,7 @@ main (int argc, char **argv)
   opt_params par = opt_params_default ();
   opt_problem *op;
   const opt_result *r;
-  nlopt_result st;
+  int st;
   size_t i;
 
   gsl_set_error_handler_off ();
@@ -52,7 +52,8 @@ main (int argc, char **argv)
       opt_problem_free (op);
       return 1;
     }
-  printf ("# %s, H = %d: %s (NLopt %d)\n", alg, H, r->status_text, (int) st);
+  printf ("# %s, H = %d: %s (NLopt %d)\n", alg, H, r->status_text,
+          (int) r->status);
   printf ("# eval  Fs/N  peak  mode  time/s\n");
   for (i = 0; i < opt_problem_nhistory (op); i++)
     {
@@ -66,6 +67,9 @@ main (int argc, char **argv)
           r->direct, r->time_s);
   if (opt_problem_best_frf (op))
     printf ("peak at Omega = %.6f\n", opt_problem_best_frf (op)->peak.omega);
+  if (st != CONT_OK)
+    fprintf (stderr, "solve: %s (%s)\n", opt_problem_errmsg (op),
+             opt_strerror (st));
   opt_problem_free (op);
-  return st > 0 ? 0 : 2;
+  return st == CONT_OK ? 0 : 2;
 }
