@@ -26,6 +26,7 @@
 #include "flq.h"
 #include "hb.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "iso_frf.h"
 #include "mount6.h"
 #include "nsys.h"

@@ -22,6 +22,7 @@
 #include "cli.h"
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "atomic.h"
 
@@ -609,19 +610,19 @@ plot_columns (const char *csv, size_t first, size_t last, size_t step,
 /* ---- the analyses ------------------------------------------------------ */
 
 static int
-run_modal (const opts *o, const iso_mount *m)
+run_modal (const opts *o, iso_mount *m)
 {
   iso_mount_modal r;
-  char err[512];
   FILE *out = summary (o);
   json_t *root, *modes, *eff, *ec;
   char *csv;
   int st, j, d;
   fprintf (stderr, "mount: modal analysis (%zu isolators)\n", m->niso);
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount modal: %s\n", err);
+      fprintf (stderr, "isocont mount modal: %s\n",
+               iso_mount_message (m));
       return st == ISO_EPARAM ? CLI_EUSAGE : CLI_ENUMERIC;
     }
   fprintf (out, "mode  freq_Hz      eta     eff.mass fraction  x      y      "
@@ -699,10 +700,9 @@ run_modal (const opts *o, const iso_mount *m)
 }
 
 static int
-run_static (const opts *o, const iso_mount *m)
+run_static (const opts *o, iso_mount *m)
 {
   double q[6];
-  char err[512];
   FILE *out = summary (o), *fp = NULL;
   cli_atomic ca;
   json_t *root, *pts, *isos;
@@ -711,10 +711,11 @@ run_static (const opts *o, const iso_mount *m)
   int st;
   fprintf (stderr, "mount: static deflection under (%g, %g, %g) g\n",
            o->accel[0], o->accel[1], o->accel[2]);
-  st = iso_mount_static (m, o->accel, q, err, sizeof err);
+  st = iso_mount_static (m, o->accel, q);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount static: %s\n", err);
+      fprintf (stderr, "isocont mount static: %s\n",
+               iso_mount_message (m));
       return st == ISO_EPARAM ? CLI_EUSAGE : CLI_ENUMERIC;
     }
   csv = csv_name (o, "");
@@ -783,21 +784,21 @@ run_static (const opts *o, const iso_mount *m)
 }
 
 static int
-run_harmonic (const opts *o, const iso_mount *m)
+run_harmonic (const opts *o, iso_mount *m)
 {
   iso_mount_modal r;
   iso_mount_grid_params gp = iso_mount_grid_default ();
-  char err[512];
   double *f = NULL, *mag = NULL, *ph = NULL, f0, f1;
   size_t nf = 0, nloc = m->npts + 1, k, l;
   FILE *out = summary (o);
   json_t *root, *pts;
   char *csv;
   int st, a;
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount harmonic: %s\n", err);
+      fprintf (stderr, "isocont mount harmonic: %s\n",
+               iso_mount_message (m));
       return st == ISO_EPARAM ? CLI_EUSAGE : CLI_ENUMERIC;
     }
   f0 = o->have_range ? o->f0 : r.freq_hz[0] / 10;
@@ -966,7 +967,7 @@ file_exists (const char *path)
 }
 
 static int
-run_random (const opts *o, const iso_mount *m)
+run_random (const opts *o, iso_mount *m)
 {
   iso_mount_modal r;
   iso_mount_psd *psd;
@@ -986,10 +987,11 @@ run_random (const opts *o, const iso_mount *m)
       fprintf (stderr, "isocont mount random: --psd: %s\n", err);
       return CLI_EUSAGE;
     }
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount random: %s\n", err);
+      fprintf (stderr, "isocont mount random: %s\n",
+               iso_mount_message (m));
       iso_mount_psd_free (psd);
       return st == ISO_EPARAM ? CLI_EUSAGE : CLI_ENUMERIC;
     }
@@ -1109,22 +1111,22 @@ done:
 }
 
 static int
-run_shock (const opts *o, const iso_mount *m)
+run_shock (const opts *o, iso_mount *m)
 {
   iso_mount_modal r;
   iso_mount_halfsine pulse;
   double C[36], *t = NULL, *u = NULL, *acc = NULL, t_end;
   double fn[100], srs[100];
   size_t nt = o->npoints ? o->npoints : 2000, nloc = m->npts + 1, k, l;
-  char err[512];
   FILE *out = summary (o);
   json_t *root, *pa, *pd;
   char *csv;
   int st, a;
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont mount shock: %s\n", err);
+      fprintf (stderr, "isocont mount shock: %s\n",
+               iso_mount_message (m));
       return st == ISO_EPARAM ? CLI_EUSAGE : CLI_ENUMERIC;
     }
   pulse.amp_g = o->amplitude;

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "iso_io.h"
 #include "nsys.h"
 #include "out.h"
 

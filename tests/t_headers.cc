@@ -5,6 +5,7 @@
 #include "td.h"
 #include "iso.h"
 #include "iso_frf.h"
+#include "iso_io.h"
 #include "iso_map.h"
 #include "mount6.h"
 #include "nsys.h"

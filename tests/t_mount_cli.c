@@ -19,6 +19,7 @@
 #include "cli.h"
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "tap.h"
 
@@ -127,7 +128,7 @@ main (void)
     double q[6], g[3] = { 0.2, 0, -1 }, d[3];
     const json_t *P = j ? json_object_get (json_object_get (j, "points"), "P")
                         : NULL;
-    iso_mount_static (m, g, q, err, sizeof err);
+    iso_mount_static (m, g, q);
     tap_ok (j && json_array_size (json_object_get (j, "cg")) == 6,
             "static JSON has cg[6]");
     tap_close (j ? json_number_value (json_array_get (json_object_get (j, "cg"),
@@ -188,7 +189,7 @@ main (void)
     iso_mount_modal r;
     double *f = NULL, grms[9];
     size_t nf;
-    iso_mount_modal_solve (m, &r, err, sizeof err);
+    iso_mount_modal_solve (m, &r);
     iso_mount_grid (&r, p, 20, 2000, NULL, &f, &nf);
     iso_mount_random (m, ISO_MOUNT_Z, p, f, nf, NULL, grms);
     tap_close (json_number_value (

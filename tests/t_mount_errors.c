@@ -12,6 +12,7 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "tap.h"
 
@@ -165,11 +166,12 @@ main (void)
     p->inertia[0] = p->inertia[1] = p->inertia[2] = 0.01;
     for (a = 0; a < 3; a++)
       p->iso[0].k[a] = p->iso[1].k[a] = 1e4;
-    st = iso_mount_validate (p, err, sizeof err);
-    tap_ok (st == ISO_EPARAM && strstr (err, "singular"),
-            "all mounts at the C.G.: rotation free -> \"%s\"", err);
+    st = iso_mount_validate (p);
+    tap_ok (st == ISO_EPARAM && strstr (iso_mount_message (p), "singular"),
+            "all mounts at the C.G.: rotation free -> \"%s\"",
+            iso_mount_message (p));
     st = iso_mount_static (p, (const double[3]){ 0, 0, -1 },
-                           (double[6]){ 0 }, err, sizeof err);
+                           (double[6]){ 0 });
     tap_ok (st == ISO_EPARAM, "static refuses a singular K");
     iso_mount_free (p);
   }

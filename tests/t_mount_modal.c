@@ -11,6 +11,7 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "tap.h"
 
@@ -69,7 +70,7 @@ main (void)
       tap_diag ("%s", err);
       return tap_done ();
     }
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   tap_ok (st == CONT_OK, "modal solve");
   for (j = 0; j < 6; j++)
     tap_close (r.freq_hz[j], table24[j], 1e-4 * table24[j],
@@ -80,7 +81,7 @@ main (void)
              "mode 3 is the vertical sqrt(4k/m)/2pi (SPEC 12)");
 
   p = thesis_model ();
-  st = iso_mount_modal_solve (p, &rp, err, sizeof err);
+  st = iso_mount_modal_solve (p, &rp);
   tap_ok (st == CONT_OK, "programmatic model solves");
   {
     double dmax = 0;

@@ -13,6 +13,7 @@
 #include "cont.h"
 #include "hb.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "nsys.h"
 #include "tap.h"
@@ -92,7 +93,7 @@ static const err_case errs[] = {
     "   \"nonlinear\": {\"Q\": {\"type\": \"jenkins\", \"k\": 1, \"Fs\": "
     "1}}}],\n"
     " \"frf\": {\"base_amplitude\": 0.001}}\n",
-    "t:4:57: key 'isolators[0].nonlinear.Q.Fs'" },
+    "t:4:51: key 'isolators[0].nonlinear.Q.Fs'" },
   { "unknown axis",
     BODY " \"isolators\": [\n" ISO1
     "   \"nonlinear\": {\"Z\": {\"type\": \"jenkins\", \"k\": 1, \"fs\": "
@@ -104,7 +105,7 @@ static const err_case errs[] = {
     "   \"nonlinear\": {\"P\": {\"type\": \"polynomial_spring\", "
     "\"coefficients\": {\"x\": 1}}}}],\n"
     " \"frf\": {\"base_amplitude\": 0.001}}\n",
-    "t:4:75: key 'isolators[0].nonlinear.P.coefficients.x'" },
+    "t:4:70: key 'isolators[0].nonlinear.P.coefficients.x'" },
   { "negative damping",
     BODY " \"isolators\": [\n" ISO1 "   \"damping\": [1, -2, 0]}],\n"
     " \"frf\": {\"base_amplitude\": 0.001}}\n",
@@ -373,38 +374,41 @@ main (void)
         q->iso[i].k[2] = iso_mount_nl_tangent (e);
       }
     tap_ok (q->iso[0].k[2] == 0, "exact QZS: zero tangent stiffness");
-    st = iso_mount_nsys (q, &sp, &S, err, sizeof err);
+    st = iso_mount_nsys (q, &sp, &S);
     tap_ok (st == CONT_OK && S && S->range[1] == 0,
             "exact QZS mount builds an nsys (no default range: singular "
             "tangent)");
     nsys_free (S);
     S = NULL;
-    st = iso_mount_modal_solve (q, &mod, err, sizeof err);
+    st = iso_mount_modal_solve (q, &mod);
     tap_ok (st == ISO_EPARAM, "the linear modal analysis refuses it (%s)",
-            err);
+            iso_mount_message (q));
     sp.out_axis = 3;
-    st = iso_mount_nsys (q, &sp, &S, err, sizeof err);
+    st = iso_mount_nsys (q, &sp, &S);
     tap_ok (st == ISO_EPARAM && S == NULL, "bad output axis refused (%s)",
-            err);
+            iso_mount_message (q));
     sp = iso_mount_nlfrf_default ();
     snprintf (sp.out_point, sizeof sp.out_point, "2");
-    st = iso_mount_nsys (q, &sp, &S, err, sizeof err);
+    st = iso_mount_nsys (q, &sp, &S);
     tap_ok (st == CONT_OK, "an isolator name as output point");
     nsys_free (S);
     S = NULL;
     sp = iso_mount_nlfrf_default ();
     sp.base_amp = -1;
-    st = iso_mount_nsys (q, &sp, &S, err, sizeof err);
-    tap_ok (st == ISO_EPARAM, "negative base amplitude refused (%s)", err);
+    st = iso_mount_nsys (q, &sp, &S);
+    tap_ok (st == ISO_EPARAM, "negative base amplitude refused (%s)",
+            iso_mount_message (q));
     sp = iso_mount_nlfrf_default ();
     q->iso[1].nl[2][0].delta = 0.5;
-    st = iso_mount_nsys (q, &sp, &S, err, sizeof err);
-    tap_ok (st == ISO_EPARAM && strstr (err, "isolator 1 axis R") != NULL,
-            "element validation names the isolator and axis (%s)", err);
+    st = iso_mount_nsys (q, &sp, &S);
+    tap_ok (st == ISO_EPARAM
+                && strstr (iso_mount_message (q), "isolator 1 axis R") != NULL,
+            "element validation names the isolator and axis (%s)",
+            iso_mount_message (q));
     nsys_free (S);
     S = NULL;
-    tap_ok (iso_mount_nsys (NULL, &sp, &S, err, sizeof err) == CONT_EINVAL
-                && iso_mount_nsys (q, &sp, NULL, err, sizeof err)
+    tap_ok (iso_mount_nsys (NULL, &sp, &S) == CONT_EINVAL
+                && iso_mount_nsys (q, &sp, NULL)
                        == CONT_EINVAL,
             "NULL arguments");
     iso_mount_free (q);

@@ -114,7 +114,7 @@ main (void)
     }
   spec.base_amp = Z;
   spec.harmonics = HB_ODD;
-  st = iso_mount_nsys (m, &spec, &S, err, sizeof err);
+  st = iso_mount_nsys (m, &spec, &S);
   T = st == CONT_OK ? nsys_model_type (S, err, sizeof err) : NULL;
   mod = T ? iso_model_alloc (T) : NULL;
   st = mod ? iso_model_build (mod) : CONT_EINVAL;

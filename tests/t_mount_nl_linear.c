@@ -22,6 +22,7 @@
 #include "cont.h"
 #include "hb.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "iso_frf.h"
 #include "mount6.h"
 #include "nsys.h"
@@ -97,14 +98,17 @@ nl_free (nlsys *s)
 }
 
 static int
-nl_make (nlsys *s, const iso_mount *m, const iso_mount_nlfrf *sp,
+nl_make (nlsys *s, iso_mount *m, const iso_mount_nlfrf *sp,
          const iso_frf_params *par, char *err, size_t errlen)
 {
   int st;
   memset (s, 0, sizeof *s);
-  st = iso_mount_nsys (m, sp, &s->S, err, errlen);
+  st = iso_mount_nsys (m, sp, &s->S);
   if (st)
-    return st;
+    {
+      snprintf (err, errlen, "%s", iso_mount_message (m));
+      return st;
+    }
   s->T = nsys_model_type (s->S, err, errlen);
   if (!s->T)
     return CONT_EINVAL;
@@ -326,7 +330,7 @@ main (void)
     sp.form = NSYS_COS;
     snprintf (sp.out_point, sizeof sp.out_point, "P");
     sp.out_axis = ISO_MOUNT_X;
-    st = iso_mount_nsys (m, &sp, &C, err, sizeof err);
+    st = iso_mount_nsys (m, &sp, &C);
     if (F && C)
       {
         for (i = 0; i < 36; i++)

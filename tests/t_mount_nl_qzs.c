@@ -117,7 +117,7 @@ nl_free (nlsys *s)
 }
 
 static int
-nl_make (nlsys *s, const iso_mount *m, double Z, const iso_frf_params *par,
+nl_make (nlsys *s, iso_mount *m, double Z, const iso_frf_params *par,
          char *err, size_t errlen)
 {
   iso_mount_nlfrf sp = iso_mount_nlfrf_default ();
@@ -127,9 +127,12 @@ nl_make (nlsys *s, const iso_mount *m, double Z, const iso_frf_params *par,
   sp.base_amp = Z;
   sp.form = NSYS_SIN;
   sp.out_axis = ISO_MOUNT_Z;
-  st = iso_mount_nsys (m, &sp, &s->S, err, errlen);
+  st = iso_mount_nsys (m, &sp, &s->S);
   if (st)
-    return st;
+    {
+      snprintf (err, errlen, "%s", iso_mount_message (m));
+      return st;
+    }
   s->T = nsys_model_type (s->S, err, errlen);
   if (!s->T)
     return CONT_EINVAL;
@@ -459,7 +462,7 @@ main (void)
     pp = mount_params (0.25, 0.8, ISO_FRF_STAB_NONE);
     st = nl_make (&a, mc, zs, &pp, err, sizeof err);
     npl = st == CONT_OK ? lin_peaks (a.S, 0.25 * w0, 0.8 * w0, pl, 8) : 0;
-    if (iso_mount_modal_solve (mc, &mod, err, sizeof err) == CONT_OK)
+    if (iso_mount_modal_solve (mc, &mod) == CONT_OK)
       {
         double best = 0;
         for (j = 0; j < 6; j++)

@@ -71,9 +71,9 @@ main (void)
 
   gsl_set_error_handler_off ();
   m = symmetric_model ();
-  st = iso_mount_validate (m, err, sizeof err);
+  st = iso_mount_validate (m);
   tap_ok (st == CONT_OK, "symmetric model valid");
-  st = iso_mount_modal_solve (m, &r, err, sizeof err);
+  st = iso_mount_modal_solve (m, &r);
   tap_ok (st == CONT_OK, "modal");
   for (j = 0; j < 6; j++)
     if (fabs (r.freq_hz[j] - fz) < 1e-6 * fz)
@@ -104,7 +104,7 @@ main (void)
   /* static: gravity along -Z */
   {
     double q[6], g[3] = { 0, 0, -1 }, dg[3], dl[3];
-    st = iso_mount_static (m, g, q, err, sizeof err);
+    st = iso_mount_static (m, g, q);
     tap_ok (st == CONT_OK, "static");
     tap_close (q[2], -mass * ISO_MOUNT_G0 / (4 * kz), 1e-15,
                "static z = -m g / 4 kz");
@@ -117,7 +117,7 @@ main (void)
   }
   {
     double q[6], g[3] = { 0.3, 0, 0 };
-    iso_mount_static (m, g, q, err, sizeof err);
+    iso_mount_static (m, g, q);
     tap_close (q[0], 0.3 * mass * ISO_MOUNT_G0 / (4 * kx), 1e-15,
                "static x = m a / 4 kx");
   }

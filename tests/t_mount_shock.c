@@ -13,6 +13,7 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "tap.h"
 
@@ -135,7 +136,7 @@ main (void)
     st = iso_mount_read_file (MOUNT_EXAMPLES "/thesis_table2.json", &m, err,
                               sizeof err);
     tap_ok (st == CONT_OK, "read thesis model");
-    iso_mount_modal_solve (m, &r, err, sizeof err);
+    iso_mount_modal_solve (m, &r);
     iso_mount_viscous (m, &r, C);
     for (ax = 0; ax < 3; ax += 2)
       {

@@ -13,6 +13,7 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "tap.h"
 
@@ -183,14 +184,14 @@ main (void)
                  "%s: H = sum T^T (eta k) T (independent energy routine)",
                  files[fi]);
       /* rigid rotation of the whole layout */
-      st = iso_mount_modal_solve (m, &r0, err, sizeof err);
+      st = iso_mount_modal_solve (m, &r0);
       tap_ok (st == CONT_OK, "%s: modal", files[fi]);
       rot = iso_mount_clone (m);
       rodrigues (n, 0.7, Q);
       rotate_layout (rot, Q);
-      st = iso_mount_validate (rot, err, sizeof err);
+      st = iso_mount_validate (rot);
       tap_ok (st == CONT_OK, "%s: rotated layout valid", files[fi]);
-      st = iso_mount_modal_solve (rot, &r1, err, sizeof err);
+      st = iso_mount_modal_solve (rot, &r1);
       for (j = 0; j < 6; j++)
         tap_close (r1.freq_hz[j], r0.freq_hz[j], 1e-10 * r0.freq_hz[j],
                    "%s: rotated layout, mode %d %.6f Hz", files[fi], j + 1,

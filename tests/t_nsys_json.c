@@ -15,6 +15,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "iso.h"
+#include "iso_io.h"
 #include "iso_frf.h"
 #include "mount6.h"
 #include "nsys.h"
@@ -792,13 +793,14 @@ test_errors (void)
                 " \"forcing\": [{\"dof\": \"x\", \"amplitude\": 1}], "
                 "\"output\": \"x\"}", "sys.json:1:27: key M: ",
                 "not positive definite");
-  expect_error ("bistable slider (nsys_validate, at the element)",
+  expect_error ("bistable slider (the element table, at the element)",
                 "{\"dofs\": [\"x\"], \"M\": 1, \"forcing\": [{\"dof\": \"x\", "
                 "\"amplitude\": 1}],\n \"elements\": [\n"
                 "  {\"type\": \"hslds_slider\", \"name\": \"iso1\", "
                 "\"between\": [\"ground\", \"x\"],\n"
                 "   \"gamma\": 1, \"delta\": 5, \"fs\": 1}]}",
-                "sys.json:3:3: key elements[0]: ", "iso1");
+                "sys.json:3:3: key elements[0]: ",
+                "gamma = 1 with delta = 5 is bistable");
   /* files */
   st = nsys_read_file ("/nonexistent/sys.json", &S, err, sizeof err);
   tap_ok (st != CONT_OK && S == NULL && strstr (err, "/nonexistent/sys.json")

@@ -12,6 +12,7 @@ iso_json_pos_init (iso_json_pos *c, const char *text, const char *source)
   c->text = text;
   c->source = source;
   c->depth = 0;
+  c->quoted = 0;
 }
 
 void
@@ -205,9 +206,11 @@ is_ident (const char *s)
   return 1;
 }
 
-void
-iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
-                      size_t len)
+/* The path as text; keys that are not identifiers in double quotes
+ * unless plain. */
+static void
+path_text (const iso_json_elem *path, size_t n, int plain, char *buf,
+           size_t len)
 {
   size_t i, used = 0;
   if (buf == NULL || len == 0)
@@ -225,7 +228,7 @@ iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
       int w;
       if (path[i].key)
         w = snprintf (buf + used, len - used,
-                      is_ident (path[i].key) ? "%s%s" : "%s\"%s\"",
+                      plain || is_ident (path[i].key) ? "%s%s" : "%s\"%s\"",
                       i ? "." : "", path[i].key);
       else
         w = snprintf (buf + used, len - used, "[%zu]", path[i].index);
@@ -233,6 +236,13 @@ iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
         break;
       used += (size_t) w;
     }
+}
+
+void
+iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
+                      size_t len)
+{
+  path_text (path, n, 0, buf, len);
 }
 
 void
@@ -248,21 +258,14 @@ iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
   n = c->depth < ISO_JSON_MAXDEPTH ? c->depth : ISO_JSON_MAXDEPTH;
   iso_json_line_col (c->text, iso_json_locate (c->text, c->path, n, at_key),
                      &line, &col);
-  iso_json_path_string (c->path, n, key, sizeof key);
-  if (n == 0)
+  path_text (c->path, n, c->quoted, key, sizeof key);
+  if (c->quoted)
+    snprintf (err, errlen, "%s:%d:%d: key '%s': %s",
+              c->source ? c->source : "<json>", line, col, key, msg);
+  else if (n == 0)
     snprintf (err, errlen, "%s:%d:%d: %s", c->source ? c->source : "<json>",
               line, col, msg);
   else
     snprintf (err, errlen, "%s:%d:%d: key %s: %s",
               c->source ? c->source : "<json>", line, col, key, msg);
-}
-
-void
-iso_json_message (const iso_json_pos *c, int at_key, char *err,
-                  size_t errlen, const char *fmt, ...)
-{
-  va_list ap;
-  va_start (ap, fmt);
-  iso_json_vmessage (c, at_key, err, errlen, fmt, ap);
-  va_end (ap);
 }

@@ -44,9 +44,12 @@ typedef struct
   const char *source; /* file name for messages (borrowed, may be NULL) */
   iso_json_elem path[ISO_JSON_MAXDEPTH];
   size_t depth;       /* may exceed ISO_JSON_MAXDEPTH (not tracked)     */
+  int quoted;         /* message style: 0 "key PATH" (system files),
+                         1 "key 'PATH'" with keys as written (mount
+                         files)                                        */
 } iso_json_pos;
 
-/* Starts an empty path over text. */
+/* Starts an empty path over text (style 0). */
 void iso_json_pos_init (iso_json_pos *c, const char *text,
                         const char *source);
 void iso_json_push_key (iso_json_pos *c, const char *key);
@@ -70,15 +73,12 @@ void iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
 
 /* Writes "SOURCE:LINE:COL: key PATH: MESSAGE" into err (size errlen; the
  * position of the current path, or of its last key when at_key;
- * "SOURCE:LINE:COL: MESSAGE" for the empty path).  A NULL err or errlen 0
+ * "SOURCE:LINE:COL: MESSAGE" for the empty path).  In the quoted style
+ * it writes "SOURCE:LINE:COL: key 'PATH': MESSAGE", the keys joined as
+ * written and "(top level)" for the empty path.  A NULL err or errlen 0
  * writes nothing. */
 void iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
                         size_t errlen, const char *fmt, va_list ap);
-#if defined(__GNUC__)
-__attribute__ ((format (printf, 5, 6)))
-#endif
-void iso_json_message (const iso_json_pos *c, int at_key, char *err,
-                       size_t errlen, const char *fmt, ...);
 
 #ifdef __cplusplus
 }

@@ -14,8 +14,10 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 #include "mount6_internal.h"
+#include "io_elements.h"
 #include "json_pos.h"
 #include "nsys.h"
 
@@ -23,41 +25,12 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define MAXDEPTH 8
-
-/* One element of a key path (the shared locator of json_pos.h). */
-typedef iso_json_elem path_elem;
-
 typedef struct
 {
-  const char *text;
-  const char *source;
+  iso_json_pos pos; /* quoted style: "key 'PATH'" */
   char *err;
   size_t errlen;
-  path_elem path[MAXDEPTH];
-  size_t depth;
 } ctx;
-
-static void
-path_string (const path_elem *path, size_t n, char *buf, size_t len)
-{
-  size_t i, used = 0;
-  buf[0] = '\0';
-  for (i = 0; i < n && used < len; i++)
-    {
-      int w;
-      if (path[i].key)
-        w = snprintf (buf + used, len - used, "%s%s", i ? "." : "",
-                      path[i].key);
-      else
-        w = snprintf (buf + used, len - used, "[%zu]", path[i].index);
-      if (w < 0)
-        break;
-      used += (size_t) w;
-    }
-  if (n == 0)
-    snprintf (buf, len, "(top level)");
-}
 
 #if defined(__GNUC__)
 __attribute__ ((format (printf, 2, 3)))
@@ -65,49 +38,26 @@ __attribute__ ((format (printf, 2, 3)))
 static int
 fail (ctx *c, const char *fmt, ...)
 {
-  char msg[512], key[256];
-  int line, col;
   va_list ap;
   va_start (ap, fmt);
-  vsnprintf (msg, sizeof msg, fmt, ap);
+  iso_json_vmessage (&c->pos, 0, c->err, c->errlen, fmt, ap);
   va_end (ap);
-  iso_json_line_col (c->text,
-                     iso_json_locate (c->text, c->path,
-                                      c->depth < MAXDEPTH ? c->depth : MAXDEPTH,
-                                      0),
-                     &line, &col);
-  path_string (c->path, c->depth, key, sizeof key);
-  iso_mount_errf (c->err, c->errlen, "%s:%d:%d: key '%s': %s",
-                  c->source ? c->source : "<json>", line, col, key, msg);
   return ISO_EPARAM;
 }
 
-static void
-push_key (ctx *c, const char *key)
-{
-  if (c->depth < MAXDEPTH)
-    {
-      c->path[c->depth].key = key;
-      c->path[c->depth].index = 0;
-    }
-  c->depth++;
-}
+#define push_key(c, k) iso_json_push_key (&(c)->pos, (k))
+#define push_index(c, i) iso_json_push_index (&(c)->pos, (i))
+#define pop(c) iso_json_pop (&(c)->pos)
 
+/* Starts c over text. */
 static void
-push_index (ctx *c, size_t i)
+ctx_init (ctx *c, const char *text, const char *source, char *err,
+          size_t errlen)
 {
-  if (c->depth < MAXDEPTH)
-    {
-      c->path[c->depth].key = NULL;
-      c->path[c->depth].index = i;
-    }
-  c->depth++;
-}
-
-static void
-pop (ctx *c)
-{
-  c->depth--;
+  iso_json_pos_init (&c->pos, text, source);
+  c->pos.quoted = 1;
+  c->err = err;
+  c->errlen = errlen;
 }
 
 /* ---- typed getters (path already pushed) ------------------------------ */
@@ -375,209 +325,53 @@ read_orientation (ctx *c, const json_t *o, double R[9])
   return fail (c, "needs \"zyx_deg\" or \"axes\"");
 }
 
-/* ---- nonlinear elements of an isolator axis (issue 8) ----------------- */
+/* ---- nonlinear elements of an isolator axis ---------------------------- */
 
-typedef struct
-{
-  const char *name;
-  int kind;
-  const char *keys; /* allowed keys besides "type", space-separated */
-} nl_type;
-
-static const nl_type nl_types[] = {
-  { "polynomial_spring", NSYS_POLY_SPRING, "coefficients" },
-  { "polynomial_damper", NSYS_POLY_DAMPER, "coefficients signed" },
-  { "hslds", NSYS_HSLDS, "k a gamma delta linear taylor" },
-  { "qzs", NSYS_HSLDS, "k a gamma delta linear taylor" },
-  { "geometric_damper", NSYS_GEOM_DAMPER, "c a" },
-  { "jenkins", NSYS_JENKINS, "k fs" },
-  { "hslds_slider", NSYS_HSLDS_SLIDER, "k a gamma delta fs" },
-};
-
-/* 1 if key is one of the space-separated words of list. */
+/* An element of the shared table (io_elements.h) on an isolator axis:
+ * no parameters, at most ISO_MOUNT_NL_MAXTERMS terms, the axis says
+ * where it acts; "name" is checked but not kept (the element is named
+ * by its isolator and axis). */
 static int
-key_in (const char *key, const char *list)
+read_nl_element (ctx *c, const json_t *o, iso_mount_nl *d)
 {
-  size_t kl = strlen (key);
-  const char *p = list;
-  while (*p)
+  iso_elem_rd er = { &c->pos, c->err, c->errlen, NULL,
+                     ISO_MOUNT_NL_MAXTERMS, NULL };
+  nsys_element e;
+  size_t t;
+  int st, kind;
+  memset (&e, 0, sizeof e);
+  st = iso_elem_begin (&er, o, &e);
+  if (st == CONT_OK)
+    st = iso_elem_law (&er, o, &e);
+  memset (d, 0, sizeof *d);
+  if (st == CONT_OK)
     {
-      const char *e = strchr (p, ' ');
-      size_t wl = e ? (size_t) (e - p) : strlen (p);
-      if (wl == kl && strncmp (p, key, kl) == 0)
-        return 1;
-      if (!e)
-        break;
-      p = e + 1;
+      kind = e.kind;
+      d->kind = kind;
+      d->nterms = e.nterms;
+      for (t = 0; t < e.nterms; t++)
+        {
+          d->powers[t] = e.powers[t];
+          d->coef[t] = e.coef[t].v;
+        }
+      d->signed_powers = e.signed_powers;
+      /* the scalars of the law; unused ones stay 0 */
+      if (kind == NSYS_HSLDS || kind == NSYS_HSLDS_SLIDER
+          || kind == NSYS_JENKINS)
+        d->k = e.k.v;
+      if (kind == NSYS_HSLDS || kind == NSYS_HSLDS_SLIDER
+          || kind == NSYS_GEOM_DAMPER)
+        d->a = e.a.v;
+      d->gamma = e.gamma.v;
+      d->delta = e.delta.v;
+      d->c = e.c.v;
+      d->fs = e.fs.v;
+      d->lin = e.lin;
+      d->taylor = e.taylor;
     }
-  return 0;
-}
-
-/* A required number of element object o under key (pushed here). */
-static int
-el_number (ctx *c, const json_t *o, const char *key, double *x, int required,
-           double lo, int strict, const char *what)
-{
-  const json_t *v = json_object_get (o, key);
-  int st;
-  if (!v && !required)
-    return CONT_OK;
-  push_key (c, key);
-  st = get_number (c, v, x);
-  if (st)
-    return st;
-  if (strict ? !(*x > lo) : !(*x >= lo))
-    return fail (c, "%s must be %s %g (got %g)", what, strict ? ">" : ">=",
-                 lo, *x);
-  pop (c);
-  return CONT_OK;
-}
-
-static int
-el_bool (ctx *c, const json_t *o, const char *key, int *b)
-{
-  const json_t *v = json_object_get (o, key);
-  if (!v)
-    return CONT_OK;
-  push_key (c, key);
-  if (json_is_boolean (v))
-    *b = json_is_true (v) ? 1 : 0;
-  else if (json_is_integer (v)
-           && (json_integer_value (v) == 0 || json_integer_value (v) == 1))
-    *b = (int) json_integer_value (v);
-  else
-    return fail (c, "must be true or false");
-  pop (c);
-  return CONT_OK;
-}
-
-static int
-read_nl_element (ctx *c, const json_t *o, iso_mount_nl *e)
-{
-  const json_t *ty, *v;
-  const nl_type *T = NULL;
-  const char *key;
-  size_t i;
-  int st;
-  if (!json_is_object (o))
-    return fail (c, "must be an element object {\"type\": ..., ...}");
-  ty = json_object_get (o, "type");
-  push_key (c, "type");
-  if (!ty || !json_is_string (ty))
-    return fail (c, "%s", ty ? "must be a string"
-                             : "missing (polynomial_spring, "
-                               "polynomial_damper, hslds, qzs, "
-                               "geometric_damper, jenkins, hslds_slider)");
-  for (i = 0; i < sizeof nl_types / sizeof nl_types[0]; i++)
-    if (strcmp (json_string_value (ty), nl_types[i].name) == 0)
-      T = &nl_types[i];
-  if (!T)
-    return fail (c, "unknown element type \"%s\" (polynomial_spring, "
-                    "polynomial_damper, hslds, qzs, geometric_damper, "
-                    "jenkins, hslds_slider)",
-                 json_string_value (ty));
-  pop (c);
-  json_object_foreach ((json_t *) o, key, v)
-  {
-    if (strcmp (key, "type") != 0 && strcmp (key, "name") != 0
-        && !key_in (key, T->keys))
-      {
-        push_key (c, key);
-        return fail (c, "unknown key for a %s element (allowed: type, %s)",
-                     T->name, T->keys);
-      }
-  }
-  memset (e, 0, sizeof *e);
-  e->kind = T->kind;
-  e->lin = 1;
-  switch (T->kind)
-    {
-    case NSYS_POLY_SPRING:
-    case NSYS_POLY_DAMPER:
-      {
-        const json_t *co = json_object_get (o, "coefficients");
-        const json_t *cv;
-        const char *pk;
-        push_key (c, "coefficients");
-        if (!co || !json_is_object (co) || json_object_size (co) == 0)
-          return fail (c, "%s", co ? "must be an object {\"POWER\": "
-                                     "coefficient, ...}"
-                                   : "missing (an object {\"POWER\": "
-                                     "coefficient, ...})");
-        if (json_object_size (co) > ISO_MOUNT_NL_MAXTERMS)
-          return fail (c, "at most %d terms", ISO_MOUNT_NL_MAXTERMS);
-        json_object_foreach ((json_t *) co, pk, cv)
-        {
-          char *end;
-          long pw;
-          push_key (c, pk);
-          pw = strtol (pk, &end, 10);
-          if (end == pk || *end != '\0' || pw < 0 || pw > 99)
-            return fail (c, "the power must be an integer 0..99");
-          e->powers[e->nterms] = (int) pw;
-          st = get_number (c, cv, &e->coef[e->nterms]);
-          if (st)
-            return st;
-          e->nterms++;
-          pop (c);
-        }
-        pop (c);
-        if (T->kind == NSYS_POLY_DAMPER)
-          {
-            st = el_bool (c, o, "signed", &e->signed_powers);
-            if (st)
-              return st;
-          }
-        break;
-      }
-    case NSYS_HSLDS:
-    case NSYS_HSLDS_SLIDER:
-      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
-          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)"))
-          || (st = el_number (c, o, "gamma", &e->gamma, 1, 0, 0, "gamma"))
-          || (st = el_number (c, o, "delta", &e->delta, 1, 1, 1, "delta")))
-        return st;
-      if (T->kind == NSYS_HSLDS_SLIDER)
-        {
-          st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)");
-          if (st)
-            return st;
-          if (!(1.0 + e->gamma * (1.0 - e->delta) > 0))
-            return fail (c, "gamma (delta - 1) = %g must be < 1 (the spring "
-                            "of a slider must not be bistable or "
-                            "quasi-zero)",
-                         e->gamma * (e->delta - 1.0));
-          break;
-        }
-      if ((st = el_bool (c, o, "linear", &e->lin)))
-        return st;
-      v = json_object_get (o, "taylor");
-      if (v)
-        {
-          push_key (c, "taylor");
-          if (!json_is_integer (v) || json_integer_value (v) < 0
-              || json_integer_value (v) > 15
-              || (json_integer_value (v) != 0
-                  && json_integer_value (v) % 2 == 0))
-            return fail (c, "must be 0 (exact law) or an odd order 1..15");
-          e->taylor = (int) json_integer_value (v);
-          pop (c);
-        }
-      break;
-    case NSYS_GEOM_DAMPER:
-      if ((st = el_number (c, o, "c", &e->c, 1, 0, 0, "c (N s/m)"))
-          || (st = el_number (c, o, "a", &e->a, 1, 0, 1, "a (m)")))
-        return st;
-      break;
-    case NSYS_JENKINS:
-      if ((st = el_number (c, o, "k", &e->k, 1, 0, 1, "k (N/m)"))
-          || (st = el_number (c, o, "fs", &e->fs, 1, 0, 1, "fs (N)")))
-        return st;
-      break;
-    default:
-      break;
-    }
-  return CONT_OK;
+  free (e.powers);
+  free (e.coef);
+  return st;
 }
 
 /* "nonlinear": {"P"|"Q"|"R": element | [element, ...]} */
@@ -805,7 +599,7 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
     if (what == ISO_MOUNT_WHERE_K && any_spring)
       return CONT_OK; /* e.g. exact QZS: zero tangent stiffness; the
                          linear analyses refuse the singular K later */
-    c->depth = 0;
+    c->pos.depth = 0;
     switch (what)
       {
       case ISO_MOUNT_WHERE_MASS:
@@ -854,11 +648,7 @@ iso_mount_read_string (const char *text, const char *source,
                       je.text);
       return ISO_EPARAM;
     }
-  c.text = text;
-  c.source = source;
-  c.err = err;
-  c.errlen = errlen;
-  c.depth = 0;
+  ctx_init (&c, text, source, err, errlen);
   st = read_all (&c, root, &m);
   json_decref (root);
   if (st != CONT_OK)
@@ -963,6 +753,25 @@ get_axis (ctx *c, const json_t *v, int *axis)
   return CONT_OK;
 }
 
+/* 1 if key is one of the space-separated words of list. */
+static int
+key_in (const char *key, const char *list)
+{
+  size_t kl = strlen (key);
+  const char *p = list;
+  while (*p)
+    {
+      const char *e = strchr (p, ' ');
+      size_t wl = e ? (size_t) (e - p) : strlen (p);
+      if (wl == kl && strncmp (p, key, kl) == 0)
+        return 1;
+      if (!e)
+        break;
+      p = e + 1;
+    }
+  return 0;
+}
+
 static int
 check_keys (ctx *c, const json_t *o, const char *allowed)
 {
@@ -987,7 +796,7 @@ read_frf (ctx *c, const json_t *root, const iso_mount *m,
   const json_t *f, *v, *o;
   int st;
   *sp = iso_mount_nlfrf_default ();
-  c->depth = 0;
+  c->pos.depth = 0;
   push_key (c, "frf");
   f = json_object_get (root, "frf");
   if (!f)
@@ -1153,11 +962,7 @@ iso_mount_nsys_read_string (const char *text, const char *source,
                       je.text);
       return ISO_EPARAM;
     }
-  c.text = text;
-  c.source = source;
-  c.err = err;
-  c.errlen = errlen;
-  c.depth = 0;
+  ctx_init (&c, text, source, err, errlen);
   st = read_all (&c, root, &m);
   if (st == CONT_OK && json_is_object (root))
     st = read_frf (&c, root, m, &sp);
@@ -1167,7 +972,7 @@ iso_mount_nsys_read_string (const char *text, const char *source,
       for (i = 0; i < m->niso && st == CONT_OK; i++)
         if (m->iso[i].ntab)
           {
-            c.depth = 0;
+            c.pos.depth = 0;
             push_key (&c, "isolators");
             push_index (&c, i);
             push_key (&c, "table");
@@ -1180,7 +985,8 @@ iso_mount_nsys_read_string (const char *text, const char *source,
   if (st == CONT_OK)
     {
       char msg[400];
-      st = iso_mount_nsys (m, &sp, out, msg, sizeof msg);
+      st = iso_mount_nsys (m, &sp, out);
+      snprintf (msg, sizeof msg, "%s", iso_mount_message (m));
       if (st != CONT_OK && st != CONT_ENOMEM)
         {
           /* locate at the part the message concerns: the frf block, or
@@ -1188,7 +994,7 @@ iso_mount_nsys_read_string (const char *text, const char *source,
           const char *q = strstr (msg, "isolator ");
           char axkey[2] = "?";
           size_t i, best = (size_t) -1;
-          c.depth = 0;
+          c.pos.depth = 0;
           if (strncmp (msg, "frf", 3) == 0)
             push_key (&c, "frf");
           else

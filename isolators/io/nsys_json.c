@@ -23,12 +23,12 @@
 
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
+#include "io_elements.h"
 #include "json_pos.h"
 #include "mount6.h"
 #include "nsys.h"
 
-/* Largest power of a polynomial element. */
-#define NSYS_JSON_MAX_POWER 99
 /* Largest number of DOFs (the matrices are dense). */
 #define NSYS_JSON_MAX_DOF 1000
 
@@ -82,11 +82,7 @@ errf (char *err, size_t errlen, const char *fmt, ...)
 #define push_index(r, i) iso_json_push_index (&(r)->pos, (i))
 #define pop(r) iso_json_pop (&(r)->pos)
 
-static int
-is_comment (const char *key)
-{
-  return strcmp (key, "comment") == 0 || strcmp (key, "_comment") == 0;
-}
+#define is_comment iso_elem_is_comment
 
 /* Every key of obj must be in the NULL-terminated list (or a comment). */
 static int
@@ -141,16 +137,7 @@ name_ok (const char *s, int param)
   return 1;
 }
 
-/* No control characters, quotes or backslashes (names go into CSV
- * headers and JSON summaries). */
-static int
-printable (const char *s)
-{
-  for (; *s; s++)
-    if ((unsigned char) *s < 0x20 || *s == '"' || *s == '\\' || *s == 0x7f)
-      return 0;
-  return 1;
-}
+#define printable iso_elem_printable
 
 /* ---- typed getters (the value's path is pushed) ----------------------- */
 
@@ -196,73 +183,12 @@ get_bool (rd *r, const json_t *v, int *b)
   return CONT_OK;
 }
 
-static int
-find_param (const nsys *S, const char *name)
-{
-  size_t i;
-  for (i = 0; i < S->nparams; i++)
-    if (strcmp (S->param_names[i], name) == 0)
-      return (int) i;
-  return -1;
-}
-
 /* A number, or a string naming a declared parameter. */
 static int
 get_value (rd *r, const json_t *v, nsys_value *x)
 {
-  if (json_is_number (v))
-    {
-      x->ip = -1;
-      return get_double (r, v, &x->v);
-    }
-  if (json_is_string (v))
-    {
-      const char *name = json_string_value (v);
-      int ip = find_param (r->S, name);
-      if (ip < 0)
-        {
-          if (r->S->nparams == 0)
-            return fail (r, "'%s' is not a parameter (no \"parameters\" are "
-                            "declared)", name);
-          else
-            {
-              char list[300];
-              size_t i, used = 0;
-              list[0] = '\0';
-              for (i = 0; i < r->S->nparams && used < sizeof list; i++)
-                {
-                  int w = snprintf (list + used, sizeof list - used, "%s%s",
-                                    i ? ", " : "", r->S->param_names[i]);
-                  if (w < 0)
-                    break;
-                  used += (size_t) w;
-                }
-              return fail (r, "'%s' is not a declared parameter (declared: "
-                              "%s)", name, list);
-            }
-        }
-      x->ip = ip;
-      x->v = r->S->param_def[ip];
-      return CONT_OK;
-    }
-  return fail (r, "expected a number or a parameter name");
-}
-
-/* Value of x at the parameter defaults. */
-static double
-vdef (const nsys *S, nsys_value x)
-{
-  return x.ip >= 0 ? S->param_def[x.ip] : x.v;
-}
-
-/* " (parameter 'NAME')" or "". */
-static const char *
-vsrc (const nsys *S, nsys_value x, char *buf, size_t len)
-{
-  if (x.ip < 0)
-    return "";
-  snprintf (buf, len, " (parameter '%s')", S->param_names[x.ip]);
-  return buf;
+  iso_elem_rd er = { &r->pos, r->err, r->errlen, r->S, 0, NULL };
+  return iso_elem_value (&er, v, x);
 }
 
 /* Optional member key of obj read as a value (default kept if absent). */
@@ -659,144 +585,25 @@ read_between (rd *r, const json_t *v, nsys_element *e)
 }
 
 static int
-read_coefficients (rd *r, const json_t *v, nsys_element *e)
-{
-  const char *key;
-  json_t *x;
-  size_t n = 0, j;
-  int st;
-  push_key (r, "coefficients");
-  if (!v)
-    return fail (r, "missing \"coefficients\" ({\"power\": coefficient, "
-                    "...})");
-  if (!json_is_object (v))
-    return fail (r, "expected an object {\"power\": coefficient, ...}");
-  json_object_foreach ((json_t *) v, key, x)
-  {
-    if (!is_comment (key))
-      n++;
-  }
-  if (n == 0)
-    return fail (r, "needs at least one term");
-  st = nsys_element_poly (e, n);
-  if (st)
-    return st == CONT_ENOMEM ? CONT_ENOMEM : fail (r, "cannot allocate");
-  j = 0;
-  json_object_foreach ((json_t *) v, key, x)
-  {
-    const char *p;
-    long pw = 0;
-    size_t i;
-    if (is_comment (key))
-      continue;
-    push_key (r, key);
-    for (p = key; *p >= '0' && *p <= '9'; p++)
-      if (pw <= NSYS_JSON_MAX_POWER)
-        pw = 10 * pw + (*p - '0');
-    if (*key == '\0' || *p != '\0' || pw > NSYS_JSON_MAX_POWER)
-      return fail_key (r, "a power must be an integer from 0 to %d",
-                       NSYS_JSON_MAX_POWER);
-    for (i = 0; i < j; i++)
-      if (e->powers[i] == (int) pw)
-        return fail_key (r, "power %ld is given twice", pw);
-    e->powers[j] = (int) pw;
-    st = get_value (r, x, &e->coef[j]);
-    if (st)
-      return st;
-    pop (r);
-    j++;
-  }
-  pop (r);
-  return CONT_OK;
-}
-
-/* Checks cond on a scalar of the element at its key (literal or the
- * default of its parameter). */
-static int
-check_scalar (rd *r, const json_t *obj, const char *key, nsys_value x,
-              int bad, const char *rule)
-{
-  char buf[NSYS_NAME_MAX + 20];
-  if (!bad)
-    return CONT_OK;
-  if (json_object_get (obj, key))
-    push_key (r, key);
-  return fail (r, "%s = %g%s must be %s", key, vdef (r->S, x),
-               vsrc (r->S, x, buf, sizeof buf), rule);
-}
-
-static int
 read_element (rd *r, const json_t *v, size_t idx, nsys_element *e)
 {
-  static const char *const k_poly_s[] = { "type", "name", "between",
-    "weights", "coefficients", NULL };
-  static const char *const k_poly_d[] = { "type", "name", "between",
-    "weights", "coefficients", "signed", NULL };
-  static const char *const k_hslds[] = { "type", "name", "between",
-    "weights", "k", "a", "gamma", "delta", "linear", "taylor", NULL };
-  static const char *const k_geom[] = { "type", "name", "between",
-    "weights", "c", "a", NULL };
-  static const char *const k_jen[] = { "type", "name", "between",
-    "weights", "k", "fs", NULL };
-  static const char *const k_slider[] = { "type", "name", "between",
-    "weights", "k", "a", "gamma", "delta", "fs", NULL };
+  static const char *const place[] = { "between", "weights", NULL };
+  iso_elem_rd er = { &r->pos, r->err, r->errlen, r->S, 0, place };
   const nsys *S = r->S;
-  const json_t *t, *x, *bw, *ww;
-  const char *type;
-  const char *const *keys;
+  const json_t *bw, *ww;
   int st;
   size_t i;
 
-  if (!json_is_object (v))
-    return fail (r, "expected an element object {\"type\", \"between\", "
-                    "...}");
-  t = json_object_get (v, "type");
-  push_key (r, "type");
-  if (!t)
-    return fail (r, "missing \"type\" (polynomial_spring, "
-                    "polynomial_damper, hslds, qzs, geometric_damper, "
-                    "jenkins or hslds_slider)");
-  if (!json_is_string (t))
-    return fail (r, "expected a string");
-  type = json_string_value (t);
-  if (strcmp (type, "polynomial_spring") == 0)
-    e->kind = NSYS_POLY_SPRING, keys = k_poly_s;
-  else if (strcmp (type, "polynomial_damper") == 0)
-    e->kind = NSYS_POLY_DAMPER, keys = k_poly_d;
-  else if (strcmp (type, "hslds") == 0 || strcmp (type, "qzs") == 0)
-    e->kind = NSYS_HSLDS, keys = k_hslds;
-  else if (strcmp (type, "geometric_damper") == 0)
-    e->kind = NSYS_GEOM_DAMPER, keys = k_geom;
-  else if (strcmp (type, "jenkins") == 0)
-    e->kind = NSYS_JENKINS, keys = k_jen;
-  else if (strcmp (type, "hslds_slider") == 0)
-    e->kind = NSYS_HSLDS_SLIDER, keys = k_slider;
-  else
-    return fail (r, "unknown element type '%s' (polynomial_spring, "
-                    "polynomial_damper, hslds, qzs, geometric_damper, "
-                    "jenkins or hslds_slider)", type);
-  pop (r);
-  st = check_keys (r, v, keys);
+  snprintf (e->name, sizeof e->name, "elements[%zu]", idx);
+  st = iso_elem_begin (&er, v, e);
   if (st)
     return st;
-
-  /* name */
-  snprintf (e->name, sizeof e->name, "elements[%zu]", idx);
-  if ((x = json_object_get (v, "name")))
-    {
-      push_key (r, "name");
-      if (!json_is_string (x) || json_string_length (x) == 0
-          || json_string_length (x) >= NSYS_NAME_MAX
-          || !printable (json_string_value (x)))
-        return fail (r, "expected a name (1 to %d characters, no quotes or "
-                        "control characters)", NSYS_NAME_MAX - 1);
-      for (i = 0; i < idx; i++)
-        if (strcmp (S->elem[i].name, json_string_value (x)) == 0)
-          return fail (r, "element name '%s' is used twice",
-                       json_string_value (x));
-      snprintf (e->name, sizeof e->name, "%s", json_string_value (x));
-      pop (r);
-    }
+  for (i = 0; i < idx; i++)
+    if (strcmp (S->elem[i].name, e->name) == 0)
+      {
+        push_key (r, "name");
+        return fail (r, "element name '%s' is used twice", e->name);
+      }
 
   /* where it acts */
   bw = json_object_get (v, "between");
@@ -833,100 +640,7 @@ read_element (rd *r, const json_t *v, size_t idx, nsys_element *e)
                         "object at the top level)");
       pop (r);
     }
-
-  /* the law (unused scalars are literal zeros) */
-  {
-    const nsys_value zero = { 0.0, -1 };
-    e->k = e->a = e->gamma = e->delta = e->c = e->fs = zero;
-  }
-  e->k.v = 1.0;
-  e->a.v = 1.0;
-  e->lin = 1;
-  e->taylor = 0;
-  e->signed_powers = 0;
-  switch (e->kind)
-    {
-    case NSYS_POLY_SPRING:
-    case NSYS_POLY_DAMPER:
-      st = read_coefficients (r, json_object_get (v, "coefficients"), e);
-      if (st)
-        return st;
-      if ((x = json_object_get (v, "signed")))
-        {
-          push_key (r, "signed");
-          st = get_bool (r, x, &e->signed_powers);
-          if (st)
-            return st;
-          pop (r);
-        }
-      break;
-    case NSYS_HSLDS:
-    case NSYS_HSLDS_SLIDER:
-      if ((st = opt_value (r, v, "k", &e->k))
-          || (st = opt_value (r, v, "a", &e->a))
-          || (st = req_value (r, v, "gamma", &e->gamma,
-                              "the stiffness ratio of the horizontal "
-                              "springs"))
-          || (st = req_value (r, v, "delta", &e->delta,
-                              "L0 / a of the horizontal springs, > 1")))
-        return st;
-      if (e->kind == NSYS_HSLDS_SLIDER
-          && (st = req_value (r, v, "fs", &e->fs, "the slip force, > 0")))
-        return st;
-      if ((x = json_object_get (v, "linear")))
-        {
-          push_key (r, "linear");
-          st = get_bool (r, x, &e->lin);
-          if (st)
-            return st;
-          pop (r);
-        }
-      if ((x = json_object_get (v, "taylor")))
-        {
-          long n;
-          push_key (r, "taylor");
-          st = get_int (r, x, 0, 15, &n);
-          if (st)
-            return st;
-          if (n != 0 && n % 2 == 0)
-            return fail (r, "the Taylor order must be odd (1, 3, ..., 15) "
-                            "or 0 for the exact law");
-          e->taylor = (int) n;
-          pop (r);
-        }
-      if ((st = check_scalar (r, v, "a", e->a, !(vdef (S, e->a) > 0),
-                              "> 0"))
-          || (st = check_scalar (r, v, "delta", e->delta,
-                                 !(vdef (S, e->delta) > 1), "> 1"))
-          || (e->kind == NSYS_HSLDS_SLIDER
-              && (st = check_scalar (r, v, "fs", e->fs,
-                                     !(vdef (S, e->fs) > 0), "> 0"))))
-        return st;
-      break;
-    case NSYS_GEOM_DAMPER:
-      if ((st = req_value (r, v, "c", &e->c,
-                           "the damping coefficient of each horizontal "
-                           "damper"))
-          || (st = opt_value (r, v, "a", &e->a)))
-        return st;
-      if ((st = check_scalar (r, v, "a", e->a, !(vdef (S, e->a) > 0),
-                              "> 0")))
-        return st;
-      break;
-    case NSYS_JENKINS:
-      if ((st = req_value (r, v, "k", &e->k,
-                           "the stiffness of the spring in series with the "
-                           "slider"))
-          || (st = req_value (r, v, "fs", &e->fs, "the slip force, > 0")))
-        return st;
-      if ((st = check_scalar (r, v, "fs", e->fs, !(vdef (S, e->fs) > 0),
-                              "> 0")))
-        return st;
-      break;
-    default:
-      break;
-    }
-  return CONT_OK;
+  return iso_elem_law (&er, v, e);
 }
 
 static int

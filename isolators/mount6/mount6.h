@@ -20,8 +20,16 @@
  *
  * Nothing here prints, exits or aborts; functions return CONT_OK (0) or a
  * negative status (CONT_EINVAL, CONT_ENOMEM, CONT_ESING, CONT_ELAPACK,
- * CONT_EGSL, ISO_EPARAM) and, where an err buffer is taken, a message
- * naming the problem.  Callers must call gsl_set_error_handler_off().
+ * CONT_EGSL, ISO_EPARAM).  Callers must call gsl_set_error_handler_off().
+ *
+ * Messages: each object keeps its last message (no caller buffers).  A
+ * function that operates on an existing mount (iso_mount_validate, the
+ * analyses, iso_mount_nsys) clears the mount's message when it starts and
+ * on failure records there a message naming the problem, read with
+ * iso_mount_message.  A function that creates an object and fails before
+ * one exists (the readers of iso_io.h, iso_mount_psd_parse and
+ * iso_mount_psd_read) writes its message into the caller's err buffer
+ * instead (size errlen; NULL or 0 writes nothing).
  */
 #ifndef ISO_MOUNT6_H
 #define ISO_MOUNT6_H
@@ -36,6 +44,9 @@ extern "C" {
 
 /* Standard gravity (m/s^2) used to convert g to SI. */
 #define ISO_MOUNT_G0 9.80665
+
+/* Size of the message a mount keeps (iso_mount_message), with the NUL. */
+#define ISO_MOUNT_MSG_MAX 512
 
 /* Maximum length of isolator / point names, including the NUL. */
 #define ISO_MOUNT_NAME_MAX 64
@@ -130,6 +141,8 @@ typedef struct
   iso_mount_isolator *iso; /* niso entries                               */
   size_t npts;
   iso_mount_point *pts;    /* npts entries                               */
+  char message[ISO_MOUNT_MSG_MAX]; /* last failure message of a function
+                              on the mount ("" if none; see the top)    */
 } iso_mount;
 
 /* ---- Model (mount6_model.c) ----------------------------------------- */
@@ -141,7 +154,13 @@ iso_mount *iso_mount_alloc (size_t niso, size_t npts);
 /* Frees m and every table it owns.  NULL-safe. */
 void iso_mount_free (iso_mount *m);
 
-/* Deep copy of m (NULL on allocation failure). */
+/* The message of the last function on m that failed since it started
+ * ("" when it succeeded; see the top).  Owned by m, valid until the next
+ * function on m.  "" for NULL. */
+const char *iso_mount_message (const iso_mount *m);
+
+/* Deep copy of m (its message not included; NULL on allocation
+ * failure). */
 iso_mount *iso_mount_clone (const iso_mount *m);
 
 /* R = Rz(psi) Ry(theta) Rx(phi), angles in degrees, row-major R[9]:
@@ -169,38 +188,9 @@ int iso_mount_stiffness (const iso_mount *m, double f_hz, double K[36],
 /* Checks the model: mass > 0 and finite, J positive definite, k, eta
  * >= 0 and finite, R orthonormal with det +1, tables increasing and
  * non-negative, and K non-singular (no free rigid-body direction).
- * Returns CONT_OK or ISO_EPARAM with a message naming the problem. */
-int iso_mount_validate (const iso_mount *m, char *err, size_t errlen);
-
-/* ---- JSON input (mount6_json.c) ------------------------------------- */
-
-/* Reads a mount system from JSON text (see the files in examples/mount):
- *   {"body": {"mass": M, "inertia": {"Ixx",..,"Ixz"}},
- *    "isolators": [{"name", "position": [3], "stiffness": [3] | k,
- *                   "loss_factor": eta | [3],
- *                   "orientation": {"zyx_deg": [psi, theta, phi]} |
- *                                  {"axes": [[P],[Q],[R]]},
- *                   "table": {"freq_hz": [..], "stiffness": [..],
- *                             "loss_factor": [..]},
- *                   "damping": c | [3] (viscous, N s/m; nonlinear system
- *                              only),
- *                   "nonlinear": {"P"|"Q"|"R": element | [elements]}},
- *                  ...],
- *    "points": [{"name", "position": [3]}, ...]}
- * (elements and the top-level "frf" block: iso_mount_nsys_read_string;
- * an axis with a nonlinear spring gets k = its tangent stiffness) and
- * validates it (iso_mount_validate; a singular K is accepted when
- * nonlinear springs carry the load, e.g. exact QZS).  'source' names the input in
- * messages (file name, may be NULL).  On success *out owns a new system
- * (free with iso_mount_free); on error *out = NULL, err holds a message
- * with line, column and key, and the return is ISO_EPARAM (or
- * CONT_ENOMEM). */
-int iso_mount_read_string (const char *text, const char *source,
-                           iso_mount **out, char *err, size_t errlen);
-
-/* The same from a file (CONT_EINVAL with a message if unreadable). */
-int iso_mount_read_file (const char *path, iso_mount **out, char *err,
-                         size_t errlen);
+ * Returns CONT_OK, CONT_EINVAL (m NULL) or ISO_EPARAM with a message
+ * naming the problem in m (iso_mount_message). */
+int iso_mount_validate (iso_mount *m);
 
 /* ---- Modal analysis (mount6_modal.c) -------------------------------- */
 
@@ -225,10 +215,9 @@ typedef struct
 } iso_mount_modal;
 
 /* Solves K phi = omega^2 M phi (LAPACKE dsygv) with the nominal K.
- * Returns CONT_OK, ISO_EPARAM (K not positive definite: the message
- * names the free direction) or CONT_ELAPACK. */
-int iso_mount_modal_solve (const iso_mount *m, iso_mount_modal *res,
-                           char *err, size_t errlen);
+ * Returns CONT_OK, CONT_EINVAL, ISO_EPARAM (K not positive definite: the
+ * message in m names the free direction) or CONT_ELAPACK. */
+int iso_mount_modal_solve (iso_mount *m, iso_mount_modal *res);
 
 /* ---- Static analysis (mount6_static.c) ------------------------------ */
 
@@ -236,9 +225,9 @@ int iso_mount_modal_solve (const iso_mount *m, iso_mount_modal *res,
  * global axes): K q = F, F = [m g0 accel_g; 0, 0, 0] (the inertial load
  * m a acts at the C.G.; accel_g = (0, 0, -1) is gravity along -Z).
  * q[6] = C.G. translation (m) and rotation (rad).
- * Returns CONT_OK, ISO_EPARAM (singular K) or CONT_ELAPACK. */
-int iso_mount_static (const iso_mount *m, const double accel_g[3],
-                      double q[6], char *err, size_t errlen);
+ * Returns CONT_OK, CONT_EINVAL, ISO_EPARAM (singular K) or CONT_ELAPACK,
+ * with a message in m (iso_mount_message). */
+int iso_mount_static (iso_mount *m, const double accel_g[3], double q[6]);
 
 /* Deflection of isolator i for C.G. motion q: global axes d_global[3]
  * and isolator axes d_local[3] = R_i^T d_global (either may be NULL). */
@@ -428,26 +417,9 @@ double iso_mount_nl_tangent (const iso_mount_nl *e);
  * p[1] of the model).  Frequency tables are refused (harmonic balance
  * needs frequency-independent k and eta).  On success *out (owned by the
  * caller, nsys_free) passes nsys_validate.  Returns CONT_OK, CONT_EINVAL,
- * CONT_ENOMEM or ISO_EPARAM with a message naming the isolator/axis. */
-int iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
-                    nsys **out, char *err, size_t errlen);
-
-/* Reads a mount file (iso_mount_read_string; per isolator optional
- * "damping": c | [cP, cQ, cR] and "nonlinear": {"P"|"Q"|"R": element |
- * [element, ...]}) with its top-level "frf" block:
- *   {"base_axis": "x"|"y"|"z", "base_amplitude": Z (m, required),
- *    "form": "cos"|"sin", "output": {"point": NAME | "cg", "axis": "z"},
- *    "normalise": true|false, "harmonics": "all"|"odd",
- *    "range_hz": [f0, f1] | "range": [W0, W1] (rad/s)}
- * (see doc/mount-nonlinear.md), and builds the system (iso_mount_nsys).
- * Errors name source:line:col and the key.  *out owned by the caller.
- * Returns CONT_OK, ISO_EPARAM or CONT_ENOMEM. */
-int iso_mount_nsys_read_string (const char *text, const char *source,
-                                nsys **out, char *err, size_t errlen);
-
-/* The same from a file (CONT_EINVAL with a message if unreadable). */
-int iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
-                              size_t errlen);
+ * CONT_ENOMEM or ISO_EPARAM, with a message in m (iso_mount_message)
+ * naming the isolator/axis. */
+int iso_mount_nsys (iso_mount *m, const iso_mount_nlfrf *spec, nsys **out);
 
 #ifdef __cplusplus
 }

@@ -21,6 +21,10 @@ void iso_mount_isolator_kd (const iso_mount_isolator *s, double f_hz,
 int iso_mount_check_stiffness (const iso_mount *m, double w2[6],
                                double phi[36], char *err, size_t errlen);
 
+/* iso_mount_modal_solve with the message in err (for a const mount). */
+int iso_mount_modal_err (const iso_mount *m, iso_mount_modal *res,
+                         char *err, size_t errlen);
+
 /* Name of DOF i (0..5). */
 const char *iso_mount_dof_name (int i);
 

@@ -80,8 +80,17 @@ elastic_centre (const double K[36], double c[3], double *coup,
 }
 
 int
-iso_mount_modal_solve (const iso_mount *m, iso_mount_modal *res, char *err,
-                       size_t errlen)
+iso_mount_modal_solve (iso_mount *m, iso_mount_modal *res)
+{
+  if (!m)
+    return CONT_EINVAL;
+  m->message[0] = '\0';
+  return iso_mount_modal_err (m, res, m->message, sizeof m->message);
+}
+
+int
+iso_mount_modal_err (const iso_mount *m, iso_mount_modal *res, char *err,
+                     size_t errlen)
 {
   double w2[6], phi[36], M[36], K[36], H[36];
   int st, i, j, d;

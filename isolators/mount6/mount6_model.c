@@ -373,11 +373,21 @@ iso_mount_check_stiffness (const iso_mount *m, double w2[6], double phi[36],
 }
 
 int
-iso_mount_validate (const iso_mount *m, char *err, size_t errlen)
+iso_mount_validate (iso_mount *m)
 {
   int what;
   size_t idx;
-  return iso_mount_validate_where (m, err, errlen, &what, &idx);
+  if (!m)
+    return CONT_EINVAL;
+  m->message[0] = '\0';
+  return iso_mount_validate_where (m, m->message, sizeof m->message, &what,
+                                   &idx);
+}
+
+const char *
+iso_mount_message (const iso_mount *m)
+{
+  return m ? m->message : "";
 }
 
 int

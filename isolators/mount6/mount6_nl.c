@@ -185,7 +185,7 @@ default_range (const iso_mount *m, double range[2])
   iso_mount_modal mod;
   char msg[256];
   range[0] = range[1] = 0.0;
-  if (iso_mount_modal_solve (m, &mod, msg, sizeof msg) == CONT_OK
+  if (iso_mount_modal_err (m, &mod, msg, sizeof msg) == CONT_OK
       && mod.omega[0] > 0 && isfinite (mod.omega[5]))
     {
       range[0] = 0.5 * mod.omega[0];
@@ -193,9 +193,9 @@ default_range (const iso_mount *m, double range[2])
     }
 }
 
-int
-iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
-                nsys **out, char *err, size_t errlen)
+static int
+build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
+            char *err, size_t errlen)
 {
   iso_mount_nlfrf sp = spec ? *spec : iso_mount_nlfrf_default ();
   size_t i, nel = 0, ie = 0;
@@ -411,4 +411,17 @@ iso_mount_nsys (const iso_mount *m, const iso_mount_nlfrf *spec,
     }
   *out = S;
   return CONT_OK;
+}
+
+int
+iso_mount_nsys (iso_mount *m, const iso_mount_nlfrf *spec, nsys **out)
+{
+  if (!m)
+    {
+      if (out)
+        *out = NULL;
+      return CONT_EINVAL;
+    }
+  m->message[0] = '\0';
+  return build_nsys (m, spec, out, m->message, sizeof m->message);
 }

@@ -11,9 +11,9 @@
 #include "mount6_internal.h"
 
 /* K q = F,  F = [m g0 accel_g; 0; 0; 0]  (Cholesky, LAPACKE dposv). */
-int
-iso_mount_static (const iso_mount *m, const double accel_g[3], double q[6],
-                  char *err, size_t errlen)
+static int
+static_solve (const iso_mount *m, const double accel_g[3], double q[6],
+              char *err, size_t errlen)
 {
   double K[36];
   lapack_int info;
@@ -66,4 +66,13 @@ iso_mount_isolator_deflection (const iso_mount *m, size_t i,
     for (a = 0; a < 3; a++)
       d_local[a] = R[0 * 3 + a] * d[0] + R[1 * 3 + a] * d[1]
                    + R[2 * 3 + a] * d[2];
+}
+
+int
+iso_mount_static (iso_mount *m, const double accel_g[3], double q[6])
+{
+  if (!m)
+    return CONT_EINVAL;
+  m->message[0] = '\0';
+  return static_solve (m, accel_g, q, m->message, sizeof m->message);
 }

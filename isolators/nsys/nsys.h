@@ -278,16 +278,6 @@ const nsys *nsys_of_type (const iso_model_type *T);
 int nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp,
                          const double X[], double amp[], double phase[]);
 
-/* ---- system files (JSON) ------------------------------------------------ */
-
-/* Reads a system file (see doc/systems.md for the format).  On error
- * returns ISO_EPARAM (or CONT_ENOMEM) with "FILE:LINE:COL: key PATH:
- * message" in err.  *out owned by the caller (nsys_free). */
-int nsys_read_file (const char *path, nsys **out, char *err, size_t errlen);
-/* Same from a NUL-terminated text; source names it in messages. */
-int nsys_read_string (const char *text, const char *source, nsys **out,
-                      char *err, size_t errlen);
-
 #ifdef __cplusplus
 }
 #endif

@@ -8,6 +8,7 @@
 #include <math.h>
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "mount6.h"
 
 FUZZ_INIT_GSL ()
@@ -29,11 +30,11 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
       size_t i;
       if (m == NULL)
         abort (); /* contract: OK implies a model */
-      if (iso_mount_modal_solve (m, &modal, err, sizeof err) == CONT_OK)
+      if (iso_mount_modal_solve (m, &modal) == CONT_OK)
         for (i = 0; i < 6; i++)
           if (!isfinite (modal.freq_hz[i]))
             abort (); /* a validated model must give finite modes */
-      (void) iso_mount_static (m, accel, q, err, sizeof err);
+      (void) iso_mount_static (m, accel, q);
       (void) iso_mount_transmissibility (m, ISO_MOUNT_Z, 10.0,
                                          ISO_MOUNT_HYSTERETIC, NULL, qr, qi);
       iso_mount_free (m);

@@ -10,6 +10,7 @@
 #include <math.h>
 #include "cont.h"
 #include "iso.h"
+#include "iso_io.h"
 #include "nsys.h"
 
 FUZZ_INIT_GSL ()
