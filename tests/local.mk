@@ -124,6 +124,10 @@ tests_t_nsys_json_LDADD = $(TEST_LIBS_ISO)
 tests_t_nsys_json_CPPFLAGS = $(AM_CPPFLAGS) \
 	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"' \
 	-DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
+# every element form through both readers (the one element table)
+check_PROGRAMS += tests/t_io_elements
+TESTS += tests/t_io_elements
+tests_t_io_elements_LDADD = $(TEST_LIBS_ISO)
 
 # ---- optim: design optimisation
 OPT_TESTS = tests/t_opt_spec tests/t_opt_fs tests/t_opt_phase \
