@@ -92,16 +92,6 @@ static const elem_type types[] = {
 #define NTYPES (sizeof types / sizeof types[0])
 
 int
-iso_elem_fail (iso_elem_rd *r, int at_key, const char *fmt, ...)
-{
-  va_list ap;
-  va_start (ap, fmt);
-  iso_json_vmessage (r->pos, at_key, r->err, r->errlen, fmt, ap);
-  va_end (ap);
-  return ISO_EPARAM;
-}
-
-int
 iso_elem_is_comment (const char *key)
 {
   return strcmp (key, "comment") == 0 || strcmp (key, "_comment") == 0;

@@ -40,10 +40,8 @@ typedef struct
 
 /* Writes the message at the current path of r (at its last key when
  * at_key) and returns ISO_EPARAM. */
-#if defined(__GNUC__)
-__attribute__ ((format (printf, 3, 4)))
-#endif
-int iso_elem_fail (iso_elem_rd *r, int at_key, const char *fmt, ...);
+#define iso_elem_fail(r, at_key, ...) \
+  iso_json_fail ((r)->pos, (at_key), (r)->err, (r)->errlen, __VA_ARGS__)
 
 /* 1 for "comment" and "_comment" (allowed, and ignored, in every
  * object). */

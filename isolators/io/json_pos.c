@@ -1,9 +1,14 @@
 /* isolators/io/json_pos.c -- internal: locate a key path in JSON text for
  * "FILE:LINE:COL: key PATH: message" errors (see json_pos.h).
+ * Also the parsing and file reading both JSON readers share.
  * Part of isocont (libiso). */
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "cont.h"
+#include "iso.h"
 #include "json_pos.h"
 
 void
@@ -268,4 +273,89 @@ iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
   else
     snprintf (err, errlen, "%s:%d:%d: key %s: %s",
               c->source ? c->source : "<json>", line, col, key, msg);
+}
+
+int
+iso_json_fail (const iso_json_pos *c, int at_key, char *err, size_t errlen,
+               const char *fmt, ...)
+{
+  va_list ap;
+  va_start (ap, fmt);
+  iso_json_vmessage (c, at_key, err, errlen, fmt, ap);
+  va_end (ap);
+  return ISO_EPARAM;
+}
+
+void
+iso_json_errf (char *err, size_t errlen, const char *fmt, ...)
+{
+  va_list ap;
+  if (err == NULL || errlen == 0)
+    return;
+  va_start (ap, fmt);
+  vsnprintf (err, errlen, fmt, ap);
+  va_end (ap);
+}
+
+json_t *
+iso_json_parse (const char *text, const char *source, char *err,
+                size_t errlen)
+{
+  json_error_t je;
+  json_t *root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  if (!root)
+    iso_json_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
+          source ? source : "<json>", je.line, je.column, je.text);
+  return root;
+}
+
+int
+iso_json_slurp (const char *path, char **text, size_t *len, char *err,
+                size_t errlen)
+{
+  FILE *fp;
+  char *buf = NULL;
+  size_t n = 0, cap = 0;
+  *text = NULL;
+  fp = fopen (path, "rb");
+  if (!fp)
+    {
+      iso_json_errf (err, errlen, "%s: cannot open: %s", path, strerror (errno));
+      return CONT_EINVAL;
+    }
+  for (;;)
+    {
+      size_t got;
+      if (n + 4096 + 1 > cap)
+        {
+          size_t ncap = cap ? 2 * cap : 8192;
+          char *nb = realloc (buf, ncap);
+          if (!nb)
+            {
+              free (buf);
+              fclose (fp);
+              iso_json_errf (err, errlen, "%s: out of memory", path);
+              return CONT_ENOMEM;
+            }
+          buf = nb;
+          cap = ncap;
+        }
+      got = fread (buf + n, 1, 4096, fp);
+      n += got;
+      if (got < 4096)
+        break;
+    }
+  if (ferror (fp))
+    {
+      free (buf);
+      fclose (fp);
+      iso_json_errf (err, errlen, "%s: read error", path);
+      return CONT_EINVAL;
+    }
+  fclose (fp);
+  buf[n] = '\0';
+  *text = buf;
+  if (len)
+    *len = n;
+  return CONT_OK;
 }

@@ -20,6 +20,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 
+#include <jansson.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -79,6 +81,33 @@ void iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
  * writes nothing. */
 void iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
                         size_t errlen, const char *fmt, va_list ap);
+
+/* iso_json_vmessage with the arguments of fmt; returns ISO_EPARAM. */
+#if defined(__GNUC__)
+__attribute__ ((format (printf, 5, 6)))
+#endif
+int iso_json_fail (const iso_json_pos *c, int at_key, char *err,
+                   size_t errlen, const char *fmt, ...);
+
+/* printf-style message into err (size errlen; NULL or 0 writes
+ * nothing). */
+#if defined(__GNUC__)
+__attribute__ ((format (printf, 3, 4)))
+#endif
+void iso_json_errf (char *err, size_t errlen, const char *fmt, ...);
+
+/* Parses text (duplicate keys refused).  The new reference, or NULL with
+ * "SOURCE:LINE:COL: JSON syntax error: ..." in err (source NULL:
+ * "<json>"). */
+json_t *iso_json_parse (const char *text, const char *source, char *err,
+                        size_t errlen);
+
+/* Reads the file path into a NUL-terminated buffer *text (free()) of
+ * *len bytes (len may be NULL; the text may hold NUL bytes before it).
+ * CONT_OK, CONT_EINVAL ("PATH: cannot open: REASON", "PATH: read error")
+ * or CONT_ENOMEM ("PATH: out of memory"), the message in err. */
+int iso_json_slurp (const char *path, char **text, size_t *len, char *err,
+                    size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -32,18 +32,9 @@ typedef struct
   size_t errlen;
 } ctx;
 
-#if defined(__GNUC__)
-__attribute__ ((format (printf, 2, 3)))
-#endif
-static int
-fail (ctx *c, const char *fmt, ...)
-{
-  va_list ap;
-  va_start (ap, fmt);
-  iso_json_vmessage (&c->pos, 0, c->err, c->errlen, fmt, ap);
-  va_end (ap);
-  return ISO_EPARAM;
-}
+/* The message at the current path; ISO_EPARAM. */
+#define fail(c, ...) \
+  iso_json_fail (&(c)->pos, 0, (c)->err, (c)->errlen, __VA_ARGS__)
 
 #define push_key(c, k) iso_json_push_key (&(c)->pos, (k))
 #define push_index(c, i) iso_json_push_index (&(c)->pos, (i))
@@ -626,30 +617,56 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
   }
 }
 
+/* Parses text and reads the mount into *m (ctx c set up for messages);
+ * *root is the parsed document (json_decref) or NULL. */
+static int
+parse_mount (const char *text, const char *source, char *err,
+             size_t errlen, ctx *c, json_t **root, iso_mount **m)
+{
+  *m = NULL;
+  *root = NULL;
+  if (!text)
+    return CONT_EINVAL;
+  *root = iso_json_parse (text, source, err, errlen);
+  if (!*root)
+    return ISO_EPARAM;
+  ctx_init (c, text, source, err, errlen);
+  return read_all (c, *root, m);
+}
+
+/* Reads the file path with the linear (nonlinear = 0: out is an
+ * iso_mount **) or the nonlinear reader (1: an nsys **). */
+static int
+read_path (const char *path, int nonlinear, void *out, char *err,
+           size_t errlen)
+{
+  char *buf;
+  int st;
+  if (!path)
+    return CONT_EINVAL;
+  st = iso_json_slurp (path, &buf, NULL, err, errlen);
+  if (st)
+    return st;
+  st = nonlinear ? iso_mount_nsys_read_string (buf, path, (nsys **) out,
+                                               err, errlen)
+                 : iso_mount_read_string (buf, path, (iso_mount **) out, err,
+                                          errlen);
+  free (buf);
+  return st;
+}
+
 int
 iso_mount_read_string (const char *text, const char *source,
                        iso_mount **out, char *err, size_t errlen)
 {
-  json_error_t je;
   json_t *root;
   ctx c;
-  iso_mount *m = NULL;
+  iso_mount *m;
   int st;
   if (!out)
     return CONT_EINVAL;
   *out = NULL;
-  if (!text)
-    return CONT_EINVAL;
-  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
-  if (!root)
-    {
-      iso_mount_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
-                      source ? source : "<json>", je.line, je.column,
-                      je.text);
-      return ISO_EPARAM;
-    }
-  ctx_init (&c, text, source, err, errlen);
-  st = read_all (&c, root, &m);
+  st = parse_mount (text, source, err, errlen, &c, &root, &m);
   json_decref (root);
   if (st != CONT_OK)
     {
@@ -662,73 +679,14 @@ iso_mount_read_string (const char *text, const char *source,
   return CONT_OK;
 }
 
-/* Reads the whole file into a NUL-terminated buffer (free()). */
-static int
-slurp (const char *path, char **text, char *err, size_t errlen)
-{
-  FILE *fp;
-  char *buf = NULL;
-  size_t len = 0, cap = 0;
-  *text = NULL;
-  fp = fopen (path, "rb");
-  if (!fp)
-    {
-      iso_mount_errf (err, errlen, "%s: cannot open: %s", path,
-                      strerror (errno));
-      return CONT_EINVAL;
-    }
-  for (;;)
-    {
-      size_t got;
-      if (len + 4096 + 1 > cap)
-        {
-          size_t ncap = cap ? 2 * cap : 8192;
-          char *nb = realloc (buf, ncap);
-          if (!nb)
-            {
-              free (buf);
-              fclose (fp);
-              iso_mount_errf (err, errlen, "out of memory");
-              return CONT_ENOMEM;
-            }
-          buf = nb;
-          cap = ncap;
-        }
-      got = fread (buf + len, 1, 4096, fp);
-      len += got;
-      if (got < 4096)
-        break;
-    }
-  if (ferror (fp))
-    {
-      free (buf);
-      fclose (fp);
-      iso_mount_errf (err, errlen, "%s: read error", path);
-      return CONT_EINVAL;
-    }
-  fclose (fp);
-  buf[len] = '\0';
-  *text = buf;
-  return CONT_OK;
-}
-
 int
 iso_mount_read_file (const char *path, iso_mount **out, char *err,
                      size_t errlen)
 {
-  char *buf;
-  int st;
   if (!out)
     return CONT_EINVAL;
   *out = NULL;
-  if (!path)
-    return CONT_EINVAL;
-  st = slurp (path, &buf, err, errlen);
-  if (st)
-    return st;
-  st = iso_mount_read_string (buf, path, out, err, errlen);
-  free (buf);
-  return st;
+  return read_path (path, 0, out, err, errlen);
 }
 
 /* ---- the "frf" block and the nonlinear system (issue 8) ------------------ */
@@ -943,27 +901,15 @@ int
 iso_mount_nsys_read_string (const char *text, const char *source,
                             nsys **out, char *err, size_t errlen)
 {
-  json_error_t je;
   json_t *root;
   ctx c;
-  iso_mount *m = NULL;
+  iso_mount *m;
   iso_mount_nlfrf sp;
   int st;
   if (!out)
     return CONT_EINVAL;
   *out = NULL;
-  if (!text)
-    return CONT_EINVAL;
-  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
-  if (!root)
-    {
-      iso_mount_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
-                      source ? source : "<json>", je.line, je.column,
-                      je.text);
-      return ISO_EPARAM;
-    }
-  ctx_init (&c, text, source, err, errlen);
-  st = read_all (&c, root, &m);
+  st = parse_mount (text, source, err, errlen, &c, &root, &m);
   if (st == CONT_OK && json_is_object (root))
     st = read_frf (&c, root, m, &sp);
   if (st == CONT_OK)
@@ -1039,17 +985,8 @@ int
 iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
                           size_t errlen)
 {
-  char *buf;
-  int st;
   if (!out)
     return CONT_EINVAL;
   *out = NULL;
-  if (!path)
-    return CONT_EINVAL;
-  st = slurp (path, &buf, err, errlen);
-  if (st)
-    return st;
-  st = iso_mount_nsys_read_string (buf, path, out, err, errlen);
-  free (buf);
-  return st;
+  return read_path (path, 1, out, err, errlen);
 }

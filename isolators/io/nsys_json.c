@@ -40,43 +40,13 @@ typedef struct
   nsys *S;
 } rd;
 
-#if defined(__GNUC__)
-__attribute__ ((format (printf, 2, 3)))
-#endif
-static int
-fail (rd *r, const char *fmt, ...)
-{
-  va_list ap;
-  va_start (ap, fmt);
-  iso_json_vmessage (&r->pos, 0, r->err, r->errlen, fmt, ap);
-  va_end (ap);
-  return ISO_EPARAM;
-}
-
-/* Same, at the key of the last path element rather than at its value. */
-#if defined(__GNUC__)
-__attribute__ ((format (printf, 2, 3)))
-#endif
-static int
-fail_key (rd *r, const char *fmt, ...)
-{
-  va_list ap;
-  va_start (ap, fmt);
-  iso_json_vmessage (&r->pos, 1, r->err, r->errlen, fmt, ap);
-  va_end (ap);
-  return ISO_EPARAM;
-}
-
-static void
-errf (char *err, size_t errlen, const char *fmt, ...)
-{
-  va_list ap;
-  if (err == NULL || errlen == 0)
-    return;
-  va_start (ap, fmt);
-  vsnprintf (err, errlen, fmt, ap);
-  va_end (ap);
-}
+/* The message at the current path (fail_key: at its last key rather than
+ * at its value); ISO_EPARAM. */
+#define fail(r, ...) \
+  iso_json_fail (&(r)->pos, 0, (r)->err, (r)->errlen, __VA_ARGS__)
+#define fail_key(r, ...) \
+  iso_json_fail (&(r)->pos, 1, (r)->err, (r)->errlen, __VA_ARGS__)
+#define errf iso_json_errf
 
 #define push_key(r, k) iso_json_push_key (&(r)->pos, (k))
 #define push_index(r, i) iso_json_push_index (&(r)->pos, (i))
@@ -1111,7 +1081,6 @@ int
 nsys_read_string (const char *text, const char *source, nsys **out,
                   char *err, size_t errlen)
 {
-  json_error_t je;
   json_t *root;
   rd r;
   nsys *S = NULL;
@@ -1123,13 +1092,9 @@ nsys_read_string (const char *text, const char *source, nsys **out,
   *out = NULL;
   if (!text)
     return CONT_EINVAL;
-  root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  root = iso_json_parse (text, source, err, errlen);
   if (!root)
-    {
-      errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
-            source ? source : "<json>", je.line, je.column, je.text);
-      return ISO_EPARAM;
-    }
+    return ISO_EPARAM;
   iso_json_pos_init (&r.pos, text, source);
   r.err = err;
   r.errlen = errlen;
@@ -1164,9 +1129,8 @@ nsys_read_string (const char *text, const char *source, nsys **out,
 int
 nsys_read_file (const char *path, nsys **out, char *err, size_t errlen)
 {
-  FILE *fp;
-  char *buf = NULL;
-  size_t len = 0, cap = 0;
+  char *buf;
+  size_t len;
   int st;
   if (err && errlen)
     err[0] = '\0';
@@ -1175,43 +1139,9 @@ nsys_read_file (const char *path, nsys **out, char *err, size_t errlen)
   *out = NULL;
   if (!path)
     return CONT_EINVAL;
-  fp = fopen (path, "rb");
-  if (!fp)
-    {
-      errf (err, errlen, "%s: cannot open: %s", path, strerror (errno));
-      return CONT_EINVAL;
-    }
-  for (;;)
-    {
-      size_t got;
-      if (len + 4096 + 1 > cap)
-        {
-          size_t ncap = cap ? 2 * cap : 8192;
-          char *nb = realloc (buf, ncap);
-          if (!nb)
-            {
-              free (buf);
-              fclose (fp);
-              errf (err, errlen, "%s: out of memory", path);
-              return CONT_ENOMEM;
-            }
-          buf = nb;
-          cap = ncap;
-        }
-      got = fread (buf + len, 1, 4096, fp);
-      len += got;
-      if (got < 4096)
-        break;
-    }
-  if (ferror (fp))
-    {
-      free (buf);
-      fclose (fp);
-      errf (err, errlen, "%s: read error", path);
-      return CONT_EINVAL;
-    }
-  fclose (fp);
-  buf[len] = '\0';
+  st = iso_json_slurp (path, &buf, &len, err, errlen);
+  if (st)
+    return st;
   if (strlen (buf) != len)
     {
       free (buf);
