@@ -211,8 +211,9 @@ is_ident (const char *s)
   return 1;
 }
 
-/* The path as text; keys that are not identifiers in double quotes
- * unless plain. */
+/* The path as text, elements[0].coefficients."3" ("(top level)" for the
+ * empty path); keys that are not identifiers in double quotes unless
+ * plain. */
 static void
 path_text (const iso_json_elem *path, size_t n, int plain, char *buf,
            size_t len)
@@ -241,13 +242,6 @@ path_text (const iso_json_elem *path, size_t n, int plain, char *buf,
         break;
       used += (size_t) w;
     }
-}
-
-void
-iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
-                      size_t len)
-{
-  path_text (path, n, 0, buf, len);
 }
 
 void

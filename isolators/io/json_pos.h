@@ -68,11 +68,6 @@ size_t iso_json_locate (const char *text, const iso_json_elem *path,
 /* 1-based line and column of byte offset off of text. */
 void iso_json_line_col (const char *text, size_t off, int *line, int *col);
 
-/* The path as text: elements[0].coefficients."3" (keys that are not
- * identifiers are quoted; "(top level)" for the empty path). */
-void iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
-                           size_t len);
-
 /* Writes "SOURCE:LINE:COL: key PATH: MESSAGE" into err (size errlen; the
  * position of the current path, or of its last key when at_key;
  * "SOURCE:LINE:COL: MESSAGE" for the empty path).  In the quoted style

@@ -1,7 +1,9 @@
 /* isolators/io/mount6_json.c -- six-DOF mount: reading the model from JSON
- * (jansson).  Errors name the source, line, column and key path; jansson
- * reports positions of syntax errors, and a small scanner over the text
- * finds the position of a key path for semantic errors.
+ * (jansson; iso_io.h).  Errors name the source, line, column and key path
+ * ("key 'PATH'"); jansson reports positions of syntax errors, and the
+ * scanner of json_pos.h finds the position of a key path for semantic
+ * errors.  The nonlinear elements of the isolator axes are read with the
+ * element table shared with system files (io_elements.h).
  * Part of isocont (libiso). */
 #include <errno.h>
 #include <math.h>
@@ -689,7 +691,7 @@ iso_mount_read_file (const char *path, iso_mount **out, char *err,
   return read_path (path, 0, out, err, errlen);
 }
 
-/* ---- the "frf" block and the nonlinear system (issue 8) ------------------ */
+/* ---- the "frf" block and the nonlinear system ---------------------------- */
 
 static int
 get_axis (ctx *c, const json_t *v, int *axis)

@@ -10,7 +10,8 @@
  * nsys_validate's; the checks repeated here only locate the literal or
  * parameter that fails in the file.  A file whose top level has
  * "isolators" is a six-DOF mount file: iso_mount_nsys_read_string reads
- * it (mount6.h).
+ * it (iso_io.h).  The elements are read with the element table shared
+ * with mount files (io_elements.h).
  */
 #include <errno.h>
 #include <math.h>
@@ -1104,7 +1105,7 @@ nsys_read_string (const char *text, const char *source, nsys **out,
                    "\"K\", ...}");
   else if (json_object_get (root, "isolators"))
     {
-      /* a six-DOF mount file (isolators/mount6.h): its own reader builds
+      /* a six-DOF mount file (iso_io.h): its own reader builds
        * the nonlinear system */
       json_decref (root);
       return iso_mount_nsys_read_string (text, source, out, err, errlen);
