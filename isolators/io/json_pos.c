@@ -1,9 +1,14 @@
 /* isolators/io/json_pos.c -- internal: locate a key path in JSON text for
  * "FILE:LINE:COL: key PATH: message" errors (see json_pos.h).
+ * Also the parsing and file reading both JSON readers share.
  * Part of isocont (libiso). */
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "cont.h"
+#include "iso.h"
 #include "json_pos.h"
 
 void
@@ -12,6 +17,7 @@ iso_json_pos_init (iso_json_pos *c, const char *text, const char *source)
   c->text = text;
   c->source = source;
   c->depth = 0;
+  c->quoted = 0;
 }
 
 void
@@ -205,9 +211,12 @@ is_ident (const char *s)
   return 1;
 }
 
-void
-iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
-                      size_t len)
+/* The path as text, elements[0].coefficients."3" ("(top level)" for the
+ * empty path); keys that are not identifiers in double quotes unless
+ * plain. */
+static void
+path_text (const iso_json_elem *path, size_t n, int plain, char *buf,
+           size_t len)
 {
   size_t i, used = 0;
   if (buf == NULL || len == 0)
@@ -225,7 +234,7 @@ iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
       int w;
       if (path[i].key)
         w = snprintf (buf + used, len - used,
-                      is_ident (path[i].key) ? "%s%s" : "%s\"%s\"",
+                      plain || is_ident (path[i].key) ? "%s%s" : "%s\"%s\"",
                       i ? "." : "", path[i].key);
       else
         w = snprintf (buf + used, len - used, "[%zu]", path[i].index);
@@ -248,8 +257,11 @@ iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
   n = c->depth < ISO_JSON_MAXDEPTH ? c->depth : ISO_JSON_MAXDEPTH;
   iso_json_line_col (c->text, iso_json_locate (c->text, c->path, n, at_key),
                      &line, &col);
-  iso_json_path_string (c->path, n, key, sizeof key);
-  if (n == 0)
+  path_text (c->path, n, c->quoted, key, sizeof key);
+  if (c->quoted)
+    snprintf (err, errlen, "%s:%d:%d: key '%s': %s",
+              c->source ? c->source : "<json>", line, col, key, msg);
+  else if (n == 0)
     snprintf (err, errlen, "%s:%d:%d: %s", c->source ? c->source : "<json>",
               line, col, msg);
   else
@@ -257,12 +269,87 @@ iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
               c->source ? c->source : "<json>", line, col, key, msg);
 }
 
-void
-iso_json_message (const iso_json_pos *c, int at_key, char *err,
-                  size_t errlen, const char *fmt, ...)
+int
+iso_json_fail (const iso_json_pos *c, int at_key, char *err, size_t errlen,
+               const char *fmt, ...)
 {
   va_list ap;
   va_start (ap, fmt);
   iso_json_vmessage (c, at_key, err, errlen, fmt, ap);
   va_end (ap);
+  return ISO_EPARAM;
+}
+
+void
+iso_json_errf (char *err, size_t errlen, const char *fmt, ...)
+{
+  va_list ap;
+  if (err == NULL || errlen == 0)
+    return;
+  va_start (ap, fmt);
+  vsnprintf (err, errlen, fmt, ap);
+  va_end (ap);
+}
+
+json_t *
+iso_json_parse (const char *text, const char *source, char *err,
+                size_t errlen)
+{
+  json_error_t je;
+  json_t *root = json_loads (text, JSON_REJECT_DUPLICATES, &je);
+  if (!root)
+    iso_json_errf (err, errlen, "%s:%d:%d: JSON syntax error: %s",
+          source ? source : "<json>", je.line, je.column, je.text);
+  return root;
+}
+
+int
+iso_json_slurp (const char *path, char **text, size_t *len, char *err,
+                size_t errlen)
+{
+  FILE *fp;
+  char *buf = NULL;
+  size_t n = 0, cap = 0;
+  *text = NULL;
+  fp = fopen (path, "rb");
+  if (!fp)
+    {
+      iso_json_errf (err, errlen, "%s: cannot open: %s", path, strerror (errno));
+      return CONT_EINVAL;
+    }
+  for (;;)
+    {
+      size_t got;
+      if (n + 4096 + 1 > cap)
+        {
+          size_t ncap = cap ? 2 * cap : 8192;
+          char *nb = realloc (buf, ncap);
+          if (!nb)
+            {
+              free (buf);
+              fclose (fp);
+              iso_json_errf (err, errlen, "%s: out of memory", path);
+              return CONT_ENOMEM;
+            }
+          buf = nb;
+          cap = ncap;
+        }
+      got = fread (buf + n, 1, 4096, fp);
+      n += got;
+      if (got < 4096)
+        break;
+    }
+  if (ferror (fp))
+    {
+      free (buf);
+      fclose (fp);
+      iso_json_errf (err, errlen, "%s: read error", path);
+      return CONT_EINVAL;
+    }
+  fclose (fp);
+  buf[n] = '\0';
+  *text = buf;
+  if (len)
+    *len = n;
+  return CONT_OK;
 }

@@ -20,6 +20,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 
+#include <jansson.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -44,9 +46,12 @@ typedef struct
   const char *source; /* file name for messages (borrowed, may be NULL) */
   iso_json_elem path[ISO_JSON_MAXDEPTH];
   size_t depth;       /* may exceed ISO_JSON_MAXDEPTH (not tracked)     */
+  int quoted;         /* message style: 0 "key PATH" (system files),
+                         1 "key 'PATH'" with keys as written (mount
+                         files)                                        */
 } iso_json_pos;
 
-/* Starts an empty path over text. */
+/* Starts an empty path over text (style 0). */
 void iso_json_pos_init (iso_json_pos *c, const char *text,
                         const char *source);
 void iso_json_push_key (iso_json_pos *c, const char *key);
@@ -63,22 +68,41 @@ size_t iso_json_locate (const char *text, const iso_json_elem *path,
 /* 1-based line and column of byte offset off of text. */
 void iso_json_line_col (const char *text, size_t off, int *line, int *col);
 
-/* The path as text: elements[0].coefficients."3" (keys that are not
- * identifiers are quoted; "(top level)" for the empty path). */
-void iso_json_path_string (const iso_json_elem *path, size_t n, char *buf,
-                           size_t len);
-
 /* Writes "SOURCE:LINE:COL: key PATH: MESSAGE" into err (size errlen; the
  * position of the current path, or of its last key when at_key;
- * "SOURCE:LINE:COL: MESSAGE" for the empty path).  A NULL err or errlen 0
+ * "SOURCE:LINE:COL: MESSAGE" for the empty path).  In the quoted style
+ * it writes "SOURCE:LINE:COL: key 'PATH': MESSAGE", the keys joined as
+ * written and "(top level)" for the empty path.  A NULL err or errlen 0
  * writes nothing. */
 void iso_json_vmessage (const iso_json_pos *c, int at_key, char *err,
                         size_t errlen, const char *fmt, va_list ap);
+
+/* iso_json_vmessage with the arguments of fmt; returns ISO_EPARAM. */
 #if defined(__GNUC__)
 __attribute__ ((format (printf, 5, 6)))
 #endif
-void iso_json_message (const iso_json_pos *c, int at_key, char *err,
-                       size_t errlen, const char *fmt, ...);
+int iso_json_fail (const iso_json_pos *c, int at_key, char *err,
+                   size_t errlen, const char *fmt, ...);
+
+/* printf-style message into err (size errlen; NULL or 0 writes
+ * nothing). */
+#if defined(__GNUC__)
+__attribute__ ((format (printf, 3, 4)))
+#endif
+void iso_json_errf (char *err, size_t errlen, const char *fmt, ...);
+
+/* Parses text (duplicate keys refused).  The new reference, or NULL with
+ * "SOURCE:LINE:COL: JSON syntax error: ..." in err (source NULL:
+ * "<json>"). */
+json_t *iso_json_parse (const char *text, const char *source, char *err,
+                        size_t errlen);
+
+/* Reads the file path into a NUL-terminated buffer *text (free()) of
+ * *len bytes (len may be NULL; the text may hold NUL bytes before it).
+ * CONT_OK, CONT_EINVAL ("PATH: cannot open: REASON", "PATH: read error")
+ * or CONT_ENOMEM ("PATH: out of memory"), the message in err. */
+int iso_json_slurp (const char *path, char **text, size_t *len, char *err,
+                    size_t errlen);
 
 #ifdef __cplusplus
 }
