@@ -8,6 +8,12 @@ libcont_libcont_la_SOURCES = \
 	libcont/cont_fdjac.c \
 	libcont/cont_newton.c \
 	libcont/cont_stepper.c \
+	libcont/cont_predict.c \
+	libcont/cont_correct.c \
+	libcont/cont_stepsize.c \
+	libcont/cont_corner.c \
+	libcont/cont_testfn.c \
+	libcont/cont_events.c \
 	libcont/cont_fold.c \
 	libcont/hb_plan.c \
 	libcont/hb_model.c \
