@@ -8,6 +8,25 @@
 
 #include "cont_internal.h"
 
+/* r0 = R(x, p) with v[k] + h, r1 with v[k] - h, where v is x or p (a
+ * writable copy); v[k] restored.  Returns as cont_call_residual. */
+static int
+central_pair (const cont_model *m, const double x[], const double p[],
+              double v[], size_t k, double h, double r0[], double r1[])
+{
+  double v0 = v[k];
+  int st;
+  v[k] = v0 + h;
+  st = cont_call_residual (m, x, p, r0);
+  if (st == 0)
+    {
+      v[k] = v0 - h;
+      st = cont_call_residual (m, x, p, r1);
+    }
+  v[k] = v0;
+  return st;
+}
+
 int
 cont_fdjac (const cont_model *m, const double x[], const double p[],
             size_t ip, double h, double dr_dx[], double dr_dp[],
@@ -47,12 +66,7 @@ cont_fdjac (const cont_model *m, const double x[], const double p[],
     {
       double hp = sqrt (h) * 3e-3 * (1.0 + fabs (p[ip]));
       memcpy (pt, p, m->np * sizeof (double));
-      pt[ip] = p[ip] + hp;
-      st = cont_call_residual (m, x, pt, r0);
-      if (st)
-        return st;
-      pt[ip] = p[ip] - hp;
-      st = cont_call_residual (m, x, pt, r1);
+      st = central_pair (m, x, pt, pt, ip, hp, r0, r1);
       if (st)
         return st;
       for (i = 0; i < n; i++)
@@ -98,13 +112,7 @@ cont_check_jacobian (const cont_model *m, const double x[], const double p[],
   for (j = 0; j < n; j++)
     {
       double hj = 6e-6 * (1.0 + fabs (x[j]));
-      xt[j] = x[j] + hj;
-      st = cont_call_residual (m, xt, p, r0);
-      if (st)
-        goto out;
-      xt[j] = x[j] - hj;
-      st = cont_call_residual (m, xt, p, r1);
-      xt[j] = x[j];
+      st = central_pair (m, xt, p, xt, j, hj, r0, r1);
       if (st)
         goto out;
       for (i = 0; i < n; i++)

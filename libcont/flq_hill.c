@@ -105,6 +105,30 @@ flq_multipliers (size_t m, const double re[], const double im[], double T,
     }
 }
 
+void
+flq_fill_result (flq_workspace *w, size_t nexp, const double re[],
+                 const double im[], const double re_b[], const double im_b[],
+                 double T, double tol, flq_result *res)
+{
+  size_t i;
+  flq_multipliers (nexp, re, im, T, w->mu_re, w->mu_im);
+  res->nexp = nexp;
+  res->re = re;
+  res->im = im;
+  res->re_b = re_b;
+  res->im_b = im_b;
+  res->mu_re = w->mu_re;
+  res->mu_im = w->mu_im;
+  res->nunstable = 0;
+  res->max_re = -HUGE_VAL;
+  for (i = 0; i < nexp; i++)
+    {
+      if (re[i] > tol)
+        res->nunstable++;
+      res->max_re = fmax (res->max_re, re[i]);
+    }
+}
+
 /* ---- Selection -------------------------------------------------------- */
 
 /* Orders the nc candidates by ascending key (stable insertion sort) and
@@ -491,35 +515,12 @@ parity_split (const flq_workspace *w, size_t ncomp)
 
 /* ---- flq_hill ----------------------------------------------------------- */
 
-int
-flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
-          const double D1[], const double D2[], double omega,
-          unsigned method, double tol, flq_result *res)
+/* The rows of the mean, cos and sin coefficients of every DOF and
+ * harmonic on the full plan hp.  Returns CONT_OK or CONT_EINVAL. */
+static int
+index_map (flq_workspace *w, const hb_plan *hp)
 {
-  size_t nf, ndof, nexp, i, k, ncomp, comp, ncand;
-  int st, want_a, want_b;
-  double T, scale2;
-  const double *re, *im;
-
-  if (w == NULL || hp == NULL || J == NULL || D1 == NULL || D2 == NULL
-      || res == NULL)
-    return CONT_EINVAL;
-  if (!(omega > 0.0) || !isfinite (omega) || !(tol >= 0.0) || !isfinite (tol)
-      || method == 0 || (method & ~(unsigned) FLQ_BOTH) != 0)
-    return CONT_EINVAL;
-  nf = w->nf;
-  ndof = w->ndof;
-  nexp = w->nexp;
-  if (hb_plan_ndof (hp) != ndof || hb_plan_nh (hp) != w->nh
-      || hb_plan_flags (hp) != HB_ALL || hb_plan_size (hp) != nf)
-    return CONT_EINVAL;
-  if (!all_finite (J, nf * nf) || !all_finite (D1, nf * nf)
-      || !all_finite (D2, nf * nf))
-    return CONT_ENAN;
-
-  want_a = (method & FLQ_IMAG) != 0;
-  want_b = (method & FLQ_VECTOR) != 0;
-
+  size_t i, k, ndof = w->ndof, nf = w->nf;
   for (i = 0; i < ndof; i++)
     {
       w->imean[i] = hb_plan_index (hp, 0, HB_MEAN, i);
@@ -535,9 +536,18 @@ flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
           w->isin[(k - 1) * ndof + i] = b;
         }
     }
+  return CONT_OK;
+}
 
-  scale2 = max_abs (D2, nf * nf);
-  ncomp = components (w, J, D1, D2);
+/* The candidate exponents of every decoupled component into wr, wi (and
+ * the centroids if want_b); *ncand their count. */
+static int
+solve_components (flq_workspace *w, const double J[], const double D1[],
+                  const double D2[], int want_b, size_t *ncand)
+{
+  double scale2 = max_abs (D2, w->nf * w->nf);
+  size_t ncomp = components (w, J, D1, D2), comp;
+  int st;
   if (parity_split (w, ncomp))
     {
       /* one parity suffices: the one with the top harmonic nh (the other
@@ -552,83 +562,101 @@ flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
       st = solve_component (w, w->rows + c0, m, J, D1, D2, scale2, want_b, 0);
       if (st != CONT_OK)
         return st;
-      ncand = 2 * m;
+      *ncand = 2 * m;
+      return CONT_OK;
     }
-  else
+  for (comp = 0; comp < ncomp; comp++)
     {
-      for (comp = 0; comp < ncomp; comp++)
-        {
-          size_t c0 = w->cstart[comp], m = w->cstart[comp + 1] - c0;
-          st = solve_component (w, w->rows + c0, m, J, D1, D2, scale2,
-                                want_b, 2 * c0);
-          if (st != CONT_OK)
-            return st;
-        }
-      ncand = 2 * w->nf;
+      size_t c0 = w->cstart[comp], m = w->cstart[comp + 1] - c0;
+      st = solve_component (w, w->rows + c0, m, J, D1, D2, scale2, want_b,
+                            2 * c0);
+      if (st != CONT_OK)
+        return st;
     }
-  if (!all_finite (w->wr, ncand) || !all_finite (w->wi, ncand))
-    return CONT_ENAN;
+  *ncand = 2 * w->nf;
+  return CONT_OK;
+}
 
-  if (want_a)
-    {
-      for (i = 0; i < ncand; i++)
-        w->key[i] = fabs (w->wi[i]);
-      select_exponents (w, ncand, omega, w->re_a, w->im_a);
-      canonical (nexp, w->re_a, w->im_a, omega);
-      flq_sort_by_re (nexp, w->re_a, w->im_a);
-    }
-  if (want_b)
-    {
-      for (i = 0; i < ncand; i++)
-        w->key[i] = fabs (w->cent[i]);
-      select_exponents (w, ncand, omega, w->re_b, w->im_b);
-      canonical (nexp, w->re_b, w->im_b, omega);
-      flq_sort_by_re (nexp, w->re_b, w->im_b);
-    }
+/* The nexp exponents of the ncand candidates with the smallest |key|
+ * into re, im: canonical and sorted by real part. */
+static void
+select_set (flq_workspace *w, size_t ncand, const double key[], double omega,
+            double re[], double im[])
+{
+  size_t i;
+  for (i = 0; i < ncand; i++)
+    w->key[i] = fabs (key[i]);
+  select_exponents (w, ncand, omega, re, im);
+  canonical (w->nexp, re, im, omega);
+  flq_sort_by_re (w->nexp, re, im);
+}
 
-  res->disagree = 0;
-  if (want_a && want_b)
-    {
-      size_t j;
-      for (j = 0; j < nexp; j++)
-        w->paired[j] = 0;
-      for (i = 0; i < nexp && !res->disagree; i++)
-        {
-          int found = 0;
-          for (j = 0; j < nexp; j++)
-            if (!w->paired[j]
-                && flq_same_exponent (w->re_a[i], w->im_a[i], w->re_b[j],
-                                      w->im_b[j], omega))
-              {
-                w->paired[j] = 1;
-                found = 1;
-                break;
-              }
-          if (!found)
-            res->disagree = 1;
-        }
-    }
-
-  re = want_a ? w->re_a : w->re_b;
-  im = want_a ? w->im_a : w->im_b;
-  T = 2.0 * M_PI / omega;
-  flq_multipliers (nexp, re, im, T, w->mu_re, w->mu_im);
-
-  res->nexp = nexp;
-  res->re = re;
-  res->im = im;
-  res->re_b = want_b ? w->re_b : NULL;
-  res->im_b = want_b ? w->im_b : NULL;
-  res->mu_re = w->mu_re;
-  res->mu_im = w->mu_im;
-  res->nunstable = 0;
-  res->max_re = -HUGE_VAL;
+/* 1 if the sets of criteria (a) and (b) differ (an exponent of (a) with no
+ * partner left in (b)). */
+static int
+sets_disagree (flq_workspace *w, double omega)
+{
+  size_t i, j, nexp = w->nexp;
+  for (j = 0; j < nexp; j++)
+    w->paired[j] = 0;
   for (i = 0; i < nexp; i++)
     {
-      if (re[i] > tol)
-        res->nunstable++;
-      res->max_re = fmax (res->max_re, re[i]);
+      int found = 0;
+      for (j = 0; j < nexp; j++)
+        if (!w->paired[j]
+            && flq_same_exponent (w->re_a[i], w->im_a[i], w->re_b[j],
+                                  w->im_b[j], omega))
+          {
+            w->paired[j] = 1;
+            found = 1;
+            break;
+          }
+      if (!found)
+        return 1;
     }
+  return 0;
+}
+
+int
+flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
+          const double D1[], const double D2[], double omega,
+          unsigned method, double tol, flq_result *res)
+{
+  size_t nf, ncand;
+  int st, want_a, want_b;
+
+  if (w == NULL || hp == NULL || J == NULL || D1 == NULL || D2 == NULL
+      || res == NULL)
+    return CONT_EINVAL;
+  if (!(omega > 0.0) || !isfinite (omega) || !(tol >= 0.0) || !isfinite (tol)
+      || method == 0 || (method & ~(unsigned) FLQ_BOTH) != 0)
+    return CONT_EINVAL;
+  nf = w->nf;
+  if (hb_plan_ndof (hp) != w->ndof || hb_plan_nh (hp) != w->nh
+      || hb_plan_flags (hp) != HB_ALL || hb_plan_size (hp) != nf)
+    return CONT_EINVAL;
+  if (!all_finite (J, nf * nf) || !all_finite (D1, nf * nf)
+      || !all_finite (D2, nf * nf))
+    return CONT_ENAN;
+
+  want_a = (method & FLQ_IMAG) != 0;
+  want_b = (method & FLQ_VECTOR) != 0;
+  st = index_map (w, hp);
+  if (st != CONT_OK)
+    return st;
+  st = solve_components (w, J, D1, D2, want_b, &ncand);
+  if (st != CONT_OK)
+    return st;
+  if (!all_finite (w->wr, ncand) || !all_finite (w->wi, ncand))
+    return CONT_ENAN;
+  if (want_a)
+    select_set (w, ncand, w->wi, omega, w->re_a, w->im_a);
+  if (want_b)
+    select_set (w, ncand, w->cent, omega, w->re_b, w->im_b);
+  res->disagree = want_a && want_b && sets_disagree (w, omega);
+  flq_fill_result (w, w->nexp, want_a ? w->re_a : w->re_b,
+                   want_a ? w->im_a : w->im_b, want_b ? w->re_b : NULL,
+                   want_b ? w->im_b : NULL, 2.0 * M_PI / omega, tol, res);
   return CONT_OK;
 }
 

@@ -104,5 +104,14 @@ int flq_same_exponent (double re1, double im1, double re2, double im2,
                        double omega);
 void flq_multipliers (size_t m, const double re[], const double im[],
                       double T, double mu_re[], double mu_im[]);
+/* The result of an analysis with the exponents re, im (nexp, sorted by
+ * real part) and the set of criterion (b) re_b, im_b (NULL if not
+ * computed): the multipliers over the period T into w->mu_re, w->mu_im,
+ * the count of exponents with real part > tol and the largest real part.
+ * res->disagree is left to the caller. */
+void flq_fill_result (flq_workspace *w, size_t nexp, const double re[],
+                      const double im[], const double re_b[],
+                      const double im_b[], double T, double tol,
+                      flq_result *res);
 
 #endif /* FLQ_INTERNAL_H */

@@ -186,15 +186,52 @@ linear_part (flq_workspace *w, const hb_system *sys, const double p[])
   return CONT_OK;
 }
 
+/* Y(T) of Y' = A(tau) Y, Y(0) = I (the variational equations along the
+ * orbit set in w) into w->y, tolerance eps.  Returns CONT_OK or an error. */
+static int
+integrate_period (flq_workspace *w, double eps, double T)
+{
+  size_t m2 = 2 * w->ndof, m = m2 * m2, i, nsteps = 0;
+  double t = 0.0, h;
+  gsl_odeiv2_system ode;
+  memset (w->y, 0, m * sizeof (double));
+  for (i = 0; i < m2; i++)
+    w->y[i * m2 + i] = 1.0;
+  w->cb_status = 0;
+  ode.function = mono_rhs;
+  ode.jacobian = NULL;
+  ode.dimension = m;
+  ode.params = w;
+  gsl_odeiv2_step_reset (w->step);
+  gsl_odeiv2_evolve_reset (w->evolve);
+  if (gsl_odeiv2_control_init (w->ctrl, eps, eps, 1.0, 0.0) != GSL_SUCCESS)
+    return CONT_EGSL;
+  h = T / 64.0;
+  while (t < T)
+    {
+      int gs = gsl_odeiv2_evolve_apply (w->evolve, w->ctrl, w->step, &ode,
+                                        &t, T, &h, w->y);
+      if (w->cb_status != 0 || gs == GSL_EBADFUNC)
+        return CONT_EMODEL;
+      if (gs != GSL_SUCCESS)
+        return CONT_EGSL;
+      if (++nsteps > FLQ_MONO_MAXSTEPS)
+        return CONT_EMAXITER;
+    }
+  for (i = 0; i < m; i++)
+    if (!isfinite (w->y[i]))
+      return CONT_ENAN;
+  return CONT_OK;
+}
+
 int
 flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
                const double p[], double eps, double tol, flq_result *res)
 {
   const hb_system *sys;
   const hb_plan *hp;
-  size_t ndof, m2, m, i, nsteps = 0;
-  double omega, T, t = 0.0, h;
-  gsl_odeiv2_system ode;
+  size_t ndof, m2, m, i;
+  double omega, T;
   lapack_int info;
   double dummy = 0.0;
   int st;
@@ -229,43 +266,17 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
   if (st != CONT_OK)
     return st;
 
-  m2 = 2 * ndof;
-  m = m2 * m2;
-  memset (w->y, 0, m * sizeof (double));
-  for (i = 0; i < m2; i++)
-    w->y[i * m2 + i] = 1.0;
-
   w->sys = sys;
   w->hp = hp;
   orbit_layout (w, hp);
   w->X = X;
   w->p = p;
   w->omega = omega;
-  w->cb_status = 0;
-  ode.function = mono_rhs;
-  ode.jacobian = NULL;
-  ode.dimension = m;
-  ode.params = w;
-
-  gsl_odeiv2_step_reset (w->step);
-  gsl_odeiv2_evolve_reset (w->evolve);
-  if (gsl_odeiv2_control_init (w->ctrl, eps, eps, 1.0, 0.0) != GSL_SUCCESS)
-    return CONT_EGSL;
-  h = T / 64.0;
-  while (t < T)
-    {
-      int gs = gsl_odeiv2_evolve_apply (w->evolve, w->ctrl, w->step, &ode,
-                                        &t, T, &h, w->y);
-      if (w->cb_status != 0 || gs == GSL_EBADFUNC)
-        return CONT_EMODEL;
-      if (gs != GSL_SUCCESS)
-        return CONT_EGSL;
-      if (++nsteps > FLQ_MONO_MAXSTEPS)
-        return CONT_EMAXITER;
-    }
-  for (i = 0; i < m; i++)
-    if (!isfinite (w->y[i]))
-      return CONT_ENAN;
+  st = integrate_period (w, eps, T);
+  if (st != CONT_OK)
+    return st;
+  m2 = 2 * ndof;
+  m = m2 * m2;
 
   /* Row-major Y(T) read as column-major is its transpose: same spectrum. */
   memcpy (w->mono, w->y, m * sizeof (double));
@@ -286,23 +297,7 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
       w->im_a[i] = atan2 (w->wi2[i], w->wr2[i]) / T;
     }
   flq_sort_by_re (m2, w->re_a, w->im_a);
-  flq_multipliers (m2, w->re_a, w->im_a, T, w->mu_re, w->mu_im);
-
-  res->nexp = m2;
-  res->re = w->re_a;
-  res->im = w->im_a;
-  res->re_b = NULL;
-  res->im_b = NULL;
-  res->mu_re = w->mu_re;
-  res->mu_im = w->mu_im;
   res->disagree = 0;
-  res->nunstable = 0;
-  res->max_re = -HUGE_VAL;
-  for (i = 0; i < m2; i++)
-    {
-      if (w->re_a[i] > tol)
-        res->nunstable++;
-      res->max_re = fmax (res->max_re, w->re_a[i]);
-    }
+  flq_fill_result (w, m2, w->re_a, w->im_a, NULL, NULL, T, tol, res);
   return CONT_OK;
 }

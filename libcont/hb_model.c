@@ -197,6 +197,22 @@ get_mck (hb_model *hm, const double p[])
   return 0;
 }
 
+/* The start of a residual or Jacobian evaluation: X (nx values) and p
+ * finite (else 1), M, C, K at p, out (len values) zeroed. */
+static int
+linear_start (hb_model *hm, size_t nx, const double X[], const double p[],
+              double out[], size_t len)
+{
+  int st;
+  if (!all_finite (nx, X) || !all_finite (hm->sys.np, p))
+    return 1;
+  st = get_mck (hm, p);
+  if (st)
+    return st;
+  memset (out, 0, len * sizeof (double));
+  return 0;
+}
+
 /* r += S(omega) X on plan hp (M, C, K already set). */
 static void
 add_linear (const hb_model *hm, const hb_plan *hp, double w, const double X[],
@@ -297,12 +313,9 @@ residual_on (hb_model *hm, hb_scratch *s, const double X[], const double p[],
   double w = p[hm->sys.iomega];
   int st;
 
-  if (!all_finite (n, X) || !all_finite (hm->sys.np, p))
-    return 1;
-  st = get_mck (hm, p);
+  st = linear_start (hm, n, X, p, R, n);
   if (st)
     return st;
-  memset (R, 0, n * sizeof (double));
   add_linear (hm, hp, w, X, R);
   if (hm->sys.force)
     {
@@ -357,121 +370,131 @@ aft_only (hb_model *hm, hb_scratch *s, const double X[], const double p[],
   return 0;
 }
 
-/* J += dF_nl/dX by the chain rule (LOCAL or DENSE) or differences (NONE).
- * Vel != NULL additionally receives the Galerkin matrix of df/dq' (n*n,
- * overwritten) for the Hill matrix D1. */
+/* The frequency-domain term alone (for finite differences). */
 static int
-add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
-               double J[], double Vel[])
+fdres_only (hb_model *hm, hb_scratch *s, const double X[], const double p[],
+            double F[])
+{
+  return hm->sys.fdres (s->hp, X, p[hm->sys.iomega], hm->sys.np, p, F, NULL,
+                        hm->sys.params);
+}
+
+/* J += d part(X)/dX by forward differences, column by column, for a part
+ * of the residual without a Jacobian (aft_only or fdres_only). */
+static int
+add_fd_columns (hb_model *hm, hb_scratch *s,
+                int (*part) (hb_model *, hb_scratch *, const double *,
+                             const double *, double *),
+                const double X[], const double p[], double J[])
+{
+  size_t n = s->hp->n, c, i;
+  int st = part (hm, s, X, p, s->r0);
+  if (st)
+    return st;
+  memcpy (s->Xt, X, n * sizeof (double));
+  for (c = 0; c < n; c++)
+    {
+      double h = HB_FD_H * (1.0 + fabs (X[c]));
+      s->Xt[c] = X[c] + h;
+      st = part (hm, s, s->Xt, p, s->r1);
+      s->Xt[c] = X[c];
+      if (st)
+        return st;
+      for (i = 0; i < n; i++)
+        J[i * n + c] += (s->r1[i] - s->r0[i]) / h;
+    }
+  return 0;
+}
+
+/* Vel = Galerkin matrix of df/dq' by differences (HB_JAC_NONE): perturb
+ * the velocity samples along each basis function with q held fixed. */
+static int
+vel_galerkin_fd (hb_model *hm, hb_scratch *s, const double X[],
+                 const double p[], double Vel[])
+{
+  const hb_plan *hp = s->hp;
+  size_t nd = hp->ndof, nt = hp->nt, nb = hp->nb, n = hp->n, m = nt * nd;
+  size_t c, l, j, i;
+  double *f0 = s->r0, *F0 = s->r1;
+  double *fsave = s->tsave, *qdsave = s->tsave + m;
+  int st = aft_force (hm, s, p[hm->sys.iomega], X, p, 0);
+  if (st)
+    return st;
+  memcpy (fsave, s->f, m * sizeof (double));
+  memcpy (qdsave, s->qd, m * sizeof (double));
+  hb_from_time (hp, fsave, f0);
+  for (c = 0; c < nb; c++)
+    for (l = 0; l < nd; l++)
+      {
+        double h = HB_FD_H * (1.0 + cont_norm_inf (m, qdsave));
+        for (j = 0; j < nt; j++)
+          s->qd[j * nd + l] = qdsave[j * nd + l] + h * hp->E[j * nb + c];
+        st = hm->sys.force (nd, nt, hp->theta, s->q, s->qd, hm->sys.np, p,
+                            s->f, NULL, NULL, hm->sys.params);
+        memcpy (s->qd, qdsave, m * sizeof (double));
+        if (st)
+          return st;
+        hb_from_time (hp, s->f, F0);
+        for (i = 0; i < n; i++)
+          Vel[i * n + c * nd + l] = (F0[i] - f0[i]) / h;
+      }
+  return 0;
+}
+
+/* J += dF_nl/dX by the chain rule with LOCAL derivatives (sample j only
+ * depends on sample j), Vel += its velocity Galerkin matrix if not NULL:
+ *   dF[b,i]/dX[c,l] = sum_j P[b,j] (dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]),
+ * per DOF pair (i, l) as the product P Y with
+ *   Y[j, c] = dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]  (G: nt x nb),
+ * and likewise for the velocity Galerkin matrix with E only. */
+static void
+force_jac_local (const hb_scratch *s, double w, double J[], double Vel[])
 {
   const hb_plan *hp = s->hp;
   size_t nd = hp->ndof, nt = hp->nt, nb = hp->nb, n = hp->n;
-  size_t j, b, c, i, l;
-  double w = p[hm->sys.iomega];
-  int st;
-
-  if (hm->sys.force_jac == HB_JAC_NONE)
-    {
-      /* forward differences of the AFT part, column by column */
-      st = aft_only (hm, s, X, p, s->r0);
-      if (st)
-        return st;
-      memcpy (s->Xt, X, n * sizeof (double));
-      for (c = 0; c < n; c++)
+  size_t i, l, j, b, c, pass;
+  double *Y = s->G, *Z = s->G + nt * nb;
+  for (i = 0; i < nd; i++)
+    for (l = 0; l < nd; l++)
+      for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
         {
-          double h = HB_FD_H * (1.0 + fabs (X[c]));
-          s->Xt[c] = X[c] + h;
-          st = aft_only (hm, s, s->Xt, p, s->r1);
-          s->Xt[c] = X[c];
-          if (st)
-            return st;
-          for (i = 0; i < n; i++)
-            J[i * n + c] += (s->r1[i] - s->r0[i]) / h;
-        }
-      if (Vel)
-        {
-          /* Galerkin of df/dq': perturb the velocity samples along each
-           * basis function with q held fixed. */
-          double *f0 = s->r0, *F0 = s->r1;
-          size_t m = nt * nd;
-          double *fsave = s->tsave, *qdsave = s->tsave + m;
-          st = aft_force (hm, s, w, X, p, 0);
-          if (st)
-            return st;
-          memcpy (fsave, s->f, m * sizeof (double));
-          memcpy (qdsave, s->qd, m * sizeof (double));
-          hb_from_time (hp, fsave, f0);
-          for (c = 0; c < nb; c++)
-            for (l = 0; l < nd; l++)
-              {
-                double h = HB_FD_H * (1.0 + cont_norm_inf (m, qdsave));
-                for (j = 0; j < nt; j++)
-                  s->qd[j * nd + l] = qdsave[j * nd + l] + h * hp->E[j * nb + c];
-                st = hm->sys.force (nd, nt, hp->theta, s->q, s->qd,
-                                    hm->sys.np, p, s->f, NULL, NULL,
-                                    hm->sys.params);
-                memcpy (s->qd, qdsave, m * sizeof (double));
-                if (st)
-                  return st;
-                hb_from_time (hp, s->f, F0);
-                for (i = 0; i < n; i++)
-                  Vel[i * n + c * nd + l] = (F0[i] - f0[i]) / h;
-              }
-        }
-      return 0;
-    }
-
-  st = aft_force (hm, s, w, X, p, 1);
-  if (st)
-    return st;
-  if (Vel)
-    memset (Vel, 0, n * n * sizeof (double));
-
-  if (hm->sys.force_jac == HB_JAC_LOCAL)
-    {
-      /* dF[b,i]/dX[c,l] = sum_j P[b,j] (dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]),
-       * per DOF pair (i, l) as the product P Y with
-       * Y[j, c] = dfq[j,i,l] E[j,c] + w dfv[j,i,l] dE[j,c]  (G: nt x nb),
-       * and likewise for the velocity Galerkin matrix with E only. */
-      double *Y = s->G, *Z = s->G + nt * nb;
-      size_t pass;
-      for (i = 0; i < nd; i++)
-        for (l = 0; l < nd; l++)
-          for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
+          double *dst = pass == 0 ? J : Vel;
+          int any = 0;
+          for (j = 0; j < nt; j++)
             {
-              int any = 0;
-              for (j = 0; j < nt; j++)
-                {
-                  double a = s->dfq[(j * nd + i) * nd + l];
-                  double v = s->dfv[(j * nd + i) * nd + l];
-                  const double *Ej = hp->E + j * nb, *dEj = hp->dE + j * nb;
-                  double *Yj = Y + j * nb;
-                  if (pass == 1)
-                    a = v, v = 0.0;
-                  else
-                    v *= w;
-                  if (a != 0.0 || v != 0.0)
-                    any = 1;
-                  for (c = 0; c < nb; c++)
-                    Yj[c] = a * Ej[c] + v * dEj[c];
-                }
-              if (!any)
-                continue;
-              cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans,
-                           (int) nb, (int) nb, (int) nt, 1.0, hp->P, (int) nt,
-                           Y, (int) nb, 0.0, Z, (int) nb);
-              {
-                double *dst = pass == 0 ? J : Vel;
-                for (b = 0; b < nb; b++)
-                  for (c = 0; c < nb; c++)
-                    dst[(b * nd + i) * n + c * nd + l] += Z[b * nb + c];
-              }
+              double a = s->dfq[(j * nd + i) * nd + l];
+              double v = s->dfv[(j * nd + i) * nd + l];
+              const double *Ej = hp->E + j * nb, *dEj = hp->dE + j * nb;
+              double *Yj = Y + j * nb;
+              if (pass == 1)
+                a = v, v = 0.0;
+              else
+                v *= w;
+              if (a != 0.0 || v != 0.0)
+                any = 1;
+              for (c = 0; c < nb; c++)
+                Yj[c] = a * Ej[c] + v * dEj[c];
             }
-      return 0;
-    }
+          if (!any)
+            continue;
+          cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) nb,
+                       (int) nb, (int) nt, 1.0, hp->P, (int) nt, Y, (int) nb,
+                       0.0, Z, (int) nb);
+          for (b = 0; b < nb; b++)
+            for (c = 0; c < nb; c++)
+              dst[(b * nd + i) * n + c * nd + l] += Z[b * nb + c];
+        }
+}
 
-  /* DENSE: G = dfq (E (x) I) + w dfv (dE (x) I), then J += (P (x) I) G.
-   * One DOF: plain matrix products. */
+/* The same with DENSE derivatives (every sample on every sample):
+ *   G = dfq (E (x) I) + w dfv (dE (x) I),  J += (P (x) I) G,
+ * and Vel += (P (x) I) dfv (E (x) I).  One DOF: plain matrix products. */
+static void
+force_jac_dense (const hb_scratch *s, double w, double J[], double Vel[])
+{
+  const hb_plan *hp = s->hp;
+  size_t nd = hp->ndof, nt = hp->nt, nb = hp->nb, n = hp->n, m = nt * nd;
+  size_t i, l, j, b, c, pass;
   if (nd == 1)
     {
       int ntI = (int) nt, nbI = (int) nb;
@@ -488,45 +511,68 @@ add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
           cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nbI, nbI,
                        ntI, 1.0, hp->P, ntI, s->G, nbI, 0.0, Vel, nbI);
         }
-      return 0;
+      return;
     }
-  {
-    size_t m = nt * nd;
-    size_t pass;
-    for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
-      {
-        /* pass 0: full chain rule into J; pass 1: velocity Galerkin */
-        double *dst = pass == 0 ? J : Vel;
-        for (i = 0; i < m; i++)
-          for (c = 0; c < nb; c++)
-            for (l = 0; l < nd; l++)
-              {
-                double acc = 0.0;
-                const double *fq = s->dfq + i * m, *fv = s->dfv + i * m;
-                for (j = 0; j < nt; j++)
-                  {
-                    double e = hp->E[j * nb + c], de = hp->dE[j * nb + c];
-                    if (pass == 0)
-                      acc += fq[j * nd + l] * e + w * fv[j * nd + l] * de;
-                    else
-                      acc += fv[j * nd + l] * e;
-                  }
-                s->G[i * n + c * nd + l] = acc;
-              }
-        for (b = 0; b < nb; b++)
-          for (i = 0; i < nd; i++)
+  for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
+    {
+      /* pass 0: full chain rule into J; pass 1: velocity Galerkin */
+      double *dst = pass == 0 ? J : Vel;
+      for (i = 0; i < m; i++)
+        for (c = 0; c < nb; c++)
+          for (l = 0; l < nd; l++)
             {
-              double *row = dst + (b * nd + i) * n;
+              double acc = 0.0;
+              const double *fq = s->dfq + i * m, *fv = s->dfv + i * m;
               for (j = 0; j < nt; j++)
                 {
-                  double pb = hp->P[b * nt + j];
-                  if (pb == 0.0)
-                    continue;
-                  cblas_daxpy ((int) n, pb, s->G + (j * nd + i) * n, 1, row, 1);
+                  double e = hp->E[j * nb + c], de = hp->dE[j * nb + c];
+                  if (pass == 0)
+                    acc += fq[j * nd + l] * e + w * fv[j * nd + l] * de;
+                  else
+                    acc += fv[j * nd + l] * e;
                 }
+              s->G[i * n + c * nd + l] = acc;
             }
-      }
-  }
+      for (b = 0; b < nb; b++)
+        for (i = 0; i < nd; i++)
+          {
+            double *row = dst + (b * nd + i) * n;
+            for (j = 0; j < nt; j++)
+              {
+                double pb = hp->P[b * nt + j];
+                if (pb == 0.0)
+                  continue;
+                cblas_daxpy ((int) n, pb, s->G + (j * nd + i) * n, 1, row, 1);
+              }
+          }
+    }
+}
+
+/* J += dF_nl/dX by the chain rule (LOCAL or DENSE) or differences (NONE).
+ * Vel != NULL additionally receives the Galerkin matrix of df/dq' (n*n,
+ * overwritten) for the Hill matrix D1. */
+static int
+add_force_jac (hb_model *hm, hb_scratch *s, const double X[], const double p[],
+               double J[], double Vel[])
+{
+  double w = p[hm->sys.iomega];
+  int st;
+  if (hm->sys.force_jac == HB_JAC_NONE)
+    {
+      st = add_fd_columns (hm, s, aft_only, X, p, J);
+      if (st == 0 && Vel)
+        st = vel_galerkin_fd (hm, s, X, p, Vel);
+      return st;
+    }
+  st = aft_force (hm, s, w, X, p, 1);
+  if (st)
+    return st;
+  if (Vel)
+    memset (Vel, 0, s->hp->n * s->hp->n * sizeof (double));
+  if (hm->sys.force_jac == HB_JAC_LOCAL)
+    force_jac_local (s, w, J, Vel);
+  else
+    force_jac_dense (s, w, J, Vel);
   return 0;
 }
 
@@ -536,16 +582,13 @@ jacobian_on (hb_model *hm, hb_scratch *s, const double X[], const double p[],
              double J[], double Vel[])
 {
   const hb_plan *hp = s->hp;
-  size_t n = hp->n, i, c;
+  size_t n = hp->n, i;
   double w = p[hm->sys.iomega];
   int st;
 
-  if (!all_finite (n, X) || !all_finite (hm->sys.np, p))
-    return 1;
-  st = get_mck (hm, p);
+  st = linear_start (hm, n, X, p, J, n * n);
   if (st)
     return st;
-  memset (J, 0, n * n * sizeof (double));
   add_linear_jac (hm, hp, w, J);
   if (hm->sys.force)
     {
@@ -568,23 +611,9 @@ jacobian_on (hb_model *hm, hb_scratch *s, const double X[], const double p[],
         }
       else
         {
-          st = hm->sys.fdres (hp, X, w, hm->sys.np, p, s->r0, NULL,
-                              hm->sys.params);
+          st = add_fd_columns (hm, s, fdres_only, X, p, J);
           if (st)
             return st;
-          memcpy (s->Xt, X, n * sizeof (double));
-          for (c = 0; c < n; c++)
-            {
-              double h = HB_FD_H * (1.0 + fabs (X[c]));
-              s->Xt[c] = X[c] + h;
-              st = hm->sys.fdres (hp, s->Xt, w, hm->sys.np, p, s->r1, NULL,
-                                  hm->sys.params);
-              s->Xt[c] = X[c];
-              if (st)
-                return st;
-              for (i = 0; i < n; i++)
-                J[i * n + c] += (s->r1[i] - s->r0[i]) / h;
-            }
         }
     }
   if (!all_finite (n * n, J))
