@@ -13,7 +13,7 @@
 #include "hb.h"
 #include "iso.h"
 #include "iso_frf.h"
-#include "friction.h"
+#include "elements.h"
 
 static iso_model *
 make (const char *extra1, const char *extra2)

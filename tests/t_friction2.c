@@ -14,7 +14,7 @@
 #include "hb.h"
 #include "iso.h"
 #include "iso_frf.h"
-#include "friction.h"
+#include "elements.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -78,7 +78,9 @@ int
 main (void)
 {
   iso_model *m, *mdf;
+  elem_gl gl;
   gsl_set_error_handler_off ();
+  elem_gl_init (&gl);
 
   /* ---- Table 3-6: groups and linearised natural frequencies ---- */
   m = make (NULL, NULL);
@@ -257,7 +259,7 @@ main (void)
         st = sweep (&ca, p, ws[i] < 0.5 ? 0.1 : 1.6, ws[i], 0.01, X);
         iso_model_output (m, hb_model_plan (ha), X, p, &o);
         U = hypot (X[0], X[1]);
-        hslds_df (p[2], p[1], U, &Ps, NULL);
+        hslds_df (p[2], p[1], &gl, U, &Ps, NULL);
         k = 1.0 + Ps / U; /* (1 - kappa) + kappa + HSLDS */
         c = 2 * p[4] * ws[i];
         ph = (atan2 (c, k) - atan2 (c, k - ws[i] * ws[i])) * 180 / M_PI;

@@ -1,4 +1,4 @@
-/* tests/t_friction_aft.c -- the dry-friction element library (friction.h):
+/* tests/t_friction_aft.c -- the dry-friction element library (elements.h):
  * yield deflection, hysteretic AFT against the closed-form describing
  * functions, exact dense Jacobian against finite differences, the HSLDS
  * describing function against direct quadrature, and the hybrid stick/slip
@@ -11,7 +11,7 @@
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
-#include "friction.h"
+#include "elements.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -89,12 +89,92 @@ aft_jac_err (const fric_elem *el, size_t nt, double A, double scale)
   return err;
 }
 
+/* The Taylor law by the binomial recurrence b_j = b_{j-1} (-(2j-1)/(2j))
+ * (the form the models used before the shared table), for comparison. */
+static double
+taylor_ref (double lin, double gam, double del, int n, double u, double *dg)
+{
+  double b[ELEM_TAYLOR_MAX / 2 + 1], u2 = u * u, sm = 0.0, ds = 0.0;
+  int j, J = (n - 1) / 2;
+  b[0] = 1.0;
+  for (j = 1; j <= J; j++)
+    b[j] = b[j - 1] * (-(2.0 * j - 1.0) / (2.0 * j));
+  for (j = J; j >= 1; j--)
+    {
+      sm = sm * u2 + b[j];
+      ds = ds * u2 + (2.0 * j + 1.0) * b[j];
+    }
+  *dg = lin + gam * (1.0 - del) - gam * del * ds * u2;
+  return lin * u + gam * (1.0 - del) * u - gam * del * sm * u2 * u;
+}
+
+static void
+smooth_laws (void)
+{
+  static const double us[] = { -0.7, -0.05, 0.0, 0.3, 0.9 };
+  elem_gl gl;
+  double g, dg, gr, dgr, h = 1e-6, s2 = 0, s94 = 0;
+  int n, i, same = 1, k;
+  for (n = 1; n <= ELEM_TAYLOR_MAX; n += 2)
+    for (i = 0; i < 5; i++)
+      for (k = 0; k < 2; k++)
+        {
+          g = elem_hslds (k, 0.9, 1.875, n, us[i], &dg);
+          gr = taylor_ref (k, 0.9, 1.875, n, us[i], &dgr);
+          same = same && g == gr && dg == dgr;
+        }
+  tap_ok (same, "HSLDS Taylor orders 1..%d = the binomial recurrence, "
+          "to the last bit", ELEM_TAYLOR_MAX);
+  g = elem_hslds (1.0, 0.9, 1.875, 0, 0.6, &dg);
+  tap_close (g, 0.6 + 0.9 * (1 - 1.875 / sqrt (1.36)) * 0.6, 1e-15,
+             "HSLDS exact law with the vertical spring");
+  tap_close (dg, (elem_hslds (1.0, 0.9, 1.875, 0, 0.6 + h, &gr)
+                  - elem_hslds (1.0, 0.9, 1.875, 0, 0.6 - h, &gr)) / (2 * h),
+             1e-8, "HSLDS exact stiffness = FD");
+  g = elem_hslds (0.0, 0.9, 1.875, 7, 0.1, &dg);
+  gr = elem_hslds (0.0, 0.9, 1.875, 0, 0.1, &dgr);
+  tap_ok (fabs (g - gr) < 1e-9 && fabs (dg - dgr) < 1e-7,
+          "Taylor order 7 = exact law at u = 0.1 (%.1e, %.1e)", g - gr,
+          dg - dgr);
+  {
+    double dfu, dfv, fp, fm, d;
+    g = elem_geom_damper (0.3, 0.5, -1.2, &dfu, &dfv);
+    fp = elem_geom_damper (0.3, 0.5 + h, -1.2, NULL, NULL);
+    fm = elem_geom_damper (0.3, 0.5 - h, -1.2, NULL, NULL);
+    tap_ok (fabs (g - 2 * 0.3 * 0.2 * -1.2) < 1e-15
+                && fabs (dfu - (fp - fm) / (2 * h)) < 1e-8
+                && fabs (dfv - 2 * 0.3 * 0.2) < 1e-15,
+            "geometric damper f = 2 c u^2/(1 + u^2) v and derivatives");
+    g = elem_poly_spring_term (2.0, 3, -1.5, &d);
+    tap_ok (g == 2.0 * -3.375 && d == 2.0 * 3 * 2.25,
+            "polynomial spring term c r^3");
+    g = elem_poly_damper_term (2.0, 2, 1, -1.5, &d);
+    tap_ok (g == -4.5 && d == 6.0, "signed damper term c |v| v");
+    g = elem_poly_damper_term (2.0, 0, 1, -1.5, &d);
+    tap_ok (g == -2.0 && d == 0.0, "signed damper term p = 0: c sgn(v)");
+  }
+  tap_ok (elem_gl_init (&gl) == 0, "Gauss-Legendre rule built");
+  for (i = 0; i < ELEM_GL_N; i++)
+    {
+      s2 += gl.w[i];
+      s94 += gl.w[i] * pow (gl.x[i], 2 * ELEM_GL_N - 2);
+      same = same && (i == 0 || gl.x[i] > gl.x[i - 1]);
+    }
+  tap_ok (same && fabs (s2 - 2) < 1e-14
+              && fabs (s94 - 2.0 / (2 * ELEM_GL_N - 1)) < 1e-14,
+          "Gauss-Legendre: increasing nodes, exact for x^%d",
+          2 * ELEM_GL_N - 2);
+}
+
 int
 main (void)
 {
   fric_elem ej, eq;
   double P, Q, P0, Q0, dP, dQ;
+  elem_gl gl;
   gsl_set_error_handler_off ();
+  elem_gl_init (&gl);
+  smooth_laws ();
 
   /* ---- yield deflections ---- */
   tap_ok (fric_elem_init (&ej, FRIC_LINEAR, 0.1, 0, 0, 0.00625) == 0
@@ -121,14 +201,14 @@ main (void)
     c[3].el = &eq, c[3].U = 0.45, c[3].what = "QZS series stick-slip";
     for (i = 0; i < 4; i++)
       {
-        fric_df (c[i].el, c[i].U, &P0, &Q0, NULL, NULL);
+        fric_df (c[i].el, &gl, c[i].U, &P0, &Q0, NULL, NULL);
         aft_PQ (c[i].el, 1024, c[i].U, 0.37, 1, &P, &Q);
         tap_ok (fabs (P - P0) < 1e-9 && fabs (Q - Q0) < 1e-9,
                 "H=1 AFT = describing function, %s: dP %.2e dQ %.2e",
                 c[i].what, P - P0, Q - Q0);
       }
     /* the kink correction is what makes it exact */
-    fric_df (&ej, 0.2, &P0, &Q0, NULL, NULL);
+    fric_df (&ej, &gl, 0.2, &P0, &Q0, NULL, NULL);
     aft_PQ (&ej, 256, 0.2, 0.37, 0, &P, &Q);
     {
       double e0 = fabs (P - P0) + fabs (Q - Q0);
@@ -140,7 +220,7 @@ main (void)
   }
 
   /* ---- Elasto-plastic closed form (SPEC §12) at U = 2y: th = pi/2 ---- */
-  fric_df (&ej, 2 * ej.y, &P, &Q, NULL, NULL);
+  fric_df (&ej, &gl, 2 * ej.y, &P, &Q, NULL, NULL);
   tap_close (P, 0.1 * 2 * ej.y / M_PI * (M_PI / 2), 1e-15,
              "elasto-plastic P(2y) = k U / 2");
   tap_close (Q, 4 * 0.00625 / M_PI * 0.5, 1e-15,
@@ -156,9 +236,9 @@ main (void)
       for (k = 0; k < 2; k++)
         {
           double U = Us[i][k], Pp, Pm, Qp, Qm, h = 1e-6;
-          fric_df (els[i], U, NULL, NULL, &dP, &dQ);
-          fric_df (els[i], U + h, &Pp, &Qp, NULL, NULL);
-          fric_df (els[i], U - h, &Pm, &Qm, NULL, NULL);
+          fric_df (els[i], &gl, U, NULL, NULL, &dP, &dQ);
+          fric_df (els[i], &gl, U + h, &Pp, &Qp, NULL, NULL);
+          fric_df (els[i], &gl, U - h, &Pm, &Qm, NULL, NULL);
           tap_ok (fabs (dP - (Pp - Pm) / (2 * h)) < 1e-7
                   && fabs (dQ - (Qp - Qm) / (2 * h)) < 1e-7,
                   "DF derivatives, element %d U = %g", i, U);
@@ -171,15 +251,15 @@ main (void)
     int i, N = 20000;
     for (U = 0.03; U < 1.0; U *= 4.0)
       {
-        hslds_df (0.9, 1.875, U, &Pe, &dPe);
+        hslds_df (0.9, 1.875, &gl, U, &Pe, &dPe);
         for (i = 0, Pd = 0; i < N; i++)
           {
             double ps = 2 * M_PI * (i + 0.5) / N, u = U * sin (ps);
             Pd += 0.9 * (1 - 1.875 / sqrt (u * u + 1)) * u * sin (ps);
           }
         Pd *= 2.0 / N;
-        hslds_df (0.9, 1.875, U + 1e-5, &Pp, NULL);
-        hslds_df (0.9, 1.875, U - 1e-5, &Pm, NULL);
+        hslds_df (0.9, 1.875, &gl, U + 1e-5, &Pp, NULL);
+        hslds_df (0.9, 1.875, &gl, U - 1e-5, &Pm, NULL);
         tap_ok (fabs (Pe - Pd) < 1e-13 && fabs (dPe - (Pp - Pm) / 2e-5) < 1e-7,
                 "HSLDS DF (eq. 3-116, modulus argument) U = %g: P %.3e, "
                 "dP %.3e", U, Pe - Pd, dPe - (Pp - Pm) / 2e-5);

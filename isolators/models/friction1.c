@@ -14,14 +14,14 @@
  *
  * stick: s' = 0, |g^(e)| < Fs_hat; slip: g^(e) = Fs_hat sgn(s').  Since g^
  * is odd and increasing (non-bistable parameters), e is the stop operator
- * of u with yield deflection y = g^-1(Fs_hat) (Newton, friction.h).
+ * of u with yield deflection y = g^-1(Fs_hat) (Newton, elements.h).
  * While slipping the mean of u is undetermined (no spring in parallel):
  * the default harmonic set is HB_ODD (centred slider, SPEC §5.4).
  * The slider carries the dead weight: Fs <= m g gives a warning.
  *
  * p = (Omega, delta, gamma, xi, Zhat, Fs_hat).  Force: hysteretic AFT
  * (HB_JAC_DENSE, exact Jacobian) or, with df=1, the H = 1 describing
- * function (friction.h).  Settings: each group is fixed by the later of
+ * function (elements.h).  Settings: each group is fixed by the later of
  * itself and its physical partner (delta/L0, gamma/kh, xi/c, Zhat/Z,
  * Fs_hat/Fs), converted with the current scales m, kv, a.
  */
@@ -29,7 +29,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
-#include "friction.h"
+#include "elements.h"
 
 #define F1_G 9.80665 /* standard gravity (m/s^2) for the Fs > m g check */
 
@@ -62,6 +62,7 @@ static const iso_preset f1_presets[] = {
 typedef struct
 {
   int df;
+  elem_gl gl; /* the quadrature of the describing functions (df = 1) */
 } f1_data;
 
 static const char *const f1_gname[NG] = { "delta", "gamma", "xi", "Zhat",
@@ -244,58 +245,26 @@ f1_force (size_t ndof, size_t nt, const double theta[], const double q[],
                    NULL);
 }
 
-/* H = 1 describing function, rotated as in friction2.c. */
+/* H = 1 describing function (fric_df_residual). */
 static int
 f1_fdres (const hb_plan *hp, const double X[], double omega, size_t np,
           const double p[], double F[], double dF_dX[], void *params)
 {
+  const f1_data *d = params;
   fric_elem el;
-  size_t n = hb_plan_size (hp), ic, is, i0;
-  double a, b, U, P, Q, dP, dQ, k0;
+  double U, P, Q, dP, dQ;
   (void) omega;
   (void) np;
-  (void) params;
   if (hb_plan_nh (hp) != 1 || hb_plan_ndof (hp) != 1)
     return -1;
   if (f1_elem (p, &el))
     return 1;
-  ic = hb_plan_index (hp, 1, HB_COS, 0);
-  is = hb_plan_index (hp, 1, HB_SIN, 0);
-  i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  a = X[ic];
-  b = X[is];
-  U = hypot (a, b);
-  if (fric_df (&el, U, &P, &Q, &dP, &dQ))
+  U = hypot (X[hb_plan_index (hp, 1, HB_COS, 0)],
+             X[hb_plan_index (hp, 1, HB_SIN, 0)]);
+  if (fric_df (&el, &d->gl, U, &P, &Q, &dP, &dQ))
     return 1;
-  k0 = 1.0 + p[2] * (1.0 - p[1]);
-  memset (F, 0, n * sizeof F[0]);
-  if (dF_dX)
-    memset (dF_dX, 0, n * n * sizeof dF_dX[0]);
-  if (i0 != (size_t) -1)
-    {
-      F[i0] = k0 * X[i0];
-      if (dF_dX)
-        dF_dX[i0 * n + i0] = k0;
-    }
-  if (U <= 1e-300)
-    {
-      if (dF_dX)
-        dF_dX[ic * n + ic] = dF_dX[is * n + is] = dP;
-      return 0;
-    }
-  {
-    double pp = P / U, qq = Q / U, dp = (dP - pp) / U, dq = (dQ - qq) / U;
-    F[ic] = pp * a + qq * b;
-    F[is] = pp * b - qq * a;
-    if (dF_dX)
-      {
-        dF_dX[ic * n + ic] = pp + dp * a * a / U + dq * a * b / U;
-        dF_dX[ic * n + is] = dp * a * b / U + qq + dq * b * b / U;
-        dF_dX[is * n + ic] = dp * a * b / U - qq - dq * a * a / U;
-        dF_dX[is * n + is] = pp + dp * b * b / U - dq * a * b / U;
-      }
-  }
-  return 0;
+  return fric_df_residual (hp, X, P, Q, dP, dQ, 1.0 + p[2] * (1.0 - p[1]),
+                           F, dF_dX);
 }
 
 static int
@@ -317,6 +286,8 @@ f1_system (const double g[], const double opt[], void *data, hb_system *sys)
   f1_data *d = data;
   (void) g;
   d->df = opt[0] != 0;
+  if (d->df && elem_gl_init (&d->gl))
+    return CONT_ENOMEM;
   memset (sys, 0, sizeof *sys);
   sys->ndof = 1;
   sys->np = 1 + NG;

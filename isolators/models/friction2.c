@@ -14,7 +14,7 @@
  *   u'' + 2 xi u' + (1 - kappa) u + gamma (1 - delta/sqrt(u^2 + 1)) u
  *       + kappa e = Omega^2 Zhat sin(Omega tau),
  *
- * e = Jenkins spring deflection, |kappa e| <= Fs_hat (friction.h).
+ * e = Jenkins spring deflection, |kappa e| <= Fs_hat (elements.h).
  * Linearised stiffness stuck 1 + gamma (1 - delta), slipping
  * 1 - kappa + gamma (1 - delta) (Table 3-6: Omega 0.461 and 0.335).
  *
@@ -30,7 +30,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
-#include "friction.h"
+#include "elements.h"
 
 enum { G_DELTA, G_GAMMA, G_KAPPA, G_XI, G_ZHAT, G_FS, NG };
 enum { P_M, P_KV, P_KH, P_KF, P_L0, P_A, P_C, P_FS, P_Z, NPH };
@@ -63,6 +63,7 @@ static const iso_preset f2_presets[] = {
 typedef struct
 {
   int df;
+  elem_gl gl; /* the quadrature of the describing functions (df = 1) */
 } f2_data;
 
 static const char *const f2_gname[NG] = { "delta", "gamma", "kappa", "xi",
@@ -264,70 +265,26 @@ f2_force (size_t ndof, size_t nt, const double theta[], const double q[],
   return 0;
 }
 
-/* Shared H = 1 describing-function residual term: total first-harmonic
- * coefficients P(U), Q(U) (psi = theta + phi frame) rotated onto (cos,
- * sin), u = a cos theta + b sin theta = U sin(theta + phi). */
-static int
-df_apply (const hb_plan *hp, const double X[], double P, double Q, double dP,
-          double dQ, double k0, double F[], double dF_dX[])
-{
-  size_t n = hb_plan_size (hp), ic = hb_plan_index (hp, 1, HB_COS, 0);
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0), i0;
-  double a, b, U;
-  i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  memset (F, 0, n * sizeof F[0]);
-  if (dF_dX)
-    memset (dF_dX, 0, n * n * sizeof dF_dX[0]);
-  a = X[ic];
-  b = X[is];
-  U = hypot (a, b);
-  if (i0 != (size_t) -1)
-    {
-      F[i0] = k0 * X[i0];
-      if (dF_dX)
-        dF_dX[i0 * n + i0] = k0;
-    }
-  if (U <= 1e-300)
-    {
-      if (dF_dX)
-        dF_dX[ic * n + ic] = dF_dX[is * n + is] = dP;
-      return 0;
-    }
-  {
-    double pp = P / U, qq = Q / U, dp = (dP - pp) / U, dq = (dQ - qq) / U;
-    F[ic] = pp * a + qq * b;
-    F[is] = pp * b - qq * a;
-    if (dF_dX)
-      {
-        dF_dX[ic * n + ic] = pp + dp * a * a / U + dq * a * b / U;
-        dF_dX[ic * n + is] = dp * a * b / U + qq + dq * b * b / U;
-        dF_dX[is * n + ic] = dp * a * b / U - qq - dq * a * a / U;
-        dF_dX[is * n + is] = pp + dp * b * b / U - dq * a * b / U;
-      }
-  }
-  return 0;
-}
-
 static int
 f2_fdres (const hb_plan *hp, const double X[], double omega, size_t np,
           const double p[], double F[], double dF_dX[], void *params)
 {
+  const f2_data *d = params;
   fric_elem el;
   double U, P, Q, dP, dQ, Ps, dPs;
   (void) omega;
   (void) np;
-  (void) params;
   if (hb_plan_nh (hp) != 1 || hb_plan_ndof (hp) != 1)
     return -1; /* the describing function is a single-harmonic model */
   if (f2_elem (p, &el))
     return 1;
   U = hypot (X[hb_plan_index (hp, 1, HB_COS, 0)],
              X[hb_plan_index (hp, 1, HB_SIN, 0)]);
-  if (fric_df (&el, U, &P, &Q, &dP, &dQ)
-      || hslds_df (p[2], p[1], U, &Ps, &dPs))
+  if (fric_df (&el, &d->gl, U, &P, &Q, &dP, &dQ)
+      || hslds_df (p[2], p[1], &d->gl, U, &Ps, &dPs))
     return 1;
-  return df_apply (hp, X, P + Ps, Q, dP + dPs, dQ,
-                   p[3] + p[2] * (1.0 - p[1]), F, dF_dX);
+  return fric_df_residual (hp, X, P + Ps, Q, dP + dPs, dQ,
+                           p[3] + p[2] * (1.0 - p[1]), F, dF_dX);
 }
 
 static int
@@ -349,6 +306,8 @@ f2_system (const double g[], const double opt[], void *data, hb_system *sys)
   f2_data *d = data;
   (void) g;
   d->df = opt[0] != 0;
+  if (d->df && elem_gl_init (&d->gl))
+    return CONT_ENOMEM;
   memset (sys, 0, sizeof *sys);
   sys->ndof = 1;
   sys->np = 1 + NG;

@@ -41,6 +41,7 @@
 #include <string.h>
 
 #include "iso.h"
+#include "elements.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -135,11 +136,10 @@ static const iso_preset qzs_presets[] = {
 static const char *const qzs_pnames[QZS_NP]
     = { "Omega", "delta", "gamma", "xi", "Zhat", "w_hat", "xi_h" };
 
-/* Model data: option and the Taylor binomials b_j = binom(-1/2, j). */
+/* Model data: the option. */
 typedef struct
 {
-  int taylor;                        /* 0 = exact                  */
-  double binom[QZS_TAYLOR_MAX / 2 + 1]; /* b_0 .. b_7                */
+  int taylor; /* 0 = exact law, else the Taylor order (elem_hslds) */
 } qzs_data;
 
 /* ---- resolve: ordered settings -> groups ---------------------------- */
@@ -368,34 +368,6 @@ qzs_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   return CONT_OK;
 }
 
-/* Horizontal-spring force g(u) and dg/du. */
-static void
-qzs_spring (const qzs_data *d, double delta, double gamma, double u,
-            double *g, double *dg)
-{
-  if (d->taylor == 0)
-    {
-      double s = u * u + 1.0, r = 1.0 / sqrt (s);
-      *g = gamma * (1.0 - delta * r) * u;
-      *dg = gamma * (1.0 - delta * r / s);
-    }
-  else
-    {
-      /* g = gamma (1 - delta) u - gamma delta sum_j b_j u^(2j+1),
-         Horner in u^2 */
-      int j, J = (d->taylor - 1) / 2;
-      double u2 = u * u, s = 0.0, ds = 0.0;
-      for (j = J; j >= 1; j--)
-        {
-          s = s * u2 + d->binom[j];
-          ds = ds * u2 + (2.0 * j + 1.0) * d->binom[j];
-        }
-      /* s = sum_j b_j u^(2j-2), ds = sum_j (2j+1) b_j u^(2j-2) */
-      *g = gamma * (1.0 - delta) * u - gamma * delta * s * u2 * u;
-      *dg = gamma * (1.0 - delta) - gamma * delta * ds * u2;
-    }
-}
-
 static int
 qzs_force (size_t ndof, size_t nt, const double theta[], const double q[],
            const double qd[], size_t np, const double p[], double f[],
@@ -412,17 +384,17 @@ qzs_force (size_t ndof, size_t nt, const double theta[], const double q[],
   xih = p[P_XIH];
   for (j = 0; j < nt; j++)
     {
-      double u = q[j], v = qd[j], g, dg;
-      qzs_spring (d, delta, gamma, u, &g, &dg);
+      double u = q[j], v = qd[j], dg;
+      double g = elem_hslds (0.0, gamma, delta, d->taylor, u, &dg);
       if (xih != 0.0)
         {
-          double s = 1.0 + u * u, w = u * u / s;
-          f[j] = g + 2.0 * xih * w * v;
+          double dfu, dfv;
+          f[j] = g + elem_geom_damper (xih, u, v, &dfu, &dfv);
           if (df_dq)
             {
-              df_dq[j] = dg + 2.0 * xih * (2.0 * u / (s * s)) * v;
+              df_dq[j] = dg + dfu;
               if (df_dqd)
-                df_dqd[j] = 2.0 * xih * w;
+                df_dqd[j] = dfv;
             }
         }
       else
@@ -464,14 +436,10 @@ static int
 qzs_system (const double g[], const double opt[], void *data, hb_system *sys)
 {
   qzs_data *d = data;
-  int j;
   (void) g;
   if (!d || !sys)
     return CONT_EINVAL;
   d->taylor = (int) opt[0];
-  d->binom[0] = 1.0;
-  for (j = 1; j <= QZS_TAYLOR_MAX / 2; j++)
-    d->binom[j] = d->binom[j - 1] * (-(2.0 * j - 1.0) / (2.0 * j));
   memset (sys, 0, sizeof *sys);
   sys->ndof = 1;
   sys->np = QZS_NP;

@@ -14,7 +14,7 @@
 
 #include "nsys.h"
 #include "nsys_internal.h"
-#include "friction.h"
+#include "elements.h"
 
 /* 1 + gamma (1 - delta) may be this much below 0 before a slider's spring
  * counts as bistable (round-off of an exactly QZS setting) */

@@ -45,12 +45,12 @@
  *   NSYS_GEOM_DAMPER   f = 2 c rho^2 / (1 + rho^2) r',  rho = r / a
  *                      (SPEC §5.3, two horizontal dampers of c each)
  *   NSYS_JENKINS       spring k in series with a Coulomb slider of slip
- *                      force fs (SPEC §5.5; friction.h fric_elem kind
+ *                      force fs (SPEC §5.5; elements.h fric_elem kind
  *                      FRIC_LINEAR): hysteretic, dense AFT Jacobian
  *   NSYS_HSLDS_SLIDER  HSLDS spring g(e) = k a ghat(e / a),
  *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
  *                      in series with a slider fs (SPEC §5.4, isolator 1;
- *                      friction.h kind FRIC_QZS after scaling by k a)
+ *                      elements.h kind FRIC_QZS after scaling by k a)
  *
  * Parameters: a system may declare named parameters (nparams, with
  * defaults).  They are the groups p[1..nparams] of the model (so they can
@@ -206,7 +206,7 @@ nsys *nsys_copy (const nsys *S);
  * outlive sys; sys->params = S): ndof, np = 1 + nparams, iomega = 0, mck
  * (M, C or Rayleigh, K), force (all elements at all samples; force_jac
  * HB_JAC_LOCAL with analytic derivatives when every element is smooth,
- * HB_JAC_DENSE with the exact AFT Jacobian of friction.h when a Jenkins
+ * HB_JAC_DENSE with the exact AFT Jacobian of elements.h when a Jenkins
  * or HSLDS-slider element exists; NULL without elements), fdres (the
  * loss matrix, exact Jacobian, fdres_jac = 1) and hill_d1 (its
  * equivalent viscous matrix Hs / (k |Omega|) in Hill's D1) when Hs has a

@@ -11,7 +11,7 @@
  *           smooth elements pointwise with analytic df/dq = w_e f_e,r w_e^T
  *           and df/dq' = w_e f_e,r' w_e^T (HB_JAC_LOCAL); with a Jenkins
  *           or HSLDS-slider element the whole period goes through the
- *           hysteretic AFT of friction.h (fric_aft), whose exact
+ *           hysteretic AFT of elements.h (fric_aft), whose exact
  *           d f_j / d r_l, d f_j / d r'_l chain to q with the weights
  *           (HB_JAC_DENSE; smooth elements then fill the diagonal
  *           blocks).  The Jenkins element is fric_elem FRIC_LINEAR (k, y =
@@ -55,9 +55,7 @@
 
 #include "nsys.h"
 #include "nsys_internal.h"
-#include "friction.h"
-
-#define NSYS_TAYLOR_MAX 15
+#include "elements.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -108,21 +106,6 @@ nsys_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   return 0;
 }
 
-/* Integer power (p >= 0; x^0 = 1). */
-static double
-ipow (double x, int p)
-{
-  double r = 1.0;
-  while (p > 0)
-    {
-      if (p & 1)
-        r *= x;
-      x *= x;
-      p >>= 1;
-    }
-  return r;
-}
-
 int
 nsys_smooth_eval (const nsys_element *e, const double p[], double r,
                   double v, double *f, double *dfr, double *dfv)
@@ -134,86 +117,44 @@ nsys_smooth_eval (const nsys_element *e, const double p[], double r,
     case NSYS_POLY_SPRING:
       for (j = 0; j < e->nterms; j++)
         {
-          double c = nsys_value_eval (e->coef[j], p);
-          int pw = e->powers[j];
-          *f += c * ipow (r, pw);
-          if (pw > 0)
-            *dfr += c * pw * ipow (r, pw - 1);
+          double d;
+          *f += elem_poly_spring_term (nsys_value_eval (e->coef[j], p),
+                                       e->powers[j], r, &d);
+          *dfr += d;
         }
       return 0;
     case NSYS_POLY_DAMPER:
       for (j = 0; j < e->nterms; j++)
         {
-          double c = nsys_value_eval (e->coef[j], p);
-          int pw = e->powers[j];
-          if (e->signed_powers)
-            {
-              /* |v|^(pw-1) v; pw = 0: sgn(v) (derivative 0) */
-              double av = fabs (v);
-              if (pw == 0)
-                *f += c * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
-              else
-                {
-                  double t = ipow (av, pw - 1);
-                  *f += c * t * v;
-                  *dfv += c * pw * t;
-                }
-            }
-          else
-            {
-              *f += c * ipow (v, pw);
-              if (pw > 0)
-                *dfv += c * pw * ipow (v, pw - 1);
-            }
+          double d;
+          *f += elem_poly_damper_term (nsys_value_eval (e->coef[j], p),
+                                       e->powers[j], e->signed_powers, v,
+                                       &d);
+          *dfv += d;
         }
       return 0;
     case NSYS_HSLDS:
       {
+        /* f = k a g(r / a), df/dr = k g'(r / a) */
         double k = nsys_value_eval (e->k, p), a = nsys_value_eval (e->a, p);
         double gam = nsys_value_eval (e->gamma, p);
-        double del = nsys_value_eval (e->delta, p);
-        double rho = r / a, lin = e->lin ? 1.0 : 0.0, B, dB;
-        if (!(a > 0))
+        double del = nsys_value_eval (e->delta, p), B, dB;
+        if (!(a > 0) || (e->taylor - 1) / 2 > ELEM_TAYLOR_MAX / 2)
           return 1;
-        if (e->taylor == 0)
-          {
-            double s = rho * rho + 1.0, rs = 1.0 / sqrt (s);
-            B = lin * rho + gam * (1.0 - del * rs) * rho;
-            dB = lin + gam * (1.0 - del * rs / s);
-          }
-        else
-          {
-            /* B = lin rho + gam (1 - del) rho - gam del sum_j b_j
-               rho^(2j+1), b_j = binom(-1/2, j), Horner in rho^2 */
-            double bj[NSYS_TAYLOR_MAX / 2 + 1], r2 = rho * rho, sm = 0.0,
-                                                 ds = 0.0;
-            int jj, J = (e->taylor - 1) / 2;
-            if (J > NSYS_TAYLOR_MAX / 2)
-              return 1;
-            bj[0] = 1.0;
-            for (jj = 1; jj <= J; jj++)
-              bj[jj] = bj[jj - 1] * (-(2.0 * jj - 1.0) / (2.0 * jj));
-            for (jj = J; jj >= 1; jj--)
-              {
-                sm = sm * r2 + bj[jj];
-                ds = ds * r2 + (2.0 * jj + 1.0) * bj[jj];
-              }
-            B = lin * rho + gam * (1.0 - del) * rho - gam * del * sm * r2 * rho;
-            dB = lin + gam * (1.0 - del) - gam * del * ds * r2;
-          }
+        B = elem_hslds (e->lin ? 1.0 : 0.0, gam, del, e->taylor, r / a, &dB);
         *f = k * a * B;
         *dfr = k * dB;
         return 0;
       }
     case NSYS_GEOM_DAMPER:
       {
+        /* f = 2 c w(r / a) r', df/dr = (df/du) / a */
         double a = nsys_value_eval (e->a, p), c = nsys_value_eval (e->c, p);
-        double rho = r / a, s = 1.0 + rho * rho, w = rho * rho / s;
+        double dfu;
         if (!(a > 0))
           return 1;
-        *f = 2.0 * c * w * v;
-        *dfv = 2.0 * c * w;
-        *dfr = 2.0 * c * v * (2.0 * rho / (s * s)) / a;
+        *f = elem_geom_damper (c, r / a, v, &dfu, dfv);
+        *dfr = dfu / a;
         return 0;
       }
     default:
@@ -433,7 +374,8 @@ nsys_excitation_time (const nsys *S, const double p[], double theta,
   for (i = 0; i < S->nforce; i++)
     {
       const nsys_force *F = &S->force[i];
-      double a = nsys_value_eval (F->amp, p) * ipow (Om, F->omega_power);
+      double a
+          = nsys_value_eval (F->amp, p) * elem_ipow (Om, F->omega_power);
       if (F->dof < n)
         fex[F->dof] += a * (F->form == NSYS_COS ? c : sn);
     }
@@ -463,7 +405,8 @@ nsys_excite_cb (const hb_plan *hp, double omega, size_t np, const double p[],
   for (i = 0; i < S->nforce; i++)
     {
       const nsys_force *F = &S->force[i];
-      double a = nsys_value_eval (F->amp, p) * ipow (omega, F->omega_power);
+      double a = nsys_value_eval (F->amp, p)
+                 * elem_ipow (omega, F->omega_power);
       if (F->dof >= nd)
         return CONT_EINVAL;
       Fex[(F->form == NSYS_COS ? ic : is) + F->dof] += a;

@@ -22,7 +22,7 @@
 
 #include "nsys.h"
 #include "nsys_internal.h"
-#include "friction.h"
+#include "elements.h"
 
 int
 nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],

@@ -5,7 +5,7 @@
 
 #include <stddef.h>
 #include "nsys.h"
-#include "friction.h"
+#include "elements.h"
 
 /* 1 for the Jenkins and HSLDS-slider kinds (history-dependent). */
 int nsys_elem_hysteretic (const nsys_element *e);
@@ -25,7 +25,7 @@ void nsys_base_motion (const nsys *S, const double p[], double theta,
  * parameters are outside the domain. */
 int nsys_smooth_eval (const nsys_element *e, const double p[], double r,
                       double v, double *f, double *dfr, double *dfv);
-/* The friction.h element of a hysteretic element at p and its scales:
+/* The elements.h element of a hysteretic element at p and its scales:
  * AFT input u = r / lscale, force = fscale * f_aft, df/dr = jscale *
  * df_aft/du.  Returns 0, or 1 outside the domain. */
 int nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,

@@ -2,7 +2,7 @@
  * systems with hysteretic elements.
  *
  * Part of isocont (libiso).  The generalisation of fric_td_steady
- * (friction.h) to an nsys with m Jenkins / HSLDS-slider elements:
+ * (elements.h) to an nsys with m Jenkins / HSLDS-slider elements:
  *
  *   M q'' = f_ex(t) + k_b z + c_b z' - C q' - K q - sum_e w_e f_e,
  *
@@ -10,7 +10,7 @@
  * displacement s_k (file units) and spring deflection e_k = r_k - s_k:
  *   stuck (s_k' = 0, |e_k| < y_k):  f = fscale g(e_k / lscale),
  *   slipping (e_k = +-y_k):          f = +-fs,
- * y_k the yield deflection (friction.h, scaled as in the HB force).  GSL
+ * y_k the yield deflection (elements.h, scaled as in the HB force).  GSL
  * odeiv2 rk8pd integrates (q, q'); after every step the mode conditions
  *   stuck:    |e_k| - y_k          (slip onset when it reaches 0 and r_k'
  *                                   moves further out),
@@ -32,11 +32,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
 
 #include "nsys.h"
 #include "nsys_internal.h"
-#include "friction.h"
+#include "elements.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -53,24 +52,11 @@ typedef struct
   double *ls, *fsc, *yld; /* scales, yield (file units)  */
   int *mode;     /* m: FRIC_STUCK / SLIP_POS / SLIP_NEG */
   double *s;     /* m: slider displacements            */
-  double *e0;    /* m scratch (deflections a period ago) */
   double *L;     /* n*n Cholesky factor of M (lower)   */
   double *C;     /* n*n                                */
   double *F;     /* n scratch                          */
+  double *dy;    /* 2n scratch (event switch)          */
 } ntd;
-
-typedef struct
-{
-  gsl_odeiv2_step *st;
-  gsl_odeiv2_control *co;
-  gsl_odeiv2_evolve *ev;
-  gsl_odeiv2_system sys;
-  ntd c;
-  double t, h, hmax;
-  double *yv, *y0, *ym, *yerr, *dy; /* 2n each (advance scratch)  */
-  double *z0, *z1;                  /* 2n each (steady-state test)  */
-  fric_td_params par;
-} ntd_run;
 
 /* r and r' of element e at state y (q, q') and time t. */
 static void
@@ -196,13 +182,24 @@ ntd_phi (const ntd *c, double t, const double y[], size_t *kmax)
   return best;
 }
 
-static void
-ntd_switch (ntd_run *R, size_t k)
+/* ntd_phi as the integrator's mode condition. */
+static double
+ntd_phi_cb (void *ctx, double t, const double y[])
 {
-  ntd *c = &R->c;
-  const nsys_element *e = &c->S->elem[c->hix[k]];
+  return ntd_phi (ctx, t, y, NULL);
+}
+
+/* The mode change of the element that triggered the located event. */
+static void
+ntd_switch (void *ctx, double t, double yv[])
+{
+  ntd *c = ctx;
+  size_t k = 0;
+  const nsys_element *e;
   double r, rd;
-  elem_r (c, e, R->t, R->yv, &r, &rd);
+  ntd_phi (c, t, yv, &k);
+  e = &c->S->elem[c->hix[k]];
+  elem_r (c, e, t, yv, &r, &rd);
   if (c->mode[k] == FRIC_STUCK)
     {
       int sig = r - c->s[k] > 0 ? 1 : -1;
@@ -220,97 +217,32 @@ ntd_switch (ntd_run *R, size_t k)
       for (i = 0; i < c->n; i++)
         ww += e->w[i] * e->w[i];
       for (i = 0; i < c->n; i++)
-        R->yv[c->n + i] -= rd * e->w[i] / ww;
+        yv[c->n + i] -= rd * e->w[i] / ww;
       c->s[k] = r - sig * c->yld[k];
       c->mode[k] = FRIC_STUCK;
-      ntd_rhs (R->t, R->yv, R->dy, c);
+      ntd_rhs (t, yv, c->dy, c);
       /* r'' = w . q'' + wb z'' (z'' = -Om^2 z) */
-      nsys_base_motion (c->S, c->p, c->Om * R->t, &z, &dz);
+      nsys_base_motion (c->S, c->p, c->Om * t, &z, &dz);
       rdd = -e->wb * c->Om * c->Om * z;
       for (i = 0; i < c->n; i++)
-        rdd += e->w[i] * R->dy[c->n + i];
+        rdd += e->w[i] * c->dy[c->n + i];
       if (sig * rdd > 0)
         {
           c->mode[k] = m_old;
           c->s[k] = s_old;
         }
     }
-  gsl_odeiv2_evolve_reset (R->ev);
 }
 
-static int
-ntd_advance (ntd_run *R, double t_end)
-{
-  size_t N = 2 * R->c.n;
-  long guard = 0;
-  while (R->t < t_end)
-    {
-      double t0 = R->t;
-      size_t kev = 0;
-      int st;
-      memcpy (R->y0, R->yv, N * sizeof *R->y0);
-      if (R->h > R->hmax)
-        R->h = R->hmax;
-      st = gsl_odeiv2_evolve_apply (R->ev, R->co, R->st, &R->sys, &R->t,
-                                    t_end, &R->h, R->yv);
-      if (st != GSL_SUCCESS)
-        return st == GSL_EBADFUNC ? CONT_EMODEL : CONT_EGSL;
-      if (ntd_phi (&R->c, R->t, R->yv, NULL) > 0)
-        {
-          double lo = 0, hi = R->t - t0, tm = hi;
-          double flo = ntd_phi (&R->c, t0, R->y0, NULL);
-          double fhi = ntd_phi (&R->c, R->t, R->yv, NULL);
-          int side = 0, it;
-          if (flo > 0)
-            flo = 0;
-          memcpy (R->ym, R->yv, N * sizeof *R->ym);
-          for (it = 0; it < 200 && hi - lo > R->par.event_tol; it++)
-            {
-              double fm;
-              tm = lo - flo * (hi - lo) / (fhi - flo);
-              if (!(tm > lo && tm < hi))
-                tm = 0.5 * (lo + hi);
-              memcpy (R->ym, R->y0, N * sizeof *R->ym);
-              gsl_odeiv2_step_reset (R->st);
-              if (gsl_odeiv2_step_apply (R->st, t0, tm, R->ym, R->yerr, NULL,
-                                         NULL, &R->sys) != GSL_SUCCESS)
-                return CONT_EGSL;
-              fm = ntd_phi (&R->c, t0 + tm, R->ym, NULL);
-              if (fm > 0)
-                {
-                  hi = tm, fhi = fm;
-                  if (side == 1)
-                    flo *= 0.5;
-                  side = 1;
-                }
-              else
-                {
-                  lo = tm, flo = fm;
-                  if (side == -1)
-                    fhi *= 0.5;
-                  side = -1;
-                }
-            }
-          R->t = t0 + tm;
-          memcpy (R->yv, R->ym, N * sizeof *R->yv);
-          ntd_phi (&R->c, R->t, R->yv, &kev);
-          ntd_switch (R, kev);
-          if (++guard > 1000000)
-            return CONT_EMAXITER;
-        }
-    }
-  return CONT_OK;
-}
-
-/* Spring deflection of hysteretic element k at the current state. */
+/* Spring deflection of hysteretic element k at (t, y). */
 static double
-ntd_edef (const ntd_run *R, size_t k)
+ntd_edef (void *ctx, double t, const double y[], size_t k)
 {
-  const ntd *c = &R->c;
+  const ntd *c = ctx;
   double r, rd;
   if (c->mode[k] != FRIC_STUCK)
     return (c->mode[k] == FRIC_SLIP_POS ? 1.0 : -1.0) * c->yld[k];
-  elem_r (c, &c->S->elem[c->hix[k]], R->t, R->yv, &r, &rd);
+  elem_r (c, &c->S->elem[c->hix[k]], t, y, &r, &rd);
   return r - c->s[k];
 }
 
@@ -369,10 +301,12 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
                    double y[], double X[])
 {
   const nsys *S = data ? *(const nsys *const *) data : NULL;
-  ntd_run R;
-  ntd *c = &R.c;
+  ntd ctx, *c = &ctx;
+  elem_hybrid_problem pb;
+  elem_hybrid *H = NULL;
+  fric_td_params par = fric_td_params_default ();
   size_t n, m = 0, N, nt, i, j, k, np = 0, ie;
-  double T, *qs = NULL, dprev = 0.0;
+  double *qs = NULL;
   int st = CONT_OK, steady = 0;
   void *blk = NULL;
   if (S == NULL || p == NULL || hp == NULL || y == NULL || X == NULL
@@ -385,15 +319,15 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
   nt = hb_plan_nt (hp);
   for (ie = 0; ie < S->nelem; ie++)
     m += nsys_elem_hysteretic (&S->elem[ie]) != 0;
-  memset (&R, 0, sizeof R);
-  R.par = fric_td_params_default ();
+  memset (c, 0, sizeof *c);
+  par.max_events = 1000000;
   c->S = S;
   c->Om = p[0];
   c->n = n;
   c->m = m;
   /* one block for all scratch */
   {
-    size_t nd = (1 + S->nparams) + m * 5 + 2 * n * n + n + 7 * N + nt * n;
+    size_t nd = (1 + S->nparams) + m * 4 + 2 * n * n + n + N + nt * n;
     blk = malloc (m * sizeof (fric_elem) + nd * sizeof (double)
                   + m * (sizeof (size_t) + sizeof (int)) + 1);
     if (blk == NULL)
@@ -404,18 +338,11 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
     c->fsc = c->ls + m;
     c->yld = c->fsc + m;
     c->s = c->yld + m;
-    c->e0 = c->s + m;
-    c->L = c->e0 + m;
+    c->L = c->s + m;
     c->C = c->L + n * n;
     c->F = c->C + n * n;
-    R.yv = c->F + n;
-    R.y0 = R.yv + N;
-    R.ym = R.y0 + N;
-    R.yerr = R.ym + N;
-    R.dy = R.yerr + N;
-    R.z0 = R.dy + N;
-    R.z1 = R.z0 + N;
-    qs = R.z1 + N;
+    c->dy = c->F + n;
+    qs = c->dy + N;
     c->hix = (size_t *) (qs + nt * n);
     c->mode = (int *) (c->hix + m);
   }
@@ -478,12 +405,11 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
         st = CONT_EINVAL;
         goto done;
       }
-  memcpy (R.yv, y, N * sizeof *R.yv);
   /* initial modes from (q, q', s) */
   for (k = 0; k < m; k++)
     {
       double r, rd, e;
-      elem_r (c, &S->elem[c->hix[k]], 0.0, R.yv, &r, &rd);
+      elem_r (c, &S->elem[c->hix[k]], 0.0, y, &r, &rd);
       e = r - y[N + k];
       c->mode[k] = FRIC_STUCK;
       c->s[k] = y[N + k];
@@ -500,98 +426,36 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
             c->mode[k] = FRIC_SLIP_NEG;
         }
     }
-  R.st = gsl_odeiv2_step_alloc (gsl_odeiv2_step_rk8pd, N);
-  R.co = gsl_odeiv2_control_standard_new (R.par.epsabs, R.par.epsrel, 1.0,
-                                          0.0);
-  R.ev = gsl_odeiv2_evolve_alloc (N);
-  if (R.st == NULL || R.co == NULL || R.ev == NULL)
+  /* (q, q') compared directly, the deflections e_k on the scales
+   * y_k + |e_k| */
+  pb.dim = N;
+  pb.rhs = ntd_rhs;
+  pb.phi = ntd_phi_cb;
+  pb.event = ntd_switch;
+  pb.m = m;
+  pb.edef = ntd_edef;
+  pb.eoff = c->yld;
+  pb.ctx = c;
+  H = elem_hybrid_alloc (&pb, &par, 2.0 * M_PI / c->Om);
+  if (H == NULL)
     {
       st = CONT_ENOMEM;
       goto done;
     }
-  R.sys.function = ntd_rhs;
-  R.sys.jacobian = NULL;
-  R.sys.dimension = N;
-  R.sys.params = c;
-  T = 2.0 * M_PI / c->Om;
-  R.hmax = T / 64.0;
-  R.h = T / 256.0;
-  while (!steady)
-    {
-      double d = 0.0, rho, *z0 = R.z0, *z1 = R.z1;
-      /* (q, q') compared directly, e through its own scale below */
-      memcpy (z0, R.yv, N * sizeof *z0);
-      {
-        double *e0 = c->e0, ddef = 0.0;
-        size_t kk, mm = m;
-        for (kk = 0; kk < mm; kk++)
-          e0[kk] = ntd_edef (&R, kk);
-        st = ntd_advance (&R, (double) (np + 1) * T);
-        if (st != CONT_OK)
-          goto done;
-        np++;
-        memcpy (z1, R.yv, N * sizeof *z1);
-        for (kk = 0; kk < mm; kk++)
-          {
-            double e1 = ntd_edef (&R, kk);
-            double di = fabs (e1 - e0[kk]) / (c->yld[kk] + fabs (e1));
-            if (di > ddef)
-              ddef = di;
-          }
-        d = ddef;
-      }
-      for (i = 0; i < N; i++)
-        {
-          double di = fabs (z1[i] - z0[i]) / (1.0 + fabs (z1[i]));
-          if (di > d)
-            d = di;
-        }
-      if (!isfinite (d))
-        {
-          st = CONT_ENAN;
-          goto done;
-        }
-      rho = dprev > 0 ? d / dprev : 1.0;
-      dprev = d;
-      if (np >= R.par.min_periods && rho < 0.99
-          && d * rho / (1.0 - rho) <= R.par.steady_tol)
-        steady = 1;
-      else if (np >= R.par.min_periods && d <= 1e-3 * R.par.steady_tol)
-        steady = 1;
-      else if (np >= R.par.max_periods)
-        break;
-    }
-  {
-    double t0 = (double) np * T;
-    for (j = 0; j < nt; j++)
-      {
-        st = ntd_advance (&R, t0 + T * (double) j / (double) nt);
-        if (st != CONT_OK)
-          goto done;
-        memcpy (qs + j * n, R.yv, n * sizeof *qs);
-      }
-    st = ntd_advance (&R, t0 + T);
-    if (st != CONT_OK)
-      goto done;
-    np++;
-  }
+  st = elem_hybrid_steady (H, y, nt, n, qs, &steady, &np);
+  if (st != CONT_OK)
+    goto done;
   st = hb_from_time (hp, qs, X);
   if (st == CONT_OK && !steady)
     st = CONT_EMAXITER;
-  memcpy (y, R.yv, N * sizeof *y);
   for (k = 0; k < m; k++)
     {
-      double r, rd;
-      elem_r (c, &S->elem[c->hix[k]], R.t, R.yv, &r, &rd);
-      y[N + k] = r - ntd_edef (&R, k);
+      double r, rd, t = elem_hybrid_time (H);
+      elem_r (c, &S->elem[c->hix[k]], t, y, &r, &rd);
+      y[N + k] = r - ntd_edef (c, t, y, k);
     }
 done:
-  if (R.ev)
-    gsl_odeiv2_evolve_free (R.ev);
-  if (R.co)
-    gsl_odeiv2_control_free (R.co);
-  if (R.st)
-    gsl_odeiv2_step_free (R.st);
+  elem_hybrid_free (H);
   free (blk);
   return st;
 }
