@@ -186,13 +186,85 @@ nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
     }
 }
 
+/* Adds the smooth element e with r, r' at the nt samples to f and, if
+ * df_dq != NULL, its pointwise Jacobian w f_r w^T (and w f_r' w^T to
+ * df_dqd) to the diagonal blocks, of the dense (dense != 0) or of the
+ * LOCAL layout.  Returns 0, or 1 outside the element's domain. */
+static int
+smooth_contrib (const nsys_element *e, const double p[], size_t n,
+                size_t nt, int dense, const double r[], const double rd[],
+                double f[], double df_dq[], double df_dqd[])
+{
+  const double *w = e->w;
+  size_t j, i, l, N = nt * n;
+  for (j = 0; j < nt; j++)
+    {
+      double fv, dfr, dfv;
+      if (nsys_smooth_eval (e, p, r[j], rd[j], &fv, &dfr, &dfv))
+        return 1;
+      for (i = 0; i < n; i++)
+        if (w[i] != 0.0)
+          f[j * n + i] += w[i] * fv;
+      if (df_dq == NULL)
+        continue;
+      for (i = 0; i < n; i++)
+        for (l = 0; l < n; l++)
+          {
+            double ww = w[i] * w[l];
+            size_t idx = dense ? (j * n + i) * N + j * n + l
+                               : (j * n + i) * n + l;
+            if (ww == 0.0)
+              continue;
+            df_dq[idx] += ww * dfr;
+            if (df_dqd != NULL)
+              df_dqd[idx] += ww * dfv;
+          }
+    }
+  return 0;
+}
+
+/* Chain rule of a hysteretic element's AFT Jacobian A = d f / d u,
+ * B = d f / d u' (nt*nt) to the dense df_dq, df_dqd:
+ * d f_i(theta_j) / d q_m(theta_l) = w_i jsc A[j][l] w_m (the 1/ls of
+ * u = r/ls cancels against the ls in fsc = jsc ls). */
+static void
+hyst_chain (const double w[], double jsc, size_t n, size_t nt,
+            const double A[], const double B[], double df_dq[],
+            double df_dqd[])
+{
+  size_t j, l, i, m, N = nt * n;
+  for (j = 0; j < nt; j++)
+    for (l = 0; l < nt; l++)
+      {
+        double aj = A[j * nt + l], bj = B[j * nt + l];
+        if (aj == 0.0 && bj == 0.0)
+          continue;
+        for (i = 0; i < n; i++)
+          {
+            double wi;
+            if (w[i] == 0.0)
+              continue;
+            wi = w[i] * jsc;
+            for (m = 0; m < n; m++)
+              {
+                size_t idx = (j * n + i) * N + l * n + m;
+                if (w[m] == 0.0)
+                  continue;
+                df_dq[idx] += wi * aj * w[m];
+                if (df_dqd != NULL)
+                  df_dqd[idx] += wi * bj * w[m];
+              }
+          }
+      }
+}
+
 static int
 nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                const double qd[], size_t np, const double p[], double f[],
                double df_dq[], double df_dqd[], void *params)
 {
   const nsys *S = params;
-  size_t n, j, i, l, m, pass, N;
+  size_t n, j, i, pass, N;
   int dense, st = 0, touched = 0;
   double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL, *B = NULL;
   if (S == NULL || ndof != S->ndof || np < 1 + S->nparams || nt == 0)
@@ -248,32 +320,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
         }
       if (!nsys_elem_hysteretic (e))
         {
-          for (j = 0; j < nt; j++)
-            {
-              double fv, dfr, dfv;
-              if (nsys_smooth_eval (e, p, r[j], rd[j], &fv, &dfr, &dfv))
-                {
-                  st = 1;
-                  break;
-                }
-              for (i = 0; i < n; i++)
-                if (w[i] != 0.0)
-                  f[j * n + i] += w[i] * fv;
-              if (df_dq == NULL)
-                continue;
-              for (i = 0; i < n; i++)
-                for (l = 0; l < n; l++)
-                  {
-                    double ww = w[i] * w[l];
-                    size_t idx = dense ? (j * n + i) * N + j * n + l
-                                       : (j * n + i) * n + l;
-                    if (ww == 0.0)
-                      continue;
-                    df_dq[idx] += ww * dfr;
-                    if (df_dqd != NULL)
-                      df_dqd[idx] += ww * dfv;
-                  }
-            }
+          st = smooth_contrib (e, p, n, nt, dense, r, rd, f, df_dq, df_dqd);
           continue;
         }
       {
@@ -331,31 +378,7 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                 }
             continue;
           }
-        /* d f_i(theta_j) / d q_m(theta_l) = w_i jsc A[j][l] w_m (the
-         * 1/ls of u = r/ls cancels against the ls in fsc = jsc ls) */
-        for (j = 0; j < nt; j++)
-          for (l = 0; l < nt; l++)
-            {
-              double aj = A[j * nt + l], bj = B[j * nt + l];
-              if (aj == 0.0 && bj == 0.0)
-                continue;
-              for (i = 0; i < n; i++)
-                {
-                  double wi;
-                  if (w[i] == 0.0)
-                    continue;
-                  wi = w[i] * jsc;
-                  for (m = 0; m < n; m++)
-                    {
-                      size_t idx = (j * n + i) * N + l * n + m;
-                      if (w[m] == 0.0)
-                        continue;
-                      df_dq[idx] += wi * aj * w[m];
-                      if (df_dqd != NULL)
-                        df_dqd[idx] += wi * bj * w[m];
-                    }
-                }
-            }
+        hyst_chain (w, jsc, n, nt, A, B, df_dq, df_dqd);
       }
     }
   free (A);

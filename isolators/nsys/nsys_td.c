@@ -10,8 +10,9 @@
  * displacement s_k (file units) and spring deflection e_k = r_k - s_k:
  *   stuck (s_k' = 0, |e_k| < y_k):  f = fscale g(e_k / lscale),
  *   slipping (e_k = +-y_k):          f = +-fs,
- * y_k the yield deflection (elements.h, scaled as in the HB force).  GSL
- * odeiv2 rk8pd integrates (q, q'); after every step the mode conditions
+ * y_k the yield deflection (elements.h, scaled as in the HB force).  The
+ * hybrid integrator of elements.h (elem_hybrid: GSL odeiv2 rk8pd)
+ * integrates (q, q'); after every step the mode conditions
  *   stuck:    |e_k| - y_k          (slip onset when it reaches 0 and r_k'
  *                                   moves further out),
  *   slipping: -sgn(slip) r_k'      (stick onset: slip velocity through 0)
@@ -296,6 +297,87 @@ state_from_hb (ntd *c, const hb_plan *hp, const double X[], double y[])
   return st;
 }
 
+/* Copies p, factors M = L L^T, forms C and the hysteretic elements of
+ * c (its arrays allocated).  Returns CONT_OK, or CONT_EINVAL (M not
+ * positive definite, an element outside its domain). */
+static int
+ntd_setup (ntd *c, const double p[])
+{
+  const nsys *S = c->S;
+  size_t n = c->n, i, j, k, ie;
+  memcpy (c->p, p, (1 + S->nparams) * sizeof *c->p);
+  /* M = L L^T, C */
+  memcpy (c->L, S->M, n * n * sizeof *c->L);
+  for (i = 0; i < n; i++)
+    for (j = 0; j <= i; j++)
+      {
+        double acc = c->L[i * n + j];
+        for (k = 0; k < j; k++)
+          acc -= c->L[i * n + k] * c->L[j * n + k];
+        if (i == j)
+          {
+            if (!(acc > 0))
+              return CONT_EINVAL;
+            c->L[i * n + i] = sqrt (acc);
+          }
+        else
+          c->L[i * n + j] = acc / c->L[j * n + j];
+      }
+  for (i = 0; i < n; i++)
+    for (j = i + 1; j < n; j++)
+      c->L[i * n + j] = 0.0;
+  if (S->rayleigh)
+    {
+      double al = nsys_value_eval (S->alpha, p);
+      double be = nsys_value_eval (S->beta, p);
+      for (i = 0; i < n * n; i++)
+        c->C[i] = al * S->M[i] + be * S->K[i];
+    }
+  else
+    memcpy (c->C, S->C, n * n * sizeof *c->C);
+  for (ie = 0, k = 0; ie < S->nelem; ie++)
+    if (nsys_elem_hysteretic (&S->elem[ie]))
+      {
+        double jsc;
+        c->hix[k] = ie;
+        if (nsys_hyst_elem (&S->elem[ie], p, &c->fe[k], &c->ls[k],
+                            &c->fsc[k], &jsc))
+          return CONT_EINVAL;
+        c->yld[k] = c->ls[k] * c->fe[k].y;
+        k++;
+      }
+  return CONT_OK;
+}
+
+/* Initial modes and slider displacements from y = (q, q', s) at t = 0:
+ * an element at (or, by rounding, beyond) its yield deflection slips if
+ * it moves further out, else it is stuck with a clamped slider. */
+static void
+ntd_modes_init (ntd *c, const double y[])
+{
+  size_t k, N = 2 * c->n;
+  for (k = 0; k < c->m; k++)
+    {
+      double r, rd, e;
+      elem_r (c, &c->S->elem[c->hix[k]], 0.0, y, &r, &rd);
+      e = r - y[N + k];
+      c->mode[k] = FRIC_STUCK;
+      c->s[k] = y[N + k];
+      if (e >= c->yld[k] * (1.0 - 1e-12))
+        {
+          c->s[k] = r - c->yld[k];
+          if (rd > 0)
+            c->mode[k] = FRIC_SLIP_POS;
+        }
+      else if (e <= -c->yld[k] * (1.0 - 1e-12))
+        {
+          c->s[k] = r + c->yld[k];
+          if (rd < 0)
+            c->mode[k] = FRIC_SLIP_NEG;
+        }
+    }
+}
+
 int
 nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
                    double y[], double X[])
@@ -305,7 +387,7 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
   elem_hybrid_problem pb;
   elem_hybrid *H = NULL;
   fric_td_params par = fric_td_params_default ();
-  size_t n, m = 0, N, nt, i, j, k, np = 0, ie;
+  size_t n, m = 0, N, nt, i, k, np = 0, ie;
   double *qs = NULL;
   int st = CONT_OK, steady = 0;
   void *blk = NULL;
@@ -346,53 +428,9 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
     c->hix = (size_t *) (qs + nt * n);
     c->mode = (int *) (c->hix + m);
   }
-  memcpy (c->p, p, (1 + S->nparams) * sizeof *c->p);
-  /* M = L L^T, C */
-  memcpy (c->L, S->M, n * n * sizeof *c->L);
-  for (i = 0; i < n; i++)
-    for (j = 0; j <= i; j++)
-      {
-        double acc = c->L[i * n + j];
-        for (k = 0; k < j; k++)
-          acc -= c->L[i * n + k] * c->L[j * n + k];
-        if (i == j)
-          {
-            if (!(acc > 0))
-              {
-                st = CONT_EINVAL;
-                goto done;
-              }
-            c->L[i * n + i] = sqrt (acc);
-          }
-        else
-          c->L[i * n + j] = acc / c->L[j * n + j];
-      }
-  for (i = 0; i < n; i++)
-    for (j = i + 1; j < n; j++)
-      c->L[i * n + j] = 0.0;
-  if (S->rayleigh)
-    {
-      double al = nsys_value_eval (S->alpha, p);
-      double be = nsys_value_eval (S->beta, p);
-      for (i = 0; i < n * n; i++)
-        c->C[i] = al * S->M[i] + be * S->K[i];
-    }
-  else
-    memcpy (c->C, S->C, n * n * sizeof *c->C);
-  for (ie = 0, k = 0; ie < S->nelem; ie++)
-    if (nsys_elem_hysteretic (&S->elem[ie]))
-      {
-        double jsc;
-        c->hix[k] = ie;
-        if (nsys_hyst_elem (&S->elem[ie], p, &c->fe[k], &c->ls[k],
-                            &c->fsc[k], &jsc))
-          {
-            st = CONT_EINVAL;
-            goto done;
-          }
-        c->yld[k] = c->ls[k] * c->fe[k].y;
-        k++;
-      }
+  st = ntd_setup (c, p);
+  if (st != CONT_OK)
+    goto done;
   if (isnan (y[0]))
     {
       st = state_from_hb (c, hp, X, y);
@@ -405,27 +443,7 @@ nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
         st = CONT_EINVAL;
         goto done;
       }
-  /* initial modes from (q, q', s) */
-  for (k = 0; k < m; k++)
-    {
-      double r, rd, e;
-      elem_r (c, &S->elem[c->hix[k]], 0.0, y, &r, &rd);
-      e = r - y[N + k];
-      c->mode[k] = FRIC_STUCK;
-      c->s[k] = y[N + k];
-      if (e >= c->yld[k] * (1.0 - 1e-12))
-        {
-          c->s[k] = r - c->yld[k];
-          if (rd > 0)
-            c->mode[k] = FRIC_SLIP_POS;
-        }
-      else if (e <= -c->yld[k] * (1.0 - 1e-12))
-        {
-          c->s[k] = r + c->yld[k];
-          if (rd < 0)
-            c->mode[k] = FRIC_SLIP_NEG;
-        }
-    }
+  ntd_modes_init (c, y);
   /* (q, q') compared directly, the deflections e_k on the scales
    * y_k + |e_k| */
   pb.dim = N;
