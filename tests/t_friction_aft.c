@@ -153,7 +153,7 @@ smooth_laws (void)
     g = elem_poly_damper_term (2.0, 0, 1, -1.5, &d);
     tap_ok (g == -2.0 && d == 0.0, "signed damper term p = 0: c sgn(v)");
   }
-  tap_ok (elem_gl_init (&gl) == 0, "Gauss-Legendre rule built");
+  elem_gl_init (&gl);
   for (i = 0; i < ELEM_GL_N; i++)
     {
       s2 += gl.w[i];

@@ -82,6 +82,13 @@ double elem_ipow (double x, int p);
 double elem_hslds (double lin, double gamma, double delta, int taylor,
                    double u, double *dg);
 
+/* The exact HSLDS law without the vertical spring, lin = 0, taylor = 0,
+ * evaluated as gamma (1 - delta / r) u, r = sqrt(u^2 + 1) (elem_hslds
+ * multiplies by 1 / r): the friction models use this rounding, and their
+ * results (the optimum of the README tour) change in the printed digits
+ * with the other one.  Returns g(u); *dg = g'(u). */
+double elem_hslds_div (double gamma, double delta, double u, double *dg);
+
 /* Geometrically nonlinear damping of the two horizontal dampers
  * (doc/models.md "qzs", xi_h), c the coefficient of each:
  *   f(u, v) = 2 c w(u) v,   w(u) = u^2 / (1 + u^2),
@@ -151,10 +158,8 @@ int fric_aft (const fric_elem *el, size_t nt, const double u[],
 
 /* ---- Describing functions (friction_df.c) --------------------------- */
 
-/* Points of the Gauss-Legendre rule of the describing functions: an
- * order GSL tabulates to full precision (GSL 2.7 computes untabulated
- * orders such as 48 to about 1e-11 only). */
-#define ELEM_GL_N 64
+/* Points of the Gauss-Legendre rule of the describing functions. */
+#define ELEM_GL_N 48
 
 /* The ELEM_GL_N-point Gauss-Legendre rule on [-1, 1], nodes in increasing
  * order (plain data, built once by elem_gl_init and kept by the caller,
@@ -164,9 +169,13 @@ typedef struct
   double x[ELEM_GL_N], w[ELEM_GL_N];
 } elem_gl;
 
-/* Fills gl from gsl_integration_glfixed_table.  Returns 0, or 1 if GSL
- * cannot allocate the table. */
-int elem_gl_init (elem_gl *gl);
+/* Fills gl: the roots z of the Legendre polynomial P_n (Newton to 1e-15)
+ * and the weights 2 / ((1 - z^2) P_n'(z)^2).  Not GSL's
+ * gsl_integration_glfixed_table: GSL 2.7 computes the untabulated order
+ * 48 to about 1e-11 only (its weights sum to 2 - 6e-12), and with its
+ * tabulated order 64 the describing-function FRFs (df=1) of the CLI
+ * changed in their printed digits; this rule keeps them. */
+void elem_gl_init (elem_gl *gl);
 
 /* Describing function of the element for u = U sin psi (U >= 0): P, Q and
  * their derivatives dP/dU, dQ/dU (any may be NULL).  Stuck (U <= y): Q = 0,
@@ -298,6 +307,12 @@ int fric_td_steady (const fric_sys *S, double Omega, double y[3],
  * CONT_ENOMEM / CONT_EINVAL. */
 int fric_state_from_hb (const fric_sys *S, double Omega, const hb_plan *hp,
                         const double X[], double y[3]);
+
+/* The time integration of a friction model: fric_td_steady with the
+ * default options from y, or, if y[0] is NaN, from the state of the HB
+ * solution X (fric_state_from_hb).  Returns as fric_td_steady. */
+int fric_integrate (const fric_sys *S, double Omega, const hb_plan *hp,
+                    double y[3], double X[]);
 
 #ifdef __cplusplus
 }

@@ -25,10 +25,10 @@ fric_g (const fric_elem *el, double e, double *dg)
     }
   else
     {
-      double r2 = e * e + 1.0, r = sqrt (r2);
+      double d, g = e + elem_hslds_div (el->gamma, el->delta, e, &d);
       if (dg)
-        *dg = 1.0 + el->gamma * (1.0 - el->delta / (r2 * r));
-      return e + el->gamma * (1.0 - el->delta / r) * e;
+        *dg = 1.0 + d;
+      return g;
     }
 }
 

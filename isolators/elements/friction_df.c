@@ -6,7 +6,6 @@
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_ellint.h>
 #include "elements.h"
 
@@ -14,18 +13,35 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-int
+void
 elem_gl_init (elem_gl *gl)
 {
-  gsl_integration_glfixed_table *t
-      = gsl_integration_glfixed_table_alloc (ELEM_GL_N);
-  size_t i;
-  if (t == NULL)
-    return 1;
-  for (i = 0; i < ELEM_GL_N; i++)
-    gsl_integration_glfixed_point (-1.0, 1.0, i, &gl->x[i], &gl->w[i], t);
-  gsl_integration_glfixed_table_free (t);
-  return 0;
+  /* the roots of P_n by Newton from the asymptotic guesses, the weights
+   * 2 / ((1 - z^2) P_n'(z)^2) */
+  int i, k, n = ELEM_GL_N;
+  for (i = 0; i < (n + 1) / 2; i++)
+    {
+      double z = cos (M_PI * (i + 0.75) / (n + 0.5)), pp = 0, z1;
+      int it;
+      for (it = 0; it < 100; it++)
+        {
+          double p1 = 1.0, p2 = 0.0, p3;
+          for (k = 1; k <= n; k++)
+            {
+              p3 = p2;
+              p2 = p1;
+              p1 = ((2.0 * k - 1.0) * z * p2 - (k - 1.0) * p3) / k;
+            }
+          pp = n * (z * p1 - p2) / (z * z - 1.0);
+          z1 = z;
+          z = z1 - p1 / pp;
+          if (fabs (z - z1) <= 1e-15)
+            break;
+        }
+      gl->x[i] = -z;
+      gl->x[n - 1 - i] = z;
+      gl->w[i] = gl->w[n - 1 - i] = 2.0 / ((1.0 - z * z) * pp * pp);
+    }
 }
 
 int
@@ -50,6 +66,8 @@ hslds_df (double gamma, double delta, const elem_gl *gl, double U, double *P,
           double psi = 0.25 * M_PI * (1.0 + gl->x[i]), sn = sin (psi);
           double r2 = 1.0 + U * U * sn * sn, r = sqrt (r2);
           double wi = gl->w[i] * 0.25 * M_PI * 4.0 / M_PI;
+          /* g(U sin psi) sin psi and its U-derivative, in the rounding
+           * of the former per-call rule */
           Pv += wi * gamma * (1.0 - delta / r) * U * sn * sn;
           dPv += wi * gamma * (1.0 - delta / (r2 * r)) * sn * sn;
         }

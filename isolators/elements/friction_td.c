@@ -36,9 +36,9 @@ td_rhs (double t, const double yv[], double dy[], void *params)
 {
   const td_ctx *c = params;
   const fric_sys *S = c->S;
-  double u = yv[0], v = yv[1], fsm = 0;
+  double u = yv[0], v = yv[1], fsm = 0, dfs;
   if (S->has_s)
-    fsm = S->gamma_s * (1.0 - S->delta_s / sqrt (u * u + 1.0)) * u;
+    fsm = elem_hslds_div (S->gamma_s, S->delta_s, u, &dfs);
   dy[0] = v;
   dy[1] = -2.0 * S->xi * v - S->klin * u - fsm - elem_force (c, u)
           + c->Omega * c->Omega * S->Zhat * sin (c->Omega * t);
@@ -202,4 +202,17 @@ fric_state_from_hb (const fric_sys *S, double Omega, const hb_plan *hp,
     }
   free (u);
   return st;
+}
+
+int
+fric_integrate (const fric_sys *S, double Omega, const hb_plan *hp,
+                double y[3], double X[])
+{
+  if (isnan (y[0]))
+    {
+      int st = fric_state_from_hb (S, Omega, hp, X, y);
+      if (st != CONT_OK)
+        return st;
+    }
+  return fric_td_steady (S, Omega, y, hp, NULL, X, NULL);
 }

@@ -69,6 +69,14 @@ elem_hslds (double lin, double gamma, double delta, int taylor, double u,
 }
 
 double
+elem_hslds_div (double gamma, double delta, double u, double *dg)
+{
+  double r2 = u * u + 1.0, r = sqrt (r2);
+  *dg = gamma * (1.0 - delta / (r2 * r));
+  return gamma * (1.0 - delta / r) * u;
+}
+
+double
 elem_geom_damper (double c, double u, double v, double *dfu, double *dfv)
 {
   double s = 1.0 + u * u, w = u * u / s;

@@ -286,8 +286,8 @@ f1_system (const double g[], const double opt[], void *data, hb_system *sys)
   f1_data *d = data;
   (void) g;
   d->df = opt[0] != 0;
-  if (d->df && elem_gl_init (&d->gl))
-    return CONT_ENOMEM;
+  if (d->df)
+    elem_gl_init (&d->gl);
   memset (sys, 0, sizeof *sys);
   sys->ndof = 1;
   sys->np = 1 + NG;
@@ -323,7 +323,6 @@ f1_integrate (const void *data, const double p[], const hb_plan *hp,
               double y[], double X[])
 {
   fric_sys S;
-  int st;
   (void) data;
   memset (&S, 0, sizeof S);
   if (f1_elem (p, &S.el) || !(p[0] > 0))
@@ -332,13 +331,7 @@ f1_integrate (const void *data, const double p[], const hb_plan *hp,
   S.klin = 0.0;
   S.has_s = 0;
   S.Zhat = p[4];
-  if (isnan (y[0]))
-    {
-      st = fric_state_from_hb (&S, p[0], hp, X, y);
-      if (st != CONT_OK)
-        return st;
-    }
-  return fric_td_steady (&S, p[0], y, hp, NULL, X, NULL);
+  return fric_integrate (&S, p[0], hp, y, X);
 }
 
 static double

@@ -257,10 +257,10 @@ f2_force (size_t ndof, size_t nt, const double theta[], const double q[],
   fric_aft (&el, nt, q, qd, 1.0 / p[0], 1, f, df_dq, df_dqd, NULL, NULL);
   for (j = 0; j < nt; j++)
     {
-      double u = q[j], r2 = u * u + 1.0, r = sqrt (r2);
-      f[j] += gam * (1.0 - del / r) * u;
+      double dg;
+      f[j] += elem_hslds_div (gam, del, q[j], &dg);
       if (df_dq)
-        df_dq[j * nt + j] += gam * (1.0 - del / (r2 * r));
+        df_dq[j * nt + j] += dg;
     }
   return 0;
 }
@@ -306,8 +306,8 @@ f2_system (const double g[], const double opt[], void *data, hb_system *sys)
   f2_data *d = data;
   (void) g;
   d->df = opt[0] != 0;
-  if (d->df && elem_gl_init (&d->gl))
-    return CONT_ENOMEM;
+  if (d->df)
+    elem_gl_init (&d->gl);
   memset (sys, 0, sizeof *sys);
   sys->ndof = 1;
   sys->np = 1 + NG;
@@ -343,7 +343,6 @@ f2_integrate (const void *data, const double p[], const hb_plan *hp,
               double y[], double X[])
 {
   fric_sys S;
-  int st;
   (void) data;
   memset (&S, 0, sizeof S);
   if (f2_elem (p, &S.el) || !(p[0] > 0))
@@ -354,13 +353,7 @@ f2_integrate (const void *data, const double p[], const hb_plan *hp,
   S.gamma_s = p[2];
   S.delta_s = p[1];
   S.Zhat = p[5];
-  if (isnan (y[0]))
-    {
-      st = fric_state_from_hb (&S, p[0], hp, X, y);
-      if (st != CONT_OK)
-        return st;
-    }
-  return fric_td_steady (&S, p[0], y, hp, NULL, X, NULL);
+  return fric_integrate (&S, p[0], hp, y, X);
 }
 
 static double
