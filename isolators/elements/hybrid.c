@@ -97,7 +97,11 @@ elem_hybrid_time (const elem_hybrid *H)
 
 /* Locates the event inside the accepted step (t0, t] from (t0, y0) to
  * (t, yv) by Illinois regula falsi on phi, each trial a single rk8pd step
- * from (t0, y0); the located time and state go to (t, yv). */
+ * from (t0, y0); the located time and state go to (t, yv).  phi at the
+ * step start may exceed 0 by rounding and counts as 0.  Not
+ * gsl_root_fsolver_brent: its iterates place the events differently
+ * within event_tol, which moved a printed digit of the time-domain
+ * results (isocont validate friction2). */
 static int
 locate_event (elem_hybrid *H, double t0)
 {
