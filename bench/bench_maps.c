@@ -38,7 +38,8 @@ run_tables (int threads, size_t *nunb)
       sp.zhat = zs[k];
       sp.threads = threads;
       if (iso_map_taylor (&sp, &par, NULL, NULL, &r, err, sizeof err) != CONT_OK)
-        fprintf (stderr, "table %zu: %s\n", k, err);
+        fprintf (stderr, "table %zu: %s\n", k,
+                 r ? iso_map_taylor_message (r) : err);
       if (r)
         {
           total += r->time_s;
@@ -74,7 +75,7 @@ run_map (size_t N, int threads, size_t *nunb, size_t *nfail)
   sp.zhat = z;
   sp.threads = threads;
   if (iso_map_taylor (&sp, &par, NULL, NULL, &r, err, sizeof err) != CONT_OK)
-    fprintf (stderr, "map: %s\n", err);
+    fprintf (stderr, "map: %s\n", r ? iso_map_taylor_message (r) : err);
   *nunb = *nfail = 0;
   t = r ? r->time_s : -1.0;
   if (r)

@@ -343,8 +343,13 @@ cli_sweep (int argc, char **argv)
         st = CONT_ENOMEM;
       else
         {
-          for (i = (size_t) rank; i < r->ncells; i += (size_t) size)
-            iso_sweep_pack (r, i, buf + i * per);
+          size_t k, n = iso_map_cells_count (r->ncells, (size_t) rank,
+                                             (size_t) size);
+          for (k = 0; k < n; k++)
+            {
+              i = iso_map_cell_index ((size_t) rank, (size_t) size, k);
+              iso_sweep_pack (r, i, buf + i * per);
+            }
           if (cmap_mpi_gather (buf, per, r->ncells, rank, size) != 0)
             st = CONT_ENOMEM;
           else if (rank == 0)

@@ -232,8 +232,7 @@ cmap_mpi_gather (double buf[], size_t per, size_t ncells, int rank, int size)
   int *counts = NULL, *displs = NULL;
   if (size <= 1)
     return 0;
-  for (i = (size_t) rank; i < ncells; i += (size_t) size)
-    mine++;
+  mine = iso_map_cells_count (ncells, (size_t) rank, (size_t) size);
   send = malloc ((mine ? mine : 1) * per * sizeof *send);
   if (rank == 0)
     {
@@ -245,16 +244,18 @@ cmap_mpi_gather (double buf[], size_t per, size_t ncells, int rank, int size)
     ok = -1;
   if (ok == 0)
     {
-      for (i = (size_t) rank, k = 0; i < ncells; i += (size_t) size, k++)
-        memcpy (send + k * per, buf + i * per, per * sizeof *buf);
+      for (k = 0; k < mine; k++)
+        memcpy (send + k * per,
+                buf + iso_map_cell_index ((size_t) rank, (size_t) size, k)
+                          * per,
+                per * sizeof *buf);
       if (rank == 0)
         {
           int off = 0;
           for (r = 0; r < size; r++)
             {
-              size_t c = 0;
-              for (i = (size_t) r; i < ncells; i += (size_t) size)
-                c++;
+              size_t c = iso_map_cells_count (ncells, (size_t) r,
+                                              (size_t) size);
               counts[r] = (int) (c * per);
               displs[r] = off;
               off += counts[r];
@@ -266,9 +267,13 @@ cmap_mpi_gather (double buf[], size_t per, size_t ncells, int rank, int size)
         ok = -1;
       else if (rank == 0)
         for (r = 0; r < size; r++)
-          for (i = (size_t) r, k = 0; i < ncells; i += (size_t) size, k++)
-            memcpy (buf + i * per, recv + (size_t) displs[r] + k * per,
-                    per * sizeof *buf);
+          for (k = 0; k < iso_map_cells_count (ncells, (size_t) r, (size_t) size);
+               k++)
+            {
+              i = iso_map_cell_index ((size_t) r, (size_t) size, k);
+              memcpy (buf + i * per, recv + (size_t) displs[r] + k * per,
+                      per * sizeof *buf);
+            }
     }
   free (send);
   free (recv);
@@ -966,8 +971,13 @@ cli_taylor_map (int argc, char **argv)
         st = CONT_ENOMEM;
       else
         {
-          for (i = (size_t) rank; i < r->ncells; i += (size_t) size)
-            iso_map_taylor_pack (r, i, buf + i * per);
+          size_t k, n = iso_map_cells_count (r->ncells, (size_t) rank,
+                                             (size_t) size);
+          for (k = 0; k < n; k++)
+            {
+              i = iso_map_cell_index ((size_t) rank, (size_t) size, k);
+              iso_map_taylor_pack (r, i, buf + i * per);
+            }
           if (cmap_mpi_gather (buf, per, r->ncells, rank, size) != 0)
             st = CONT_ENOMEM;
           else if (rank == 0)

@@ -253,8 +253,9 @@ test_errors (void)
   iso_model *m = make ("duffing", set, 1);
   iso_map_folds_result *r = NULL;
   int st = iso_map_folds (m, "nosuch", 0.0, 1.0, NAN, NULL, &r);
-  tap_ok (st == ISO_EUNKNOWN && r && strstr (r->message, "nosuch"),
-          "unknown parameter: ISO_EUNKNOWN (%s)", r ? r->message : "");
+  tap_ok (st == ISO_EUNKNOWN && r
+              && strstr (iso_map_folds_message (r), "nosuch"),
+          "unknown parameter: ISO_EUNKNOWN (%s)", iso_map_folds_message (r));
   iso_map_folds_free (r);
   st = iso_map_folds (m, "F", 1.0, 0.5, NAN, NULL, &r);
   tap_ok (st == CONT_EINVAL && r == NULL, "empty range: CONT_EINVAL");

@@ -112,5 +112,18 @@ main (void)
 
   rg = run ("nosuch", 2, beta, NULL, 0, NULL, 1, 1, &st);
   tap_ok (rg == NULL && st == ISO_EUNKNOWN, "unknown parameter: ISO_EUNKNOWN");
+
+  /* the cell subsets of the *_cells functions (and of MPI ranks) */
+  tap_ok (iso_map_cells_count (10, 3, 4) == 2
+              && iso_map_cell_index (3, 4, 1) == 7
+              && iso_map_cells_count (10, 0, 0) == 10
+              && iso_map_cell_index (2, 0, 5) == 7
+              && iso_map_cells_count (5, 5, 1) == 0,
+          "cell subsets: count and index of first, first + stride, ...");
+  r1 = run ("zeta", 2, zeta, NULL, 0, NULL, 2, 1, &st);
+  tap_ok (r1 && st == CONT_OK && iso_sweep_message (r1)[0] == '\0'
+              && iso_sweep_message (NULL)[0] != '\0',
+          "iso_sweep_message: \"\" after a complete sweep");
+  iso_sweep_free (r1);
   return tap_done ();
 }

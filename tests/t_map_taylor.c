@@ -87,7 +87,7 @@ check_table (const thesis_table *T, double *seconds)
   sp.zhat = T->zhat;
   st = iso_map_taylor (&sp, &par, NULL, NULL, &r, err, sizeof err);
   tap_ok (st == CONT_OK && r != NULL, "order %d table computed (%s)", T->order,
-          st == CONT_OK ? "ok" : err);
+          st == CONT_OK ? "ok" : r ? iso_map_taylor_message (r) : err);
   if (r == NULL)
     return;
   *seconds += r->time_s;
@@ -256,6 +256,43 @@ check_errors (void)
           "tracer without model: CONT_EINVAL");
 }
 
+/* Cells 1 and 3 of four are invalid (Zhat <= 0): on 1 and 2 threads the
+ * map reports cell 1, the failure of lowest index, in its message. */
+static void
+check_first_error (void)
+{
+  static const int three = 3;
+  static const double zh[4] = { 0.03, -0.01, 0.035, -0.02 };
+  double xi = 0.02;
+  iso_map_taylor_spec sp;
+  iso_map_params par = iso_map_params_default ();
+  iso_map_taylor_result *r;
+  char err[256] = "";
+  int t, st;
+  memset (&sp, 0, sizeof sp);
+  sp.norders = 1;
+  sp.orders = &three;
+  sp.nxi = 1;
+  sp.xi = &xi;
+  sp.nzhat = 4;
+  sp.zhat = zh;
+  for (t = 1; t <= 2; t++)
+    {
+      r = NULL;
+      sp.threads = t;
+      st = iso_map_taylor (&sp, &par, NULL, NULL, &r, err, sizeof err);
+      tap_ok (st == ISO_EPARAM && r != NULL && r->nfailed == 2
+                  && strncmp (iso_map_taylor_message (r), "cell 1 ", 7) == 0
+                  && err[0] == '\0',
+              "%d thread(s): two failed cells, the message names cell 1 and "
+              "stays in the result (%s)", t, r ? iso_map_taylor_message (r)
+                                                : "no result");
+      iso_map_taylor_free (r);
+    }
+  tap_ok (iso_map_taylor_message (NULL)[0] != '\0',
+          "iso_map_taylor_message (NULL) is a message");
+}
+
 int
 main (void)
 {
@@ -269,5 +306,6 @@ main (void)
   check_threshold (0.022);
   check_threads ();
   check_errors ();
+  check_first_error ();
   return tap_done ();
 }

@@ -14,6 +14,11 @@
  * of cells (first, stride), and the *_pack/_unpack helpers turn a cell's
  * result into a fixed number of doubles so that an MPI driver (cli/) can
  * gather them.  The library never prints; progress goes to a callback.
+ *
+ * Messages: every result keeps the message of its last failure
+ * (iso_map_taylor_message, iso_map_folds_message, iso_sweep_message; ""
+ * if none).  Only the functions that create a result take a caller's
+ * buffer (err, errlen), and write to it only when they return no result.
  */
 #ifndef ISO_MAP_H
 #define ISO_MAP_H
@@ -31,6 +36,13 @@ extern "C" {
  * finished.  Called from one thread at a time (inside a critical section);
  * return nonzero to stop (remaining cells are then marked CONT_ESTOPPED). */
 typedef int (*iso_map_progress_fn) (size_t done, size_t total, void *data);
+
+/* The subset first, first + stride, ... of ncells cells (stride 0 = 1)
+ * that the *_cells functions compute, e.g. rank r of an MPI run of size
+ * ranks: first = r, stride = size.  iso_map_cells_count is its number of
+ * cells, iso_map_cell_index its k-th cell, first + k stride. */
+size_t iso_map_cells_count (size_t ncells, size_t first, size_t stride);
+size_t iso_map_cell_index (size_t first, size_t stride, size_t k);
 
 /* ---- The main-branch peak of one FRF ------------------------------------
  *
@@ -154,7 +166,8 @@ typedef struct
 /* Allocates the result for spec (axes, orders; all cells status
  * CONT_ESTOPPED = not computed) after building the models once to check
  * the settings.  Returns CONT_OK, or ISO_EPARAM / ISO_EUNKNOWN /
- * CONT_EINVAL / CONT_ENOMEM with a message in err (errlen). */
+ * CONT_EINVAL / CONT_ENOMEM with *res = NULL and a message in err
+ * (errlen). */
 int iso_map_taylor_alloc (const iso_map_taylor_spec *spec,
                           iso_map_taylor_result **res, char *err,
                           size_t errlen);
@@ -162,18 +175,26 @@ void iso_map_taylor_free (iso_map_taylor_result *r); /* NULL-safe */
 
 /* Computes the cells first, first + stride, ... of res (stride >= 1; 0, 1
  * = all) in parallel.  Returns CONT_OK if every cell's traces worked, else
- * the first failure status (cells still hold what was computed). */
+ * the status of the failed cell of lowest index, with its message in the
+ * result (cells still hold what was computed); CONT_ESTOPPED when the
+ * progress callback stopped the map. */
 int iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                           const iso_map_params *par,
                           iso_map_taylor_result *res, size_t first,
                           size_t stride, iso_map_progress_fn progress,
                           void *data);
 
-/* Convenience: alloc + all cells.  *res is NULL only if alloc failed. */
+/* Convenience: alloc + all cells.  *res is NULL only if alloc failed
+ * (then its message is in err); a failure of the cells is in
+ * iso_map_taylor_message (*res). */
 int iso_map_taylor (const iso_map_taylor_spec *spec,
                     const iso_map_params *par, iso_map_progress_fn progress,
                     void *data, iso_map_taylor_result **res, char *err,
                     size_t errlen);
+
+/* The first failure of r's cells, "stopped by request", or "" (r->message;
+ * valid while r lives). */
+const char *iso_map_taylor_message (const iso_map_taylor_result *r);
 
 /* Doubles per cell in the packed form (for MPI gathers). */
 size_t iso_map_taylor_packsize (const iso_map_taylor_result *r);
@@ -259,6 +280,10 @@ int iso_map_folds (const iso_model *m, const char *param, double q0,
                    iso_map_folds_result **res);
 void iso_map_folds_free (iso_map_folds_result *r); /* NULL-safe */
 
+/* The first failure of the fold map r, or "" (r->message; valid while r
+ * lives). */
+const char *iso_map_folds_message (const iso_map_folds_result *r);
+
 /* ---- Generic sweeps ------------------------------------------------------
  *
  * The Cartesian product of value lists of any model parameters (groups,
@@ -312,16 +337,23 @@ typedef struct
 
 /* Allocates the result (cells not computed: status CONT_ESTOPPED) and
  * checks the spec by building the model once.  Returns CONT_OK or an error
- * with a message in err. */
+ * with *res = NULL and a message in err. */
 int iso_sweep_alloc (const iso_sweep_spec *spec, iso_sweep_result **res,
                      char *err, size_t errlen);
 void iso_sweep_free (iso_sweep_result *r); /* NULL-safe */
 
 /* Computes cells first, first + stride, ... with FRF options par
- * (NULL = iso_frf_params_default). */
+ * (NULL = iso_frf_params_default).  Returns CONT_OK, or the status of the
+ * failed cell of lowest index (ISO_EPARAM if the base settings fail;
+ * CONT_ESTOPPED when the progress callback stopped the sweep), with its
+ * message in the result. */
 int iso_sweep_cells (const iso_sweep_spec *spec, const iso_frf_params *par,
                      iso_sweep_result *res, size_t first, size_t stride,
                      iso_map_progress_fn progress, void *data);
+
+/* The first failure of r's cells, "stopped by request", or "" (r->message;
+ * valid while r lives). */
+const char *iso_sweep_message (const iso_sweep_result *r);
 
 /* Packed form of a cell (for MPI gathers). */
 size_t iso_sweep_packsize (void);

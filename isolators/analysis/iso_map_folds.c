@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "iso_map.h"
-#include "iso_map_internal.h"
+#include "iso_cells.h"
 
 /* A fold of the start FRF lies on a traced curve when the curve crosses
  * q = qstart within this relative distance in Omega and A1. */
@@ -488,4 +488,10 @@ out:
   free (p);
   free (fo.pp);
   return st;
+}
+
+const char *
+iso_map_folds_message (const iso_map_folds_result *r)
+{
+  return r ? r->message : "no fold map";
 }

@@ -1,5 +1,6 @@
-/* isolators/analysis/iso_map_taylor.c -- main-branch peak tracer and the
- * Taylor-series validity map (SPEC §6), OpenMP over cells.
+/* isolators/analysis/iso_map_taylor.c -- the Taylor-series validity map
+ * (SPEC §6): per cell the peaks of the exact law and of its Taylor orders
+ * (iso_map_peak.c), the cells run by iso_cells_run.
  *
  * Part of isocont.  Licence: GPL (as GSL).  See iso_map.h. */
 #define _POSIX_C_SOURCE 200809L
@@ -7,353 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include "iso_map.h"
-#include "iso_map_internal.h"
-
-/* Relative step of the directional difference (generic peak test). */
-#define MAP_DIFF_H 1e-6
-/* Relative tolerance when comparing A1 values along a branch. */
-#define MAP_REL_TIE 1e-12
-/* Agreement required between the analytic A1 and the model's output. */
-#define MAP_A1_CHECK 1e-9
-
-enum
-{
-  A1_BASE = 0,   /* T_a = |(a1, b1 + Zhat)| / Zhat                      */
-  A1_FORCE = 1,  /* |(a1, b1)|                                          */
-  A1_GENERIC = 2 /* the model's output (central differences along t)    */
-};
-
-struct iso_map_tracer
-{
-  const iso_model *m;
-  iso_map_params par;
-  iso_frf *f;
-  hb_model *hm;
-  const hb_plan *hp;
-  cont_model cm;
-  cont_params cp;
-  cont_stepper *s;
-  size_t n, np, ic, is, iz;
-  int kind;
-  double *x, *p, *xs, *ps;
-};
-
-double
-iso_map_now (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
-}
-
-int
-iso_map_threads (int threads)
-{
-#ifdef _OPENMP
-  return threads > 0 ? threads : omp_get_max_threads ();
-#else
-  (void) threads;
-  return 1;
-#endif
-}
-
-iso_map_params
-iso_map_params_default (void)
-{
-  iso_map_params p;
-  memset (&p, 0, sizeof p);
-  p.nh = 1;
-  p.omega_start = 0.01;
-  p.omega_end = 3.0;
-  p.a_big = 1e4;
-  p.eps_event = 1e-9;
-  p.frf = iso_frf_params_default ();
-  p.frf.stability = ISO_FRF_STAB_NONE;
-  p.frf.peaks = 0;
-  p.frf.cont.ds_max = 0.3;
-  p.frf.cont.max_points = 4000;
-  return p;
-}
-
-/* ---- A1 and its derivative along the branch ---------------------------- */
-
-static double
-tracer_A1 (iso_map_tracer *t, const double x[], const double p[])
-{
-  iso_output o;
-  if (t->kind == A1_BASE)
-    return hypot (x[t->ic], x[t->is] + p[t->iz]) / p[t->iz];
-  if (t->kind == A1_FORCE)
-    return hypot (x[t->ic], x[t->is]);
-  if (iso_model_output (t->m, t->hp, x, p, &o) != CONT_OK)
-    return NAN;
-  return o.A1;
-}
-
-/* g = dA1/ds along the unit tangent tg (n + 1 values, last = dOmega/ds). */
-static int
-tracer_user (size_t n, const double x[], size_t np, const double p[],
-             const double tg[], double *g, void *params)
-{
-  iso_map_tracer *t = params;
-  (void) np;
-  if (t->kind == A1_BASE)
-    {
-      double z = p[t->iz], a = x[t->ic], b = x[t->is] + z, h = hypot (a, b);
-      if (!(h > 0))
-        return 1;
-      *g = (a * tg[t->ic] + b * tg[t->is]) / (z * h);
-    }
-  else if (t->kind == A1_FORCE)
-    {
-      double a = x[t->ic], b = x[t->is], h = hypot (a, b);
-      if (!(h > 0))
-        return 1;
-      *g = (a * tg[t->ic] + b * tg[t->is]) / h;
-    }
-  else
-    {
-      size_t i;
-      double ap, am, h = MAP_DIFF_H;
-      memcpy (t->ps, p, t->np * sizeof *p);
-      for (i = 0; i < n; i++)
-        t->xs[i] = x[i] + h * tg[i];
-      t->ps[0] = p[0] + h * tg[n];
-      ap = tracer_A1 (t, t->xs, t->ps);
-      for (i = 0; i < n; i++)
-        t->xs[i] = x[i] - h * tg[i];
-      t->ps[0] = p[0] - h * tg[n];
-      am = tracer_A1 (t, t->xs, t->ps);
-      *g = (ap - am) / (2.0 * h);
-    }
-  return isfinite (*g) ? 0 : 1;
-}
-
-/* Chooses the analytic A1 when it reproduces the model's output. */
-static void
-tracer_pick_kind (iso_map_tracer *t)
-{
-  const iso_model_type *T = iso_model_type_of (t->m);
-  iso_output o;
-  size_t i;
-  double a;
-  t->kind = A1_GENERIC;
-  if (t->ic == (size_t) -1 || t->is == (size_t) -1)
-    return;
-  memcpy (t->ps, iso_model_p (t->m), t->np * sizeof *t->ps);
-  t->ps[0] = 0.7;
-  for (i = 0; i < t->n; i++)
-    t->xs[i] = 0.013 * (double) (i + 1) + 0.002 * (double) (i % 3);
-  if (iso_model_output (t->m, t->hp, t->xs, t->ps, &o) != CONT_OK
-      || !isfinite (o.A1))
-    return;
-  if (T->base_excited && t->iz != (size_t) -1 && t->ps[t->iz] > 0)
-    {
-      t->kind = A1_BASE;
-      a = tracer_A1 (t, t->xs, t->ps);
-      if (fabs (a - o.A1) <= MAP_A1_CHECK * (1.0 + fabs (o.A1)))
-        return;
-    }
-  t->kind = A1_FORCE;
-  a = tracer_A1 (t, t->xs, t->ps);
-  if (fabs (a - o.A1) <= MAP_A1_CHECK * (1.0 + fabs (o.A1)))
-    return;
-  t->kind = A1_GENERIC;
-}
-
-iso_map_tracer *
-iso_map_tracer_alloc (const iso_model *m, const iso_map_params *par,
-                      int *status)
-{
-  iso_map_tracer *t;
-  iso_frf_params fp;
-  int st = CONT_OK;
-  iso_map_params P = par ? *par : iso_map_params_default ();
-
-  if (status)
-    *status = CONT_EINVAL;
-  if (m == NULL || iso_model_system (m) == NULL || P.nh == 0
-      || !(P.omega_start >= 0) || !(P.omega_end > P.omega_start)
-      || !isfinite (P.omega_end) || !(P.a_big > 0))
-    return NULL;
-  t = calloc (1, sizeof *t);
-  if (t == NULL)
-    {
-      if (status)
-        *status = CONT_ENOMEM;
-      return NULL;
-    }
-  t->m = m;
-  t->par = P;
-  fp = P.frf;
-  fp.nh = P.nh;
-  fp.omega_start = P.omega_start;
-  fp.omega_end = P.omega_end;
-  fp.stability = ISO_FRF_STAB_NONE;
-  fp.peaks = 0;
-  fp.store_coeffs = 0;
-  t->f = iso_frf_alloc (m, &fp, &st);
-  if (t->f == NULL)
-    goto fail;
-  t->hm = iso_frf_hb_model (t->f);
-  t->hp = iso_frf_plan (t->f);
-  t->n = iso_frf_n (t->f);
-  t->np = iso_model_np (m);
-  t->ic = hb_plan_index (t->hp, 1, HB_COS, 0);
-  t->is = hb_plan_index (t->hp, 1, HB_SIN, 0);
-  t->iz = iso_model_pindex (m, "Zhat");
-  t->x = calloc (t->n, sizeof *t->x);
-  t->xs = calloc (t->n, sizeof *t->xs);
-  t->p = calloc (t->np, sizeof *t->p);
-  t->ps = calloc (t->np, sizeof *t->ps);
-  if (!t->x || !t->xs || !t->p || !t->ps)
-    {
-      st = CONT_ENOMEM;
-      goto fail;
-    }
-  st = hb_model_cont (t->hm, &t->cm);
-  if (st != CONT_OK)
-    goto fail;
-  tracer_pick_kind (t);
-  t->cm.stability = NULL;
-  t->cm.nmu = 0;
-  t->cm.stab_params = NULL;
-  t->cm.user = tracer_user;
-  t->cm.user_params = t;
-  t->cp = fp.cont;
-  t->cp.ip = 0;
-  t->cp.lambda_min = P.omega_start - 1e-9 * (1.0 + P.omega_start);
-  t->cp.lambda_max = P.omega_end;
-  t->cp.stability = 0;
-  /* only the peak event: folds are counted from the sign of dOmega/ds
-   * (locating them would cost a corrector per bisection step) */
-  t->cp.detect = CONT_DETECT_USER;
-  if (P.eps_event > 0)
-    t->cp.eps_event = P.eps_event;
-  t->s = cont_stepper_alloc (&t->cm, &t->cp, &st);
-  if (t->s == NULL)
-    goto fail;
-  if (status)
-    *status = CONT_OK;
-  return t;
-fail:
-  if (status)
-    *status = (st == CONT_OK) ? CONT_ENOMEM : st;
-  iso_map_tracer_free (t);
-  return NULL;
-}
-
-void
-iso_map_tracer_free (iso_map_tracer *t)
-{
-  if (t == NULL)
-    return;
-  cont_stepper_free (t->s);
-  iso_frf_free (t->f);
-  free (t->x);
-  free (t->xs);
-  free (t->p);
-  free (t->ps);
-  free (t);
-}
-
-int
-iso_map_tracer_peak (iso_map_tracer *t, const double p[], iso_map_peak *pk)
-{
-  enum
-  {
-    END_NONE,
-    END_RANGE,
-    END_RETURN,
-    END_BIG
-  } why = END_NONE;
-  double last;
-  int st, tsign;
-  if (t == NULL || pk == NULL)
-    return CONT_EINVAL;
-  memset (pk, 0, sizeof *pk);
-  pk->Tmax = NAN;
-  pk->Omega = NAN;
-  memcpy (t->p, p ? p : iso_model_p (t->m), t->np * sizeof *t->p);
-  t->p[0] = t->par.omega_start;
-  memset (t->x, 0, t->n * sizeof *t->x);
-  st = iso_frf_solve (t->f, t->p, t->x);
-  if (st == CONT_OK)
-    st = cont_stepper_init (t->s, t->x, t->p, +1);
-  if (st != CONT_OK)
-    {
-      pk->status = st;
-      return st;
-    }
-  last = tracer_A1 (t, cont_stepper_x (t->s), cont_stepper_p (t->s));
-  tsign = cont_stepper_tangent (t->s)[t->n] >= 0 ? 1 : -1;
-  pk->Tmax = last;
-  pk->Omega = cont_stepper_lambda (t->s);
-  pk->npoints = 1;
-  for (;;)
-    {
-      int ev = CONT_EV_NONE;
-      double a, lam;
-      st = cont_step (t->s);
-      if (st == CONT_DONE)
-        {
-          lam = cont_stepper_lambda (t->s);
-          if (lam >= t->cp.lambda_max)
-            why = END_RANGE;
-          else if (lam <= t->cp.lambda_min)
-            why = END_RETURN;
-          else
-            pk->status = CONT_EMAXITER;
-          break;
-        }
-      if (st < 0)
-        {
-          pk->status = st;
-          break;
-        }
-      if (st != CONT_POINT && st != CONT_EVENT)
-        continue;
-      if (st == CONT_EVENT)
-        ev = (int) cont_stepper_event (t->s);
-      lam = cont_stepper_lambda (t->s);
-      a = tracer_A1 (t, cont_stepper_x (t->s), cont_stepper_p (t->s));
-      if (!isfinite (a))
-        {
-          pk->status = CONT_ENAN;
-          break;
-        }
-      pk->npoints++;
-      {
-        int sg = cont_stepper_tangent (t->s)[t->n] >= 0 ? 1 : -1;
-        if (sg != tsign)
-          pk->nfolds++;
-        tsign = sg;
-      }
-      if (a > pk->Tmax * (1.0 + MAP_REL_TIE)
-          || (ev == CONT_EV_USER && a >= pk->Tmax * (1.0 - MAP_REL_TIE)))
-        {
-          pk->Tmax = a;
-          pk->Omega = lam;
-          pk->exact = (ev == CONT_EV_USER);
-        }
-      last = a;
-      if (a > t->par.a_big)
-        {
-          why = END_BIG;
-          break;
-        }
-    }
-  pk->nfev = cont_stepper_nfev (t->s);
-  if (pk->status == CONT_OK && why != END_NONE && !pk->exact
-      && last >= pk->Tmax * (1.0 - MAP_REL_TIE) && pk->npoints > 1)
-    pk->unbounded = 1;
-  return pk->status;
-}
+#include "iso_cells.h"
 
 /* ---- Taylor map ---------------------------------------------------------- */
 
@@ -610,149 +266,169 @@ cell_p (const iso_model *m, const iso_map_cell *c, double p[])
     p[k] = c->Zhat;
 }
 
+/* The models and tracers of one thread: the exact law (j = 0) and the
+ * Taylor orders (j = 1 .. K). */
+typedef struct
+{
+  size_t K;
+  iso_model **mod;
+  iso_map_tracer **tr;
+  double *p;
+} taylor_ws;
+
+/* What every thread of iso_map_taylor_cells reads. */
+typedef struct
+{
+  const iso_map_taylor_spec *spec;
+  iso_map_params par;
+  iso_map_taylor_result *res;
+} taylor_job;
+
+static void
+taylor_ws_free (void *v)
+{
+  taylor_ws *w = v;
+  size_t j;
+  if (w == NULL)
+    return;
+  for (j = 0; w->mod && w->tr && j <= w->K; j++)
+    {
+      iso_map_tracer_free (w->tr[j]);
+      iso_model_free (w->mod[j]);
+    }
+  free (w->mod);
+  free (w->tr);
+  free (w->p);
+  free (w);
+}
+
+/* Tracer options of order ord (0: the exact law).  A polynomial of degree
+ * ord is projected exactly by nt > (ord + 1) H samples; the exact law
+ * keeps the model's (larger) default. */
+static iso_map_params
+taylor_order_params (const iso_map_params *P, int ord)
+{
+  iso_map_params Pj = *P;
+  if (ord > 0 && P->frf.nt == 0)
+    {
+      size_t nt = 16;
+      while (nt <= ((size_t) ord + 1) * P->nh)
+        nt *= 2;
+      Pj.frf.nt = nt;
+    }
+  return Pj;
+}
+
+static void *
+taylor_ws_alloc (void *data, int *status, char *msg, size_t len)
+{
+  const taylor_job *J = data;
+  taylor_ws *w = calloc (1, sizeof *w);
+  size_t j, K = J->res->norders;
+  int st = CONT_ENOMEM;
+  if (w == NULL)
+    return NULL;
+  w->K = K;
+  w->mod = calloc (K + 1, sizeof *w->mod);
+  w->tr = calloc (K + 1, sizeof *w->tr);
+  if (w->mod == NULL || w->tr == NULL)
+    goto fail;
+  for (j = 0; j <= K; j++)
+    {
+      int ord = (j == 0) ? 0 : J->spec->orders[j - 1];
+      iso_map_params Pj = taylor_order_params (&J->par, ord);
+      w->mod[j] = taylor_model (J->spec, ord, msg, len);
+      w->tr[j] = w->mod[j] ? iso_map_tracer_alloc (w->mod[j], &Pj, &st) : NULL;
+      if (w->tr[j] == NULL)
+        goto fail;
+    }
+  w->p = malloc (iso_model_np (w->mod[0]) * sizeof *w->p);
+  if (w->p != NULL)
+    return w;
+fail:
+  *status = st;
+  taylor_ws_free (w);
+  return NULL;
+}
+
+static void
+taylor_fail (size_t i, int status, void *data)
+{
+  const taylor_job *J = data;
+  J->res->cells[i].exact.status = status;
+}
+
+/* Cell i: the exact and the Taylor peaks, then E_n. */
+static int
+taylor_cell (void *v, size_t i, void *data, char *msg, size_t len)
+{
+  taylor_ws *w = v;
+  const taylor_job *J = data;
+  iso_map_cell *cell = &J->res->cells[i];
+  size_t j;
+  int cs = cell_check (J->spec, cell, msg, len);
+  if (cs != CONT_OK)
+    {
+      cell->exact.status = cs;
+      return cs;
+    }
+  for (j = 0; j <= w->K; j++)
+    {
+      iso_map_peak *pk = (j == 0) ? &cell->exact : &cell->order[j - 1];
+      cell_p (w->mod[j], cell, w->p);
+      iso_map_tracer_peak (w->tr[j], w->p, pk);
+      if (pk->status != CONT_OK && cs == CONT_OK)
+        cs = pk->status;
+    }
+  for (j = 0; j < w->K; j++)
+    {
+      const iso_map_peak *e = &cell->exact, *o = &cell->order[j];
+      cell->E[j] = NAN;
+      if (e->status == CONT_OK && !e->unbounded && o->status == CONT_OK
+          && !o->unbounded && e->Tmax > 0)
+        cell->E[j] = 100.0 * fabs (o->Tmax - e->Tmax) / e->Tmax;
+    }
+  return cs;
+}
+
 int
 iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                       const iso_map_params *par, iso_map_taylor_result *res,
                       size_t first, size_t stride,
                       iso_map_progress_fn progress, void *data)
 {
-  iso_map_params P = par ? *par : iso_map_params_default ();
-  size_t K, nsel, done = 0;
-  long c, nsel_l;
-  int stop = 0, ret = CONT_OK, nthr;
-  double t0 = iso_map_now ();
+  taylor_job J;
+  iso_cells_job job;
+  iso_cells_out out;
   if (spec == NULL || res == NULL)
     return CONT_EINVAL;
-  if (stride == 0)
-    stride = 1;
-  K = res->norders;
-  nsel = (first < res->ncells) ? (res->ncells - first + stride - 1) / stride
-                               : 0;
-  nsel_l = (long) nsel;
-  nthr = iso_map_threads (spec->threads);
-  res->threads = nthr;
-  res->nfailed = 0;
-#ifdef _OPENMP
-#pragma omp parallel num_threads(nthr) default(shared) private(c)
-#endif
-  {
-    iso_model **mod = calloc (K + 1, sizeof *mod);
-    iso_map_tracer **tr = calloc (K + 1, sizeof *tr);
-    double *p = NULL;
-    char err[256] = "";
-    int ok = (mod != NULL && tr != NULL), st = CONT_ENOMEM;
-    size_t j;
-    for (j = 0; ok && j <= K; j++)
-      {
-        iso_map_params Pj = P;
-        int ord = (j == 0) ? 0 : spec->orders[j - 1];
-        /* a polynomial of degree ord is projected exactly by nt > (ord +
-         * 1) H samples; the exact law keeps the model's (larger) default */
-        if (ord > 0 && P.frf.nt == 0)
-          {
-            size_t nt = 16;
-            while (nt <= ((size_t) ord + 1) * P.nh)
-              nt *= 2;
-            Pj.frf.nt = nt;
-          }
-        mod[j] = taylor_model (spec, ord, err, sizeof err);
-        tr[j] = mod[j] ? iso_map_tracer_alloc (mod[j], &Pj, &st) : NULL;
-        if (tr[j] == NULL)
-          ok = 0;
-      }
-    if (ok)
-      {
-        p = malloc (iso_model_np (mod[0]) * sizeof *p);
-        ok = (p != NULL);
-      }
-#ifdef _OPENMP
-#pragma omp for schedule(static)
-#endif
-    for (c = 0; c < nsel_l; c++)
-      {
-        size_t i = first + (size_t) c * stride;
-        iso_map_cell *cell = &res->cells[i];
-        int cs = CONT_OK, halt;
-#ifdef _OPENMP
-#pragma omp atomic read
-#endif
-        halt = stop;
-        if (halt)
-          continue;
-        if (ok)
-          err[0] = '\0';
-        if (!ok)
-          {
-            cell->exact.status = (st == CONT_OK) ? CONT_ENOMEM : st;
-            cs = cell->exact.status;
-          }
-        else if ((cs = cell_check (spec, cell, err, sizeof err)) != CONT_OK)
-          cell->exact.status = cs;
-        else
-          {
-            for (j = 0; j <= K; j++)
-              {
-                iso_map_peak *pk = (j == 0) ? &cell->exact
-                                            : &cell->order[j - 1];
-                cell_p (mod[j], cell, p);
-                iso_map_tracer_peak (tr[j], p, pk);
-                if (pk->status != CONT_OK && cs == CONT_OK)
-                  cs = pk->status;
-              }
-            for (j = 0; j < K; j++)
-              {
-                const iso_map_peak *e = &cell->exact, *o = &cell->order[j];
-                cell->E[j] = NAN;
-                if (e->status == CONT_OK && !e->unbounded
-                    && o->status == CONT_OK && !o->unbounded
-                    && e->Tmax > 0)
-                  cell->E[j] = 100.0 * fabs (o->Tmax - e->Tmax) / e->Tmax;
-              }
-          }
-#ifdef _OPENMP
-#pragma omp critical(iso_map_taylor_progress)
-#endif
-        {
-          done++;
-          if (cs != CONT_OK)
-            {
-              res->nfailed++;
-              if (ret == CONT_OK)
-                {
-                  ret = cs;
-                  snprintf (res->message, sizeof res->message,
-                            "cell %zu (xi = %g, Zhat = %g): %s%s%.150s", i,
-                            cell->xi, cell->Zhat,
-                            cs == ISO_EPARAM ? "invalid parameters"
-                                             : cont_strerror (cs),
-                            err[0] ? ": " : "", err);
-                }
-            }
-          if (progress && !stop && progress (done, nsel, data))
-            {
-#ifdef _OPENMP
-#pragma omp atomic write
-#endif
-              stop = 1;
-            }
-        }
-      }
-    for (j = 0; mod && tr && j <= K; j++)
-      {
-        iso_map_tracer_free (tr[j]);
-        iso_model_free (mod[j]);
-      }
-    free (mod);
-    free (tr);
-    free (p);
-  }
-  if (stop && ret == CONT_OK)
+  J.spec = spec;
+  J.par = par ? *par : iso_map_params_default ();
+  J.res = res;
+  job.ws_alloc = taylor_ws_alloc;
+  job.ws_free = taylor_ws_free;
+  job.cell = taylor_cell;
+  job.fail = taylor_fail;
+  job.data = &J;
+  job.progress = progress;
+  job.progress_data = data;
+  iso_cells_run (&job, res->ncells, first, stride, spec->threads, &out);
+  res->threads = out.threads;
+  res->nfailed = out.nfailed;
+  res->time_s = out.time_s;
+  if (out.status == CONT_ESTOPPED && out.cell == res->ncells)
+    snprintf (res->message, sizeof res->message, "stopped by request");
+  else if (out.status != CONT_OK)
     {
-      ret = CONT_ESTOPPED;
-      snprintf (res->message, sizeof res->message, "stopped by request");
+      const iso_map_cell *c = &res->cells[out.cell];
+      snprintf (res->message, sizeof res->message,
+                "cell %zu (xi = %g, Zhat = %g): %s%s%.150s", out.cell, c->xi,
+                c->Zhat,
+                out.status == ISO_EPARAM ? "invalid parameters"
+                                         : cont_strerror (out.status),
+                out.msg[0] ? ": " : "", out.msg);
     }
-  res->time_s = iso_map_now () - t0;
-  return ret;
+  return out.status;
 }
 
 int
@@ -763,10 +439,13 @@ iso_map_taylor (const iso_map_taylor_spec *spec, const iso_map_params *par,
   int st = iso_map_taylor_alloc (spec, res, err, errlen);
   if (st != CONT_OK)
     return st;
-  st = iso_map_taylor_cells (spec, par, *res, 0, 1, progress, data);
-  if (st != CONT_OK && err && errlen)
-    snprintf (err, errlen, "%s", (*res)->message);
-  return st;
+  return iso_map_taylor_cells (spec, par, *res, 0, 1, progress, data);
+}
+
+const char *
+iso_map_taylor_message (const iso_map_taylor_result *r)
+{
+  return r ? r->message : "no Taylor map";
 }
 
 /* ---- packing -------------------------------------------------------------- */

@@ -8,11 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include "iso_map.h"
-#include "iso_map_internal.h"
+#include "iso_cells.h"
 
 #define SWEEP_PACK 14
 
@@ -189,138 +186,152 @@ summarise (const iso_frf_result *fr, int st, iso_sweep_cell *c)
   c->nunstable = fr->nunstable;
 }
 
+/* The model, FRF object and parameter indices of one thread (fast path:
+ * every swept parameter a group; else all NULL and the model is rebuilt
+ * per cell). */
+typedef struct
+{
+  iso_model *m;
+  iso_frf *f;
+  double *p;
+  size_t *idx;
+} sweep_ws;
+
+/* What every thread of iso_sweep_cells reads. */
+typedef struct
+{
+  const iso_sweep_spec *sp;
+  iso_frf_params par;
+  iso_sweep_result *res;
+  int fast;
+} sweep_job;
+
+static void
+sweep_ws_free (void *v)
+{
+  sweep_ws *w = v;
+  if (w == NULL)
+    return;
+  iso_frf_free (w->f);
+  iso_model_free (w->m);
+  free (w->p);
+  free (w->idx);
+  free (w);
+}
+
+static void *
+sweep_ws_alloc (void *data, int *status, char *msg, size_t len)
+{
+  const sweep_job *J = data;
+  sweep_ws *w = calloc (1, sizeof *w);
+  size_t k;
+  int st = CONT_OK;
+  if (w == NULL || !J->fast)
+    return w;
+  w->m = sweep_model (J->sp, NULL, msg, len);
+  w->f = w->m ? iso_frf_alloc (w->m, &J->par, &st) : NULL;
+  w->p = w->m ? malloc (iso_model_np (w->m) * sizeof *w->p) : NULL;
+  w->idx = malloc (J->sp->nparams * sizeof *w->idx);
+  if (w->f == NULL || w->p == NULL || w->idx == NULL)
+    {
+      *status = st;
+      sweep_ws_free (w);
+      return NULL;
+    }
+  for (k = 0; k < J->sp->nparams; k++)
+    w->idx[k] = iso_model_pindex (w->m, J->sp->names[k]);
+  return w;
+}
+
+static void
+sweep_fail (size_t i, int status, void *data)
+{
+  const sweep_job *J = data;
+  J->res->cells[i].status = status;
+}
+
+/* Cell i: the FRF at the cell's values and its summary. */
+static int
+sweep_cell (void *v, size_t i, void *data, char *msg, size_t len)
+{
+  sweep_ws *w = v;
+  const sweep_job *J = data;
+  const iso_sweep_spec *sp = J->sp;
+  const double *vals = J->res->values + i * sp->nparams;
+  iso_sweep_cell *cell = &J->res->cells[i];
+  iso_frf_result *fr = NULL;
+  size_t k;
+  int cs;
+  if (J->fast)
+    {
+      memcpy (w->p, iso_model_p (w->m), iso_model_np (w->m) * sizeof *w->p);
+      for (k = 0; k < sp->nparams; k++)
+        w->p[w->idx[k]] = vals[k];
+      cs = iso_frf_trace (w->f, w->p, NULL, NULL, NULL, &fr);
+    }
+  else
+    {
+      iso_model *mc = sweep_model (sp, vals, msg, len);
+      iso_frf *fc = mc ? iso_frf_alloc (mc, &J->par, &cs) : NULL;
+      if (mc == NULL)
+        cs = ISO_EPARAM;
+      else if (fc != NULL)
+        cs = iso_frf_trace (fc, NULL, NULL, NULL, NULL, &fr);
+      iso_frf_free (fc);
+      iso_model_free (mc);
+    }
+  if (fr)
+    summarise (fr, cs, cell);
+  else
+    cell->status = (cs == CONT_OK) ? CONT_ENOMEM : cs;
+  iso_frf_result_free (fr);
+  return cell->status;
+}
+
 int
 iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
                  iso_sweep_result *res, size_t first, size_t stride,
                  iso_map_progress_fn progress, void *data)
 {
-  iso_frf_params P = par ? *par : iso_frf_params_default ();
-  size_t nsel, done = 0;
-  long c, nsel_l;
-  int ret = CONT_OK, stop = 0, nthr, fast;
-  double t0 = iso_map_now ();
-  char err0[256];
+  sweep_job J;
+  iso_cells_job job;
+  iso_cells_out out;
   iso_model *m0;
   if (sp == NULL || res == NULL)
     return CONT_EINVAL;
-  if (stride == 0)
-    stride = 1;
-  m0 = sweep_model (sp, NULL, err0, sizeof err0);
+  m0 = sweep_model (sp, NULL, res->message, sizeof res->message);
   if (m0 == NULL)
-    {
-      snprintf (res->message, sizeof res->message, "%s", err0);
-      return ISO_EPARAM;
-    }
-  fast = all_groups (sp, m0);
+    return ISO_EPARAM;
+  J.sp = sp;
+  J.par = par ? *par : iso_frf_params_default ();
+  J.par.store_coeffs = 0;
+  J.res = res;
+  J.fast = all_groups (sp, m0);
   iso_model_free (m0);
-  P.store_coeffs = 0;
-  nsel = (first < res->ncells) ? (res->ncells - first + stride - 1) / stride
-                               : 0;
-  nsel_l = (long) nsel;
-  nthr = iso_map_threads (sp->threads);
-  res->threads = nthr;
-  res->nfailed = 0;
-#ifdef _OPENMP
-#pragma omp parallel num_threads(nthr) default(shared) private(c)
-#endif
-  {
-    iso_model *m = NULL;
-    iso_frf *f = NULL;
-    double *p = NULL;
-    size_t *idx = NULL, k;
-    char err[256] = "";
-    int st = CONT_OK;
-    if (fast)
-      {
-        m = sweep_model (sp, NULL, err, sizeof err);
-        f = m ? iso_frf_alloc (m, &P, &st) : NULL;
-        p = m ? malloc (iso_model_np (m) * sizeof *p) : NULL;
-        idx = malloc (sp->nparams * sizeof *idx);
-        for (k = 0; m && idx && k < sp->nparams; k++)
-          idx[k] = iso_model_pindex (m, sp->names[k]);
-      }
-#ifdef _OPENMP
-#pragma omp for schedule(static)
-#endif
-    for (c = 0; c < nsel_l; c++)
-      {
-        size_t i = first + (size_t) c * stride;
-        const double *vals = res->values + i * sp->nparams;
-        iso_sweep_cell *cell = &res->cells[i];
-        iso_frf_result *fr = NULL;
-        int cs, halt;
-#ifdef _OPENMP
-#pragma omp atomic read
-#endif
-        halt = stop;
-        if (halt)
-          continue;
-        if (fast)
-          {
-            if (f == NULL || p == NULL || idx == NULL)
-              cs = (st == CONT_OK) ? CONT_ENOMEM : st;
-            else
-              {
-                memcpy (p, iso_model_p (m), iso_model_np (m) * sizeof *p);
-                for (k = 0; k < sp->nparams; k++)
-                  p[idx[k]] = vals[k];
-                cs = iso_frf_trace (f, p, NULL, NULL, NULL, &fr);
-              }
-          }
-        else
-          {
-            iso_model *mc = sweep_model (sp, vals, err, sizeof err);
-            iso_frf *fc = mc ? iso_frf_alloc (mc, &P, &cs) : NULL;
-            if (mc == NULL)
-              cs = ISO_EPARAM;
-            else if (fc != NULL)
-              cs = iso_frf_trace (fc, NULL, NULL, NULL, NULL, &fr);
-            iso_frf_free (fc);
-            iso_model_free (mc);
-          }
-        if (fr)
-          summarise (fr, cs, cell);
-        else
-          cell->status = (cs == CONT_OK) ? CONT_ENOMEM : cs;
-        iso_frf_result_free (fr);
-#ifdef _OPENMP
-#pragma omp critical(iso_sweep_progress)
-#endif
-        {
-          done++;
-          if (cell->status != CONT_OK)
-            {
-              res->nfailed++;
-              if (ret == CONT_OK)
-                {
-                  ret = cell->status;
-                  snprintf (res->message, sizeof res->message,
-                            "cell %zu: %s%s%.200s", i,
-                            cont_strerror (cell->status), err[0] ? ": " : "",
-                            err);
-                }
-            }
-          if (progress && !stop && progress (done, nsel, data))
-            {
-#ifdef _OPENMP
-#pragma omp atomic write
-#endif
-              stop = 1;
-            }
-        }
-      }
-    iso_frf_free (f);
-    iso_model_free (m);
-    free (p);
-    free (idx);
-  }
-  if (stop && ret == CONT_OK)
-    {
-      ret = CONT_ESTOPPED;
-      snprintf (res->message, sizeof res->message, "stopped by request");
-    }
-  res->time_s = iso_map_now () - t0;
-  return ret;
+  job.ws_alloc = sweep_ws_alloc;
+  job.ws_free = sweep_ws_free;
+  job.cell = sweep_cell;
+  job.fail = sweep_fail;
+  job.data = &J;
+  job.progress = progress;
+  job.progress_data = data;
+  iso_cells_run (&job, res->ncells, first, stride, sp->threads, &out);
+  res->threads = out.threads;
+  res->nfailed = out.nfailed;
+  res->time_s = out.time_s;
+  if (out.status == CONT_ESTOPPED && out.cell == res->ncells)
+    snprintf (res->message, sizeof res->message, "stopped by request");
+  else if (out.status != CONT_OK)
+    snprintf (res->message, sizeof res->message, "cell %zu: %s%s%.200s",
+              out.cell, cont_strerror (out.status), out.msg[0] ? ": " : "",
+              out.msg);
+  return out.status;
+}
+
+const char *
+iso_sweep_message (const iso_sweep_result *r)
+{
+  return r ? r->message : "no sweep";
 }
 
 size_t

@@ -4,7 +4,9 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_frf.h \
 	isolators/analysis/iso_frf.c \
 	isolators/analysis/iso_map.h \
-	isolators/analysis/iso_map_internal.h \
+	isolators/analysis/iso_cells.h \
+	isolators/analysis/iso_cells.c \
+	isolators/analysis/iso_map_peak.c \
 	isolators/analysis/iso_map_taylor.c \
 	isolators/analysis/iso_map_folds.c \
 	isolators/analysis/iso_sweep.c \
