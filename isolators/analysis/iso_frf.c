@@ -127,35 +127,105 @@ default_nt (size_t nh)
   return nt;
 }
 
+/* Checks the options P for the model system sys of type T.  Returns
+ * CONT_OK, CONT_EINVAL or CONT_ENOTSUP (see iso_frf_alloc). */
+static int
+frf_check (const iso_frf_params *P, const hb_system *sys,
+           const iso_model_type *T)
+{
+  if (sys == NULL || T == NULL || P->nh == 0 || !isfinite (P->omega_start)
+      || !isfinite (P->omega_end) || !(P->omega_start < P->omega_end)
+      || !(P->omega_start >= 0) || P->stability < ISO_FRF_STAB_NONE
+      || P->stability > ISO_FRF_STAB_MONODROMY || P->cont.max_points == 0)
+    return CONT_EINVAL;
+  /* flq_monodromy integrates pointwise forces with local derivatives */
+  if (P->stability == ISO_FRF_STAB_MONODROMY
+      && (sys->fdres != NULL || sys->force_jac == HB_JAC_DENSE
+          || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL)))
+    return CONT_ENOTSUP;
+  return CONT_OK;
+}
+
+/* The Floquet workspace and the stability callback of the stepper model.
+ * Returns CONT_OK or the allocation error. */
+static int
+frf_setup_stability (iso_frf *f)
+{
+  const iso_frf_params *P = &f->par;
+  int st = CONT_OK;
+  if (P->stability == ISO_FRF_STAB_NONE)
+    return CONT_OK;
+  f->w = flq_workspace_alloc (f->ndof, P->nh, &st);
+  if (f->w == NULL)
+    return st;
+  f->fctx.hm = f->hm;
+  f->fctx.w = f->w;
+  f->fctx.method = (P->stability == ISO_FRF_STAB_HILL)
+                       ? (P->hill_method ? P->hill_method : FLQ_IMAG)
+                       : 0;
+  f->fctx.tol = P->stab_tol;
+  f->fctx.eps = P->mono_eps;
+  f->cm.stability = flq_cont_stability;
+  f->cm.nmu = 2 * f->ndof;
+  f->cm.stab_params = &f->fctx;
+  return CONT_OK;
+}
+
+/* The peak test function, the stepper options (cp) and those of Newton at
+ * fixed Omega (cpn, more iterations), then the stepper.  Returns CONT_OK
+ * or the stepper's allocation error. */
+static int
+frf_setup_stepper (iso_frf *f)
+{
+  const iso_frf_params *P = &f->par;
+  int st = CONT_OK;
+  f->u.m = f->m;
+  f->u.hp = f->hp;
+  f->u.n = f->n;
+  f->u.np = f->np;
+  f->u.ip = 0;
+  f->u.xs = f->xs;
+  f->u.ps = f->ps;
+  if (P->peaks)
+    {
+      f->cm.user = frf_user;
+      f->cm.user_params = &f->u;
+    }
+  if (f->cm.pnames == NULL)
+    f->cm.pnames = iso_model_pnames (f->m);
+  f->cp = P->cont;
+  f->cp.ip = 0;
+  f->cp.lambda_min = P->omega_start - 1e-9 * (1.0 + fabs (P->omega_start));
+  f->cp.lambda_max = P->omega_end;
+  f->cp.stability = (P->stability != ISO_FRF_STAB_NONE);
+  f->cp.detect = CONT_DETECT_FOLD | CONT_DETECT_BRANCH;
+  if (P->stability != ISO_FRF_STAB_NONE)
+    f->cp.detect |= CONT_DETECT_STAB;
+  if (P->peaks)
+    f->cp.detect |= CONT_DETECT_USER;
+  f->cpn = f->cp;
+  if (f->cpn.max_newton < 50)
+    f->cpn.max_newton = 50;
+  f->s = cont_stepper_alloc (&f->cm, &f->cp, &st);
+  return f->s ? CONT_OK : st;
+}
+
 iso_frf *
 iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
 {
   iso_frf *f;
-  const hb_system *sys;
-  const iso_model_type *T;
+  const hb_system *sys = iso_model_system (m);
+  const iso_model_type *T = iso_model_type_of (m);
   size_t nt;
   unsigned flags;
-  int st = CONT_OK;
+  int st;
   iso_frf_params P = par ? *par : iso_frf_params_default ();
 
+  st = frf_check (&P, sys, T);
   if (status)
-    *status = CONT_EINVAL;
-  sys = iso_model_system (m);
-  T = iso_model_type_of (m);
-  if (sys == NULL || T == NULL || P.nh == 0 || !isfinite (P.omega_start)
-      || !isfinite (P.omega_end) || !(P.omega_start < P.omega_end)
-      || !(P.omega_start >= 0) || P.stability < ISO_FRF_STAB_NONE
-      || P.stability > ISO_FRF_STAB_MONODROMY || P.cont.max_points == 0)
+    *status = st;
+  if (st != CONT_OK)
     return NULL;
-  if (P.stability == ISO_FRF_STAB_MONODROMY
-      && (sys->fdres != NULL || sys->force_jac == HB_JAC_DENSE
-          || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL)))
-    {
-      /* flq_monodromy integrates pointwise forces with local derivatives */
-      if (status)
-        *status = CONT_ENOTSUP;
-      return NULL;
-    }
   f = calloc (1, sizeof *f);
   if (f == NULL)
     {
@@ -192,55 +262,9 @@ iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
       st = CONT_ENOMEM;
       goto fail;
     }
-  if (P.stability != ISO_FRF_STAB_NONE)
-    {
-      f->w = flq_workspace_alloc (f->ndof, P.nh, &st);
-      if (f->w == NULL)
-        goto fail;
-      f->fctx.hm = f->hm;
-      f->fctx.w = f->w;
-      f->fctx.method = (P.stability == ISO_FRF_STAB_HILL)
-                           ? (P.hill_method ? P.hill_method : FLQ_IMAG)
-                           : 0;
-      f->fctx.tol = P.stab_tol;
-      f->fctx.eps = P.mono_eps;
-      f->cm.stability = flq_cont_stability;
-      f->cm.nmu = 2 * f->ndof;
-      f->cm.stab_params = &f->fctx;
-    }
-  f->u.m = m;
-  f->u.hp = f->hp;
-  f->u.n = f->n;
-  f->u.np = f->np;
-  f->u.ip = 0;
-  f->u.xs = f->xs;
-  f->u.ps = f->ps;
-  if (P.peaks)
-    {
-      f->cm.user = frf_user;
-      f->cm.user_params = &f->u;
-    }
-  if (f->cm.pnames == NULL)
-    f->cm.pnames = iso_model_pnames (m);
-
-  f->cp = P.cont;
-  f->cp.ip = 0;
-  f->cp.lambda_min = P.omega_start - 1e-9 * (1.0 + fabs (P.omega_start));
-  f->cp.lambda_max = P.omega_end;
-  f->cp.stability = (P.stability != ISO_FRF_STAB_NONE);
-  f->cp.detect = CONT_DETECT_FOLD | CONT_DETECT_BRANCH;
-  if (P.stability != ISO_FRF_STAB_NONE)
-    f->cp.detect |= CONT_DETECT_STAB;
-  if (P.peaks)
-    f->cp.detect |= CONT_DETECT_USER;
-  f->cpn = f->cp;
-  if (f->cpn.max_newton < 50)
-    f->cpn.max_newton = 50;
-  f->s = cont_stepper_alloc (&f->cm, &f->cp, &st);
-  if (f->s == NULL)
+  if ((st = frf_setup_stability (f)) != CONT_OK
+      || (st = frf_setup_stepper (f)) != CONT_OK)
     goto fail;
-  if (status)
-    *status = CONT_OK;
   return f;
 fail:
   if (status)
@@ -432,11 +456,23 @@ same_point (const iso_frf_result *r, size_t i, size_t j)
                 <= ISO_FRF_DUP_TOL * (1.0 + fabs (r->A1[i]));
 }
 
-/* Maxima, peak, folds, bifurcations, unstable ranges. */
+/* 1 if the point i lies on one of the folds of r. */
 static int
-postprocess (iso_frf_result *r)
+on_a_fold (const iso_frf_result *r, size_t i)
 {
-  size_t i, gi = 0;
+  size_t k;
+  for (k = 0; k < r->nfolds; k++)
+    if (same_point (r, r->folds[k].index, i))
+      return 1;
+  return 0;
+}
+
+/* The marked points: located maxima of A1, folds (once), other events
+ * unless they lie on a fold.  Returns 0 or -1 (no memory). */
+static int
+post_marks (iso_frf_result *r)
+{
+  size_t i, k, kept = 0;
   for (i = 0; i < r->npoints; i++)
     {
       int ev = r->event[i];
@@ -452,43 +488,27 @@ postprocess (iso_frf_result *r)
           if (ismax && mark_append (&r->maxima, &r->nmaxima, r, i, ev) != 0)
             return -1;
         }
-      else if (ev == CONT_EV_FOLD)
-        {
-          size_t k;
-          int dup = 0;
-          for (k = 0; k < r->nfolds; k++)
-            if (same_point (r, r->folds[k].index, i))
-              dup = 1;
-          if (!dup && mark_append (&r->folds, &r->nfolds, r, i, ev) != 0)
-            return -1;
-        }
-      else
-        {
-          size_t k;
-          int dup = 0;
-          for (k = 0; k < r->nfolds; k++)
-            if (same_point (r, r->folds[k].index, i))
-              dup = 1;
-          if (!dup && mark_append (&r->bif, &r->nbif, r, i, ev) != 0)
-            return -1;
-        }
+      else if (!on_a_fold (r, i)
+               && mark_append (ev == CONT_EV_FOLD ? &r->folds : &r->bif,
+                               ev == CONT_EV_FOLD ? &r->nfolds : &r->nbif, r,
+                               i, ev)
+                      != 0)
+        return -1;
     }
   /* A stability event reported before the fold it belongs to. */
-  if (r->nbif > 0 && r->nfolds > 0)
-    {
-      size_t k, j, kept = 0;
-      for (k = 0; k < r->nbif; k++)
-        {
-          int dup = 0;
-          for (j = 0; j < r->nfolds; j++)
-            if (same_point (r, r->folds[j].index, r->bif[k].index))
-              dup = 1;
-          if (!dup)
-            r->bif[kept++] = r->bif[k];
-        }
-      r->nbif = kept;
-    }
-  /* peak: the largest located maximum, or the grid maximum if larger */
+  for (k = 0; k < r->nbif && r->nfolds > 0; k++)
+    if (!on_a_fold (r, r->bif[k].index))
+      r->bif[kept++] = r->bif[k];
+  if (r->nfolds > 0)
+    r->nbif = kept;
+  return 0;
+}
+
+/* The peak: the largest located maximum, or the grid maximum if larger. */
+static void
+post_peak (iso_frf_result *r)
+{
+  size_t i, gi = 0;
   r->has_peak = 0;
   for (i = 0; i < r->nmaxima; i++)
     if (!r->has_peak || r->maxima[i].A1 > r->peak.A1)
@@ -512,7 +532,14 @@ postprocess (iso_frf_result *r)
       r->has_peak = 1;
       r->peak_exact = 0;
     }
-  /* unstable intervals */
+}
+
+/* The unstable Omega intervals: runs of unstable points, widened to the
+ * events that bound them.  Returns 0 or -1 (no memory). */
+static int
+post_unstable (iso_frf_result *r)
+{
+  size_t i;
   for (i = 0; i < r->npoints;)
     {
       size_t j;
@@ -542,6 +569,16 @@ postprocess (iso_frf_result *r)
       i = j + 1;
     }
   return 0;
+}
+
+/* Maxima, peak, folds, bifurcations, unstable ranges. */
+static int
+postprocess (iso_frf_result *r)
+{
+  if (post_marks (r) != 0)
+    return -1;
+  post_peak (r);
+  return post_unstable (r);
 }
 
 /* ---- trace ---------------------------------------------------------------- */
@@ -589,6 +626,105 @@ iso_frf_point (iso_frf *f, const double X[], const double p[],
   return CONT_OK;
 }
 
+/* Why a trace ended: cont_step returned CONT_DONE at Omega = lam (point
+ * budget spent: CONT_EMAXITER; turned back below the start: a message, the
+ * range counts as covered). */
+static int
+trace_done (iso_frf *f, iso_frf_result *r)
+{
+  double lam = cont_stepper_lambda (f->s);
+  if (lam >= f->cp.lambda_min && lam <= f->cp.lambda_max
+      && cont_stepper_npoints (f->s) >= f->cp.max_points)
+    {
+      snprintf (r->message, sizeof r->message,
+                "point budget (%zu) spent at Omega = %g", f->cp.max_points,
+                lam);
+      return CONT_EMAXITER;
+    }
+  if (lam < f->cp.lambda_min)
+    snprintf (r->message, sizeof r->message,
+              "branch returned below Omega = %g", f->par.omega_start);
+  return CONT_OK;
+}
+
+/* The start: Newton at omega_start from X0 (NULL: zeros), the stepper's
+ * first point, recorded.  Returns CONT_OK or why not (message in r). */
+static int
+trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
+             const double X0[])
+{
+  int st;
+  memcpy (f->pv, p ? p : iso_model_p (f->m), f->np * sizeof *f->pv);
+  f->pv[0] = f->par.omega_start;
+  if (X0)
+    memcpy (f->x, X0, f->n * sizeof *f->x);
+  else
+    memset (f->x, 0, f->n * sizeof *f->x);
+  st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
+  if (st != CONT_OK)
+    {
+      snprintf (r->message, sizeof r->message,
+                "no solution at the start Omega = %g: %s", f->pv[0],
+                cont_strerror (st));
+      return st;
+    }
+  st = cont_stepper_init (f->s, f->x, f->pv, +1);
+  if (st != CONT_OK)
+    {
+      snprintf (r->message, sizeof r->message,
+                "cannot start the continuation at Omega = %g: %s (%s)",
+                f->pv[0], cont_strerror (st), cont_stepper_errmsg (f->s));
+      return st;
+    }
+  st = record_point (f, r, cap, CONT_EV_NONE);
+  if (st != CONT_OK)
+    snprintf (r->message, sizeof r->message, "output failed: %s",
+              cont_strerror (st));
+  return st;
+}
+
+/* Steps until the range is left, the budget spent, a failure or a stop
+ * asked by progress; every point recorded.  Returns CONT_OK or why the
+ * trace stopped early (message in r). */
+static int
+trace_steps (iso_frf *f, iso_frf_result *r, size_t *cap,
+             iso_frf_progress_fn progress, void *data)
+{
+  for (;;)
+    {
+      size_t k;
+      int st = cont_step (f->s);
+      if (st == CONT_DONE)
+        return trace_done (f, r);
+      if (st < 0)
+        {
+          snprintf (r->message, sizeof r->message,
+                    "continuation stopped at Omega = %.10g: %s (%s)",
+                    cont_stepper_lambda (f->s), cont_strerror (st),
+                    cont_stepper_errmsg (f->s));
+          return st;
+        }
+      if (st != CONT_POINT && st != CONT_EVENT)
+        continue;
+      st = record_point (f, r, cap,
+                         st == CONT_EVENT ? (int) cont_stepper_event (f->s)
+                                          : CONT_EV_NONE);
+      if (st != CONT_OK)
+        {
+          snprintf (r->message, sizeof r->message, "output failed: %s",
+                    cont_strerror (st));
+          return st;
+        }
+      k = r->npoints - 1;
+      if (progress && progress (r->npoints, r->omega[k], r->A1[k], data))
+        {
+          snprintf (r->message, sizeof r->message,
+                    "stopped by request at Omega = %g", r->omega[k]);
+          return CONT_ESTOPPED;
+        }
+    }
+}
+
 int
 iso_frf_trace (iso_frf *f, const double p[], const double X0[],
                iso_frf_progress_fn progress, void *data, iso_frf_result **res)
@@ -596,7 +732,7 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
   iso_frf_result *r;
   size_t cap, nfev0, njev0;
   double t0 = now_s ();
-  int st, ret = CONT_OK;
+  int ret;
 
   if (res)
     *res = NULL;
@@ -614,103 +750,18 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
     }
   *res = r;
   f->err[0] = '\0';
-  memcpy (f->pv, p ? p : iso_model_p (f->m), f->np * sizeof *f->pv);
-  f->pv[0] = f->par.omega_start;
-  if (X0)
-    memcpy (f->x, X0, f->n * sizeof *f->x);
-  else
-    memset (f->x, 0, f->n * sizeof *f->x);
   f->fctx.disagreements = 0;
   nfev0 = cont_stepper_nfev (f->s);
   njev0 = cont_stepper_njev (f->s);
-
-  st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
-  if (st != CONT_OK)
-    {
-      ret = st;
-      snprintf (r->message, sizeof r->message,
-                "no solution at the start Omega = %g: %s", f->pv[0],
-                cont_strerror (st));
-      goto done;
-    }
-  st = cont_stepper_init (f->s, f->x, f->pv, +1);
-  if (st != CONT_OK)
-    {
-      ret = st;
-      snprintf (r->message, sizeof r->message,
-                "cannot start the continuation at Omega = %g: %s (%s)",
-                f->pv[0], cont_strerror (st), cont_stepper_errmsg (f->s));
-      goto done;
-    }
-  st = record_point (f, r, &cap, CONT_EV_NONE);
-  if (st != CONT_OK)
-    {
-      ret = st;
-      snprintf (r->message, sizeof r->message, "output failed: %s",
-                cont_strerror (st));
-      goto done;
-    }
-  if (progress && progress (r->npoints, r->omega[0], r->A1[0], data))
+  ret = trace_start (f, r, &cap, p, X0);
+  if (ret == CONT_OK && progress
+      && progress (r->npoints, r->omega[0], r->A1[0], data))
     {
       ret = CONT_ESTOPPED;
       snprintf (r->message, sizeof r->message, "stopped by request");
-      goto done;
     }
-  for (;;)
-    {
-      size_t k;
-      st = cont_step (f->s);
-      if (st == CONT_DONE)
-        {
-          double lam = cont_stepper_lambda (f->s);
-          if (lam >= f->cp.lambda_min && lam <= f->cp.lambda_max
-              && cont_stepper_npoints (f->s) >= f->cp.max_points)
-            {
-              ret = CONT_EMAXITER;
-              snprintf (r->message, sizeof r->message,
-                        "point budget (%zu) spent at Omega = %g",
-                        f->cp.max_points, lam);
-            }
-          else if (lam < f->cp.lambda_min)
-            {
-              /* the branch turned back below the start */
-              snprintf (r->message, sizeof r->message,
-                        "branch returned below Omega = %g",
-                        f->par.omega_start);
-            }
-          break;
-        }
-      if (st < 0)
-        {
-          ret = st;
-          snprintf (r->message, sizeof r->message,
-                    "continuation stopped at Omega = %.10g: %s (%s)",
-                    cont_stepper_lambda (f->s), cont_strerror (st),
-                    cont_stepper_errmsg (f->s));
-          break;
-        }
-      if (st != CONT_POINT && st != CONT_EVENT)
-        continue;
-      st = record_point (f, r, &cap,
-                         st == CONT_EVENT ? (int) cont_stepper_event (f->s)
-                                          : CONT_EV_NONE);
-      if (st != CONT_OK)
-        {
-          ret = st;
-          snprintf (r->message, sizeof r->message, "output failed: %s",
-                    cont_strerror (st));
-          break;
-        }
-      k = r->npoints - 1;
-      if (progress && progress (r->npoints, r->omega[k], r->A1[k], data))
-        {
-          ret = CONT_ESTOPPED;
-          snprintf (r->message, sizeof r->message,
-                    "stopped by request at Omega = %g", r->omega[k]);
-          break;
-        }
-    }
-done:
+  else if (ret == CONT_OK)
+    ret = trace_steps (f, r, &cap, progress, data);
   r->status = ret;
   /* the stepper's counters may run over several traces */
   r->nfev = cont_stepper_nfev (f->s) - nfev0;
@@ -720,6 +771,9 @@ done:
   if (postprocess (r) != 0)
     ret = r->status = CONT_ENOMEM;
   r->time_s = now_s () - t0;
+  if (ret != CONT_OK)
+    snprintf (f->err, sizeof f->err, "%s",
+              r->message[0] ? r->message : cont_strerror (ret));
   return ret;
 }
 

@@ -21,6 +21,11 @@
  * iso_frf object (plan, HB model, stepper, Floquet workspace) can be
  * reused for many traces with different parameter vectors (optimiser,
  * maps) without reallocation.
+ *
+ * Messages: the iso_frf object keeps its last error message
+ * (iso_frf_errmsg) and every result its own (iso_frf_result.message); no
+ * function takes a caller's buffer.  iso_frf_alloc, which fails before an
+ * object exists, reports only a status.
  */
 #ifndef ISO_FRF_H
 #define ISO_FRF_H
@@ -140,7 +145,9 @@ iso_frf *iso_frf_alloc (const iso_model *m, const iso_frf_params *par,
                         int *status);
 void iso_frf_free (iso_frf *f); /* NULL-safe */
 
-/* Last error message of f ("" if none). */
+/* Last error message of f: why the last iso_frf_trace stopped early (the
+ * same as its result's message; "" once a trace covers the range) or why
+ * iso_frf_solve failed.  Valid until the next call on f. */
 const char *iso_frf_errmsg (const iso_frf *f);
 
 /* HB plan and model used by f (views valid for f's lifetime). */

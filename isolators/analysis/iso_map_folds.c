@@ -118,53 +118,64 @@ fold_point (fold_out *fo, const double z[], const double p[], double q,
   return st;
 }
 
-/* Continues one fold from (X, p) in both directions into curve c; cusps
- * are appended to r.  Returns CONT_OK or the first failure. */
-static int
-trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
-            const double X[], const double p[], double q0, double q1,
-            iso_map_fold_curve *c, iso_map_folds_result *r, size_t *cuspcap,
-            char *msg, size_t msglen)
+/* The extended system and stepper of one fold curve, with its scratch:
+ * z (N = 2 n + 1 values: X, v, Omega), z0 the start, pc and xc the
+ * parameters and state of a (re)start. */
+typedef struct
 {
   cont_fold *fd;
+  cont_stepper *s;
+  double *z, *z0, *pc, *xc;
+  size_t N;
+} fold_curve_ws;
+
+static void
+fold_ws_close (fold_curve_ws *w)
+{
+  cont_stepper_free (w->s);
+  cont_fold_free (w->fd);
+  free (w->z);
+  free (w->z0);
+  free (w->pc);
+  free (w->xc);
+}
+
+/* Opens the extended system at the fold (X, p), its first point *start,
+ * and a stepper in q = p[iq] over [q0, q1].  Returns CONT_OK or the
+ * failure (message in msg); close w in every case. */
+static int
+fold_ws_open (fold_curve_ws *w, const iso_map_folds_params *P,
+              cont_model *base, fold_out *fo, const double X[],
+              const double p[], double q0, double q1,
+              iso_map_fold_point *start, char *msg, size_t msglen)
+{
   cont_model mf;
   cont_params cp = P->map.frf.cont;
-  cont_stepper *s = NULL;
-  double *z = NULL, *z0 = NULL, *pc = NULL, *xc = NULL;
-  iso_map_fold_point *half[2] = { NULL, NULL }, start;
-  size_t nh[2] = { 0, 0 }, caps[2] = { 0, 0 }, N = 2 * fo->n + 1, cap = 0, k;
-  int st, ret = CONT_OK, d, stop = 0;
-
-  fd = cont_fold_alloc (base, 0, &st);
-  if (fd == NULL)
+  int st;
+  memset (w, 0, sizeof *w);
+  w->N = 2 * fo->n + 1;
+  w->fd = cont_fold_alloc (base, 0, &st);
+  if (w->fd == NULL)
     {
       snprintf (msg, msglen, "extended system: %s", cont_strerror (st));
       return st;
     }
-  z = malloc (N * sizeof *z);
-  z0 = malloc (N * sizeof *z0);
-  pc = malloc (fo->np * sizeof *pc);
-  xc = malloc (fo->n * sizeof *xc);
-  if (z == NULL || z0 == NULL || pc == NULL || xc == NULL)
-    {
-      free (xc);
-      free (z);
-      free (z0);
-      free (pc);
-      cont_fold_free (fd);
-      return CONT_ENOMEM;
-    }
-  st = cont_fold_start (fd, X, p, z);
+  w->z = malloc (w->N * sizeof *w->z);
+  w->z0 = malloc (w->N * sizeof *w->z0);
+  w->pc = malloc (fo->np * sizeof *w->pc);
+  w->xc = malloc (fo->n * sizeof *w->xc);
+  if (w->z == NULL || w->z0 == NULL || w->pc == NULL || w->xc == NULL)
+    return CONT_ENOMEM;
+  st = cont_fold_start (w->fd, X, p, w->z);
   if (st == CONT_OK)
-    st = cont_fold_model (fd, &mf);
+    st = cont_fold_model (w->fd, &mf);
   if (st != CONT_OK)
     {
       snprintf (msg, msglen, "fold start at Omega = %g: %s", p[0],
                 cont_strerror (st));
-      ret = st;
-      goto done;
+      return st;
     }
-  fold_point (fo, z, p, p[fo->iq], &start);
+  fold_point (fo, w->z, p, p[fo->iq], start);
   cp.ip = fo->iq;
   cp.lambda_min = q0;
   cp.lambda_max = q1;
@@ -177,124 +188,159 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
   cp.stability = 0;
   mf.stability = NULL;
   mf.user = NULL;
-  s = cont_stepper_alloc (&mf, &cp, &st);
-  if (s == NULL)
+  w->s = cont_stepper_alloc (&mf, &cp, &st);
+  if (w->s == NULL)
     {
       snprintf (msg, msglen, "fold stepper: %s", cont_strerror (st));
-      ret = st;
-      goto done;
+      return st;
     }
-  memcpy (z0, z, N * sizeof *z);
-  for (d = 0; d < 2 && !stop; d++)
+  memcpy (w->z0, w->z, w->N * sizeof *w->z);
+  return CONT_OK;
+}
+
+/* The normalisation c . v = 1 uses the null vector of the start: where
+ * the null vector turns away from c (past a cusp) |v| grows and the
+ * arclength goes into v.  Restarts the extended system at the current
+ * point zz with a fresh c, in the current direction of q, when |v| has
+ * grown so.  Returns CONT_OK or the failure of the restart. */
+static int
+fold_restart (fold_curve_ws *w, const fold_out *fo, const double p[],
+              const double zz[])
+{
+  const double *tg = cont_stepper_tangent (w->s);
+  double nv = 0.0;
+  size_t k;
+  int st, dir;
+  for (k = 0; k < fo->n; k++)
+    nv += zz[fo->n + k] * zz[fo->n + k];
+  if (!(sqrt (nv) > FOLD_V_RESTART && fabs (tg[w->N]) > FOLD_T_RESTART))
+    return CONT_OK;
+  dir = tg[w->N] > 0 ? +1 : -1;
+  memcpy (w->xc, zz, fo->n * sizeof *w->xc);
+  memcpy (w->pc, p, fo->np * sizeof *p);
+  w->pc[0] = zz[2 * fo->n];
+  w->pc[fo->iq] = cont_stepper_lambda (w->s);
+  st = cont_fold_start (w->fd, w->xc, w->pc, w->z);
+  if (st == CONT_OK)
+    st = cont_stepper_init (w->s, w->z, w->pc, dir);
+  return st;
+}
+
+/* One half of a fold curve: from the start in direction d (0: q
+ * decreasing, 1: increasing) into half / nh / cap, until the range or the
+ * budget ends, the fold leaves the frequency axis, or a failure.  The
+ * first failure goes into *ret and msg; *stop = 1 when the progress
+ * callback stopped the map. */
+static void
+fold_half (fold_curve_ws *w, const iso_map_folds_params *P, fold_out *fo,
+           const double p[], int d, const iso_map_folds_result *r,
+           iso_map_fold_point **half, size_t *nh, size_t *cap, int *ret,
+           int *stop, char *msg, size_t msglen)
+{
+  size_t total = 0;
+  int st;
+  memcpy (w->pc, p, fo->np * sizeof *p);
+  memcpy (w->xc, w->z0, fo->n * sizeof *w->xc);
+  st = cont_fold_start (w->fd, w->xc, w->pc, w->z);
+  if (st == CONT_OK)
+    st = cont_stepper_init (w->s, w->z, w->pc, d == 0 ? -1 : +1);
+  if (st != CONT_OK)
     {
-      size_t total = 0;
-      memcpy (pc, p, fo->np * sizeof *p);
-      memcpy (xc, z0, fo->n * sizeof *xc);
-      st = cont_fold_start (fd, xc, pc, z);
-      if (st == CONT_OK)
-        st = cont_stepper_init (s, z, pc, d == 0 ? -1 : +1);
+      if (*ret == CONT_OK)
+        {
+          *ret = st;
+          snprintf (msg, msglen, "fold curve start: %s (%s)",
+                    cont_strerror (st), cont_stepper_errmsg (w->s));
+        }
+      return;
+    }
+  for (;;)
+    {
+      iso_map_fold_point pt;
+      const double *zz;
+      st = cont_step (w->s);
+      if (st == CONT_DONE)
+        return;
+      if (st < 0)
+        {
+          if (*ret == CONT_OK)
+            {
+              *ret = st;
+              snprintf (msg, msglen, "fold curve stopped at %s = %g: %s "
+                        "(%s)", r->param, cont_stepper_lambda (w->s),
+                        cont_strerror (st), cont_stepper_errmsg (w->s));
+            }
+          return;
+        }
+      if (st != CONT_POINT && st != CONT_EVENT)
+        continue;
+      zz = cont_stepper_x (w->s);
+      fold_point (fo, zz, p, cont_stepper_lambda (w->s), &pt);
+      if (st == CONT_EVENT && cont_stepper_event (w->s) == CONT_EV_FOLD)
+        pt.cusp = 1; /* candidate, checked by fold_cusps */
+      if (push_point (half, nh, cap, &pt))
+        {
+          *ret = CONT_ENOMEM;
+          return;
+        }
+      if (P->progress
+          && P->progress (++fo->done, fo->total, P->progress_data) != 0)
+        {
+          *ret = CONT_ESTOPPED;
+          snprintf (msg, msglen, "stopped by the progress callback at "
+                    "%s = %g", r->param, pt.param);
+          *stop = 1;
+          return;
+        }
+      if (!(pt.Omega > 0) || pt.Omega > P->omega_max
+          || ++total >= P->max_points)
+        return; /* the fold left the frequency axis / escaped */
+      st = fold_restart (w, fo, p, zz);
       if (st != CONT_OK)
         {
-          if (ret == CONT_OK)
+          if (*ret == CONT_OK)
             {
-              ret = st;
-              snprintf (msg, msglen, "fold curve start: %s (%s)",
-                        cont_strerror (st), cont_stepper_errmsg (s));
+              *ret = st;
+              snprintf (msg, msglen, "fold curve restart at %s = %g: %s",
+                        r->param, w->pc[fo->iq], cont_strerror (st));
             }
-          continue;
-        }
-      for (;;)
-        {
-          iso_map_fold_point pt;
-          const double *zz;
-          st = cont_step (s);
-          if (st == CONT_DONE)
-            break;
-          if (st < 0)
-            {
-              if (ret == CONT_OK)
-                {
-                  ret = st;
-                  snprintf (msg, msglen, "fold curve stopped at %s = %g: %s "
-                            "(%s)", r->param, cont_stepper_lambda (s),
-                            cont_strerror (st), cont_stepper_errmsg (s));
-                }
-              break;
-            }
-          if (st != CONT_POINT && st != CONT_EVENT)
-            continue;
-          zz = cont_stepper_x (s);
-          fold_point (fo, zz, p, cont_stepper_lambda (s), &pt);
-          if (st == CONT_EVENT && cont_stepper_event (s) == CONT_EV_FOLD)
-            pt.cusp = 1; /* candidate, checked below */
-          if (push_point (&half[d], &nh[d], &caps[d], &pt))
-            {
-              ret = CONT_ENOMEM;
-              break;
-            }
-          if (P->progress
-              && P->progress (++fo->done, fo->total, P->progress_data) != 0)
-            {
-              ret = CONT_ESTOPPED;
-              snprintf (msg, msglen, "stopped by the progress callback at "
-                        "%s = %g", r->param, pt.param);
-              stop = 1;
-              break;
-            }
-          if (!(pt.Omega > 0) || pt.Omega > P->omega_max
-              || ++total >= P->max_points)
-            break; /* the fold left the frequency axis / escaped */
-          /* The normalisation c . v = 1 uses the null vector of the start:
-           * where the null vector turns away from c (past a cusp) |v|
-           * grows and the arclength goes into v.  Restart the extended
-           * system at the current point with a fresh c, in the current
-           * direction of q. */
-          {
-            const double *tg = cont_stepper_tangent (s);
-            double nv = 0.0;
-            for (k = 0; k < fo->n; k++)
-              nv += zz[fo->n + k] * zz[fo->n + k];
-            if (sqrt (nv) > FOLD_V_RESTART && fabs (tg[N]) > FOLD_T_RESTART)
-              {
-                int dir = tg[N] > 0 ? +1 : -1;
-                memcpy (xc, zz, fo->n * sizeof *xc);
-                memcpy (pc, p, fo->np * sizeof *p);
-                pc[0] = zz[2 * fo->n];
-                pc[fo->iq] = cont_stepper_lambda (s);
-                st = cont_fold_start (fd, xc, pc, z);
-                if (st == CONT_OK)
-                  st = cont_stepper_init (s, z, pc, dir);
-                if (st != CONT_OK)
-                  {
-                    if (ret == CONT_OK)
-                      {
-                        ret = st;
-                        snprintf (msg, msglen, "fold curve restart at %s = "
-                                  "%g: %s", r->param, pc[fo->iq],
-                                  cont_strerror (st));
-                      }
-                    break;
-                  }
-              }
-          }
+          return;
         }
     }
-  /* assemble: reversed backward half, start, forward half */
+}
+
+/* Curve c from the reversed backward half, the start and the forward
+ * half.  Returns CONT_OK or CONT_ENOMEM. */
+static int
+fold_assemble (iso_map_fold_curve *c, iso_map_fold_point *const half[2],
+               const size_t nh[2], const iso_map_fold_point *start)
+{
+  size_t k, cap = 0;
+  int ret = CONT_OK;
   c->npoints = 0;
   c->points = NULL;
   for (k = nh[0]; k-- > 0;)
     if (push_point (&c->points, &c->npoints, &cap, &half[0][k]))
       ret = CONT_ENOMEM;
-  if (push_point (&c->points, &c->npoints, &cap, &start))
+  if (push_point (&c->points, &c->npoints, &cap, start))
     ret = CONT_ENOMEM;
   for (k = 0; k < nh[1]; k++)
     if (push_point (&c->points, &c->npoints, &cap, &half[1][k]))
       ret = CONT_ENOMEM;
-  c->status = ret;
-  /* A cusp is a turning point of q: the curve must come back on the same
-   * side, by more than round-off, a few points either way.  (Where a fold
-   * escapes to Omega -> infinity at an asymptote q*, q is stationary to
-   * round-off and its wiggles would otherwise count as folds in q.) */
+  return ret;
+}
+
+/* A cusp is a turning point of q: the curve must come back on the same
+ * side, by more than round-off, a few points either way.  (Where a fold
+ * escapes to Omega -> infinity at an asymptote q*, q is stationary to
+ * round-off and its wiggles would otherwise count as folds in q.)  The
+ * candidates of c that pass are appended to r's cusps unless already
+ * there.  Returns CONT_OK or CONT_ENOMEM. */
+static int
+fold_cusps (iso_map_fold_curve *c, iso_map_folds_result *r, size_t *cuspcap)
+{
+  size_t k, j;
+  int ret = CONT_OK;
   for (k = 0; k < c->npoints; k++)
     if (c->points[k].cusp)
       {
@@ -302,7 +348,6 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
         size_t b = k + CUSP_NEIGH < c->npoints ? k + CUSP_NEIGH
                                                : c->npoints - 1;
         double q = c->points[k].param, da, db, tol;
-        size_t j;
         int dup = 0;
         tol = CUSP_TURN_TOL * (1.0 + fabs (q));
         da = c->points[a].param - q;
@@ -321,15 +366,41 @@ trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
         if (!dup && push_point (&r->cusps, &r->ncusps, cuspcap, &c->points[k]))
           ret = CONT_ENOMEM;
       }
-done:
+  return ret;
+}
+
+/* Continues one fold from (X, p) in both directions into curve c; cusps
+ * are appended to r.  Returns CONT_OK or the first failure. */
+static int
+trace_fold (const iso_map_folds_params *P, cont_model *base, fold_out *fo,
+            const double X[], const double p[], double q0, double q1,
+            iso_map_fold_curve *c, iso_map_folds_result *r, size_t *cuspcap,
+            char *msg, size_t msglen)
+{
+  fold_curve_ws w;
+  iso_map_fold_point *half[2] = { NULL, NULL }, start;
+  size_t nh[2] = { 0, 0 }, caps[2] = { 0, 0 };
+  int ret, d, stop = 0;
+
+  c->npoints = 0;
+  c->points = NULL;
+  ret = fold_ws_open (&w, P, base, fo, X, p, q0, q1, &start, msg, msglen);
+  if (ret != CONT_OK)
+    {
+      fold_ws_close (&w);
+      return c->status = ret;
+    }
+  for (d = 0; d < 2 && !stop; d++)
+    fold_half (&w, P, fo, p, d, r, &half[d], &nh[d], &caps[d], &ret, &stop,
+               msg, msglen);
+  if (fold_assemble (c, half, nh, &start) != CONT_OK)
+    ret = CONT_ENOMEM;
+  c->status = ret;
+  if (fold_cusps (c, r, cuspcap) != CONT_OK)
+    ret = CONT_ENOMEM;
   free (half[0]);
   free (half[1]);
-  cont_stepper_free (s);
-  cont_fold_free (fd);
-  free (z);
-  free (z0);
-  free (pc);
-  free (xc);
+  fold_ws_close (&w);
   return ret;
 }
 
@@ -344,6 +415,103 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
   return P->progress (0, 0, P->progress_data);
 }
 
+/* Checks the parameter q = param of m and the start value (NaN: the
+ * model's, clipped into [q0, q1]) into r.  Returns CONT_OK, or the error
+ * with a message in r. */
+static int
+folds_setup (iso_map_folds_result *r, const iso_model *m, const char *param,
+             double q0, double q1, double qstart)
+{
+  size_t iq = iso_model_pindex (m, param);
+  snprintf (r->param, sizeof r->param, "%s", param);
+  if (iq == (size_t) -1 || iq == 0)
+    {
+      snprintf (r->message, sizeof r->message,
+                "'%s' is not a dimensionless group of the model", param);
+      return ISO_EUNKNOWN;
+    }
+  r->iparam = iq;
+  r->q0 = q0;
+  r->q1 = q1;
+  if (!isfinite (qstart))
+    qstart = fmin (q1, fmax (q0, iso_model_p (m)[iq]));
+  if (qstart < q0 || qstart > q1)
+    {
+      snprintf (r->message, sizeof r->message,
+                "start %s = %g is outside [%g, %g]", param, qstart, q0, q1);
+      return CONT_EINVAL;
+    }
+  r->qstart = qstart;
+  return CONT_OK;
+}
+
+/* The FRF machinery of the start trace (coefficients kept, no stability
+ * or peaks).  NULL with a message in r. */
+static iso_frf *
+folds_frf (iso_map_folds_result *r, const iso_model *m,
+           const iso_map_folds_params *P, int *st)
+{
+  iso_frf_params fp = P->map.frf;
+  iso_frf *f;
+  fp.nh = P->map.nh;
+  fp.omega_start = P->map.omega_start;
+  fp.omega_end = P->map.omega_end;
+  fp.stability = ISO_FRF_STAB_NONE;
+  fp.peaks = 0;
+  fp.store_coeffs = 1;
+  f = iso_frf_alloc (m, &fp, st);
+  if (f == NULL)
+    snprintf (r->message, sizeof r->message, "FRF setup: %s",
+              cont_strerror (*st));
+  return f;
+}
+
+/* Continues every fold of the start FRF fr that no traced curve passes
+ * through.  p is the start parameter vector (p[0] overwritten).  Returns
+ * CONT_OK or the first failure (message in r). */
+static int
+folds_trace_all (iso_map_folds_result *r, const iso_map_folds_params *P,
+                 cont_model *base, fold_out *fo, const iso_frf_result *fr,
+                 double p[])
+{
+  size_t k, curvecap = 0, cuspcap = 0;
+  int st = CONT_OK;
+  for (k = 0; k < fr->nfolds; k++)
+    {
+      size_t i = fr->folds[k].index, j;
+      int covered = 0, s2;
+      char msg[256] = "";
+      for (j = 0; j < r->ncurves; j++)
+        if (curve_passes (&r->curves[j], r->qstart, fr->omega[i], fr->A1[i]))
+          covered = 1;
+      if (covered)
+        continue;
+      if (r->ncurves == curvecap)
+        {
+          size_t nc = curvecap ? 2 * curvecap : 4;
+          iso_map_fold_curve *c = realloc (r->curves, nc * sizeof *c);
+          if (c == NULL)
+            return CONT_ENOMEM;
+          r->curves = c;
+          curvecap = nc;
+        }
+      p[0] = fr->omega[i];
+      s2 = trace_fold (P, base, fo, fr->X + i * fr->ncoef, p, r->q0, r->q1,
+                       &r->curves[r->ncurves], r, &cuspcap, msg, sizeof msg);
+      if (s2 == CONT_ENOMEM)
+        return s2;
+      r->ncurves++;
+      if (s2 != CONT_OK && st == CONT_OK)
+        {
+          st = s2;
+          snprintf (r->message, sizeof r->message, "fold %zu: %.200s", k, msg);
+        }
+      if (s2 == CONT_ESTOPPED)
+        break;
+    }
+  return st;
+}
+
 int
 iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
                double qstart, const iso_map_folds_params *par,
@@ -351,13 +519,11 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
 {
   iso_map_folds_params P = par ? *par : iso_map_folds_params_default ();
   iso_map_folds_result *r;
-  iso_frf_params fp;
   iso_frf *f = NULL;
   iso_frf_result *fr = NULL;
   cont_model base;
   fold_out fo;
   double *p = NULL, t0 = iso_map_now ();
-  size_t iq, k, curvecap = 0, cuspcap = 0;
   int st;
 
   if (res)
@@ -369,40 +535,11 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
   if (r == NULL)
     return CONT_ENOMEM;
   *res = r;
-  snprintf (r->param, sizeof r->param, "%s", param);
-  iq = iso_model_pindex (m, param);
-  if (iq == (size_t) -1 || iq == 0)
-    {
-      snprintf (r->message, sizeof r->message,
-                "'%s' is not a dimensionless group of the model", param);
-      return r->status = ISO_EUNKNOWN;
-    }
-  r->iparam = iq;
-  r->q0 = q0;
-  r->q1 = q1;
-  if (!isfinite (qstart))
-    qstart = fmin (q1, fmax (q0, iso_model_p (m)[iq]));
-  if (qstart < q0 || qstart > q1)
-    {
-      snprintf (r->message, sizeof r->message,
-                "start %s = %g is outside [%g, %g]", param, qstart, q0, q1);
-      return r->status = CONT_EINVAL;
-    }
-  r->qstart = qstart;
-  fp = P.map.frf;
-  fp.nh = P.map.nh;
-  fp.omega_start = P.map.omega_start;
-  fp.omega_end = P.map.omega_end;
-  fp.stability = ISO_FRF_STAB_NONE;
-  fp.peaks = 0;
-  fp.store_coeffs = 1;
-  f = iso_frf_alloc (m, &fp, &st);
+  if ((st = folds_setup (r, m, param, q0, q1, qstart)) != CONT_OK)
+    return r->status = st;
+  f = folds_frf (r, m, &P, &st);
   if (f == NULL)
-    {
-      snprintf (r->message, sizeof r->message, "FRF setup: %s",
-                cont_strerror (st));
-      return r->status = st;
-    }
+    return r->status = st;
   p = malloc (iso_model_np (m) * sizeof *p);
   fo.pp = malloc (iso_model_np (m) * sizeof *fo.pp);
   if (p == NULL || fo.pp == NULL)
@@ -411,23 +548,22 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
       goto out;
     }
   memcpy (p, iso_model_p (m), iso_model_np (m) * sizeof *p);
-  p[iq] = qstart;
+  p[r->iparam] = r->qstart;
   st = iso_frf_trace (f, p, NULL, P.progress ? frf_progress : NULL, &P, &fr);
   if (fr == NULL)
     goto out;
   if (st == CONT_ESTOPPED)
     {
       snprintf (r->message, sizeof r->message, "FRF at %s = %g: stopped by "
-                "the progress callback", param, qstart);
+                "the progress callback", param, r->qstart);
       goto out;
     }
   if (st != CONT_OK && fr->nfolds == 0)
     {
       snprintf (r->message, sizeof r->message, "FRF at %s = %g: %.200s", param,
-                qstart, fr->message);
+                r->qstart, fr->message);
       goto out;
     }
-  st = CONT_OK;
   r->nfolds_start = fr->nfolds;
   st = hb_model_cont (iso_frf_hb_model (f), &base);
   if (st != CONT_OK)
@@ -436,48 +572,10 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
   fo.hp = iso_frf_plan (f);
   fo.n = iso_frf_n (f);
   fo.np = iso_model_np (m);
-  fo.iq = iq;
+  fo.iq = r->iparam;
   fo.done = 0;
   fo.total = 2 * P.max_points * fr->nfolds;
-  for (k = 0; k < fr->nfolds; k++)
-    {
-      size_t i = fr->folds[k].index, j;
-      int covered = 0, s2;
-      char msg[256] = "";
-      for (j = 0; j < r->ncurves; j++)
-        if (curve_passes (&r->curves[j], qstart, fr->omega[i], fr->A1[i]))
-          covered = 1;
-      if (covered)
-        continue;
-      if (r->ncurves == curvecap)
-        {
-          size_t nc = curvecap ? 2 * curvecap : 4;
-          iso_map_fold_curve *c = realloc (r->curves, nc * sizeof *c);
-          if (c == NULL)
-            {
-              st = CONT_ENOMEM;
-              goto out;
-            }
-          r->curves = c;
-          curvecap = nc;
-        }
-      p[0] = fr->omega[i];
-      s2 = trace_fold (&P, &base, &fo, fr->X + i * fr->ncoef, p, q0, q1,
-                       &r->curves[r->ncurves], r, &cuspcap, msg, sizeof msg);
-      if (s2 == CONT_ENOMEM)
-        {
-          st = s2;
-          goto out;
-        }
-      r->ncurves++;
-      if (s2 != CONT_OK && st == CONT_OK)
-        {
-          st = s2;
-          snprintf (r->message, sizeof r->message, "fold %zu: %.200s", k, msg);
-        }
-      if (s2 == CONT_ESTOPPED)
-        break;
-    }
+  st = folds_trace_all (r, &P, &base, &fo, fr, p);
 out:
   if (st != CONT_OK && r->message[0] == '\0')
     snprintf (r->message, sizeof r->message, "%s", cont_strerror (st));

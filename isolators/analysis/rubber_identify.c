@@ -177,22 +177,17 @@ rid_rss (iso_rubber_id *w, size_t n, const double y[], double f, double c[])
   return chisq;
 }
 
-int
-iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
-                    const double y[], const double F[], double a, double L0,
-                    iso_rubber_test *res)
+/* Step 1a: checks the record (finite, t increasing), fills w->tt and
+ * counts the upward mean crossings of y with hysteresis: the first
+ * estimate f0 of its frequency.  Returns CONT_OK or CONT_EINVAL (fewer
+ * than two periods, constant y). */
+static int
+rid_crossings (iso_rubber_id *w, size_t n, const double t[],
+               const double y[], const double F[], double *f0)
 {
-  double mean = 0.0, var = 0.0, sd, f0, lo, hi, x1, x2, r1, r2, f, chisq;
-  double cy[2 * 16 + 1], cf[2 * 16 + 1], *c, dur, tfirst = NAN, tlast = NAN;
-  double yr, yi, fr, fi, den, kr, ki, amp, msq, U2, wid;
-  const double g = 0.5 * (sqrt (5.0) - 1.0);
-  size_t i, k, ncross = 0;
-  int state = 0, st;
-
-  if (!w || !t || !y || !F || !res || n < 2 * w->np + 2 || n > w->nmax
-      || w->nharm > 16 || !(a > 0.0) || !(L0 > 0.0))
-    return CONT_EINVAL;
-  memset (res, 0, sizeof *res);
+  double mean = 0.0, var = 0.0, sd, tfirst = NAN, tlast = NAN;
+  size_t i, ncross = 0;
+  int state = 0;
   for (i = 0; i < n; i++)
     {
       if (!isfinite (t[i]) || !isfinite (y[i]) || !isfinite (F[i])
@@ -207,7 +202,6 @@ iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
   sd = sqrt (var / (double) n);
   if (!(sd > 0.0))
     return CONT_EINVAL;
-  /* 1. upward mean crossings with hysteresis */
   for (i = 0; i < n; i++)
     {
       double d = y[i] - mean;
@@ -227,14 +221,24 @@ iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
     }
   if (ncross < 3 || !(tlast > tfirst))
     return CONT_EINVAL; /* fewer than two periods of y */
-  f0 = (double) (ncross - 1) / (tlast - tfirst);
-  dur = w->tt[n - 1];
-  wid = 0.5 / (f0 * dur);
+  *f0 = (double) (ncross - 1) / (tlast - tfirst);
+  return CONT_OK;
+}
+
+/* Step 1b: golden-section search of the residual of y in f0 (1 +- wid),
+ * wid = min(0.03, 0.5 / periods).  Returns CONT_OK or CONT_EGSL. */
+static int
+rid_golden (iso_rubber_id *w, size_t n, const double y[], double f0,
+            double *f)
+{
+  const double g = 0.5 * (sqrt (5.0) - 1.0);
+  double c[2 * 16 + 1], lo, hi, x1, x2, r1, r2;
+  double wid = 0.5 / (f0 * w->tt[n - 1]);
+  size_t k;
   if (wid > 0.03)
     wid = 0.03;
   lo = f0 * (1.0 - wid);
   hi = f0 * (1.0 + wid);
-  c = cy;
   x1 = hi - g * (hi - lo);
   x2 = lo + g * (hi - lo);
   r1 = rid_rss (w, n, y, x1, c);
@@ -260,27 +264,24 @@ iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
           r2 = rid_rss (w, n, y, x2, c);
         }
     }
-  f = 0.5 * (lo + hi);
-  /* 2. fits of y and F at f */
-  rid_design (w, n, f);
-  if ((st = rid_lsq (w, n, w->np, y, cy, &chisq)) != CONT_OK)
-    return st;
-  res->rms_y = sqrt (chisq / (double) n);
-  if ((st = rid_lsq (w, n, w->np, F, cf, &chisq)) != CONT_OK)
-    return st;
-  res->rms_F = sqrt (chisq / (double) n);
-  /* 3. complex amplitudes of the fundamental of y */
-  yr = cy[1];
-  yi = -cy[2];
-  fr = cf[1];
-  fi = -cf[2];
-  den = yr * yr + yi * yi;
+  *f = 0.5 * (lo + hi);
+  return CONT_OK;
+}
+
+/* Step 3: k* = F^/Y^ from the fundamentals of the fits cy, cf of a record
+ * of n samples, with standard errors.  Returns CONT_OK or CONT_EINVAL
+ * (no motion). */
+static int
+rid_amplitudes (size_t n, const double cy[], const double cf[],
+                iso_rubber_test *res)
+{
+  double yr = cy[1], yi = -cy[2], fr = cf[1], fi = -cf[2];
+  double den = yr * yr + yi * yi, kr, ki, amp;
   if (!(den > 0.0))
     return CONT_EINVAL;
   kr = (fr * yr + fi * yi) / den;
   ki = (fi * yr - fr * yi) / den;
   amp = sqrt (den);
-  res->freq = 0.5 * f;
   res->Y0 = cy[0];
   res->Y2 = -amp;
   res->F0 = cf[0];
@@ -305,6 +306,39 @@ iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
     res->sk_dyn = sk;
     res->seta = sqrt (sk * sk + res->eta * res->eta * sk * sk) / fabs (kr);
   }
+  return CONT_OK;
+}
+
+int
+iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
+                    const double y[], const double F[], double a, double L0,
+                    iso_rubber_test *res)
+{
+  double f0, f, chisq, msq, U2;
+  double cy[2 * 16 + 1], cf[2 * 16 + 1];
+  size_t k;
+  int st;
+
+  if (!w || !t || !y || !F || !res || n < 2 * w->np + 2 || n > w->nmax
+      || w->nharm > 16 || !(a > 0.0) || !(L0 > 0.0))
+    return CONT_EINVAL;
+  memset (res, 0, sizeof *res);
+  /* 1. frequency of y */
+  if ((st = rid_crossings (w, n, t, y, F, &f0)) != CONT_OK
+      || (st = rid_golden (w, n, y, f0, &f)) != CONT_OK)
+    return st;
+  /* 2. fits of y and F at f */
+  rid_design (w, n, f);
+  if ((st = rid_lsq (w, n, w->np, y, cy, &chisq)) != CONT_OK)
+    return st;
+  res->rms_y = sqrt (chisq / (double) n);
+  if ((st = rid_lsq (w, n, w->np, F, cf, &chisq)) != CONT_OK)
+    return st;
+  res->rms_F = sqrt (chisq / (double) n);
+  /* 3. complex amplitudes of the fundamental of y */
+  if ((st = rid_amplitudes (n, cy, cf, res)) != CONT_OK)
+    return st;
+  res->freq = 0.5 * f;
   /* 4. U from the fitted y */
   msq = (cy[0] + L0) * (cy[0] + L0);
   for (k = 1; k <= w->nharm; k++)
