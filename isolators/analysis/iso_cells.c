@@ -18,6 +18,38 @@ iso_map_now (void)
   return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
 }
 
+iso_model *
+iso_cells_model_new (const iso_model_type *T, const char *name, char *err,
+                     size_t errlen)
+{
+  iso_model *m;
+  if (T == NULL)
+    {
+      snprintf (err, errlen, "unknown model '%s'", name ? name : "");
+      return NULL;
+    }
+  m = iso_model_alloc (T);
+  if (m == NULL)
+    snprintf (err, errlen, "out of memory");
+  return m;
+}
+
+iso_model *
+iso_cells_model_build (iso_model *m, char *err, size_t errlen)
+{
+  if (iso_model_build (m) == CONT_OK)
+    return m;
+  snprintf (err, errlen, "%s", iso_model_errmsg (m));
+  iso_model_free (m);
+  return NULL;
+}
+
+const char *
+iso_cells_set_reason (int st)
+{
+  return st == ISO_EUNKNOWN ? "unknown parameter" : "invalid value";
+}
+
 int
 iso_map_threads (int threads)
 {
@@ -48,8 +80,9 @@ iso_map_cell_index (size_t first, size_t stride, size_t k)
  * unless a stop was already asked for.  Returns 1 when the progress
  * callback asks to stop. */
 static int
-cells_book (const iso_cells_job *job, iso_cells_out *out, size_t i, int cs,
-            const char *msg, size_t done, size_t nsel, int stopped)
+cells_book (iso_map_progress_fn progress, void *progress_data,
+            iso_cells_out *out, size_t i, int cs, const char *msg,
+            size_t done, size_t nsel, int stopped)
 {
   if (cs != CONT_OK)
     {
@@ -61,13 +94,14 @@ cells_book (const iso_cells_job *job, iso_cells_out *out, size_t i, int cs,
           snprintf (out->msg, sizeof out->msg, "%s", msg);
         }
     }
-  return !stopped && job->progress
-         && job->progress (done, nsel, job->progress_data);
+  return !stopped && progress && progress (done, nsel, progress_data);
 }
 
 int
-iso_cells_run (const iso_cells_job *job, size_t ncells, size_t first,
-               size_t stride, int threads, iso_cells_out *out)
+iso_cells_run (const iso_cells_type *T, void *data, size_t ncells,
+               size_t first, size_t stride, int threads,
+               iso_map_progress_fn progress, void *progress_data,
+               iso_cells_out *out)
 {
   size_t nsel = iso_map_cells_count (ncells, first, stride), done = 0;
   long c, nsel_l = (long) nsel;
@@ -84,7 +118,7 @@ iso_cells_run (const iso_cells_job *job, size_t ncells, size_t first,
   {
     char amsg[256] = "", msg[256];
     int ws_st = CONT_OK;
-    void *ws = job->ws_alloc (job->data, &ws_st, amsg, sizeof amsg);
+    void *ws = T->ws_alloc (data, &ws_st, amsg, sizeof amsg);
 #ifdef _OPENMP
 #pragma omp for schedule(static)
 #endif
@@ -103,16 +137,17 @@ iso_cells_run (const iso_cells_job *job, size_t ncells, size_t first,
           {
             cs = (ws_st == CONT_OK) ? CONT_ENOMEM : ws_st;
             snprintf (msg, sizeof msg, "%s", amsg);
-            job->fail (i, cs, job->data);
+            T->fail (i, cs, data);
           }
         else
-          cs = job->cell (ws, i, job->data, msg, sizeof msg);
+          cs = T->cell (ws, i, data, msg, sizeof msg);
 #ifdef _OPENMP
 #pragma omp critical(iso_cells_book)
 #endif
         {
           done++;
-          if (cells_book (job, out, i, cs, msg, done, nsel, stop))
+          if (cells_book (progress, progress_data, out, i, cs, msg, done,
+                          nsel, stop))
             {
 #ifdef _OPENMP
 #pragma omp atomic write
@@ -121,10 +156,22 @@ iso_cells_run (const iso_cells_job *job, size_t ncells, size_t first,
             }
         }
       }
-    job->ws_free (ws);
+    T->ws_free (ws);
   }
   if (stop && out->status == CONT_OK)
     out->status = CONT_ESTOPPED;
   out->time_s = iso_map_now () - t0;
   return out->status;
+}
+
+int
+iso_cells_report (const iso_cells_out *out, size_t ncells, int *threads,
+                  size_t *nfailed, double *time_s, char *message, size_t len)
+{
+  *threads = out->threads;
+  *nfailed = out->nfailed;
+  *time_s = out->time_s;
+  if (out->status == CONT_ESTOPPED && out->cell == ncells)
+    snprintf (message, len, "stopped by request");
+  return out->status != CONT_OK && out->cell < ncells;
 }

@@ -28,47 +28,31 @@ static iso_model *
 taylor_model (const iso_map_taylor_spec *spec, int order, char *err,
               size_t errlen)
 {
-  const iso_model_type *T
-      = iso_model_lookup (spec->model ? spec->model : "qzs");
-  iso_model *m;
+  const char *name = spec->model ? spec->model : "qzs";
+  iso_model *m = iso_cells_model_new (iso_model_lookup (name), name, err,
+                                      errlen);
   size_t i;
   int st;
-  if (T == NULL)
-    {
-      snprintf (err, errlen, "unknown model '%s'",
-                spec->model ? spec->model : "qzs");
-      return NULL;
-    }
-  m = iso_model_alloc (T);
   if (m == NULL)
-    {
-      snprintf (err, errlen, "out of memory");
-      return NULL;
-    }
+    return NULL;
   for (i = 0; i < spec->nset; i++)
     if ((st = iso_model_set (m, spec->set_names[i], spec->set_values[i]))
         != CONT_OK)
       {
-        snprintf (err, errlen, "%s: cannot set %s = %g (%s)", T->name,
-                  spec->set_names[i], spec->set_values[i],
-                  st == ISO_EUNKNOWN ? "unknown parameter"
-                                     : "invalid value");
+        snprintf (err, errlen, "%s: cannot set %s = %g (%s)",
+                  iso_model_type_of (m)->name, spec->set_names[i],
+                  spec->set_values[i], iso_cells_set_reason (st));
         iso_model_free (m);
         return NULL;
       }
   if (iso_model_set (m, "taylor", (double) order) != CONT_OK)
     {
-      snprintf (err, errlen, "model '%s' has no option 'taylor'", T->name);
+      snprintf (err, errlen, "model '%s' has no option 'taylor'",
+                iso_model_type_of (m)->name);
       iso_model_free (m);
       return NULL;
     }
-  if (iso_model_build (m) != CONT_OK)
-    {
-      snprintf (err, errlen, "%s", iso_model_errmsg (m));
-      iso_model_free (m);
-      return NULL;
-    }
-  return m;
+  return iso_cells_model_build (m, err, errlen);
 }
 
 static const char *const axis_name[4] = { "delta", "gamma", "xi", "Zhat" };
@@ -391,6 +375,9 @@ taylor_cell (void *v, size_t i, void *data, char *msg, size_t len)
   return cs;
 }
 
+static const iso_cells_type taylor_type
+    = { taylor_ws_alloc, taylor_ws_free, taylor_cell, taylor_fail };
+
 int
 iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                       const iso_map_params *par, iso_map_taylor_result *res,
@@ -398,27 +385,16 @@ iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                       iso_map_progress_fn progress, void *data)
 {
   taylor_job J;
-  iso_cells_job job;
   iso_cells_out out;
   if (spec == NULL || res == NULL)
     return CONT_EINVAL;
   J.spec = spec;
   J.par = par ? *par : iso_map_params_default ();
   J.res = res;
-  job.ws_alloc = taylor_ws_alloc;
-  job.ws_free = taylor_ws_free;
-  job.cell = taylor_cell;
-  job.fail = taylor_fail;
-  job.data = &J;
-  job.progress = progress;
-  job.progress_data = data;
-  iso_cells_run (&job, res->ncells, first, stride, spec->threads, &out);
-  res->threads = out.threads;
-  res->nfailed = out.nfailed;
-  res->time_s = out.time_s;
-  if (out.status == CONT_ESTOPPED && out.cell == res->ncells)
-    snprintf (res->message, sizeof res->message, "stopped by request");
-  else if (out.status != CONT_OK)
+  iso_cells_run (&taylor_type, &J, res->ncells, first, stride, spec->threads,
+                 progress, data, &out);
+  if (iso_cells_report (&out, res->ncells, &res->threads, &res->nfailed,
+                        &res->time_s, res->message, sizeof res->message))
     {
       const iso_map_cell *c = &res->cells[out.cell];
       snprintf (res->message, sizeof res->message,

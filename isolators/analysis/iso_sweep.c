@@ -31,21 +31,10 @@ sweep_model (const iso_sweep_spec *sp, const double *vals, char *err,
              size_t errlen)
 {
   const iso_model_type *T = sp->type ? sp->type : iso_model_lookup (sp->model);
-  iso_model *m;
+  iso_model *m = iso_cells_model_new (T, sp->model, err, errlen);
   size_t i;
   int st;
-  if (T == NULL)
-    {
-      snprintf (err, errlen, "unknown model '%s'", sp->model ? sp->model : "");
-      return NULL;
-    }
-  m = iso_model_alloc (T);
-  if (m == NULL)
-    {
-      snprintf (err, errlen, "out of memory");
-      return NULL;
-    }
-  for (i = 0; i < sp->nset; i++)
+  for (i = 0; m && i < sp->nset; i++)
     {
       const char *a = sp->set_args[i];
       st = (a[0] == '@') ? iso_model_preset (m, a + 1)
@@ -57,21 +46,15 @@ sweep_model (const iso_sweep_spec *sp, const double *vals, char *err,
           return NULL;
         }
     }
-  for (i = 0; vals && i < sp->nparams; i++)
+  for (i = 0; m && vals && i < sp->nparams; i++)
     if ((st = iso_model_set (m, sp->names[i], vals[i])) != CONT_OK)
       {
         snprintf (err, errlen, "%s = %g: %s", sp->names[i], vals[i],
-                  st == ISO_EUNKNOWN ? "unknown parameter" : "invalid value");
+                  iso_cells_set_reason (st));
         iso_model_free (m);
         return NULL;
       }
-  if (iso_model_build (m) != CONT_OK)
-    {
-      snprintf (err, errlen, "%s", iso_model_errmsg (m));
-      iso_model_free (m);
-      return NULL;
-    }
-  return m;
+  return m ? iso_cells_model_build (m, err, errlen) : NULL;
 }
 
 /* 1 if every swept parameter is a dimensionless group (fast path). */
@@ -288,13 +271,15 @@ sweep_cell (void *v, size_t i, void *data, char *msg, size_t len)
   return cell->status;
 }
 
+static const iso_cells_type sweep_type
+    = { sweep_ws_alloc, sweep_ws_free, sweep_cell, sweep_fail };
+
 int
 iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
                  iso_sweep_result *res, size_t first, size_t stride,
                  iso_map_progress_fn progress, void *data)
 {
   sweep_job J;
-  iso_cells_job job;
   iso_cells_out out;
   iso_model *m0;
   if (sp == NULL || res == NULL)
@@ -308,20 +293,10 @@ iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
   J.res = res;
   J.fast = all_groups (sp, m0);
   iso_model_free (m0);
-  job.ws_alloc = sweep_ws_alloc;
-  job.ws_free = sweep_ws_free;
-  job.cell = sweep_cell;
-  job.fail = sweep_fail;
-  job.data = &J;
-  job.progress = progress;
-  job.progress_data = data;
-  iso_cells_run (&job, res->ncells, first, stride, sp->threads, &out);
-  res->threads = out.threads;
-  res->nfailed = out.nfailed;
-  res->time_s = out.time_s;
-  if (out.status == CONT_ESTOPPED && out.cell == res->ncells)
-    snprintf (res->message, sizeof res->message, "stopped by request");
-  else if (out.status != CONT_OK)
+  iso_cells_run (&sweep_type, &J, res->ncells, first, stride, sp->threads,
+                 progress, data, &out);
+  if (iso_cells_report (&out, res->ncells, &res->threads, &res->nfailed,
+                        &res->time_s, res->message, sizeof res->message))
     snprintf (res->message, sizeof res->message, "cell %zu: %s%s%.200s",
               out.cell, cont_strerror (out.status), out.msg[0] ? ": " : "",
               out.msg);
