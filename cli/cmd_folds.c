@@ -353,12 +353,12 @@ cli_folds (int argc, char **argv)
     }
   if (st == ISO_EUNKNOWN || st == CONT_EINVAL)
     {
-      fprintf (stderr, "isocont folds: %s\n", r->message);
+      fprintf (stderr, "isocont folds: %s\n", iso_map_folds_message (r));
       goto usage_err;
     }
   if (st != CONT_OK && !(st == CONT_ESTOPPED && cli_interrupted ()))
     {
-      fprintf (stderr, "isocont folds: %s\n", r->message);
+      fprintf (stderr, "isocont folds: %s\n", iso_map_folds_message (r));
       ret = CLI_ENUMERIC;
     }
   if (!quiet && !(json && strcmp (json, "-") == 0))

@@ -366,7 +366,8 @@ cli_sweep (int argc, char **argv)
       else if (st != CONT_OK)
         {
           fprintf (stderr, "isocont sweep: some FRF stopped early: %s\n",
-                   r->message[0] ? r->message : "(on another rank)");
+                   iso_sweep_message (r)[0] ? iso_sweep_message (r)
+                                            : "(on another rank)");
           ret = CLI_ENUMERIC;
         }
       if (!quiet && !(json && strcmp (json, "-") == 0))

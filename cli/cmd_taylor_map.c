@@ -997,7 +997,7 @@ cli_taylor_map (int argc, char **argv)
       else if (st != CONT_OK)
         {
           fprintf (stderr, "isocont taylor-map: %zu cell(s) failed: %s\n",
-                   r->nfailed, r->message);
+                   r->nfailed, iso_map_taylor_message (r));
           ret = CLI_ENUMERIC;
         }
       if (!quiet && !(json && strcmp (json, "-") == 0))
