@@ -108,13 +108,44 @@ axis_copy (size_t n, const double *v, const iso_model *m, const char *name,
   return 0;
 }
 
+/* The cells of r: their axis values (Zhat fastest, then xi, gamma,
+ * delta), views into the pools, and "not computed" (CONT_ESTOPPED). */
+static void
+taylor_cells_init (iso_map_taylor_result *r)
+{
+  size_t i, j, K = r->norders;
+  for (i = 0; i < r->ncells; i++)
+    {
+      iso_map_cell *c = &r->cells[i];
+      size_t iz = i % r->nzhat, rest = i / r->nzhat;
+      size_t ix = rest % r->nxi, ig, id;
+      rest /= r->nxi;
+      ig = rest % r->ngamma;
+      id = rest / r->ngamma;
+      c->delta = r->delta[id];
+      c->gamma = r->gamma[ig];
+      c->xi = r->xi[ix];
+      c->Zhat = r->zhat[iz];
+      c->order = r->pool_peak + i * K;
+      c->E = r->pool_E + i * K;
+      c->exact.status = CONT_ESTOPPED;
+      c->exact.Tmax = c->exact.Omega = NAN;
+      for (j = 0; j < K; j++)
+        {
+          c->order[j].status = CONT_ESTOPPED;
+          c->order[j].Tmax = c->order[j].Omega = NAN;
+          c->E[j] = NAN;
+        }
+    }
+}
+
 int
 iso_map_taylor_alloc (const iso_map_taylor_spec *spec,
                       iso_map_taylor_result **res, char *err, size_t errlen)
 {
   iso_map_taylor_result *r;
   iso_model *m;
-  size_t i, j, K;
+  size_t j, K;
   char buf[256];
   if (err && errlen)
     err[0] = '\0';
@@ -174,29 +205,7 @@ iso_map_taylor_alloc (const iso_map_taylor_spec *spec,
       return CONT_ENOMEM;
     }
   memcpy (r->orders, spec->orders, K * sizeof *r->orders);
-  for (i = 0; i < r->ncells; i++)
-    {
-      iso_map_cell *c = &r->cells[i];
-      size_t iz = i % r->nzhat, rest = i / r->nzhat;
-      size_t ix = rest % r->nxi, ig, id;
-      rest /= r->nxi;
-      ig = rest % r->ngamma;
-      id = rest / r->ngamma;
-      c->delta = r->delta[id];
-      c->gamma = r->gamma[ig];
-      c->xi = r->xi[ix];
-      c->Zhat = r->zhat[iz];
-      c->order = r->pool_peak + i * K;
-      c->E = r->pool_E + i * K;
-      c->exact.status = CONT_ESTOPPED;
-      c->exact.Tmax = c->exact.Omega = NAN;
-      for (j = 0; j < K; j++)
-        {
-          c->order[j].status = CONT_ESTOPPED;
-          c->order[j].Tmax = c->order[j].Omega = NAN;
-          c->E[j] = NAN;
-        }
-    }
+  taylor_cells_init (r);
   r->threads = 1;
   *res = r;
   return CONT_OK;
