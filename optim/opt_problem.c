@@ -939,6 +939,8 @@ dp_gsl (double w, void *params)
   dp_ctx *c = params;
   int st;
   double a = dp_eval (c->op, c->f, w, &st);
+  if (st == CONT_OK && !isfinite (a))
+    st = CONT_ENAN; /* GSL's minimiser signals a non-finite value */
   if (st != CONT_OK)
     {
       c->op->dp_fail = st;
@@ -1026,9 +1028,12 @@ direct_peak (opt_problem *op, iso_frf *f, const double p[],
       F.function = dp_gsl;
       F.params = &c;
       op->dp_fail = CONT_OK;
-      if (gsl_min_fminimizer_set_with_values (op->gm, &F, m, -fm, a, -fa, b,
-                                              -fb)
-          != GSL_SUCCESS)
+      /* GSL signals a bracket a < m < b, fm > fa, fb that does not hold
+       * (m -+ h may round to m) */
+      if (!(a < m && m < b && fm > fa && fm > fb)
+          || gsl_min_fminimizer_set_with_values (op->gm, &F, m, -fm, a, -fa,
+                                                 b, -fb)
+                 != GSL_SUCCESS)
         return CONT_EGSL;
       for (it = 0; it < 100; it++)
         {

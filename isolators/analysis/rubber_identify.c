@@ -15,6 +15,7 @@
  *      with <(y + L0)^2> = (Y0 + L0)^2 + sum_k (c_k^2 + s_k^2)/2.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -73,6 +74,9 @@ iso_rubber_id_alloc (size_t nmax, size_t nharm, int *status)
   if (nharm < 1 || nmax < 2 * np + 2)
     return NULL;
   pmax = np > RID_MAX_ETA_DEG + 1 ? np : RID_MAX_ETA_DEG + 1;
+  /* GSL computes nmax pmax doubles without an overflow check */
+  if (nmax > SIZE_MAX / sizeof (double) / pmax)
+    return NULL;
   w = calloc (1, sizeof *w);
   if (!w)
     {
@@ -101,6 +105,26 @@ iso_rubber_id_alloc (size_t nmax, size_t nharm, int *status)
   return w;
 }
 
+/* 1 if the rows sqrt(wt_i) (A_i, v_i) of a fit are finite (wt NULL: unit
+ * weights): GSL's SVD signals when it does not converge, which non-finite
+ * entries cause (U or 1/sigma^2 of a test overflowing, for instance). */
+static int
+rid_finite (const iso_rubber_id *w, size_t n, size_t p, const double v[],
+            const double wt[])
+{
+  size_t i, j;
+  for (i = 0; i < n; i++)
+    {
+      double s = wt ? sqrt (wt[i]) : 1.0;
+      if (!isfinite (s) || !isfinite (s * v[i]))
+        return 0;
+      for (j = 0; j < p; j++)
+        if (!isfinite (s * gsl_matrix_get (w->A, i, j)))
+          return 0;
+    }
+  return 1;
+}
+
 /* Linear least squares on the first n rows / p columns of w->A with
  * right-hand side v: coefficients into c[0..p-1] (and the covariance in
  * w->cov), residual sum of squares into *chisq. */
@@ -114,6 +138,8 @@ rid_lsq (iso_rubber_id *w, size_t n, size_t p, const double v[], double c[],
   gsl_matrix_view cov = gsl_matrix_submatrix (w->cov, 0, 0, p, p);
   size_t i;
   int gs;
+  if (!rid_finite (w, n, p, v, NULL))
+    return CONT_EINVAL;
   for (i = 0; i < n; i++)
     gsl_vector_set (&b.vector, i, v[i]);
   gs = gsl_multifit_linear (&A.matrix, &b.vector, &cv.vector, &cov.matrix,
@@ -138,6 +164,8 @@ rid_wlsq (iso_rubber_id *w, size_t n, size_t p, const double v[],
   gsl_vector_view wv = gsl_vector_view_array ((double *) wt, n);
   size_t i;
   int gs;
+  if (!rid_finite (w, n, p, v, wt))
+    return CONT_EINVAL;
   for (i = 0; i < n; i++)
     gsl_vector_set (&b.vector, i, v[i]);
   gs = gsl_multifit_wlinear (&A.matrix, &wv.vector, &b.vector, &cv.vector,

@@ -460,7 +460,10 @@ hslds_df (double gamma, double delta, double U, double *P, double *dP)
     {
       gsl_sf_result K, E;
       double k = U / sqrt (1.0 + U * U), q = sqrt (1.0 + U * U);
-      if (gsl_sf_ellint_Kcomp_e (k, GSL_PREC_DOUBLE, &K) != GSL_SUCCESS
+      /* K(k), E(k) are defined for k^2 < 1 only (GSL signals otherwise):
+       * k rounds to 1 for U > ~1e8 and is NaN for U = inf */
+      if (!(k * k < 1.0)
+          || gsl_sf_ellint_Kcomp_e (k, GSL_PREC_DOUBLE, &K) != GSL_SUCCESS
           || gsl_sf_ellint_Ecomp_e (k, GSL_PREC_DOUBLE, &E) != GSL_SUCCESS)
         return 1;
       Pv = gamma * U
@@ -721,13 +724,17 @@ fric_td_steady (const fric_sys *S, double Omega, double y[3],
   td_run R;
   fric_td_params dp = fric_td_params_default ();
   size_t nt, j, np = 0;
-  double T, *us, yield = S->el.y, e, dprev = 0;
+  double T, *us, yield, e, dprev = 0;
   int st = CONT_OK, steady = 0;
   if (S == NULL || y == NULL || hp == NULL || X == NULL || !(Omega > 0)
       || hb_plan_ndof (hp) != 1)
     return CONT_EINVAL;
   if (par == NULL)
     par = &dp;
+  /* GSL's error control signals negative tolerances */
+  if (!(par->epsabs >= 0.0) || !(par->epsrel >= 0.0))
+    return CONT_EINVAL;
+  yield = S->el.y;
   nt = hb_plan_nt (hp);
   us = malloc (nt * sizeof *us);
   memset (&R, 0, sizeof R);

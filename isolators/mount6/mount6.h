@@ -21,7 +21,8 @@
  * Nothing here prints, exits or aborts; functions return CONT_OK (0) or a
  * negative status (CONT_EINVAL, CONT_ENOMEM, CONT_ESING, CONT_ELAPACK,
  * CONT_EGSL, ISO_EPARAM) and, where an err buffer is taken, a message
- * naming the problem.  Callers must call gsl_set_error_handler_off().
+ * naming the problem.  No input reaches GSL's error handler, so callers
+ * need not replace it.
  */
 #ifndef ISO_MOUNT6_H
 #define ISO_MOUNT6_H

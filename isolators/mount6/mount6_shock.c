@@ -117,7 +117,7 @@ iso_mount_integrate (const iso_mount *m, const double C[36], int axis,
       || !(op.epsrel >= 0) || !(op.h0 > 0))
     return CONT_EINVAL;
   for (k = 0; k < nt; k++)
-    if (!(t[k] >= 0) || (k > 0 && !(t[k] >= t[k - 1])))
+    if (!(t[k] >= 0) || !isfinite (t[k]) || (k > 0 && !(t[k] >= t[k - 1])))
       return CONT_EINVAL;
   iso_mount_mass (m, M);
   iso_mount_stiffness (m, -1.0, K, NULL);
@@ -220,30 +220,34 @@ iso_mount_srs (const iso_mount_halfsine *pulse, double zeta,
 {
   iso_mount_ode_params op = opp ? *opp : iso_mount_ode_default ();
   size_t i;
+  /* the tolerances and first step as GSL's driver requires them */
   if (!pulse || !(pulse->dur > 0) || !isfinite (pulse->amp_g)
-      || !(zeta >= 0) || !fn || !srs)
+      || !(zeta >= 0) || !fn || !srs || !(op.epsabs >= 0)
+      || !(op.epsrel >= 0) || !(op.h0 > 0))
     return CONT_EINVAL;
   for (i = 0; i < n; i++)
     {
       srs_data d;
       gsl_odeiv2_system sys;
       gsl_odeiv2_driver *drv;
-      double y[2] = { 0, 0 }, tc = 0, tend, dt, peak = 0;
+      double y[2] = { 0, 0 }, tc = 0, tend, dt, peak = 0, epsabs;
       size_t ns, k;
       if (!(fn[i] > 0) || !isfinite (fn[i]))
         return CONT_EINVAL;
       d.w = 2 * M_PI * fn[i];
+      /* scale the absolute tolerance to the response level */
+      epsabs = 1e-9 * fabs (pulse->amp_g) * ISO_MOUNT_G0 / (d.w * d.w)
+               + op.epsabs;
+      if (!(epsabs >= 0))
+        return CONT_EINVAL; /* 0/0: fn so small that w^2 underflows */
       d.zeta = zeta;
       d.pulse = pulse;
       sys.function = srs_rhs;
       sys.jacobian = NULL;
       sys.dimension = 2;
       sys.params = &d;
-      /* scale the absolute tolerance to the response level */
-      drv = gsl_odeiv2_driver_alloc_y_new (
-          &sys, gsl_odeiv2_step_rk8pd, op.h0,
-          1e-9 * fabs (pulse->amp_g) * ISO_MOUNT_G0 / (d.w * d.w) + op.epsabs,
-          op.epsrel);
+      drv = gsl_odeiv2_driver_alloc_y_new (&sys, gsl_odeiv2_step_rk8pd, op.h0,
+                                           epsabs, op.epsrel);
       if (!drv)
         return CONT_ENOMEM;
       tend = pulse->dur + 2.0 / fn[i];
