@@ -7,21 +7,26 @@
  *      estimate f0; golden-section search of the least-squares residual
  *      of y on {1, cos 2 pi k f t, sin 2 pi k f t, k = 1..nharm} in
  *      f0 (1 +- w), w = min(0.03, 0.5 / periods), refines it;
- *   2. the same linear least squares (GSL multifit) on y and on F;
+ *   2. the same linear least squares on y and on F;
  *   3. complex amplitudes Y^ = c_y - i s_y, F^ = c_F - i s_F of the
  *      fundamental of y (harmonic 2 of omega), k* = F^/Y^ =
  *      k_dyn (1 + i eta), with standard errors from the rms residuals;
  *   4. U from the fitted (noise-free) y: U^2 = 2 (<(y + L0)^2> - a^2)
  *      with <(y + L0)^2> = (Y0 + L0)^2 + sum_k (c_k^2 + s_k^2)/2.
+ * The least squares follow GSL's gsl_multifit_linear / _wlinear: rows
+ * scaled by sqrt(w_i), columns balanced by powers of 2, SVD (LAPACK
+ * dgesvd here, so that no GSL routine can reach GSL's error handler),
+ * singular values s_j <= DBL_EPSILON s_0 dropped, chi^2 the residual of
+ * the projection, covariance s^2 V S^-2 V^T (s^2 = chi^2 / (n - rank)
+ * unweighted, 1 weighted) unscaled.
  */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_matrix.h>
-#include <gsl/gsl_multifit.h>
-#include <gsl/gsl_vector.h>
+#include <float.h>
+#include <lapacke.h>
 
 #include "rubber_identify.h"
 
@@ -40,26 +45,35 @@
 
 struct iso_rubber_id
 {
-  size_t nmax, nharm, np;
-  gsl_matrix *A;     /* nmax x np design                */
-  gsl_vector *b;     /* nmax: right-hand side           */
-  gsl_vector *c;     /* np coefficients                 */
-  gsl_matrix *cov;   /* np x np                          */
-  gsl_multifit_linear_workspace *ws;
+  size_t nmax, nharm, np, pmax;
+  double *A;         /* nmax x pmax design, row-major    */
+  double *U;         /* nmax x pmax, column-major: the scaled design,
+                        then the left singular vectors   */
+  double *b;         /* nmax: scaled right-hand side     */
+  double *sv, *vt;   /* pmax singular values, V^T (pmax^2) */
+  double *xt, *dsc;  /* pmax: U^T b, column scales       */
+  double *cov;       /* pmax x pmax, row-major (p x p used) */
+  double *work;
+  lapack_int lwork;
   double *tt;        /* nmax: times relative to t[0]    */
 };
+
+#define RID_A(w, i, j) ((w)->A[(i) * (w)->pmax + (j)])
 
 void
 iso_rubber_id_free (iso_rubber_id *w)
 {
   if (!w)
     return;
-  gsl_matrix_free (w->A);
-  gsl_vector_free (w->b);
-  gsl_vector_free (w->c);
-  gsl_matrix_free (w->cov);
-  if (w->ws)
-    gsl_multifit_linear_free (w->ws);
+  free (w->A);
+  free (w->U);
+  free (w->b);
+  free (w->sv);
+  free (w->vt);
+  free (w->xt);
+  free (w->dsc);
+  free (w->cov);
+  free (w->work);
   free (w->tt);
   free (w);
 }
@@ -74,9 +88,9 @@ iso_rubber_id_alloc (size_t nmax, size_t nharm, int *status)
   if (nharm < 1 || nmax < 2 * np + 2)
     return NULL;
   pmax = np > RID_MAX_ETA_DEG + 1 ? np : RID_MAX_ETA_DEG + 1;
-  /* GSL computes nmax pmax doubles without an overflow check */
-  if (nmax > SIZE_MAX / sizeof (double) / pmax)
-    return NULL;
+  if (nmax > SIZE_MAX / sizeof (double) / pmax
+      || nmax > (size_t) INT32_MAX / pmax)
+    return NULL; /* sizes beyond size_t or a lapack_int */
   w = calloc (1, sizeof *w);
   if (!w)
     {
@@ -87,13 +101,32 @@ iso_rubber_id_alloc (size_t nmax, size_t nharm, int *status)
   w->nmax = nmax;
   w->nharm = nharm;
   w->np = np;
-  w->A = gsl_matrix_alloc (nmax, pmax);
-  w->b = gsl_vector_alloc (nmax);
-  w->c = gsl_vector_alloc (pmax);
-  w->cov = gsl_matrix_alloc (pmax, pmax);
-  w->ws = gsl_multifit_linear_alloc (nmax, pmax);
+  w->pmax = pmax;
+  w->A = malloc (nmax * pmax * sizeof *w->A);
+  w->U = malloc (nmax * pmax * sizeof *w->U);
+  w->b = malloc (nmax * sizeof *w->b);
+  w->sv = malloc (pmax * sizeof *w->sv);
+  w->vt = malloc (pmax * pmax * sizeof *w->vt);
+  w->xt = malloc (pmax * sizeof *w->xt);
+  w->dsc = malloc (pmax * sizeof *w->dsc);
+  w->cov = malloc (pmax * pmax * sizeof *w->cov);
   w->tt = malloc (nmax * sizeof *w->tt);
-  if (!w->A || !w->b || !w->c || !w->cov || !w->ws || !w->tt)
+  if (w->A && w->U && w->vt)
+    {
+      /* workspace query at the largest problem (dgesvd's needs grow with
+       * both dimensions) */
+      double q = 0.0;
+      lapack_int info = LAPACKE_dgesvd_work (
+          LAPACK_COL_MAJOR, 'O', 'S', (lapack_int) nmax, (lapack_int) pmax,
+          w->U, (lapack_int) nmax, w->sv, NULL, 1, w->vt, (lapack_int) pmax,
+          &q, -1);
+      w->lwork = info == 0 && q >= 1.0 && q < (double) INT32_MAX
+                     ? (lapack_int) q : 0;
+      w->work = w->lwork > 0 ? malloc ((size_t) w->lwork * sizeof *w->work)
+                             : NULL;
+    }
+  if (!w->A || !w->U || !w->b || !w->sv || !w->vt || !w->xt || !w->dsc
+      || !w->cov || !w->work || !w->tt)
     {
       iso_rubber_id_free (w);
       if (status)
@@ -105,75 +138,96 @@ iso_rubber_id_alloc (size_t nmax, size_t nharm, int *status)
   return w;
 }
 
-/* 1 if the rows sqrt(wt_i) (A_i, v_i) of a fit are finite (wt NULL: unit
- * weights): GSL's SVD signals when it does not converge, which non-finite
- * entries cause (U or 1/sigma^2 of a test overflowing, for instance). */
+/* Least squares (weights wt[], NULL: unweighted) on the first n rows / p
+ * columns of w->A with right-hand side v (see the file comment): the
+ * coefficients into c[0..p-1], the covariance into w->cov (p x p,
+ * row-major), chi^2 into *chisq.  CONT_EINVAL if a scaled row is not
+ * finite, CONT_ENOCONV if the SVD does not converge. */
 static int
-rid_finite (const iso_rubber_id *w, size_t n, size_t p, const double v[],
-            const double wt[])
+rid_solve (iso_rubber_id *w, size_t n, size_t p, const double v[],
+           const double wt[], double c[], double *chisq)
 {
-  size_t i, j;
+  double *U = w->U, *vt = w->vt, *sv = w->sv, rho = 0.0, s2;
+  size_t i, j, k, rank = 0;
+  lapack_int info;
   for (i = 0; i < n; i++)
     {
       double s = wt ? sqrt (wt[i]) : 1.0;
-      if (!isfinite (s) || !isfinite (s * v[i]))
-        return 0;
+      w->b[i] = s * v[i];
+      if (!isfinite (s) || !isfinite (w->b[i]))
+        return CONT_EINVAL;
       for (j = 0; j < p; j++)
-        if (!isfinite (s * gsl_matrix_get (w->A, i, j)))
-          return 0;
+        {
+          U[i + j * n] = s * RID_A (w, i, j);
+          if (!isfinite (U[i + j * n]))
+            return CONT_EINVAL;
+        }
     }
-  return 1;
-}
-
-/* Linear least squares on the first n rows / p columns of w->A with
- * right-hand side v: coefficients into c[0..p-1] (and the covariance in
- * w->cov), residual sum of squares into *chisq. */
-static int
-rid_lsq (iso_rubber_id *w, size_t n, size_t p, const double v[], double c[],
-         double *chisq)
-{
-  gsl_matrix_view A = gsl_matrix_submatrix (w->A, 0, 0, n, p);
-  gsl_vector_view b = gsl_vector_subvector (w->b, 0, n);
-  gsl_vector_view cv = gsl_vector_subvector (w->c, 0, p);
-  gsl_matrix_view cov = gsl_matrix_submatrix (w->cov, 0, 0, p, p);
-  size_t i;
-  int gs;
-  if (!rid_finite (w, n, p, v, NULL))
-    return CONT_EINVAL;
-  for (i = 0; i < n; i++)
-    gsl_vector_set (&b.vector, i, v[i]);
-  gs = gsl_multifit_linear (&A.matrix, &b.vector, &cv.vector, &cov.matrix,
-                            chisq, w->ws);
-  if (gs != GSL_SUCCESS)
-    return CONT_EGSL;
+  for (j = 0; j < p; j++)
+    {
+      /* column j scaled by a power of 2 f to a 1-norm in [0.5, 1] */
+      double s = 0.0, f = 1.0;
+      for (i = 0; i < n; i++)
+        s += fabs (U[i + j * n]);
+      if (s != 0.0 && isfinite (s))
+        {
+          while (s > 1.0)
+            s /= 2.0, f *= 2.0;
+          while (s < 0.5)
+            s *= 2.0, f /= 2.0;
+          if (f != 1.0)
+            for (i = 0; i < n; i++)
+              U[i + j * n] *= 1.0 / f;
+        }
+      w->dsc[j] = f;
+    }
+  info = LAPACKE_dgesvd_work (LAPACK_COL_MAJOR, 'O', 'S', (lapack_int) n,
+                              (lapack_int) p, U, (lapack_int) n, sv, NULL, 1,
+                              vt, (lapack_int) p, w->work, w->lwork);
+  if (info != 0)
+    return info > 0 ? CONT_ENOCONV : CONT_ELAPACK;
+  /* xt = U^T b, rho = |b - U xt|; alpha_j = 1/s_j of the kept values */
+  for (j = 0; j < p; j++)
+    {
+      double s = 0.0;
+      for (i = 0; i < n; i++)
+        s += U[i + j * n] * w->b[i];
+      w->xt[j] = s;
+    }
+  if (n > p)
+    for (i = 0; i < n; i++)
+      {
+        double r = w->b[i];
+        for (j = 0; j < p; j++)
+          r -= U[i + j * n] * w->xt[j];
+        rho += r * r;
+      }
+  for (j = 0; j < p; j++)
+    {
+      if (sv[j] <= DBL_EPSILON * sv[0])
+        sv[j] = 0.0; /* now alpha_j */
+      else
+        sv[j] = 1.0 / sv[j], rank++;
+    }
+  /* c = D^-1 V diag(alpha) xt, V(i, k) = vt[k + i p] */
   for (i = 0; i < p; i++)
-    c[i] = gsl_vector_get (&cv.vector, i);
-  return CONT_OK;
-}
-
-/* Weighted least squares (weights wt[]) on the first n rows / p columns:
- * covariance (X^T W X)^-1 in w->cov, chi^2 into *chisq. */
-static int
-rid_wlsq (iso_rubber_id *w, size_t n, size_t p, const double v[],
-          const double wt[], double c[], double *chisq)
-{
-  gsl_matrix_view A = gsl_matrix_submatrix (w->A, 0, 0, n, p);
-  gsl_vector_view b = gsl_vector_subvector (w->b, 0, n);
-  gsl_vector_view cv = gsl_vector_subvector (w->c, 0, p);
-  gsl_matrix_view cov = gsl_matrix_submatrix (w->cov, 0, 0, p, p);
-  gsl_vector_view wv = gsl_vector_view_array ((double *) wt, n);
-  size_t i;
-  int gs;
-  if (!rid_finite (w, n, p, v, wt))
-    return CONT_EINVAL;
-  for (i = 0; i < n; i++)
-    gsl_vector_set (&b.vector, i, v[i]);
-  gs = gsl_multifit_wlinear (&A.matrix, &wv.vector, &b.vector, &cv.vector,
-                             &cov.matrix, chisq, w->ws);
-  if (gs != GSL_SUCCESS)
-    return CONT_EGSL;
+    {
+      double s = 0.0;
+      for (k = 0; k < p; k++)
+        s += vt[k + i * p] * sv[k] * w->xt[k];
+      c[i] = s / w->dsc[i];
+    }
+  *chisq = rho;
+  s2 = wt ? 1.0 : rho / (double) (n - rank);
   for (i = 0; i < p; i++)
-    c[i] = gsl_vector_get (&cv.vector, i);
+    for (j = i; j < p; j++)
+      {
+        double s = 0.0;
+        for (k = 0; k < p; k++)
+          s += vt[k + i * p] * sv[k] * vt[k + j * p] * sv[k];
+        w->cov[i * p + j] = w->cov[j * p + i]
+            = s * s2 / (w->dsc[i] * w->dsc[j]);
+      }
   return CONT_OK;
 }
 
@@ -185,11 +239,11 @@ rid_design (iso_rubber_id *w, size_t n, double f)
   for (i = 0; i < n; i++)
     {
       double ph = 2.0 * M_PI * f * w->tt[i];
-      gsl_matrix_set (w->A, i, 0, 1.0);
+      RID_A (w, i, 0) = 1.0;
       for (k = 1; k <= w->nharm; k++)
         {
-          gsl_matrix_set (w->A, i, 2 * k - 1, cos ((double) k * ph));
-          gsl_matrix_set (w->A, i, 2 * k, sin ((double) k * ph));
+          RID_A (w, i, 2 * k - 1) = cos ((double) k * ph);
+          RID_A (w, i, 2 * k) = sin ((double) k * ph);
         }
     }
 }
@@ -200,7 +254,7 @@ rid_rss (iso_rubber_id *w, size_t n, const double y[], double f, double c[])
 {
   double chisq;
   rid_design (w, n, f);
-  if (rid_lsq (w, n, w->np, y, c, &chisq) != CONT_OK)
+  if (rid_solve (w, n, w->np, y, NULL, c, &chisq) != CONT_OK)
     return NAN;
   return chisq;
 }
@@ -291,10 +345,10 @@ iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
   f = 0.5 * (lo + hi);
   /* 2. fits of y and F at f */
   rid_design (w, n, f);
-  if ((st = rid_lsq (w, n, w->np, y, cy, &chisq)) != CONT_OK)
+  if ((st = rid_solve (w, n, w->np, y, NULL, cy, &chisq)) != CONT_OK)
     return st;
   res->rms_y = sqrt (chisq / (double) n);
-  if ((st = rid_lsq (w, n, w->np, F, cf, &chisq)) != CONT_OK)
+  if ((st = rid_solve (w, n, w->np, F, NULL, cf, &chisq)) != CONT_OK)
     return st;
   res->rms_F = sqrt (chisq / (double) n);
   /* 3. complex amplitudes of the fundamental of y */
@@ -367,17 +421,17 @@ iso_rubber_id_fit (iso_rubber_id *w, size_t ntest,
   /* k_dyn = A ln U + B */
   for (i = 0; i < ntest; i++)
     {
-      gsl_matrix_set (w->A, i, 0, log (tests[i].U));
-      gsl_matrix_set (w->A, i, 1, 1.0);
+      RID_A (w, i, 0) = log (tests[i].U);
+      RID_A (w, i, 1) = 1.0;
       v[i] = tests[i].k_dyn;
       wt[i] = 1.0 / (tests[i].sk_dyn * tests[i].sk_dyn);
     }
-  if ((st = rid_wlsq (w, ntest, 2, v, wt, c, &chisq)) != CONT_OK)
+  if ((st = rid_solve (w, ntest, 2, v, wt, c, &chisq)) != CONT_OK)
     return st;
   fit->A = c[0];
   fit->B = c[1];
-  fit->sA = sqrt (gsl_matrix_get (w->cov, 0, 0));
-  fit->sB = sqrt (gsl_matrix_get (w->cov, 1, 1));
+  fit->sA = sqrt (w->cov[0]);
+  fit->sB = sqrt (w->cov[3]);
   fit->chi2_kdyn = ntest > 2 ? chisq / (double) (ntest - 2) : 0.0;
   for (i = 0, r2 = 0.0; i < ntest; i++)
     {
@@ -391,19 +445,19 @@ iso_rubber_id_fit (iso_rubber_id *w, size_t ntest,
       double pw = 1.0;
       for (j = 0; j <= eta_deg; j++)
         {
-          gsl_matrix_set (w->A, i, j, pw);
+          RID_A (w, i, j) = pw;
           pw *= tests[i].U;
         }
       v[i] = tests[i].eta;
       wt[i] = 1.0 / (tests[i].seta * tests[i].seta);
     }
-  if ((st = rid_wlsq (w, ntest, eta_deg + 1, v, wt, c, &chisq)) != CONT_OK)
+  if ((st = rid_solve (w, ntest, eta_deg + 1, v, wt, c, &chisq)) != CONT_OK)
     return st;
   fit->eta_deg = eta_deg;
   for (j = 0; j <= eta_deg; j++)
     {
       fit->eta[j] = c[j];
-      fit->seta[j] = sqrt (gsl_matrix_get (w->cov, j, j));
+      fit->seta[j] = sqrt (w->cov[j * (eta_deg + 1) + j]);
     }
   fit->chi2_eta = ntest > eta_deg + 1
                       ? chisq / (double) (ntest - eta_deg - 1) : 0.0;

@@ -87,13 +87,15 @@ void iso_rubber_id_free (iso_rubber_id *w); /* NULL-safe */
  * a, L0 the elastomer lengths (mm) of the drive law.  The record should
  * span at least two periods of y.  Fills *res.  Returns CONT_OK,
  * CONT_EINVAL (sizes, non-finite or non-increasing data, no oscillation
- * found), CONT_EGSL. */
+ * found), CONT_EGSL (no frequency fits), CONT_ENOCONV (an SVD did not
+ * converge). */
 int iso_rubber_id_test (iso_rubber_id *w, size_t n, const double t[],
                         const double y[], const double F[], double a,
                         double L0, iso_rubber_test *res);
 
 /* Fits the laws to ntest results (ntest >= 2, and > eta_deg; eta_deg
- * <= 4).  Returns CONT_OK, CONT_EINVAL or CONT_EGSL. */
+ * <= 4).  Returns CONT_OK, CONT_EINVAL (also for a U^j or 1/sigma^2 that
+ * overflows) or CONT_ENOCONV (an SVD did not converge). */
 int iso_rubber_id_fit (iso_rubber_id *w, size_t ntest,
                        const iso_rubber_test tests[], size_t eta_deg,
                        iso_rubber_fit *fit);
