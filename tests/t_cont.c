@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "tap.h"
@@ -908,7 +907,6 @@ test_sbend (void)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   test_circle (1);
   test_circle (0);
   test_user_and_bounds ();

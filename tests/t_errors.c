@@ -13,7 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -123,7 +122,6 @@ main (void)
                                         : "./cli/isocont";
   char cmd[1024];
   size_t i;
-  gsl_set_error_handler_off ();
 
   /* Every code has its own cont_strerror text. */
   {

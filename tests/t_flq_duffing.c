@@ -17,7 +17,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
 
 #include "cont.h"
@@ -168,7 +167,6 @@ main (void)
   size_t i, j;
   int st;
 
-  gsl_set_error_handler_off ();
   hm = hb_model_alloc (&sys, NH, 0, HB_ALL, &st);
   w = flq_workspace_alloc (1, NH, &st);
   if (!tap_ok (hm != NULL && w != NULL, "allocations"))

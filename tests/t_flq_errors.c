@@ -10,7 +10,6 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -466,7 +465,6 @@ main (void)
   double X[NX] = { 0 }, p[NP];
   int st;
 
-  gsl_set_error_handler_off ();
   hm = hb_model_alloc (&sys, NH, 0, HB_ALL, &st);
   if (!tap_ok (hm != NULL, "model"))
     return tap_done ();

@@ -11,7 +11,6 @@
  * model (Hill on the embedded full set). */
 #include <math.h>
 #include <stdlib.h>
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -135,7 +134,6 @@ main (void)
   size_t i, j;
   int st;
 
-  gsl_set_error_handler_off ();
   hm = hb_model_alloc (&sys, 7, 0, HB_ALL, &st);
   hodd = hb_model_alloc (&sys, 7, 0, HB_ODD, &st);
   w = flq_workspace_alloc (1, 7, &st);

@@ -13,7 +13,6 @@
  * both tongue edges located by bisection with Hill and with the monodromy
  * agree to 1e-6 and lie within O(eps^2) of the first-order formula. */
 #include <math.h>
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -112,7 +111,6 @@ main (void)
   size_t i;
   int st;
 
-  gsl_set_error_handler_off ();
   sys.ndof = 1;
   sys.np = NP;
   sys.iomega = P_OMEGA;

@@ -10,7 +10,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "iso.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -144,7 +143,6 @@ main (void)
   size_t lo = 0, hi = 0;
   double W, A;
 
-  gsl_set_error_handler_off ();
 
   /* ---- H = 1 against the closed form ---- */
   r = trace (0.01, 1, ISO_FRF_STAB_HILL);

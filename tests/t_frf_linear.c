@@ -5,7 +5,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "iso.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -110,7 +109,6 @@ main (void)
   iso_frf *f;
   int st;
 
-  gsl_set_error_handler_off ();
   check_closed_form ("linear", lin, 2, 0.0375, 1);
   check_closed_form ("linear", lin, 2, 0.0375, 5);
   check_closed_form ("duffing-base", base, 3, 0.0375, 3);

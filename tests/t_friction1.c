@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
@@ -71,7 +70,6 @@ main (void)
   iso_model *m, *mdf;
   fric_elem el;
   double y;
-  gsl_set_error_handler_off ();
 
   m = make (NULL, NULL);
   tap_ok (m != NULL, "friction1 table3-5 builds");

@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
@@ -78,7 +77,6 @@ int
 main (void)
 {
   iso_model *m, *mdf;
-  gsl_set_error_handler_off ();
 
   /* ---- Table 3-6: groups and linearised natural frequencies ---- */
   m = make (NULL, NULL);

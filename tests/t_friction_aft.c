@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
@@ -94,7 +93,6 @@ main (void)
 {
   fric_elem ej, eq;
   double P, Q, P0, Q0, dP, dQ;
-  gsl_set_error_handler_off ();
 
   /* ---- yield deflections ---- */
   tap_ok (fric_elem_init (&ej, FRIC_LINEAR, 0.1, 0, 0, 0.00625) == 0

@@ -7,7 +7,6 @@
 #include <string.h>
 #include <time.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -518,7 +517,6 @@ test_hill_matrices_fd (void)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   test_plan ();
   test_linear ();
   test_duffing ();

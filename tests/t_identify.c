@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -93,7 +92,6 @@ main (void)
   size_t i, j;
   int st, ok;
   double maxe;
-  gsl_set_error_handler_off ();
 
   w = iso_rubber_id_alloc (NSAMP, 4, &st);
   tap_ok (w != NULL && st == CONT_OK, "workspace allocated");

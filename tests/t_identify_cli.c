@@ -13,7 +13,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -84,7 +83,6 @@ main (void)
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
   FILE *fp;
   int i, st, ne = 0;
-  gsl_set_error_handler_off ();
   if (access (tool, X_OK) != 0)
     {
       tap_skip ("isocont identify", "the isocont tool is not built here");

@@ -3,7 +3,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "iso.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -127,7 +126,6 @@ main (void)
   int st, found_lin = 0, found_duf = 0, found_base = 0;
   const double *p;
 
-  gsl_set_error_handler_off ();
 
   /* ---- registry ---- */
   tap_ok (iso_model_count () >= 3, "registry has at least 3 models (%zu)",

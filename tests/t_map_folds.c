@@ -15,7 +15,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "iso_map.h"
 #include "tap.h"
 
@@ -267,7 +266,6 @@ test_errors (void)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   test_duffing ();
   test_qzs ();
   test_progress ();

@@ -7,7 +7,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "iso_map.h"
 #include "tap.h"
 
@@ -60,7 +59,6 @@ main (void)
   size_t i;
   double b1[32], b2[32];
 
-  gsl_set_error_handler_off ();
   r1 = run ("zeta", 3, zeta, "F", 3, F, 1, 3, &st1);
   r2 = run ("zeta", 3, zeta, "F", 3, F, 2, 3, &st2);
   tap_ok (r1 && r2 && st1 == CONT_OK && st2 == CONT_OK,

@@ -12,7 +12,6 @@
 #include <stdio.h>
 #include <string.h>
 #include <stdlib.h>
-#include <gsl/gsl_errno.h>
 #include "iso_map.h"
 #include "tap.h"
 
@@ -261,7 +260,6 @@ main (void)
 {
   double secs = 0.0;
   int t;
-  gsl_set_error_handler_off ();
   for (t = 0; t < 3; t++)
     check_table (&tables[t], &secs);
   tap_diag ("three thesis tables: %.3f s", secs);

@@ -13,7 +13,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <gsl/gsl_errno.h>
 #include <jansson.h>
 
 #include "cli.h"
@@ -90,7 +89,6 @@ main (void)
   json_t *j;
   int rc, i;
 
-  gsl_set_error_handler_off ();
   if (iso_mount_read_file (THESIS, &m, err, sizeof err) != CONT_OK)
     {
       tap_ok (0, "read %s: %s", THESIS, err);

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "iso.h"
@@ -82,7 +81,6 @@ main (void)
   char *text;
   int st;
 
-  gsl_set_error_handler_off ();
   text = build (0, "");
   st = iso_mount_read_string (text, "good.json", &m, err, sizeof err);
   tap_ok (st == CONT_OK && m && m->niso == 4 && m->npts == 1,

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "iso.h"
@@ -61,7 +60,6 @@ main (void)
   double M[36], K[36];
   int st, j, i, d;
 
-  gsl_set_error_handler_off ();
   st = iso_mount_read_file (MOUNT_EXAMPLES "/thesis_table2.json", &m, err,
                             sizeof err);
   if (!tap_ok (st == CONT_OK, "read examples/mount/thesis_table2.json"))

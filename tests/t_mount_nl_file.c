@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -161,7 +160,6 @@ main (void)
   int st;
   size_t i, j;
 
-  gsl_set_error_handler_off ();
 
   /* 1. backwards compatibility: the linear example has no new data */
   st = iso_mount_read_file (MOUNT_EXAMPLES "/thesis_table2.json", &m, err,

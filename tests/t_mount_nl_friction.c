@@ -18,7 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -56,7 +55,6 @@ main (void)
   size_t i;
   int st;
 
-  gsl_set_error_handler_off ();
   openblas_set_num_threads (1);
 
   /* the SDOF reference */

@@ -17,7 +17,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -134,7 +133,6 @@ main (void)
   int st, base, ip, ax;
   double worst_mag = 0, worst_ph = 0, worst_a1 = 0;
 
-  gsl_set_error_handler_off ();
   st = iso_mount_read_file (MOUNT_EXAMPLES "/thesis_table2.json", &m, err,
                             sizeof err);
   if (!tap_ok (st == CONT_OK, "thesis mount file read"))

@@ -31,7 +31,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 #include <lapacke.h>
 
 #include "cont.h"
@@ -261,7 +260,6 @@ main (void)
   int st;
   double sym_peak_small = NAN;
 
-  gsl_set_error_handler_off ();
   openblas_set_num_threads (1);
   memset (&s6, 0, sizeof s6);
 

@@ -10,7 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "iso.h"
@@ -69,7 +68,6 @@ main (void)
   double fz = sqrt (4 * kz / mass) / (2 * M_PI);
   int st, j, jz = -1, i;
 
-  gsl_set_error_handler_off ();
   m = symmetric_model ();
   st = iso_mount_validate (m, err, sizeof err);
   tap_ok (st == CONT_OK, "symmetric model valid");

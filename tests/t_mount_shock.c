@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "iso.h"
@@ -80,7 +79,6 @@ main (void)
 {
   char err[512];
   int st;
-  gsl_set_error_handler_off ();
 
   /* 1. undamped SDOF half-sine */
   {

@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 #include <lapacke.h>
 
 #include "cont.h"
@@ -140,7 +139,6 @@ main (void)
   static const char *const files[2] = { "thesis_table2.json",
                                         "imu_4mount.json" };
   int fi;
-  gsl_set_error_handler_off ();
   for (fi = 0; fi < 2; fi++)
     {
       char path[512], err[512];

@@ -16,7 +16,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include <time.h>
 
 #include "tap.h"
@@ -109,7 +108,6 @@ main (void)
   iso_frf_result *r5 = NULL, *r9 = NULL;
   size_t i, j;
 
-  gsl_set_error_handler_off ();
   if (!tap_ok (m != NULL && iso_model_build (m) == CONT_OK,
                "two-mass chain builds (%s)", m ? iso_model_errmsg (m) : err))
     return tap_done ();

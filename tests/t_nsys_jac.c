@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 
 #include "tap.h"
 #include "cont.h"
@@ -543,7 +542,6 @@ check_validation (void)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   check_jacobians ();
   check_loss ();
   check_validation ();

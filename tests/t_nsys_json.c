@@ -12,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 
 #include "iso.h"
 #include "iso_frf.h"
@@ -920,7 +919,6 @@ main (void)
   size_t i;
   static const char *const names[4] = { "two_mass_cubic.json",
     "qzs_sdof.json", "friction2_sdof.json", "duffing.json" };
-  gsl_set_error_handler_off ();
   test_examples (ex);
   all = test_all_keys ();
   test_variants ();

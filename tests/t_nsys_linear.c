@@ -17,7 +17,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
-#include <gsl/gsl_errno.h>
 
 #include "tap.h"
 #include "iso.h"
@@ -272,7 +271,6 @@ done:
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   run ("Rayleigh + Hs, base sin, H=1 odd", make_chain (1, NSYS_SIN), 1,
        HB_ODD);
   run ("Rayleigh + Hs, base sin, H=3 all", make_chain (1, NSYS_SIN), 3,

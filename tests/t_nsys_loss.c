@@ -458,7 +458,6 @@ main (void)
 {
   static const double Ws[] = { 0.62, 1.2, 2.1, 4.0 };
   size_t i;
-  gsl_set_error_handler_off ();
   check_old_new (HB_ALL, 0.9);
   check_old_new (HB_ALL, -1.3);
   check_old_new (HB_ODD, 1.7);

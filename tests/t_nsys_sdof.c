@@ -19,7 +19,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <gsl/gsl_errno.h>
 
 #include "tap.h"
 #include "iso.h"
@@ -423,7 +422,6 @@ run_case (const char *label, const char *builtin, nsys *S,
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
 
   /* qzs exact: delta 2, gamma 0.8 (HSLDS, hardening peak with folds),
    * xi 0.015, Zhat 0.03 */

@@ -12,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 
 #include "tap.h"
 #include "iso.h"
@@ -256,7 +255,6 @@ done:
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   check_friction2 ();
   check_two ();
   return tap_done ();

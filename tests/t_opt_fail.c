@@ -22,7 +22,6 @@
 #include <string.h>
 #include <unistd.h>
 #include <sys/wait.h>
-#include <gsl/gsl_errno.h>
 #include <jansson.h>
 #include "opt.h"
 #include "tap.h"
@@ -60,7 +59,6 @@ main (void)
   size_t i, nfail = 0, nmsg = 0;
   const char *first = "";
   nlopt_result nr;
-  gsl_set_error_handler_off ();
 
   /* (a) */
   op = f2_problem (OPT_FAIL_PENALTY, "delta:1.5:2.4", 0.05);

@@ -11,7 +11,6 @@
  * 3.6369774 with 1024 samples at Fs = 9.62 N). */
 #include <math.h>
 #include <stdio.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -100,7 +99,6 @@ run_case (size_t H, nlopt_algorithm alg, int maxeval)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   run_case (1, NLOPT_LN_BOBYQA, 0);
   run_case (1, NLOPT_GN_DIRECT_L, 100);
   run_case (7, NLOPT_LN_BOBYQA, 0);

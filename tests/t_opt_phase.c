@@ -17,7 +17,6 @@
  * difference is the HSLDS hardening at U ~ 0.03). */
 #include <math.h>
 #include <stdio.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 #include "tap.h"
 
@@ -88,7 +87,6 @@ main (void)
   opt_problem *u, *p;
   const opt_result *ru, *rp;
   double phu, php, x[1], c[2], f, xu;
-  gsl_set_error_handler_off ();
 
   u = problem ("phase@0.38>=-1000"); /* inactive: reports the phase */
   p = problem ("phase@0.38>=-20");

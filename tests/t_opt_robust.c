@@ -7,7 +7,6 @@
  * maximum is the reported objective. */
 #include <math.h>
 #include <stdio.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -86,7 +85,6 @@ main (void)
 {
   double fs[3], f[3], frob, xr, pk[3], mx;
   int i;
-  gsl_set_error_handler_off ();
   for (i = 0; i < 3; i++)
     {
       fs[i] = optimum ("peak", levels[i], 0, &f[i]);

@@ -5,7 +5,6 @@
  *   onset = sqrt(2) for every xi. */
 #include <math.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 #include "tap.h"
 
@@ -76,7 +75,6 @@ main (void)
   int st;
   size_t i;
 
-  gsl_set_error_handler_off ();
   par.frf.nh = 1;
   par.frf.omega_start = 0.1;
   par.frf.omega_end = 3.5;

@@ -12,7 +12,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 #include "iso_frf.h"
 #include "tap.h"
@@ -26,7 +25,6 @@ main (void)
   opt_problem *op;
   const opt_result *r;
   size_t i, nbist = 0, nbad = 0;
-  gsl_set_error_handler_off ();
   par.algorithm = NLOPT_LN_COBYLA;
   par.multistart = 2;
   par.seed = 7;

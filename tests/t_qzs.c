@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_gamma.h>
 
 #include "cont.h"
@@ -66,7 +65,6 @@ main (void)
 {
   int st;
   iso_model *m;
-  gsl_set_error_handler_off ();
 
   /* ---- settings, presets, "later setting wins" ---------------------- */
   m = make ("table3-1", NULL, 0, &st);

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -132,7 +131,6 @@ check_point (const char *name, const iso_model *m, iso_frf *f, double X[],
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
 
   /* ---- load deviation -------------------------------------------------- */
   {

@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "flq.h"
@@ -99,7 +98,6 @@ main (void)
 {
   iso_model *m;
   iso_frf_result *r;
-  gsl_set_error_handler_off ();
 
   /* ---- check 1: Tables 4-2/4-3, QZS column, H = 1 --------------------- */
   {

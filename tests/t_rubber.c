@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -114,7 +113,6 @@ main (void)
 {
   int st;
   iso_model *m;
-  gsl_set_error_handler_off ();
 
   m = make (NULL, 0, &st);
   tap_ok (st == CONT_OK, "preset table4-1 builds");

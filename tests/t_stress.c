@@ -39,7 +39,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_rng.h>
 
 #include "cont.h"
@@ -619,7 +618,6 @@ main (int argc, char **argv)
   size_t first = 0;    /* --first F: cases F .. F + count - 1 */
   const char *only = NULL, *env = getenv ("ISOCONT_STRESS_N");
   int verbose = 0, a;
-  gsl_set_error_handler_off ();
   if (env != NULL && atol (env) > 0)
     {
       count = (size_t) atol (env);

@@ -18,7 +18,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
 
 #include "cont.h"
@@ -134,7 +133,6 @@ main (void)
   size_t i, k, periods;
   int st;
 
-  gsl_set_error_handler_off ();
   hm = hb_model_alloc (&sys, NH, 0, HB_ALL, &st);
   if (!tap_ok (hm != NULL, "HB model"))
     return tap_done ();

@@ -10,7 +10,6 @@
  * sweep that stops at its first bad frequency. */
 #include <math.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "hb.h"
@@ -335,7 +334,6 @@ test_steady_sweep (void)
 int
 main (void)
 {
-  gsl_set_error_handler_off ();
   test_free_decay ();
   test_integrate ();
   test_steady_sweep ();

@@ -74,14 +74,14 @@ fuzz_split_lines (char *s, char **out, size_t max)
   return n;
 }
 
-/* Called once: the library tests turn the GSL handler off, so do we (the
- * default handler aborts, which the library must never rely on). */
+/* Called once.  GSL's default error handler stays: it aborts, so an input
+ * that makes the library reach it is a crash the fuzzer reports (the
+ * library never calls GSL with arguments GSL signals on). */
 #define FUZZ_INIT_GSL()                                                     \
   int LLVMFuzzerInitialize (int *argc, char ***argv)                        \
   {                                                                         \
     (void) argc;                                                            \
     (void) argv;                                                            \
-    gsl_set_error_handler_off ();                                           \
     return 0;                                                               \
   }
 
