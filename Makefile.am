@@ -14,6 +14,7 @@ bin_PROGRAMS =
 noinst_PROGRAMS =
 check_PROGRAMS =
 noinst_HEADERS =
+BUILT_SOURCES =
 pkginclude_HEADERS =
 TESTS =
 EXTRA_DIST = README.md .ci/run
@@ -38,3 +39,20 @@ include tests/fuzz/fuzz.mk
 include bench/local.mk
 include examples/local.mk
 include doc/doc.mk
+
+# Each library exports the functions its folder's installed headers declare
+# and nothing else: FOLDER/LIB.sym lists them for libtool -export-symbols,
+# made from pkginclude_HEADERS (so a header a fragment installs counts).
+PUBLIC_SYMBOLS = $(SHELL) $(top_srcdir)/scripts/public-symbols.sh
+SYMBOL_LISTS = libcont/libcont.sym isolators/libiso.sym optim/libopt.sym
+EXTRA_DIST += scripts/public-symbols.sh
+CLEANFILES += $(SYMBOL_LISTS)
+libcont/libcont.sym: $(pkginclude_HEADERS) $(top_srcdir)/scripts/public-symbols.sh
+	@$(MKDIR_P) libcont
+	$(AM_V_GEN)$(PUBLIC_SYMBOLS) $(top_srcdir) libcont/ $(pkginclude_HEADERS) > $@-t && mv $@-t $@
+isolators/libiso.sym: $(pkginclude_HEADERS) $(top_srcdir)/scripts/public-symbols.sh
+	@$(MKDIR_P) isolators
+	$(AM_V_GEN)$(PUBLIC_SYMBOLS) $(top_srcdir) isolators/ $(pkginclude_HEADERS) > $@-t && mv $@-t $@
+optim/libopt.sym: $(pkginclude_HEADERS) $(top_srcdir)/scripts/public-symbols.sh
+	@$(MKDIR_P) optim
+	$(AM_V_GEN)$(PUBLIC_SYMBOLS) $(top_srcdir) optim/ $(pkginclude_HEADERS) > $@-t && mv $@-t $@

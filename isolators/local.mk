@@ -33,3 +33,10 @@ isolators_libiso_la_LIBADD = $(ISO_PARTS) libcont/libcont.la $(GSL_LIBS) \
 	$(JANSSON_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
 isolators_libiso_la_LDFLAGS = $(AM_LDFLAGS) $(OPENMP_CFLAGS) \
 	-version-info $(ISO_LT_VERSION) -no-undefined
+# Exported: exactly the functions the installed headers of isolators/
+# declare (libtool -export-symbols with the list scripts/public-symbols.sh
+# makes from them; Makefile.am has the rule).  The folders' internal
+# functions stay in their convenience libraries, which tests of internals
+# link directly.
+isolators_libiso_la_LDFLAGS += -export-symbols isolators/libiso.sym
+EXTRA_isolators_libiso_la_DEPENDENCIES = isolators/libiso.sym

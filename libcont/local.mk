@@ -22,4 +22,9 @@ libcont_libcont_la_CPPFLAGS = -I$(top_srcdir)/libcont
 libcont_libcont_la_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(OPENBLAS_CFLAGS)
 libcont_libcont_la_LIBADD = $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) -lm
 libcont_libcont_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(CONT_LT_VERSION) -no-undefined
+# Exported: exactly the functions the installed headers of libcont/ declare
+# (libtool -export-symbols with the list scripts/public-symbols.sh makes
+# from them; Makefile.am has the rule); every other function is internal.
+libcont_libcont_la_LDFLAGS += -export-symbols libcont/libcont.sym
+EXTRA_libcont_libcont_la_DEPENDENCIES = libcont/libcont.sym
 pkginclude_HEADERS += libcont/cont.h libcont/hb.h libcont/flq.h libcont/td.h

@@ -8,6 +8,7 @@ TEST_CFLAGS_OPT = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 MOUNT_TEST_CPPFLAGS = $(AM_CPPFLAGS) -DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
 EXTRA_DIST += tests/tap.h
 AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;
+AM_TESTS_ENVIRONMENT += PUBLIC_HEADERS='$(pkginclude_HEADERS)'; export PUBLIC_HEADERS;
 
 # ---- libcont: harmonic balance, continuation, stability, time integration
 check_PROGRAMS += tests/t_cont tests/t_hb
@@ -35,6 +36,20 @@ tests_t_headers_SOURCES = tests/t_headers.cc
 tests_t_headers_LDADD = $(TEST_LIBS_ISO)
 tests_t_headers_CXXFLAGS = $(AM_CXXFLAGS) $(NLOPT_CFLAGS)
 
+# No library path reaches GSL's error handler: inputs GSL signals on, run
+# under a recording handler and under GSL's aborting default.
+check_PROGRAMS += tests/t_noabort
+TESTS += tests/t_noabort
+tests_t_noabort_LDADD = $(TEST_LIBS_ELEMENTS)
+tests_t_noabort_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_t_noabort_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) \
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
+
+# Only the public API is exported: the dynamic symbols of each library
+# against the declarations of its installed headers.
+TESTS += tests/t_symbols.sh
+EXTRA_DIST += tests/t_symbols.sh
+
 # memcheck of the library test programs (valgrind; skipped when absent).
 # Tests run with one OpenBLAS thread: small matrices, 2 cores.
 TESTS += tests/t_valgrind.sh
@@ -55,9 +70,12 @@ tests_t_qzs_bias_LDADD = $(TEST_LIBS_ISO)
 tests_t_rubber_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_friction_aft tests/t_friction2 tests/t_friction1
 TESTS += tests/t_friction_aft tests/t_friction2 tests/t_friction1
-tests_t_friction_aft_LDADD = $(TEST_LIBS_ISO)
-tests_t_friction2_LDADD = $(TEST_LIBS_ISO)
-tests_t_friction1_LDADD = $(TEST_LIBS_ISO)
+# these test the friction elements' internals (fric_*, hslds_df), which libiso
+# does not export: they link the folder's convenience library first
+TEST_LIBS_ELEMENTS = isolators/elements/libiso_elements.la $(TEST_LIBS_ISO)
+tests_t_friction_aft_LDADD = $(TEST_LIBS_ELEMENTS)
+tests_t_friction2_LDADD = $(TEST_LIBS_ELEMENTS)
+tests_t_friction1_LDADD = $(TEST_LIBS_ELEMENTS)
 
 # ---- isolators/analysis: maps, sweeps, rubber identification
 check_PROGRAMS += tests/t_map_taylor tests/t_map_folds tests/t_map_sweep tests/t_map_mpi
