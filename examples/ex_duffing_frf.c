@@ -6,7 +6,6 @@
  * on stderr. */
 #include <stdio.h>
 #include <stdlib.h>
-#include <gsl/gsl_errno.h>
 #include "iso.h"
 #include "iso_frf.h"
 
@@ -29,7 +28,6 @@ main (int argc, char **argv)
   size_t i;
   int st;
 
-  gsl_set_error_handler_off ();
   m = iso_model_alloc (iso_model_lookup ("duffing"));
   if (m == NULL)
     return 1;

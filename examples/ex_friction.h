@@ -13,7 +13,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "config.h"
+/* gnuplot executable: the build passes configure's; "" skips plotting */
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
 #include "iso.h"
 #include "iso_frf.h"
 

@@ -10,7 +10,6 @@
  *
  * H = 1 (default) uses the describing function; H > 1 the hysteretic AFT.
  * Writes ex_friction1_MODE.csv (+ .gp, .png); prints the peaks. */
-#include <gsl/gsl_errno.h>
 #include "ex_friction.h"
 
 #define W0 0.01 /* start Omega: quasi-static, T_a ~ 1 */
@@ -24,7 +23,6 @@ main (int argc, char **argv)
   char base[64], s1[96], s2[96];
   int nv = 0, i, ok = 0;
   FILE *csv;
-  gsl_set_error_handler_off ();
   if (nh < 1)
     nh = 1;
   if (strcmp (mode, "zhat") == 0)

@@ -6,7 +6,6 @@
  *
  * Writes ex_friction1_validate.csv (FRF blocks, then a block of time
  * integration points: sweep,Omega,Ta_time,Tr_time) and .gp/.png. */
-#include <gsl/gsl_errno.h>
 #include "ex_friction.h"
 
 int
@@ -22,7 +21,6 @@ main (void)
   double *X, y[3], p[6], w;
   size_t n;
   int sweep, st;
-  gsl_set_error_handler_off ();
   m1 = exf_model ("friction1", "table3-5", s1);
   m7 = exf_model ("friction1", "table3-5", s7);
   csv = fopen ("ex_friction1_validate.csv", "w");

@@ -9,7 +9,6 @@
  *
  * H = 1 (default): closed-form describing functions; H > 1: hysteretic AFT.
  * Writes ex_friction2_MODE.csv (+ .gp, .png). */
-#include <gsl/gsl_errno.h>
 #include "ex_friction.h"
 
 int
@@ -24,7 +23,6 @@ main (int argc, char **argv)
   char base[64], fn[80];
   int i, ok = 0, isfs = strcmp (mode, "zhat") != 0;
   FILE *csv;
-  gsl_set_error_handler_off ();
   if (nh < 1)
     nh = 1;
   vals = isfs ? vfs : vz;

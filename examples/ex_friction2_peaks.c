@@ -7,7 +7,6 @@
  *     (Fig. 3-36).
  * Usage: ex_friction2_peaks [H] (H = 1: describing functions).  Writes
  * ex_friction2_peaks.csv (kind,value,Omega_peak,Ta_peak) and .gp/.png. */
-#include <gsl/gsl_errno.h>
 #include "ex_friction.h"
 
 static int
@@ -42,7 +41,6 @@ main (int argc, char **argv)
   FILE *csv = fopen ("ex_friction2_peaks.csv", "w");
   char s1[32], s2[32];
   double v, w, T;
-  gsl_set_error_handler_off ();
   if (csv == NULL)
     return 1;
   if (nh < 1)

@@ -7,7 +7,6 @@
  * H > 1 uses the hysteretic AFT). */
 #include <stdio.h>
 #include <stdlib.h>
-#include <gsl/gsl_errno.h>
 #include "opt.h"
 
 int
@@ -21,7 +20,6 @@ main (int argc, char **argv)
   nlopt_result st;
   size_t i;
 
-  gsl_set_error_handler_off ();
   par.algorithm = nlopt_algorithm_from_string (alg);
   if ((int) par.algorithm < 0)
     {

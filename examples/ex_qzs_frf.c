@@ -20,9 +20,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
-#include "config.h"
+/* gnuplot executable: the build passes configure's; "" skips plotting */
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
 #include "iso.h"
 #include "iso_frf.h"
 
@@ -53,7 +55,6 @@ main (int argc, char **argv)
   double w1 = 3.0; /* Omega range [0.01, w1] */
   char fn[64];
   FILE *csv, *gp;
-  gsl_set_error_handler_off ();
   if (nh < 1)
     nh = 1;
   memset (sets, 0, sizeof sets);

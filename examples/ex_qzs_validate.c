@@ -17,9 +17,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
-#include "config.h"
+/* gnuplot executable: the build passes configure's; "" skips plotting */
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
 #include "iso.h"
 #include "iso_frf.h"
 #include "td.h"
@@ -39,7 +41,6 @@ main (int argc, char **argv)
   double w[NW], y[2] = { 0, 0 }, *X, *Xh, p[7], maxd = 0.0;
   int dir, st;
   FILE *csv = fopen ("ex_qzs_validate.csv", "w"), *gp;
-  gsl_set_error_handler_off ();
   if (!m || !csv || nh < 1)
     return 3;
   iso_model_preset (m, "table3-1");

@@ -18,9 +18,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
-#include "config.h"
+/* gnuplot executable: the build passes configure's; "" skips plotting */
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
 #include "iso.h"
 #include "iso_frf.h"
 
@@ -42,7 +44,6 @@ main (int argc, char **argv)
   size_t nh = argc > 2 ? (size_t) atoi (argv[2]) : 1, i;
   FILE *csv = fopen ("ex_rubber_compare.csv", "w"), *gp;
   int k, nb = 0, blk[4];
-  gsl_set_error_handler_off ();
   if (!csv || !(zh > 0) || nh < 1)
     return 3;
   printf ("Figs. 5-2/5-3 at Z/a = %g, H = %zu\n", zh, nh);

@@ -14,9 +14,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
-#include "config.h"
+/* gnuplot executable: the build passes configure's; "" skips plotting */
+#ifndef GNUPLOT_PATH
+#define GNUPLOT_PATH ""
+#endif
 #include "iso.h"
 #include "iso_frf.h"
 #include "iso_rubber.h"
@@ -63,7 +65,6 @@ main (int argc, char **argv)
   size_t nh = argc > 1 ? (size_t) atoi (argv[1]) : 1, i;
   FILE *csv = fopen ("ex_rubber_frf.csv", "w"), *gp;
   int k;
-  gsl_set_error_handler_off ();
   if (!csv || nh < 1)
     return 3;
   printf ("Tables 4-2/4-3, H = %zu (thesis values in brackets)\n", nh);

@@ -14,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -43,7 +42,6 @@ main (void)
   FILE *fd = fopen ("ex_rubber_tests.csv", "w");
   FILE *fp = fopen ("ex_rubber_props.csv", "w");
   int i, j, k, st;
-  gsl_set_error_handler_off ();
   if (!rng || !fd || !fp)
     return 3;
   w = iso_rubber_id_alloc (NSAMP, 4, &st);
