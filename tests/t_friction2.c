@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
@@ -79,7 +78,6 @@ main (void)
 {
   iso_model *m, *mdf;
   elem_gl gl;
-  gsl_set_error_handler_off ();
   elem_gl_init (&gl);
 
   /* ---- Table 3-6: groups and linearised natural frequencies ---- */

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_errno.h>
 #include "tap.h"
 #include "cont.h"
 #include "hb.h"
@@ -172,7 +171,6 @@ main (void)
   fric_elem ej, eq;
   double P, Q, P0, Q0, dP, dQ;
   elem_gl gl;
-  gsl_set_error_handler_off ();
   elem_gl_init (&gl);
   smooth_laws ();
 

@@ -14,7 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cont.h"
 #include "iso.h"
@@ -484,7 +483,6 @@ int
 main (void)
 {
   size_t i;
-  gsl_set_error_handler_off ();
   for (i = 0; i < sizeof accepted / sizeof accepted[0]; i++)
     accept_both (&accepted[i].f, accepted[i].what);
   for (i = 0; i < sizeof refused / sizeof refused[0]; i++)

@@ -76,7 +76,10 @@ hslds_df (double gamma, double delta, const elem_gl *gl, double U, double *P,
     {
       gsl_sf_result K, E;
       double k = U / sqrt (1.0 + U * U), q = sqrt (1.0 + U * U);
-      if (gsl_sf_ellint_Kcomp_e (k, GSL_PREC_DOUBLE, &K) != GSL_SUCCESS
+      /* K(k), E(k) are defined for k^2 < 1 only (GSL signals otherwise):
+       * k rounds to 1 for U > ~1e8 and is NaN for U = inf */
+      if (!(k * k < 1.0)
+          || gsl_sf_ellint_Kcomp_e (k, GSL_PREC_DOUBLE, &K) != GSL_SUCCESS
           || gsl_sf_ellint_Ecomp_e (k, GSL_PREC_DOUBLE, &E) != GSL_SUCCESS)
         return 1;
       Pv = gamma * U

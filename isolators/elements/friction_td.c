@@ -125,6 +125,9 @@ fric_td_steady (const fric_sys *S, double Omega, double y[3],
     return CONT_EINVAL;
   if (par == NULL)
     par = &dp;
+  /* GSL's error control signals negative tolerances */
+  if (!(par->epsabs >= 0.0) || !(par->epsrel >= 0.0))
+    return CONT_EINVAL;
   yield = S->el.y;
   nt = hb_plan_nt (hp);
   us = malloc (nt * sizeof *us);

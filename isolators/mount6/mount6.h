@@ -20,7 +20,8 @@
  *
  * Nothing here prints, exits or aborts; functions return CONT_OK (0) or a
  * negative status (CONT_EINVAL, CONT_ENOMEM, CONT_ESING, CONT_ELAPACK,
- * CONT_EGSL, ISO_EPARAM).  Callers must call gsl_set_error_handler_off().
+ * CONT_EGSL, ISO_EPARAM).  No input reaches GSL's error handler, so callers
+ * need not replace it.
  *
  * Messages: each object keeps its last message (no caller buffers).  A
  * function that operates on an existing mount (iso_mount_validate, the
