@@ -25,7 +25,7 @@
 #include "mount6.h"
 #include "nsys.h"
 #include "rubber_identify.h"
-#include "friction.h"
+#include "elements.h"
 #include "tap.h"
 
 static int handler_calls;
@@ -119,24 +119,26 @@ cases_friction (void)
 {
   static const double Us[] = { 1e8, 1e9, 1e300, INFINITY, NAN };
   fric_elem el;
+  elem_gl gl;
   fric_sys S;
   fric_td_params par = fric_td_params_default ();
   hb_plan *hp = hb_plan_alloc (1, 3, 64, HB_ALL, NULL);
   double P, dP, Q, dQ, y[3], *X;
   size_t i;
   int st;
+  elem_gl_init (&gl);
   for (i = 0; i < sizeof Us / sizeof Us[0]; i++)
     {
       char what[64];
-      st = hslds_df (1.1, 1.8, Us[i], &P, &dP);
+      st = hslds_df (1.1, 1.8, &gl, Us[i], &P, &dP);
       snprintf (what, sizeof what, "hslds_df at U = %g (k^2 -> 1)", Us[i]);
       check (st == 0 || st == 1, what, st);
-      st = hslds_df (1.1, 1.8, Us[i], &P, NULL);
+      st = hslds_df (1.1, 1.8, &gl, Us[i], &P, NULL);
       check (st == 0 || st == 1, "hslds_df without dP/dU", st);
     }
   st = fric_elem_init (&el, FRIC_QZS, 1.0, 1.1, 1.8, 0.3);
   tap_ok (st == 0, "QZS friction element");
-  st = fric_df (&el, 1e12, &P, &Q, &dP, &dQ);
+  st = fric_df (&el, &gl, 1e12, &P, &Q, &dP, &dQ);
   check (1, "fric_df of the QZS element at U = 1e12", st);
 
   memset (&S, 0, sizeof S);
