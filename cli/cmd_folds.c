@@ -13,6 +13,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <jansson.h>
+#include "args.h"
 #include "cli.h"
 #include "cmd_maps.h"
 #include "out.h"
@@ -204,6 +205,33 @@ folds_plot (const char *image, const iso_map_folds_result *r, const char *model,
   return 0;
 }
 
+/* --range A:B, A < B: the range of the parameter (double[2] dst) */
+static int
+opt_range (const cli_args *A, const cli_opt *o, const char *v,
+           const char *word)
+{
+  double *q = o->dst;
+  const char *colon = strchr (v, ':');
+  char buf[64];
+  (void) word;
+  if (colon == NULL || (size_t) (colon - v) >= sizeof buf)
+    {
+      cli_args_error (A, "--range: expected A:B", NULL);
+      return CLI_EUSAGE;
+    }
+  memcpy (buf, v, (size_t) (colon - v));
+  buf[colon - v] = '\0';
+  if (cli_parse_double (buf, "--range", &q[0]) != 0
+      || cli_parse_double (colon + 1, "--range", &q[1]) != 0)
+    return CLI_EUSAGE;
+  if (!(q[0] < q[1]))
+    {
+      cli_args_error (A, "--range: need A < B", NULL);
+      return CLI_EUSAGE;
+    }
+  return CLI_OK;
+}
+
 int
 cli_folds (int argc, char **argv)
 {
@@ -225,110 +253,44 @@ cli_folds (int argc, char **argv)
   set = calloc ((size_t) argc + 1, sizeof *set);
   if (set == NULL)
     return CLI_EUSAGE;
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      int missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          folds_usage (stdout);
-          free (set);
-          return CLI_OK;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model_file = v;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        set[nset].is_preset = 0, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        set[nset].is_preset = 1, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--param", &missing)))
-        param = v;
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        {
-          const char *colon = strchr (v, ':');
-          char buf[64];
-          if (colon == NULL || (size_t) (colon - v) >= sizeof buf)
-            {
-              fprintf (stderr, "isocont folds: --range: expected A:B\n");
-              goto usage_err;
-            }
-          memcpy (buf, v, (size_t) (colon - v));
-          buf[colon - v] = '\0';
-          if (cli_parse_double (buf, "--range", &q0) != 0
-              || cli_parse_double (colon + 1, "--range", &q1) != 0)
-            goto usage_err;
-          if (!(q0 < q1))
-            {
-              fprintf (stderr, "isocont folds: --range: need A < B\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--start", &missing)))
-        {
-          if (cli_parse_double (v, "--start", &qs) != 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.map.nh) != 0
-              || par.map.nh == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--omega-max", &missing)))
-        {
-          if (cli_parse_double (v, "--omega-max", &par.omega_max) != 0
-              || !(par.omega_max > 0))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--omega", &missing)))
-        {
-          if (cli_parse_range (v, &par.map.omega_start, &par.map.omega_end))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
-        {
-          if (cli_parse_double (v, "--ds-max", &par.ds_max) != 0
-              || !(par.ds_max > 0))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
-        {
-          if (cli_parse_double (v, "--ds", &par.ds) != 0 || !(par.ds > 0))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
-        {
-          if (cli_parse_size (v, "--max-points", &par.max_points) != 0
-              || par.max_points == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
-        json = v;
-      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
-        plot = v;
-      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
-        quiet = 1;
-      else if (missing)
-        {
-          fprintf (stderr, "isocont folds: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-      else if (argv[a][0] == '-' && argv[a][1] != '\0')
-        {
-          fprintf (stderr, "isocont folds: unknown option '%s' (see isocont "
-                   "folds --help)\n", argv[a]);
-          goto usage_err;
-        }
-      else if (model == NULL)
-        model = argv[a];
-      else
-        {
-          fprintf (stderr, "isocont folds: unexpected argument '%s'\n", argv[a]);
-          goto usage_err;
-        }
-    }
+  {
+    double q[2] = { NAN, NAN };
+    const cli_opt opt[] = {
+      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
+      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
+      { "--param", NULL, 0, cli_opt_str, &param, NULL, 0, 0, NULL, NULL },
+      { "--range", NULL, 0, opt_range, q, NULL, 0, 0, NULL, NULL },
+      { "--start", NULL, 0, cli_opt_double, &qs, NULL, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_size, &par.map.nh, NULL, 1, 0, NULL,
+        NULL },
+      { "--omega-max", NULL, 0, cli_opt_positive, &par.omega_max, NULL, 0, 0,
+        NULL, NULL },
+      { "--omega", NULL, 0, cli_opt_range, &par.map.omega_start,
+        &par.map.omega_end, 0, 0, NULL, NULL },
+      { "--ds-max", NULL, 0, cli_opt_positive, &par.ds_max, NULL, 0, 0, NULL,
+        NULL },
+      { "--ds", NULL, 0, cli_opt_positive, &par.ds, NULL, 0, 0, NULL, NULL },
+      { "--max-points", NULL, 0, cli_opt_size, &par.max_points, NULL, 1, 0,
+        NULL, NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
+      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
+      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "folds", folds_usage, opt, sizeof opt / sizeof opt[0],
+                         &model, 1, NULL, CLI_ARGS_HINT };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      {
+        free (set);
+        return CLI_OK;
+      }
+    if (st != CLI_OK)
+      goto usage_err;
+    q0 = q[0];
+    q1 = q[1];
+  }
   if (model == NULL && model_file != NULL)
     model = "system";
   if (model == NULL || param == NULL || !isfinite (q0))

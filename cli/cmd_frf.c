@@ -7,6 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
+#include "args.h"
 #include "cli.h"
 #include "flq.h"
 #include "nsys.h"
@@ -97,7 +98,7 @@ cli_frf (int argc, char **argv)
   int per_dof = 0;
   cli_setting *set;
   size_t nset = 0, i;
-  int coeffs = 0, quiet = 0, missing = 0, ret = CLI_OK, demo = 0, st;
+  int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
   int range_set = 0, ds_set = 0;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
@@ -111,150 +112,50 @@ cli_frf (int argc, char **argv)
   set = calloc ((size_t) argc + 1, sizeof *set);
   if (set == NULL)
     return CLI_EUSAGE;
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          frf_usage (stdout);
-          free (set);
-          return CLI_OK;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        set[nset].is_preset = 0, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model_file = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        set[nset].is_preset = 1, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.nh) != 0)
-            goto usage_err;
-          if (par.nh == 0)
-            {
-              fprintf (stderr, "isocont frf: --harmonics must be >= 1\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
-        {
-          if (cli_parse_size (v, "--samples", &par.nt) != 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--harmonic-set", &missing)))
-        {
-          if (strcmp (v, "all") == 0)
-            par.flags = HB_ALL;
-          else if (strcmp (v, "odd") == 0)
-            par.flags = HB_ODD;
-          else
-            {
-              fprintf (stderr, "isocont frf: --harmonic-set: 'all' or 'odd', "
-                       "not '%s'\n", v);
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        {
-          if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
-            goto usage_err;
-          range_set = 1;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
-        {
-          if (strcmp (v, "hill") == 0)
-            par.stability = ISO_FRF_STAB_HILL;
-          else if (strcmp (v, "monodromy") == 0)
-            par.stability = ISO_FRF_STAB_MONODROMY;
-          else if (strcmp (v, "none") == 0)
-            par.stability = ISO_FRF_STAB_NONE;
-          else
-            {
-              fprintf (stderr, "isocont frf: --stability: hill, monodromy or "
-                       "none, not '%s'\n", v);
-              goto usage_err;
-            }
-          stab = v;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
-        json = v;
-      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
-        {
-          const char *dot = strrchr (v, '.');
-          if (dot == NULL
-              || (strcmp (dot, ".png") != 0 && strcmp (dot, ".svg") != 0))
-            {
-              fprintf (stderr, "isocont frf: --plot: '%s' must end in .png "
-                       "or .svg\n", v);
-              goto usage_err;
-            }
-          plot = v;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--ds-max", &missing)))
-        {
-          ds_set = 1;
-          if (cli_parse_double (v, "--ds-max", &par.cont.ds_max) != 0)
-            goto usage_err;
-          if (!(par.cont.ds_max > 0))
-            {
-              fprintf (stderr, "isocont frf: --ds-max must be > 0\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--ds", &missing)))
-        {
-          ds_set = 1;
-          if (cli_parse_double (v, "--ds", &par.cont.ds) != 0)
-            goto usage_err;
-          if (!(par.cont.ds > 0))
-            {
-              fprintf (stderr, "isocont frf: --ds must be > 0\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
-        {
-          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0)
-            goto usage_err;
-          if (par.cont.max_points == 0)
-            {
-              fprintf (stderr, "isocont frf: --max-points must be >= 1\n");
-              goto usage_err;
-            }
-        }
-      else if (strcmp (argv[a], "--coeffs") == 0)
-        coeffs = 1;
-      else if (strcmp (argv[a], "--per-dof") == 0)
-        per_dof = 1;
-      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
-        quiet = 1;
-      else if (missing)
-        {
-          fprintf (stderr, "isocont frf: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-      else if (argv[a][0] == '-' && argv[a][1] != '\0')
-        {
-          fprintf (stderr, "isocont frf: unknown option '%s' (see isocont frf "
-                   "--help)\n", argv[a]);
-          goto usage_err;
-        }
-      else if (model_name == NULL)
-        model_name = argv[a];
-      else
-        {
-          fprintf (stderr, "isocont frf: unexpected argument '%s'\n", argv[a]);
-          goto usage_err;
-        }
-      if (missing)
-        {
-          fprintf (stderr, "isocont frf: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-    }
+  {
+    const cli_opt opt[] = {
+      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
+      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0,
+        "--harmonics must be >= 1", NULL },
+      { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
+      { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
+        (void *) cli_choice_hbset, 0, 0,
+        "--harmonic-set: 'all' or 'odd', not '%s'", NULL },
+      { "--range", NULL, 0, cli_opt_range, &par.omega_start, &par.omega_end,
+        0, 0, NULL, &range_set },
+      { "--stability", NULL, 0, cli_opt_choice, &par.stability,
+        (void *) cli_choice_stability, 0, 0,
+        "--stability: hill, monodromy or none, not '%s'", NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
+      { "--plot", NULL, 0, cli_opt_image, &plot, NULL, 0, 0,
+        "--plot: '%s' must end in .png or .svg", NULL },
+      { "--ds-max", NULL, 0, cli_opt_positive, &par.cont.ds_max, NULL, 0, 0,
+        "--ds-max must be > 0", &ds_set },
+      { "--ds", NULL, 0, cli_opt_positive, &par.cont.ds, NULL, 0, 0,
+        "--ds must be > 0", &ds_set },
+      { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
+        0, "--max-points must be >= 1", NULL },
+      { "--coeffs", NULL, 1, cli_opt_flag, &coeffs, NULL, 0, 0, NULL, NULL },
+      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
+      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "frf", frf_usage, opt, sizeof opt / sizeof opt[0],
+                         &model_name, 1, NULL, CLI_ARGS_HINT };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      {
+        free (set);
+        return CLI_OK;
+      }
+    if (st != CLI_OK)
+      goto usage_err;
+  }
+  stab = par.stability == ISO_FRF_STAB_MONODROMY ? "monodromy"
+         : par.stability == ISO_FRF_STAB_NONE    ? "none"
+                                                 : "hill";
   if (model_name == NULL && model_file == NULL)
     {
       /* the built-in default job */

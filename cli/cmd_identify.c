@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "out.h"
 #include "rubber_identify.h"
@@ -191,6 +192,30 @@ read_csv (const char *path, id_set *s)
   return 0;
 }
 
+static void
+identify_usage (FILE *fp)
+{
+  fputs (usage_text, fp);
+}
+
+/* --csv FILE (repeatable): its tests appended to the set */
+typedef struct
+{
+  id_set *set;
+  int *ncsv;
+} id_csv;
+
+static int
+opt_csv (const cli_args *A, const cli_opt *o, const char *v, const char *word)
+{
+  id_csv *c = o->dst;
+  int st = read_csv (v, c->set);
+  (void) A, (void) word;
+  if (st == 0)
+    (*c->ncsv)++;
+  return st;
+}
+
 int
 cli_identify (int argc, char **argv)
 {
@@ -200,68 +225,35 @@ cli_identify (int argc, char **argv)
   iso_rubber_id *w = NULL;
   double a = 47.5, L0 = 50.0, Umax = 0.0;
   size_t nharm = 4, deg = 4, nmax = 0, i, j;
-  int a_i, ret = CLI_OK, st, have_deg = 0, ncsv = 0;
-  const char *model = NULL, *v;
+  int ret = CLI_OK, st, have_deg = 0, ncsv = 0;
+  const char *model = NULL;
 
-  for (a_i = 1; a_i < argc; a_i++)
-    {
-      int missing = 0;
-      if (strcmp (argv[a_i], "--help") == 0 || strcmp (argv[a_i], "-h") == 0)
-        {
-          fputs (usage_text, stdout);
-          set_free (&set);
-          return CLI_OK;
-        }
-      if ((v = cli_optval (argc, argv, &a_i, "--csv", &missing)))
-        {
-          if ((ret = read_csv (v, &set)) != 0)
-            goto out;
-          ncsv++;
-        }
-      else if ((v = cli_optval (argc, argv, &a_i, "--a", &missing)))
-        {
-          if (cli_parse_double (v, "--a", &a) != 0 || !(a > 0))
-            ret = CLI_EUSAGE;
-        }
-      else if ((v = cli_optval (argc, argv, &a_i, "--L0", &missing)))
-        {
-          if (cli_parse_double (v, "--L0", &L0) != 0 || !(L0 > 0))
-            ret = CLI_EUSAGE;
-        }
-      else if ((v = cli_optval (argc, argv, &a_i, "--eta-degree", &missing)))
-        {
-          if (cli_parse_size (v, "--eta-degree", &deg) != 0 || deg > 4)
-            ret = CLI_EUSAGE;
-          have_deg = 1;
-        }
-      else if ((v = cli_optval (argc, argv, &a_i, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &nharm) != 0 || nharm < 1
-              || nharm > 16)
-            ret = CLI_EUSAGE;
-        }
-      else if (missing)
-        {
-          fprintf (stderr, "isocont identify: %s needs a value\n", argv[a_i]);
-          ret = CLI_EUSAGE;
-        }
-      else if (argv[a_i][0] == '-')
-        {
-          fprintf (stderr, "isocont identify: unknown option '%s'\n",
-                   argv[a_i]);
-          ret = CLI_EUSAGE;
-        }
-      else if (!model)
-        model = argv[a_i];
-      else
-        {
-          fprintf (stderr, "isocont identify: unexpected argument '%s'\n",
-                   argv[a_i]);
-          ret = CLI_EUSAGE;
-        }
-      if (ret != CLI_OK)
+  {
+    id_csv csv = { &set, &ncsv };
+    const cli_opt opt[] = {
+      { "--csv", NULL, 0, opt_csv, &csv, NULL, 0, 0, NULL, NULL },
+      { "--a", NULL, 0, cli_opt_positive, &a, NULL, 0, 0, NULL, NULL },
+      { "--L0", NULL, 0, cli_opt_positive, &L0, NULL, 0, 0, NULL, NULL },
+      { "--eta-degree", NULL, 0, cli_opt_size, &deg, NULL, 0, 4, NULL,
+        &have_deg },
+      { "--harmonics", NULL, 0, cli_opt_size, &nharm, NULL, 1, 16, NULL,
+        NULL }
+    };
+    const cli_args A = { "identify", identify_usage, opt,
+                         sizeof opt / sizeof opt[0], &model, 1, NULL,
+                         CLI_ARGS_DASH };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      {
+        set_free (&set);
+        return CLI_OK;
+      }
+    if (st != CLI_OK)
+      {
+        ret = st;
         goto out;
-    }
+      }
+  }
   if (!model || strcmp (model, "rubber") != 0 || ncsv == 0)
     {
       fprintf (stderr, "%s", model && strcmp (model, "rubber") != 0

@@ -27,10 +27,6 @@ void cmap_progress_init (cmap_progress *p, const char *what, int quiet);
 int cmap_progress_fn (size_t done, size_t total, void *data);
 void cmap_progress_end (cmap_progress *p);
 
-/* Renders the gnuplot script 'script' (already written) if gnuplot is
- * installed; *rendered = 1 when it ran successfully.  Returns 0 or -1. */
-int cmap_render (const char *script, int *rendered);
-
 /* Script path beside an image: FILE.png -> FILE.gp (caller frees), NULL if
  * the extension is neither .png nor .svg (message on stderr). */
 char *cmap_script_path (const char *image, int *svg);

@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
 #include <jansson.h>
+#include "args.h"
 #include "cli.h"
 #include "nsys.h"
 #include "out.h"
@@ -308,6 +309,25 @@ parse_list (const char *s, const char *what, double a[], size_t max)
 
 #define MAXLIST 64
 
+/* --algorithm NAME: the NLopt algorithm (dst) and its name (dst2, if not
+ * NULL) */
+static int
+opt_algorithm (const cli_args *A, const cli_opt *o, const char *v,
+               const char *word)
+{
+  nlopt_algorithm alg = nlopt_algorithm_from_string (v);
+  (void) word;
+  if ((int) alg < 0)
+    {
+      cli_args_error (A, o->bad, v);
+      return CLI_EUSAGE;
+    }
+  *(nlopt_algorithm *) o->dst = alg;
+  if (o->dst2)
+    *(const char **) o->dst2 = v;
+  return CLI_OK;
+}
+
 int
 cli_optimise (int argc, char **argv)
 {
@@ -319,7 +339,7 @@ cli_optimise (int argc, char **argv)
   const char **cons;
   cli_setting *set;
   size_t nset = 0, ncons = 0, i;
-  int missing = 0, quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0, range_set = 0;
+  int quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0, range_set = 0;
   double zl[MAXLIST], x0[MAXLIST];
   opt_params par = opt_params_default ();
   const iso_model_type *T;
@@ -339,155 +359,71 @@ cli_optimise (int argc, char **argv)
     }
   par.frf.stability = ISO_FRF_STAB_NONE;
   par.stop = opt_stop; /* SIGINT/SIGTERM end the run cleanly */
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          optimise_usage (stdout);
-          free (set);
-          free (cons);
-          return CLI_OK;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model_file = v;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        set[nset].is_preset = 0, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        set[nset].is_preset = 1, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--vars", &missing)))
-        vars = v;
-      else if ((v = cli_optval (argc, argv, &a, "--objective", &missing)))
-        objective = v;
-      else if ((v = cli_optval (argc, argv, &a, "--constraint", &missing)))
-        cons[ncons++] = v;
-      else if ((v = cli_optval (argc, argv, &a, "--algorithm", &missing)))
-        {
-          par.algorithm = nlopt_algorithm_from_string (v);
-          if ((int) par.algorithm < 0)
-            {
-              fprintf (stderr, "isocont optimise: unknown NLopt algorithm "
-                       "'%s' (e.g. LN_COBYLA, LN_BOBYQA, GN_DIRECT_L)\n", v);
-              goto usage_err;
-            }
-          algname = v;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--local-algorithm", &missing)))
-        {
-          par.local_algorithm = nlopt_algorithm_from_string (v);
-          if ((int) par.local_algorithm < 0)
-            {
-              fprintf (stderr, "isocont optimise: unknown NLopt algorithm "
-                       "'%s'\n", v);
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--multistart", &missing)))
-        {
-          if (cli_parse_size (v, "--multistart", &par.multistart) != 0
-              || par.multistart == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--seed", &missing)))
-        {
-          size_t s;
-          if (cli_parse_size (v, "--seed", &s) != 0)
-            goto usage_err;
-          par.seed = (unsigned long) s;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--maxeval", &missing)))
-        {
-          size_t s;
-          if (cli_parse_size (v, "--maxeval", &s) != 0)
-            goto usage_err;
-          par.maxeval = (int) s;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--xtol", &missing)))
-        {
-          if (cli_parse_double (v, "--xtol", &par.xtol_abs) != 0
-              || !(par.xtol_abs > 0))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--x0", &missing)))
-        x0s = v;
-      else if ((v = cli_optval (argc, argv, &a, "--Zhat", &missing)))
-        zhats = v;
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.frf.nh) != 0
-              || par.frf.nh == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
-        {
-          if (cli_parse_size (v, "--samples", &par.frf.nt) != 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        {
-          if (cli_parse_range (v, &par.frf.omega_start, &par.frf.omega_end)
-              != 0)
-            goto usage_err;
-          range_set = 1;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--eval", &missing)))
-        {
-          if (strcmp (v, "auto") == 0)
-            par.eval_mode = OPT_EVAL_AUTO;
-          else if (strcmp (v, "trace") == 0)
-            par.eval_mode = OPT_EVAL_TRACE;
-          else
-            {
-              fprintf (stderr, "isocont optimise: --eval: auto or trace\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--on-failure", &missing)))
-        {
-          if (strcmp (v, "penalty") == 0)
-            par.on_failure = OPT_FAIL_PENALTY;
-          else if (strcmp (v, "stop") == 0)
-            par.on_failure = OPT_FAIL_STOP;
-          else
-            {
-              fprintf (stderr, "isocont optimise: --on-failure: penalty or "
-                       "stop\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
-        json = v;
-      else if ((v = cli_optval (argc, argv, &a, "--history", &missing)))
-        history = v;
-      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
-        plot = v;
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
-        quiet = 1;
-      else if (missing)
-        ;
-      else if (argv[a][0] == '-' && argv[a][1] != '\0')
-        {
-          fprintf (stderr, "isocont optimise: unknown option '%s' (see "
-                   "isocont optimise --help)\n", argv[a]);
-          goto usage_err;
-        }
-      else if (model_name == NULL)
-        model_name = argv[a];
-      else
-        {
-          fprintf (stderr, "isocont optimise: unexpected argument '%s'\n",
-                   argv[a]);
-          goto usage_err;
-        }
-      if (missing)
-        {
-          fprintf (stderr, "isocont optimise: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-    }
+  {
+    size_t seed = 0, maxeval = 0;
+    int seed_set = 0, maxeval_set = 0;
+    static const cli_choice evals[] = {
+      { "auto", OPT_EVAL_AUTO }, { "trace", OPT_EVAL_TRACE }, { NULL, 0 }
+    };
+    static const cli_choice fails[] = {
+      { "penalty", OPT_FAIL_PENALTY }, { "stop", OPT_FAIL_STOP }, { NULL, 0 }
+    };
+    const cli_opt opt[] = {
+      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
+      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
+      { "--vars", NULL, 0, cli_opt_str, &vars, NULL, 0, 0, NULL, NULL },
+      { "--objective", NULL, 0, cli_opt_str, &objective, NULL, 0, 0, NULL,
+        NULL },
+      { "--constraint", NULL, 0, cli_opt_append, cons, &ncons, 0, 0, NULL,
+        NULL },
+      { "--algorithm", NULL, 0, opt_algorithm, &par.algorithm, &algname, 0, 0,
+        "unknown NLopt algorithm '%s' (e.g. LN_COBYLA, LN_BOBYQA, "
+        "GN_DIRECT_L)", NULL },
+      { "--local-algorithm", NULL, 0, opt_algorithm, &par.local_algorithm,
+        NULL, 0, 0, "unknown NLopt algorithm '%s'", NULL },
+      { "--multistart", NULL, 0, cli_opt_size, &par.multistart, NULL, 1, 0,
+        NULL, NULL },
+      { "--seed", NULL, 0, cli_opt_size, &seed, NULL, 0, 0, NULL, &seed_set },
+      { "--maxeval", NULL, 0, cli_opt_size, &maxeval, NULL, 0, 0, NULL,
+        &maxeval_set },
+      { "--xtol", NULL, 0, cli_opt_positive, &par.xtol_abs, NULL, 0, 0, NULL,
+        NULL },
+      { "--x0", NULL, 0, cli_opt_str, &x0s, NULL, 0, 0, NULL, NULL },
+      { "--Zhat", NULL, 0, cli_opt_str, &zhats, NULL, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_size, &par.frf.nh, NULL, 1, 0, NULL,
+        NULL },
+      { "--samples", NULL, 0, cli_opt_size, &par.frf.nt, NULL, 0, 0, NULL,
+        NULL },
+      { "--range", NULL, 0, cli_opt_range, &par.frf.omega_start,
+        &par.frf.omega_end, 0, 0, NULL, &range_set },
+      { "--eval", NULL, 0, cli_opt_choice, &par.eval_mode, (void *) evals, 0,
+        0, "--eval: auto or trace", NULL },
+      { "--on-failure", NULL, 0, cli_opt_choice, &par.on_failure,
+        (void *) fails, 0, 0, "--on-failure: penalty or stop", NULL },
+      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
+      { "--history", NULL, 0, cli_opt_str, &history, NULL, 0, 0, NULL, NULL },
+      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "optimise", optimise_usage, opt,
+                         sizeof opt / sizeof opt[0], &model_name, 1, NULL,
+                         CLI_ARGS_HINT };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      {
+        free (set);
+        free (cons);
+        return CLI_OK;
+      }
+    if (st != CLI_OK)
+      goto usage_err;
+    if (seed_set)
+      par.seed = (unsigned long) seed;
+    if (maxeval_set)
+      par.maxeval = (int) maxeval;
+  }
   if (model_name == NULL && model_file != NULL)
     model_name = "system";
   if (model_name == NULL || vars == NULL || objective == NULL)

@@ -20,6 +20,7 @@
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "args.h"
 #include "cli.h"
 #include "out.h"
 
@@ -414,7 +415,7 @@ cli_plot (int argc, char **argv)
   size_t nfile = 0, nlabel = 0, k;
   plot_curve *cv = NULL;
   double xr[2];
-  int have_xr = 0, logy = 1, ret = CLI_OK, missing = 0;
+  int have_xr = 0, logy = 1, ret = CLI_OK;
   char *script = NULL;
 
   file = calloc ((size_t) argc + 1, sizeof *file);
@@ -425,44 +426,29 @@ cli_plot (int argc, char **argv)
       ret = CLI_EUSAGE;
       goto done;
     }
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          plot_usage (stdout);
-          goto done;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--out", &missing)))
-        out = v;
-      else if ((v = cli_optval (argc, argv, &a, "--label", &missing)))
-        label[nlabel++] = v;
-      else if ((v = cli_optval (argc, argv, &a, "--title", &missing)))
-        title = v;
-      else if ((v = cli_optval (argc, argv, &a, "--ylabel", &missing)))
-        ylabel = v;
-      else if ((v = cli_optval (argc, argv, &a, "--xrange", &missing)))
-        {
-          if (cli_parse_range (v, &xr[0], &xr[1]) != 0)
-            {
-              ret = CLI_EUSAGE;
-              goto done;
-            }
-          have_xr = 1;
-        }
-      else if (strcmp (argv[a], "--linear") == 0)
-        logy = 0;
-      else if (missing || strncmp (argv[a], "--", 2) == 0)
-        {
-          fprintf (stderr, "isocont plot: %s '%s' (see isocont plot --help)\n",
-                   missing ? "missing value for" : "unknown option", argv[a]);
-          ret = CLI_EUSAGE;
-          goto done;
-        }
-      else
-        file[nfile++] = argv[a];
-    }
+  {
+    int linear = 0, st;
+    const cli_opt opt[] = {
+      { "--out", NULL, 0, cli_opt_str, &out, NULL, 0, 0, NULL, NULL },
+      { "--label", NULL, 0, cli_opt_append, label, &nlabel, 0, 0, NULL, NULL },
+      { "--title", NULL, 0, cli_opt_str, &title, NULL, 0, 0, NULL, NULL },
+      { "--ylabel", NULL, 0, cli_opt_str, &ylabel, NULL, 0, 0, NULL, NULL },
+      { "--xrange", NULL, 0, cli_opt_range, &xr[0], &xr[1], 0, 0, NULL,
+        &have_xr },
+      { "--linear", NULL, 1, cli_opt_flag, &linear, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "plot", plot_usage, opt, sizeof opt / sizeof opt[0],
+                         file, (size_t) argc, &nfile, CLI_ARGS_TERSE };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      goto done;
+    if (st != CLI_OK)
+      {
+        ret = st;
+        goto done;
+      }
+    logy = !linear;
+  }
   if (nfile == 0 || out == NULL)
     {
       fprintf (stderr, "isocont plot: need at least one CSV file and --out "

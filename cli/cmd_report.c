@@ -27,6 +27,7 @@
 #include <time.h>
 #include <unistd.h>
 #include <jansson.h>
+#include "args.h"
 #include "cli.h"
 #include "out.h"
 
@@ -39,15 +40,16 @@
 
 extern char **environ;
 
-#define RPT_MAXARG 128
 #define RPT_MAXRUN 8
 
-/* One child run: its argv (argv[0] = "isocont"), exit status, wall time. */
+/* One child run: its argv (argv[0] = "isocont"; grown as needed, NULL
+ * ended when run), exit status, wall time. */
 typedef struct
 {
   const char *title;
-  char *argv[RPT_MAXARG];
-  int argc;
+  char **argv;
+  int argc, cap;
+  int oom; /* an argument could not be stored: the run is not started */
   int status; /* exit status, or -1 when it could not be started */
   double time_s;
   char log[64]; /* stderr file name, relative to DIR */
@@ -129,7 +131,35 @@ xstrdup (const char *s)
   return d;
 }
 
-/* Starts a new run description with argv[0] = "isocont". */
+/* Appends a copy of a to the arguments of r (room kept for the NULL);
+ * when memory runs out r->oom is set and the run is not started. */
+static void
+run_arg (rpt_run *r, const char *a)
+{
+  char *d;
+  if (r->argc + 2 > r->cap)
+    {
+      int cap = r->cap ? 2 * r->cap : 32;
+      char **v = realloc (r->argv, (size_t) cap * sizeof *v);
+      if (v == NULL)
+        {
+          r->oom = 1;
+          return;
+        }
+      r->argv = v;
+      r->cap = cap;
+    }
+  d = xstrdup (a);
+  if (d == NULL)
+    {
+      r->oom = 1;
+      return;
+    }
+  r->argv[r->argc++] = d;
+}
+
+/* Starts a new run description with argv[0] = "isocont".  NULL when
+ * there is no room (RPT_MAXRUN) or no memory. */
 static rpt_run *
 run_new (rpt_state *S, const char *title, const char *logname)
 {
@@ -139,17 +169,12 @@ run_new (rpt_state *S, const char *title, const char *logname)
   r = &S->run[S->nrun++];
   memset (r, 0, sizeof *r);
   r->title = title;
-  r->argv[r->argc++] = xstrdup ("isocont");
   r->status = -1;
   snprintf (r->log, sizeof r->log, "%s", logname);
+  run_arg (r, "isocont");
+  if (r->oom)
+    return NULL;
   return r;
-}
-
-static void
-run_arg (rpt_run *r, const char *a)
-{
-  if (r->argc < RPT_MAXARG - 1)
-    r->argv[r->argc++] = xstrdup (a);
 }
 
 /* Runs r (this binary) with stdout to DIR/out_name (or /dev/null) and
@@ -162,14 +187,16 @@ run_exec (rpt_state *S, rpt_run *r, const char *out_name)
   cli_atomic ao, ae;
   FILE *fo = NULL, *fe;
   pid_t pid;
-  int wst, i, w;
+  int wst, w;
   double t0 = wall ();
-  for (i = 0; i < r->argc; i++)
-    if (r->argv[i] == NULL)
-      {
-        r->status = -1;
-        return;
-      }
+  if (r->oom)
+    {
+      /* an argument could not be stored: not run, the page says so */
+      fprintf (stderr, "isocont report: out of memory: the %s analysis is "
+               "not started\n", r->title);
+      r->status = -1;
+      return;
+    }
   r->argv[r->argc] = NULL;
   if (cli_interrupted ())
     {
@@ -748,15 +775,30 @@ static const char check_js[] =
   "b.setAttribute('data-ntables',"
   "String(document.getElementsByTagName('table').length));});\n";
 
+/* --format png|svg: the image extension (const char *, dst) */
+static int
+opt_format (const cli_args *A, const cli_opt *o, const char *v,
+            const char *word)
+{
+  (void) word;
+  if (strcmp (v, "png") != 0 && strcmp (v, "svg") != 0)
+    {
+      cli_args_error (A, "--format: png or svg, not '%s'", v);
+      return CLI_EUSAGE;
+    }
+  *(const char **) o->dst = v;
+  return CLI_OK;
+}
+
 int
 cli_report (int argc, char **argv)
 {
   rpt_state S;
   const char *model = "duffing", *mount = NULL, *axis = "Z", *title = NULL;
   const char *nh = NULL, *range = NULL, *stab = "hill";
-  const char **set;
-  int *setkind;
-  int nset = 0, do_frf = 1, ret = CLI_OK, missing = 0, bad = 0, i;
+  cli_setting *set;
+  size_t nset = 0, j;
+  int i, do_frf = 1, no_frf = 0, ret = CLI_OK, bad = 0;
   rpt_run *rf = NULL, *rp = NULL, *rm = NULL, *rh = NULL, *rmodels = NULL;
   char p[4200], img[64];
   ssize_t len;
@@ -769,64 +811,36 @@ cli_report (int argc, char **argv)
   memset (&S, 0, sizeof S);
   S.ext = "png";
   set = calloc ((size_t) argc + 1, sizeof *set);
-  setkind = calloc ((size_t) argc + 1, sizeof *setkind);
-  if (set == NULL || setkind == NULL)
-    {
-      free (set);
-      free (setkind);
-      return CLI_EUSAGE;
-    }
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          report_usage (stdout);
-          goto done;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--out", &missing)))
-        S.dir = v;
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model = v;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        setkind[nset] = 0, set[nset++] = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        setkind[nset] = 1, set[nset++] = v;
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        nh = v;
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        range = v;
-      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
-        stab = v;
-      else if ((v = cli_optval (argc, argv, &a, "--mount", &missing)))
-        mount = v;
-      else if ((v = cli_optval (argc, argv, &a, "--axis", &missing)))
-        axis = v;
-      else if ((v = cli_optval (argc, argv, &a, "--title", &missing)))
-        title = v;
-      else if ((v = cli_optval (argc, argv, &a, "--format", &missing)))
-        {
-          if (strcmp (v, "png") != 0 && strcmp (v, "svg") != 0)
-            {
-              fprintf (stderr, "isocont report: --format: png or svg, not "
-                       "'%s'\n", v);
-              ret = CLI_EUSAGE;
-              goto done;
-            }
-          S.ext = v;
-        }
-      else if (strcmp (argv[a], "--no-frf") == 0)
-        do_frf = 0;
-      else
-        {
-          fprintf (stderr, "isocont report: %s '%s' (see isocont report "
-                   "--help)\n", missing ? "missing value for" : "unknown "
-                   "option", argv[a]);
-          ret = CLI_EUSAGE;
-          goto done;
-        }
-    }
+  if (set == NULL)
+    return CLI_EUSAGE;
+  {
+    const cli_opt opt[] = {
+      { "--out", NULL, 0, cli_opt_str, &S.dir, NULL, 0, 0, NULL, NULL },
+      { "--model", NULL, 0, cli_opt_str, &model, NULL, 0, 0, NULL, NULL },
+      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_str, &nh, NULL, 0, 0, NULL, NULL },
+      { "--range", NULL, 0, cli_opt_str, &range, NULL, 0, 0, NULL, NULL },
+      { "--stability", NULL, 0, cli_opt_str, &stab, NULL, 0, 0, NULL, NULL },
+      { "--mount", NULL, 0, cli_opt_str, &mount, NULL, 0, 0, NULL, NULL },
+      { "--axis", NULL, 0, cli_opt_str, &axis, NULL, 0, 0, NULL, NULL },
+      { "--title", NULL, 0, cli_opt_str, &title, NULL, 0, 0, NULL, NULL },
+      { "--format", NULL, 0, opt_format, &S.ext, NULL, 0, 0, NULL, NULL },
+      { "--no-frf", NULL, 1, cli_opt_flag, &no_frf, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "report", report_usage, opt,
+                         sizeof opt / sizeof opt[0], NULL, 0, NULL,
+                         CLI_ARGS_TERSE };
+    int st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      goto done;
+    if (st != CLI_OK)
+      {
+        ret = st;
+        goto done;
+      }
+    do_frf = !no_frf;
+  }
   if (S.dir == NULL)
     {
       fprintf (stderr, "isocont report: --out DIR is required\n");
@@ -876,6 +890,8 @@ cli_report (int argc, char **argv)
     {
       /* the model's parameter listing, then the FRF, then its overlay plot */
       rmodels = run_new (&S, "models", "models.log");
+      if (rmodels == NULL)
+        goto oom;
       run_arg (rmodels, "models");
       run_arg (rmodels, model);
       run_exec (&S, rmodels, "models.txt");
@@ -887,12 +903,14 @@ cli_report (int argc, char **argv)
           goto done;
         }
       rf = run_new (&S, "frf", "frf.log");
+      if (rf == NULL)
+        goto oom;
       run_arg (rf, "frf");
       run_arg (rf, model);
-      for (i = 0; i < nset; i++)
+      for (j = 0; j < nset; j++)
         {
-          run_arg (rf, setkind[i] ? "--preset" : "--set");
-          run_arg (rf, set[i]);
+          run_arg (rf, set[j].is_preset ? "--preset" : "--set");
+          run_arg (rf, set[j].arg);
         }
       if (nh != NULL)
         {
@@ -926,6 +944,8 @@ cli_report (int argc, char **argv)
       if (file_nonempty (&S, "frf.csv"))
         {
           rp = run_new (&S, "plot", "plot.log");
+          if (rp == NULL)
+            goto oom;
           run_arg (rp, "plot");
           run_arg (rp, path_in (&S, "frf.csv", p, sizeof p));
           run_arg (rp, "--label");
@@ -952,6 +972,8 @@ cli_report (int argc, char **argv)
   if (mount != NULL)
     {
       rm = run_new (&S, "modal", "modal.log");
+      if (rm == NULL)
+        goto oom;
       run_arg (rm, "mount");
       run_arg (rm, "modal");
       run_arg (rm, "--model");
@@ -962,6 +984,8 @@ cli_report (int argc, char **argv)
       run_arg (rm, path_in (&S, "modal.csv", p, sizeof p));
       run_exec (&S, rm, "modal.txt");
       rh = run_new (&S, "harmonic", "harmonic.log");
+      if (rh == NULL)
+        goto oom;
       run_arg (rh, "mount");
       run_arg (rh, "harmonic");
       run_arg (rh, "--model");
@@ -999,12 +1023,20 @@ cli_report (int argc, char **argv)
   fprintf (fp, "generated %s.</p>\n<p>This report was written by:</p>\n",
            stamp);
   {
-    char *av[RPT_MAXARG + 2];
+    char **av = malloc (((size_t) argc + 2) * sizeof *av);
     int n = 0;
+    if (av == NULL)
+      {
+        fprintf (stderr, "isocont report: out of memory\n");
+        cli_commit_atomic (&ahtml, 0);
+        ret = CLI_EIO;
+        goto done;
+      }
     av[n++] = (char *) "isocont";
-    for (i = 0; i < argc && n < RPT_MAXARG + 1; i++)
+    for (i = 0; i < argc; i++)
       av[n++] = argv[i];
     h_cmdline (fp, n, av);
+    free (av);
   }
   fputs ("<p>Contents:", fp);
   if (do_frf)
@@ -1021,11 +1053,11 @@ cli_report (int argc, char **argv)
       fputs ("</code>; settings in command-line order:", fp);
       if (nset == 0)
         fputs (" the defaults", fp);
-      for (i = 0; i < nset; i++)
+      for (j = 0; j < nset; j++)
         {
-          fputs (i ? ", <code>" : " <code>", fp);
-          fputs (setkind[i] ? "--preset " : "--set ", fp);
-          h_esc (fp, set[i]);
+          fputs (j ? ", <code>" : " <code>", fp);
+          fputs (set[j].is_preset ? "--preset " : "--set ", fp);
+          h_esc (fp, set[j].arg);
           fputs ("</code>", fp);
         }
       fputs (".  Parameters, units and defaults of the model "
@@ -1065,11 +1097,17 @@ cli_report (int argc, char **argv)
         ndone += S.run[i].status != cli_interrupt_status ();
       ret = cli_interrupt_exit ("report", ndone, "analyses (and index.html)");
     }
+  goto done;
+oom:
+  fprintf (stderr, "isocont report: out of memory\n");
+  ret = CLI_EIO;
 done:
   for (i = 0; i < S.nrun; i++)
-    for (int k = 0; k < S.run[i].argc; k++)
-      free (S.run[i].argv[k]);
+    {
+      for (int k = 0; k < S.run[i].argc; k++)
+        free (S.run[i].argv[k]);
+      free (S.run[i].argv);
+    }
   free (set);
-  free (setkind);
   return ret;
 }

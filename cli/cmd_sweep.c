@@ -13,6 +13,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <jansson.h>
+#include "args.h"
 #include "cli.h"
 #include "cmd_maps.h"
 #include "out.h"
@@ -158,6 +159,72 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
     }
 }
 
+/* The lists the options of sweep fill (room for argc entries each). */
+typedef struct
+{
+  const char **sets; /* base settings: NAME=VALUE, or @PRESET */
+  size_t *nset;
+  char **owned; /* strings allocated here */
+  size_t *nowned;
+  const char **names; /* the swept parameters and their values */
+  double **vals;
+  size_t *nvals;
+  size_t *np;
+} sweep_lists;
+
+static int
+opt_set (const cli_args *A, const cli_opt *o, const char *v, const char *word)
+{
+  sweep_lists *L = o->dst;
+  (void) A, (void) word;
+  L->sets[(*L->nset)++] = v;
+  return CLI_OK;
+}
+
+static int
+opt_preset (const cli_args *A, const cli_opt *o, const char *v,
+            const char *word)
+{
+  sweep_lists *L = o->dst;
+  char *s = malloc (strlen (v) + 2);
+  (void) A, (void) word;
+  if (s == NULL)
+    return CLI_EUSAGE;
+  s[0] = '@';
+  strcpy (s + 1, v);
+  L->owned[(*L->nowned)++] = s;
+  L->sets[(*L->nset)++] = s;
+  return CLI_OK;
+}
+
+/* --param NAME=LIST|A:B:N */
+static int
+opt_param (const cli_args *A, const cli_opt *o, const char *v,
+           const char *word)
+{
+  sweep_lists *L = o->dst;
+  const char *eq = strchr (v, '=');
+  size_t np = *L->np;
+  char *nm;
+  (void) word;
+  if (eq == NULL || eq == v)
+    {
+      cli_args_error (A, "--param: expected NAME=LIST, got '%s'", v);
+      return CLI_EUSAGE;
+    }
+  nm = malloc ((size_t) (eq - v) + 1);
+  if (nm == NULL)
+    return CLI_EUSAGE;
+  memcpy (nm, v, (size_t) (eq - v));
+  nm[eq - v] = '\0';
+  L->owned[(*L->nowned)++] = nm;
+  L->names[np] = nm;
+  if (cmap_parse_list (eq + 1, nm, &L->vals[np], &L->nvals[np]) != 0)
+    return CLI_EUSAGE;
+  (*L->np)++;
+  return CLI_OK;
+}
+
 int
 cli_sweep (int argc, char **argv)
 {
@@ -183,110 +250,38 @@ cli_sweep (int argc, char **argv)
   nvals = calloc ((size_t) argc + 1, sizeof *nvals);
   if (!sets || !names || !owned || !vals || !nvals)
     goto usage_err;
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      int missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          sweep_usage (stdout);
-          goto out;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model_file = v;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        sets[nset++] = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        {
-          char *s = malloc (strlen (v) + 2);
-          if (s == NULL)
-            goto usage_err;
-          s[0] = '@';
-          strcpy (s + 1, v);
-          owned[nowned++] = s;
-          sets[nset++] = s;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--param", &missing)))
-        {
-          const char *eq = strchr (v, '=');
-          char *nm;
-          if (eq == NULL || eq == v)
-            {
-              fprintf (stderr, "isocont sweep: --param: expected NAME=LIST, "
-                       "got '%s'\n", v);
-              goto usage_err;
-            }
-          nm = malloc ((size_t) (eq - v) + 1);
-          if (nm == NULL)
-            goto usage_err;
-          memcpy (nm, v, (size_t) (eq - v));
-          nm[eq - v] = '\0';
-          owned[nowned++] = nm;
-          names[np] = nm;
-          if (cmap_parse_list (eq + 1, nm, &vals[np], &nvals[np]) != 0)
-            goto usage_err;
-          np++;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.nh) != 0 || par.nh == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        {
-          if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
-        {
-          if (strcmp (v, "hill") == 0)
-            par.stability = ISO_FRF_STAB_HILL;
-          else if (strcmp (v, "none") == 0)
-            par.stability = ISO_FRF_STAB_NONE;
-          else
-            {
-              fprintf (stderr, "isocont sweep: --stability: hill or none\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--max-points", &missing)))
-        {
-          if (cli_parse_size (v, "--max-points", &par.cont.max_points) != 0
-              || par.cont.max_points == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--threads", &missing)))
-        {
-          size_t t;
-          if (cli_parse_size (v, "--threads", &t) != 0 || t > 1024)
-            goto usage_err;
-          threads = (int) t;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
-        json = v;
-      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
-        quiet = 1;
-      else if (missing)
-        {
-          fprintf (stderr, "isocont sweep: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-      else if (argv[a][0] == '-' && argv[a][1] != '\0')
-        {
-          fprintf (stderr, "isocont sweep: unknown option '%s' (see isocont "
-                   "sweep --help)\n", argv[a]);
-          goto usage_err;
-        }
-      else if (model == NULL)
-        model = argv[a];
-      else
-        {
-          fprintf (stderr, "isocont sweep: unexpected argument '%s'\n", argv[a]);
-          goto usage_err;
-        }
-    }
+  {
+    sweep_lists L = { sets, &nset, owned, &nowned, names, vals, nvals, &np };
+    size_t nthreads = 0;
+    const cli_opt opt[] = {
+      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
+      { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
+      { "--param", NULL, 0, opt_param, &L, NULL, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
+        NULL },
+      { "--range", NULL, 0, cli_opt_range, &par.omega_start, &par.omega_end,
+        0, 0, NULL, NULL },
+      { "--stability", NULL, 0, cli_opt_choice, &par.stability,
+        (void *) cli_choice_hill_none, 0, 0, "--stability: hill or none",
+        NULL },
+      { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
+        0, NULL, NULL },
+      { "--threads", NULL, 0, cli_opt_size, &nthreads, NULL, 0, 1024, NULL,
+        NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
+      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "sweep", sweep_usage, opt, sizeof opt / sizeof opt[0],
+                         &model, 1, NULL, CLI_ARGS_HINT };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      goto out;
+    if (st != CLI_OK)
+      goto usage_err;
+    threads = (int) nthreads;
+  }
   if (model == NULL && model_file != NULL)
     model = "system";
   if (model == NULL || np == 0)

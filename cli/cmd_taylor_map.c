@@ -9,11 +9,9 @@
 #endif
 #include <errno.h>
 #include <math.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
@@ -21,15 +19,10 @@
 #ifdef HAVE_MPI
 #include <mpi.h>
 #endif
+#include "args.h"
 #include "cli.h"
 #include "cmd_maps.h"
 #include "out.h"
-
-#ifndef GNUPLOT_PATH
-#define GNUPLOT_PATH ""
-#endif
-
-extern char **environ;
 
 /* ---- shared helpers (cmd_maps.h) ----------------------------------------- */
 
@@ -173,30 +166,6 @@ cmap_terminal (FILE *fp, const char *image, int svg, int width, int height)
              "} else {\n  set terminal png size %d,%d\n}\n",
              width, height, width, height);
   cli_gnuplot_output (fp, image);
-}
-
-/* (The subcommands render with cli_gnuplot_render, which writes the image
- * to a temporary and renames it; this one lets the script write it.) */
-int
-cmap_render (const char *script, int *rendered)
-{
-  *rendered = 0;
-  if (GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0)
-    {
-      pid_t pid;
-      int wst;
-      char *argv[3];
-      argv[0] = (char *) GNUPLOT_PATH;
-      argv[1] = (char *) script;
-      argv[2] = NULL;
-      if (posix_spawn (&pid, GNUPLOT_PATH, NULL, NULL, argv, environ) != 0)
-        return -1;
-      if (waitpid (pid, &wst, 0) < 0 || !WIFEXITED (wst)
-          || WEXITSTATUS (wst) != 0)
-        return -1;
-      *rendered = 1;
-    }
-  return 0;
 }
 
 void
@@ -771,6 +740,122 @@ add_preset (const iso_model_type *T, const char *name, const char ***names,
   return -1;
 }
 
+/* What the options of taylor-map fill (room for argc * 64 settings). */
+typedef struct
+{
+  const char **model;
+  const char **snames; /* settings NAME=VALUE, presets expanded */
+  double *svalues;
+  size_t *nset;
+  char **owned; /* strings allocated here */
+  size_t *nowned;
+  int **orders;
+  size_t *norders;
+} tm_lists;
+
+/* --orders LIST: odd orders >= 1 */
+static int
+opt_orders (const cli_args *A, const cli_opt *o, const char *v,
+            const char *word)
+{
+  tm_lists *L = o->dst;
+  double *ov;
+  size_t k;
+  int *orders;
+  (void) A, (void) word;
+  if (cmap_parse_list (v, "--orders", &ov, L->norders) != 0)
+    return CLI_EUSAGE;
+  free (*L->orders);
+  orders = *L->orders = malloc (*L->norders * sizeof *orders);
+  for (k = 0; orders && k < *L->norders; k++)
+    {
+      orders[k] = (int) ov[k];
+      if ((double) orders[k] != ov[k] || orders[k] < 1 || orders[k] % 2 == 0)
+        {
+          fprintf (stderr, "isocont taylor-map: --orders: %g is not "
+                   "an odd order >= 1\n", ov[k]);
+          free (ov);
+          return CLI_EUSAGE;
+        }
+    }
+  free (ov);
+  return CLI_OK;
+}
+
+/* --delta, --gamma, --xi, --Zhat LIST: the values of one map axis (dst,
+ * count dst2); the messages name the argument word as given */
+static int
+opt_axis (const cli_args *A, const cli_opt *o, const char *v,
+          const char *word)
+{
+  double **ax = o->dst;
+  (void) A;
+  free (*ax);
+  return cmap_parse_list (v, word, ax, o->dst2) == 0 ? CLI_OK : CLI_EUSAGE;
+}
+
+static int
+opt_set (const cli_args *A, const cli_opt *o, const char *v, const char *word)
+{
+  tm_lists *L = o->dst;
+  const char *eq = strchr (v, '=');
+  double x;
+  char *nm;
+  (void) word;
+  if (eq == NULL || eq == v || parse_num (eq + 1, strlen (eq + 1), &x))
+    {
+      cli_args_error (A, "--set: expected NAME=VALUE, got '%s'", v);
+      return CLI_EUSAGE;
+    }
+  nm = malloc ((size_t) (eq - v) + 1);
+  if (nm == NULL)
+    return CLI_EUSAGE;
+  memcpy (nm, v, (size_t) (eq - v));
+  nm[eq - v] = '\0';
+  L->owned[(*L->nowned)++] = nm;
+  L->snames[*L->nset] = nm;
+  L->svalues[(*L->nset)++] = x;
+  return CLI_OK;
+}
+
+static int
+opt_preset (const cli_args *A, const cli_opt *o, const char *v,
+            const char *word)
+{
+  tm_lists *L = o->dst;
+  const iso_model_type *T = iso_model_lookup (*L->model);
+  (void) word;
+  if (T == NULL)
+    {
+      cli_args_error (A, "unknown model '%s' (give --model before --preset)",
+                      *L->model);
+      return CLI_EUSAGE;
+    }
+  if (add_preset (T, v, &L->snames, &L->svalues, L->nset, &L->owned,
+                  L->nowned))
+    return CLI_EUSAGE;
+  return CLI_OK;
+}
+
+/* --range W0:W1 with W0 > 0 (an iso_map_params, dst) */
+static int
+opt_range (const cli_args *A, const cli_opt *o, const char *v,
+           const char *word)
+{
+  iso_map_params *par = o->dst;
+  (void) word;
+  if (cli_parse_range (v, &par->omega_start, &par->omega_end) != 0)
+    return CLI_EUSAGE;
+  if (!(par->omega_start > 0))
+    {
+      cli_args_error (A, "--range: W0 must be > 0 (the main branch is "
+                      "started at a small Omega; at 0 a QZS spring has no "
+                      "stiffness)", NULL);
+      return CLI_EUSAGE;
+    }
+  return CLI_OK;
+}
+
 int
 cli_taylor_map (int argc, char **argv)
 {
@@ -798,129 +883,39 @@ cli_taylor_map (int argc, char **argv)
       ret = CLI_EUSAGE;
       goto out;
     }
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      int missing = 0, ax = -1;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          tm_usage (stdout);
-          goto out;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model = v;
-      else if ((v = cli_optval (argc, argv, &a, "--orders", &missing)))
-        {
-          double *ov;
-          size_t k;
-          if (cmap_parse_list (v, "--orders", &ov, &norders) != 0)
-            goto usage_err;
-          free (orders);
-          orders = malloc (norders * sizeof *orders);
-          for (k = 0; orders && k < norders; k++)
-            {
-              orders[k] = (int) ov[k];
-              if ((double) orders[k] != ov[k] || orders[k] < 1
-                  || orders[k] % 2 == 0)
-                {
-                  fprintf (stderr, "isocont taylor-map: --orders: %g is not "
-                           "an odd order >= 1\n", ov[k]);
-                  free (ov);
-                  goto usage_err;
-                }
-            }
-          free (ov);
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--delta", &missing)))
-        ax = 0;
-      else if ((v = cli_optval (argc, argv, &a, "--gamma", &missing)))
-        ax = 1;
-      else if ((v = cli_optval (argc, argv, &a, "--xi", &missing)))
-        ax = 2;
-      else if ((v = cli_optval (argc, argv, &a, "--Zhat", &missing)))
-        ax = 3;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        {
-          const char *eq = strchr (v, '=');
-          double x;
-          char *nm;
-          if (eq == NULL || eq == v || parse_num (eq + 1, strlen (eq + 1), &x))
-            {
-              fprintf (stderr, "isocont taylor-map: --set: expected "
-                       "NAME=VALUE, got '%s'\n", v);
-              goto usage_err;
-            }
-          nm = malloc ((size_t) (eq - v) + 1);
-          if (nm == NULL)
-            goto usage_err;
-          memcpy (nm, v, (size_t) (eq - v));
-          nm[eq - v] = '\0';
-          owned[nowned++] = nm;
-          snames[nset] = nm;
-          svalues[nset++] = x;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        {
-          const iso_model_type *T = iso_model_lookup (model);
-          if (T == NULL)
-            {
-              fprintf (stderr, "isocont taylor-map: unknown model '%s' (give "
-                       "--model before --preset)\n", model);
-              goto usage_err;
-            }
-          if (add_preset (T, v, &snames, &svalues, &nset, &owned, &nowned))
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.nh) != 0 || par.nh == 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--range", &missing)))
-        {
-          if (cli_parse_range (v, &par.omega_start, &par.omega_end) != 0)
-            goto usage_err;
-          if (!(par.omega_start > 0))
-            {
-              fprintf (stderr, "isocont taylor-map: --range: W0 must be > 0 "
-                       "(the main branch is started at a small Omega; at 0 "
-                       "a QZS spring has no stiffness)\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--threads", &missing)))
-        {
-          size_t t;
-          if (cli_parse_size (v, "--threads", &t) != 0 || t > 1024)
-            goto usage_err;
-          threads = (int) t;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if ((v = cli_optval (argc, argv, &a, "--json", &missing)))
-        json = v;
-      else if ((v = cli_optval (argc, argv, &a, "--plot", &missing)))
-        plot = v;
-      else if (strcmp (argv[a], "--quiet") == 0 || strcmp (argv[a], "-q") == 0)
-        quiet = 1;
-      else if (missing)
-        {
-          fprintf (stderr, "isocont taylor-map: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-      else
-        {
-          fprintf (stderr, "isocont taylor-map: unknown argument '%s' (see "
-                   "isocont taylor-map --help)\n", argv[a]);
-          goto usage_err;
-        }
-      if (ax >= 0)
-        {
-          free (axes[ax]);
-          if (cmap_parse_list (v, argv[a], &axes[ax], &naxes[ax]) != 0)
-            goto usage_err;
-        }
-    }
+  {
+    tm_lists L = { &model, snames, svalues, &nset, owned, &nowned, &orders,
+                   &norders };
+    size_t nthreads = 0;
+    const cli_opt opt[] = {
+      { "--model", NULL, 0, cli_opt_str, &model, NULL, 0, 0, NULL, NULL },
+      { "--orders", NULL, 0, opt_orders, &L, NULL, 0, 0, NULL, NULL },
+      { "--delta", NULL, 0, opt_axis, &axes[0], &naxes[0], 0, 0, NULL, NULL },
+      { "--gamma", NULL, 0, opt_axis, &axes[1], &naxes[1], 0, 0, NULL, NULL },
+      { "--xi", NULL, 0, opt_axis, &axes[2], &naxes[2], 0, 0, NULL, NULL },
+      { "--Zhat", NULL, 0, opt_axis, &axes[3], &naxes[3], 0, 0, NULL, NULL },
+      { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
+        NULL },
+      { "--range", NULL, 0, opt_range, &par, NULL, 0, 0, NULL, NULL },
+      { "--threads", NULL, 0, cli_opt_size, &nthreads, NULL, 0, 1024, NULL,
+        NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
+      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
+      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+    };
+    const cli_args A = { "taylor-map", tm_usage, opt,
+                         sizeof opt / sizeof opt[0], NULL, 0, NULL,
+                         CLI_ARGS_NOPOS };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      goto out;
+    if (st != CLI_OK)
+      goto usage_err;
+    threads = (int) nthreads;
+  }
   if (orders == NULL)
     {
       static const int def[3] = { 3, 5, 7 };

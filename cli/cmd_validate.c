@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
+#include "args.h"
 #include "cli.h"
 #include "out.h"
 
@@ -142,6 +143,20 @@ wrap180 (double d)
   return d;
 }
 
+/* --harmonics H >= 1: any bad value also says so */
+static int
+opt_harmonics (const cli_args *A, const cli_opt *o, const char *val,
+               const char *word)
+{
+  (void) word;
+  if (cli_parse_size (val, o->name, o->dst) != 0 || *(size_t *) o->dst == 0)
+    {
+      cli_args_error (A, "--harmonics must be >= 1", NULL);
+      return CLI_EUSAGE;
+    }
+  return CLI_OK;
+}
+
 int
 cli_validate (int argc, char **argv)
 {
@@ -150,7 +165,7 @@ cli_validate (int argc, char **argv)
   iso_model_type *owned = NULL;
   cli_setting *set;
   size_t nset = 0, nw = 0, i, n, ny;
-  int missing, ret = CLI_OK, st, sweep;
+  int ret = CLI_OK, st, sweep;
   double *w = NULL, *y = NULL, *Xtd = NULL, *Xhb = NULL, *p = NULL;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
@@ -164,90 +179,33 @@ cli_validate (int argc, char **argv)
   set = calloc ((size_t) argc + 1, sizeof *set);
   if (set == NULL)
     return CLI_EUSAGE;
-  for (int a = 1; a < argc; a++)
-    {
-      const char *v;
-      missing = 0;
-      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
-        {
-          validate_usage (stdout);
-          free (set);
-          return CLI_OK;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--model", &missing)))
-        model_file = v;
-      else if ((v = cli_optval (argc, argv, &a, "--set", &missing)))
-        set[nset].is_preset = 0, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--preset", &missing)))
-        set[nset].is_preset = 1, set[nset++].arg = v;
-      else if ((v = cli_optval (argc, argv, &a, "--omega", &missing)))
-        list = v;
-      else if ((v = cli_optval (argc, argv, &a, "--csv", &missing)))
-        csv = v;
-      else if ((v = cli_optval (argc, argv, &a, "--harmonics", &missing)))
-        {
-          if (cli_parse_size (v, "--harmonics", &par.nh) != 0 || par.nh == 0)
-            {
-              fprintf (stderr, "isocont validate: --harmonics must be >= 1\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--samples", &missing)))
-        {
-          if (cli_parse_size (v, "--samples", &par.nt) != 0)
-            goto usage_err;
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--harmonic-set", &missing)))
-        {
-          if (strcmp (v, "all") == 0)
-            par.flags = HB_ALL;
-          else if (strcmp (v, "odd") == 0)
-            par.flags = HB_ODD;
-          else
-            {
-              fprintf (stderr, "isocont validate: --harmonic-set: all|odd\n");
-              goto usage_err;
-            }
-        }
-      else if ((v = cli_optval (argc, argv, &a, "--stability", &missing)))
-        {
-          if (strcmp (v, "hill") == 0)
-            par.stability = ISO_FRF_STAB_HILL;
-          else if (strcmp (v, "monodromy") == 0)
-            par.stability = ISO_FRF_STAB_MONODROMY;
-          else if (strcmp (v, "none") == 0)
-            par.stability = ISO_FRF_STAB_NONE;
-          else
-            {
-              fprintf (stderr, "isocont validate: --stability: hill, "
-                       "monodromy or none\n");
-              goto usage_err;
-            }
-        }
-      else if (missing)
-        {
-          fprintf (stderr, "isocont validate: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-      else if (argv[a][0] == '-' && argv[a][1] != '\0')
-        {
-          fprintf (stderr, "isocont validate: unknown option '%s'\n", argv[a]);
-          goto usage_err;
-        }
-      else if (model_name == NULL)
-        model_name = argv[a];
-      else
-        {
-          fprintf (stderr, "isocont validate: unexpected argument '%s'\n",
-                   argv[a]);
-          goto usage_err;
-        }
-      if (missing)
-        {
-          fprintf (stderr, "isocont validate: %s needs a value\n", argv[a]);
-          goto usage_err;
-        }
-    }
+  {
+    const cli_opt opt[] = {
+      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
+      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
+      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
+      { "--omega", NULL, 0, cli_opt_str, &list, NULL, 0, 0, NULL, NULL },
+      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
+      { "--harmonics", NULL, 0, opt_harmonics, &par.nh, NULL, 0, 0, NULL,
+        NULL },
+      { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
+      { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
+        (void *) cli_choice_hbset, 0, 0, "--harmonic-set: all|odd", NULL },
+      { "--stability", NULL, 0, cli_opt_choice, &par.stability,
+        (void *) cli_choice_stability, 0, 0,
+        "--stability: hill, monodromy or none", NULL }
+    };
+    const cli_args A = { "validate", validate_usage, opt,
+                         sizeof opt / sizeof opt[0], &model_name, 1, NULL, 0 };
+    st = cli_args_parse (&A, argc, argv);
+    if (st == CLI_ARGS_HELP)
+      {
+        free (set);
+        return CLI_OK;
+      }
+    if (st != CLI_OK)
+      goto usage_err;
+  }
   if (model_name == NULL && model_file != NULL)
     model_name = "system";
   if (model_name == NULL || list == NULL)

@@ -8,6 +8,8 @@ cli_isocont_SOURCES = \
 	cli/atomic.c \
 	cli/main.c \
 	cli/common.c \
+	cli/args.h \
+	cli/args.c \
 	cli/model_file.c \
 	cli/out_csv.c \
 	cli/out_json.c \

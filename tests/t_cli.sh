@@ -3,27 +3,8 @@
 # CSV/JSON outputs and the error paths (exit status and message).  TAP.
 # Runs from the build directory; $ISOCONT overrides the binary.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
-n=0
-fail=0
-ok () {   # ok COND-STATUS NAME
-  n=$((n + 1))
-  if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
-}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/t_cli.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-
-# expect STATUS NAME -- ARGS...: exit status and a message on stderr
-expect () {
-  want=$1; name=$2; shift 3
-  "$ISOCONT" "$@" > out.txt 2> err.txt
-  got=$?
-  if [ "$got" -eq "$want" ] && { [ "$want" -eq 0 ] || [ -s err.txt ]; }; then
-    ok 0 "$name (exit $got)"
-  else
-    ok 1 "$name (exit $got, want $want)"; sed 's/^/# /' err.txt
-  fi
-}
+. "$(dirname "$0")/tap.sh"
+tap_tmpdir t_cli
 
 expect 0 "isocont --help" -- --help
 grep -q "frf" out.txt && grep -q "models" out.txt && grep -q validate out.txt
@@ -145,5 +126,4 @@ ok $? "a new file has mode 0666 less the umask (027 -> 640)"
 [ -z "$(ls -A | grep -E '^\..+\.[A-Za-z0-9]{6}$')" ]
 ok $? "no temporary .NAME.XXXXXX left"
 
-echo "1..$n"
-exit $fail
+tap_done

@@ -16,20 +16,10 @@
 #include "cont.h"
 #include "flq.h"
 #include "hb.h"
+#include "fixtures.h"
 #include "tap.h"
 
 enum { P_OMEGA = 0, P_XI, P_ZHAT, NP };
-
-static int
-lin_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
-         double K[], void *params)
-{
-  (void) ndof, (void) np, (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[P_XI];
-  K[0] = 1.0;
-  return 0;
-}
 
 static int
 lin_excite (const hb_plan *hp, double omega, size_t np, const double p[],
@@ -47,7 +37,7 @@ lin_system (void)
   sys.ndof = 1;
   sys.np = NP;
   sys.iomega = P_OMEGA;
-  sys.mck = lin_mck;
+  sys.mck = fx_osc_mck;
   sys.excite = lin_excite;
   return sys;
 }

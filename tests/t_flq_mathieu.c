@@ -18,22 +18,12 @@
 #include "cont.h"
 #include "flq.h"
 #include "hb.h"
+#include "fixtures.h"
 #include "tap.h"
 
 enum { P_OMEGA = 0, P_ZETA, P_EPS, NP };
 #define NH 7
 #define NX (2 * NH + 1)
-
-static int
-mat_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
-         double K[], void *params)
-{
-  (void) ndof, (void) np, (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[P_ZETA];
-  K[0] = 1.0;
-  return 0;
-}
 
 static int
 mat_force (size_t ndof, size_t nt, const double theta[], const double q[],
@@ -116,7 +106,7 @@ main (void)
   sys.ndof = 1;
   sys.np = NP;
   sys.iomega = P_OMEGA;
-  sys.mck = mat_mck;
+  sys.mck = fx_osc_mck;
   sys.force = mat_force;
   sys.force_jac = HB_JAC_LOCAL;
   hm = hb_model_alloc (&sys, NH, 0, HB_ALL, &st);

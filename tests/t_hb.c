@@ -11,6 +11,7 @@
 
 #include "cont.h"
 #include "hb.h"
+#include "fixtures.h"
 #include "tap.h"
 
 /* p = (Omega, zeta, beta, F) */
@@ -18,19 +19,6 @@ typedef struct
 {
   int base; /* 1: linear base-excited u'' + 2 xi u' + u = Omega^2 Z sin */
 } sysdata;
-
-static int
-mck (size_t nd, size_t np, const double p[], double M[], double C[],
-     double K[], void *params)
-{
-  (void) nd;
-  (void) np;
-  (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[1];
-  K[0] = 1.0;
-  return 0;
-}
 
 static int
 cubic (size_t nd, size_t nt, const double th[], const double q[],
@@ -146,7 +134,7 @@ test_linear (void)
   sys.ndof = 1;
   sys.np = 4;
   sys.iomega = 0;
-  sys.mck = mck;
+  sys.mck = fx_osc_mck;
   sys.excite = excite;
   sys.params = &d;
   hm = hb_model_alloc (&sys, 7, 0, HB_ALL, &st);
@@ -200,7 +188,7 @@ duffing (size_t H, unsigned flags, double zeta, double folds[2],
   sys.ndof = 1;
   sys.np = 4;
   sys.iomega = 0;
-  sys.mck = mck;
+  sys.mck = fx_osc_mck;
   sys.force = cubic;
   sys.force_jac = HB_JAC_LOCAL;
   sys.excite = excite;
@@ -293,7 +281,7 @@ test_fold_curve (void)
   memset (&sys, 0, sizeof sys);
   sys.ndof = 1;
   sys.np = 4;
-  sys.mck = mck;
+  sys.mck = fx_osc_mck;
   sys.force = cubic;
   sys.force_jac = HB_JAC_LOCAL;
   sys.excite = excite;
@@ -488,7 +476,7 @@ test_hill_matrices_fd (void)
   memset (&sys, 0, sizeof sys);
   sys.ndof = 1;
   sys.np = 4;
-  sys.mck = mck;
+  sys.mck = fx_osc_mck;
   sys.force = vel_force;
   sys.force_jac = HB_JAC_LOCAL;
   sys.excite = excite;

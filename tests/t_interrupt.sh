@@ -6,16 +6,9 @@
 # keeps an older file of that name).  TAP.
 # Runs from the build directory; $ISOCONT overrides the binary.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
-n=0
-fail=0
-ok () {   # ok COND-STATUS NAME
-  n=$((n + 1))
-  if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
-}
+. "$(dirname "$0")/tap.sh"
 command -v python3 > /dev/null 2>&1 || { echo "1..0 # SKIP python3 not found"; exit 0; }
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/t_interrupt.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
+tap_tmpdir t_interrupt
 
 # Background jobs of a non-interactive shell start with SIGINT ignored,
 # which isocont (rightly) keeps; start them through python3 with SIGINT
@@ -219,5 +212,4 @@ ok $? "a device is written in place: /dev/full gives ENOSPC, exit 3"
 no_temps; ok $? "no temporary file left after the failures"
 cd .. || exit 1
 
-echo "1..$n"
-exit $fail
+tap_done

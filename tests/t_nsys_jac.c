@@ -16,15 +16,7 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "nsys.h"
-
-static nsys_value
-par (int ip)
-{
-  nsys_value x;
-  x.v = 0.0;
-  x.ip = ip;
-  return x;
-}
+#include "fixtures.h"
 
 /* Two DOFs (x1, x2), base motion Z = p "Z" in sin, parameter "g" (used
  * by the elements), linear springs to ground; one element of kind
@@ -47,7 +39,7 @@ make_one (int kind, int variant, int taylor, int sgn)
   S->K[3] = 1.3;
   S->C[0] = S->C[3] = 0.02;
   S->has_base = 1;
-  S->base_amp = par (0);
+  S->base_amp = fx_nsys_param (0);
   S->kb[0] = 0.3;
   S->cb[0] = 0.01;
   S->force[0].dof = 1;
@@ -81,7 +73,7 @@ make_one (int kind, int variant, int taylor, int sgn)
       e->powers[2] = 3;
       e->powers[3] = 5;
       e->coef[0] = nsys_value_literal (0.01);
-      e->coef[1] = par (1);
+      e->coef[1] = fx_nsys_param (1);
       e->coef[2] = nsys_value_literal (0.4);
       e->coef[3] = nsys_value_literal (-0.05);
       e->signed_powers = sgn;
@@ -89,23 +81,23 @@ make_one (int kind, int variant, int taylor, int sgn)
     case NSYS_HSLDS:
       e->k = nsys_value_literal (1.2);
       e->a = nsys_value_literal (0.8);
-      e->gamma = par (1);
+      e->gamma = fx_nsys_param (1);
       e->delta = nsys_value_literal (1.9);
       e->lin = variant == 0;
       e->taylor = taylor;
       break;
     case NSYS_GEOM_DAMPER:
       e->a = nsys_value_literal (0.6);
-      e->c = par (1);
+      e->c = fx_nsys_param (1);
       break;
     case NSYS_JENKINS:
-      e->k = par (1);
+      e->k = fx_nsys_param (1);
       e->fs = nsys_value_literal (0.05);
       break;
     case NSYS_HSLDS_SLIDER:
       e->k = nsys_value_literal (1.5);
       e->a = nsys_value_literal (0.5);
-      e->gamma = par (1);
+      e->gamma = fx_nsys_param (1);
       e->delta = nsys_value_literal (2.0);
       e->fs = nsys_value_literal (0.1);
       break;
@@ -200,7 +192,7 @@ check_jacobians (void)
         strcpy (S->param_names[0], "Z");
         S->param_def[0] = 0.1;
         S->has_base = 1;
-        S->base_amp = par (0);
+        S->base_amp = fx_nsys_param (0);
         S->K[0] = S->K[4] = S->K[8] = 1.0;
         S->w_out[2] = 1.0;
         S->Hs = calloc (9, sizeof *S->Hs);
@@ -411,12 +403,12 @@ check_validation (void)
   tap_ok (st == ISO_EPARAM && msg_has (err, "power -1"),
           "validate: negative power (%s)", err);
   S->elem[0].powers[2] = 3;
-  S->elem[0].coef[1] = par (7);
+  S->elem[0].coef[1] = fx_nsys_param (7);
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "kind1")
               && msg_has (err, "names no parameter"),
           "validate: coefficient naming no parameter (%s)", err);
-  S->elem[0].coef[1] = par (1);
+  S->elem[0].coef[1] = fx_nsys_param (1);
   S->elem[0].kind = 0;
   st = nsys_validate (S, err, sizeof err);
   tap_ok (st == ISO_EPARAM && msg_has (err, "unset kind"),
@@ -483,7 +475,7 @@ check_validation (void)
     nsys_model_type_free (T);
     iso_model_free (m);
     S->elem[0].kind = NSYS_HSLDS;
-    S->elem[0].gamma = par (1);
+    S->elem[0].gamma = fx_nsys_param (1);
     S->elem[0].k = S->elem[0].a = nsys_value_literal (1.0);
     S->elem[0].delta = nsys_value_literal (2.0);
     T = nsys_model_type (S, err, sizeof err);

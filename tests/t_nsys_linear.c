@@ -23,18 +23,10 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "nsys.h"
+#include "fixtures.h"
 
 #define N 3
 #define TOL 1e-10
-
-static nsys_value
-par (int ip)
-{
-  nsys_value x;
-  x.v = 0.0;
-  x.ip = ip;
-  return x;
-}
 
 /* chain ground - k1 - x1 - k2 - x2 - k3 - x3, base under k1 (k_b, c_b,
  * h_b on x1); parameters Z, F2, alpha, beta. */
@@ -79,8 +71,8 @@ make_chain (int rayleigh, int base_form)
   if (rayleigh)
     {
       S->rayleigh = 1;
-      S->alpha = par (2);
-      S->beta = par (3);
+      S->alpha = fx_nsys_param (2);
+      S->beta = fx_nsys_param (3);
     }
   else
     {
@@ -90,13 +82,13 @@ make_chain (int rayleigh, int base_form)
       S->C[8] = 0.015;
     }
   S->has_base = 1;
-  S->base_amp = par (0);
+  S->base_amp = fx_nsys_param (0);
   S->base_form = base_form;
   S->kb[0] = k[0];
   S->cb[0] = 0.02;
   S->hb[0] = 0.05 * k[0];
   S->force[0].dof = 1;
-  S->force[0].amp = par (1);
+  S->force[0].amp = fx_nsys_param (1);
   S->force[0].form = NSYS_COS;
   S->force[1].dof = 2;
   S->force[1].amp = nsys_value_literal (0.01);

@@ -25,17 +25,9 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "nsys.h"
+#include "fixtures.h"
 
 #define TOL 1e-9
-
-static nsys_value
-par (int ip)
-{
-  nsys_value x;
-  x.v = 0.0;
-  x.ip = ip;
-  return x;
-}
 
 /* qzs in absolute coordinates.  Parameters delta, gamma, Zhat.
  * variant 0: exact law, lin = 1 (vertical spring inside the element), C
@@ -64,8 +56,8 @@ make_qzs (int variant, double xi)
   e->wb = -1.0;
   e->k = nsys_value_literal (1.0);
   e->a = nsys_value_literal (1.0);
-  e->delta = par (0);
-  e->gamma = par (1);
+  e->delta = fx_nsys_param (0);
+  e->gamma = fx_nsys_param (1);
   e->taylor = variant;
   if (variant == 0)
     {
@@ -94,7 +86,7 @@ make_qzs (int variant, double xi)
       d->coef[0] = nsys_value_literal (2.0 * xi);
     }
   S->has_base = 1;
-  S->base_amp = par (2);
+  S->base_amp = fx_nsys_param (2);
   S->base_form = NSYS_SIN;
   S->normalise_base = 1;
   S->w_out[0] = 1.0;
@@ -134,17 +126,17 @@ make_friction2 (void)
   e->w[0] = 1.0;
   e->wb = -1.0;
   e->lin = 0;
-  e->delta = par (0);
-  e->gamma = par (1);
+  e->delta = fx_nsys_param (0);
+  e->gamma = fx_nsys_param (1);
   j = &S->elem[1];
   strcpy (j->name, "jenkins");
   j->kind = NSYS_JENKINS;
   j->w[0] = 1.0;
   j->wb = -1.0;
   j->k = nsys_value_literal (kappa);
-  j->fs = par (3);
+  j->fs = fx_nsys_param (3);
   S->has_base = 1;
-  S->base_amp = par (2);
+  S->base_amp = fx_nsys_param (2);
   S->base_form = NSYS_SIN;
   S->normalise_base = 1;
   S->w_out[0] = 1.0;
@@ -175,7 +167,7 @@ make_friction1 (double k, double a)
   e->k = nsys_value_literal (k);
   e->a = nsys_value_literal (a);
   e->delta = nsys_value_literal (2.0);
-  e->gamma = par (0);
+  e->gamma = fx_nsys_param (0);
   e->fs = nsys_value_literal (Fs_hat * k * a);
   S->has_base = 1;
   S->base_amp = nsys_value_literal (Zhat * a);
@@ -210,9 +202,9 @@ make_duffing (void)
       return NULL;
     }
   e->powers[0] = 3;
-  e->coef[0] = par (0);
+  e->coef[0] = fx_nsys_param (0);
   S->force[0].dof = 0;
-  S->force[0].amp = par (1);
+  S->force[0].amp = fx_nsys_param (1);
   S->force[0].form = NSYS_COS;
   S->w_out[0] = 1.0;
   S->harmonics = HB_ODD;

@@ -10,16 +10,8 @@ ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
 srcdir=${srcdir:-.}
 case $srcdir in /*) ;; *) srcdir=$(pwd)/$srcdir ;; esac
 MOUNT=$srcdir/examples/mount/thesis_table2.json
-n=0
-fail=0
-ok () {   # ok STATUS NAME
-  n=$((n + 1))
-  if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
-}
-skip () { n=$((n + 1)); echo "ok $n - $1 # SKIP $2"; }
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/t_report.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
+. "$(dirname "$0")/tap.sh"
+tap_tmpdir t_report
 have_gnuplot=0
 "$ISOCONT" plot --help | grep -q 'usage: isocont plot'; ok $? "plot --help prints its usage"
 "$ISOCONT" report --help | grep -q 'usage: isocont report'; ok $? "report --help prints its usage"
@@ -66,7 +58,7 @@ ok $? "plot: CSV without the FRF columns is rejected, naming them"
   --mount "$MOUNT" > out.txt 2> err.txt
 st=$?
 ok $st "report --model duffing --mount thesis_table2.json exits 0"
-[ $st -eq 0 ] || sed 's/^/# /' err.txt
+[ $st -eq 0 ] || diag err.txt
 H=rep/index.html
 [ -s $H ]; ok $? "report writes rep/index.html"
 ! grep -qi 'http://\|https://' $H; ok $? "index.html has no http:// or https:// reference"
@@ -107,6 +99,24 @@ ok $? "report without --out is a usage error"
 "$ISOCONT" report --out rep2 --model nosuchmodel > /dev/null 2> err.txt; [ $? -eq 1 ] && [ -s err.txt ]
 ok $? "report with an unknown model is a usage error"
 
+# a long command line: 70 --set options (the child frf run once lost the
+# arguments past 127, its --csv/--json/--plot among them)
+sets=""
+i=0
+while [ $i -lt 70 ]; do sets="$sets --set zeta=0.0$((i % 5 + 1))"; i=$((i + 1)); done
+# shellcheck disable=SC2086
+"$ISOCONT" report --out rep70 --harmonics 1 $sets > out.txt 2> err.txt
+st=$?
+ok $st "report with 70 --set options exits 0"
+[ $st -eq 0 ] || diag err.txt
+[ -s rep70/frf.csv ] && [ -s rep70/frf.json ] && [ -s rep70/frf.gp ]
+ok $? "report with 70 --set options: the frf run keeps --csv, --json and --plot"
+c=$(grep '<pre class="cmd">isocont frf duffing' rep70/index.html | head -n 1)
+[ "$(echo "$c" | grep -o -- '--set zeta' | wc -l)" -eq 70 ] && echo "$c" | grep -q -- '--plot rep70/frf\.png --quiet'
+ok $? "the page's frf command line has all 70 settings and the output options"
+[ "$(grep -o -- '--set zeta' rep70/index.html | wc -l)" -ge 210 ]
+ok $? "the page's own command line lists all 70 settings too"
+
 # ---- the page in headless chromium -------------------------------------
 B=${CHROMIUM:-}
 if [ -z "$B" ]; then
@@ -127,12 +137,11 @@ else
   }
   run_chromium --dump-dom "file://$tmp/$H" > dom.html
   grep -q '<body' dom.html; ok $? "page loads in chromium (--dump-dom)"
-  [ -s dom.html ] || sed 's/^/# /' chromium.err | tail -n 5
+  [ -s dom.html ] || diag chromium.err | tail -n 5
   grep -q 'data-images="ok"' dom.html && grep -q "data-nimages=\"$nimg\"" dom.html
   ok $? "every image loads (complete and naturalWidth > 0 for all $nimg)"
   grep -q 'data-ntables="8"' dom.html; ok $? "every table rendered (8 in the DOM)"
   run_chromium --screenshot="$tmp/shot.png" --window-size=1000,3000 "file://$tmp/$H" > /dev/null
   [ -s shot.png ]; ok $? "chromium renders a screenshot of the page"
 fi
-echo "1..$n"
-exit $fail
+tap_done

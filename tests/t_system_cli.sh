@@ -12,27 +12,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 EX=${SYSTEM_EXAMPLES:-$here/../examples/systems}
 OPENBLAS_NUM_THREADS=1
 export OPENBLAS_NUM_THREADS
-n=0
-fail=0
-ok () {   # ok COND-STATUS NAME
-  n=$((n + 1))
-  if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
-}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/t_system_cli.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-
-# expect STATUS NAME -- ARGS...: exit status (and a message on stderr if not 0)
-expect () {
-  want=$1; name=$2; shift 3
-  "$ISOCONT" "$@" > out.txt 2> err.txt
-  got=$?
-  if [ "$got" -eq "$want" ] && { [ "$want" -eq 0 ] || [ -s err.txt ]; }; then
-    ok 0 "$name (exit $got)"
-  else
-    ok 1 "$name (exit $got, want $want)"; sed 's/^/# /' err.txt
-  fi
-}
+. "$(dirname "$0")/tap.sh"
+tap_tmpdir t_system_cli
 
 # same NAME BUILTIN-ARGS -- SYSTEM-ARGS: both exit 0 and print the same
 # peak / fold / unstable lines of the summary
@@ -193,8 +174,7 @@ for c in frf validate folds sweep optimise; do
   "$ISOCONT" $c --help > h.txt 2>&1; hs=$?
   grep -q -e "--model" h.txt; st=$?
   ok $st "$c --help mentions --model"
-  [ $st -eq 0 ] || { echo "# exit $hs, $(wc -c < h.txt) bytes"; sed 's/^/# /' h.txt | head -5; }
+  [ $st -eq 0 ] || { echo "# exit $hs, $(wc -c < h.txt) bytes"; diag h.txt | head -5; }
 done
 
-echo "1..$n"
-exit $fail
+tap_done

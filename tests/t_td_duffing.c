@@ -24,61 +24,13 @@
 #include "cont.h"
 #include "hb.h"
 #include "td.h"
+#include "fixtures.h"
 #include "tap.h"
 
-enum { P_OMEGA = 0, P_ZETA, P_BETA, P_F, NP };
+enum { P_OMEGA = FX_OMEGA, P_ZETA = FX_ZETA, P_BETA = FX_BETA, P_F = FX_F,
+       NP = FX_DUFFING_NP };
 #define NH 7
 #define NX (2 * NH + 1)
-
-static int
-duf_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
-         double K[], void *params)
-{
-  (void) ndof, (void) np, (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[P_ZETA];
-  K[0] = 1.0;
-  return 0;
-}
-
-static int
-duf_force (size_t ndof, size_t nt, const double theta[], const double q[],
-           const double qd[], size_t np, const double p[], double f[],
-           double df_dq[], double df_dqd[], void *params)
-{
-  size_t j;
-  (void) ndof, (void) theta, (void) qd, (void) np, (void) df_dqd, (void) params;
-  for (j = 0; j < nt; j++)
-    {
-      f[j] = p[P_BETA] * q[j] * q[j] * q[j];
-      if (df_dq)
-        df_dq[j] = 3.0 * p[P_BETA] * q[j] * q[j];
-    }
-  return 0;
-}
-
-static int
-duf_excite (const hb_plan *hp, double omega, size_t np, const double p[],
-            double Fex[], void *params)
-{
-  (void) omega, (void) np, (void) params;
-  Fex[hb_plan_index (hp, 1, HB_COS, 0)] = p[P_F];
-  return 0;
-}
-
-static hb_system
-duf_system (void)
-{
-  hb_system sys = { 0 };
-  sys.ndof = 1;
-  sys.np = NP;
-  sys.iomega = P_OMEGA;
-  sys.mck = duf_mck;
-  sys.force = duf_force;
-  sys.force_jac = HB_JAC_LOCAL;
-  sys.excite = duf_excite;
-  return sys;
-}
 
 /* Single-harmonic start on branch 0 (lower), 1 (middle), 2 (upper). */
 static void
@@ -124,7 +76,7 @@ main (void)
     int branch;
   } pts[] = { { 0.8, 0 }, { 1.6, 0 }, { 1.6, 2 }, { 2.0, 0 }, { 2.0, 2 },
               { 2.6, 0 } };
-  hb_system sys = duf_system ();
+  hb_system sys = fx_duffing_system ();
   td_params tp = td_params_default ();
   hb_model *hm;
   const hb_plan *hp;

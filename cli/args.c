@@ -1,0 +1,277 @@
+/* cli/args.c -- the table-driven argument parser of the isocont
+ * subcommands and its shared option handlers (args.h).
+ *
+ * Part of isocont.  Licence: GPL (as GSL). */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include <stdio.h>
+#include <string.h>
+#include "args.h"
+#include "cli.h"
+#include "hb.h"
+#include "iso_frf.h"
+
+const cli_choice cli_choice_hbset[] = {
+  { "all", HB_ALL }, { "odd", HB_ODD }, { NULL, 0 }
+};
+const cli_choice cli_choice_stability[] = {
+  { "hill", ISO_FRF_STAB_HILL },
+  { "monodromy", ISO_FRF_STAB_MONODROMY },
+  { "none", ISO_FRF_STAB_NONE },
+  { NULL, 0 }
+};
+const cli_choice cli_choice_hill_none[] = {
+  { "hill", ISO_FRF_STAB_HILL }, { "none", ISO_FRF_STAB_NONE }, { NULL, 0 }
+};
+
+void
+cli_args_error (const cli_args *A, const char *msg, const char *val)
+{
+  fprintf (stderr, "isocont %s: ", A->cmd);
+  fprintf (stderr, msg, val);
+  fputc ('\n', stderr);
+}
+
+/* The entry of arg in the table: a flag spelt exactly, or a value option
+ * "--opt VALUE" / "--opt=VALUE" (cli_optval; *a advances past VALUE). */
+static const cli_opt *
+find_opt (const cli_args *A, int argc, char **argv, int *a, const char **val,
+          int *missing)
+{
+  size_t k;
+  for (k = 0; k < A->nopt; k++)
+    {
+      const cli_opt *o = &A->opt[k];
+      if (o->flag)
+        {
+          if (strcmp (argv[*a], o->name) == 0
+              || (o->alias && strcmp (argv[*a], o->alias) == 0))
+            {
+              *val = NULL;
+              return o;
+            }
+        }
+      else if ((*val = cli_optval (argc, argv, a, o->name, missing)))
+        return o;
+      else if (*missing)
+        return NULL;
+    }
+  return NULL;
+}
+
+/* An argument that is no option: a positional while there are slots. */
+static int
+positional (const cli_args *A, const char *arg, size_t *got)
+{
+  int optlike;
+  if (A->style & CLI_ARGS_NOPOS)
+    {
+      fprintf (stderr, "isocont %s: unknown argument '%s' (see isocont %s "
+               "--help)\n", A->cmd, arg, A->cmd);
+      return CLI_EUSAGE;
+    }
+  if (A->style & CLI_ARGS_TERSE)
+    optlike = strncmp (arg, "--", 2) == 0 || A->npos == 0;
+  else
+    optlike = arg[0] == '-' && (arg[1] != '\0' || (A->style & CLI_ARGS_DASH));
+  if (optlike)
+    {
+      if (A->style & CLI_ARGS_TERSE)
+        fprintf (stderr, "isocont %s: unknown option '%s' (see isocont %s "
+                 "--help)\n", A->cmd, arg, A->cmd);
+      else if (A->style & CLI_ARGS_HINT)
+        fprintf (stderr, "isocont %s: unknown option '%s' (see isocont %s "
+                 "--help)\n", A->cmd, arg, A->cmd);
+      else
+        fprintf (stderr, "isocont %s: unknown option '%s'\n", A->cmd, arg);
+      return CLI_EUSAGE;
+    }
+  if (*got >= A->npos)
+    {
+      fprintf (stderr, "isocont %s: unexpected argument '%s'\n", A->cmd, arg);
+      return CLI_EUSAGE;
+    }
+  A->pos[(*got)++] = arg;
+  return CLI_OK;
+}
+
+int
+cli_args_parse (const cli_args *A, int argc, char **argv)
+{
+  size_t got = 0;
+  int a;
+  for (a = 1; a < argc; a++)
+    {
+      const char *val = NULL;
+      int missing = 0, st;
+      const cli_opt *o;
+      if (strcmp (argv[a], "--help") == 0 || strcmp (argv[a], "-h") == 0)
+        {
+          A->usage (stdout);
+          return CLI_ARGS_HELP;
+        }
+      o = find_opt (A, argc, argv, &a, &val, &missing);
+      if (missing)
+        {
+          if (A->style & CLI_ARGS_TERSE)
+            fprintf (stderr, "isocont %s: missing value for '%s' (see isocont "
+                     "%s --help)\n", A->cmd, argv[a], A->cmd);
+          else
+            fprintf (stderr, "isocont %s: %s needs a value\n", A->cmd,
+                     argv[a]);
+          return CLI_EUSAGE;
+        }
+      if (o == NULL)
+        st = positional (A, argv[a], &got);
+      else
+        {
+          if (o->seen)
+            *o->seen = 1;
+          st = o->fn (A, o, val, argv[a]);
+        }
+      if (st != CLI_OK)
+        return st;
+    }
+  if (A->npos_got)
+    *A->npos_got = got;
+  return CLI_OK;
+}
+
+/* ---- handlers ----------------------------------------------------------- */
+
+int
+cli_opt_flag (const cli_args *A, const cli_opt *o, const char *val,
+              const char *word)
+{
+  (void) A, (void) val, (void) word;
+  *(int *) o->dst = 1;
+  return CLI_OK;
+}
+
+int
+cli_opt_str (const cli_args *A, const cli_opt *o, const char *val,
+             const char *word)
+{
+  (void) A, (void) word;
+  *(const char **) o->dst = val;
+  return CLI_OK;
+}
+
+int
+cli_opt_size (const cli_args *A, const cli_opt *o, const char *val,
+              const char *word)
+{
+  size_t *v = o->dst;
+  (void) word;
+  if (cli_parse_size (val, o->name, v) != 0)
+    return CLI_EUSAGE;
+  if ((double) *v < o->lo || (o->hi > 0 && (double) *v > o->hi))
+    {
+      if (o->bad)
+        cli_args_error (A, o->bad, val);
+      return CLI_EUSAGE;
+    }
+  return CLI_OK;
+}
+
+int
+cli_opt_double (const cli_args *A, const cli_opt *o, const char *val,
+                const char *word)
+{
+  (void) A, (void) word;
+  return cli_parse_double (val, o->name, o->dst) == 0 ? CLI_OK : CLI_EUSAGE;
+}
+
+int
+cli_opt_positive (const cli_args *A, const cli_opt *o, const char *val,
+                  const char *word)
+{
+  double *v = o->dst;
+  (void) word;
+  if (cli_parse_double (val, o->name, v) != 0)
+    return CLI_EUSAGE;
+  if (!(*v > o->lo))
+    {
+      if (o->bad)
+        cli_args_error (A, o->bad, val);
+      return CLI_EUSAGE;
+    }
+  return CLI_OK;
+}
+
+int
+cli_opt_range (const cli_args *A, const cli_opt *o, const char *val,
+               const char *word)
+{
+  (void) A, (void) word;
+  return cli_parse_range (val, o->dst, o->dst2) == 0 ? CLI_OK : CLI_EUSAGE;
+}
+
+static int
+add_setting (const cli_opt *o, const char *val, int is_preset)
+{
+  cli_setting *set = o->dst;
+  size_t *n = o->dst2;
+  set[*n].is_preset = is_preset;
+  set[(*n)++].arg = val;
+  return CLI_OK;
+}
+
+int
+cli_opt_set (const cli_args *A, const cli_opt *o, const char *val,
+             const char *word)
+{
+  (void) A, (void) word;
+  return add_setting (o, val, 0);
+}
+
+int
+cli_opt_preset (const cli_args *A, const cli_opt *o, const char *val,
+                const char *word)
+{
+  (void) A, (void) word;
+  return add_setting (o, val, 1);
+}
+
+int
+cli_opt_append (const cli_args *A, const cli_opt *o, const char *val,
+                const char *word)
+{
+  const char **list = o->dst;
+  size_t *n = o->dst2;
+  (void) A, (void) word;
+  list[(*n)++] = val;
+  return CLI_OK;
+}
+
+int
+cli_opt_image (const cli_args *A, const cli_opt *o, const char *val,
+               const char *word)
+{
+  const char *dot = strrchr (val, '.');
+  (void) word;
+  if (dot == NULL || (strcmp (dot, ".png") != 0 && strcmp (dot, ".svg") != 0))
+    {
+      cli_args_error (A, o->bad, val);
+      return CLI_EUSAGE;
+    }
+  *(const char **) o->dst = val;
+  return CLI_OK;
+}
+
+int
+cli_opt_choice (const cli_args *A, const cli_opt *o, const char *val,
+                const char *word)
+{
+  const cli_choice *c;
+  (void) word;
+  for (c = o->dst2; c->name != NULL; c++)
+    if (strcmp (val, c->name) == 0)
+      {
+        *(int *) o->dst = c->value;
+        return CLI_OK;
+      }
+  cli_args_error (A, o->bad, val);
+  return CLI_EUSAGE;
+}
