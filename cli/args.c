@@ -36,13 +36,15 @@ cli_args_error (const cli_args *A, const char *msg, const char *val)
 /* The entry of arg in the table: a flag spelt exactly, or a value option
  * "--opt VALUE" / "--opt=VALUE" (cli_optval; *a advances past VALUE). */
 static const cli_opt *
-find_opt (const cli_args *A, int argc, char **argv, int *a, const char **val,
-          int *missing)
+find_in (const cli_opt *opt, size_t nopt, int argc, char **argv, int *a,
+         const char **val, int *missing)
 {
   size_t k;
-  for (k = 0; k < A->nopt; k++)
+  for (k = 0; k < nopt; k++)
     {
-      const cli_opt *o = &A->opt[k];
+      const cli_opt *o = &opt[k];
+      if (o->dst == NULL)
+        continue; /* a group member not offered */
       if (o->flag)
         {
           if (strcmp (argv[*a], o->name) == 0
@@ -58,6 +60,48 @@ find_opt (const cli_args *A, int argc, char **argv, int *a, const char **val,
         return NULL;
     }
   return NULL;
+}
+
+/* The entries of the option groups of A: g[0..2] the model group, g[3..6]
+ * the outputs (dst NULL where not offered). */
+static void
+group_opts (const cli_args *A, cli_opt g[7])
+{
+  const cli_model_opts *m = A->model;
+  const cli_out_opts *u = A->out;
+  memset (g, 0, 7 * sizeof *g);
+  g[0].name = "--model", g[0].fn = cli_opt_str;
+  g[1].name = "--set", g[1].fn = cli_opt_set;
+  g[2].name = "--preset", g[2].fn = cli_opt_preset;
+  if (m)
+    {
+      g[0].dst = (void *) m->file;
+      g[1].dst = g[2].dst = m->set;
+      g[1].dst2 = g[2].dst2 = m->nset;
+    }
+  g[3].name = "--csv", g[3].fn = cli_opt_str;
+  g[4].name = "--json", g[4].fn = cli_opt_str;
+  g[5].name = "--plot", g[5].fn = cli_opt_str;
+  g[6].name = "--quiet", g[6].alias = "-q", g[6].flag = 1;
+  g[6].fn = cli_opt_flag;
+  if (u)
+    {
+      g[3].dst = (void *) u->csv;
+      g[4].dst = (void *) u->json;
+      g[5].dst = (void *) u->plot;
+      g[6].dst = u->quiet;
+    }
+}
+
+/* The entry of arg among the command's options and its groups g. */
+static const cli_opt *
+find_opt (const cli_args *A, const cli_opt g[7], int argc, char **argv,
+          int *a, const char **val, int *missing)
+{
+  const cli_opt *o = find_in (A->opt, A->nopt, argc, argv, a, val, missing);
+  if (o == NULL && !*missing)
+    o = find_in (g, 7, argc, argv, a, val, missing);
+  return o;
 }
 
 /* An argument that is no option: a positional while there are slots. */
@@ -101,6 +145,8 @@ cli_args_parse (const cli_args *A, int argc, char **argv)
 {
   size_t got = 0;
   int a;
+  cli_opt g[7];
+  group_opts (A, g);
   for (a = 1; a < argc; a++)
     {
       const char *val = NULL;
@@ -111,7 +157,7 @@ cli_args_parse (const cli_args *A, int argc, char **argv)
           A->usage (stdout);
           return CLI_ARGS_HELP;
         }
-      o = find_opt (A, argc, argv, &a, &val, &missing);
+      o = find_opt (A, g, argc, argv, &a, &val, &missing);
       if (missing)
         {
           if (A->style & CLI_ARGS_TERSE)

@@ -49,6 +49,23 @@ enum
   CLI_ARGS_NOPOS = 8  /* no positionals: "unknown argument '%s' (see ...)" */
 };
 
+/* Option groups several subcommands share; a NULL member is not offered.
+ * Model: --model FILE, --set NAME=VALUE, --preset NAME (the settings in
+ * command-line order into set, room for argc).  Outputs: --csv FILE,
+ * --json FILE|-, --plot FILE, --quiet / -q. */
+typedef struct
+{
+  const char **file;
+  cli_setting *set;
+  size_t *nset;
+} cli_model_opts;
+
+typedef struct
+{
+  const char **csv, **json, **plot;
+  int *quiet;
+} cli_out_opts;
+
 struct cli_args
 {
   const char *cmd;          /* "frf": the messages say "isocont frf: " */
@@ -59,6 +76,8 @@ struct cli_args
   size_t npos;      /* how many there may be */
   size_t *npos_got; /* how many were given, or NULL */
   int style;        /* CLI_ARGS_* */
+  const cli_model_opts *model; /* the model group, or NULL */
+  const cli_out_opts *out;     /* the output group, or NULL */
 };
 
 #define CLI_ARGS_HELP (-1)

@@ -88,7 +88,6 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
 {
   json_t *root = json_object (), *curves = json_array (), *cusps = json_array ();
   size_t c, i;
-  int st;
   json_object_set_new (root, "model", json_string (model));
   json_object_set_new (root, "param", json_string (r->param));
   json_object_set_new (root, "range", json_pack ("[f, f]", r->q0, r->q1));
@@ -116,10 +115,8 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
                                     : r->status == CONT_OK
                                         ? "ok"
                                         : cont_strerror (r->status)));
-  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
-                       err, errlen);
-  json_decref (root);
-  return st == 0 ? 0 : -1;
+  return cli_json_save (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12), err,
+                        errlen);
 }
 
 static int
@@ -151,7 +148,7 @@ static int
 folds_plot (const char *image, const iso_map_folds_result *r, const char *model,
             char *err, size_t errlen)
 {
-  int svg, rendered, k;
+  int svg, rendered, k, st;
   char *script = cmap_script_path (image, &svg);
   cli_atomic a;
   FILE *fp;
@@ -190,19 +187,9 @@ folds_plot (const char *image, const iso_map_folds_result *r, const char *model,
              "'fold', $C using 1:%d with points pt 7 ps 1.5 title 'cusp'\n",
              k == 0 ? "{/Symbol W}_{fold}" : "A1 at the fold", k + 2, k + 2);
   fprintf (fp, "unset multiplot\n");
-  if (cli_commit_atomic (&a, 1) != 0)
-    {
-      snprintf (err, errlen, "%s", a.err);
-      free (script);
-      return -1;
-    }
-  if (cli_gnuplot_render (script, image, &rendered, err, errlen) != 0)
-    {
-      free (script);
-      return -1;
-    }
+  st = cli_plot_finish (&a, script, image, &rendered, err, errlen);
   free (script);
-  return 0;
+  return st;
 }
 
 /* --range A:B, A < B: the range of the parameter (double[2] dst) */
@@ -256,9 +243,6 @@ cli_folds (int argc, char **argv)
   {
     double q[2] = { NAN, NAN };
     const cli_opt opt[] = {
-      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
-      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
-      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
       { "--param", NULL, 0, cli_opt_str, &param, NULL, 0, 0, NULL, NULL },
       { "--range", NULL, 0, opt_range, q, NULL, 0, 0, NULL, NULL },
       { "--start", NULL, 0, cli_opt_double, &qs, NULL, 0, 0, NULL, NULL },
@@ -272,14 +256,13 @@ cli_folds (int argc, char **argv)
         NULL },
       { "--ds", NULL, 0, cli_opt_positive, &par.ds, NULL, 0, 0, NULL, NULL },
       { "--max-points", NULL, 0, cli_opt_size, &par.max_points, NULL, 1, 0,
-        NULL, NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
-      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
-      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
-      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+        NULL, NULL }
     };
+    const cli_model_opts M = { &model_file, set, &nset };
+    const cli_out_opts O = { &csv, &json, &plot, &quiet };
     const cli_args A = { "folds", folds_usage, opt, sizeof opt / sizeof opt[0],
-                         &model, 1, NULL, CLI_ARGS_HINT };
+                         &model, 1, NULL, CLI_ARGS_HINT,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       {

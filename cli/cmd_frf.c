@@ -114,9 +114,6 @@ cli_frf (int argc, char **argv)
     return CLI_EUSAGE;
   {
     const cli_opt opt[] = {
-      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
-      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
-      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
       { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0,
         "--harmonics must be >= 1", NULL },
       { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
@@ -128,8 +125,6 @@ cli_frf (int argc, char **argv)
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
         "--stability: hill, monodromy or none, not '%s'", NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
-      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
       { "--plot", NULL, 0, cli_opt_image, &plot, NULL, 0, 0,
         "--plot: '%s' must end in .png or .svg", NULL },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.cont.ds_max, NULL, 0, 0,
@@ -139,11 +134,13 @@ cli_frf (int argc, char **argv)
       { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
         0, "--max-points must be >= 1", NULL },
       { "--coeffs", NULL, 1, cli_opt_flag, &coeffs, NULL, 0, 0, NULL, NULL },
-      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
-      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL }
     };
+    const cli_model_opts M = { &model_file, set, &nset };
+    const cli_out_opts O = { &csv, &json, NULL, &quiet };
     const cli_args A = { "frf", frf_usage, opt, sizeof opt / sizeof opt[0],
-                         &model_name, 1, NULL, CLI_ARGS_HINT };
+                         &model_name, 1, NULL, CLI_ARGS_HINT,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       {

@@ -241,7 +241,8 @@ cli_identify (int argc, char **argv)
     };
     const cli_args A = { "identify", identify_usage, opt,
                          sizeof opt / sizeof opt[0], &model, 1, NULL,
-                         CLI_ARGS_DASH };
+                         CLI_ARGS_DASH,
+                         NULL, NULL };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       {

@@ -154,7 +154,6 @@ write_json (const char *path, const opt_problem *op, const char *algname,
   json_t *root = json_object (), *d = json_object (), *arr = json_array ();
   json_t *g = json_object ();
   size_t i;
-  int st;
   for (i = 0; i < opt_problem_nvar (op); i++)
     json_object_set_new (d, opt_problem_var_name (op, i), jnum (r->x[i]));
   json_object_set_new (root, "model",
@@ -211,10 +210,8 @@ write_json (const char *path, const opt_problem *op, const char *algname,
       json_object_set_new (root, "peak", pk);
       json_object_set_new (root, "folds", json_integer ((json_int_t) fr->nfolds));
     }
-  st = cli_json_write (root, path, JSON_INDENT (2) | JSON_REAL_PRECISION (12),
-                       err, errlen);
-  json_decref (root);
-  return st == 0 ? 0 : -1;
+  return cli_json_save (root, path, JSON_INDENT (2) | JSON_REAL_PRECISION (12), err,
+                        errlen);
 }
 
 /* T_a and phase of the optimum's FRF, two panels. */
@@ -268,12 +265,7 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   fprintf (fp, "set ylabel 'phase (deg)'\nset xlabel 'Omega'\n"
                "plot $d using 1:3 with lines lw 2 lc rgb '#2ca02c' title 'phase of T_a'\n"
                "unset multiplot\n");
-  if (cli_commit_atomic (&a, 1) != 0)
-    {
-      snprintf (err, errlen, "%s", a.err);
-      return -1;
-    }
-  return cli_gnuplot_render (script, image, rendered, err, errlen);
+  return cli_plot_finish (&a, script, image, rendered, err, errlen);
 }
 
 /* Comma-separated doubles into a[] (at most max); returns the count or -1. */
@@ -369,9 +361,6 @@ cli_optimise (int argc, char **argv)
       { "penalty", OPT_FAIL_PENALTY }, { "stop", OPT_FAIL_STOP }, { NULL, 0 }
     };
     const cli_opt opt[] = {
-      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
-      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
-      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
       { "--vars", NULL, 0, cli_opt_str, &vars, NULL, 0, 0, NULL, NULL },
       { "--objective", NULL, 0, cli_opt_str, &objective, NULL, 0, 0, NULL,
         NULL },
@@ -401,15 +390,14 @@ cli_optimise (int argc, char **argv)
         0, "--eval: auto or trace", NULL },
       { "--on-failure", NULL, 0, cli_opt_choice, &par.on_failure,
         (void *) fails, 0, 0, "--on-failure: penalty or stop", NULL },
-      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
-      { "--history", NULL, 0, cli_opt_str, &history, NULL, 0, 0, NULL, NULL },
-      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
-      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+      { "--history", NULL, 0, cli_opt_str, &history, NULL, 0, 0, NULL, NULL }
     };
+    const cli_model_opts M = { &model_file, set, &nset };
+    const cli_out_opts O = { &csv, &json, &plot, &quiet };
     const cli_args A = { "optimise", optimise_usage, opt,
                          sizeof opt / sizeof opt[0], &model_name, 1, NULL,
-                         CLI_ARGS_HINT };
+                         CLI_ARGS_HINT,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       {

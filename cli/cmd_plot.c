@@ -438,7 +438,8 @@ cli_plot (int argc, char **argv)
       { "--linear", NULL, 1, cli_opt_flag, &linear, NULL, 0, 0, NULL, NULL }
     };
     const cli_args A = { "plot", plot_usage, opt, sizeof opt / sizeof opt[0],
-                         file, (size_t) argc, &nfile, CLI_ARGS_TERSE };
+                         file, (size_t) argc, &nfile, CLI_ARGS_TERSE,
+                         NULL, NULL };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       goto done;

@@ -816,9 +816,6 @@ cli_report (int argc, char **argv)
   {
     const cli_opt opt[] = {
       { "--out", NULL, 0, cli_opt_str, &S.dir, NULL, 0, 0, NULL, NULL },
-      { "--model", NULL, 0, cli_opt_str, &model, NULL, 0, 0, NULL, NULL },
-      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
-      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
       { "--harmonics", NULL, 0, cli_opt_str, &nh, NULL, 0, 0, NULL, NULL },
       { "--range", NULL, 0, cli_opt_str, &range, NULL, 0, 0, NULL, NULL },
       { "--stability", NULL, 0, cli_opt_str, &stab, NULL, 0, 0, NULL, NULL },
@@ -828,9 +825,11 @@ cli_report (int argc, char **argv)
       { "--format", NULL, 0, opt_format, &S.ext, NULL, 0, 0, NULL, NULL },
       { "--no-frf", NULL, 1, cli_opt_flag, &no_frf, NULL, 0, 0, NULL, NULL }
     };
+    const cli_model_opts M = { &model, set, &nset };
     const cli_args A = { "report", report_usage, opt,
                          sizeof opt / sizeof opt[0], NULL, 0, NULL,
-                         CLI_ARGS_TERSE };
+                         CLI_ARGS_TERSE,
+                         &M, NULL };
     int st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       goto done;

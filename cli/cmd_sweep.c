@@ -77,7 +77,6 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
   json_t *root = json_object (), *cells = json_array (), *names = json_array ();
   json_t *run = json_object ();
   size_t i, k;
-  int st;
   json_object_set_new (root, "model", json_string (model));
   for (k = 0; k < r->nparams; k++)
     json_array_append_new (names, json_string (r->names[k]));
@@ -119,10 +118,8 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
   json_object_set_new (run, "ranks", json_integer (ranks));
   json_object_set_new (run, "time_s", json_real (r->time_s));
   json_object_set_new (root, "run", run);
-  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
-                       err, errlen);
-  json_decref (root);
-  return st == 0 ? 0 : -1;
+  return cli_json_save (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12), err,
+                        errlen);
 }
 
 static void
@@ -254,7 +251,6 @@ cli_sweep (int argc, char **argv)
     sweep_lists L = { sets, &nset, owned, &nowned, names, vals, nvals, &np };
     size_t nthreads = 0;
     const cli_opt opt[] = {
-      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
       { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
       { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
       { "--param", NULL, 0, opt_param, &L, NULL, 0, 0, NULL, NULL },
@@ -268,13 +264,13 @@ cli_sweep (int argc, char **argv)
       { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
         0, NULL, NULL },
       { "--threads", NULL, 0, cli_opt_size, &nthreads, NULL, 0, 1024, NULL,
-        NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
-      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
-      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+        NULL }
     };
+    const cli_model_opts M = { &model_file, NULL, NULL };
+    const cli_out_opts O = { &csv, &json, NULL, &quiet };
     const cli_args A = { "sweep", sweep_usage, opt, sizeof opt / sizeof opt[0],
-                         &model, 1, NULL, CLI_ARGS_HINT };
+                         &model, 1, NULL, CLI_ARGS_HINT,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       goto out;

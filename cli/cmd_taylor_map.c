@@ -529,7 +529,6 @@ write_json (const char *path, const iso_map_taylor_result *r,
   json_t *root = json_object (), *cells = json_array (), *ord = json_array ();
   json_t *run = json_object ();
   size_t i, j;
-  int st;
   for (j = 0; j < r->norders; j++)
     json_array_append_new (ord, json_integer (r->orders[j]));
   json_object_set_new (root, "model", json_string (model));
@@ -569,10 +568,8 @@ write_json (const char *path, const iso_map_taylor_result *r,
   json_object_set_new (run, "ranks", json_integer (ranks));
   json_object_set_new (run, "time_s", json_real (r->time_s));
   json_object_set_new (root, "run", run);
-  st = cli_json_write (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12),
-                       err, errlen);
-  json_decref (root);
-  return st == 0 ? 0 : -1;
+  return cli_json_save (root, path, JSON_INDENT (1) | JSON_REAL_PRECISION (12), err,
+                        errlen);
 }
 
 /* Half-width of the cell around axis value i (for boxxy). */
@@ -600,7 +597,7 @@ static int
 write_plot (const char *image, const iso_map_taylor_result *r, char *err,
             size_t errlen)
 {
-  int svg, rendered, row, col;
+  int svg, rendered, row, col, st;
   char *script = cmap_script_path (image, &svg);
   cli_atomic a;
   FILE *fp;
@@ -689,19 +686,9 @@ write_plot (const char *image, const iso_map_taylor_result *r, char *err,
       fprintf (fp, "\n");
     }
   fprintf (fp, "unset multiplot\n");
-  if (cli_commit_atomic (&a, 1) != 0)
-    {
-      snprintf (err, errlen, "%s", a.err);
-      free (script);
-      return -1;
-    }
-  if (cli_gnuplot_render (script, image, &rendered, err, errlen) != 0)
-    {
-      free (script);
-      return -1;
-    }
+  st = cli_plot_finish (&a, script, image, &rendered, err, errlen);
   free (script);
-  return 0;
+  return st;
 }
 
 /* Appends the settings of preset 'name' of model type T to the lists. */
@@ -888,7 +875,6 @@ cli_taylor_map (int argc, char **argv)
                    &norders };
     size_t nthreads = 0;
     const cli_opt opt[] = {
-      { "--model", NULL, 0, cli_opt_str, &model, NULL, 0, 0, NULL, NULL },
       { "--orders", NULL, 0, opt_orders, &L, NULL, 0, 0, NULL, NULL },
       { "--delta", NULL, 0, opt_axis, &axes[0], &naxes[0], 0, 0, NULL, NULL },
       { "--gamma", NULL, 0, opt_axis, &axes[1], &naxes[1], 0, 0, NULL, NULL },
@@ -900,15 +886,14 @@ cli_taylor_map (int argc, char **argv)
         NULL },
       { "--range", NULL, 0, opt_range, &par, NULL, 0, 0, NULL, NULL },
       { "--threads", NULL, 0, cli_opt_size, &nthreads, NULL, 0, 1024, NULL,
-        NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
-      { "--json", NULL, 0, cli_opt_str, &json, NULL, 0, 0, NULL, NULL },
-      { "--plot", NULL, 0, cli_opt_str, &plot, NULL, 0, 0, NULL, NULL },
-      { "--quiet", "-q", 1, cli_opt_flag, &quiet, NULL, 0, 0, NULL, NULL }
+        NULL }
     };
+    const cli_model_opts M = { &model, NULL, NULL };
+    const cli_out_opts O = { &csv, &json, &plot, &quiet };
     const cli_args A = { "taylor-map", tm_usage, opt,
                          sizeof opt / sizeof opt[0], NULL, 0, NULL,
-                         CLI_ARGS_NOPOS };
+                         CLI_ARGS_NOPOS,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       goto out;

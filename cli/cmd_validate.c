@@ -181,11 +181,7 @@ cli_validate (int argc, char **argv)
     return CLI_EUSAGE;
   {
     const cli_opt opt[] = {
-      { "--model", NULL, 0, cli_opt_str, &model_file, NULL, 0, 0, NULL, NULL },
-      { "--set", NULL, 0, cli_opt_set, set, &nset, 0, 0, NULL, NULL },
-      { "--preset", NULL, 0, cli_opt_preset, set, &nset, 0, 0, NULL, NULL },
       { "--omega", NULL, 0, cli_opt_str, &list, NULL, 0, 0, NULL, NULL },
-      { "--csv", NULL, 0, cli_opt_str, &csv, NULL, 0, 0, NULL, NULL },
       { "--harmonics", NULL, 0, opt_harmonics, &par.nh, NULL, 0, 0, NULL,
         NULL },
       { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
@@ -195,8 +191,11 @@ cli_validate (int argc, char **argv)
         (void *) cli_choice_stability, 0, 0,
         "--stability: hill, monodromy or none", NULL }
     };
+    const cli_model_opts M = { &model_file, set, &nset };
+    const cli_out_opts O = { &csv, NULL, NULL, NULL };
     const cli_args A = { "validate", validate_usage, opt,
-                         sizeof opt / sizeof opt[0], &model_name, 1, NULL, 0 };
+                         sizeof opt / sizeof opt[0], &model_name, 1, NULL, 0,
+                         &M, &O };
     st = cli_args_parse (&A, argc, argv);
     if (st == CLI_ARGS_HELP)
       {

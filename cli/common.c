@@ -209,6 +209,28 @@ cli_json_write (json_t *root, const char *path, size_t flags, char *err,
   return atomic_json_write (root, path, flags, err, errlen);
 }
 
+int
+cli_json_save (json_t *root, const char *path, size_t flags, char *err,
+               size_t errlen)
+{
+  int st = cli_json_write (root, path, flags, err, errlen);
+  json_decref (root);
+  return st == 0 ? 0 : -1;
+}
+
+int
+cli_plot_finish (cli_atomic *a, const char *script, const char *image,
+                 int *rendered, char *err, size_t errlen)
+{
+  if (cli_commit_atomic (a, 1) != 0)
+    {
+      snprintf (err, errlen, "%s", a->err);
+      return -1;
+    }
+  return cli_gnuplot_render (script, image, rendered, err, errlen) == 0 ? 0
+                                                                        : -1;
+}
+
 void
 cli_gnuplot_output (FILE *fp, const char *image)
 {

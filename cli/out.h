@@ -158,6 +158,16 @@ int cli_commit_atomic (cli_atomic *a, int ok);
 int cli_json_write (json_t *root, const char *path, size_t flags, char *err,
                     size_t errlen);
 
+/* cli_json_write of root, then json_decref (root).  Returns 0 or -1. */
+int cli_json_save (json_t *root, const char *path, size_t flags, char *err,
+                   size_t errlen);
+
+/* Ends a gnuplot script opened with cli_open_atomic: commits a (its
+ * error into err on failure) and renders script into image
+ * (cli_gnuplot_render).  Returns 0 or -1; script stays the caller's. */
+int cli_plot_finish (cli_atomic *a, const char *script, const char *image,
+                     int *rendered, char *err, size_t errlen);
+
 /* Writes the "set output" of a gnuplot script for image: the variable
  * isocont_output when it is defined (cli_gnuplot_render sets it to a
  * temporary name), else image itself, so the script also renders by hand. */

@@ -48,7 +48,7 @@ cli_write_plot (const char *image, const cli_run_info *info,
   const iso_model_type *T = iso_model_type_of (info->model);
   char *script;
   size_t len = strlen (image), i;
-  int svg;
+  int svg, st;
   cli_atomic at;
   FILE *fp;
 
@@ -107,17 +107,7 @@ cli_write_plot (const char *image, const cli_run_info *info,
            "     $folds using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'folds', \\\n"
            "     $peak using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'\n",
            (info->par->stability == ISO_FRF_STAB_NONE) ? "branch" : "stable");
-  if (cli_commit_atomic (&at, 1) != 0)
-    {
-      snprintf (err, errlen, "%s", at.err);
-      free (script);
-      return -1;
-    }
-  if (cli_gnuplot_render (script, image, rendered, err, errlen) != 0)
-    {
-      free (script);
-      return -1;
-    }
+  st = cli_plot_finish (&at, script, image, rendered, err, errlen);
   free (script);
-  return 0;
+  return st;
 }

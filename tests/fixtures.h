@@ -6,7 +6,9 @@
  * and on it the Duffing oscillator of doc/models.md, in p = (Omega, zeta,
  * beta, F):
  *   x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau).
- * nsys helpers: a value that refers to parameter ip.
+ * nsys helpers: a value that refers to parameter ip.  Model helpers (with
+ * iso.h): a built model of a registered type, a parameter by name, and
+ * the check that a setting is rejected naming its parameter.
  *
  * Part of isocont.  Licence: GPL (as GSL). */
 #ifndef ISOCONT_TESTS_FIXTURES_H
@@ -65,20 +67,30 @@ fx_duffing_excite (const hb_plan *hp, double omega, size_t np,
   return 0;
 }
 
+/* A one-DOF hb_system with Omega at p[0]: np parameters, the callbacks
+ * given (force, excite NULL: none) and force_jac (HB_JAC_*). */
+static inline hb_system
+fx_sdof (size_t np, hb_mck_fn mck, hb_force_fn force, unsigned force_jac,
+         hb_excite_fn excite)
+{
+  hb_system sys = { 0 };
+  sys.ndof = 1;
+  sys.np = np;
+  sys.iomega = 0;
+  sys.mck = mck;
+  sys.force = force;
+  sys.force_jac = force_jac;
+  sys.excite = excite;
+  return sys;
+}
+
 /* The Duffing oscillator as an hb_system (pointwise force, local
  * Jacobian). */
 static inline hb_system
 fx_duffing_system (void)
 {
-  hb_system sys = { 0 };
-  sys.ndof = 1;
-  sys.np = FX_DUFFING_NP;
-  sys.iomega = FX_OMEGA;
-  sys.mck = fx_osc_mck;
-  sys.force = fx_duffing_force;
-  sys.force_jac = HB_JAC_LOCAL;
-  sys.excite = fx_duffing_excite;
-  return sys;
+  return fx_sdof (FX_DUFFING_NP, fx_osc_mck, fx_duffing_force, HB_JAC_LOCAL,
+                  fx_duffing_excite);
 }
 
 #ifdef ISO_NSYS_H
@@ -90,6 +102,59 @@ fx_nsys_param (int ip)
   x.v = 0.0;
   x.ip = ip;
   return x;
+}
+#endif
+
+#ifdef ISO_H
+#include <math.h>
+#include <string.h>
+#include "tap.h"
+
+/* A model of type 'type' with preset (NULL: none) and the settings
+ * sets[0..nsets-1] applied in order, then built; *st is the status of
+ * the first step that failed, else of the build.  NULL (and *st =
+ * CONT_EINVAL) when the type is unknown or out of memory. */
+static inline iso_model *
+fx_model (const char *type, const char *preset, const char *const sets[],
+          size_t nsets, int *st)
+{
+  const iso_model_type *T = iso_model_lookup (type);
+  iso_model *m = T ? iso_model_alloc (T) : NULL;
+  size_t i;
+  *st = CONT_EINVAL;
+  if (!m)
+    return NULL;
+  if (preset && (*st = iso_model_preset (m, preset)) != CONT_OK)
+    return m;
+  for (i = 0; i < nsets; i++)
+    if ((*st = iso_model_set_str (m, sets[i])) != CONT_OK)
+      return m;
+  *st = iso_model_build (m);
+  return m;
+}
+
+/* The value of parameter 'name' of m, NaN if it has none. */
+static inline double
+fx_pget (const iso_model *m, const char *name)
+{
+  size_t i = iso_model_pindex (m, name);
+  return i == (size_t) -1 ? NAN : iso_model_p (m)[i];
+}
+
+/* One TAP line: 'setting' applied after preset to a model of type 'type'
+ * makes the build fail with ISO_EPARAM and a message naming 'name'. */
+static inline void
+fx_rejected (const char *type, const char *preset, const char *setting,
+             const char *name)
+{
+  iso_model *mb = iso_model_alloc (iso_model_lookup (type));
+  int st;
+  iso_model_preset (mb, preset);
+  iso_model_set_str (mb, setting);
+  st = iso_model_build (mb);
+  tap_ok (st == ISO_EPARAM && strstr (iso_model_errmsg (mb), name) != NULL,
+          "'%s' rejected: %s", setting, iso_model_errmsg (mb));
+  iso_model_free (mb);
 }
 #endif
 

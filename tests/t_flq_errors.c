@@ -15,6 +15,7 @@
 #include "cont.h"
 #include "flq.h"
 #include "hb.h"
+#include "fixtures.h"
 #include "tap.h"
 
 enum { P_OMEGA = 0, P_ZETA, P_FAIL, NP };
@@ -79,15 +80,7 @@ e_fdres (const hb_plan *hp, const double X[], double omega, size_t np,
 static hb_system
 e_system (void)
 {
-  hb_system sys = { 0 };
-  sys.ndof = 1;
-  sys.np = NP;
-  sys.iomega = P_OMEGA;
-  sys.mck = e_mck;
-  sys.force = e_force;
-  sys.force_jac = HB_JAC_LOCAL;
-  sys.excite = e_excite;
-  return sys;
+  return fx_sdof (NP, e_mck, e_force, HB_JAC_LOCAL, e_excite);
 }
 
 static void

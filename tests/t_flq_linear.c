@@ -33,13 +33,7 @@ lin_excite (const hb_plan *hp, double omega, size_t np, const double p[],
 static hb_system
 lin_system (void)
 {
-  hb_system sys = { 0 };
-  sys.ndof = 1;
-  sys.np = NP;
-  sys.iomega = P_OMEGA;
-  sys.mck = fx_osc_mck;
-  sys.excite = lin_excite;
-  return sys;
+  return fx_sdof (NP, fx_osc_mck, NULL, HB_JAC_NONE, lin_excite);
 }
 
 /* x reduced to (-w/2, w/2] */

@@ -103,12 +103,7 @@ main (void)
   int st;
 
   gsl_set_error_handler_off ();
-  sys.ndof = 1;
-  sys.np = NP;
-  sys.iomega = P_OMEGA;
-  sys.mck = fx_osc_mck;
-  sys.force = mat_force;
-  sys.force_jac = HB_JAC_LOCAL;
+  sys = fx_sdof (NP, fx_osc_mck, mat_force, HB_JAC_LOCAL, NULL);
   hm = hb_model_alloc (&sys, NH, 0, HB_ALL, &st);
   w = flq_workspace_alloc (1, NH, &st);
   if (!tap_ok (hm != NULL && w != NULL, "allocations"))

@@ -14,6 +14,7 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "friction.h"
+#include "fixtures.h"
 
 static iso_model *
 make (const char *extra1, const char *extra2)
@@ -248,17 +249,7 @@ main (void)
                               { "xi=-0.1", "xi" } };
     int i;
     for (i = 0; i < 5; i++)
-      {
-        iso_model *mb = iso_model_alloc (iso_model_lookup ("friction1"));
-        int st;
-        iso_model_preset (mb, "table3-5");
-        iso_model_set_str (mb, bad[i][0]);
-        st = iso_model_build (mb);
-        tap_ok (st == ISO_EPARAM
-                && strstr (iso_model_errmsg (mb), bad[i][1]) != NULL,
-                "'%s' rejected: %s", bad[i][0], iso_model_errmsg (mb));
-        iso_model_free (mb);
-      }
+      fx_rejected ("friction1", "table3-5", bad[i][0], bad[i][1]);
     {
       iso_model *mb = iso_model_alloc (iso_model_lookup ("friction1"));
       int st = iso_model_set (mb, "delta", NAN);

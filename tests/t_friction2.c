@@ -15,6 +15,7 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "friction.h"
+#include "fixtures.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -278,17 +279,7 @@ main (void)
                               { "kf=-5", "kf" } };
     int i;
     for (i = 0; i < 6; i++)
-      {
-        iso_model *mb = iso_model_alloc (iso_model_lookup ("friction2"));
-        int st;
-        iso_model_preset (mb, "table3-6");
-        iso_model_set_str (mb, bad[i][0]);
-        st = iso_model_build (mb);
-        tap_ok (st == ISO_EPARAM
-                && strstr (iso_model_errmsg (mb), bad[i][1]) != NULL,
-                "'%s' rejected: %s", bad[i][0], iso_model_errmsg (mb));
-        iso_model_free (mb);
-      }
+      fx_rejected ("friction2", "table3-6", bad[i][0], bad[i][1]);
     {
       iso_model *mb = iso_model_alloc (iso_model_lookup ("friction2"));
       int st = iso_model_set (mb, "Fs_hat", NAN);

@@ -13,31 +13,7 @@
 #include "hb.h"
 #include "iso.h"
 #include "tap.h"
-
-static iso_model *
-make (const char *preset, const char *const sets[], size_t nsets, int *st)
-{
-  const iso_model_type *T = iso_model_lookup ("qzs");
-  iso_model *m = T ? iso_model_alloc (T) : NULL;
-  size_t i;
-  *st = CONT_EINVAL;
-  if (!m)
-    return NULL;
-  if (preset && (*st = iso_model_preset (m, preset)) != CONT_OK)
-    return m;
-  for (i = 0; i < nsets; i++)
-    if ((*st = iso_model_set_str (m, sets[i])) != CONT_OK)
-      return m;
-  *st = iso_model_build (m);
-  return m;
-}
-
-static double
-pget (const iso_model *m, const char *name)
-{
-  size_t i = iso_model_pindex (m, name);
-  return i == (size_t) -1 ? NAN : iso_model_p (m)[i];
-}
+#include "fixtures.h"
 
 /* Build must fail with ISO_EPARAM and a message naming 'name'. */
 static void
@@ -45,7 +21,7 @@ check_bad (const char *const sets[], size_t nsets, const char *name,
            const char *what)
 {
   int st;
-  iso_model *m = make (NULL, sets, nsets, &st);
+  iso_model *m = fx_model ("qzs", NULL, sets, nsets, &st);
   const char *msg = m ? iso_model_errmsg (m) : "";
   tap_ok (st == ISO_EPARAM && strstr (msg, name) != NULL,
           "rejects %s with a message naming %s (\"%s\")", what, name, msg);
@@ -69,58 +45,58 @@ main (void)
   gsl_set_error_handler_off ();
 
   /* ---- settings, presets, "later setting wins" ---------------------- */
-  m = make ("table3-1", NULL, 0, &st);
+  m = fx_model ("qzs", "table3-1", NULL, 0, &st);
   tap_ok (st == CONT_OK, "preset table3-1 builds (%s)",
           m ? iso_model_errmsg (m) : "");
-  tap_close (pget (m, "delta"), 2.0, 1e-15, "table3-1: delta = L0/a = 2");
-  tap_close (pget (m, "gamma"), 1.0, 1e-15, "table3-1: gamma = 2 kh/kv = 1");
-  tap_close (pget (m, "xi"), 0.015, 1e-15, "table3-1: xi = 0.015");
-  tap_close (1.0 + pget (m, "gamma") * (1.0 - pget (m, "delta")), 0.0, 1e-15,
+  tap_close (fx_pget (m, "delta"), 2.0, 1e-15, "table3-1: delta = L0/a = 2");
+  tap_close (fx_pget (m, "gamma"), 1.0, 1e-15, "table3-1: gamma = 2 kh/kv = 1");
+  tap_close (fx_pget (m, "xi"), 0.015, 1e-15, "table3-1: xi = 0.015");
+  tap_close (1.0 + fx_pget (m, "gamma") * (1.0 - fx_pget (m, "delta")), 0.0, 1e-15,
              "table3-1 is exactly QZS");
   iso_model_free (m);
   {
     const char *s[] = { "Zhat=0.045" };
-    m = make ("table3-1", s, 1, &st);
-    tap_close (pget (m, "Zhat"), 0.045, 1e-15,
+    m = fx_model ("qzs", "table3-1", s, 1, &st);
+    tap_close (fx_pget (m, "Zhat"), 0.045, 1e-15,
                "--preset table3-1 --set Zhat=0.045");
     iso_model_free (m);
   }
   {
     const char *s[] = { "Zhat=0.02", "Z=0.004" };
-    m = make ("table3-1", s, 2, &st);
-    tap_close (pget (m, "Zhat"), 0.05, 1e-15,
+    m = fx_model ("qzs", "table3-1", s, 2, &st);
+    tap_close (fx_pget (m, "Zhat"), 0.05, 1e-15,
                "later Z = 4 mm overrides Zhat: Z/a = 0.05");
     iso_model_free (m);
   }
   {
     const char *s[] = { "Z=0.004", "Zhat=0.02" };
-    m = make ("table3-1", s, 2, &st);
-    tap_close (pget (m, "Zhat"), 0.02, 1e-15, "later Zhat overrides Z");
+    m = fx_model ("qzs", "table3-1", s, 2, &st);
+    tap_close (fx_pget (m, "Zhat"), 0.02, 1e-15, "later Zhat overrides Z");
     iso_model_free (m);
   }
   {
     const char *s[] = { "delta=1.5", "gamma=0.5", "L0=0.2" };
-    m = make (NULL, s, 3, &st);
-    tap_close (pget (m, "delta"), 2.5, 1e-15,
+    m = fx_model ("qzs", NULL, s, 3, &st);
+    tap_close (fx_pget (m, "delta"), 2.5, 1e-15,
                "later L0 overrides delta (L0/a with default a = 0.08)");
     iso_model_free (m);
   }
   {
     const char *s[] = { "kh=6000", "c=8", "m=2", "kv=20000", "ch=4" };
-    m = make (NULL, s, 5, &st);
+    m = fx_model ("qzs", NULL, s, 5, &st);
     tap_ok (st == CONT_OK, "physical set builds");
-    tap_close (pget (m, "gamma"), 0.6, 1e-15, "gamma = 2 kh/kv");
-    tap_close (pget (m, "xi"), 8.0 / (2.0 * sqrt (40000.0)), 1e-15,
+    tap_close (fx_pget (m, "gamma"), 0.6, 1e-15, "gamma = 2 kh/kv");
+    tap_close (fx_pget (m, "xi"), 8.0 / (2.0 * sqrt (40000.0)), 1e-15,
                "xi = c/(2 sqrt(kv m))");
-    tap_close (pget (m, "xi_h"), 4.0 / sqrt (40000.0), 1e-15,
+    tap_close (fx_pget (m, "xi_h"), 4.0 / sqrt (40000.0), 1e-15,
                "xi_h = ch/sqrt(kv m)");
     iso_model_free (m);
   }
-  m = make ("table4-2", NULL, 0, &st);
+  m = fx_model ("qzs", "table4-2", NULL, 0, &st);
   tap_ok (st == CONT_OK, "preset table4-2 builds");
-  tap_close (pget (m, "gamma") * (pget (m, "delta") - 1.0), 1.0, 1e-12,
+  tap_close (fx_pget (m, "gamma") * (fx_pget (m, "delta") - 1.0), 1.0, 1e-12,
              "table4-2: gamma = 1/(delta - 1) (QZS), gamma = %g",
-             pget (m, "gamma"));
+             fx_pget (m, "gamma"));
   iso_model_free (m);
 
   /* ---- bad parameters (check 8) ---------------------------------------- */
@@ -167,7 +143,7 @@ main (void)
     const hb_system *sys;
     double th = 0, q[1] = { 0.37 }, qd[1] = { 0.0 }, f[1], dq[1], dqd[1];
     double qp, qm, fp, fm, h = 1e-6;
-    m = make (NULL, s, 7, &st);
+    m = fx_model ("qzs", NULL, s, 7, &st);
     sys = iso_model_system (m);
     st = sys->force (1, 1, &th, q, qd, sys->np, iso_model_p (m), f, dq, dqd,
                      sys->params);
@@ -185,7 +161,7 @@ main (void)
     /* Taylor order 15 vs the exact law at |u| = 0.1: error O(u^17) */
     const char *s1[] = { "delta=1.9", "gamma=0.8", "taylor=15" };
     const char *s0[] = { "delta=1.9", "gamma=0.8", "taylor=0" };
-    iso_model *m1 = make (NULL, s1, 3, &st), *m0 = make (NULL, s0, 3, &st);
+    iso_model *m1 = fx_model ("qzs", NULL, s1, 3, &st), *m0 = fx_model ("qzs", NULL, s0, 3, &st);
     const hb_system *y1 = iso_model_system (m1), *y0 = iso_model_system (m0);
     double th = 0, q[1] = { -0.1 }, qd[1] = { 0 }, f1, f0, d1, d0, v1, v0;
     y1->force (1, 1, &th, q, qd, y1->np, iso_model_p (m1), &f1, &d1, &v1,
@@ -203,7 +179,7 @@ main (void)
     const char *s[] = { "delta=2.2", "gamma=0.7", "taylor=3" };
     const hb_system *sys;
     double th = 0, q[1] = { 0.9 }, qd[1] = { 0 }, f, d, v;
-    m = make (NULL, s, 3, &st);
+    m = fx_model ("qzs", NULL, s, 3, &st);
     sys = iso_model_system (m);
     sys->force (1, 1, &th, q, qd, sys->np, iso_model_p (m), &f, &d, &v,
                 sys->params);
@@ -217,7 +193,7 @@ main (void)
     const hb_system *sys;
     double th = 0, q[1] = { 0.6 }, qd[1] = { -1.3 }, f, d, v, f0, d0, v0;
     double qd0[1] = { 0 };
-    m = make (NULL, s, 3, &st);
+    m = fx_model ("qzs", NULL, s, 3, &st);
     sys = iso_model_system (m);
     sys->force (1, 1, &th, q, qd, sys->np, iso_model_p (m), &f, &d, &v,
                 sys->params);
@@ -245,7 +221,7 @@ main (void)
         double X[3] = { 0 }, R[3], p[7], U = 0.83, want, got, W = 1.37;
         int j;
         snprintf (ts, sizeof ts, "taylor=%d", orders[io]);
-        m = make (NULL, s, 3, &st);
+        m = fx_model ("qzs", NULL, s, 3, &st);
         sys = iso_model_system (m);
         hm = hb_model_alloc (sys, 1, 64, HB_ALL, &st);
         hp = hb_model_plan (hm);
@@ -290,7 +266,7 @@ main (void)
         cont_model cm;
         double X[11], err = NAN;
         size_t i, ipar;
-        m = make (NULL, cases[ic], 5, &st);
+        m = fx_model ("qzs", NULL, cases[ic], 5, &st);
         sys = iso_model_system (m);
         hm = hb_model_alloc (sys, 5, 0, HB_ALL, &st);
         hb_model_cont (hm, &cm);
@@ -314,7 +290,7 @@ main (void)
     const hb_system *sys;
     hb_model *hm;
     double X[3] = { 0 }, R[3], p[7];
-    m = make (NULL, s, 3, &st);
+    m = fx_model ("qzs", NULL, s, 3, &st);
     sys = iso_model_system (m);
     hm = hb_model_alloc (sys, 1, 0, HB_ALL, &st);
     memcpy (p, iso_model_p (m), sizeof p);

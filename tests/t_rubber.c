@@ -17,41 +17,18 @@
 #include "iso_frf.h"
 #include "iso_rubber.h"
 #include "tap.h"
+#include "fixtures.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static iso_model *
-make (const char *const sets[], size_t nsets, int *st)
-{
-  iso_model *m = iso_model_alloc (iso_model_lookup ("rubber"));
-  size_t i;
-  *st = CONT_EINVAL;
-  if (!m)
-    return NULL;
-  if ((*st = iso_model_preset (m, "table4-1")) != CONT_OK)
-    return m;
-  for (i = 0; i < nsets; i++)
-    if ((*st = iso_model_set_str (m, sets[i])) != CONT_OK)
-      return m;
-  *st = iso_model_build (m);
-  return m;
-}
-
-static double
-pget (const iso_model *m, const char *name)
-{
-  size_t i = iso_model_pindex (m, name);
-  return i == (size_t) -1 ? NAN : iso_model_p (m)[i];
-}
 
 static void
 check_bad (const char *const sets[], size_t nsets, const char *name,
            const char *what)
 {
   int st;
-  iso_model *m = make (sets, nsets, &st);
+  iso_model *m = fx_model ("rubber", "table4-1", sets, nsets, &st);
   const char *msg = m ? iso_model_errmsg (m) : "";
   tap_ok (st == ISO_EPARAM && strstr (msg, name) != NULL,
           "rejects %s with a message naming %s (\"%s\")", what, name, msg);
@@ -116,11 +93,11 @@ main (void)
   iso_model *m;
   gsl_set_error_handler_off ();
 
-  m = make (NULL, 0, &st);
+  m = fx_model ("rubber", "table4-1", NULL, 0, &st);
   tap_ok (st == CONT_OK, "preset table4-1 builds");
-  tap_close (pget (m, "delta"), 50.0 / 47.5, 1e-14, "delta = L0/a = 50/47.5");
-  tap_close (pget (m, "gstc"), 8.0, 1e-14, "gstc = kstc/kv = 92/11.5 = 8");
-  tap_close (pget (m, "xi"), 0.01, 1e-15, "xi = 0.01");
+  tap_close (fx_pget (m, "delta"), 50.0 / 47.5, 1e-14, "delta = L0/a = 50/47.5");
+  tap_close (fx_pget (m, "gstc"), 8.0, 1e-14, "gstc = kstc/kv = 92/11.5 = 8");
+  tap_close (fx_pget (m, "xi"), 0.01, 1e-15, "xi = 0.01");
   tap_close (iso_model_type_of (m)->omega0 (0, NULL, NULL) / (2 * M_PI),
              6.45, 0.005, "omega0 = sqrt(kv/m) = 6.45 Hz (Table 4-1)");
   {
@@ -167,7 +144,7 @@ main (void)
   {
     static const double Us[] = { 0.03, 0.08, 0.15, 0.3 };
     size_t k;
-    m = make (NULL, 0, &st);
+    m = fx_model ("rubber", "table4-1", NULL, 0, &st);
     for (k = 0; k < sizeof Us / sizeof Us[0]; k++)
       {
         const hb_system *sys = iso_model_system (m);
@@ -199,7 +176,7 @@ main (void)
     iso_frf_result *r = NULL;
     hb_model *hm;
     const hb_system *sys;
-    m = make (s, 1, &st);
+    m = fx_model ("rubber", "table4-1", s, 1, &st);
     sys = iso_model_system (m);
     hm = hb_model_alloc (sys, 1, 0, HB_ODD, &st);
     memcpy (p, iso_model_p (m), sizeof p);
@@ -227,7 +204,7 @@ main (void)
        on; beyond the fit (eta clipped again, k_dyn log) */
     static const double Umm[] = { 1.2, 3.5, 7.0, 14.0, 40.0 };
     size_t k;
-    m = make (NULL, 0, &st);
+    m = fx_model ("rubber", "table4-1", NULL, 0, &st);
     for (k = 0; k < sizeof Umm / sizeof Umm[0]; k++)
       {
         const hb_system *sys = iso_model_system (m);
@@ -270,7 +247,7 @@ main (void)
         iso_frf *f;
         double Upk = NAN, Ufit = NAN;
         snprintf (s, sizeof s, "Zhat=%g", zh[k]);
-        m = make (sets, 1, &st);
+        m = fx_model ("rubber", "table4-1", sets, 1, &st);
         par.nh = 1;
         par.omega_start = 0.1;
         par.omega_end = 1.5;
@@ -311,7 +288,7 @@ main (void)
     iso_frf_params par = iso_frf_params_default ();
     iso_frf *f;
     double X[2] = { 0.0, 20.0 / 47.5 }, U = NAN;
-    m = make (sets, 1, &st);
+    m = fx_model ("rubber", "table4-1", sets, 1, &st);
     par.nh = 1;
     par.flags = HB_ODD;
     f = iso_frf_alloc (m, &par, &st);

@@ -15,6 +15,7 @@
 #include "cont.h"
 #include "hb.h"
 #include "td.h"
+#include "fixtures.h"
 #include "tap.h"
 
 enum { P_OMEGA = 0, P_XI, P_FAIL, NP };
@@ -77,15 +78,7 @@ t_fdres (const hb_plan *hp, const double X[], double omega, size_t np,
 static hb_system
 t_system (void)
 {
-  hb_system sys = { 0 };
-  sys.ndof = 1;
-  sys.np = NP;
-  sys.iomega = P_OMEGA;
-  sys.mck = t_mck;
-  sys.force = t_force;
-  sys.force_jac = HB_JAC_NONE;
-  sys.excite = t_excite;
-  return sys;
+  return fx_sdof (NP, t_mck, t_force, HB_JAC_NONE, t_excite);
 }
 
 static void
