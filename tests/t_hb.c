@@ -10,6 +10,7 @@
 
 #include "cont.h"
 #include "hb.h"
+#include "fixtures.h"
 #include "tap.h"
 
 /* p = (Omega, zeta, beta, F) */
@@ -17,19 +18,6 @@ typedef struct
 {
   int base; /* 1: linear base-excited u'' + 2 xi u' + u = Omega^2 Z sin */
 } sysdata;
-
-static int
-mck (size_t nd, size_t np, const double p[], double M[], double C[],
-     double K[], void *params)
-{
-  (void) nd;
-  (void) np;
-  (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[1];
-  K[0] = 1.0;
-  return 0;
-}
 
 static int
 cubic (size_t nd, size_t nt, const double th[], const double q[],
@@ -141,12 +129,7 @@ test_linear (void)
   double X[15];
   double xi = p[1], Z = p[3], errT = 0, errP = 0;
   int st, npts = 0;
-  memset (&sys, 0, sizeof sys);
-  sys.ndof = 1;
-  sys.np = 4;
-  sys.iomega = 0;
-  sys.mck = mck;
-  sys.excite = excite;
+  sys = fx_sdof (4, fx_osc_mck, NULL, HB_JAC_NONE, excite);
   sys.params = &d;
   hm = hb_model_alloc (&sys, 7, 0, HB_ALL, &st);
   tap_ok (hm != NULL, "linear: model");
@@ -195,14 +178,7 @@ duffing (size_t H, unsigned flags, double zeta, double folds[2],
   int st, nf = 0;
   clock_t c0 = clock ();
   const hb_plan *hp;
-  memset (&sys, 0, sizeof sys);
-  sys.ndof = 1;
-  sys.np = 4;
-  sys.iomega = 0;
-  sys.mck = mck;
-  sys.force = cubic;
-  sys.force_jac = HB_JAC_LOCAL;
-  sys.excite = excite;
+  sys = fx_sdof (4, fx_osc_mck, cubic, HB_JAC_LOCAL, excite);
   sys.params = &d;
   hm = hb_model_alloc (&sys, H, 0, flags, &st);
   hp = hb_model_plan (hm);
@@ -289,13 +265,7 @@ test_fold_curve (void)
   double p[4] = { 1.0, 0.05, 1.0, 0.1 }, X[3] = { 0, 0, 0 }, z[7];
   double zeta = 0.05, beta = 1.0, worst = 0.0, fcusp = NAN, gcusp = NAN;
   int st, npt = 0, ncusp = 0;
-  memset (&sys, 0, sizeof sys);
-  sys.ndof = 1;
-  sys.np = 4;
-  sys.mck = mck;
-  sys.force = cubic;
-  sys.force_jac = HB_JAC_LOCAL;
-  sys.excite = excite;
+  sys = fx_sdof (4, fx_osc_mck, cubic, HB_JAC_LOCAL, excite);
   sys.params = &d;
   hm = hb_model_alloc (&sys, 1, 0, HB_ALL, &st);
   hb_model_cont (hm, &m);
@@ -487,7 +457,7 @@ test_hill_matrices_fd (void)
   memset (&sys, 0, sizeof sys);
   sys.ndof = 1;
   sys.np = 4;
-  sys.mck = mck;
+  sys.mck = fx_osc_mck;
   sys.force = vel_force;
   sys.force_jac = HB_JAC_LOCAL;
   sys.excite = excite;
