@@ -152,7 +152,8 @@ main (void)
     tap_ok (st == CONT_EINVAL && strstr (iso_model_errmsg (mm), "delta"),
             "iso_model_set rejects NaN naming the parameter (\"%s\")",
             iso_model_errmsg (mm));
-    st = T->resolve (1, names, vals, g, opt, err, warn, sizeof err);
+    st = iso_model_type_resolve (T, 1, names, vals, g, opt, err, warn,
+                                 sizeof err);
     tap_ok (st == ISO_EPARAM && strstr (err, "gamma"),
             "resolve rejects NaN naming the parameter (\"%s\")", err);
     st = iso_model_set (mm, "nosuch", 1.0);

@@ -158,7 +158,8 @@ main (void)
     const char *names[] = { "kstc" };
     double vals[] = { NAN }, g[8], opt[16];
     char err[256], warn[256];
-    st = T->resolve (1, names, vals, g, opt, err, warn, sizeof err);
+    st = iso_model_type_resolve (T, 1, names, vals, g, opt, err, warn,
+                                 sizeof err);
     tap_ok (st == ISO_EPARAM && strstr (err, "kstc"),
             "resolve rejects NaN naming the parameter (\"%s\")", err);
   }

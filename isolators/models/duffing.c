@@ -24,6 +24,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
+#include "iso_resolve.h"
 
 /* ---- force-excited --------------------------------------------------- */
 
@@ -45,105 +46,47 @@ static const iso_preset duffing_presets[] = {
     "zeta=0.05,beta=1,F=0.1" },
 };
 
-/* Shared resolve: base = 0 force-excited (g = zeta, beta, F), 1 base-
- * excited (g = zeta, beta, Zhat). */
-static int
-duffing_resolve_any (int base, size_t nset, const char *const names[],
-                     const double values[], double g[], char *err,
-                     size_t errlen)
-{
-  const char *who = base ? "duffing-base" : "duffing";
-  double zeta = 0.01, beta = 1.0, F = 0.1, Zhat = 0.1;
-  double m = 1.0, k = 1.0, c = NAN, k3 = NAN, f0 = NAN, Z = NAN, a = 1.0;
-  int from_c = 0, from_k3 = 0, from_f0 = 0, from_Z = 0;
-  size_t i;
-  if (base)
-    Zhat = 0.1, a = 0.01, k = 10000.0;
-  for (i = 0; i < nset; i++)
-    {
-      const char *nm = names[i];
-      double v = values[i];
-      if (strcmp (nm, "zeta") == 0)
-        zeta = v, from_c = 0;
-      else if (strcmp (nm, "beta") == 0)
-        beta = v, from_k3 = 0;
-      else if (!base && strcmp (nm, "F") == 0)
-        F = v, from_f0 = 0;
-      else if (base && strcmp (nm, "Zhat") == 0)
-        Zhat = v, from_Z = 0;
-      else if (strcmp (nm, "m") == 0)
-        m = v;
-      else if (strcmp (nm, "k") == 0)
-        k = v;
-      else if (strcmp (nm, "c") == 0)
-        c = v, from_c = 1;
-      else if (strcmp (nm, "k3") == 0)
-        k3 = v, from_k3 = 1;
-      else if (!base && strcmp (nm, "f0") == 0)
-        f0 = v, from_f0 = 1;
-      else if (base && strcmp (nm, "Z") == 0)
-        Z = v, from_Z = 1;
-      else if (base && strcmp (nm, "a") == 0)
-        a = v;
-      else
-        {
-          snprintf (err, errlen, "%s: unknown parameter '%s'", who, nm);
-          return ISO_EUNKNOWN;
-        }
-    }
-  if (!(m > 0))
-    return snprintf (err, errlen, "%s: mass m must be > 0 (got %g)", who, m),
-           ISO_EPARAM;
-  if (!(k > 0))
-    return snprintf (err, errlen, "%s: stiffness k must be > 0 (got %g)", who,
-                     k), ISO_EPARAM;
-  if (!(a > 0))
-    return snprintf (err, errlen, "%s: length scale a must be > 0 (got %g)",
-                     who, a), ISO_EPARAM;
-  if (from_c)
-    {
-      if (!(c >= 0))
-        return snprintf (err, errlen, "%s: damping c must be >= 0 (got %g)",
-                         who, c), ISO_EPARAM;
-      zeta = c / (2.0 * sqrt (k * m));
-    }
-  if (from_k3)
-    beta = k3 * a * a / k;
-  if (from_f0)
-    F = f0 / k;
-  if (from_Z)
-    {
-      if (!(Z > 0))
-        return snprintf (err, errlen, "%s: base amplitude Z must be > 0 "
-                         "(got %g)", who, Z), ISO_EPARAM;
-      Zhat = Z / a;
-    }
-  if (!(zeta >= 0) || !isfinite (zeta))
-    return snprintf (err, errlen, "%s: damping ratio zeta must be >= 0 "
-                     "(got %g)", who, zeta), ISO_EPARAM;
-  if (!isfinite (beta))
-    return snprintf (err, errlen, "%s: beta must be finite", who), ISO_EPARAM;
-  if (!base && (!(F >= 0) || !isfinite (F)))
-    return snprintf (err, errlen, "%s: force amplitude F must be >= 0 "
-                     "(got %g)", who, F), ISO_EPARAM;
-  if (base && (!(Zhat > 0) || !isfinite (Zhat)))
-    return snprintf (err, errlen, "%s: base amplitude Zhat must be > 0 "
-                     "(got %g)", who, Zhat), ISO_EPARAM;
-  g[0] = zeta;
-  g[1] = beta;
-  g[2] = base ? Zhat : F;
-  return CONT_OK;
-}
+/* Table indices; duffing-base has Zhat, Z, a where duffing has F, f0. */
+enum { T_ZETA, T_BETA, T_F, T_M, T_K, T_C, T_K3, T_F0, T_Z = T_F0, T_A };
+#define T_ZHAT T_F
 
-static int
-duffing_resolve (size_t nset, const char *const names[], const double values[],
-                 double g[], double opt[], char *err, char *warn,
-                 size_t errlen)
-{
-  (void) opt;
-  warn[0] = '\0';
-  return duffing_resolve_any (0, nset, names, values, g, err, errlen);
-}
+/* Checks shared by both: the scales first, the groups last. */
+#define DUFFING_CHECK_MK                                                    \
+  { T_M, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,                               \
+    "%s: mass m must be > 0 (got %g)", NULL },                             \
+  { T_K, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,                               \
+    "%s: stiffness k must be > 0 (got %g)", NULL }
+#define DUFFING_CHECK_ZETA_BETA                                             \
+  { T_ZETA, ISO_CHECK_AFTER, ISO_REQ_NONNEG_FINITE,                        \
+    "%s: damping ratio zeta must be >= 0 (got %g)", NULL },                \
+  { T_BETA, ISO_CHECK_AFTER, ISO_REQ_FINITE, "%s: beta must be finite",    \
+    NULL }
+/* zeta = c / (2 sqrt(k m)) after c. */
+#define DUFFING_DERIVE_ZETA                                                 \
+  { T_ZETA, ISO_DERIVE_ROOT, 2.0, 1, 3, { T_C, T_K, T_M }, NULL,           \
+    ISO_REQ_NONNEG, "%s: damping c must be >= 0 (got %g)" }
+
+static const iso_check duffing_checks[] = {
+  DUFFING_CHECK_MK,
+  DUFFING_CHECK_ZETA_BETA,
+  { T_F, ISO_CHECK_AFTER, ISO_REQ_NONNEG_FINITE,
+    "%s: force amplitude F must be >= 0 (got %g)", NULL },
+};
+
+/* zeta after c, beta = k3 / k after k3 (length unit 1 m), F = f0 / k
+ * after f0. */
+static const iso_derivation duffing_derive[] = {
+  DUFFING_DERIVE_ZETA,
+  { T_BETA, ISO_DERIVE_RATIO, 1.0, 1, 2, { T_K3, T_K }, NULL, ISO_REQ_NONE,
+    NULL },
+  { T_F, ISO_DERIVE_RATIO, 1.0, 1, 2, { T_F0, T_K }, NULL, ISO_REQ_NONE,
+    NULL },
+};
+
+static const iso_resolve_spec duffing_spec = {
+  NULL, 0, sizeof duffing_checks / sizeof duffing_checks[0], duffing_checks,
+  sizeof duffing_derive / sizeof duffing_derive[0], duffing_derive, NULL
+};
 
 /* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1. */
 static int
@@ -246,19 +189,22 @@ duffing_output (const hb_plan *hp, const double X[], const double p[],
   return iso_output_force_excited (hp, X, out);
 }
 
+/* omega0 = sqrt(k/m) from the settings of the table params[0..n-1]. */
+static double
+duffing_omega0_of (const iso_param_info *params, size_t n, size_t nset,
+                   const char *const names[], const double values[])
+{
+  double v[T_A + 1];
+  iso_param_values (params, n, nset, names, values, v);
+  return (v[T_M] > 0 && v[T_K] > 0) ? sqrt (v[T_K] / v[T_M]) : NAN;
+}
+
 static double
 duffing_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = 1.0, k = 1.0;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "k") == 0)
-        k = values[i];
-    }
-  return (m > 0 && k > 0) ? sqrt (k / m) : NAN;
+  return duffing_omega0_of (duffing_params,
+                            sizeof duffing_params / sizeof duffing_params[0],
+                            nset, names, values);
 }
 
 const iso_model_type iso_duffing_type = {
@@ -273,7 +219,7 @@ const iso_model_type iso_duffing_type = {
   0,
   HB_ODD,
   0,
-  duffing_resolve,
+  NULL,
   0,
   duffing_system,
   duffing_output,
@@ -281,7 +227,7 @@ const iso_model_type iso_duffing_type = {
   0,
   duffing_omega0,
   { 0.5, 3.0 },
-  NULL, NULL, NULL,
+  &duffing_spec, iso_resolve_table, NULL,
 };
 
 /* ---- base-excited ------------------------------------------------------ */
@@ -303,15 +249,37 @@ static const iso_preset duffing_base_presets[] = {
     "zeta=0.05,beta=1,Zhat=0.1" },
 };
 
-static int
-duffing_base_resolve (size_t nset, const char *const names[],
-                      const double values[], double g[], double opt[],
-                      char *err, char *warn, size_t errlen)
+static const iso_check duffing_base_checks[] = {
+  DUFFING_CHECK_MK,
+  { T_A, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: length scale a must be > 0 (got %g)", NULL },
+  DUFFING_CHECK_ZETA_BETA,
+  { T_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE_FINITE,
+    "%s: base amplitude Zhat must be > 0 (got %g)", NULL },
+};
+
+/* beta = k3 a^2 / k. */
+static double
+duffing_base_beta (const double v[])
 {
-  (void) opt;
-  warn[0] = '\0';
-  return duffing_resolve_any (1, nset, names, values, g, err, errlen);
+  return v[T_K3] * v[T_A] * v[T_A] / v[T_K];
 }
+
+/* zeta after c, beta after k3, Zhat = Z / a after Z. */
+static const iso_derivation duffing_base_derive[] = {
+  DUFFING_DERIVE_ZETA,
+  { T_BETA, ISO_DERIVE_FN, 1.0, 1, 3, { T_K3, T_A, T_K }, duffing_base_beta,
+    ISO_REQ_NONE, NULL },
+  { T_ZHAT, ISO_DERIVE_RATIO, 1.0, 1, 2, { T_Z, T_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: base amplitude Z must be > 0 (got %g)" },
+};
+
+static const iso_resolve_spec duffing_base_spec = {
+  NULL, 0, sizeof duffing_base_checks / sizeof duffing_base_checks[0],
+  duffing_base_checks,
+  sizeof duffing_base_derive / sizeof duffing_base_derive[0],
+  duffing_base_derive, NULL
+};
 
 static int
 duffing_base_system (const double g[], const double opt[], void *data,
@@ -335,16 +303,10 @@ static double
 duffing_base_omega0 (size_t nset, const char *const names[],
                      const double values[])
 {
-  double m = 1.0, k = 10000.0;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "k") == 0)
-        k = values[i];
-    }
-  return (m > 0 && k > 0) ? sqrt (k / m) : NAN;
+  return duffing_omega0_of (duffing_base_params,
+                            sizeof duffing_base_params
+                                / sizeof duffing_base_params[0],
+                            nset, names, values);
 }
 
 const iso_model_type iso_duffing_base_type = {
@@ -360,7 +322,7 @@ const iso_model_type iso_duffing_base_type = {
   1,
   HB_ODD,
   0,
-  duffing_base_resolve,
+  NULL,
   0,
   duffing_base_system,
   duffing_base_output,
@@ -368,5 +330,5 @@ const iso_model_type iso_duffing_base_type = {
   0,
   duffing_base_omega0,
   { 0.5, 3.0 },
-  NULL, NULL, NULL,
+  &duffing_base_spec, iso_resolve_table, NULL,
 };

@@ -29,12 +29,14 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
+#include "iso_resolve.h"
 #include "friction.h"
 
 #define F1_G 9.80665 /* standard gravity (m/s^2) for the Fs > m g check */
 
 enum { G_DELTA, G_GAMMA, G_XI, G_ZHAT, G_FS, NG };
-enum { P_M, P_KV, P_KH, P_L0, P_A, P_C, P_FS, P_Z, NPH };
+/* table indices of the physical parameters and options */
+enum { P_M = NG, P_KV, P_KH, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 
 static const iso_param_info f1_params[] = {
   { "delta", ISO_GROUP, "1", 2.0, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
@@ -64,141 +66,86 @@ typedef struct
   int df;
 } f1_data;
 
-static const char *const f1_gname[NG] = { "delta", "gamma", "xi", "Zhat",
-                                          "Fs_hat" };
-static const char *const f1_pname[NPH] = { "m", "kv", "kh", "L0", "a", "c",
-                                           "Fs", "Z" };
-static const int f1_partner[NG] = { P_L0, P_KH, P_C, P_Z, P_FS };
-
-#define ERR(...) (snprintf (err, errlen, __VA_ARGS__), ISO_EPARAM)
-
+/* 1 + gamma (1 - delta) >= 0: g^ increasing. */
 static int
-f1_resolve (size_t nset, const char *const names[], const double values[],
-            double g[], double opt[], char *err, char *warn, size_t errlen)
+f1_check_bistable (const double v[], char *err, size_t errlen)
 {
-  double ph[NPH];
-  size_t gseq[NG], pseq[NG], i;
-  int k;
-  for (k = 0; k < NG; k++)
-    {
-      g[k] = f1_params[k].def;
-      gseq[k] = 0;
-      pseq[k] = 0;
-    }
-  for (k = 0; k < NPH; k++)
-    ph[k] = f1_params[NG + k].def;
-  opt[0] = 0.0;
-  opt[1] = 0.0;
-  warn[0] = '\0';
-  for (i = 0; i < nset; i++)
-    {
-      const char *nm = names[i];
-      double v = values[i];
-      int found = 0;
-      if (!isfinite (v))
-        return ERR ("friction1: parameter '%s' is not a finite number", nm);
-      for (k = 0; k < NG && !found; k++)
-        if (strcmp (nm, f1_gname[k]) == 0)
-          g[k] = v, gseq[k] = i + 1, found = 1;
-      for (k = 0; k < NPH && !found; k++)
-        if (strcmp (nm, f1_pname[k]) == 0)
-          {
-            int l;
-            ph[k] = v;
-            found = 1;
-            for (l = 0; l < NG; l++)
-              if (f1_partner[l] == k)
-                pseq[l] = i + 1;
-          }
-      if (!found && strcmp (nm, "df") == 0)
-        {
-          if (v != 0 && v != 1)
-            return ERR ("friction1: option 'df' must be 0 or 1 (got %g)", v);
-          opt[0] = v, found = 1;
-        }
-      if (!found && strcmp (nm, "fdjac") == 0)
-        {
-          if (v != 0 && v != 1)
-            return ERR ("friction1: option 'fdjac' must be 0 or 1 (got %g)",
-                        v);
-          opt[1] = v, found = 1;
-        }
-      if (!found)
-        {
-          snprintf (err, errlen, "friction1: unknown parameter '%s'", nm);
-          return ISO_EUNKNOWN;
-        }
-    }
-  if (!(ph[P_M] > 0))
-    return ERR ("friction1: mass 'm' must be > 0 (got %g)", ph[P_M]);
-  if (!(ph[P_KV] > 0))
-    return ERR ("friction1: stiffness 'kv' must be > 0 (got %g)", ph[P_KV]);
-  if (!(ph[P_A] > 0))
-    return ERR ("friction1: length 'a' must be > 0 (got %g)", ph[P_A]);
-  if (!(ph[P_KH] >= 0))
-    return ERR ("friction1: negative stiffness 'kh' = %g", ph[P_KH]);
-  for (k = 0; k < NG; k++)
-    if (pseq[k] > gseq[k])
-      {
-        double v = ph[f1_partner[k]];
-        switch (k)
-          {
-          case G_DELTA:
-            if (!(v > 0))
-              return ERR ("friction1: free length 'L0' must be > 0 (got %g)",
-                          v);
-            g[k] = v / ph[P_A];
-            break;
-          case G_GAMMA:
-            g[k] = v / ph[P_KV];
-            break;
-          case G_XI:
-            if (!(v >= 0))
-              return ERR ("friction1: damping 'c' must be >= 0 (got %g)", v);
-            g[k] = v / (2.0 * sqrt (ph[P_KV] * ph[P_M]));
-            break;
-          case G_ZHAT:
-            if (!(v > 0))
-              return ERR ("friction1: base amplitude 'Z' must be > 0 "
-                          "(got %g)", v);
-            g[k] = v / ph[P_A];
-            break;
-          default:
-            if (!(v > 0))
-              return ERR ("friction1: slip force 'Fs' must be > 0 (got %g)",
-                          v);
-            g[k] = v / (ph[P_KV] * ph[P_A]);
-            break;
-          }
-      }
-  if (!(g[G_DELTA] > 1))
-    return ERR ("friction1: 'delta' = L0/a must be > 1 (compressed "
-                "horizontal springs; got %g)", g[G_DELTA]);
-  if (!(g[G_GAMMA] >= 0))
-    return ERR ("friction1: 'gamma' must be >= 0 (negative stiffness; got "
-                "%g)", g[G_GAMMA]);
-  if (!(g[G_XI] >= 0))
-    return ERR ("friction1: damping ratio 'xi' must be >= 0 (got %g)",
-                g[G_XI]);
-  if (!(g[G_ZHAT] > 0))
-    return ERR ("friction1: base amplitude 'Zhat' must be > 0 (got %g)",
-                g[G_ZHAT]);
-  if (!(g[G_FS] > 0))
-    return ERR ("friction1: slip force 'Fs_hat' must be > 0 (got %g)",
-                g[G_FS]);
-  if (1.0 + g[G_GAMMA] * (1.0 - g[G_DELTA]) < 0)
-    return ERR ("friction1: 'gamma' = %g with 'delta' = %g is bistable "
-                "(1 + gamma (1 - delta) = %g < 0)", g[G_GAMMA], g[G_DELTA],
-                1.0 + g[G_GAMMA] * (1.0 - g[G_DELTA]));
-  {
-    double Fs = g[G_FS] * ph[P_KV] * ph[P_A], mg = ph[P_M] * F1_G;
-    if (Fs <= mg)
-      snprintf (warn, errlen, "friction1: slip force Fs = %g N <= m g = %g N:"
-                " the slider cannot carry the dead weight (infeasible, SPEC "
-                "§5.4)", Fs, mg);
-  }
-  return CONT_OK;
+  double lin = 1.0 + v[G_GAMMA] * (1.0 - v[G_DELTA]);
+  if (!(lin < 0))
+    return 0;
+  snprintf (err, errlen, "friction1: 'gamma' = %g with 'delta' = %g is "
+            "bistable (1 + gamma (1 - delta) = %g < 0)", v[G_GAMMA],
+            v[G_DELTA], lin);
+  return 1;
 }
+
+/* The options as they are set, the scales, then the groups. */
+static const iso_check f1_checks[] = {
+  { P_DF, ISO_CHECK_SET, ISO_REQ_BOOL,
+    "%s: option 'df' must be 0 or 1 (got %g)", NULL },
+  { P_FDJAC, ISO_CHECK_SET, ISO_REQ_BOOL,
+    "%s: option 'fdjac' must be 0 or 1 (got %g)", NULL },
+  { P_M, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: mass 'm' must be > 0 (got %g)", NULL },
+  { P_KV, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: stiffness 'kv' must be > 0 (got %g)", NULL },
+  { P_A, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: length 'a' must be > 0 (got %g)", NULL },
+  { P_KH, ISO_CHECK_ALWAYS, ISO_REQ_NONNEG,
+    "%s: negative stiffness 'kh' = %g", NULL },
+  { G_DELTA, ISO_CHECK_AFTER, ISO_REQ_ABOVE1,
+    "%s: 'delta' = L0/a must be > 1 (compressed horizontal springs; got "
+    "%g)", NULL },
+  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: 'gamma' must be >= 0 (negative stiffness; got %g)", NULL },
+  { G_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: damping ratio 'xi' must be >= 0 (got %g)", NULL },
+  { G_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: base amplitude 'Zhat' must be > 0 (got %g)", NULL },
+  { G_FS, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: slip force 'Fs_hat' must be > 0 (got %g)", NULL },
+  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, f1_check_bistable },
+};
+
+/* Fs_hat = Fs / (kv a). */
+static double
+f1_fs_hat (const double v[])
+{
+  return v[P_FS] / (v[P_KV] * v[P_A]);
+}
+
+/* Each group after its partner, with the current scales m, kv, a:
+ * delta = L0/a, gamma = kh/kv, xi = c/(2 sqrt(kv m)), Zhat = Z/a,
+ * Fs_hat = Fs/(kv a). */
+static const iso_derivation f1_derive[] = {
+  { G_DELTA, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_L0, P_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: free length 'L0' must be > 0 (got %g)" },
+  { G_GAMMA, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_KH, P_KV }, NULL,
+    ISO_REQ_NONE, NULL },
+  { G_XI, ISO_DERIVE_ROOT, 2.0, 1, 3, { P_C, P_KV, P_M }, NULL,
+    ISO_REQ_NONNEG, "%s: damping 'c' must be >= 0 (got %g)" },
+  { G_ZHAT, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_Z, P_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: base amplitude 'Z' must be > 0 (got %g)" },
+  { G_FS, ISO_DERIVE_FN, 1.0, 1, 3, { P_FS, P_KV, P_A }, f1_fs_hat,
+    ISO_REQ_POSITIVE, "%s: slip force 'Fs' must be > 0 (got %g)" },
+};
+
+/* The slider carries the dead weight: Fs > m g. */
+static void
+f1_warn (const double v[], char *warn, size_t len)
+{
+  double Fs = v[G_FS] * v[P_KV] * v[P_A], mg = v[P_M] * F1_G;
+  if (Fs <= mg)
+    snprintf (warn, len, "friction1: slip force Fs = %g N <= m g = %g N:"
+              " the slider cannot carry the dead weight (infeasible, SPEC "
+              "§5.4)", Fs, mg);
+}
+
+static const iso_resolve_spec f1_spec = {
+  "%s: parameter '%s' is not a finite number", 1,
+  sizeof f1_checks / sizeof f1_checks[0], f1_checks,
+  sizeof f1_derive / sizeof f1_derive[0], f1_derive, f1_warn
+};
 
 /* ---- Callbacks (p = Omega, delta, gamma, xi, Zhat, Fs_hat) ----------- */
 
@@ -373,16 +320,10 @@ f1_integrate (const void *data, const double p[], const hb_plan *hp,
 static double
 f1_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = 1.0, kv = 20000.0;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "kv") == 0)
-        kv = values[i];
-    }
-  return (m > 0 && kv > 0) ? sqrt (kv / m) : NAN;
+  double v[sizeof f1_params / sizeof f1_params[0]];
+  iso_param_values (f1_params, sizeof v / sizeof v[0], nset, names, values,
+                    v);
+  return (v[P_M] > 0 && v[P_KV] > 0) ? sqrt (v[P_KV] / v[P_M]) : NAN;
 }
 
 const iso_model_type iso_friction1_type = {
@@ -401,7 +342,7 @@ const iso_model_type iso_friction1_type = {
   1,
   HB_ODD,
   1024,
-  f1_resolve,
+  NULL,
   sizeof (f1_data),
   f1_system,
   f1_output,
@@ -409,5 +350,5 @@ const iso_model_type iso_friction1_type = {
   3,
   f1_omega0,
   { 0.05, 4.0 },
-  NULL, NULL, NULL,
+  &f1_spec, iso_resolve_table, NULL,
 };

@@ -30,10 +30,12 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
+#include "iso_resolve.h"
 #include "friction.h"
 
 enum { G_DELTA, G_GAMMA, G_KAPPA, G_XI, G_ZHAT, G_FS, NG };
-enum { P_M, P_KV, P_KH, P_KF, P_L0, P_A, P_C, P_FS, P_Z, NPH };
+/* table indices of the physical parameters and options */
+enum { P_M = NG, P_KV, P_KH, P_KF, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 
 static const iso_param_info f2_params[] = {
   { "delta", ISO_GROUP, "1", 1.875, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
@@ -65,151 +67,111 @@ typedef struct
   int df;
 } f2_data;
 
-static const char *const f2_gname[NG] = { "delta", "gamma", "kappa", "xi",
-                                          "Zhat", "Fs_hat" };
-static const char *const f2_pname[NPH] = { "m", "kv", "kh", "kf", "L0",
-                                           "a", "c", "Fs", "Z" };
-/* partner physical parameter of each group */
-static const int f2_partner[NG] = { P_L0, P_KH, P_KF, P_C, P_Z, P_FS };
-
-#define ERR(...) (snprintf (err, errlen, __VA_ARGS__), ISO_EPARAM)
-
+/* 1 + gamma (1 - delta) >= 0: stuck stiffness not negative. */
 static int
-f2_resolve (size_t nset, const char *const names[], const double values[],
-            double g[], double opt[], char *err, char *warn, size_t errlen)
+f2_check_bistable (const double v[], char *err, size_t errlen)
 {
-  double ph[NPH];
-  size_t gseq[NG], pseq[NG], i;
-  int k;
-  for (k = 0; k < NG; k++)
-    {
-      g[k] = f2_params[k].def;
-      gseq[k] = 0;
-      pseq[k] = 0;
-    }
-  for (k = 0; k < NPH; k++)
-    ph[k] = f2_params[NG + k].def;
-  opt[0] = 0.0;
-  opt[1] = 0.0;
-  warn[0] = '\0';
-  for (i = 0; i < nset; i++)
-    {
-      const char *nm = names[i];
-      double v = values[i];
-      int found = 0;
-      if (!isfinite (v))
-        return ERR ("friction2: parameter '%s' is not a finite number", nm);
-      for (k = 0; k < NG && !found; k++)
-        if (strcmp (nm, f2_gname[k]) == 0)
-          g[k] = v, gseq[k] = i + 1, found = 1;
-      for (k = 0; k < NPH && !found; k++)
-        if (strcmp (nm, f2_pname[k]) == 0)
-          {
-            int l;
-            ph[k] = v;
-            found = 1;
-            for (l = 0; l < NG; l++)
-              if (f2_partner[l] == k)
-                pseq[l] = i + 1;
-          }
-      if (!found && strcmp (nm, "df") == 0)
-        {
-          if (v != 0 && v != 1)
-            return ERR ("friction2: option 'df' must be 0 or 1 (got %g)", v);
-          opt[0] = v, found = 1;
-        }
-      if (!found && strcmp (nm, "fdjac") == 0)
-        {
-          if (v != 0 && v != 1)
-            return ERR ("friction2: option 'fdjac' must be 0 or 1 (got %g)",
-                        v);
-          opt[1] = v, found = 1;
-        }
-      if (!found)
-        {
-          snprintf (err, errlen, "friction2: unknown parameter '%s'", nm);
-          return ISO_EUNKNOWN;
-        }
-    }
-  if (!(ph[P_M] > 0))
-    return ERR ("friction2: mass 'm' must be > 0 (got %g)", ph[P_M]);
-  if (!(ph[P_KV] > 0))
-    return ERR ("friction2: stiffness 'kv' must be > 0 (got %g)", ph[P_KV]);
-  if (!(ph[P_A] > 0))
-    return ERR ("friction2: length 'a' must be > 0 (got %g)", ph[P_A]);
-  if (!(ph[P_KF] > 0))
-    return ERR ("friction2: friction spring stiffness 'kf' must be > 0 "
-                "(got %g)", ph[P_KF]);
-  if (!(ph[P_KH] >= 0))
-    return ERR ("friction2: negative stiffness 'kh' = %g", ph[P_KH]);
-  {
-    double kref = ph[P_KV] + ph[P_KF];
-    for (k = 0; k < NG; k++)
-      if (pseq[k] > gseq[k])
-        {
-          double v = ph[f2_partner[k]];
-          switch (k)
-            {
-            case G_DELTA:
-              if (!(v > 0))
-                return ERR ("friction2: free length 'L0' must be > 0 "
-                            "(got %g)", v);
-              g[k] = v / ph[P_A];
-              break;
-            case G_GAMMA:
-              g[k] = v / kref;
-              break;
-            case G_KAPPA:
-              g[k] = v / kref;
-              break;
-            case G_XI:
-              if (!(v >= 0))
-                return ERR ("friction2: damping 'c' must be >= 0 (got %g)", v);
-              g[k] = v / (2.0 * sqrt (kref * ph[P_M]));
-              break;
-            case G_ZHAT:
-              if (!(v > 0))
-                return ERR ("friction2: base amplitude 'Z' must be > 0 "
-                            "(got %g)", v);
-              g[k] = v / ph[P_A];
-              break;
-            default:
-              if (!(v > 0))
-                return ERR ("friction2: slip force 'Fs' must be > 0 (got %g)",
-                            v);
-              g[k] = v / (kref * ph[P_A]);
-              break;
-            }
-        }
-  }
-  if (!(g[G_DELTA] > 1))
-    return ERR ("friction2: 'delta' = L0/a must be > 1 (compressed "
-                "horizontal springs; got %g)", g[G_DELTA]);
-  if (!(g[G_GAMMA] >= 0))
-    return ERR ("friction2: 'gamma' must be >= 0 (negative stiffness; got "
-                "%g)", g[G_GAMMA]);
-  if (!(g[G_KAPPA] > 0 && g[G_KAPPA] < 1))
-    return ERR ("friction2: 'kappa' must lie in (0, 1) (got %g)",
-                g[G_KAPPA]);
-  if (!(g[G_XI] >= 0))
-    return ERR ("friction2: damping ratio 'xi' must be >= 0 (got %g)",
-                g[G_XI]);
-  if (!(g[G_ZHAT] > 0))
-    return ERR ("friction2: base amplitude 'Zhat' must be > 0 (got %g)",
-                g[G_ZHAT]);
-  if (!(g[G_FS] > 0))
-    return ERR ("friction2: slip force 'Fs_hat' must be > 0 (got %g)",
-                g[G_FS]);
-  if (1.0 + g[G_GAMMA] * (1.0 - g[G_DELTA]) < 0)
-    return ERR ("friction2: 'gamma' = %g with 'delta' = %g is bistable "
-                "(1 + gamma (1 - delta) = %g < 0)", g[G_GAMMA], g[G_DELTA],
-                1.0 + g[G_GAMMA] * (1.0 - g[G_DELTA]));
-  if (1.0 - g[G_KAPPA] + g[G_GAMMA] * (1.0 - g[G_DELTA]) < 0)
-    snprintf (warn, errlen, "friction2: the slipping stiffness 1 - kappa + "
-              "gamma (1 - delta) = %g is negative (unstable while slipping)",
-              1.0 - g[G_KAPPA] + g[G_GAMMA] * (1.0 - g[G_DELTA]));
-  return CONT_OK;
+  double lin = 1.0 + v[G_GAMMA] * (1.0 - v[G_DELTA]);
+  if (!(lin < 0))
+    return 0;
+  snprintf (err, errlen, "friction2: 'gamma' = %g with 'delta' = %g is "
+            "bistable (1 + gamma (1 - delta) = %g < 0)", v[G_GAMMA],
+            v[G_DELTA], lin);
+  return 1;
 }
+
+/* The options as they are set, the scales, then the groups. */
+static const iso_check f2_checks[] = {
+  { P_DF, ISO_CHECK_SET, ISO_REQ_BOOL,
+    "%s: option 'df' must be 0 or 1 (got %g)", NULL },
+  { P_FDJAC, ISO_CHECK_SET, ISO_REQ_BOOL,
+    "%s: option 'fdjac' must be 0 or 1 (got %g)", NULL },
+  { P_M, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: mass 'm' must be > 0 (got %g)", NULL },
+  { P_KV, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: stiffness 'kv' must be > 0 (got %g)", NULL },
+  { P_A, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: length 'a' must be > 0 (got %g)", NULL },
+  { P_KF, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: friction spring stiffness 'kf' must be > 0 (got %g)", NULL },
+  { P_KH, ISO_CHECK_ALWAYS, ISO_REQ_NONNEG,
+    "%s: negative stiffness 'kh' = %g", NULL },
+  { G_DELTA, ISO_CHECK_AFTER, ISO_REQ_ABOVE1,
+    "%s: 'delta' = L0/a must be > 1 (compressed horizontal springs; got "
+    "%g)", NULL },
+  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: 'gamma' must be >= 0 (negative stiffness; got %g)", NULL },
+  { G_KAPPA, ISO_CHECK_AFTER, ISO_REQ_UNIT,
+    "%s: 'kappa' must lie in (0, 1) (got %g)", NULL },
+  { G_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: damping ratio 'xi' must be >= 0 (got %g)", NULL },
+  { G_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: base amplitude 'Zhat' must be > 0 (got %g)", NULL },
+  { G_FS, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: slip force 'Fs_hat' must be > 0 (got %g)", NULL },
+  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, f2_check_bistable },
+};
+
+/* gamma = kh / k_ref, k_ref = kv + kf. */
+static double
+f2_gamma (const double v[])
+{
+  return v[P_KH] / (v[P_KV] + v[P_KF]);
+}
+
+/* kappa = kf / k_ref. */
+static double
+f2_kappa (const double v[])
+{
+  return v[P_KF] / (v[P_KV] + v[P_KF]);
+}
+
+/* xi = c / (2 sqrt(k_ref m)). */
+static double
+f2_xi (const double v[])
+{
+  return v[P_C] / (2.0 * sqrt ((v[P_KV] + v[P_KF]) * v[P_M]));
+}
+
+/* Fs_hat = Fs / (k_ref a). */
+static double
+f2_fs_hat (const double v[])
+{
+  return v[P_FS] / ((v[P_KV] + v[P_KF]) * v[P_A]);
+}
+
+/* Each group after its partner, with the current scales m, kv, kf, a. */
+static const iso_derivation f2_derive[] = {
+  { G_DELTA, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_L0, P_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: free length 'L0' must be > 0 (got %g)" },
+  { G_GAMMA, ISO_DERIVE_FN, 1.0, 1, 3, { P_KH, P_KV, P_KF }, f2_gamma,
+    ISO_REQ_NONE, NULL },
+  { G_KAPPA, ISO_DERIVE_FN, 1.0, 1, 2, { P_KF, P_KV }, f2_kappa,
+    ISO_REQ_NONE, NULL },
+  { G_XI, ISO_DERIVE_FN, 1.0, 1, 4, { P_C, P_KV, P_KF, P_M }, f2_xi,
+    ISO_REQ_NONNEG, "%s: damping 'c' must be >= 0 (got %g)" },
+  { G_ZHAT, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_Z, P_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: base amplitude 'Z' must be > 0 (got %g)" },
+  { G_FS, ISO_DERIVE_FN, 1.0, 1, 4, { P_FS, P_KV, P_KF, P_A }, f2_fs_hat,
+    ISO_REQ_POSITIVE, "%s: slip force 'Fs' must be > 0 (got %g)" },
+};
+
+/* Negative slipping stiffness 1 - kappa + gamma (1 - delta). */
+static void
+f2_warn (const double v[], char *warn, size_t len)
+{
+  double slip = 1.0 - v[G_KAPPA] + v[G_GAMMA] * (1.0 - v[G_DELTA]);
+  if (slip < 0)
+    snprintf (warn, len, "friction2: the slipping stiffness 1 - kappa + "
+              "gamma (1 - delta) = %g is negative (unstable while slipping)",
+              slip);
+}
+
+static const iso_resolve_spec f2_spec = {
+  "%s: parameter '%s' is not a finite number", 1,
+  sizeof f2_checks / sizeof f2_checks[0], f2_checks,
+  sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn
+};
 
 /* ---- Callbacks (p = Omega, delta, gamma, kappa, xi, Zhat, Fs_hat) ---- */
 
@@ -407,18 +369,12 @@ f2_integrate (const void *data, const double p[], const hb_plan *hp,
 static double
 f2_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = 1.0, kv = 18000.0, kf = 2000.0;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "kv") == 0)
-        kv = values[i];
-      else if (strcmp (names[i], "kf") == 0)
-        kf = values[i];
-    }
-  return (m > 0 && kv + kf > 0) ? sqrt ((kv + kf) / m) : NAN;
+  double v[sizeof f2_params / sizeof f2_params[0]];
+  iso_param_values (f2_params, sizeof v / sizeof v[0], nset, names, values,
+                    v);
+  return (v[P_M] > 0 && v[P_KV] + v[P_KF] > 0)
+             ? sqrt ((v[P_KV] + v[P_KF]) / v[P_M])
+             : NAN;
 }
 
 const iso_model_type iso_friction2_type = {
@@ -437,7 +393,7 @@ const iso_model_type iso_friction2_type = {
   1,
   HB_ODD,
   1024,
-  f2_resolve,
+  NULL,
   sizeof (f2_data),
   f2_system,
   f2_output,
@@ -445,5 +401,5 @@ const iso_model_type iso_friction2_type = {
   3,
   f2_omega0,
   { 0.1, 1.5 },
-  NULL, NULL, NULL,
+  &f2_spec, iso_resolve_table, NULL,
 };

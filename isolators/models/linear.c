@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
+#include "iso_resolve.h"
 
 static const iso_param_info linear_params[] = {
   { "xi", ISO_GROUP, "1", 0.05, "damping ratio c / (2 sqrt(k m))" },
@@ -34,75 +35,33 @@ static const iso_preset linear_presets[] = {
     "xi=0.01,Zhat=0.008" },
 };
 
-static int
-linear_resolve (size_t nset, const char *const names[], const double values[],
-                double g[], double opt[], char *err, char *warn, size_t errlen)
-{
-  double xi = linear_params[0].def, Zhat = linear_params[1].def;
-  double m = 1.0, k = 10000.0, c = NAN, Z = NAN, a = 0.01;
-  int xi_from_c = 0, Zhat_from_Z = 0;
-  size_t i;
-  (void) opt;
-  warn[0] = '\0';
-  for (i = 0; i < nset; i++)
-    {
-      const char *nm = names[i];
-      double v = values[i];
-      if (strcmp (nm, "xi") == 0)
-        xi = v, xi_from_c = 0;
-      else if (strcmp (nm, "Zhat") == 0)
-        Zhat = v, Zhat_from_Z = 0;
-      else if (strcmp (nm, "m") == 0)
-        m = v;
-      else if (strcmp (nm, "k") == 0)
-        k = v;
-      else if (strcmp (nm, "c") == 0)
-        c = v, xi_from_c = 1;
-      else if (strcmp (nm, "Z") == 0)
-        Z = v, Zhat_from_Z = 1;
-      else if (strcmp (nm, "a") == 0)
-        a = v;
-      else
-        {
-          snprintf (err, errlen, "linear: unknown parameter '%s'", nm);
-          return ISO_EUNKNOWN;
-        }
-    }
-  if (!(m > 0))
-    return snprintf (err, errlen, "linear: mass m must be > 0 (got %g)", m),
-           ISO_EPARAM;
-  if (!(k > 0))
-    return snprintf (err, errlen, "linear: stiffness k must be > 0 (got %g)",
-                     k), ISO_EPARAM;
-  if (!(a > 0))
-    return snprintf (err, errlen, "linear: length scale a must be > 0 (got %g)",
-                     a), ISO_EPARAM;
-  if (xi_from_c)
-    {
-      if (!(c >= 0))
-        return snprintf (err, errlen,
-                         "linear: damping c must be >= 0 (got %g)", c),
-               ISO_EPARAM;
-      xi = c / (2.0 * sqrt (k * m));
-    }
-  if (Zhat_from_Z)
-    {
-      if (!(Z > 0))
-        return snprintf (err, errlen,
-                         "linear: base amplitude Z must be > 0 (got %g)", Z),
-               ISO_EPARAM;
-      Zhat = Z / a;
-    }
-  if (!(xi >= 0) || !isfinite (xi))
-    return snprintf (err, errlen, "linear: damping ratio xi must be >= 0 "
-                     "(got %g)", xi), ISO_EPARAM;
-  if (!(Zhat > 0) || !isfinite (Zhat))
-    return snprintf (err, errlen, "linear: base amplitude Zhat must be > 0 "
-                     "(got %g)", Zhat), ISO_EPARAM;
-  g[0] = xi;
-  g[1] = Zhat;
-  return CONT_OK;
-}
+enum { T_XI, T_ZHAT, T_M, T_K, T_C, T_Z, T_A };
+
+static const iso_check linear_checks[] = {
+  { T_M, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: mass m must be > 0 (got %g)", NULL },
+  { T_K, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: stiffness k must be > 0 (got %g)", NULL },
+  { T_A, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
+    "%s: length scale a must be > 0 (got %g)", NULL },
+  { T_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG_FINITE,
+    "%s: damping ratio xi must be >= 0 (got %g)", NULL },
+  { T_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE_FINITE,
+    "%s: base amplitude Zhat must be > 0 (got %g)", NULL },
+};
+
+/* xi = c / (2 sqrt(k m)) after c, Zhat = Z / a after Z. */
+static const iso_derivation linear_derive[] = {
+  { T_XI, ISO_DERIVE_ROOT, 2.0, 1, 3, { T_C, T_K, T_M }, NULL,
+    ISO_REQ_NONNEG, "%s: damping c must be >= 0 (got %g)" },
+  { T_ZHAT, ISO_DERIVE_RATIO, 1.0, 1, 2, { T_Z, T_A }, NULL,
+    ISO_REQ_POSITIVE, "%s: base amplitude Z must be > 0 (got %g)" },
+};
+
+static const iso_resolve_spec linear_spec = {
+  NULL, 0, sizeof linear_checks / sizeof linear_checks[0], linear_checks,
+  sizeof linear_derive / sizeof linear_derive[0], linear_derive, NULL
+};
 
 /* p = (Omega, xi, Zhat): M = 1, C = 2 xi, K = 1. */
 static int
@@ -162,16 +121,10 @@ linear_output (const hb_plan *hp, const double X[], const double p[],
 static double
 linear_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = 1.0, k = 10000.0;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "k") == 0)
-        k = values[i];
-    }
-  return (m > 0 && k > 0) ? sqrt (k / m) : NAN;
+  double v[sizeof linear_params / sizeof linear_params[0]];
+  iso_param_values (linear_params, sizeof v / sizeof v[0], nset, names,
+                    values, v);
+  return (v[T_M] > 0 && v[T_K] > 0) ? sqrt (v[T_K] / v[T_M]) : NAN;
 }
 
 const iso_model_type iso_linear_type = {
@@ -186,7 +139,7 @@ const iso_model_type iso_linear_type = {
   1,
   HB_ODD,
   0,
-  linear_resolve,
+  NULL,
   0,
   linear_system,
   linear_output,
@@ -194,5 +147,5 @@ const iso_model_type iso_linear_type = {
   0,
   linear_omega0,
   { 0.05, 5.0 },
-  NULL, NULL, NULL,
+  &linear_spec, iso_resolve_table, NULL,
 };

@@ -41,6 +41,7 @@
 #include <string.h>
 
 #include "iso.h"
+#include "iso_resolve.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -142,216 +143,111 @@ typedef struct
   double binom[QZS_TAYLOR_MAX / 2 + 1]; /* b_0 .. b_7                */
 } qzs_data;
 
-/* ---- resolve: ordered settings -> groups ---------------------------- */
+/* ---- resolve: ordered settings -> groups (iso_resolve.h) ------------ */
 
-static size_t
-qzs_find (const char *name)
-{
-  size_t i;
-  for (i = 0; i < QZS_NTAB; i++)
-    if (strcmp (qzs_params[i].name, name) == 0)
-      return i;
-  return (size_t) -1;
-}
-
-/* Latest setting index among deps (-1 if none set); *avail = 0 if a
- * dependency has no value. */
-static long
-qzs_latest (const long t[], const double v[], const size_t deps[],
-            size_t nd, int *avail)
-{
-  long tm = -1;
-  size_t i;
-  *avail = 1;
-  for (i = 0; i < nd; i++)
-    {
-      if (t[deps[i]] > tm)
-        tm = t[deps[i]];
-      if (!isfinite (v[deps[i]]))
-        *avail = 0;
-    }
-  return tm;
-}
-
-/* Group gi is derived from the physical parameters deps when one of them
- * was set after the group itself and all of them have values. */
+/* gamma <= 1/(delta - 1): 1 + gamma (1 - delta) >= 0 up to round-off. */
 static int
-qzs_derived (const long t[], const double v[], size_t gi, const size_t deps[],
-             size_t nd)
+qzs_check_bistable (const double v[], char *err, size_t errlen)
 {
-  int avail;
-  long tm = qzs_latest (t, v, deps, nd, &avail);
-  return avail && tm > t[gi];
+  double delta = v[T_DELTA], gamma = v[T_GAMMA];
+  double lin = 1.0 + gamma * (1.0 - delta);
+  if (!(lin < -QZS_BISTABLE_TOL))
+    return 0;
+  snprintf (err, errlen,
+            "qzs: gamma = %g with delta = %g is bistable: "
+            "1 + gamma (1 - delta) = %g < 0 (need gamma <= "
+            "1/(delta - 1) = %g)",
+            gamma, delta, lin, 1.0 / (delta - 1.0));
+  return 1;
 }
 
+/* taylor: 0 or an odd order 1..QZS_TAYLOR_MAX. */
 static int
-qzs_resolve (size_t nset, const char *const names[], const double values[],
-             double g[], double opt[], char *err, char *warn, size_t errlen)
+qzs_check_taylor (const double v[], char *err, size_t errlen)
 {
-  double v[QZS_NTAB];
-  long t[QZS_NTAB];
-  size_t i;
-  static const size_t dep_delta[] = { T_L0, T_A };
-  static const size_t dep_gamma[] = { T_KH, T_KV };
-  static const size_t dep_xi[] = { T_C, T_KV, T_M };
-  static const size_t dep_zhat[] = { T_Z, T_A };
-  static const size_t dep_xih[] = { T_CH, T_KV, T_M };
-  double delta, gamma, lin;
-  int tay;
+  int tay = (int) v[T_TAYLOR];
+  if ((double) tay == v[T_TAYLOR]
+      && (tay == 0 || (tay >= 1 && tay <= QZS_TAYLOR_MAX && tay % 2 != 0)))
+    return 0;
+  snprintf (err, errlen,
+            "qzs: taylor = %g must be 0 (exact law) or an odd order 1..%d",
+            v[T_TAYLOR], QZS_TAYLOR_MAX);
+  return 1;
+}
 
-  if (err && errlen)
-    err[0] = '\0';
-  if (warn && errlen)
-    warn[0] = '\0';
-  for (i = 0; i < QZS_NTAB; i++)
-    {
-      v[i] = qzs_params[i].def;
-      t[i] = -1;
-    }
-  for (i = 0; i < nset; i++)
-    {
-      size_t k = names && names[i] ? qzs_find (names[i]) : (size_t) -1;
-      if (k == (size_t) -1)
-        {
-          if (err)
-            snprintf (err, errlen, "qzs: unknown parameter '%s'",
-                      names && names[i] ? names[i] : "(null)");
-          return ISO_EUNKNOWN;
-        }
-      if (!isfinite (values[i]))
-        {
-          if (err)
-            snprintf (err, errlen, "qzs: %s must be a finite number",
-                      qzs_params[k].name);
-          return ISO_EPARAM;
-        }
-      v[k] = values[i];
-      t[k] = (long) i;
-    }
+/* Physical parameters that were given must be physical; then the groups. */
+static const iso_check qzs_checks[] = {
+  { T_M, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: m = %g must be > 0",
+    NULL },
+  { T_KV, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: kv = %g must be > 0",
+    NULL },
+  { T_L0, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: L0 = %g must be > 0",
+    NULL },
+  { T_A, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: a = %g must be > 0",
+    NULL },
+  { T_Z, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: Z = %g must be > 0",
+    NULL },
+  { T_KH, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
+    "%s: kh = %g must be >= 0 (negative stiffness)", NULL },
+  { T_C, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
+    "%s: c = %g must be >= 0 (negative damping)", NULL },
+  { T_CH, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
+    "%s: ch = %g must be >= 0 (negative damping)", NULL },
+  { T_DELTA, ISO_CHECK_AFTER, ISO_REQ_ABOVE1,
+    "%s: delta = L0/a = %g must be > 1 (the horizontal springs must be "
+    "compressed at the equilibrium)", NULL },
+  { T_GAMMA, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: gamma = 2 kh/kv = %g must be >= 0 (negative stiffness)", NULL },
+  { T_GAMMA, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, qzs_check_bistable },
+  { T_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: xi = %g must be >= 0 (negative damping)", NULL },
+  { T_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: Zhat = Z/a = %g must be > 0 (transmissibility is relative to the "
+    "base amplitude)", NULL },
+  { T_WHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE, "%s: w_hat = %g must be > 0",
+    NULL },
+  { T_XIH, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: xi_h = %g must be >= 0 (negative damping)", NULL },
+  { T_TAYLOR, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, qzs_check_taylor },
+};
 
-  /* physical parameters that were given must be physical */
-  {
-    static const size_t pos[] = { T_M, T_KV, T_L0, T_A, T_Z };
-    static const size_t nonneg[] = { T_KH, T_C, T_CH };
-    for (i = 0; i < sizeof pos / sizeof pos[0]; i++)
-      if (t[pos[i]] >= 0 && !(v[pos[i]] > 0.0))
-        {
-          if (err)
-            snprintf (err, errlen, "qzs: %s = %g must be > 0",
-                      qzs_params[pos[i]].name, v[pos[i]]);
-          return ISO_EPARAM;
-        }
-    for (i = 0; i < sizeof nonneg / sizeof nonneg[0]; i++)
-      if (t[nonneg[i]] >= 0 && !(v[nonneg[i]] >= 0.0))
-        {
-          if (err)
-            snprintf (err, errlen,
-                      "qzs: %s = %g must be >= 0 (negative %s)",
-                      qzs_params[nonneg[i]].name, v[nonneg[i]],
-                      nonneg[i] == T_KH ? "stiffness" : "damping");
-          return ISO_EPARAM;
-        }
-  }
+/* Each group after any of its physical parameters: delta = L0/a,
+ * gamma = 2 kh/kv, xi = c/(2 sqrt(kv m)), Zhat = Z/a,
+ * xi_h = ch/sqrt(kv m). */
+static const iso_derivation qzs_derive[] = {
+  { T_DELTA, ISO_DERIVE_RATIO, 1.0, 2, 2, { T_L0, T_A }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_GAMMA, ISO_DERIVE_RATIO, 2.0, 2, 2, { T_KH, T_KV }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_XI, ISO_DERIVE_ROOT, 2.0, 3, 3, { T_C, T_KV, T_M }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_ZHAT, ISO_DERIVE_RATIO, 1.0, 2, 2, { T_Z, T_A }, NULL, ISO_REQ_NONE,
+    NULL },
+  { T_XIH, ISO_DERIVE_ROOT, 1.0, 3, 3, { T_CH, T_KV, T_M }, NULL,
+    ISO_REQ_NONE, NULL },
+};
 
-  /* groups: direct value, or derived when a physical dependency is later */
-  if (qzs_derived (t, v, T_DELTA, dep_delta, 2))
-    v[T_DELTA] = v[T_L0] / v[T_A];
-  if (qzs_derived (t, v, T_GAMMA, dep_gamma, 2))
-    v[T_GAMMA] = 2.0 * v[T_KH] / v[T_KV];
-  if (qzs_derived (t, v, T_XI, dep_xi, 3))
-    v[T_XI] = v[T_C] / (2.0 * sqrt (v[T_KV] * v[T_M]));
-  if (qzs_derived (t, v, T_ZHAT, dep_zhat, 2))
-    v[T_ZHAT] = v[T_Z] / v[T_A];
-  if (qzs_derived (t, v, T_XIH, dep_xih, 3))
-    v[T_XIH] = v[T_CH] / sqrt (v[T_KV] * v[T_M]);
-
-  delta = v[T_DELTA];
-  gamma = v[T_GAMMA];
-  if (!(delta > 1.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: delta = L0/a = %g must be > 1 (the horizontal "
-                  "springs must be compressed at the equilibrium)",
-                  delta);
-      return ISO_EPARAM;
-    }
-  if (!(gamma >= 0.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: gamma = 2 kh/kv = %g must be >= 0 (negative "
-                  "stiffness)",
-                  gamma);
-      return ISO_EPARAM;
-    }
-  lin = 1.0 + gamma * (1.0 - delta);
-  if (lin < -QZS_BISTABLE_TOL)
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: gamma = %g with delta = %g is bistable: "
-                  "1 + gamma (1 - delta) = %g < 0 (need gamma <= "
-                  "1/(delta - 1) = %g)",
-                  gamma, delta, lin, 1.0 / (delta - 1.0));
-      return ISO_EPARAM;
-    }
-  if (!(v[T_XI] >= 0.0))
-    {
-      if (err)
-        snprintf (err, errlen, "qzs: xi = %g must be >= 0 (negative damping)",
-                  v[T_XI]);
-      return ISO_EPARAM;
-    }
-  if (!(v[T_ZHAT] > 0.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: Zhat = Z/a = %g must be > 0 (transmissibility is "
-                  "relative to the base amplitude)",
-                  v[T_ZHAT]);
-      return ISO_EPARAM;
-    }
-  if (!(v[T_WHAT] > 0.0))
-    {
-      if (err)
-        snprintf (err, errlen, "qzs: w_hat = %g must be > 0", v[T_WHAT]);
-      return ISO_EPARAM;
-    }
-  if (!(v[T_XIH] >= 0.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: xi_h = %g must be >= 0 (negative damping)", v[T_XIH]);
-      return ISO_EPARAM;
-    }
-  tay = (int) v[T_TAYLOR];
-  if ((double) tay != v[T_TAYLOR]
-      || (tay != 0 && (tay < 1 || tay > QZS_TAYLOR_MAX || tay % 2 == 0)))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "qzs: taylor = %g must be 0 (exact law) or an odd order "
-                  "1..%d",
-                  v[T_TAYLOR], QZS_TAYLOR_MAX);
-      return ISO_EPARAM;
-    }
-  if (warn && errlen && v[T_WHAT] != 1.0)
-    snprintf (warn, errlen,
+static void
+qzs_warn (const double v[], char *warn, size_t len)
+{
+  double lin = 1.0 + v[T_GAMMA] * (1.0 - v[T_DELTA]);
+  if (v[T_WHAT] != 1.0)
+    snprintf (warn, len,
               "qzs: w_hat = %g != 1 makes the response asymmetric: it needs "
               "all harmonics (HB_ALL, with the mean), not the default odd "
               "set, and a start near the static deflection",
               v[T_WHAT]);
-  else if (warn && errlen && tay == 1 && fabs (lin) < 1e-12)
-    snprintf (warn, errlen,
+  else if ((int) v[T_TAYLOR] == 1 && fabs (lin) < 1e-12)
+    snprintf (warn, len,
               "qzs: taylor = 1 at the QZS point is a spring of zero "
               "stiffness");
-
-  for (i = 0; i < QZS_NGROUPS; i++)
-    g[i] = v[i];
-  opt[0] = (double) tay;
-  return CONT_OK;
 }
+
+static const iso_resolve_spec qzs_spec = {
+  "%s: %s must be a finite number", 0,
+  sizeof qzs_checks / sizeof qzs_checks[0], qzs_checks,
+  sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn
+};
 
 /* ---- callbacks ------------------------------------------------------- */
 
@@ -583,20 +479,11 @@ qzs_output (const hb_plan *hp, const double X[], const double p[],
 static double
 qzs_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = qzs_params[T_M].def, kv = qzs_params[T_KV].def;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (!names || !names[i])
-        continue;
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "kv") == 0)
-        kv = values[i];
-    }
-  if (!(m > 0.0) || !(kv > 0.0))
+  double v[QZS_NTAB];
+  iso_param_values (qzs_params, QZS_NTAB, nset, names, values, v);
+  if (!(v[T_M] > 0.0) || !(v[T_KV] > 0.0))
     return NAN;
-  return sqrt (kv / m);
+  return sqrt (v[T_KV] / v[T_M]);
 }
 
 const iso_model_type iso_qzs_type = {
@@ -615,7 +502,7 @@ const iso_model_type iso_qzs_type = {
   1,
   HB_ODD,
   QZS_NT_MIN,
-  qzs_resolve,
+  NULL,
   sizeof (qzs_data),
   qzs_system,
   qzs_output,
@@ -623,5 +510,5 @@ const iso_model_type iso_qzs_type = {
   2,
   qzs_omega0,
   { 0.05, 5.0 },
-  NULL, NULL, NULL,
+  &qzs_spec, iso_resolve_table, NULL,
 };

@@ -45,6 +45,7 @@
 #include <string.h>
 
 #include "iso.h"
+#include "iso_resolve.h"
 #include "iso_rubber.h"
 
 #ifndef M_PI
@@ -202,159 +203,80 @@ rb_eta (const rb_data *d, double U, double *e, double *de)
     }
 }
 
-/* ---- resolve ----------------------------------------------------------- */
+/* ---- resolve (iso_resolve.h) ------------------------------------------- */
 
-static size_t
-rb_find (const char *name)
+/* gstc <= 1/(2 (delta - 1)): 1 + 2 gstc (1 - delta) >= 0 up to round-off. */
+static int
+rb_check_bistable (const double v[], char *err, size_t errlen)
 {
-  size_t i;
-  for (i = 0; i < RB_NTAB; i++)
-    if (strcmp (rb_params[i].name, name) == 0)
-      return i;
-  return (size_t) -1;
+  double lin = 1.0 + 2.0 * v[T_GSTC] * (1.0 - v[T_DELTA]);
+  if (!(lin < -RB_BISTABLE_TOL))
+    return 0;
+  snprintf (err, errlen,
+            "rubber: gstc = %g with delta = %g is bistable: "
+            "1 + 2 gstc (1 - delta) = %g < 0 (need gstc <= %g)",
+            v[T_GSTC], v[T_DELTA], lin, 1.0 / (2.0 * (v[T_DELTA] - 1.0)));
+  return 1;
 }
 
-static int
-rb_derived (const long t[], const double v[], size_t gi, const size_t deps[],
-            size_t nd)
+#define RB_POSITIVE(T, WHEN, NAME)                                          \
+  { T, WHEN, ISO_REQ_POSITIVE, "%s: " NAME " = %g must be > 0", NULL }
+
+/* Physical parameters that were given, and the options, must be
+ * physical; then the groups. */
+static const iso_check rb_checks[] = {
+  RB_POSITIVE (T_M, ISO_CHECK_IF_SET, "m"),
+  RB_POSITIVE (T_L0, ISO_CHECK_IF_SET, "L0"),
+  RB_POSITIVE (T_Z, ISO_CHECK_IF_SET, "Z"),
+  RB_POSITIVE (T_KV, ISO_CHECK_ALWAYS, "kv"),
+  RB_POSITIVE (T_A, ISO_CHECK_ALWAYS, "a"),
+  RB_POSITIVE (T_KMAX, ISO_CHECK_ALWAYS, "kdyn_max"),
+  RB_POSITIVE (T_UFIT, ISO_CHECK_ALWAYS, "U_fit"),
+  { T_KSTC, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
+    "%s: kstc = %g must be >= 0 (negative stiffness)", NULL },
+  { T_C, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
+    "%s: c = %g must be >= 0 (negative damping)", NULL },
+  { T_DELTA, ISO_CHECK_AFTER, ISO_REQ_ABOVE1,
+    "%s: delta = L0/a = %g must be > 1 (the elastomers must be compressed "
+    "at the equilibrium)", NULL },
+  { T_GSTC, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: gstc = kstc/kv = %g must be >= 0 (negative stiffness)", NULL },
+  { T_GSTC, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, rb_check_bistable },
+  { T_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
+    "%s: xi = %g must be >= 0 (negative damping)", NULL },
+  { T_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
+    "%s: Zhat = Z/a = %g must be > 0", NULL },
+};
+
+/* Each group after any of its physical parameters: delta = L0/a,
+ * gstc = kstc/kv, xi = c/(2 sqrt(kv m)), Zhat = Z/a. */
+static const iso_derivation rb_derive[] = {
+  { T_DELTA, ISO_DERIVE_RATIO, 1.0, 2, 2, { T_L0, T_A }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_GSTC, ISO_DERIVE_RATIO, 1.0, 2, 2, { T_KSTC, T_KV }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_XI, ISO_DERIVE_ROOT, 2.0, 3, 3, { T_C, T_KV, T_M }, NULL,
+    ISO_REQ_NONE, NULL },
+  { T_ZHAT, ISO_DERIVE_RATIO, 1.0, 2, 2, { T_Z, T_A }, NULL, ISO_REQ_NONE,
+    NULL },
+};
+
+/* The base amplitude beyond the range of the fits. */
+static void
+rb_warn (const double v[], char *warn, size_t len)
 {
-  long tm = -1;
-  size_t i;
-  for (i = 0; i < nd; i++)
-    {
-      if (!isfinite (v[deps[i]]))
-        return 0;
-      if (t[deps[i]] > tm)
-        tm = t[deps[i]];
-    }
-  return tm > t[gi];
-}
-
-static int
-rb_resolve (size_t nset, const char *const names[], const double values[],
-            double g[], double opt[], char *err, char *warn, size_t errlen)
-{
-  double v[RB_NTAB];
-  long t[RB_NTAB];
-  size_t i;
-  static const size_t dep_delta[] = { T_L0, T_A };
-  static const size_t dep_gstc[] = { T_KSTC, T_KV };
-  static const size_t dep_xi[] = { T_C, T_KV, T_M };
-  static const size_t dep_zhat[] = { T_Z, T_A };
-  static const size_t pos[] = { T_M, T_L0, T_Z, T_KV, T_A, T_KMAX, T_UFIT };
-  static const size_t nonneg[] = { T_KSTC, T_C };
-  double lin;
-
-  if (err && errlen)
-    err[0] = '\0';
-  if (warn && errlen)
-    warn[0] = '\0';
-  for (i = 0; i < RB_NTAB; i++)
-    {
-      v[i] = rb_params[i].def;
-      t[i] = -1;
-    }
-  for (i = 0; i < nset; i++)
-    {
-      size_t k = names && names[i] ? rb_find (names[i]) : (size_t) -1;
-      if (k == (size_t) -1)
-        {
-          if (err)
-            snprintf (err, errlen, "rubber: unknown parameter '%s'",
-                      names && names[i] ? names[i] : "(null)");
-          return ISO_EUNKNOWN;
-        }
-      if (!isfinite (values[i]))
-        {
-          if (err)
-            snprintf (err, errlen, "rubber: %s must be a finite number",
-                      rb_params[k].name);
-          return ISO_EPARAM;
-        }
-      v[k] = values[i];
-      t[k] = (long) i;
-    }
-  for (i = 0; i < sizeof pos / sizeof pos[0]; i++)
-    if ((t[pos[i]] >= 0 || pos[i] >= RB_FIRST_OPT) && !(v[pos[i]] > 0.0))
-      {
-        if (err)
-          snprintf (err, errlen, "rubber: %s = %g must be > 0",
-                    rb_params[pos[i]].name, v[pos[i]]);
-        return ISO_EPARAM;
-      }
-  for (i = 0; i < sizeof nonneg / sizeof nonneg[0]; i++)
-    if (t[nonneg[i]] >= 0 && !(v[nonneg[i]] >= 0.0))
-      {
-        if (err)
-          snprintf (err, errlen, "rubber: %s = %g must be >= 0 (negative %s)",
-                    rb_params[nonneg[i]].name, v[nonneg[i]],
-                    nonneg[i] == T_KSTC ? "stiffness" : "damping");
-        return ISO_EPARAM;
-      }
-
-  if (rb_derived (t, v, T_DELTA, dep_delta, 2))
-    v[T_DELTA] = v[T_L0] / v[T_A];
-  if (rb_derived (t, v, T_GSTC, dep_gstc, 2))
-    v[T_GSTC] = v[T_KSTC] / v[T_KV];
-  if (rb_derived (t, v, T_XI, dep_xi, 3))
-    v[T_XI] = v[T_C] / (2.0 * sqrt (v[T_KV] * v[T_M]));
-  if (rb_derived (t, v, T_ZHAT, dep_zhat, 2))
-    v[T_ZHAT] = v[T_Z] / v[T_A];
-
-  if (!(v[T_DELTA] > 1.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "rubber: delta = L0/a = %g must be > 1 (the elastomers "
-                  "must be compressed at the equilibrium)",
-                  v[T_DELTA]);
-      return ISO_EPARAM;
-    }
-  if (!(v[T_GSTC] >= 0.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "rubber: gstc = kstc/kv = %g must be >= 0 (negative "
-                  "stiffness)",
-                  v[T_GSTC]);
-      return ISO_EPARAM;
-    }
-  lin = 1.0 + 2.0 * v[T_GSTC] * (1.0 - v[T_DELTA]);
-  if (lin < -RB_BISTABLE_TOL)
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "rubber: gstc = %g with delta = %g is bistable: "
-                  "1 + 2 gstc (1 - delta) = %g < 0 (need gstc <= %g)",
-                  v[T_GSTC], v[T_DELTA], lin,
-                  1.0 / (2.0 * (v[T_DELTA] - 1.0)));
-      return ISO_EPARAM;
-    }
-  if (!(v[T_XI] >= 0.0))
-    {
-      if (err)
-        snprintf (err, errlen,
-                  "rubber: xi = %g must be >= 0 (negative damping)", v[T_XI]);
-      return ISO_EPARAM;
-    }
-  if (!(v[T_ZHAT] > 0.0))
-    {
-      if (err)
-        snprintf (err, errlen, "rubber: Zhat = Z/a = %g must be > 0",
-                  v[T_ZHAT]);
-      return ISO_EPARAM;
-    }
-  if (warn && errlen && v[T_ZHAT] * v[T_A] * 1000.0 > v[T_UFIT])
-    snprintf (warn, errlen,
+  if (v[T_ZHAT] * v[T_A] * 1000.0 > v[T_UFIT])
+    snprintf (warn, len,
               "rubber: Z = %g mm exceeds the fitted range U <= %g mm of "
               "k_dyn and eta",
               v[T_ZHAT] * v[T_A] * 1000.0, v[T_UFIT]);
-  for (i = 0; i < RB_NGROUPS; i++)
-    g[i] = v[i];
-  for (i = 0; i < RB_NOPT; i++)
-    opt[i] = v[RB_FIRST_OPT + i];
-  return CONT_OK;
 }
+
+static const iso_resolve_spec rb_spec = {
+  "%s: %s must be a finite number", 0,
+  sizeof rb_checks / sizeof rb_checks[0], rb_checks,
+  sizeof rb_derive / sizeof rb_derive[0], rb_derive, rb_warn
+};
 
 /* ---- callbacks ----------------------------------------------------------- */
 
@@ -635,20 +557,11 @@ rb_output (const hb_plan *hp, const double X[], const double p[],
 static double
 rb_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double m = rb_params[T_M].def, kv = rb_params[T_KV].def;
-  size_t i;
-  for (i = 0; i < nset; i++)
-    {
-      if (!names || !names[i])
-        continue;
-      if (strcmp (names[i], "m") == 0)
-        m = values[i];
-      else if (strcmp (names[i], "kv") == 0)
-        kv = values[i];
-    }
-  if (!(m > 0.0) || !(kv > 0.0))
+  double v[RB_NTAB];
+  iso_param_values (rb_params, RB_NTAB, nset, names, values, v);
+  if (!(v[T_M] > 0.0) || !(v[T_KV] > 0.0))
     return NAN;
-  return sqrt (kv / m);
+  return sqrt (v[T_KV] / v[T_M]);
 }
 
 extern const iso_model_type iso_rubber_type;
@@ -692,7 +605,7 @@ const iso_model_type iso_rubber_type = {
   1,
   HB_ALL,
   32,
-  rb_resolve,
+  NULL,
   sizeof (rb_data),
   rb_system,
   rb_output,
@@ -700,5 +613,5 @@ const iso_model_type iso_rubber_type = {
   2,
   rb_omega0,
   { 0.1, 1.5 },
-  NULL, NULL, NULL,
+  &rb_spec, iso_resolve_table, NULL,
 };

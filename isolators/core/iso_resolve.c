@@ -1,0 +1,230 @@
+/* isolators/core/iso_resolve.c -- the table-driven resolve of settings into
+ * groups and options (iso_resolve.h has the steps).
+ *
+ * Part of isocont.  The settings are read into one value per table entry
+ * with the index of the setting that gave it (t[i], -1: default), so
+ * "the latest setting wins" between a group and the physical parameters
+ * it is derived from is a comparison of those indices. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "iso_resolve.h"
+
+/* Largest parameter table the resolver handles (scratch on the stack). */
+#define ISO_RESOLVE_MAXPARAM 64
+
+size_t
+iso_param_find (const iso_param_info *params, size_t n, const char *name)
+{
+  size_t i;
+  if (params == NULL || name == NULL)
+    return (size_t) -1;
+  for (i = 0; i < n; i++)
+    if (strcmp (params[i].name, name) == 0)
+      return i;
+  return (size_t) -1;
+}
+
+void
+iso_param_values (const iso_param_info *params, size_t n, size_t nset,
+                  const char *const names[], const double values[],
+                  double v[])
+{
+  size_t i, k;
+  for (i = 0; i < n; i++)
+    v[i] = params[i].def;
+  for (i = 0; i < nset && names != NULL; i++)
+    if ((k = iso_param_find (params, n, names[i])) != (size_t) -1)
+      v[k] = values[i];
+}
+
+/* Whether x meets requirement req (ISO_REQ_FN: not decided here). */
+static int
+req_ok (int req, double x)
+{
+  switch (req)
+    {
+    case ISO_REQ_POSITIVE:
+      return x > 0.0;
+    case ISO_REQ_NONNEG:
+      return x >= 0.0;
+    case ISO_REQ_ABOVE1:
+      return x > 1.0;
+    case ISO_REQ_UNIT:
+      return x > 0.0 && x < 1.0;
+    case ISO_REQ_FINITE:
+      return isfinite (x);
+    case ISO_REQ_POSITIVE_FINITE:
+      return x > 0.0 && isfinite (x);
+    case ISO_REQ_NONNEG_FINITE:
+      return x >= 0.0 && isfinite (x);
+    case ISO_REQ_BOOL:
+      return x == 0.0 || x == 1.0;
+    default:
+      return 1;
+    }
+}
+
+/* One resolve: the table values and where they came from. */
+typedef struct
+{
+  const iso_model_type *T;
+  const iso_resolve_spec *S;
+  double v[ISO_RESOLVE_MAXPARAM];
+  long t[ISO_RESOLVE_MAXPARAM]; /* index of the setting, -1: default */
+  char *err;
+  size_t errlen;
+} resolve_state;
+
+/* Runs check c; returns ISO_EPARAM with its message if it fails. */
+static int
+run_check (resolve_state *r, const iso_check *c)
+{
+  if (c->req == ISO_REQ_FN)
+    return c->fn (r->v, r->err, r->errlen) ? ISO_EPARAM : CONT_OK;
+  if (req_ok (c->req, r->v[c->param]))
+    return CONT_OK;
+  snprintf (r->err, r->errlen, c->fmt, r->T->name, r->v[c->param]);
+  return ISO_EPARAM;
+}
+
+/* Runs the checks of phase 'when' in table order: ISO_CHECK_SET those
+ * on param, ISO_CHECK_ALWAYS those before the derivations (ALWAYS and,
+ * of a parameter that was set, IF_SET), ISO_CHECK_AFTER the last. */
+static int
+run_checks (resolve_state *r, int when, size_t param)
+{
+  size_t i;
+  int st;
+  for (i = 0; i < r->S->nchecks; i++)
+    {
+      const iso_check *c = &r->S->checks[i];
+      int phase = c->when == ISO_CHECK_IF_SET ? ISO_CHECK_ALWAYS : c->when;
+      if (phase != when || (when == ISO_CHECK_SET && c->param != param)
+          || (c->when == ISO_CHECK_IF_SET && r->t[c->param] < 0))
+        continue;
+      if ((st = run_check (r, c)) != CONT_OK)
+        return st;
+    }
+  return CONT_OK;
+}
+
+/* Step 2: the settings in order. */
+static int
+read_settings (resolve_state *r, size_t nset, const char *const names[],
+               const double values[])
+{
+  const iso_model_type *T = r->T;
+  size_t i, k;
+  int st;
+  for (i = 0; i < nset; i++)
+    {
+      const char *nm = names != NULL && names[i] != NULL ? names[i] : NULL;
+      int finite = isfinite (values[i]);
+      if (r->S->nonfinite != NULL && r->S->nonfinite_first && !finite)
+        goto nonfinite;
+      k = iso_param_find (T->params, T->nparams, nm);
+      if (k == (size_t) -1)
+        {
+          snprintf (r->err, r->errlen, "%s: unknown parameter '%s'", T->name,
+                    nm != NULL ? nm : "(null)");
+          return ISO_EUNKNOWN;
+        }
+      if (r->S->nonfinite != NULL && !finite)
+        goto nonfinite;
+      r->v[k] = values[i];
+      if ((st = run_checks (r, ISO_CHECK_SET, k)) != CONT_OK)
+        return st;
+      r->t[k] = (long) i;
+      continue;
+    nonfinite:
+      snprintf (r->err, r->errlen, r->S->nonfinite, T->name,
+                nm != NULL ? nm : "(null)");
+      return ISO_EPARAM;
+    }
+  return CONT_OK;
+}
+
+/* Step 4 for one group: whether it is derived (a trigger set after it,
+ * every dependency with a value). */
+static int
+is_derived (const resolve_state *r, const iso_derivation *d)
+{
+  long tm = -1;
+  size_t i;
+  for (i = 0; i < d->ndep; i++)
+    {
+      size_t k = d->dep[i];
+      if (r->t[k] < 0 && !isfinite (r->v[k]))
+        return 0;
+      if (i < d->ntrig && r->t[k] > tm)
+        tm = r->t[k];
+    }
+  return tm > r->t[d->group];
+}
+
+static int
+derive_groups (resolve_state *r)
+{
+  size_t i;
+  for (i = 0; i < r->S->nderive; i++)
+    {
+      const iso_derivation *d = &r->S->derive[i];
+      const double *v = r->v;
+      if (!is_derived (r, d))
+        continue;
+      if (d->req != ISO_REQ_NONE && !req_ok (d->req, v[d->dep[0]]))
+        {
+          snprintf (r->err, r->errlen, d->fmt, r->T->name, v[d->dep[0]]);
+          return ISO_EPARAM;
+        }
+      if (d->kind == ISO_DERIVE_RATIO)
+        r->v[d->group] = d->coef * v[d->dep[0]] / v[d->dep[1]];
+      else if (d->kind == ISO_DERIVE_ROOT)
+        r->v[d->group]
+            = v[d->dep[0]] / (d->coef * sqrt (v[d->dep[1]] * v[d->dep[2]]));
+      else
+        r->v[d->group] = d->fn (v);
+    }
+  return CONT_OK;
+}
+
+int
+iso_resolve_table (const iso_model_type *T, size_t nset,
+                   const char *const names[], const double values[],
+                   double g[], double opt[], char *err, char *warn,
+                   size_t errlen)
+{
+  resolve_state r;
+  char ebuf[1];
+  size_t i, io;
+  int st;
+  if (T == NULL || T->type_data == NULL || T->nparams > ISO_RESOLVE_MAXPARAM
+      || (nset > 0 && values == NULL))
+    return CONT_EINVAL;
+  r.T = T;
+  r.S = T->type_data;
+  r.err = (err != NULL && errlen > 0) ? err : ebuf;
+  r.errlen = (err != NULL && errlen > 0) ? errlen : sizeof ebuf;
+  r.err[0] = '\0';
+  if (warn != NULL && errlen > 0)
+    warn[0] = '\0';
+  for (i = 0; i < T->nparams; i++)
+    {
+      r.v[i] = T->params[i].def;
+      r.t[i] = -1;
+    }
+  if ((st = read_settings (&r, nset, names, values)) != CONT_OK
+      || (st = run_checks (&r, ISO_CHECK_ALWAYS, 0)) != CONT_OK
+      || (st = derive_groups (&r)) != CONT_OK
+      || (st = run_checks (&r, ISO_CHECK_AFTER, 0)) != CONT_OK)
+    return st;
+  for (i = 0, io = 0; i < T->nparams; i++)
+    if (i < T->ngroups)
+      g[i] = r.v[i];
+    else if (T->params[i].kind == ISO_OPTION)
+      opt[io++] = r.v[i];
+  if (r.S->warn != NULL && warn != NULL && errlen > 0)
+    r.S->warn (r.v, warn, errlen);
+  return CONT_OK;
+}
