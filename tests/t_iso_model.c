@@ -2,9 +2,11 @@
  * presets, validation), output helpers and the FRF driver's error paths. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "iso.h"
+#include "iso_resolve.h"
 #include "iso_frf.h"
 #include "tap.h"
 
@@ -119,6 +121,181 @@ static const iso_model_type bad_type = {
   bad_output, NULL, 0, NULL, { 0, 0 }, NULL, NULL, NULL
 };
 
+
+/* ---- a table-driven test type: groups r = a / b, s = c / (2 sqrt(b d)),
+ * physical a, b, c, d, option o (0 or 1, checked as it is set) ---- */
+enum { R_R, R_S, R_A, R_B, R_C, R_D, R_O, R_N };
+
+static const iso_param_info rt_params[R_N] = {
+  { "r", ISO_GROUP, "1", 2.0, "ratio a / b (> 1)" },
+  { "s", ISO_GROUP, "1", 0.1, "c / (2 sqrt(b d))" },
+  { "a", ISO_PHYSICAL, "m", 4.0, "numerator of r" },
+  { "b", ISO_PHYSICAL, "m", 2.0, "denominator of r, scale of s" },
+  { "c", ISO_PHYSICAL, "1", NAN, "sets s (no default)" },
+  { "d", ISO_PHYSICAL, "1", 1.0, "scale of s" },
+  { "o", ISO_OPTION, "1", 0.0, "0 or 1" },
+};
+
+/* fails when r s > 10 */
+static int
+rt_check_product (const double v[], char *err, size_t errlen)
+{
+  if (!(v[R_R] * v[R_S] > 10.0))
+    return 0;
+  snprintf (err, errlen, "rt: r s = %g > 10", v[R_R] * v[R_S]);
+  return 1;
+}
+
+static const iso_check rt_checks[] = {
+  { R_O, ISO_CHECK_SET, ISO_REQ_BOOL, "%s: o must be 0 or 1 (got %g)",
+    NULL },
+  { R_B, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE, "%s: b = %g must be > 0",
+    NULL },
+  { R_D, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: d = %g must be > 0",
+    NULL },
+  { R_R, ISO_CHECK_AFTER, ISO_REQ_ABOVE1, "%s: r = %g must be > 1", NULL },
+  { R_S, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, rt_check_product },
+};
+
+/* r after a or b (both trigger), s after c only (b, d are scales) */
+static const iso_derivation rt_derive[] = {
+  { R_R, ISO_DERIVE_RATIO, 1.0, 2, 2, { R_A, R_B }, NULL, ISO_REQ_NONE,
+    NULL },
+  { R_S, ISO_DERIVE_ROOT, 2.0, 1, 3, { R_C, R_B, R_D }, NULL,
+    ISO_REQ_NONNEG, "%s: c = %g must be >= 0" },
+};
+
+static void
+rt_warn (const double v[], char *warn, size_t len)
+{
+  if (v[R_S] > 1.0)
+    snprintf (warn, len, "rt: s = %g > 1", v[R_S]);
+}
+
+static const iso_resolve_spec rt_spec = {
+  "%s: %s is not finite", 0, sizeof rt_checks / sizeof rt_checks[0],
+  rt_checks, sizeof rt_derive / sizeof rt_derive[0], rt_derive, rt_warn
+};
+
+static const iso_model_type rt_type = {
+  "rt", "table-driven resolve test type", R_N, rt_params, 2, 0, NULL, 0,
+  HB_ODD, 0, NULL, 0, NULL, NULL, NULL, 0, NULL, { 0, 0 },
+  &rt_spec, iso_resolve_table, NULL
+};
+
+/* Resolves "n1=v1,n2=v2,..." (at most 8) of rt_type. */
+static int
+rt_resolve (const char *list, double g[2], double opt[1], char *err,
+            char *warn)
+{
+  const char *names[8];
+  double values[8];
+  char buf[8][16];
+  size_t n = 0;
+  const char *s = list;
+  while (s != NULL && *s != '\0' && n < 8)
+    {
+      const char *eq = strchr (s, '=');
+      snprintf (buf[n], sizeof buf[n], "%.*s", (int) (eq - s), s);
+      names[n] = buf[n];
+      values[n] = strtod (eq + 1, NULL);
+      n++;
+      s = strchr (s, ',');
+      if (s != NULL)
+        s++;
+    }
+  return iso_model_type_resolve (&rt_type, n, names, values, g, opt, err,
+                                 warn, 256);
+}
+
+/* The steps of iso_resolve_table on rt_type. */
+static void
+test_resolve_table (void)
+{
+  double g[2], opt[1], v[R_N];
+  char err[256], warn[256];
+  int st;
+  const char *nm[2] = { "a", "zz" };
+  double vals[2] = { 8.0, 1.0 };
+
+  st = rt_resolve ("", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[0] == 2.0 && g[1] == 0.1 && opt[0] == 0.0
+              && warn[0] == '\0' && err[0] == '\0',
+          "resolve table: defaults (%s)", err);
+  st = rt_resolve ("r=3,a=8", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[0] == 4.0, "a after r: r = a / b = %g", g[0]);
+  st = rt_resolve ("a=8,r=3", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[0] == 3.0, "r after a: r wins (%g)", g[0]);
+  st = rt_resolve ("r=3,b=1", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[0] == 4.0,
+          "a trigger set after r derives r = a / b with a's default (%g)",
+          g[0]);
+  st = rt_resolve ("d=4", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[1] == 0.1,
+          "scales without the trigger c: s keeps its value (%g)", g[1]);
+  st = rt_resolve ("s=0.3,c=2,d=0.25", g, opt, err, warn);
+  tap_ok (st == CONT_OK && fabs (g[1] - 2.0 / (2.0 * sqrt (2.0 * 0.25)))
+                               < 1e-15,
+          "c after s: s = c / (2 sqrt(b d)) with the final scales (%g)", g[1]);
+  st = rt_resolve ("c=2,s=0.3,d=0.25", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[1] == 0.3, "s after c: s wins (%g)", g[1]);
+  st = rt_resolve ("c=4,b=1", g, opt, err, warn);
+  tap_ok (st == CONT_OK && g[1] == 2.0 && strcmp (warn, "rt: s = 2 > 1") == 0,
+          "warn callback sees the final values ('%s')", warn);
+  st = rt_resolve ("c=-1", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: c = -1 must be >= 0") == 0,
+          "check on the derivation's partner ('%s')", err);
+  st = rt_resolve ("b=-1,o=3", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: o must be 0 or 1 (got 3)") == 0,
+          "ISO_CHECK_SET runs while reading, before the others ('%s')", err);
+  st = rt_resolve ("b=-1", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: b = -1 must be > 0") == 0,
+          "ISO_CHECK_ALWAYS ('%s')", err);
+  st = rt_resolve ("d=0", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: d = 0 must be > 0") == 0,
+          "ISO_CHECK_IF_SET on a set value ('%s')", err);
+  st = rt_resolve ("a=1", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: r = 0.5 must be > 1") == 0,
+          "ISO_CHECK_AFTER on the derived value ('%s')", err);
+  st = rt_resolve ("r=20,s=1", g, opt, err, warn);
+  tap_ok (st == ISO_EPARAM && strcmp (err, "rt: r s = 20 > 10") == 0,
+          "ISO_REQ_FN check ('%s')", err);
+  st = rt_resolve ("o=1,zz=2", g, opt, err, warn);
+  tap_ok (st == ISO_EUNKNOWN && strcmp (err, "rt: unknown parameter 'zz'") == 0,
+          "unknown name ('%s')", err);
+  st = rt_resolve ("o=1", g, opt, err, warn);
+  tap_ok (st == CONT_OK && opt[0] == 1.0, "option copied to opt[]");
+  {
+    const char *n1[1] = { "a" };
+    double v1[1] = { NAN };
+    st = iso_model_type_resolve (&rt_type, 1, n1, v1, g, opt, err, warn,
+                                 sizeof err);
+    tap_ok (st == ISO_EPARAM && strcmp (err, "rt: a is not finite") == 0,
+            "non-finite value ('%s')", err);
+    st = iso_model_type_resolve (&rt_type, 1, n1, v1, g, opt, NULL, NULL, 0);
+    tap_ok (st == ISO_EPARAM, "NULL err and warn buffers");
+  }
+  iso_param_values (rt_params, R_N, 2, nm, vals, v);
+  tap_ok (v[R_A] == 8.0 && v[R_B] == 2.0 && isnan (v[R_C]),
+          "iso_param_values: last settings over defaults, unknown skipped");
+  tap_ok (iso_param_find (rt_params, R_N, "d") == R_D
+              && iso_param_find (rt_params, R_N, "zz") == (size_t) -1
+              && iso_param_find (rt_params, R_N, NULL) == (size_t) -1,
+          "iso_param_find");
+  {
+    iso_model *m = iso_model_alloc (&rt_type);
+    tap_ok (m == NULL, "a table-driven type without system has no instance");
+    m = make ("linear");
+    tap_ok (iso_model_set (m, NULL, 1.0) == CONT_EINVAL
+                && iso_model_errmsg (m)[0] != '\0',
+            "set with NULL name leaves a message ('%s')", iso_model_errmsg (m));
+    tap_ok (iso_model_preset (m, NULL) == CONT_EINVAL
+                && strstr (iso_model_errmsg (m), "preset") != NULL,
+            "preset NULL leaves a message ('%s')", iso_model_errmsg (m));
+    iso_model_free (m);
+  }
+}
+
 int
 main (void)
 {
@@ -128,6 +305,7 @@ main (void)
   const double *p;
 
   gsl_set_error_handler_off ();
+  test_resolve_table ();
 
   /* ---- registry ---- */
   tap_ok (iso_model_count () >= 3, "registry has at least 3 models (%zu)",

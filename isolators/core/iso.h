@@ -7,6 +7,13 @@
  * same quantity -- into an hb_system whose callbacks read the
  * dimensionless groups from the continuation parameter vector p.
  *
+ * Messages: a function on an iso_model that fails records its message
+ * in the object (iso_model_errmsg, kept until the next failure or
+ * build) and its warning (iso_model_warning); no caller buffer.
+ * Functions without an object to hold it -- iso_model_type_resolve,
+ * which works on a constant type, and a type's resolve callbacks --
+ * write into the caller's err / warn buffers.
+ *
  * Parameter vector convention: p[0] = Omega (dimensionless excitation
  * frequency, omega / omega0), p[1..] = the model's dimensionless groups in
  * the order of iso_model_type.groups.  So any group can be the
@@ -93,7 +100,9 @@ typedef struct iso_model_type
    * (names[i], values[i]), starting from the defaults; validates them.
    * On error writes a message naming the parameter into err (size
    * errlen) and returns ISO_EPARAM or ISO_EUNKNOWN; warnings (e.g.
-   * Fs <= m g) go into warn (size errlen, "" if none). */
+   * Fs <= m g) go into warn (size errlen, "" if none).  The built-in
+   * types leave this NULL and describe their resolve by a table instead
+   * (type_data, resolve_t = iso_resolve_table, iso_resolve.h). */
   int (*resolve) (size_t nset, const char *const names[],
                   const double values[], double g[], double opt[],
                   char *err, char *warn, size_t errlen);
@@ -161,14 +170,17 @@ iso_model *iso_model_alloc (const iso_model_type *T);
 void iso_model_free (iso_model *m); /* NULL-safe */
 
 /* Records a setting NAME=VALUE (applied in order at iso_model_build).
- * Returns CONT_OK, ISO_EUNKNOWN (no such parameter) or CONT_EINVAL
- * (value not finite). */
+ * Returns CONT_OK, ISO_EUNKNOWN (no such parameter), CONT_EINVAL (value
+ * not finite, name too long) or CONT_ENOMEM, with the message in
+ * iso_model_errmsg. */
 int iso_model_set (iso_model *m, const char *name, double value);
 
-/* Parses "NAME=VALUE" and records it. */
+/* Parses "NAME=VALUE" and records it; errors as iso_model_set, and
+ * CONT_EINVAL for a malformed assignment. */
 int iso_model_set_str (iso_model *m, const char *assignment);
 
-/* Records all settings of a named preset.  ISO_EUNKNOWN if no such. */
+/* Records all settings of a named preset.  ISO_EUNKNOWN if no such;
+ * errors of its settings as iso_model_set_str. */
 int iso_model_preset (iso_model *m, const char *preset);
 
 /* Resolves the settings and builds the hb_system.  Returns CONT_OK or an
@@ -185,8 +197,11 @@ const char *const *iso_model_pnames (const iso_model *m);
 /* Index of a group in p[] by name ((size_t)-1 if none). */
 size_t iso_model_pindex (const iso_model *m, const char *name);
 const double *iso_model_options (const iso_model *m);
+/* The message of the last failure of a function on m ("no model" for
+ * NULL); owned by m, valid until its next call. */
 const char *iso_model_errmsg (const iso_model *m);
-const char *iso_model_warning (const iso_model *m); /* "" if none */
+/* The warning of the last iso_model_build ("" if none); owned by m. */
+const char *iso_model_warning (const iso_model *m);
 
 /* Output of a solution (delegates to the type's 'output'). */
 int iso_model_output (const iso_model *m, const hb_plan *hp,

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "iso.h"
+#include "iso_resolve.h"
 #include "td.h"
 
 #define ISO_MSGLEN 512
@@ -121,23 +122,18 @@ iso_model_free (iso_model *m)
   free (m);
 }
 
-static const iso_param_info *
-find_param (const iso_model_type *T, const char *name)
-{
-  size_t i;
-  for (i = 0; i < T->nparams; i++)
-    if (strcmp (T->params[i].name, name) == 0)
-      return &T->params[i];
-  return NULL;
-}
-
 int
 iso_model_set (iso_model *m, const char *name, double value)
 {
   size_t i;
-  if (m == NULL || name == NULL)
+  if (m == NULL)
     return CONT_EINVAL;
-  if (find_param (m->T, name) == NULL)
+  if (name == NULL)
+    {
+      snprintf (m->err, sizeof m->err, "iso_model_set: no name given");
+      return CONT_EINVAL;
+    }
+  if (iso_param_find (m->T->params, m->T->nparams, name) == (size_t) -1)
     {
       snprintf (m->err, sizeof m->err,
                 "model '%s' has no parameter '%s' (see 'isocont models')",
@@ -161,16 +157,23 @@ iso_model_set (iso_model *m, const char *name, double value)
     {
       size_t cap = m->cap ? 2 * m->cap : 16;
       void *a = realloc (m->names, cap * sizeof *m->names);
+      if (a != NULL)
+        {
+          m->names = a;
+          a = realloc (m->values, cap * sizeof *m->values);
+        }
+      if (a != NULL)
+        {
+          m->values = a;
+          a = realloc (m->nameptr, cap * sizeof *m->nameptr);
+        }
       if (a == NULL)
-        return CONT_ENOMEM;
-      m->names = a;
-      a = realloc (m->values, cap * sizeof *m->values);
-      if (a == NULL)
-        return CONT_ENOMEM;
-      m->values = a;
-      a = realloc (m->nameptr, cap * sizeof *m->nameptr);
-      if (a == NULL)
-        return CONT_ENOMEM;
+        {
+          snprintf (m->err, sizeof m->err,
+                    "model '%s': out of memory recording '%s'", m->T->name,
+                    name);
+          return CONT_ENOMEM;
+        }
       m->nameptr = a;
       m->cap = cap;
     }
@@ -191,8 +194,13 @@ iso_model_set_str (iso_model *m, const char *assignment)
   char *end;
   size_t len;
   double value;
-  if (m == NULL || assignment == NULL)
+  if (m == NULL)
     return CONT_EINVAL;
+  if (assignment == NULL)
+    {
+      snprintf (m->err, sizeof m->err, "iso_model_set_str: no assignment given");
+      return CONT_EINVAL;
+    }
   while (isspace ((unsigned char) *assignment))
     assignment++;
   eq = strchr (assignment, '=');
@@ -233,8 +241,13 @@ iso_model_preset (iso_model *m, const char *preset)
   size_t i;
   const iso_preset *ps = NULL;
   const char *s;
-  if (m == NULL || preset == NULL)
+  if (m == NULL)
     return CONT_EINVAL;
+  if (preset == NULL)
+    {
+      snprintf (m->err, sizeof m->err, "iso_model_preset: no preset given");
+      return CONT_EINVAL;
+    }
   for (i = 0; i < m->T->npresets; i++)
     if (strcmp (m->T->presets[i].name, preset) == 0)
       ps = &m->T->presets[i];
@@ -253,7 +266,12 @@ iso_model_preset (iso_model *m, const char *preset)
       size_t len = comma ? (size_t) (comma - s) : strlen (s);
       int st;
       if (len >= sizeof item)
-        return CONT_EINVAL;
+        {
+          snprintf (m->err, sizeof m->err,
+                    "preset '%s' of model '%s': setting too long", preset,
+                    m->T->name);
+          return CONT_EINVAL;
+        }
       memcpy (item, s, len);
       item[len] = '\0';
       if (len > 0 && (st = iso_model_set_str (m, item)) != CONT_OK)
