@@ -138,11 +138,12 @@ static const iso_param_info rt_params[R_N] = {
 
 /* fails when r s > 10 */
 static int
-rt_check_product (const double v[], char *err, size_t errlen)
+rt_check_product (const char *model, const double v[], char *err,
+                 size_t errlen)
 {
   if (!(v[R_R] * v[R_S] > 10.0))
     return 0;
-  snprintf (err, errlen, "rt: r s = %g > 10", v[R_R] * v[R_S]);
+  snprintf (err, errlen, "%s: r s = %g > 10", model, v[R_R] * v[R_S]);
   return 1;
 }
 

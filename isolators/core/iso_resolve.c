@@ -81,7 +81,8 @@ static int
 run_check (resolve_state *r, const iso_check *c)
 {
   if (c->req == ISO_REQ_FN)
-    return c->fn (r->v, r->err, r->errlen) ? ISO_EPARAM : CONT_OK;
+    return c->fn (r->T->name, r->v, r->err, r->errlen) ? ISO_EPARAM
+                                                         : CONT_OK;
   if (req_ok (c->req, r->v[c->param]))
     return CONT_OK;
   snprintf (r->err, r->errlen, c->fmt, r->T->name, r->v[c->param]);

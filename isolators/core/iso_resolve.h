@@ -71,9 +71,10 @@ typedef struct
   int when;     /* ISO_CHECK_*                                         */
   int req;      /* ISO_REQ_*                                           */
   const char *fmt; /* message: printf format of (model name, value)    */
-  /* ISO_REQ_FN: tests the table values v[]; returns 0 if they pass,
-   * else writes the message into err (size errlen) and returns 1. */
-  int (*fn) (const double v[], char *err, size_t errlen);
+  /* ISO_REQ_FN: tests the table values v[] of model 'model' (its
+   * name); returns 0 if they pass, else writes the message into err
+   * (size errlen) and returns 1. */
+  int (*fn) (const char *model, const double v[], char *err, size_t errlen);
 } iso_check;
 
 /* How a derived group is computed from the table values v[]. */

@@ -29,7 +29,6 @@
 #include <stdio.h>
 #include <string.h>
 #include "iso.h"
-#include "iso_resolve.h"
 #include "friction.h"
 
 #define F1_G 9.80665 /* standard gravity (m/s^2) for the Fs > m g check */
@@ -37,6 +36,7 @@
 enum { G_DELTA, G_GAMMA, G_XI, G_ZHAT, G_FS, NG };
 /* table indices of the physical parameters and options */
 enum { P_M = NG, P_KV, P_KH, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
+#include "friction_resolve.h"
 
 static const iso_param_info f1_params[] = {
   { "delta", ISO_GROUP, "1", 2.0, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
@@ -66,45 +66,13 @@ typedef struct
   int df;
 } f1_data;
 
-/* 1 + gamma (1 - delta) >= 0: g^ increasing. */
-static int
-f1_check_bistable (const double v[], char *err, size_t errlen)
-{
-  double lin = 1.0 + v[G_GAMMA] * (1.0 - v[G_DELTA]);
-  if (!(lin < 0))
-    return 0;
-  snprintf (err, errlen, "friction1: 'gamma' = %g with 'delta' = %g is "
-            "bistable (1 + gamma (1 - delta) = %g < 0)", v[G_GAMMA],
-            v[G_DELTA], lin);
-  return 1;
-}
-
 /* The options as they are set, the scales, then the groups. */
 static const iso_check f1_checks[] = {
-  { P_DF, ISO_CHECK_SET, ISO_REQ_BOOL,
-    "%s: option 'df' must be 0 or 1 (got %g)", NULL },
-  { P_FDJAC, ISO_CHECK_SET, ISO_REQ_BOOL,
-    "%s: option 'fdjac' must be 0 or 1 (got %g)", NULL },
-  { P_M, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
-    "%s: mass 'm' must be > 0 (got %g)", NULL },
-  { P_KV, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
-    "%s: stiffness 'kv' must be > 0 (got %g)", NULL },
-  { P_A, ISO_CHECK_ALWAYS, ISO_REQ_POSITIVE,
-    "%s: length 'a' must be > 0 (got %g)", NULL },
-  { P_KH, ISO_CHECK_ALWAYS, ISO_REQ_NONNEG,
-    "%s: negative stiffness 'kh' = %g", NULL },
-  { G_DELTA, ISO_CHECK_AFTER, ISO_REQ_ABOVE1,
-    "%s: 'delta' = L0/a must be > 1 (compressed horizontal springs; got "
-    "%g)", NULL },
-  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
-    "%s: 'gamma' must be >= 0 (negative stiffness; got %g)", NULL },
-  { G_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
-    "%s: damping ratio 'xi' must be >= 0 (got %g)", NULL },
-  { G_ZHAT, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
-    "%s: base amplitude 'Zhat' must be > 0 (got %g)", NULL },
-  { G_FS, ISO_CHECK_AFTER, ISO_REQ_POSITIVE,
-    "%s: slip force 'Fs_hat' must be > 0 (got %g)", NULL },
-  { G_GAMMA, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, f1_check_bistable },
+  FRIC_CHECK_OPTIONS,
+  FRIC_CHECK_SCALES,
+  FRIC_CHECK_KH,
+  FRIC_CHECK_DELTA_GAMMA,
+  FRIC_CHECK_XI_ZHAT_FS,
 };
 
 /* Fs_hat = Fs / (kv a). */
@@ -118,14 +86,12 @@ f1_fs_hat (const double v[])
  * delta = L0/a, gamma = kh/kv, xi = c/(2 sqrt(kv m)), Zhat = Z/a,
  * Fs_hat = Fs/(kv a). */
 static const iso_derivation f1_derive[] = {
-  { G_DELTA, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_L0, P_A }, NULL,
-    ISO_REQ_POSITIVE, "%s: free length 'L0' must be > 0 (got %g)" },
+  FRIC_DERIVE_DELTA,
   { G_GAMMA, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_KH, P_KV }, NULL,
     ISO_REQ_NONE, NULL },
   { G_XI, ISO_DERIVE_ROOT, 2.0, 1, 3, { P_C, P_KV, P_M }, NULL,
     ISO_REQ_NONNEG, "%s: damping 'c' must be >= 0 (got %g)" },
-  { G_ZHAT, ISO_DERIVE_RATIO, 1.0, 1, 2, { P_Z, P_A }, NULL,
-    ISO_REQ_POSITIVE, "%s: base amplitude 'Z' must be > 0 (got %g)" },
+  FRIC_DERIVE_ZHAT,
   { G_FS, ISO_DERIVE_FN, 1.0, 1, 3, { P_FS, P_KV, P_A }, f1_fs_hat,
     ISO_REQ_POSITIVE, "%s: slip force 'Fs' must be > 0 (got %g)" },
 };

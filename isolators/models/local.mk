@@ -6,6 +6,7 @@ isolators_models_libiso_models_la_SOURCES = \
 	isolators/models/duffing.c \
 	isolators/models/qzs.c \
 	isolators/models/rubber.c \
+	isolators/models/friction_resolve.h \
 	isolators/models/friction1.c \
 	isolators/models/friction2.c
 ISO_ALL_SRC += $(isolators_models_libiso_models_la_SOURCES)

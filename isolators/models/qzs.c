@@ -147,31 +147,33 @@ typedef struct
 
 /* gamma <= 1/(delta - 1): 1 + gamma (1 - delta) >= 0 up to round-off. */
 static int
-qzs_check_bistable (const double v[], char *err, size_t errlen)
+qzs_check_bistable (const char *model, const double v[], char *err,
+                   size_t errlen)
 {
   double delta = v[T_DELTA], gamma = v[T_GAMMA];
   double lin = 1.0 + gamma * (1.0 - delta);
   if (!(lin < -QZS_BISTABLE_TOL))
     return 0;
   snprintf (err, errlen,
-            "qzs: gamma = %g with delta = %g is bistable: "
+            "%s: gamma = %g with delta = %g is bistable: "
             "1 + gamma (1 - delta) = %g < 0 (need gamma <= "
             "1/(delta - 1) = %g)",
-            gamma, delta, lin, 1.0 / (delta - 1.0));
+            model, gamma, delta, lin, 1.0 / (delta - 1.0));
   return 1;
 }
 
 /* taylor: 0 or an odd order 1..QZS_TAYLOR_MAX. */
 static int
-qzs_check_taylor (const double v[], char *err, size_t errlen)
+qzs_check_taylor (const char *model, const double v[], char *err,
+                 size_t errlen)
 {
   int tay = (int) v[T_TAYLOR];
   if ((double) tay == v[T_TAYLOR]
       && (tay == 0 || (tay >= 1 && tay <= QZS_TAYLOR_MAX && tay % 2 != 0)))
     return 0;
   snprintf (err, errlen,
-            "qzs: taylor = %g must be 0 (exact law) or an odd order 1..%d",
-            v[T_TAYLOR], QZS_TAYLOR_MAX);
+            "%s: taylor = %g must be 0 (exact law) or an odd order 1..%d",
+            model, v[T_TAYLOR], QZS_TAYLOR_MAX);
   return 1;
 }
 

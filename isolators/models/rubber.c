@@ -207,15 +207,16 @@ rb_eta (const rb_data *d, double U, double *e, double *de)
 
 /* gstc <= 1/(2 (delta - 1)): 1 + 2 gstc (1 - delta) >= 0 up to round-off. */
 static int
-rb_check_bistable (const double v[], char *err, size_t errlen)
+rb_check_bistable (const char *model, const double v[], char *err,
+                  size_t errlen)
 {
   double lin = 1.0 + 2.0 * v[T_GSTC] * (1.0 - v[T_DELTA]);
   if (!(lin < -RB_BISTABLE_TOL))
     return 0;
   snprintf (err, errlen,
-            "rubber: gstc = %g with delta = %g is bistable: "
+            "%s: gstc = %g with delta = %g is bistable: "
             "1 + 2 gstc (1 - delta) = %g < 0 (need gstc <= %g)",
-            v[T_GSTC], v[T_DELTA], lin, 1.0 / (2.0 * (v[T_DELTA] - 1.0)));
+            model, v[T_GSTC], v[T_DELTA], lin, 1.0 / (2.0 * (v[T_DELTA] - 1.0)));
   return 1;
 }
 
