@@ -1,6 +1,6 @@
 /* cli/cmd_folds.c -- "isocont folds": fold curves (boundaries of the jump
  * region) of an FRF continued in a second parameter, and the cusps where
- * the jump disappears (SPEC §2).
+ * the jump disappears (doc/methods.md, Pseudo-arclength continuation).
  *
  * Part of isocont.  Licence: GPL (as GSL). */
 #define _POSIX_C_SOURCE 200809L
@@ -27,7 +27,7 @@ folds_usage (FILE *fp)
 "\n"
 "Traces the FRF of MODEL at NAME = start, then continues each of its folds\n"
 "(limit points in Omega, where the response jumps) in the group NAME over\n"
-"[A, B] with the extended system R = 0, R_x v = 0, c.v = 1 (SPEC §2).  The\n"
+"[A, B] with the extended system R = 0, R_x v = 0, c.v = 1 (doc/methods.md).  The\n"
 "fold curves (Omega_fold and A1 vs NAME) bound the jump region; where two\n"
 "folds meet (a cusp) the jump disappears, and that value is reported.\n"
 "\n"

@@ -249,7 +249,7 @@ cli_frf (int argc, char **argv)
     }
   if (r->X != NULL && strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     {
-      /* SPEC 5.6: the fitted laws hold for U <= U_fit; say when a
+      /* doc/models.md, rubber: the fitted laws hold for U <= U_fit; say when a
        * reported solution extrapolates them */
       size_t k, nout = 0;
       double Umax = 0.0, U = 0.0, Ufit = 0.0;

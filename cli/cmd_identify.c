@@ -1,5 +1,5 @@
 /* cli/cmd_identify.c -- "isocont identify rubber": elastomer properties
- * from measured t, y, F records (SPEC §8; equations in
+ * from measured t, y, F records (doc/methods.md, Rubber identification; equations in
  * isolators/rubber_identify.h).
  *
  * Part of isocont.  CSV input, one or more files (--csv, repeatable):

@@ -1,6 +1,6 @@
 /* cli/cmd_mount.c -- "isocont mount ANALYSIS": six-DOF mount analyses
  * (modal, static, harmonic, random, shock) of a rigid body on linear
- * isolators read from a JSON mount file (SPEC 5.7).
+ * isolators read from a JSON mount file (doc/models.md, Six-DOF mount).
  *
  * Progress goes to stderr, a human-readable summary to stdout (unless
  * --json - sends JSON there), tables to --csv FILE, plots to --plot FILE

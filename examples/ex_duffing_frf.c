@@ -1,5 +1,5 @@
 /* examples/ex_duffing_frf.c -- the library in a few lines: the Duffing
- * frequency response (SPEC §9 peer case) with stability, folds and peak.
+ * frequency response (doc/validation.md peer case) with stability, folds and peak.
  *
  * usage: ex_duffing_frf [zeta] [H] > duffing.csv
  * Writes Omega, A1, stable per point on stdout and the folds and the peak

@@ -2,7 +2,7 @@
  * maximum absolute transmissibility over the FRF (a located maximum on the
  * continued branch, not a grid value)
  *   - against the slip force, Fs = 2 ... 40 N at Z/a = 0.045 (Fig. 3-34;
- *     optimum near Fs = 10 N, SPEC §7), and
+ *     optimum near Fs = 10 N, doc/methods.md, Optimisation), and
  *   - against the excitation level, Z/a = 0.01 ... 0.08 at Fs = 10 N
  *     (Fig. 3-36).
  * Usage: ex_friction2_peaks [H] (H = 1: describing functions).  Writes

@@ -1,6 +1,6 @@
 /* examples/ex_opt_isolator.c -- minimise the peak transmissibility of
  * dry-friction isolator 2 (thesis Table 3-6, Z/a = 0.045) over the slip
- * force Fs in N, as in SPEC §7.
+ * force Fs in N, as in doc/methods.md, Optimisation.
  *
  * Part of isocont.  Usage: ex_opt_isolator [ALGORITHM] [H]
  * (default LN_BOBYQA, H = 1 with the closed-form describing functions;

@@ -10,7 +10,7 @@
  *
  * The thesis does not state the common level; Z/a = 0.015 keeps the
  * rubber isolator inside its fitted range.  Omega is each model's own
- * normalised frequency (omega / sqrt(k_ref/m), SPEC §5).  Models that are
+ * normalised frequency (omega / sqrt(k_ref/m), doc/models.md).  Models that are
  * not registered are skipped.  Writes ex_rubber_compare.csv (blocks
  * label,Omega,Ta,phase_deg,stable) and ex_rubber_compare.gp. */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* libcont/cont_corner.c -- the corner pass of the continuation stepper
- * (SPEC §5.4).
+ * (doc/models.md, friction1).
  *
  * Once a step the corrector rejected has shrunk below ds_corner, the
  * branch is looked for at distance r = ds_corner (then 4 ds_corner,

@@ -1,6 +1,6 @@
 /* libcont/flq.h -- Floquet stability of harmonic-balance solutions.
  *
- * Part of isocont.  Hill's method (SPEC §3): a perturbation
+ * Part of isocont.  Hill's method (doc/methods.md, Stability): a perturbation
  * dq(tau) = exp(lambda tau) phi(tau), phi periodic on the full harmonic set
  * 0..nh, gives the quadratic eigenproblem
  *

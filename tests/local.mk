@@ -59,7 +59,8 @@ CLEANFILES += tests/valgrind-*.log
 # ---- isolators/core and models: instances, the FRFs of every model
 check_PROGRAMS += tests/t_iso_model tests/t_frf_linear tests/t_frf_duffing
 TESTS += tests/t_iso_model tests/t_frf_linear tests/t_frf_duffing
-tests_t_iso_model_LDADD = $(TEST_LIBS_ISO)
+# t_iso_model also checks the core's private table-driven resolve
+tests_t_iso_model_LDADD = isolators/core/libiso_core.la $(TEST_LIBS_ISO)
 tests_t_frf_linear_LDADD = $(TEST_LIBS_ISO)
 tests_t_frf_duffing_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_qzs tests/t_qzs_frf tests/t_qzs_bias tests/t_rubber

@@ -42,8 +42,8 @@ grep -c ',peak$' out/frf.csv | grep -q '^1$'; ok $? "CSV marks one peak"
 for k in model params harmonics samples points peak folds bifurcations unstable time_s; do
   grep -q "\"$k\"" out/frf.json; ok $? "JSON has \"$k\""
 done
-grep -q '"Omega": 2.21149' out/frf.json; ok $? "JSON peak at Omega 2.21149 (SPEC §9)"
-grep -q '"Omega": 1.17016' out/frf.json; ok $? "JSON lower fold at 1.17016 (SPEC §9)"
+grep -q '"Omega": 2.21149' out/frf.json; ok $? "JSON peak at Omega 2.21149 (doc/validation.md)"
+grep -q '"Omega": 1.17016' out/frf.json; ok $? "JSON lower fold at 1.17016 (doc/validation.md)"
 expect 0 "isocont demo" -- demo
 grep -q "peak A1 = 2.2357" out.txt; ok $? "demo summary prints the peak"
 

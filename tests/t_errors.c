@@ -214,16 +214,17 @@ main (void)
 
   /* Every code has its own cont_strerror text. */
   {
-    const int codes[] = { CONT_OK, CONT_POINT, CONT_DONE, CONT_EVENT,
+    const int cont_codes[] = { CONT_OK, CONT_POINT, CONT_DONE, CONT_EVENT,
                           CONT_EINVAL, CONT_ENOMEM, CONT_EMODEL,
                           CONT_ENOCONV, CONT_ESING, CONT_ESTOPPED,
                           CONT_ELAPACK, CONT_ENOTSUP, CONT_EGSL, CONT_ENAN,
                           CONT_EMAXITER };
-    size_t j, n = sizeof codes / sizeof codes[0], dup = 0;
+    size_t j, n = sizeof cont_codes / sizeof cont_codes[0], dup = 0;
     for (i = 0; i < n; i++)
       for (j = 0; j < i; j++)
-        if (strcmp (cont_strerror (codes[i]), cont_strerror (codes[j])) == 0
-            || strcmp (cont_strerror (codes[i]), "unknown status") == 0)
+        if (strcmp (cont_strerror (cont_codes[i]),
+                    cont_strerror (cont_codes[j])) == 0
+            || strcmp (cont_strerror (cont_codes[i]), "unknown status") == 0)
           dup++;
     tap_ok (dup == 0, "cont_strerror: %zu codes, distinct texts", n);
     tap_ok (strcmp (cont_strerror (12345), "unknown status") == 0,

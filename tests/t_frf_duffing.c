@@ -3,7 +3,7 @@
  *   closed form [(1 - W^2 + 3/4 beta A^2)^2 + (2 zeta W)^2] A^2 = F^2 to
  *   1e-8 in Omega and amplitude;
  *   H = 7, zeta = 0.01 and 0.05: folds equal the converged peer values of
- *   SPEC §9 to 1e-7 in Omega, the peak to 1e-6; the middle branch is
+ *   doc/validation.md to 1e-7 in Omega, the peak to 1e-6; the middle branch is
  *   unstable and stability changes only at the folds (Hill, and the same
  *   with monodromy). */
 #include <math.h>
@@ -152,8 +152,8 @@ main (void)
     }
   tap_ok (1, "H = 1: two folds found");
   sh_peak (0.01, &W, &A);
-  tap_close (W, 2.2042557040, 1e-9, "closed-form peak Omega = SPEC §9");
-  tap_close (A, 2.2683160298, 1e-9, "closed-form peak amplitude = SPEC §9");
+  tap_close (W, 2.2042557040, 1e-9, "closed-form peak Omega = doc/validation.md");
+  tap_close (A, 2.2683160298, 1e-9, "closed-form peak amplitude = doc/validation.md");
   tap_ok (r->has_peak && r->peak_exact, "H = 1: peak located by the event");
   tap_close (r->peak.omega, W, 1e-8, "H = 1: peak Omega = closed form");
   tap_close (r->peak.A1, A, 1e-8, "H = 1: peak A1 = closed form");
@@ -162,7 +162,7 @@ main (void)
   W = r->folds[lo].omega;
   A = r->folds[lo].A1;
   sh_fold (0.01, &W, &A);
-  tap_close (W, 1.1699651274, 1e-9, "closed-form lower fold = SPEC §9");
+  tap_close (W, 1.1699651274, 1e-9, "closed-form lower fold = doc/validation.md");
   tap_close (r->folds[lo].omega, W, 1e-8, "H = 1: lower fold Omega");
   tap_close (r->folds[lo].A1, A, 1e-8, "H = 1: lower fold A1");
   tap_diag ("H = 1 lower fold errors: Omega %.2e, A1 %.2e",
@@ -170,7 +170,7 @@ main (void)
   W = r->folds[hi].omega;
   A = r->folds[hi].A1;
   sh_fold (0.01, &W, &A);
-  tap_close (W, 2.2043069494, 1e-9, "closed-form upper fold = SPEC §9");
+  tap_close (W, 2.2043069494, 1e-9, "closed-form upper fold = doc/validation.md");
   tap_close (r->folds[hi].omega, W, 1e-8, "H = 1: upper fold Omega");
   tap_close (r->folds[hi].A1, A, 1e-8, "H = 1: upper fold A1");
   tap_diag ("H = 1 upper fold errors: Omega %.2e, A1 %.2e",
@@ -183,13 +183,13 @@ main (void)
   if (r != NULL && two_folds (r, &lo, &hi) == 0)
     {
       tap_close (r->folds[lo].omega, 1.1701620390, 1e-7,
-                 "H = 7, zeta = 0.01: lower fold (SPEC §9)");
+                 "H = 7, zeta = 0.01: lower fold (doc/validation.md)");
       tap_close (r->folds[hi].omega, 2.2115438286, 1e-7,
-                 "H = 7, zeta = 0.01: upper fold (SPEC §9)");
+                 "H = 7, zeta = 0.01: upper fold (doc/validation.md)");
       tap_close (r->peak.omega, 2.2114954, 1e-6,
-                 "H = 7, zeta = 0.01: peak Omega (SPEC §9)");
+                 "H = 7, zeta = 0.01: peak Omega (doc/validation.md)");
       tap_close (r->peak.A1, 2.23570769, 1e-6,
-                 "H = 7, zeta = 0.01: peak A1 (SPEC §9)");
+                 "H = 7, zeta = 0.01: peak A1 (doc/validation.md)");
       tap_diag ("H = 7, zeta = 0.01 errors: folds %.2e %.2e, peak %.2e %.2e",
                 r->folds[lo].omega - 1.1701620390,
                 r->folds[hi].omega - 2.2115438286, r->peak.omega - 2.2114954,
@@ -208,13 +208,13 @@ main (void)
   if (r != NULL && two_folds (r, &lo, &hi) == 0)
     {
       tap_close (r->folds[lo].omega, 1.1579517117, 1e-7,
-                 "H = 7, zeta = 0.05: lower fold (SPEC §9)");
+                 "H = 7, zeta = 0.05: lower fold (doc/validation.md)");
       tap_close (r->folds[hi].omega, 1.2287354913, 1e-7,
-                 "H = 7, zeta = 0.05: upper fold (SPEC §9)");
+                 "H = 7, zeta = 0.05: upper fold (doc/validation.md)");
       tap_close (r->peak.omega, 1.2246702, 1e-6,
-                 "H = 7, zeta = 0.05: peak Omega (SPEC §9)");
+                 "H = 7, zeta = 0.05: peak Omega (doc/validation.md)");
       tap_close (r->peak.A1, 0.81436021, 1e-6,
-                 "H = 7, zeta = 0.05: peak A1 (SPEC §9)");
+                 "H = 7, zeta = 0.05: peak A1 (doc/validation.md)");
       tap_diag ("H = 7, zeta = 0.05 errors: folds %.2e %.2e, peak %.2e %.2e",
                 r->folds[lo].omega - 1.1579517117,
                 r->folds[hi].omega - 1.2287354913, r->peak.omega - 1.2246702,

@@ -1,5 +1,5 @@
 /* tests/t_frf_linear.c -- the FRF driver on the linear isolator against
- * the closed form of SPEC §0, the
+ * the closed form of doc/models.md, Conventions, the
  * base-excited Duffing with beta = 0 (same closed form), the exact peak,
  * and early stops that keep their points. */
 #include <math.h>
@@ -9,7 +9,7 @@
 #include "iso_frf.h"
 #include "tap.h"
 
-/* SPEC §0: T_a and phase (deg) of x relative to z. */
+/* doc/models.md, Conventions: T_a and phase (deg) of x relative to z. */
 static double
 Ta (double xi, double W)
 {

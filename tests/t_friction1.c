@@ -1,4 +1,4 @@
-/* tests/t_friction1.c -- dry-friction isolator 1 (SPEC §5.4):
+/* tests/t_friction1.c -- dry-friction isolator 1 (doc/models.md, friction1):
  * Table 3-5 settings and
  * the Fs <= m g warning, H = 1 AFT = describing function, the FRF traced
  * through the slip-onset corner and back (H = 1 and H = 7), H = 7 against

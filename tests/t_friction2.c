@@ -1,4 +1,4 @@
-/* tests/t_friction2.c -- dry-friction isolator 2 (SPEC §5.5):
+/* tests/t_friction2.c -- dry-friction isolator 2 (doc/models.md, friction2):
  * Table 3-6 linearised
  * frequencies, H = 1 AFT = closed-form describing function, FRF peaks for
  * Fs = 5...15 N, H = 7 against hybrid time integration, stuck phase =

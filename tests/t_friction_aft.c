@@ -217,7 +217,7 @@ main (void)
     }
   }
 
-  /* ---- Elasto-plastic closed form (SPEC §12) at U = 2y: th = pi/2 ---- */
+  /* ---- Elasto-plastic closed form (doc/errata.md) at U = 2y: th = pi/2 ---- */
   fric_df (&ej, &gl, 2 * ej.y, &P, &Q, NULL, NULL);
   tap_close (P, 0.1 * 2 * ej.y / M_PI * (M_PI / 2), 1e-15,
              "elasto-plastic P(2y) = k U / 2");

@@ -1,6 +1,6 @@
 /* tests/t_hb.c -- harmonic balance + continuation against closed forms:
- * plan round trips, the linear base-excited oscillator (SPEC §0), and the
- * force-excited Duffing oscillator (SPEC §9) folds and peak at H = 1 (closed
+ * plan round trips, the linear base-excited oscillator (doc/models.md, Conventions), and the
+ * force-excited Duffing oscillator (doc/validation.md) folds and peak at H = 1 (closed
  * form) and H = 7 (converged peer values). */
 #include <math.h>
 #include <stdlib.h>
@@ -226,7 +226,7 @@ test_duffing (void)
   double f[2] = { 0, 0 }, fa[2], wpk = 0, apk = 0, ms;
   size_t np;
   int nf;
-  /* single harmonic closed form (SPEC §9) */
+  /* single harmonic closed form (doc/validation.md) */
   nf = duffing (1, HB_ALL, 0.01, f, fa, &wpk, &apk, &np, &ms);
   tap_ok (nf == 2, "Duffing H=1: two folds (%zu points, %.1f ms)", np, ms);
   tap_close (f[0], 2.2043069494, 1e-8, "Duffing H=1: upper fold Omega");

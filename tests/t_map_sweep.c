@@ -1,7 +1,7 @@
 /* tests/t_map_sweep.c -- parallel parameter sweeps:
  * identical results for 1 and 2 OpenMP threads, the physical-parameter
  * (rebuild) path against the group path, and a cell against the
- * closed-form single-harmonic Duffing peak of SPEC §9.
+ * closed-form single-harmonic Duffing peak of doc/validation.md.
  *
  * Part of isocont.  Licence: GPL (as GSL). */
 #include <math.h>
@@ -78,7 +78,7 @@ main (void)
   iso_sweep_free (r1);
   iso_sweep_free (r2);
 
-  /* single harmonic, zeta = 0.01, F = 0.1: closed-form peak (SPEC §9) */
+  /* single harmonic, zeta = 0.01, F = 0.1: closed-form peak (doc/validation.md) */
   r1 = run ("zeta", 1, zeta, "F", 1, F + 1, 2, 1, &st);
   tap_ok (r1 && st == CONT_OK && r1->cells[0].exact,
           "H = 1 cell: peak located");

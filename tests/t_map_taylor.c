@@ -5,8 +5,8 @@
  * Part of isocont.  Licence: GPL (as GSL).
  *
  * References: the thesis tables (reference/000_..., lines ~1206-1240) with
- * the four corrected cells of SPEC §9; the closed-form threshold
- * Zhat* = 2 xi / sqrt(3 gamma delta / 8) (SPEC §6). */
+ * the four corrected cells of doc/validation.md; the closed-form threshold
+ * Zhat* = 2 xi / sqrt(3 gamma delta / 8) (doc/methods.md, Taylor-series validity maps). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -25,7 +25,7 @@ typedef struct
   /* [iz][ixi]; a value > 0 is a printed number with 'dec' decimals */
   double E[5][4];
   int dec[5][4];
-  /* 1 where SPEC §9 corrects the value (compare to 10 %) */
+  /* 1 where doc/validation.md corrects the value (compare to 10 %) */
   int corrected[5][4];
 } thesis_table;
 
@@ -107,7 +107,7 @@ check_table (const thesis_table *T, double *seconds)
                        T->order, xis[ix], T->zhat[iz], got);
         else if (T->corrected[iz][ix])
           ok = tap_close (got, want, 0.1 * want,
-                          "order %d, xi %.3f, Zhat %.3f: E = %.4f vs SPEC §9 "
+                          "order %d, xi %.3f, Zhat %.3f: E = %.4f vs doc/validation.md "
                           "corrected %g (10 %%)",
                           T->order, xis[ix], T->zhat[iz], got, want);
         else

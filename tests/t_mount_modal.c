@@ -76,7 +76,7 @@ main (void)
                r.freq_hz[j], table24[j]);
   tap_close (r.freq_hz[2], sqrt (4 * 120000 / 62.1886) / (2 * M_PI),
              1e-9 * r.freq_hz[2],
-             "mode 3 is the vertical sqrt(4k/m)/2pi (SPEC 12)");
+             "mode 3 is the vertical sqrt(4k/m)/2pi (doc/errata.md)");
 
   p = thesis_model ();
   st = iso_mount_modal_solve (p, &rp);

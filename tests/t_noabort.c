@@ -24,6 +24,7 @@
 #include "iso_frf.h"
 #include "mount6.h"
 #include "nsys.h"
+#include "iso_io.h"
 #include "rubber_identify.h"
 #include "elements.h"
 #include "tap.h"

@@ -1,7 +1,7 @@
 /* tests/t_qzs_frf.c -- frequency responses of the qzs model:
  * the QZS column of Tables 4-2/4-3 (single harmonic,
  * exact law), the linear column, the converged multi-harmonic peak at
- * Z/a = 0.008 (H = 5 vs H = 9, SPEC §12), Hill vs monodromy, stable points
+ * Z/a = 0.008 (H = 5 vs H = 9, doc/errata.md), Hill vs monodromy, stable points
  * vs time integration, and the unbounded-branch threshold of the cubic
  * Taylor model. */
 #include <math.h>
@@ -51,7 +51,7 @@ trace (const iso_model *m, size_t nh, double w0, double w1, int stab,
   return r;
 }
 
-/* Closed-form peak of the linear T_a (SPEC §0) by golden section. */
+/* Closed-form peak of the linear T_a (doc/models.md, Conventions) by golden section. */
 static double
 linear_ta (double w, double xi)
 {
@@ -175,7 +175,7 @@ main (void)
                "peak Omega: H = 5 %.9f vs H = 9 %.9f", r5->peak.omega,
                r9->peak.omega);
     tap_close (r9->peak.omega, 1.471, 0.0005,
-               "converged peak at Omega = 1.471 (SPEC 12), not 1.436");
+               "converged peak at Omega = 1.471 (doc/errata.md), not 1.436");
     tap_close (r9->peak.A1, 72.47, 0.005, "converged peak T_a = 72.47");
 
     /* Hill vs monodromy, and time integration, on three branches at

@@ -262,7 +262,7 @@ main (void)
               inrange = 0;
             tap_diag ("rubber Z/a = %g: peak T_a %.4f at Omega %.4f, "
                       "U = %.2f mm (fit range %.0f mm); thesis prints "
-                      "%.2f at %.3f (SPEC 5.6: not reproducible exactly)",
+                      "%.2f at %.3f (doc/models.md: not reproducible exactly)",
                       zh[k], r->peak.A1, r->peak.omega, Upk, Ufit, thT[k],
                       thW[k]);
             if (!(r->peak.A1 < prevT && r->peak.omega > prevW))

@@ -592,7 +592,7 @@ iso_frf_solve (iso_frf *f, const double p[], double X[])
   st = cont_newton (&f->cm, &f->cpn, X, p);
   if (st != CONT_OK)
     snprintf (f->err, sizeof f->err, "Newton at Omega = %g failed: %s",
-              p[0], cont_strerror (st));
+              p[0], iso_strerror (st));
   return st;
 }
 
@@ -665,7 +665,7 @@ trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
     {
       snprintf (r->message, sizeof r->message,
                 "no solution at the start Omega = %g: %s", f->pv[0],
-                cont_strerror (st));
+                iso_strerror (st));
       return st;
     }
   st = cont_stepper_init (f->s, f->x, f->pv, +1);
@@ -673,13 +673,13 @@ trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
     {
       snprintf (r->message, sizeof r->message,
                 "cannot start the continuation at Omega = %g: %s (%s)",
-                f->pv[0], cont_strerror (st), cont_stepper_errmsg (f->s));
+                f->pv[0], iso_strerror (st), cont_stepper_errmsg (f->s));
       return st;
     }
   st = record_point (f, r, cap, CONT_EV_NONE);
   if (st != CONT_OK)
     snprintf (r->message, sizeof r->message, "output failed: %s",
-              cont_strerror (st));
+              iso_strerror (st));
   return st;
 }
 
@@ -700,7 +700,7 @@ trace_steps (iso_frf *f, iso_frf_result *r, size_t *cap,
         {
           snprintf (r->message, sizeof r->message,
                     "continuation stopped at Omega = %.10g: %s (%s)",
-                    cont_stepper_lambda (f->s), cont_strerror (st),
+                    cont_stepper_lambda (f->s), iso_strerror (st),
                     cont_stepper_errmsg (f->s));
           return st;
         }
@@ -712,7 +712,7 @@ trace_steps (iso_frf *f, iso_frf_result *r, size_t *cap,
       if (st != CONT_OK)
         {
           snprintf (r->message, sizeof r->message, "output failed: %s",
-                    cont_strerror (st));
+                    iso_strerror (st));
           return st;
         }
       k = r->npoints - 1;
@@ -773,7 +773,7 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
   r->time_s = now_s () - t0;
   if (ret != CONT_OK)
     snprintf (f->err, sizeof f->err, "%s",
-              r->message[0] ? r->message : cont_strerror (ret));
+              r->message[0] ? r->message : iso_strerror (ret));
   return ret;
 }
 

@@ -1,6 +1,6 @@
 /* isolators/analysis/iso_map_folds.c -- fold (jump-region) maps: the limit points of
  * an FRF continued in a second parameter with the extended system of
- * cont_fold (SPEC §2); cusps where two folds meet.
+ * cont_fold (doc/methods.md, Pseudo-arclength continuation); cusps where two folds meet.
  *
  * Part of isocont.  Licence: GPL (as GSL).  See iso_map.h. */
 #define _POSIX_C_SOURCE 200809L
@@ -157,7 +157,7 @@ fold_ws_open (fold_curve_ws *w, const iso_map_folds_params *P,
   w->fd = cont_fold_alloc (base, 0, &st);
   if (w->fd == NULL)
     {
-      snprintf (msg, msglen, "extended system: %s", cont_strerror (st));
+      snprintf (msg, msglen, "extended system: %s", iso_strerror (st));
       return st;
     }
   w->z = malloc (w->N * sizeof *w->z);
@@ -172,7 +172,7 @@ fold_ws_open (fold_curve_ws *w, const iso_map_folds_params *P,
   if (st != CONT_OK)
     {
       snprintf (msg, msglen, "fold start at Omega = %g: %s", p[0],
-                cont_strerror (st));
+                iso_strerror (st));
       return st;
     }
   fold_point (fo, w->z, p, p[fo->iq], start);
@@ -191,7 +191,7 @@ fold_ws_open (fold_curve_ws *w, const iso_map_folds_params *P,
   w->s = cont_stepper_alloc (&mf, &cp, &st);
   if (w->s == NULL)
     {
-      snprintf (msg, msglen, "fold stepper: %s", cont_strerror (st));
+      snprintf (msg, msglen, "fold stepper: %s", iso_strerror (st));
       return st;
     }
   memcpy (w->z0, w->z, w->N * sizeof *w->z);
@@ -250,7 +250,7 @@ fold_half (fold_curve_ws *w, const iso_map_folds_params *P, fold_out *fo,
         {
           *ret = st;
           snprintf (msg, msglen, "fold curve start: %s (%s)",
-                    cont_strerror (st), cont_stepper_errmsg (w->s));
+                    iso_strerror (st), cont_stepper_errmsg (w->s));
         }
       return;
     }
@@ -268,7 +268,7 @@ fold_half (fold_curve_ws *w, const iso_map_folds_params *P, fold_out *fo,
               *ret = st;
               snprintf (msg, msglen, "fold curve stopped at %s = %g: %s "
                         "(%s)", r->param, cont_stepper_lambda (w->s),
-                        cont_strerror (st), cont_stepper_errmsg (w->s));
+                        iso_strerror (st), cont_stepper_errmsg (w->s));
             }
           return;
         }
@@ -302,7 +302,7 @@ fold_half (fold_curve_ws *w, const iso_map_folds_params *P, fold_out *fo,
             {
               *ret = st;
               snprintf (msg, msglen, "fold curve restart at %s = %g: %s",
-                        r->param, w->pc[fo->iq], cont_strerror (st));
+                        r->param, w->pc[fo->iq], iso_strerror (st));
             }
           return;
         }
@@ -462,7 +462,7 @@ folds_frf (iso_map_folds_result *r, const iso_model *m,
   f = iso_frf_alloc (m, &fp, st);
   if (f == NULL)
     snprintf (r->message, sizeof r->message, "FRF setup: %s",
-              cont_strerror (*st));
+              iso_strerror (*st));
   return f;
 }
 
@@ -578,7 +578,7 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
   st = folds_trace_all (r, &P, &base, &fo, fr, p);
 out:
   if (st != CONT_OK && r->message[0] == '\0')
-    snprintf (r->message, sizeof r->message, "%s", cont_strerror (st));
+    snprintf (r->message, sizeof r->message, "%s", iso_strerror (st));
   r->status = st;
   r->time_s = iso_map_now () - t0;
   iso_frf_result_free (fr);

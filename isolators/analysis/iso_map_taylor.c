@@ -1,5 +1,5 @@
 /* isolators/analysis/iso_map_taylor.c -- the Taylor-series validity map
- * (SPEC §6): per cell the peaks of the exact law and of its Taylor orders
+ * (doc/methods.md, Taylor-series validity maps): per cell the peaks of the exact law and of its Taylor orders
  * (iso_map_peak.c), the cells run by iso_cells_run.
  *
  * Part of isocont.  Licence: GPL (as GSL).  See iso_map.h. */
@@ -410,7 +410,7 @@ iso_map_taylor_cells (const iso_map_taylor_spec *spec,
                 "cell %zu (xi = %g, Zhat = %g): %s%s%.150s", out.cell, c->xi,
                 c->Zhat,
                 out.status == ISO_EPARAM ? "invalid parameters"
-                                         : cont_strerror (out.status),
+                                         : iso_strerror (out.status),
                 out.msg[0] ? ": " : "", out.msg);
     }
   return out.status;

@@ -298,7 +298,7 @@ iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
   if (iso_cells_report (&out, res->ncells, &res->threads, &res->nfailed,
                         &res->time_s, res->message, sizeof res->message))
     snprintf (res->message, sizeof res->message, "cell %zu: %s%s%.200s",
-              out.cell, cont_strerror (out.status), out.msg[0] ? ": " : "",
+              out.cell, iso_strerror (out.status), out.msg[0] ? ": " : "",
               out.msg);
   return out.status;
 }

@@ -1,7 +1,7 @@
 /* isolators/core/iso.h -- vibration isolator models for libcont.
  *
  * Part of isocont.  Every model is a type (iso_model_type, one per file,
- * listed in the registry of iso_registry.c) that turns user settings --
+ * listed in the registry, models/iso_registry.c) that turns user settings --
  * dimensionless groups, SI physical parameters and named presets, in
  * any order, a later setting overriding an earlier one that fixes the
  * same quantity -- into an hb_system whose callbacks read the
@@ -221,7 +221,7 @@ size_t iso_model_nstate (const iso_model *m);
 /* ---- Output helpers for model files ----------------------------------- */
 
 /* Base-excited SDOF model with relative displacement u^ (DOF 0) and base
- * z^ = Zhat sin(theta) (SPEC §0): A1 = T_a = sqrt(a1^2 + (b1 + Zhat)^2) /
+ * z^ = Zhat sin(theta) (doc/models.md, Conventions): A1 = T_a = sqrt(a1^2 + (b1 + Zhat)^2) /
  * Zhat, phase_deg = atan2(a1, b1 + Zhat) in degrees, xmax = max |u^ + z^|
  * / Zhat, Tr = sqrt(a1^2 + b1^2) / Zhat, mean = u0 / Zhat.  Returns
  * CONT_OK or CONT_EINVAL (Zhat <= 0, no first harmonic). */

@@ -317,7 +317,7 @@ iso_model_build (iso_model *m)
       if (m->err[0] == '\0')
         snprintf (m->err, sizeof m->err,
                   "model '%s': cannot build the system (%s)", m->T->name,
-                  cont_strerror (st));
+                  iso_strerror (st));
       return st < 0 ? st : ISO_EPARAM;
     }
   np = 1 + m->T->ngroups;

@@ -1,11 +1,10 @@
-# isolators/core/local.mk -- the model interface: iso.h, instances and the registry of model types
+# isolators/core/local.mk -- the model interface: iso.h, instances, the table-driven resolve, status texts, SDOF outputs
 ISO_PARTS += isolators/core/libiso_core.la
 isolators_core_libiso_core_la_SOURCES = \
 	isolators/core/iso.h \
 	isolators/core/iso_model.c \
 	isolators/core/iso_resolve.h \
 	isolators/core/iso_resolve.c \
-	isolators/core/iso_registry.c \
 	isolators/core/iso_strerror.c \
 	isolators/core/iso_output.c
 ISO_ALL_SRC += $(isolators_core_libiso_core_la_SOURCES)

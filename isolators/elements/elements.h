@@ -12,10 +12,10 @@
  * Smooth laws (smooth.c): pointwise force and analytic derivatives.
  *
  * Dry-friction elements (friction_aft.c, friction_df.c, friction_td.c):
- * the friction1 and friction2 isolators (SPEC §5.4, §5.5) and the
+ * the friction1 and friction2 isolators (doc/models.md, friction1 and friction2) and the
  * Jenkins / HSLDS-slider elements of n-DOF systems contain a spring g(e)
  * in series with a Coulomb slider of slip force Fs (dimensionless,
- * SPEC §0):
+ * doc/models.md, Conventions):
  *
  *   u = e + s,   stick: s' = 0, |g(e)| < Fs;   slip: g(e) = Fs sgn(s').
  *
@@ -181,7 +181,7 @@ void elem_gl_init (elem_gl *gl);
  * their derivatives dP/dU, dQ/dU (any may be NULL).  Stuck (U <= y): Q = 0,
  * P = (4/pi) int_0^{pi/2} g(U sin psi) sin psi dpsi; stick-slip (U > y):
  * Q = (4 Fs / pi)(1 - y/U), and with sin psi1 = 1 - 2y/U,
- * psi1 = pi - asin(1 - 2y/U) (SPEC §12, eqs. 3-42/3-105),
+ * psi1 = pi - asin(1 - 2y/U) (doc/errata.md, eqs. 3-42/3-105),
  * P = (2/pi)[int_{pi/2}^{psi1} g(y - U + U sin psi) sin psi dpsi
  *            - Fs cos psi1];
  * linear g = k e: P = (k U/pi)(th - sin th cos th), cos th = 1 - 2y/U
@@ -195,7 +195,7 @@ int fric_df (const fric_elem *el, const elem_gl *gl, double U, double *P,
  * for u = U sin psi:  P = (1/pi) int_0^{2 pi} f_s(U sin psi) sin psi dpsi
  *   = gamma U + (4 gamma delta / pi) [K(k)/(U sqrt(1 + U^2))
  *                                     - sqrt(1 + U^2) E(k)/U],
- * k = U / sqrt(1 + U^2) (eq. 3-116 with the modulus as argument, SPEC §12),
+ * k = U / sqrt(1 + U^2) (eq. 3-116 with the modulus as argument, doc/errata.md),
  * and dP/dU (may be NULL), by the Gauss-Legendre rule gl for dP and for
  * U < 0.05 (cancellation).  Returns 0, or 1 if GSL fails. */
 int hslds_df (double gamma, double delta, const elem_gl *gl, double U,
@@ -278,7 +278,7 @@ double elem_hybrid_time (const elem_hybrid *H);
 
 /* ---- The single-DOF friction isolator (friction_td.c) --------------- */
 
-/* A friction isolator in dimensionless form (SPEC §5.4, §5.5):
+/* A friction isolator in dimensionless form (doc/models.md, friction1 and friction2):
  *   u'' + 2 xi u' + klin u + f_s(u) + g(e) = Omega^2 Zhat sin(Omega tau),
  * f_s = gamma_s (1 - delta_s / sqrt(u^2 + 1)) u if has_s, else 0. */
 typedef struct

@@ -1,6 +1,6 @@
 /* isolators/models/duffing.c -- the Duffing oscillator, force- and base-excited.
  *
- * Part of isocont.  Force-excited ("duffing", SPEC §5.1):
+ * Part of isocont.  Force-excited ("duffing", doc/models.md, linear and duffing):
  *
  *     x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau),
  *
@@ -15,7 +15,7 @@
  *
  *     u^'' + 2 zeta u^' + u^ + beta u^3 = Omega^2 Zhat sin(Omega tau),
  *
- * beta = k3 a^2 / k, Zhat = Z/a; A1 = T_a of SPEC §0.
+ * beta = k3 a^2 / k, Zhat = Z/a; A1 = T_a of doc/models.md, Conventions.
  *
  * Settings: each group is fixed by the last setting among itself and its
  * physical counterpart (zeta/c, beta/k3, F/f0, Zhat/Z), the counterpart
@@ -40,9 +40,9 @@ static const iso_param_info duffing_params[] = {
 };
 
 static const iso_preset duffing_presets[] = {
-  { "spec9-z001", "SPEC §9 peer target: zeta = 0.01, beta = 1, F = 0.1",
+  { "spec9-z001", "doc/validation.md peer target: zeta = 0.01, beta = 1, F = 0.1",
     "zeta=0.01,beta=1,F=0.1" },
-  { "spec9-z005", "SPEC §9 peer target: zeta = 0.05, beta = 1, F = 0.1",
+  { "spec9-z005", "doc/validation.md peer target: zeta = 0.05, beta = 1, F = 0.1",
     "zeta=0.05,beta=1,F=0.1" },
 };
 
@@ -210,7 +210,7 @@ duffing_omega0 (size_t nset, const char *const names[], const double values[])
 const iso_model_type iso_duffing_type = {
   "duffing",
   "Force-excited Duffing oscillator x'' + 2 zeta x' + x + beta x^3 = "
-  "F cos(Omega tau); A1 = |x1|, the first-harmonic amplitude (SPEC §5.1).",
+  "F cos(Omega tau); A1 = |x1|, the first-harmonic amplitude (doc/models.md).",
   sizeof duffing_params / sizeof duffing_params[0],
   duffing_params,
   3,
@@ -313,7 +313,7 @@ const iso_model_type iso_duffing_base_type = {
   "duffing-base",
   "Base-excited Duffing isolator u'' + 2 zeta u' + u + beta u^3 = "
   "Omega^2 Zhat sin(Omega tau) (relative displacement); A1 = absolute "
-  "transmissibility T_a (SPEC §0).",
+  "transmissibility T_a (doc/models.md).",
   sizeof duffing_base_params / sizeof duffing_base_params[0],
   duffing_base_params,
   3,

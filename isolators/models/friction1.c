@@ -1,5 +1,5 @@
 /* isolators/models/friction1.c -- dry-friction isolator 1: QZS spring in series
- * with a Coulomb slider (thesis §3.3, SPEC §5.4).
+ * with a Coulomb slider (thesis §3.3, doc/models.md, friction1).
  *
  * Part of isocont.  The whole nonlinear spring
  *   g(e) = kv e + kh (1 - L0 / sqrt(e^2 + a^2)) e
@@ -16,7 +16,7 @@
  * is odd and increasing (non-bistable parameters), e is the stop operator
  * of u with yield deflection y = g^-1(Fs_hat) (Newton, elements.h).
  * While slipping the mean of u is undetermined (no spring in parallel):
- * the default harmonic set is HB_ODD (centred slider, SPEC §5.4).
+ * the default harmonic set is HB_ODD (centred slider, doc/models.md, friction1).
  * The slider carries the dead weight: Fs <= m g gives a warning.
  *
  * p = (Omega, delta, gamma, xi, Zhat, Fs_hat).  Force: hysteretic AFT
@@ -57,7 +57,7 @@ static const iso_param_info f1_params[] = {
 };
 
 static const iso_preset f1_presets[] = {
-  { "table3-5", "thesis Table 3-5 (L0 = 0.16 m, SPEC §12), Fs = 20 N, Z/a = 0.035",
+  { "table3-5", "thesis Table 3-5 (L0 = 0.16 m, doc/errata.md), Fs = 20 N, Z/a = 0.035",
     "m=1,kv=20000,kh=20000,a=0.08,L0=0.16,xi=0.015,Fs=20,Zhat=0.035" },
 };
 
@@ -104,8 +104,8 @@ f1_warn (const double v[], char *warn, size_t len)
   double Fs = v[G_FS] * v[P_KV] * v[P_A], mg = v[P_M] * F1_G;
   if (Fs <= mg)
     snprintf (warn, len, "friction1: slip force Fs = %g N <= m g = %g N:"
-              " the slider cannot carry the dead weight (infeasible, SPEC "
-              "§5.4)", Fs, mg);
+              " the slider cannot carry the dead weight (infeasible, see "
+              "doc/models.md)", Fs, mg);
 }
 
 static const iso_resolve_spec f1_spec = {
@@ -258,7 +258,7 @@ f1_omega0 (size_t nset, const char *const names[], const double values[])
 
 const iso_model_type iso_friction1_type = {
   "friction1",
-  "Dry-friction isolator 1 (thesis §3.3, SPEC §5.4): QZS spring in series "
+  "Dry-friction isolator 1 (thesis §3.3, doc/models.md): QZS spring in series "
   "with a Coulomb slider, viscous damper in parallel, base-excited; "
   "A1 = T_a.  Hysteretic AFT with exact Jacobian (default) or H = 1 "
   "describing function (df=1); HB_ODD by default (centred slider).  Warns "

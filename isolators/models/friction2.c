@@ -1,5 +1,5 @@
 /* isolators/models/friction2.c -- dry-friction isolator 2: HSLDS spring in
- * parallel with a Jenkins element (thesis §3.4, SPEC §5.5).
+ * parallel with a Jenkins element (thesis §3.4, doc/models.md, friction2).
  *
  * Part of isocont.  Physical model (relative displacement u = x - z, base
  * z = Z sin(omega t)):
@@ -21,7 +21,7 @@
  * p = (Omega, delta, gamma, kappa, xi, Zhat, Fs_hat).  The nonlinear
  * force is the hysteretic AFT (HB_JAC_DENSE, exact Jacobian); option
  * df=1 replaces it by the closed-form H = 1 describing functions (HSLDS by
- * elliptic integrals, Jenkins element elasto-plastic, SPEC §12).
+ * elliptic integrals, Jenkins element elasto-plastic, doc/errata.md).
  * Settings: each group is fixed by the later of itself and its physical
  * partner (delta/L0, gamma/kh, kappa/kf, xi/c, Zhat/Z, Fs_hat/Fs), a
  * partner being converted with the current scales m, kv, kf, a.
@@ -58,7 +58,7 @@ static const iso_param_info f2_params[] = {
 };
 
 static const iso_preset f2_presets[] = {
-  { "table3-6", "thesis Table 3-6 (L0 = 0.15 m, SPEC §12), Fs = 10 N, Z/a = 0.045",
+  { "table3-6", "thesis Table 3-6 (L0 = 0.15 m, doc/errata.md), Fs = 10 N, Z/a = 0.045",
     "m=1,kv=18000,kh=18000,kf=2000,a=0.08,L0=0.15,xi=0.02,Fs=10,Zhat=0.045" },
 };
 
@@ -265,7 +265,7 @@ f2_output (const hb_plan *hp, const double X[], const double p[],
 }
 
 /* Time integration: y = (u, u', s); y[0] NaN: start from the HB solution
- * passed in X (SPEC §5.5: stuck states are not unique). */
+ * passed in X (doc/models.md, friction2: stuck states are not unique). */
 static int
 f2_integrate (const void *data, const double p[], const hb_plan *hp,
               double y[], double X[])
@@ -297,7 +297,7 @@ f2_omega0 (size_t nset, const char *const names[], const double values[])
 
 const iso_model_type iso_friction2_type = {
   "friction2",
-  "Dry-friction isolator 2 (thesis §3.4, SPEC §5.5): HSLDS spring in "
+  "Dry-friction isolator 2 (thesis §3.4, doc/models.md): HSLDS spring in "
   "parallel with a Jenkins element (spring kf + slider Fs) and a viscous "
   "damper, base-excited; A1 = T_a.  Hysteretic AFT with exact Jacobian "
   "(default) or closed-form H = 1 describing functions (df=1).  Time "

@@ -3,7 +3,7 @@
  * Part of isocont.  Relative displacement u = x - z of a mass on a linear
  * spring k and a viscous damper c, base z = Z sin(omega t).  With
  * omega0 = sqrt(k/m), tau = omega0 t, Omega = omega/omega0,
- * xi = c/(2 sqrt(k m)), u^ = u/a, Zhat = Z/a (SPEC §0, §5.1):
+ * xi = c/(2 sqrt(k m)), u^ = u/a, Zhat = Z/a (doc/models.md, Conventions and linear and duffing):
  *
  *     u^'' + 2 xi u^' + u^ = Omega^2 Zhat sin(Omega tau).
  *
@@ -130,7 +130,7 @@ linear_omega0 (size_t nset, const char *const names[], const double values[])
 const iso_model_type iso_linear_type = {
   "linear",
   "Base-excited linear Voigt isolator u'' + 2 xi u' + u = Omega^2 Zhat "
-  "sin(Omega tau); A1 = absolute transmissibility T_a (SPEC §0).",
+  "sin(Omega tau); A1 = absolute transmissibility T_a (doc/models.md).",
   sizeof linear_params / sizeof linear_params[0],
   linear_params,
   2,

@@ -1,7 +1,8 @@
-# isolators/models/local.mk -- the isolator models, one file each
+# isolators/models/local.mk -- the isolator models, one file each, and the registry of the built-in types
 ISO_PARTS += isolators/models/libiso_models.la
 isolators_models_libiso_models_la_SOURCES = \
 	isolators/models/iso_rubber.h \
+	isolators/models/iso_registry.c \
 	isolators/models/linear.c \
 	isolators/models/duffing.c \
 	isolators/models/qzs.c \

@@ -1,8 +1,8 @@
 /* isolators/models/qzs.c -- the HSLDS / QZS spring (Carrella's mechanism), exact
  * law or Taylor polynomial, with load deviation and geometrically
- * nonlinear damping (SPEC §5.2, §5.3).
+ * nonlinear damping (doc/models.md, qzs).
  *
- * Part of isocont.  Base-excited SDOF in dimensionless form (SPEC §0),
+ * Part of isocont.  Base-excited SDOF in dimensionless form (doc/models.md, Conventions),
  * k_ref = k_v, a the horizontal length at equilibrium, u = x - z:
  *
  *   u'' + 2 xi u' + u + g(u) + f_d(u, u') + p_w = Omega^2 Zhat sin(Omega tau)
@@ -124,7 +124,7 @@ static const iso_param_info qzs_params[QZS_NTAB] = {
 
 static const iso_preset qzs_presets[] = {
   { "table3-1",
-    "Table 3-1 with L0 = 0.16 m (SPEC 12): delta = 2, gamma = 1 (QZS), "
+    "Table 3-1 with L0 = 0.16 m (doc/errata.md): delta = 2, gamma = 1 (QZS), "
     "xi = 0.015",
     "m=1,kv=20000,kh=10000,L0=0.16,a=0.08,xi=0.015" },
   { "table4-2",
@@ -458,7 +458,7 @@ qzs_omega0 (size_t nset, const char *const names[], const double values[])
 
 const iso_model_type iso_qzs_type = {
   "qzs",
-  "HSLDS/QZS isolator (SPEC 5.2, 5.3): vertical spring kv in parallel "
+  "HSLDS/QZS isolator (doc/models.md, 5.3): vertical spring kv in parallel "
   "with two compressed horizontal springs kh (free length L0, length a "
   "at the equilibrium), viscous damper c, optional horizontal dampers ch "
   "(geometric damping xi_h) and load deviation w_hat, base excitation "

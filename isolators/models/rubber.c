@@ -1,5 +1,5 @@
 /* isolators/models/rubber.c -- the geometrically and physically nonlinear rubber
- * isolator (SPEC §5.6, thesis ch. 4).
+ * isolator (doc/models.md, rubber, thesis ch. 4).
  *
  * Part of isocont.  Two horizontal elastomers (static stiffness k_stc,
  * amplitude-dependent dynamic stiffness k_dyn(U) and loss factor eta(U)),
@@ -525,7 +525,7 @@ rb_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
   return CONT_OK;
 }
 
-/* T_a etc. as for every base-excited model (SPEC §0).  Whether the
+/* T_a etc. as for every base-excited model (doc/models.md, Conventions).  Whether the
  * amplitude U = a |u_1| stays in the fitted range U <= U_fit is reported
  * by iso_rubber_amplitude_mm (iso_rubber.h). */
 static int
@@ -591,7 +591,7 @@ iso_rubber_amplitude_mm (const iso_model *m, const hb_plan *hp,
 
 const iso_model_type iso_rubber_type = {
   "rubber",
-  "Geometrically and physically nonlinear rubber isolator (SPEC 5.6): "
+  "Geometrically and physically nonlinear rubber isolator (doc/models.md): "
   "vertical spring kv and damper c with two compressed horizontal "
   "elastomers (free length L0, length a at the equilibrium) of static "
   "stiffness kstc, dynamic stiffness k_dyn(U) and loss factor eta(U) "

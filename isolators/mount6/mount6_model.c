@@ -1,5 +1,5 @@
 /* isolators/mount6/mount6_model.c -- six-DOF mount: model data, kinematics, M, K, H
- * and validation (SPEC 5.7).  Part of isocont (libiso). */
+ * and validation (doc/models.md, Six-DOF mount).  Part of isocont (libiso). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -128,7 +128,7 @@ iso_mount_clone (const iso_mount *m)
 /* R = Rz(psi) Ry(theta) Rx(phi) with the standard right-handed
  *   Rx = [[1,0,0],[0,c,-s],[0,s,c]], Ry = [[c,0,s],[0,1,0],[-s,0,c]],
  *   Rz = [[c,-s,0],[s,c,0],[0,0,1]]
- * (SPEC 12: the thesis's Ry misses a sign). */
+ * (doc/errata.md: the thesis's Ry misses a sign). */
 void
 iso_mount_rotation_zyx (double psi_deg, double theta_deg, double phi_deg,
                         double R[9])

@@ -1,6 +1,6 @@
 /* isolators/mount6/mount6_shock.c -- six-DOF mount: viscous equivalent of the loss
  * factors, time integration of base-excited motion (GSL odeiv2), half-sine
- * pulse and its shock response spectrum (SPEC 5.7).
+ * pulse and its shock response spectrum (doc/models.md, Six-DOF mount).
  * Part of isocont (libiso). */
 #include <math.h>
 #include <stdlib.h>

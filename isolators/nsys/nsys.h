@@ -11,8 +11,8 @@
  *   - C is a matrix or Rayleigh damping alpha M + beta K;
  *   - Hs is an optional hysteretic (structural, loss) matrix: on every
  *     harmonic k >= 1 it acts as i Hs sgn(k Omega) on the complex amplitude
- *     (frequency-independent loss, as in the linear six-DOF mount, SPEC
- *     §5.7: x = Re(Q e^{i Omega t}), (-w^2 M + i w C + K + i Hs) Q = F);
+ *     (frequency-independent loss, as in the linear six-DOF mount,
+ *     doc/models.md: x = Re(Q e^{i Omega t}), (-w^2 M + i w C + K + i Hs) Q = F);
  *     it is not a causal time-domain force, so time integration of a
  *     system with Hs != 0 is not offered (CONT_ENOTSUP).  It is the
  *     frequency-domain term sgn(Omega) Hs (b_k cos - a_k sin) of every
@@ -38,18 +38,18 @@
  *   NSYS_POLY_DAMPER   f = sum_j c_j |r'|^{p_j - 1} r'  if signed, else
  *                      sum_j c_j (r')^{p_j}             (integer p_j >= 0)
  *   NSYS_HSLDS         f = k a [lin rho + gamma (1 - delta/sqrt(rho^2+1)) rho],
- *                      rho = r / a  (SPEC §5.2; lin = 1 includes the
+ *                      rho = r / a  (doc/models.md, qzs; lin = 1 includes the
  *                      vertical spring, 0 only the two horizontal springs);
  *                      taylor = n (odd, 1..15) replaces the bracket by its
- *                      Taylor polynomial of order n (SPEC §5.2), 0 = exact
+ *                      Taylor polynomial of order n (doc/models.md, qzs), 0 = exact
  *   NSYS_GEOM_DAMPER   f = 2 c rho^2 / (1 + rho^2) r',  rho = r / a
- *                      (SPEC §5.3, two horizontal dampers of c each)
+ *                      (doc/models.md, qzs, two horizontal dampers of c each)
  *   NSYS_JENKINS       spring k in series with a Coulomb slider of slip
- *                      force fs (SPEC §5.5; elements.h fric_elem kind
+ *                      force fs (doc/models.md, friction2; elements.h fric_elem kind
  *                      FRIC_LINEAR): hysteretic, dense AFT Jacobian
  *   NSYS_HSLDS_SLIDER  HSLDS spring g(e) = k a ghat(e / a),
  *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
- *                      in series with a slider fs (SPEC §5.4, isolator 1;
+ *                      in series with a slider fs (doc/models.md, friction1, isolator 1;
  *                      elements.h kind FRIC_QZS after scaling by k a)
  *
  * Parameters: a system may declare named parameters (nparams, with

@@ -1,4 +1,4 @@
-/* isolators/core/iso_registry.c -- the table of isolator model types.
+/* isolators/models/iso_registry.c -- the table of the built-in model types.
  *
  * Part of isocont.  To add a model: one extern line in the first block
  * and one entry line in the table (keep one per line, so merges are
