@@ -1,9 +1,10 @@
 # isolators/local.mk -- libiso: one convenience library per folder, linked
 # into the installed isolators/libiso.la.  The dependencies run one way,
-#   core <- elements <- {models, nsys} <- mount6 <- io,   core <- analysis,
+#   core <- elements <- {models, nsys} <- mount6 <- io,   core <- analysis
+# (analysis reaches the models by name, through the registry of iso.h),
 # and each folder compiles with the include paths of the folders it may use
 # and no others (ISO_INC_* below), so a header included against that
-# direction does not compile.  doc/README.md has the map of the folders.
+# direction does not compile; tests/t_layout.sh also checks the links.  doc/README.md has the map of the folders.
 ISO_INC_CORE = -I$(top_srcdir)/libcont -I$(top_srcdir)/isolators/core
 ISO_INC_ELEMENTS = $(ISO_INC_CORE) -I$(top_srcdir)/isolators/elements
 ISO_INC_MODELS = $(ISO_INC_ELEMENTS) -I$(top_srcdir)/isolators/models

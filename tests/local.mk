@@ -10,6 +10,10 @@ EXTRA_DIST += tests/tap.h tests/tap.sh tests/fixtures.h
 AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;
 AM_TESTS_ENVIRONMENT += PUBLIC_HEADERS='$(pkginclude_HEADERS)'; export PUBLIC_HEADERS;
 
+# ---- the dependency direction of the library folders (includes and links)
+TESTS += tests/t_layout.sh
+EXTRA_DIST += tests/t_layout.sh
+
 # ---- libcont: harmonic balance, continuation, stability, time integration
 check_PROGRAMS += tests/t_cont tests/t_hb
 TESTS += tests/t_cont tests/t_hb
