@@ -1,6 +1,6 @@
 /* cli/cmd_identify.c -- "isocont identify rubber": elastomer properties
- * from measured t, y, F records (doc/methods.md, Rubber identification; equations in
- * isolators/rubber_identify.h).
+ * from measured t, y, F records (doc/methods.md; equations in
+ * isolators/analysis/rubber_identify.h).
  *
  * Part of isocont.  CSV input, one or more files (--csv, repeatable):
  * rows "t,y,F" (s, mm, N) or "test,t,y,F"; separators comma, semicolon,

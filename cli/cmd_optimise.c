@@ -1,5 +1,5 @@
 /* cli/cmd_optimise.c -- "isocont optimise": NLopt optimisation of an
- * isolator design against transmissibility and phase objectives (doc/methods.md, Optimisation). */
+ * isolator design against transmissibility and phase objectives (doc/methods.md). */
 #define _POSIX_C_SOURCE 200809L
 #ifdef HAVE_CONFIG_H
 #include "config.h"

@@ -1,5 +1,5 @@
 /* cli/cmd_taylor_map.c -- "isocont taylor-map": Taylor-series validity maps
- * (doc/methods.md, Taylor-series validity maps), and the helpers shared by the map subcommands
+ * (doc/methods.md), and the helpers shared by the map subcommands
  * (cmd_maps.h: lists, progress, gnuplot, MPI).
  *
  * Part of isocont.  Licence: GPL (as GSL). */
@@ -296,9 +296,9 @@ tm_usage (FILE *fp)
 "         [--set NAME=VALUE] [--preset NAME] [--harmonics H] [--range W0:W1]\n"
 "         [--csv FILE] [--json FILE|-] [--plot FILE.png|.svg] [--threads N]\n"
 "\n"
-"Validity of the Taylor models of a spring (doc/methods.md).  For every grid cell the\n"
-"exact model's main-branch peak T_max (continued from Omega = W0 ~ 0, folds\n"
-"passed, unstable parts included, the peak located exactly by the event\n"
+"Validity of the Taylor models of a spring (doc/methods.md).  For every grid\n"
+"cell the exact model's main-branch peak T_max (continued from Omega = W0 ~ 0,\n"
+"folds passed, unstable parts included, the peak located exactly by the event\n"
 "dT_a/ds = 0) and, per order n, E_n = 100 |max T_n - max T_exact| / max T_exact,\n"
 "or 'unbounded' when the Taylor branch grows without bound in the Omega range\n"
 "(printed '> 100' as in the thesis).  Tables in the thesis's layout go to\n"

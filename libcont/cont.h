@@ -138,7 +138,7 @@ typedef struct
   double ds;                  /* initial step (arclength, scaled norm)     */
   double ds_min, ds_max;      /* step bounds; ds_min > 0                   */
   double ds_corner;           /* below this step, a failed step tries the
-                                 sphere corrector (corners, doc/models.md, friction1);
+                                 sphere corrector (corners, doc/models.md);
                                  0 disables it                             */
   double lambda_min, lambda_max; /* stop when lambda leaves [min, max]     */
   double epsabs_r;            /* corrector: ||R||_inf <= epsabs_r ...      */
@@ -228,7 +228,7 @@ const char *cont_stepper_errmsg (const cont_stepper *s); /* "" if none    */
 
 /* ---- Two-parameter continuation of limit points (folds) ----------------
  *
- * Extended system (doc/methods.md, Pseudo-arclength continuation) in the unknowns z = (x, v, p[ip_free]), 2n + 1
+ * Extended system (doc/methods.md) in the unknowns z = (x, v, p[ip_free]), 2n + 1
  * values, with the second parameter p[ip] of cont_params as continuation
  * parameter:
  *     R(x, p) = 0,     R_x(x, p) v = 0,     c . v - 1 = 0,

@@ -19,7 +19,7 @@
  * HB_ALL uses harmonics 0..nh, HB_ODD uses 1, 3, 5, ... <= nh (no mean;
  * valid only for systems odd under q -> -q, theta -> theta + pi).
  *
- * Residual (doc/methods.md, Multi-harmonic balance):  R(X, p) = S(omega) X + F_nl(X) + F_fd(X) - F_ex,
+ * Residual (doc/methods.md):  R(X, p) = S(omega) X + F_nl(X) + F_fd(X) - F_ex,
  *   harmonic 0 block: K X_0;   harmonic k blocks (cos, sin):
  *     [[K - (k w)^2 M,  k w C], [-k w C, K - (k w)^2 M]] [a_k; b_k].
  * F_nl is the projection of f_nl evaluated at nt equidistant samples
@@ -196,7 +196,7 @@ int hb_model_residual (hb_model *hm, const double X[], const double p[],
 int hb_model_jacobian (hb_model *hm, const double X[], const double p[],
                        size_t ip, double J[], double dR_dp[]);
 
-/* Hill matrices of doc/methods.md, Stability at (X, p) on the FULL harmonic set 0..nh (for
+/* Hill matrices of doc/methods.md at (X, p) on the FULL harmonic set 0..nh (for
  * HB_ODD plans, X is embedded with zero even harmonics): J = dR/dX,
  * D1 = I (x) C + Galerkin(df/dq') + 2 omega (D (x) M) [+ the terms of
  * sys->hill_d1], D2 = I (x) M, each nf*nf with nf = ndof (2 nh + 1).  *nf receives nf.  The matrices are

@@ -1,6 +1,6 @@
 /* libcont/td.h -- time-domain validation of harmonic-balance results.
  *
- * Part of isocont.  Integrates the system of an hb_system (doc/methods.md, Time-domain validation)
+ * Part of isocont.  Integrates the system of an hb_system (doc/methods.md)
  *
  *     M q'' + C q' + K q + f_nl(theta, q, q') + F_fd = f_ex(theta),
  *     theta = omega tau,

@@ -1,4 +1,4 @@
-/* optim/opt.h -- NLopt optimisation of isolator designs (doc/methods.md, Optimisation).
+/* optim/opt.h -- NLopt optimisation of isolator designs (doc/methods.md).
  *
  * Part of isocont.  A thin layer over NLopt: the design variables are
  * settings of an isolator model (dimensionless groups such as Fs_hat,

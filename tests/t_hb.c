@@ -1,5 +1,5 @@
 /* tests/t_hb.c -- harmonic balance + continuation against closed forms:
- * plan round trips, the linear base-excited oscillator (doc/models.md, Conventions), and the
+ * plan round trips, the linear base-excited oscillator (doc/models.md), and the
  * force-excited Duffing oscillator (doc/validation.md) folds and peak at H = 1 (closed
  * form) and H = 7 (converged peer values). */
 #include <math.h>

@@ -11,7 +11,7 @@
  *    Omega_c / (9 beta), F_c^2 = u_c ((e_c + 3/4 beta u_c)^2 + 4 zeta^2
  *    Omega_c^2);
  *  - QZS cubic (taylor = 3): the resonance fold escapes to Omega -> infinity
- *    at Zhat* = 2 xi / sqrt(3 gamma delta / 8) (doc/methods.md, Taylor-series validity maps). */
+ *    at Zhat* = 2 xi / sqrt(3 gamma delta / 8) (doc/methods.md). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

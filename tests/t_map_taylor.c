@@ -6,7 +6,7 @@
  *
  * References: the thesis tables (reference/000_..., lines ~1206-1240) with
  * the four corrected cells of doc/validation.md; the closed-form threshold
- * Zhat* = 2 xi / sqrt(3 gamma delta / 8) (doc/methods.md, Taylor-series validity maps). */
+ * Zhat* = 2 xi / sqrt(3 gamma delta / 8) (doc/methods.md). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

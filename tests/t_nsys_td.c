@@ -1,5 +1,5 @@
 /* tests/t_nsys_td.c -- hybrid stick/slip time integration of n-DOF
- * systems with hysteretic elements (isolators/nsys_td.c):
+ * systems with hysteretic elements (isolators/nsys/nsys_td.c):
  *   - the friction2 system (absolute coordinates, Jenkins element on
  *     x - z) integrated from its HB solution equals the built-in
  *     friction2 integrator (fric_td_steady, relative coordinates) to 1e-8;

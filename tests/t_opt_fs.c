@@ -1,6 +1,6 @@
 /* tests/t_opt_fs.c -- friction2 at thesis
  * Table 3-6, Z/a = 0.045, minimise peak T_a over Fs in [1, 40] N alone.
- * Target (thesis, doc/methods.md, Optimisation): Fs = 10 +- 1 N, T_a,max ~ 3.64-3.67, at H = 1
+ * Target (thesis, doc/methods.md): Fs = 10 +- 1 N, T_a,max ~ 3.64-3.67, at H = 1
  * and H = 7, found by a local (LN_BOBYQA) and a global (GN_DIRECT_L)
  * algorithm.  Independent references: the thesis numbers, and plain FRF
  * traces (iso_frf_run on freshly built models, no optimiser) at Fs* and

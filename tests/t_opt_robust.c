@@ -1,7 +1,7 @@
 /* tests/t_opt_robust.c -- robust-peak over
  * Zhat in {0.02, 0.035, 0.045} (friction2, Table 3-6, H = 1 describing
  * functions, Fs in [1, 40] N) returns an Fs between the single-level
- * optima.  The thesis (doc/methods.md, Optimisation): the optimal slip force moves with the
+ * optima.  The thesis (doc/methods.md): the optimal slip force moves with the
  * excitation (smaller Fs is better at lower excitation).  Independent
  * reference: plain traces at the robust optimum give the three peaks whose
  * maximum is the reported objective. */

@@ -2,7 +2,7 @@
  * of friction2 together (Table 3-6 otherwise, Z/a = 0.045, H = 1
  * describing functions), minimise peak T_a with the bistability
  * constraint 1 + gamma (1 - delta) >= 0 (not-bistable) and a positive
- * slipping stiffness 1 - kappa + gamma (1 - delta) >= 0.01 (doc/models.md, friction2; the
+ * slipping stiffness 1 - kappa + gamma (1 - delta) >= 0.01 (doc/models.md; the
  * model only warns about a negative one).  A second run by GN_ISRES with
  * only not-bistable visits bistable designs (the model rejects them: failed,
  * penalised evaluations) and must not return one either.  The returned design must be

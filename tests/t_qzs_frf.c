@@ -51,7 +51,7 @@ trace (const iso_model *m, size_t nh, double w0, double w1, int stab,
   return r;
 }
 
-/* Closed-form peak of the linear T_a (doc/models.md, Conventions) by golden section. */
+/* Closed-form peak of the linear T_a (doc/models.md) by golden section. */
 static double
 linear_ta (double w, double xi)
 {

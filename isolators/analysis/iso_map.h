@@ -1,6 +1,6 @@
 /* isolators/analysis/iso_map.h -- parameter maps of isolator models: Taylor-series
- * validity maps (doc/methods.md, Taylor-series validity maps), two-parameter fold (jump-region) maps (doc/methods.md, Pseudo-arclength continuation)
- * and generic parallel parameter sweeps.
+ * validity maps, two-parameter fold (jump-region) maps and generic parallel
+ * parameter sweeps (doc/methods.md).
  *
  * Part of isocont.  Licence: GPL (as GSL).
  *
@@ -51,14 +51,14 @@ size_t iso_map_cell_index (size_t first, size_t stride, size_t k);
  * stability needed).  Its maximum of A1 (T_a for base-excited models) is
  * located exactly as the zero of the user test function
  *     g = dA1/ds = (dA1/da1) t_a1 + (dA1/db1) t_b1,
- * A1 = sqrt(a1^2 + (b1 + Zhat)^2) / Zhat (base-excited, doc/models.md, Conventions) or
+ * A1 = sqrt(a1^2 + (b1 + Zhat)^2) / Zhat (base-excited, doc/models.md) or
  * sqrt(a1^2 + b1^2) (force-excited), a1, b1 the first-harmonic
  * coefficients of DOF 0, t the unit tangent; g is analytic, so no output
  * callback runs inside the stepper (models whose A1 is something else fall
  * back to a central difference of the model's output along t).
  *
- * The branch is "unbounded" (doc/methods.md, Taylor-series validity maps: grows without bound within the Omega
- * range; the thesis's "> 100") when its largest A1 is at its last point and
+ * The branch is "unbounded" (doc/methods.md: grows without bound within the
+ * Omega range; the thesis's "> 100") when its largest A1 is at its last point and
  * the continuation ended there because it (a) left the range at omega_end
  * while still growing, (b) turned back below omega_start without coming
  * down, or (c) exceeded a_big. */
@@ -111,7 +111,7 @@ void iso_map_tracer_free (iso_map_tracer *t); /* NULL-safe */
 int iso_map_tracer_peak (iso_map_tracer *t, const double p[],
                          iso_map_peak *pk);
 
-/* ---- Taylor-series validity map (doc/methods.md, Taylor-series validity maps) --------------------------------
+/* ---- Taylor-series validity map (doc/methods.md) ------------------------
  *
  * For a model with an exact law and an ISO_OPTION "taylor" (qzs): over the
  * grid delta x gamma x xi x Zhat (any axis may have one value), for every
@@ -204,11 +204,11 @@ void iso_map_taylor_pack (const iso_map_taylor_result *r, size_t i,
 void iso_map_taylor_unpack (iso_map_taylor_result *r, size_t i,
                             const double buf[]);
 
-/* Analytic threshold of the pure cubic QZS spring (doc/methods.md, Taylor-series validity maps): the cubic
+/* Analytic threshold of the pure cubic QZS spring (doc/methods.md): the cubic
  * Taylor branch is unbounded iff Zhat > 2 xi / sqrt(3 gamma delta / 8). */
 double iso_map_cubic_threshold (double delta, double gamma, double xi);
 
-/* ---- Fold (jump-region) maps (doc/methods.md, Pseudo-arclength continuation) -----------------------------------
+/* ---- Fold (jump-region) maps (doc/methods.md) ---------------------------
  *
  * The FRF is traced at the start value of the second parameter q = p[iq];
  * each of its folds (limit points in Omega) is continued in q over [q0, q1]

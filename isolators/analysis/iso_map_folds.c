@@ -1,6 +1,6 @@
 /* isolators/analysis/iso_map_folds.c -- fold (jump-region) maps: the limit points of
  * an FRF continued in a second parameter with the extended system of
- * cont_fold (doc/methods.md, Pseudo-arclength continuation); cusps where two folds meet.
+ * cont_fold (doc/methods.md); cusps where two folds meet.
  *
  * Part of isocont.  Licence: GPL (as GSL).  See iso_map.h. */
 #define _POSIX_C_SOURCE 200809L

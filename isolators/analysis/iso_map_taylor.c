@@ -1,5 +1,5 @@
 /* isolators/analysis/iso_map_taylor.c -- the Taylor-series validity map
- * (doc/methods.md, Taylor-series validity maps): per cell the peaks of the exact law and of its Taylor orders
+ * (doc/methods.md): per cell the peaks of the exact law and of its Taylor orders
  * (iso_map_peak.c), the cells run by iso_cells_run.
  *
  * Part of isocont.  Licence: GPL (as GSL).  See iso_map.h. */

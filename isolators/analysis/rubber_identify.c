@@ -1,5 +1,5 @@
 /* isolators/analysis/rubber_identify.c -- elastomer properties from measured
- * y(t), F(t) records and the fits of k_dyn(U), eta(U) (doc/methods.md, Rubber identification; the
+ * y(t), F(t) records and the fits of k_dyn(U), eta(U) (doc/methods.md; the
  * equations are stated in rubber_identify.h).
  *
  * Part of isocont.  Per test:

@@ -1,5 +1,5 @@
 /* isolators/analysis/rubber_identify.h -- characterisation of the rubber
- * isolator's elastomers from measurements (doc/methods.md, Rubber identification, thesis §4.5).  The
+ * isolator's elastomers from measurements (doc/methods.md, thesis §4.5).  The
  * fitted-range check of the rubber model is in iso_rubber.h.
  *
  * Part of isocont.  A test drives one elastomer with the axial deformation

@@ -221,7 +221,7 @@ size_t iso_model_nstate (const iso_model *m);
 /* ---- Output helpers for model files ----------------------------------- */
 
 /* Base-excited SDOF model with relative displacement u^ (DOF 0) and base
- * z^ = Zhat sin(theta) (doc/models.md, Conventions): A1 = T_a = sqrt(a1^2 + (b1 + Zhat)^2) /
+ * z^ = Zhat sin(theta) (doc/models.md): A1 = T_a = sqrt(a1^2 + (b1 + Zhat)^2) /
  * Zhat, phase_deg = atan2(a1, b1 + Zhat) in degrees, xmax = max |u^ + z^|
  * / Zhat, Tr = sqrt(a1^2 + b1^2) / Zhat, mean = u0 / Zhat.  Returns
  * CONT_OK or CONT_EINVAL (Zhat <= 0, no first harmonic). */

@@ -12,7 +12,7 @@
  * Smooth laws (smooth.c): pointwise force and analytic derivatives.
  *
  * Dry-friction elements (friction_aft.c, friction_df.c, friction_td.c):
- * the friction1 and friction2 isolators (doc/models.md, friction1 and friction2) and the
+ * the friction1 and friction2 isolators (doc/models.md) and the
  * Jenkins / HSLDS-slider elements of n-DOF systems contain a spring g(e)
  * in series with a Coulomb slider of slip force Fs (dimensionless,
  * doc/models.md, Conventions):
@@ -278,7 +278,7 @@ double elem_hybrid_time (const elem_hybrid *H);
 
 /* ---- The single-DOF friction isolator (friction_td.c) --------------- */
 
-/* A friction isolator in dimensionless form (doc/models.md, friction1 and friction2):
+/* A friction isolator in dimensionless form (doc/models.md):
  *   u'' + 2 xi u' + klin u + f_s(u) + g(e) = Omega^2 Zhat sin(Omega tau),
  * f_s = gamma_s (1 - delta_s / sqrt(u^2 + 1)) u if has_s, else 0. */
 typedef struct

@@ -1,6 +1,6 @@
 /* isolators/models/duffing.c -- the Duffing oscillator, force- and base-excited.
  *
- * Part of isocont.  Force-excited ("duffing", doc/models.md, linear and duffing):
+ * Part of isocont.  Force-excited ("duffing", doc/models.md):
  *
  *     x'' + 2 zeta x' + x + beta x^3 = F cos(Omega tau),
  *

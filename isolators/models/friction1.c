@@ -16,7 +16,7 @@
  * is odd and increasing (non-bistable parameters), e is the stop operator
  * of u with yield deflection y = g^-1(Fs_hat) (Newton, elements.h).
  * While slipping the mean of u is undetermined (no spring in parallel):
- * the default harmonic set is HB_ODD (centred slider, doc/models.md, friction1).
+ * the default harmonic set is HB_ODD (centred slider, doc/models.md).
  * The slider carries the dead weight: Fs <= m g gives a warning.
  *
  * p = (Omega, delta, gamma, xi, Zhat, Fs_hat).  Force: hysteretic AFT

@@ -3,7 +3,7 @@
  * Part of isocont.  Relative displacement u = x - z of a mass on a linear
  * spring k and a viscous damper c, base z = Z sin(omega t).  With
  * omega0 = sqrt(k/m), tau = omega0 t, Omega = omega/omega0,
- * xi = c/(2 sqrt(k m)), u^ = u/a, Zhat = Z/a (doc/models.md, Conventions and linear and duffing):
+ * xi = c/(2 sqrt(k m)), u^ = u/a, Zhat = Z/a (doc/models.md):
  *
  *     u^'' + 2 xi u^' + u^ = Omega^2 Zhat sin(Omega tau).
  *

@@ -2,7 +2,7 @@
  * law or Taylor polynomial, with load deviation and geometrically
  * nonlinear damping (doc/models.md, qzs).
  *
- * Part of isocont.  Base-excited SDOF in dimensionless form (doc/models.md, Conventions),
+ * Part of isocont.  Base-excited SDOF in dimensionless form (doc/models.md),
  * k_ref = k_v, a the horizontal length at equilibrium, u = x - z:
  *
  *   u'' + 2 xi u' + u + g(u) + f_d(u, u') + p_w = Omega^2 Zhat sin(Omega tau)

@@ -525,7 +525,7 @@ rb_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
   return CONT_OK;
 }
 
-/* T_a etc. as for every base-excited model (doc/models.md, Conventions).  Whether the
+/* T_a etc. as for every base-excited model (doc/models.md).  Whether the
  * amplitude U = a |u_1| stays in the fitted range U <= U_fit is reported
  * by iso_rubber_amplitude_mm (iso_rubber.h). */
 static int

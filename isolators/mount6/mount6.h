@@ -319,7 +319,7 @@ int iso_mount_random (const iso_mount *m, int axis, const iso_mount_psd *psd,
 
 /* ---- Shock (mount6_shock.c) ----------------------------------------- */
 
-/* Viscous equivalent of the loss factors (doc/models.md, Six-DOF mount, thesis eq. 2-65
+/* Viscous equivalent of the loss factors (doc/models.md, thesis eq. 2-65
  * corrected): C = M Phi diag(2 zeta_n omega_n) Phi^T M, zeta_n =
  * eta_n / 2, eta_n the modal loss factors of 'modal'. */
 void iso_mount_viscous (const iso_mount *m, const iso_mount_modal *modal,

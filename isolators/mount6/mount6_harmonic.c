@@ -1,5 +1,5 @@
 /* isolators/mount6/mount6_harmonic.c -- six-DOF mount: base-excited harmonic
- * response by direct receptance (doc/models.md, Six-DOF mount).  Part of isocont (libiso). */
+ * response by direct receptance (doc/models.md).  Part of isocont (libiso). */
 #include <math.h>
 #include <string.h>
 

@@ -1,5 +1,5 @@
 /* isolators/mount6/mount6_modal.c -- six-DOF mount: modal analysis, effective
- * masses, elastic centre (doc/models.md, Six-DOF mount).  Part of isocont (libiso). */
+ * masses, elastic centre (doc/models.md).  Part of isocont (libiso). */
 #include <math.h>
 #include <string.h>
 

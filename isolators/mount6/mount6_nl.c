@@ -2,7 +2,7 @@
  * isolator axes may carry nonlinear elements, turned into an nsys (the
  * user-defined n-DOF system of nsys.h) in absolute coordinates.
  *
- * Kinematics of doc/models.md, Six-DOF mount: the mount point of isolator i at a_i moves by
+ * Kinematics of doc/models.md: the mount point of isolator i at a_i moves by
  * d_i = T(a_i) q, T(a) = [I3 | -[a]x]; along the principal axis n = R_i[:, j]
  * the relative displacement is r = n . (T_i q - e_base z) = w . q - n_b z
  * with w = T_i^T n, n_b = n . e_base (small rotations).  A linear axis

@@ -1,6 +1,6 @@
 /* isolators/mount6/mount6_random.c -- six-DOF mount: random vibration response to
  * a base acceleration PSD (breakpoint tables, log-log interpolation),
- * direct receptance on a grid refined around the modes (doc/models.md, Six-DOF mount).
+ * direct receptance on a grid refined around the modes (doc/models.md).
  * Part of isocont (libiso). */
 #include <errno.h>
 #include <math.h>

@@ -1,5 +1,5 @@
 /* isolators/mount6/mount6_static.c -- six-DOF mount: static deflection under a
- * constant acceleration field (doc/models.md, Six-DOF mount).  Part of isocont (libiso). */
+ * constant acceleration field (doc/models.md).  Part of isocont (libiso). */
 #include <math.h>
 #include <string.h>
 

@@ -41,15 +41,15 @@
  *                      rho = r / a  (doc/models.md, qzs; lin = 1 includes the
  *                      vertical spring, 0 only the two horizontal springs);
  *                      taylor = n (odd, 1..15) replaces the bracket by its
- *                      Taylor polynomial of order n (doc/models.md, qzs), 0 = exact
+ *                      Taylor polynomial of order n (doc/models.md), 0 = exact
  *   NSYS_GEOM_DAMPER   f = 2 c rho^2 / (1 + rho^2) r',  rho = r / a
  *                      (doc/models.md, qzs, two horizontal dampers of c each)
  *   NSYS_JENKINS       spring k in series with a Coulomb slider of slip
- *                      force fs (doc/models.md, friction2; elements.h fric_elem kind
+ *                      force fs (doc/models.md; elements.h fric_elem kind
  *                      FRIC_LINEAR): hysteretic, dense AFT Jacobian
  *   NSYS_HSLDS_SLIDER  HSLDS spring g(e) = k a ghat(e / a),
  *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
- *                      in series with a slider fs (doc/models.md, friction1, isolator 1;
+ *                      in series with a slider fs (doc/models.md, isolator 1;
  *                      elements.h kind FRIC_QZS after scaling by k a)
  *
  * Parameters: a system may declare named parameters (nparams, with

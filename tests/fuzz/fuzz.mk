@@ -7,7 +7,7 @@ FUZZ_TARGETS = fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args
 	fuzz_system_json
 FUZZ_CPPFLAGS = $(ISO_INC_ALL) -I$(top_srcdir)/optim -I$(top_srcdir)/cli
 FUZZ_LIBS = $(NLOPT_LIBS) $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) $(JANSSON_LIBS)
-FUZZ_CLI_SRC = cli/common.c cli/atomic.c cli/cmd_identify.c cli/cmd_mount.c \
+FUZZ_CLI_SRC = cli/common.c cli/args.c cli/atomic.c cli/cmd_identify.c cli/cmd_mount.c \
 	cli/cmd_taylor_map.c cli/plot.c cli/out_csv.c cli/out_json.c
 
 fuzz:
