@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "cont.h"
+#include "elements.h"
 #include "hb.h"
 #include "iso.h"
 #include "mount6.h"
@@ -60,6 +61,16 @@ iso_mount_nl_has_spring (const iso_mount_isolator *s, int j)
   return 0;
 }
 
+/* g'(0) - lin = gamma (1 - delta) of the HSLDS law (elements.h); the same
+ * for the exact and the Taylor forms. */
+static double
+hslds_slope0 (double gamma, double delta)
+{
+  double dg;
+  elem_hslds (0.0, gamma, delta, 0, 0.0, &dg);
+  return dg;
+}
+
 double
 iso_mount_nl_tangent (const iso_mount_nl *e)
 {
@@ -75,11 +86,12 @@ iso_mount_nl_tangent (const iso_mount_nl *e)
           kt += e->coef[t];
       return kt;
     case NSYS_HSLDS:
-      return e->k * ((e->lin ? 1.0 : 0.0) + e->gamma * (1.0 - e->delta));
+      return e->k
+             * ((e->lin ? 1.0 : 0.0) + hslds_slope0 (e->gamma, e->delta));
     case NSYS_JENKINS:
       return e->k;
     case NSYS_HSLDS_SLIDER:
-      return e->k * (1.0 + e->gamma * (1.0 - e->delta));
+      return e->k * (1.0 + hslds_slope0 (e->gamma, e->delta));
     default:
       return 0.0;
     }
@@ -193,70 +205,108 @@ default_range (const iso_mount *m, double range[2])
     }
 }
 
+/* Checks the frequency-response specification sp; aout = the position of
+ * its output point. */
 static int
-build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
+check_spec (const iso_mount *m, const iso_mount_nlfrf *sp, double aout[3],
             char *err, size_t errlen)
 {
-  iso_mount_nlfrf sp = spec ? *spec : iso_mount_nlfrf_default ();
-  size_t i, nel = 0, ie = 0;
-  int j, l, st, what, any_spring = 0;
-  size_t idx;
-  double aout[3], T[18];
-  char msg[400];
-  nsys *S;
-  if (err && errlen)
-    err[0] = '\0';
-  if (!out)
-    return CONT_EINVAL;
-  *out = NULL;
-  if (!m)
-    {
-      iso_mount_errf (err, errlen, "no mount model");
-      return CONT_EINVAL;
-    }
-  /* the specification */
-  if (sp.base_axis < 0 || sp.base_axis > 2)
+  if (sp->base_axis < 0 || sp->base_axis > 2)
     {
       iso_mount_errf (err, errlen, "frf.base_axis must be x, y or z");
       return ISO_EPARAM;
     }
-  if (!isfinite (sp.base_amp) || !(sp.base_amp > 0))
+  if (!isfinite (sp->base_amp) || !(sp->base_amp > 0))
     {
       iso_mount_errf (err, errlen, "frf.base_amplitude must be > 0 m "
-                      "(got %g)", sp.base_amp);
+                      "(got %g)", sp->base_amp);
       return ISO_EPARAM;
     }
-  if (sp.form != NSYS_COS && sp.form != NSYS_SIN)
+  if (sp->form != NSYS_COS && sp->form != NSYS_SIN)
     {
       iso_mount_errf (err, errlen, "frf.form must be cos or sin");
       return ISO_EPARAM;
     }
-  if (sp.out_axis < 0 || sp.out_axis > 2)
+  if (sp->out_axis < 0 || sp->out_axis > 2)
     {
       iso_mount_errf (err, errlen, "frf.output.axis must be x, y or z");
       return ISO_EPARAM;
     }
-  if (sp.harmonics != HB_ALL && sp.harmonics != HB_ODD)
+  if (sp->harmonics != HB_ALL && sp->harmonics != HB_ODD)
     {
       iso_mount_errf (err, errlen, "frf.harmonics must be all or odd");
       return ISO_EPARAM;
     }
-  if (!isfinite (sp.range[0]) || !isfinite (sp.range[1]) || sp.range[0] < 0
-      || (sp.range[1] != 0.0 && !(sp.range[1] > sp.range[0])))
+  if (!isfinite (sp->range[0]) || !isfinite (sp->range[1])
+      || sp->range[0] < 0
+      || (sp->range[1] != 0.0 && !(sp->range[1] > sp->range[0])))
     {
       iso_mount_errf (err, errlen, "frf.range must be 0 <= W0 < W1 "
                       "(rad/s)");
       return ISO_EPARAM;
     }
-  if (find_point (m, sp.out_point, aout) != 0)
+  if (find_point (m, sp->out_point, aout) != 0)
     {
       iso_mount_errf (err, errlen, "frf.output.point \"%s\" is not \"cg\", "
-                      "a point or an isolator of the mount", sp.out_point);
+                      "a point or an isolator of the mount", sp->out_point);
       return ISO_EPARAM;
     }
-  /* the mount: everything iso_mount_validate checks, except that K may be
-   * singular when nonlinear springs carry the load (e.g. exact QZS, zero
-   * tangent stiffness) */
+  return CONT_OK;
+}
+
+/* Checks isolator s for the nonlinear system (no tables, dampers >= 0,
+ * known element kinds) and adds its number of elements to *nel. */
+static int
+check_nl_isolator (const iso_mount_isolator *s, size_t *nel, char *err,
+                   size_t errlen)
+{
+  int j, l;
+  if (s->ntab)
+    {
+      iso_mount_errf (err, errlen, "isolator \"%s\": frequency tables "
+                      "are not supported by the nonlinear system "
+                      "(harmonic balance needs frequency-independent "
+                      "stiffness and loss factors)", s->name);
+      return ISO_EPARAM;
+    }
+  for (j = 0; j < 3; j++)
+    {
+      if (!isfinite (s->c[j]) || s->c[j] < 0)
+        {
+          iso_mount_errf (err, errlen, "isolator \"%s\": damping[%c] "
+                          "must be >= 0 N s/m (got %g)", s->name,
+                          axis_names[j], s->c[j]);
+          return ISO_EPARAM;
+        }
+      for (l = 0; l < ISO_MOUNT_NL_PER_AXIS; l++)
+        {
+          int kind = s->nl[j][l].kind;
+          if (kind == 0)
+            continue;
+          if (kind < NSYS_POLY_SPRING || kind > NSYS_HSLDS_SLIDER)
+            {
+              iso_mount_errf (err, errlen, "isolator \"%s\" axis %c: "
+                              "unknown nonlinear element kind %d",
+                              s->name, axis_names[j], kind);
+              return ISO_EPARAM;
+            }
+          (*nel)++;
+        }
+    }
+  return CONT_OK;
+}
+
+/* Checks the mount (as iso_mount_validate, except that K may be singular
+ * when nonlinear springs carry the load, e.g. exact QZS with zero tangent
+ * stiffness, and the isolators as check_nl_isolator); *nel = the number of
+ * nonlinear elements. */
+static int
+check_mount (const iso_mount *m, size_t *nel, char *err, size_t errlen)
+{
+  size_t i, idx;
+  int j, st, what, any_spring = 0;
+  char msg[400];
+  *nel = 0;
   for (i = 0; i < m->niso; i++)
     for (j = 0; j < 3; j++)
       any_spring |= iso_mount_nl_has_spring (&m->iso[i], j);
@@ -269,46 +319,22 @@ build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
     }
   for (i = 0; i < m->niso; i++)
     {
-      const iso_mount_isolator *s = &m->iso[i];
-      if (s->ntab)
-        {
-          iso_mount_errf (err, errlen, "isolator \"%s\": frequency tables "
-                          "are not supported by the nonlinear system "
-                          "(harmonic balance needs frequency-independent "
-                          "stiffness and loss factors)", s->name);
-          return ISO_EPARAM;
-        }
-      for (j = 0; j < 3; j++)
-        {
-          if (!isfinite (s->c[j]) || s->c[j] < 0)
-            {
-              iso_mount_errf (err, errlen, "isolator \"%s\": damping[%c] "
-                              "must be >= 0 N s/m (got %g)", s->name,
-                              axis_names[j], s->c[j]);
-              return ISO_EPARAM;
-            }
-          for (l = 0; l < ISO_MOUNT_NL_PER_AXIS; l++)
-            {
-              int kind = s->nl[j][l].kind;
-              if (kind == 0)
-                continue;
-              if (kind < NSYS_POLY_SPRING || kind > NSYS_HSLDS_SLIDER)
-                {
-                  iso_mount_errf (err, errlen, "isolator \"%s\" axis %c: "
-                                  "unknown nonlinear element kind %d",
-                                  s->name, axis_names[j], kind);
-                  return ISO_EPARAM;
-                }
-              nel++;
-            }
-        }
+      st = check_nl_isolator (&m->iso[i], nel, err, errlen);
+      if (st != CONT_OK)
+        return st;
     }
-  S = nsys_alloc (6, nel, 0, 1);
+  return CONT_OK;
+}
+
+/* A six-DOF nsys with nel elements, the mass of m, zero C, K, Hs and base
+ * couplings, and the base motion of sp; NULL when out of memory. */
+static nsys *
+alloc_system (const iso_mount *m, const iso_mount_nlfrf *sp, size_t nel)
+{
+  nsys *S = nsys_alloc (6, nel, 0, 1);
+  int j;
   if (!S)
-    {
-      iso_mount_errf (err, errlen, "out of memory");
-      return CONT_ENOMEM;
-    }
+    return NULL;
   if (!S->Hs)
     S->Hs = calloc (36, sizeof (double));
   if (!S->kb)
@@ -320,8 +346,7 @@ build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
   if (!S->Hs || !S->kb || !S->cb || !S->hb || !S->w_out)
     {
       nsys_free (S);
-      iso_mount_errf (err, errlen, "out of memory");
-      return CONT_ENOMEM;
+      return NULL;
     }
   for (j = 0; j < 6; j++)
     snprintf (S->dof_names[j], NSYS_NAME_MAX, "%s", iso_mount_dof_name (j));
@@ -334,75 +359,134 @@ build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
   memset (S->hb, 0, 6 * sizeof (double));
   S->rayleigh = 0;
   snprintf (S->param_names[0], NSYS_NAME_MAX, "Z");
-  S->param_def[0] = sp.base_amp;
+  S->param_def[0] = sp->base_amp;
   S->has_base = 1;
-  S->base_amp.v = sp.base_amp;
+  S->base_amp.v = sp->base_amp;
   S->base_amp.ip = 0;
-  S->base_form = sp.form;
+  S->base_form = sp->form;
   S->nt_min = 0;
-  for (i = 0; i < m->niso; i++)
+  return S;
+}
+
+/* Adds isolator s to S: the linear parts of its axes to K, Hs, C and the
+ * base couplings, its nonlinear elements from S->elem[*ie] on (*ie
+ * advanced past them). */
+static int
+add_isolator (nsys *S, const iso_mount_isolator *s, int base_axis,
+              size_t *ie, char *err, size_t errlen)
+{
+  double T[18];
+  int j, l, st;
+  iso_mount_point_matrix (s->pos, T);
+  for (j = 0; j < 3; j++)
     {
-      const iso_mount_isolator *s = &m->iso[i];
-      iso_mount_point_matrix (s->pos, T);
-      for (j = 0; j < 3; j++)
+      double n[3], w[6], nb;
+      int r, c;
+      for (r = 0; r < 3; r++)
+        n[r] = s->R[3 * r + j];
+      for (c = 0; c < 6; c++)
         {
-          double n[3], w[6], nb;
-          int r, c;
+          w[c] = 0.0;
           for (r = 0; r < 3; r++)
-            n[r] = s->R[3 * r + j];
-          for (c = 0; c < 6; c++)
-            {
-              w[c] = 0.0;
-              for (r = 0; r < 3; r++)
-                w[c] += T[6 * r + c] * n[r];
-            }
-          nb = n[sp.base_axis];
-          if (!iso_mount_nl_has_spring (s, j))
-            {
-              add_outer (S->K, s->k[j], w);
-              add_vec (S->kb, s->k[j] * nb, w);
-            }
-          add_outer (S->Hs, s->eta[j] * s->k[j], w);
-          add_vec (S->hb, s->eta[j] * s->k[j] * nb, w);
-          add_outer (S->C, s->c[j], w);
-          add_vec (S->cb, s->c[j] * nb, w);
-          for (l = 0; l < ISO_MOUNT_NL_PER_AXIS; l++)
-            {
-              const iso_mount_nl *d = &s->nl[j][l];
-              if (d->kind == 0)
-                continue;
-              st = fill_element (&S->elem[ie], d, w, -nb, s->name, j, l, err,
-                                 errlen);
-              if (st != CONT_OK)
-                {
-                  nsys_free (S);
-                  if (st == CONT_ENOMEM)
-                    iso_mount_errf (err, errlen, "out of memory");
-                  return st;
-                }
-              if ((d->kind == NSYS_HSLDS && d->taylor == 0)
-                  || d->kind == NSYS_HSLDS_SLIDER)
-                if (S->nt_min < 64)
-                  S->nt_min = 64; /* as the SDOF qzs model (aliasing) */
-              ie++;
-            }
+            w[c] += T[6 * r + c] * n[r];
+        }
+      nb = n[base_axis];
+      if (!iso_mount_nl_has_spring (s, j))
+        {
+          add_outer (S->K, s->k[j], w);
+          add_vec (S->kb, s->k[j] * nb, w);
+        }
+      add_outer (S->Hs, s->eta[j] * s->k[j], w);
+      add_vec (S->hb, s->eta[j] * s->k[j] * nb, w);
+      add_outer (S->C, s->c[j], w);
+      add_vec (S->cb, s->c[j] * nb, w);
+      for (l = 0; l < ISO_MOUNT_NL_PER_AXIS; l++)
+        {
+          const iso_mount_nl *d = &s->nl[j][l];
+          if (d->kind == 0)
+            continue;
+          st = fill_element (&S->elem[*ie], d, w, -nb, s->name, j, l, err,
+                             errlen);
+          if (st != CONT_OK)
+            return st;
+          if ((d->kind == NSYS_HSLDS && d->taylor == 0)
+              || d->kind == NSYS_HSLDS_SLIDER)
+            if (S->nt_min < 64)
+              S->nt_min = 64; /* as the SDOF qzs model (aliasing) */
+          (*ie)++;
         }
     }
+  return CONT_OK;
+}
+
+/* Sets the output of S (point aout, axis, normalisation), the harmonics
+ * and the Omega range of sp (default: from the modes of m). */
+static void
+set_output (nsys *S, const iso_mount *m, const iso_mount_nlfrf *sp,
+            const double aout[3])
+{
+  double T[18];
+  int j;
   iso_mount_point_matrix (aout, T);
   for (j = 0; j < 6; j++)
-    S->w_out[j] = T[6 * sp.out_axis + j];
+    S->w_out[j] = T[6 * sp->out_axis + j];
   S->wb_out = 0.0;
-  S->normalise_base = sp.normalise ? 1 : 0;
+  S->normalise_base = sp->normalise ? 1 : 0;
   snprintf (S->out_name, sizeof S->out_name, "%.60s.%c",
-            sp.out_point[0] ? sp.out_point : "cg", "xyz"[sp.out_axis]);
-  S->harmonics = (unsigned) sp.harmonics;
-  if (sp.range[1] > 0)
+            sp->out_point[0] ? sp->out_point : "cg", "xyz"[sp->out_axis]);
+  S->harmonics = (unsigned) sp->harmonics;
+  if (sp->range[1] > 0)
     {
-      S->range[0] = sp.range[0];
-      S->range[1] = sp.range[1];
+      S->range[0] = sp->range[0];
+      S->range[1] = sp->range[1];
     }
   else
     default_range (m, S->range);
+}
+
+/* The nsys of mount m with the frequency response spec (NULL: the
+ * defaults), validated; *out owned by the caller. */
+static int
+build_nsys (const iso_mount *m, const iso_mount_nlfrf *spec, nsys **out,
+            char *err, size_t errlen)
+{
+  iso_mount_nlfrf sp = spec ? *spec : iso_mount_nlfrf_default ();
+  size_t i, nel = 0, ie = 0;
+  int st;
+  double aout[3];
+  nsys *S;
+  if (err && errlen)
+    err[0] = '\0';
+  if (!out)
+    return CONT_EINVAL;
+  *out = NULL;
+  if (!m)
+    {
+      iso_mount_errf (err, errlen, "no mount model");
+      return CONT_EINVAL;
+    }
+  if ((st = check_spec (m, &sp, aout, err, errlen)) != CONT_OK)
+    return st;
+  if ((st = check_mount (m, &nel, err, errlen)) != CONT_OK)
+    return st;
+  S = alloc_system (m, &sp, nel);
+  if (!S)
+    {
+      iso_mount_errf (err, errlen, "out of memory");
+      return CONT_ENOMEM;
+    }
+  for (i = 0; i < m->niso; i++)
+    {
+      st = add_isolator (S, &m->iso[i], sp.base_axis, &ie, err, errlen);
+      if (st != CONT_OK)
+        {
+          nsys_free (S);
+          if (st == CONT_ENOMEM)
+            iso_mount_errf (err, errlen, "out of memory");
+          return st;
+        }
+    }
+  set_output (S, m, &sp, aout);
   st = nsys_validate (S, err, errlen);
   if (st != CONT_OK)
     {
