@@ -390,21 +390,13 @@ iso_mount_message (const iso_mount *m)
   return m ? m->message : "";
 }
 
-int
-iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
-                          int *what, size_t *idx)
+/* Checks the body: mass > 0, inertia finite and positive definite. */
+static int
+check_body (const iso_mount *m, char *err, size_t errlen, int *what)
 {
-  size_t i;
-  int a;
-  double J[9];
+  double J[9], M[36];
   lapack_int info;
-  *what = ISO_MOUNT_WHERE_NONE;
-  *idx = 0;
-  if (!m)
-    {
-      iso_mount_errf (err, errlen, "no mount model");
-      return CONT_EINVAL;
-    }
+  int a, r, c;
   if (!isfinite (m->mass) || m->mass <= 0)
     {
       iso_mount_errf (err, errlen, "body.mass must be positive (got %g)",
@@ -419,14 +411,10 @@ iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
         *what = ISO_MOUNT_WHERE_INERTIA;
         return ISO_EPARAM;
       }
-  {
-    double M[36];
-    int r, c;
-    iso_mount_mass (m, M);
-    for (r = 0; r < 3; r++)
-      for (c = 0; c < 3; c++)
-        J[3 * r + c] = M[6 * (r + 3) + c + 3];
-  }
+  iso_mount_mass (m, M);
+  for (r = 0; r < 3; r++)
+    for (c = 0; c < 3; c++)
+      J[3 * r + c] = M[6 * (r + 3) + c + 3];
   info = LAPACKE_dpotrf (LAPACK_ROW_MAJOR, 'U', 3, J, 3);
   if (info != 0)
     {
@@ -437,108 +425,143 @@ iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
       *what = ISO_MOUNT_WHERE_INERTIA;
       return ISO_EPARAM;
     }
-  if (m->niso == 0)
+  return CONT_OK;
+}
+
+/* Checks that the orientation R of isolator s is a rotation. */
+static int
+check_orientation (const iso_mount_isolator *s, char *err, size_t errlen)
+{
+  const double *R = s->R;
+  double det;
+  int r, c, a;
+  for (r = 0; r < 3; r++)
+    for (c = 0; c < 3; c++)
+      {
+        double d = 0;
+        for (a = 0; a < 3; a++)
+          d += R[3 * a + r] * R[3 * a + c];
+        if (!isfinite (d) || fabs (d - (r == c)) > 1e-6)
+          {
+            iso_mount_errf (err, errlen, "isolator \"%s\": orientation "
+                            "axes are not orthonormal", s->name);
+            return ISO_EPARAM;
+          }
+      }
+  det = R[0] * (R[4] * R[8] - R[5] * R[7])
+        - R[1] * (R[3] * R[8] - R[5] * R[6])
+        + R[2] * (R[3] * R[7] - R[4] * R[6]);
+  if (det < 0)
     {
-      iso_mount_errf (err, errlen, "isolators: at least one isolator is "
-                                   "needed");
-      *what = ISO_MOUNT_WHERE_K;
+      iso_mount_errf (err, errlen, "isolator \"%s\": orientation axes "
+                      "are left-handed (det = -1)", s->name);
       return ISO_EPARAM;
     }
-  for (i = 0; i < m->niso; i++)
+  return CONT_OK;
+}
+
+/* Checks the frequency table of isolator s (increasing f >= 0, k and eta
+ * finite and >= 0). */
+static int
+check_table (const iso_mount_isolator *s, char *err, size_t errlen)
+{
+  size_t j, a;
+  for (j = 0; j < s->ntab; j++)
     {
-      const iso_mount_isolator *s = &m->iso[i];
-      const double *R = s->R;
-      double det;
-      int r, c;
-      *what = ISO_MOUNT_WHERE_ISOLATOR;
-      *idx = i;
-      if (!finite3 (s->pos))
+      if (!isfinite (s->tab_f[j]) || s->tab_f[j] < 0
+          || (j > 0 && !(s->tab_f[j] > s->tab_f[j - 1])))
         {
-          iso_mount_errf (err, errlen, "isolator \"%s\": position is not "
-                          "finite", s->name);
+          iso_mount_errf (err, errlen, "isolator \"%s\": "
+                          "table.freq_hz must be increasing and "
+                          ">= 0", s->name);
           return ISO_EPARAM;
         }
       for (a = 0; a < 3; a++)
-        {
-          if (!isfinite (s->k[a]) || s->k[a] < 0)
-            {
-              iso_mount_errf (err, errlen, "isolator \"%s\": stiffness[%d] "
-                              "must be >= 0 (got %g)", s->name, a, s->k[a]);
-              return ISO_EPARAM;
-            }
-          if (!isfinite (s->eta[a]) || s->eta[a] < 0)
-            {
-              iso_mount_errf (err, errlen, "isolator \"%s\": loss_factor "
-                              "must be >= 0 (got %g)", s->name, s->eta[a]);
-              return ISO_EPARAM;
-            }
-        }
-      for (r = 0; r < 3; r++)
-        for (c = 0; c < 3; c++)
+        if (!isfinite (s->tab_k[3 * j + a]) || s->tab_k[3 * j + a] < 0
+            || !isfinite (s->tab_eta[3 * j + a])
+            || s->tab_eta[3 * j + a] < 0)
           {
-            double d = 0;
-            for (a = 0; a < 3; a++)
-              d += R[3 * a + r] * R[3 * a + c];
-            if (!isfinite (d) || fabs (d - (r == c)) > 1e-6)
-              {
-                iso_mount_errf (err, errlen, "isolator \"%s\": orientation "
-                                "axes are not orthonormal", s->name);
-                return ISO_EPARAM;
-              }
-          }
-      det = R[0] * (R[4] * R[8] - R[5] * R[7])
-            - R[1] * (R[3] * R[8] - R[5] * R[6])
-            + R[2] * (R[3] * R[7] - R[4] * R[6]);
-      if (det < 0)
-        {
-          iso_mount_errf (err, errlen, "isolator \"%s\": orientation axes "
-                          "are left-handed (det = -1)", s->name);
-          return ISO_EPARAM;
-        }
-      if (s->ntab)
-        {
-          size_t j;
-          for (j = 0; j < s->ntab; j++)
-            {
-              if (!isfinite (s->tab_f[j]) || s->tab_f[j] < 0
-                  || (j > 0 && !(s->tab_f[j] > s->tab_f[j - 1])))
-                {
-                  iso_mount_errf (err, errlen, "isolator \"%s\": "
-                                  "table.freq_hz must be increasing and "
-                                  ">= 0", s->name);
-                  return ISO_EPARAM;
-                }
-              for (a = 0; a < 3; a++)
-                if (!isfinite (s->tab_k[3 * j + (size_t) a]) || s->tab_k[3 * j + (size_t) a] < 0
-                    || !isfinite (s->tab_eta[3 * j + (size_t) a])
-                    || s->tab_eta[3 * j + (size_t) a] < 0)
-                  {
-                    iso_mount_errf (err, errlen, "isolator \"%s\": table "
-                                    "row %zu has a negative or non-finite "
-                                    "value", s->name, j);
-                    return ISO_EPARAM;
-                  }
-            }
-        }
-    }
-  for (i = 0; i < m->niso; i++)
-    {
-      size_t j;
-      for (j = 0; j < i; j++)
-        if (strcmp (m->iso[i].name, m->iso[j].name) == 0)
-          {
-            *what = ISO_MOUNT_WHERE_ISOLATOR;
-            *idx = i;
-            iso_mount_errf (err, errlen, "isolator name \"%s\" is used "
-                            "twice (isolators %zu and %zu)", m->iso[i].name,
-                            j + 1, i + 1);
+            iso_mount_errf (err, errlen, "isolator \"%s\": table "
+                            "row %zu has a negative or non-finite "
+                            "value", s->name, j);
             return ISO_EPARAM;
           }
     }
+  return CONT_OK;
+}
+
+/* Checks isolator s: position, stiffness, loss, orientation, table. */
+static int
+check_isolator (const iso_mount_isolator *s, char *err, size_t errlen)
+{
+  int a, st;
+  if (!finite3 (s->pos))
+    {
+      iso_mount_errf (err, errlen, "isolator \"%s\": position is not "
+                      "finite", s->name);
+      return ISO_EPARAM;
+    }
+  for (a = 0; a < 3; a++)
+    {
+      if (!isfinite (s->k[a]) || s->k[a] < 0)
+        {
+          iso_mount_errf (err, errlen, "isolator \"%s\": stiffness[%d] "
+                          "must be >= 0 (got %g)", s->name, a, s->k[a]);
+          return ISO_EPARAM;
+        }
+      if (!isfinite (s->eta[a]) || s->eta[a] < 0)
+        {
+          iso_mount_errf (err, errlen, "isolator \"%s\": loss_factor "
+                          "must be >= 0 (got %g)", s->name, s->eta[a]);
+          return ISO_EPARAM;
+        }
+    }
+  if ((st = check_orientation (s, err, errlen)) != CONT_OK)
+    return st;
+  if (s->ntab)
+    return check_table (s, err, errlen);
+  return CONT_OK;
+}
+
+/* Checks the isolators one by one and that their names are unique;
+ * *idx = the index of the wrong one. */
+static int
+check_isolators (const iso_mount *m, char *err, size_t errlen, int *what,
+                 size_t *idx)
+{
+  size_t i, j;
+  int st;
+  for (i = 0; i < m->niso; i++)
+    {
+      *what = ISO_MOUNT_WHERE_ISOLATOR;
+      *idx = i;
+      if ((st = check_isolator (&m->iso[i], err, errlen)) != CONT_OK)
+        return st;
+    }
+  for (i = 0; i < m->niso; i++)
+    for (j = 0; j < i; j++)
+      if (strcmp (m->iso[i].name, m->iso[j].name) == 0)
+        {
+          *what = ISO_MOUNT_WHERE_ISOLATOR;
+          *idx = i;
+          iso_mount_errf (err, errlen, "isolator name \"%s\" is used "
+                          "twice (isolators %zu and %zu)", m->iso[i].name,
+                          j + 1, i + 1);
+          return ISO_EPARAM;
+        }
+  return CONT_OK;
+}
+
+/* Checks the output points: names unique and not "cg", positions finite;
+ * *idx = the index of the wrong one. */
+static int
+check_points (const iso_mount *m, char *err, size_t errlen, int *what,
+              size_t *idx)
+{
+  size_t i, j;
   *what = ISO_MOUNT_WHERE_POINT;
   for (i = 0; i < m->npts; i++)
     {
-      size_t j;
       *idx = i;
       if (strcmp (m->pts[i].name, "cg") == 0)
         {
@@ -563,12 +586,38 @@ iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
                         m->pts[i].name);
         return ISO_EPARAM;
       }
+  return CONT_OK;
+}
+
+int
+iso_mount_validate_where (const iso_mount *m, char *err, size_t errlen,
+                          int *what, size_t *idx)
+{
+  int st;
+  *what = ISO_MOUNT_WHERE_NONE;
+  *idx = 0;
+  if (!m)
+    {
+      iso_mount_errf (err, errlen, "no mount model");
+      return CONT_EINVAL;
+    }
+  if ((st = check_body (m, err, errlen, what)) != CONT_OK)
+    return st;
+  if (m->niso == 0)
+    {
+      iso_mount_errf (err, errlen, "isolators: at least one isolator is "
+                                   "needed");
+      *what = ISO_MOUNT_WHERE_K;
+      return ISO_EPARAM;
+    }
+  if ((st = check_isolators (m, err, errlen, what, idx)) != CONT_OK)
+    return st;
+  if ((st = check_points (m, err, errlen, what, idx)) != CONT_OK)
+    return st;
   *what = ISO_MOUNT_WHERE_K;
   *idx = 0;
-  {
-    int st = iso_mount_check_stiffness (m, NULL, NULL, err, errlen);
-    if (st == CONT_OK)
-      *what = ISO_MOUNT_WHERE_NONE;
-    return st;
-  }
+  st = iso_mount_check_stiffness (m, NULL, NULL, err, errlen);
+  if (st == CONT_OK)
+    *what = ISO_MOUNT_WHERE_NONE;
+  return st;
 }
