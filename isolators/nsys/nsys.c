@@ -323,6 +323,49 @@ all_finite (const double *a, size_t n)
   return 1;
 }
 
+/* Checks the HSLDS spring values of element lab: k > 0, a > 0, delta > 1,
+ * gamma >= 0, all finite. */
+static int
+check_hslds (const char *lab, double k, double a, double gam, double del,
+             char *err, size_t errlen)
+{
+  if (!(k > 0) || !isfinite (k))
+    return FAIL ("%s: k = %g must be > 0", lab, k);
+  if (!(a > 0) || !isfinite (a))
+    return FAIL ("%s: a = %g must be > 0", lab, a);
+  if (!(del > 1) || !isfinite (del))
+    return FAIL ("%s: delta = %g must be > 1", lab, del);
+  if (!(gam >= 0) || !isfinite (gam))
+    return FAIL ("%s: gamma = %g must be >= 0", lab, gam);
+  return CONT_OK;
+}
+
+/* Checks the polynomial of element lab (POLY_SPRING, POLY_DAMPER) at p. */
+static int
+check_poly (const nsys *S, const nsys_element *e, const char *lab,
+            const double p[], char *err, size_t errlen)
+{
+  size_t j;
+  if (e->nterms == 0 || e->powers == NULL || e->coef == NULL)
+    return FAIL ("%s: polynomial has no coefficients", lab);
+  for (j = 0; j < e->nterms; j++)
+    {
+      if (e->powers[j] < 0 || e->powers[j] > 64)
+        return FAIL ("%s: power %d must be an integer in 0..64", lab,
+                     e->powers[j]);
+      if (!value_ok (S, e->coef[j]))
+        return FAIL ("%s: coefficient of power %d is not finite or "
+                     "names no parameter", lab, e->powers[j]);
+      if (!isfinite (nsys_value_eval (e->coef[j], p)))
+        return FAIL ("%s: coefficient of power %d is not finite", lab,
+                     e->powers[j]);
+    }
+  if (e->kind == NSYS_POLY_DAMPER && e->signed_powers != 0
+      && e->signed_powers != 1)
+    return FAIL ("%s: signed must be 0 or 1", lab);
+  return CONT_OK;
+}
+
 /* Checks the values of element ie at p (p[0] = Omega, p[1..] params). */
 static int
 check_element (const nsys *S, size_t ie, const double p[], char *err,
@@ -330,8 +373,8 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
 {
   const nsys_element *e = &S->elem[ie];
   char lab[NSYS_NAME_MAX + 16];
-  size_t i, j;
-  int any = 0;
+  size_t i;
+  int any = 0, st;
   double k, a, gam, del, c, fs;
   nsys_elem_label (S, ie, lab, sizeof lab);
   if (e->kind < NSYS_POLY_SPRING || e->kind > NSYS_HSLDS_SLIDER)
@@ -347,26 +390,7 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
     return FAIL ("%s: refers to the base motion but the system has no base "
                  "motion", lab);
   if (e->kind == NSYS_POLY_SPRING || e->kind == NSYS_POLY_DAMPER)
-    {
-      if (e->nterms == 0 || e->powers == NULL || e->coef == NULL)
-        return FAIL ("%s: polynomial has no coefficients", lab);
-      for (j = 0; j < e->nterms; j++)
-        {
-          if (e->powers[j] < 0 || e->powers[j] > 64)
-            return FAIL ("%s: power %d must be an integer in 0..64", lab,
-                         e->powers[j]);
-          if (!value_ok (S, e->coef[j]))
-            return FAIL ("%s: coefficient of power %d is not finite or "
-                         "names no parameter", lab, e->powers[j]);
-          if (!isfinite (nsys_value_eval (e->coef[j], p)))
-            return FAIL ("%s: coefficient of power %d is not finite", lab,
-                         e->powers[j]);
-        }
-      if (e->kind == NSYS_POLY_DAMPER && e->signed_powers != 0
-          && e->signed_powers != 1)
-        return FAIL ("%s: signed must be 0 or 1", lab);
-      return CONT_OK;
-    }
+    return check_poly (S, e, lab, p, err, errlen);
   if (!value_ok (S, e->k) || !value_ok (S, e->a) || !value_ok (S, e->gamma)
       || !value_ok (S, e->delta) || !value_ok (S, e->c) || !value_ok (S, e->fs))
     return FAIL ("%s: a parameter is not finite or names no parameter", lab);
@@ -379,14 +403,8 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
   switch (e->kind)
     {
     case NSYS_HSLDS:
-      if (!(k > 0) || !isfinite (k))
-        return FAIL ("%s: k = %g must be > 0", lab, k);
-      if (!(a > 0) || !isfinite (a))
-        return FAIL ("%s: a = %g must be > 0", lab, a);
-      if (!(del > 1) || !isfinite (del))
-        return FAIL ("%s: delta = %g must be > 1", lab, del);
-      if (!(gam >= 0) || !isfinite (gam))
-        return FAIL ("%s: gamma = %g must be >= 0", lab, gam);
+      if ((st = check_hslds (lab, k, a, gam, del, err, errlen)) != CONT_OK)
+        return st;
       if (e->lin != 0 && e->lin != 1)
         return FAIL ("%s: lin = %d must be 0 or 1", lab, e->lin);
       if (e->taylor < 0 || e->taylor > 15 || (e->taylor > 0
@@ -407,14 +425,8 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
         return FAIL ("%s: fs = %g must be > 0", lab, fs);
       break;
     case NSYS_HSLDS_SLIDER:
-      if (!(k > 0) || !isfinite (k))
-        return FAIL ("%s: k = %g must be > 0", lab, k);
-      if (!(a > 0) || !isfinite (a))
-        return FAIL ("%s: a = %g must be > 0", lab, a);
-      if (!(del > 1) || !isfinite (del))
-        return FAIL ("%s: delta = %g must be > 1", lab, del);
-      if (!(gam >= 0) || !isfinite (gam))
-        return FAIL ("%s: gamma = %g must be >= 0", lab, gam);
+      if ((st = check_hslds (lab, k, a, gam, del, err, errlen)) != CONT_OK)
+        return st;
       if (!(fs > 0) || !isfinite (fs))
         return FAIL ("%s: fs = %g must be > 0", lab, fs);
       if (1.0 + gam * (1.0 - del) < -NSYS_BISTABLE_TOL)
@@ -455,18 +467,12 @@ check_odd (const nsys *S, char *err, size_t errlen)
   return CONT_OK;
 }
 
-int
-nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
+/* Checks that the arrays of S exist and its DOF and parameter names are
+ * set and unique (parameter defaults finite). */
+static int
+check_arrays_names (const nsys *S, char *err, size_t errlen)
 {
-  size_t n, i, j;
-  int st;
-  if (err != NULL && errlen > 0)
-    err[0] = '\0';
-  if (err == NULL)
-    errlen = 0;
-  if (S == NULL)
-    return FAIL ("no system");
-  n = S->ndof;
+  size_t n = S->ndof, i, j;
   if (n == 0 || S->M == NULL || S->K == NULL || S->w_out == NULL
       || S->dof_names == NULL || (S->rayleigh == 0 && S->C == NULL)
       || (S->nelem > 0 && S->elem == NULL)
@@ -496,6 +502,17 @@ nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
         return FAIL ("parameter '%s': default is not finite",
                      S->param_names[i]);
     }
+  return CONT_OK;
+}
+
+/* Checks M, K, C (or Rayleigh alpha, beta at p), Hs: finite, M symmetric
+ * and positive definite. */
+static int
+check_matrices (const nsys *S, const double p[], char *err, size_t errlen)
+{
+  size_t n = S->ndof, i, j;
+  double *L;
+  lapack_int info;
   if (!all_finite (S->M, n * n))
     return FAIL ("M: an entry is not finite");
   if (!all_finite (S->K, n * n))
@@ -522,19 +539,25 @@ nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
                        S->dof_names[i], S->dof_names[j], a, S->dof_names[j],
                        S->dof_names[i], b);
       }
-  {
-    double *L = malloc (n * n * sizeof *L);
-    lapack_int info;
-    if (L == NULL)
-      return CONT_ENOMEM;
-    memcpy (L, S->M, n * n * sizeof *L);
-    info = LAPACKE_dpotrf (LAPACK_ROW_MAJOR, 'L', (lapack_int) n, L,
-                           (lapack_int) n);
-    free (L);
-    if (info != 0)
-      return FAIL ("M: not positive definite%s",
-                   info > 0 ? "" : " (LAPACK error)");
-  }
+  L = malloc (n * n * sizeof *L);
+  if (L == NULL)
+    return CONT_ENOMEM;
+  memcpy (L, S->M, n * n * sizeof *L);
+  info = LAPACKE_dpotrf (LAPACK_ROW_MAJOR, 'L', (lapack_int) n, L,
+                         (lapack_int) n);
+  free (L);
+  if (info != 0)
+    return FAIL ("M: not positive definite%s",
+                 info > 0 ? "" : " (LAPACK error)");
+  return CONT_OK;
+}
+
+/* Checks the base couplings and the base motion at p (or, without one,
+ * that nothing refers to it). */
+static int
+check_base (const nsys *S, const double p[], char *err, size_t errlen)
+{
+  size_t n = S->ndof;
   if (S->kb && !all_finite (S->kb, n))
     return FAIL ("base coupling kb: not finite");
   if (S->cb && !all_finite (S->cb, n))
@@ -563,6 +586,16 @@ nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
         return FAIL ("output: refers to the base motion but the system has "
                      "no base motion");
     }
+  return CONT_OK;
+}
+
+/* Checks the external forces at p and the output weights. */
+static int
+check_forces_output (const nsys *S, const double p[], char *err,
+                     size_t errlen)
+{
+  size_t n = S->ndof, i;
+  int any;
   for (i = 0; i < S->nforce; i++)
     {
       const nsys_force *F = &S->force[i];
@@ -580,13 +613,30 @@ nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
     }
   if (!all_finite (S->w_out, n) || !isfinite (S->wb_out))
     return FAIL ("output: weights not finite");
-  {
-    int any = S->wb_out != 0.0;
-    for (i = 0; i < n; i++)
-      any |= S->w_out[i] != 0.0;
-    if (!any)
-      return FAIL ("output: all weights are zero");
-  }
+  any = S->wb_out != 0.0;
+  for (i = 0; i < n; i++)
+    any |= S->w_out[i] != 0.0;
+  if (!any)
+    return FAIL ("output: all weights are zero");
+  return CONT_OK;
+}
+
+int
+nsys_validate_p (const nsys *S, const double p[], char *err, size_t errlen)
+{
+  size_t i;
+  int st;
+  if (err != NULL && errlen > 0)
+    err[0] = '\0';
+  if (err == NULL)
+    errlen = 0;
+  if (S == NULL)
+    return FAIL ("no system");
+  if ((st = check_arrays_names (S, err, errlen)) != CONT_OK
+      || (st = check_matrices (S, p, err, errlen)) != CONT_OK
+      || (st = check_base (S, p, err, errlen)) != CONT_OK
+      || (st = check_forces_output (S, p, err, errlen)) != CONT_OK)
+    return st;
   for (i = 0; i < S->nelem; i++)
     if ((st = check_element (S, i, p, err, errlen)) != CONT_OK)
       return st;
