@@ -258,15 +258,103 @@ hyst_chain (const double w[], double jsc, size_t n, size_t nt,
       }
 }
 
+/* r_e, r_e' of element e at the nt samples of q, q' and the base motion
+ * zs, dzs. */
+static void
+elem_coords (const nsys_element *e, size_t n, size_t nt, const double q[],
+             const double qd[], const double zs[], const double dzs[],
+             double r[], double rd[])
+{
+  const double *w = e->w;
+  size_t j, i;
+  for (j = 0; j < nt; j++)
+    {
+      double rr = e->wb * zs[j], vv = e->wb * dzs[j];
+      for (i = 0; i < n; i++)
+        if (w[i] != 0.0)
+          {
+            rr += w[i] * q[j * n + i];
+            vv += w[i] * qd[j * n + i];
+          }
+      r[j] = rr;
+      rd[j] = vv;
+    }
+}
+
+/* Adds the hysteretic element e, with r, r' at the nt samples (scaled in
+ * place), to f and, if df_dq != NULL, its AFT Jacobian to the dense df_dq,
+ * df_dqd; *touched: a Jacobian was added before; *A: the AFT Jacobian
+ * scratch (2 nt^2, allocated on first use, freed by the caller); fe: nt
+ * values of scratch.  Returns 0, 1 outside the domain or CONT_ENOMEM. */
+static int
+hyst_contrib (const nsys_element *e, const double p[], size_t n, size_t nt,
+              double r[], double rd[], double fe[], double f[],
+              double df_dq[], double df_dqd[], int *touched, double **A)
+{
+  const double *w = e->w;
+  fric_elem el;
+  double ls, fsc, jsc, *B = NULL;
+  size_t j, i;
+  int direct, st = 0;
+  if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc))
+    return 1;
+  if (ls != 1.0)
+    for (j = 0; j < nt; j++)
+      {
+        r[j] /= ls;
+        rd[j] /= ls;
+      }
+  /* one DOF, first Jacobian contribution: fric_aft adds into the
+   * zeroed df_dq, scaled below by the chain factor jsc w0^2 */
+  direct = n == 1 && !*touched && df_dqd != NULL;
+  *touched = 1;
+  if (df_dq != NULL && !direct && *A == NULL)
+    {
+      *A = malloc (2 * nt * nt * sizeof **A);
+      if (*A == NULL)
+        return CONT_ENOMEM;
+    }
+  if (*A != NULL)
+    B = *A + nt * nt;
+  if (df_dq != NULL && !direct)
+    memset (*A, 0, 2 * nt * nt * sizeof **A);
+  fric_aft (&el, nt, r, rd, 1.0 / p[0], 1, fe,
+            df_dq == NULL ? NULL : direct ? df_dq : *A,
+            df_dq == NULL ? NULL : direct ? df_dqd : B, NULL, NULL);
+  for (j = 0; j < nt; j++)
+    {
+      if (!isfinite (fe[j]))
+        st = 1;
+      for (i = 0; i < n; i++)
+        if (w[i] != 0.0)
+          f[j * n + i] += w[i] * fsc * fe[j];
+    }
+  if (df_dq == NULL)
+    return st;
+  if (direct)
+    {
+      double fac = jsc * w[0] * w[0];
+      if (fac != 1.0)
+        for (j = 0; j < nt * nt; j++)
+          {
+            df_dq[j] *= fac;
+            df_dqd[j] *= fac;
+          }
+      return st;
+    }
+  hyst_chain (w, jsc, n, nt, *A, B, df_dq, df_dqd);
+  return st;
+}
+
 static int
 nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                const double qd[], size_t np, const double p[], double f[],
                double df_dq[], double df_dqd[], void *params)
 {
   const nsys *S = params;
-  size_t n, j, i, pass, N;
+  size_t n, j, pass, N;
   int dense, st = 0, touched = 0;
-  double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL, *B = NULL;
+  double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL;
   if (S == NULL || ndof != S->ndof || np < 1 + S->nparams || nt == 0)
     return CONT_EINVAL;
   n = ndof;
@@ -303,83 +391,14 @@ nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
   for (pass = 0; pass < 2 * S->nelem && st == 0; pass++)
     {
       const nsys_element *e = &S->elem[pass % S->nelem];
-      const double *w = e->w;
       if ((pass < S->nelem) != (nsys_elem_hysteretic (e) != 0))
         continue;
-      for (j = 0; j < nt; j++)
-        {
-          double rr = e->wb * zs[j], vv = e->wb * dzs[j];
-          for (i = 0; i < n; i++)
-            if (w[i] != 0.0)
-              {
-                rr += w[i] * q[j * n + i];
-                vv += w[i] * qd[j * n + i];
-              }
-          r[j] = rr;
-          rd[j] = vv;
-        }
+      elem_coords (e, n, nt, q, qd, zs, dzs, r, rd);
       if (!nsys_elem_hysteretic (e))
-        {
-          st = smooth_contrib (e, p, n, nt, dense, r, rd, f, df_dq, df_dqd);
-          continue;
-        }
-      {
-        fric_elem el;
-        double ls, fsc, jsc;
-        int direct;
-        if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc))
-          {
-            st = 1;
-            break;
-          }
-        if (ls != 1.0)
-          for (j = 0; j < nt; j++)
-            {
-              r[j] /= ls;
-              rd[j] /= ls;
-            }
-        /* one DOF, first Jacobian contribution: fric_aft adds into the
-         * zeroed df_dq, scaled below by the chain factor jsc w0^2 */
-        direct = n == 1 && !touched && df_dqd != NULL;
-        touched = 1;
-        if (df_dq != NULL && !direct && A == NULL)
-          {
-            A = malloc (2 * nt * nt * sizeof *A);
-            if (A == NULL)
-              {
-                st = CONT_ENOMEM;
-                break;
-              }
-            B = A + nt * nt;
-          }
-        if (df_dq != NULL && !direct)
-          memset (A, 0, 2 * nt * nt * sizeof *A);
-        fric_aft (&el, nt, r, rd, 1.0 / p[0], 1, fe,
-                  df_dq == NULL ? NULL : direct ? df_dq : A,
-                  df_dq == NULL ? NULL : direct ? df_dqd : B, NULL, NULL);
-        for (j = 0; j < nt; j++)
-          {
-            if (!isfinite (fe[j]))
-              st = 1;
-            for (i = 0; i < n; i++)
-              if (w[i] != 0.0)
-                f[j * n + i] += w[i] * fsc * fe[j];
-          }
-        if (df_dq == NULL)
-          continue;
-        if (direct)
-          {
-            double fac = jsc * w[0] * w[0];
-            if (fac != 1.0)
-              for (j = 0; j < nt * nt; j++)
-                {
-                  df_dq[j] *= fac;
-                  df_dqd[j] *= fac;
-                }
-            continue;
-          }
-        hyst_chain (w, jsc, n, nt, A, B, df_dq, df_dqd);
-      }
+        st = smooth_contrib (e, p, n, nt, dense, r, rd, f, df_dq, df_dqd);
+      else
+        st = hyst_contrib (e, p, n, nt, r, rd, fe, f, df_dq, df_dqd,
+                           &touched, &A);
     }
   free (A);
   free (work);
