@@ -322,6 +322,26 @@ get_dof_map (rd *r, const json_t *v, double *vec, double *wb, int *any)
   return CONT_OK;
 }
 
+/* "weights" wv (the key's parent pushed): the DOF map of get_dof_map
+ * into w and *wb, with at least one nonzero DOF weight and a "base"
+ * weight only with base motion. */
+static int
+get_weights (rd *r, const json_t *wv, double *w, double *wb)
+{
+  int any = 0, st;
+  push_key (r, "weights");
+  st = get_dof_map (r, wv, w, wb, &any);
+  if (st)
+    return st;
+  if (!any)
+    return fail (r, "needs a nonzero weight on at least one DOF");
+  if (*wb != 0.0 && !r->S->has_base)
+    return fail (r, "a \"base\" weight needs base motion (a \"base\" "
+                    "object at the top level)");
+  pop (r);
+  return CONT_OK;
+}
+
 /* ---- sections --------------------------------------------------------- */
 
 static int
@@ -453,8 +473,12 @@ read_base (rd *r, const json_t *v)
 {
   static const char *const keys[] = { "amplitude", "form", "stiffness",
                                       "damping", "loss", NULL };
+  /* the DOF maps of the base coupling kb, cb, hb */
+  static const char *const couplings[3] = { "stiffness", "damping", "loss" };
   nsys *S = r->S;
+  double *vec[3];
   const json_t *x;
+  size_t k;
   int st;
   if (!v)
     return CONT_OK;
@@ -478,30 +502,18 @@ read_base (rd *r, const json_t *v)
         return st;
       pop (r);
     }
-  if ((x = json_object_get (v, "stiffness")))
-    {
-      push_key (r, "stiffness");
-      st = get_dof_map (r, x, S->kb, NULL, NULL);
-      if (st)
-        return st;
-      pop (r);
-    }
-  if ((x = json_object_get (v, "damping")))
-    {
-      push_key (r, "damping");
-      st = get_dof_map (r, x, S->cb, NULL, NULL);
-      if (st)
-        return st;
-      pop (r);
-    }
-  if ((x = json_object_get (v, "loss")))
-    {
-      push_key (r, "loss");
-      st = get_dof_map (r, x, S->hb, NULL, NULL);
-      if (st)
-        return st;
-      pop (r);
-    }
+  vec[0] = S->kb;
+  vec[1] = S->cb;
+  vec[2] = S->hb;
+  for (k = 0; k < 3; k++)
+    if ((x = json_object_get (v, couplings[k])))
+      {
+        push_key (r, couplings[k]);
+        st = get_dof_map (r, x, vec[k], NULL, NULL);
+        if (st)
+          return st;
+        pop (r);
+      }
   S->has_base = 1;
   pop (r);
   return CONT_OK;
@@ -599,17 +611,9 @@ read_element (rd *r, const json_t *v, size_t idx, nsys_element *e)
     }
   else
     {
-      int any = 0;
-      push_key (r, "weights");
-      st = get_dof_map (r, ww, e->w, &e->wb, &any);
+      st = get_weights (r, ww, e->w, &e->wb);
       if (st)
         return st;
-      if (!any)
-        return fail (r, "needs a nonzero weight on at least one DOF");
-      if (e->wb != 0.0 && !S->has_base)
-        return fail (r, "a \"base\" weight needs base motion (a \"base\" "
-                        "object at the top level)");
-      pop (r);
     }
   return iso_elem_law (&er, v, e);
 }
@@ -664,6 +668,96 @@ read_forcing (rd *r, const json_t *v, size_t idx, nsys_force *f)
   return CONT_OK;
 }
 
+/* The output when "output" is absent: the only DOF (an error if there
+ * are more). */
+static int
+output_default (rd *r)
+{
+  nsys *S = r->S;
+  if (S->ndof != 1)
+    return fail (r, "missing \"output\" (the DOF, or {\"weights\": ...}, "
+                    "whose first harmonic is A1)");
+  S->w_out[0] = 1.0;
+  snprintf (S->out_name, sizeof S->out_name, "%s", S->dof_names[0]);
+  return CONT_OK;
+}
+
+/* The output's "dof" dv or "weights" wv (one of them given); rel: it is
+ * relative to the base. */
+static int
+output_target (rd *r, const json_t *dv, const json_t *wv, int rel)
+{
+  nsys *S = r->S;
+  int st;
+  if (dv)
+    {
+      size_t d;
+      push_key (r, "dof");
+      st = get_dof (r, dv, &d);
+      if (st)
+        return st;
+      S->w_out[d] = 1.0;
+      snprintf (S->out_name, sizeof S->out_name, "%.*s%s",
+                NSYS_NAME_MAX - 6, S->dof_names[d], rel ? "-base" : "");
+      pop (r);
+    }
+  else
+    {
+      st = get_weights (r, wv, S->w_out, &S->wb_out);
+      if (st)
+        return st;
+      if (S->wb_out != 0.0 && rel)
+        {
+          push_key (r, "weights");
+          return fail (r, "give either a \"base\" weight or "
+                          "\"relative_to_base\", not both");
+        }
+      snprintf (S->out_name, sizeof S->out_name, "combination");
+    }
+  return CONT_OK;
+}
+
+/* The output's "normalise" x: "base" or "none". */
+static int
+output_normalise (rd *r, const json_t *x)
+{
+  nsys *S = r->S;
+  const char *s = json_is_string (x) ? json_string_value (x) : NULL;
+  push_key (r, "normalise");
+  if (s && strcmp (s, "base") == 0)
+    {
+      if (!S->has_base)
+        return fail (r, "\"base\" needs base motion (a \"base\" object "
+                        "at the top level)");
+      S->normalise_base = 1;
+    }
+  else if (s && strcmp (s, "none") == 0)
+    S->normalise_base = 0;
+  else
+    return fail (r, "expected \"base\" (A1 = |Y1| / Z) or \"none\"");
+  pop (r);
+  return CONT_OK;
+}
+
+/* The output's "name" x (replaces the name made from the DOF). */
+static int
+output_name (rd *r, const json_t *x)
+{
+  nsys *S = r->S;
+  push_key (r, "name");
+  if (!json_is_string (x) || json_string_length (x) == 0
+      || json_string_length (x) >= NSYS_NAME_MAX
+      || !printable (json_string_value (x))
+      || strchr (json_string_value (x), ','))
+    return fail (r, "expected a name (1 to %d characters, no quotes, "
+                    "commas or control characters)", NSYS_NAME_MAX - 1);
+  snprintf (S->out_name, sizeof S->out_name, "%s", json_string_value (x));
+  pop (r);
+  return CONT_OK;
+}
+
+/* Reads "output" v (NULL: absent): a DOF name or an object with "dof" or
+ * "weights", "relative_to_base", "normalise" and "name". */
 static int
 read_output (rd *r, const json_t *v)
 {
@@ -678,14 +772,7 @@ read_output (rd *r, const json_t *v)
   S->wb_out = 0.0;
   S->normalise_base = S->has_base;
   if (!v)
-    {
-      if (S->ndof != 1)
-        return fail (r, "missing \"output\" (the DOF, or {\"weights\": ...}, "
-                        "whose first harmonic is A1)");
-      S->w_out[0] = 1.0;
-      snprintf (S->out_name, sizeof S->out_name, "%s", S->dof_names[0]);
-      return CONT_OK;
-    }
+    return output_default (r);
   push_key (r, "output");
   if (json_is_string (v))
     {
@@ -725,66 +812,22 @@ read_output (rd *r, const json_t *v)
                         "level)");
       pop (r);
     }
-  if (dv)
-    {
-      size_t d;
-      push_key (r, "dof");
-      st = get_dof (r, dv, &d);
-      if (st)
-        return st;
-      S->w_out[d] = 1.0;
-      snprintf (S->out_name, sizeof S->out_name, "%.*s%s",
-                NSYS_NAME_MAX - 6, S->dof_names[d], rel ? "-base" : "");
-      pop (r);
-    }
-  else
-    {
-      int any = 0;
-      push_key (r, "weights");
-      st = get_dof_map (r, wv, S->w_out, &S->wb_out, &any);
-      if (st)
-        return st;
-      if (!any)
-        return fail (r, "needs a nonzero weight on at least one DOF");
-      if (S->wb_out != 0.0 && !S->has_base)
-        return fail (r, "a \"base\" weight needs base motion (a \"base\" "
-                        "object at the top level)");
-      if (S->wb_out != 0.0 && rel)
-        return fail (r, "give either a \"base\" weight or "
-                        "\"relative_to_base\", not both");
-      snprintf (S->out_name, sizeof S->out_name, "combination");
-      pop (r);
-    }
+  st = output_target (r, dv, wv, rel);
+  if (st)
+    return st;
   if (rel)
     S->wb_out = -1.0;
   if ((x = json_object_get (v, "normalise")))
     {
-      const char *s = json_is_string (x) ? json_string_value (x) : NULL;
-      push_key (r, "normalise");
-      if (s && strcmp (s, "base") == 0)
-        {
-          if (!S->has_base)
-            return fail (r, "\"base\" needs base motion (a \"base\" object "
-                            "at the top level)");
-          S->normalise_base = 1;
-        }
-      else if (s && strcmp (s, "none") == 0)
-        S->normalise_base = 0;
-      else
-        return fail (r, "expected \"base\" (A1 = |Y1| / Z) or \"none\"");
-      pop (r);
+      st = output_normalise (r, x);
+      if (st)
+        return st;
     }
   if ((x = json_object_get (v, "name")))
     {
-      push_key (r, "name");
-      if (!json_is_string (x) || json_string_length (x) == 0
-          || json_string_length (x) >= NSYS_NAME_MAX
-          || !printable (json_string_value (x))
-          || strchr (json_string_value (x), ','))
-        return fail (r, "expected a name (1 to %d characters, no quotes, "
-                        "commas or control characters)", NSYS_NAME_MAX - 1);
-      snprintf (S->out_name, sizeof S->out_name, "%s", json_string_value (x));
-      pop (r);
+      st = output_name (r, x);
+      if (st)
+        return st;
     }
   pop (r);
   return CONT_OK;
@@ -901,17 +944,26 @@ fail_validate (rd *r, const char *msg)
   return fail (r, "%s", msg);
 }
 
+/* The top-level values that size the system, read before it exists. */
+typedef struct
+{
+  size_t ndof, np, nel, nf;
+  const json_t *names, *pv, *ev, *fv;
+} shape;
+
+/* Checks the top-level keys and "description"; reads the DOFs, the
+ * parameters and the lengths of "elements" and "forcing" into *sh. */
 static int
-read_system (rd *r, const json_t *root, nsys **out)
+read_shape (rd *r, const json_t *root, shape *sh)
 {
   static const char *const keys[] = { "dofs", "M", "C", "K", "H",
     "parameters", "elements", "forcing", "base", "output", "harmonics",
     "nt_min", "range", "description", NULL };
-  const json_t *names, *pv, *ev, *fv, *x;
-  size_t ndof = 0, np = 0, nel = 0, nf = 0, i;
-  nsys *S;
+  const json_t *x;
   int st;
 
+  sh->ndof = sh->np = sh->nel = sh->nf = 0;
+  sh->names = sh->pv = sh->ev = sh->fv = NULL;
   st = check_keys (r, root, keys);
   if (st)
     return st;
@@ -920,32 +972,41 @@ read_system (rd *r, const json_t *root, nsys **out)
       push_key (r, "description");
       return fail (r, "expected a string");
     }
-  st = read_dofs (r, json_object_get (root, "dofs"), &ndof, &names);
+  st = read_dofs (r, json_object_get (root, "dofs"), &sh->ndof, &sh->names);
   if (st)
     return st;
-  pv = json_object_get (root, "parameters");
-  st = read_params (r, pv, &np);
+  sh->pv = json_object_get (root, "parameters");
+  st = read_params (r, sh->pv, &sh->np);
   if (st)
     return st;
-  ev = json_object_get (root, "elements");
-  if (ev)
+  sh->ev = json_object_get (root, "elements");
+  if (sh->ev)
     {
       push_key (r, "elements");
-      if (!json_is_array (ev))
+      if (!json_is_array (sh->ev))
         return fail (r, "expected an array of elements");
-      nel = json_array_size (ev);
+      sh->nel = json_array_size (sh->ev);
       pop (r);
     }
-  fv = json_object_get (root, "forcing");
-  if (fv)
+  sh->fv = json_object_get (root, "forcing");
+  if (sh->fv)
     {
       push_key (r, "forcing");
-      if (!json_is_array (fv))
+      if (!json_is_array (sh->fv))
         return fail (r, "expected an array of forces");
-      nf = json_array_size (fv);
+      sh->nf = json_array_size (sh->fv);
       pop (r);
     }
-  S = nsys_alloc (ndof, nel, nf, np);
+  return CONT_OK;
+}
+
+/* Allocates the system of shape sh into *out and r->S, with its base
+ * and output vectors, DOF names and parameter names and defaults. */
+static int
+alloc_system (rd *r, const shape *sh, nsys **out)
+{
+  size_t ndof = sh->ndof, i;
+  nsys *S = nsys_alloc (ndof, sh->nel, sh->nf, sh->np);
   if (!S)
     return CONT_ENOMEM;
   *out = S;
@@ -962,18 +1023,18 @@ read_system (rd *r, const json_t *root, nsys **out)
     return CONT_ENOMEM;
   for (i = 0; i < ndof; i++)
     {
-      if (names)
+      if (sh->names)
         snprintf (S->dof_names[i], NSYS_NAME_MAX, "%s",
-                  json_string_value (json_array_get (names, i)));
+                  json_string_value (json_array_get (sh->names, i)));
       else
         snprintf (S->dof_names[i], NSYS_NAME_MAX, "x%zu", i + 1);
     }
-  if (np)
+  if (sh->np)
     {
       const char *key;
       json_t *v;
       i = 0;
-      json_object_foreach ((json_t *) pv, key, v)
+      json_object_foreach ((json_t *) sh->pv, key, v)
       {
         if (is_comment (key))
           continue;
@@ -982,8 +1043,18 @@ read_system (rd *r, const json_t *root, nsys **out)
         i++;
       }
     }
+  return CONT_OK;
+}
 
-  /* matrices */
+/* Reads the matrices "M" (required), "K", "C" and "H" (zero K and C,
+ * no H, when absent). */
+static int
+read_matrices (rd *r, const json_t *root)
+{
+  nsys *S = r->S;
+  size_t n2 = S->ndof * S->ndof, i;
+  const json_t *x;
+  int st;
   x = json_object_get (root, "M");
   push_key (r, "M");
   if (!x)
@@ -1001,7 +1072,7 @@ read_system (rd *r, const json_t *root, nsys **out)
       pop (r);
     }
   else
-    for (i = 0; i < ndof * ndof; i++)
+    for (i = 0; i < n2; i++)
       S->K[i] = 0.0;
   S->rayleigh = 0;
   S->alpha.v = S->beta.v = 0.0;
@@ -1013,12 +1084,12 @@ read_system (rd *r, const json_t *root, nsys **out)
         return st;
     }
   else
-    for (i = 0; i < ndof * ndof; i++)
+    for (i = 0; i < n2; i++)
       S->C[i] = 0.0;
   if ((x = json_object_get (root, "H")))
     {
       if (!S->Hs)
-        S->Hs = malloc (ndof * ndof * sizeof (double));
+        S->Hs = malloc (n2 * sizeof (double));
       if (!S->Hs)
         return CONT_ENOMEM;
       push_key (r, "H");
@@ -1027,6 +1098,58 @@ read_system (rd *r, const json_t *root, nsys **out)
         return st;
       pop (r);
     }
+  return CONT_OK;
+}
+
+/* Reads the entries of the arrays "elements" and "forcing" of sh. */
+static int
+read_lists (rd *r, const shape *sh)
+{
+  nsys *S = r->S;
+  size_t i;
+  int st;
+  push_key (r, "elements");
+  for (i = 0; i < sh->nel; i++)
+    {
+      push_index (r, i);
+      st = read_element (r, json_array_get (sh->ev, i), i, &S->elem[i]);
+      if (st)
+        return st;
+      pop (r);
+    }
+  pop (r);
+  push_key (r, "forcing");
+  for (i = 0; i < sh->nf; i++)
+    {
+      push_index (r, i);
+      st = read_forcing (r, json_array_get (sh->fv, i), i, &S->force[i]);
+      if (st)
+        return st;
+      pop (r);
+    }
+  pop (r);
+  return CONT_OK;
+}
+
+/* Reads the whole system file root into *out (allocated on the way;
+ * the caller frees it on an error) and validates it. */
+static int
+read_system (rd *r, const json_t *root, nsys **out)
+{
+  shape sh;
+  nsys *S;
+  int st;
+
+  st = read_shape (r, root, &sh);
+  if (st)
+    return st;
+  st = alloc_system (r, &sh, out);
+  if (st)
+    return st;
+  S = r->S;
+  st = read_matrices (r, root);
+  if (st)
+    return st;
 
   /* base (before the elements and output that may refer to it) */
   S->has_base = 0;
@@ -1037,33 +1160,16 @@ read_system (rd *r, const json_t *root, nsys **out)
   if (st)
     return st;
 
-  push_key (r, "elements");
-  for (i = 0; i < nel; i++)
-    {
-      push_index (r, i);
-      st = read_element (r, json_array_get (ev, i), i, &S->elem[i]);
-      if (st)
-        return st;
-      pop (r);
-    }
-  pop (r);
-  push_key (r, "forcing");
-  for (i = 0; i < nf; i++)
-    {
-      push_index (r, i);
-      st = read_forcing (r, json_array_get (fv, i), i, &S->force[i]);
-      if (st)
-        return st;
-      pop (r);
-    }
-  pop (r);
+  st = read_lists (r, &sh);
+  if (st)
+    return st;
   st = read_output (r, json_object_get (root, "output"));
   if (st)
     return st;
   st = read_options (r, root);
   if (st)
     return st;
-  if (nf == 0 && !S->has_base)
+  if (sh.nf == 0 && !S->has_base)
     return fail (r, "no excitation: give \"forcing\" or \"base\"");
 
   {
