@@ -176,6 +176,38 @@ read_body (ctx *c, const json_t *root, iso_mount *m)
   return CONT_OK;
 }
 
+/* The table column key, a (one number or 3 per frequency; NULL: def at
+ * every frequency), into the n x 3 dst; entries >= 0 (what: their name
+ * in the message). */
+static int
+read_table_column (ctx *c, const char *key, const json_t *a, size_t n,
+                   const double def[3], double *dst, const char *what)
+{
+  size_t j;
+  int st;
+  push_key (c, key);
+  if (a && (!json_is_array (a) || json_array_size (a) != n))
+    return fail (c, "must be an array with one entry per frequency (%zu)",
+                 n);
+  for (j = 0; j < n; j++)
+    {
+      if (!a)
+        memcpy (dst + 3 * j, def, 3 * sizeof (double));
+      else
+        {
+          push_index (c, j);
+          st = get_num_or_vec3 (c, json_array_get (a, j), dst + 3 * j);
+          if (st)
+            return st;
+          if (dst[3 * j] < 0 || dst[3 * j + 1] < 0 || dst[3 * j + 2] < 0)
+            return fail (c, "%s must be >= 0", what);
+          pop (c);
+        }
+    }
+  pop (c);
+  return CONT_OK;
+}
+
 static int
 read_table (ctx *c, const json_t *t, iso_mount_isolator *s)
 {
@@ -213,50 +245,12 @@ read_table (ctx *c, const json_t *t, iso_mount_isolator *s)
       pop (c);
     }
   pop (c);
-  push_key (c, "stiffness");
-  if (k && (!json_is_array (k) || json_array_size (k) != n))
-    return fail (c, "must be an array with one entry per frequency (%zu)",
-                 n);
-  for (j = 0; j < n; j++)
-    {
-      if (!k)
-        memcpy (s->tab_k + 3 * j, s->k, 3 * sizeof (double));
-      else
-        {
-          push_index (c, j);
-          st = get_num_or_vec3 (c, json_array_get (k, j), s->tab_k + 3 * j);
-          if (st)
-            return st;
-          if (s->tab_k[3 * j] < 0 || s->tab_k[3 * j + 1] < 0
-              || s->tab_k[3 * j + 2] < 0)
-            return fail (c, "stiffness must be >= 0");
-          pop (c);
-        }
-    }
-  pop (c);
-  push_key (c, "loss_factor");
-  if (e && (!json_is_array (e) || json_array_size (e) != n))
-    return fail (c, "must be an array with one entry per frequency (%zu)",
-                 n);
-  for (j = 0; j < n; j++)
-    {
-      if (!e)
-        memcpy (s->tab_eta + 3 * j, s->eta, 3 * sizeof (double));
-      else
-        {
-          push_index (c, j);
-          st = get_num_or_vec3 (c, json_array_get (e, j),
-                                s->tab_eta + 3 * j);
-          if (st)
-            return st;
-          if (s->tab_eta[3 * j] < 0 || s->tab_eta[3 * j + 1] < 0
-              || s->tab_eta[3 * j + 2] < 0)
-            return fail (c, "loss factor must be >= 0");
-          pop (c);
-        }
-    }
-  pop (c);
-  return CONT_OK;
+  st = read_table_column (c, "stiffness", k, n, s->k, s->tab_k,
+                          "stiffness");
+  if (st)
+    return st;
+  return read_table_column (c, "loss_factor", e, n, s->eta, s->tab_eta,
+                            "loss factor");
 }
 
 static int
@@ -516,13 +510,88 @@ read_isolator (ctx *c, const json_t *v, iso_mount_isolator *s)
   return CONT_OK;
 }
 
+/* Reads the npts entries of "points" pts into m->pts. */
+static int
+read_points (ctx *c, const json_t *pts, size_t npts, iso_mount *m)
+{
+  size_t i;
+  int st;
+  push_key (c, "points");
+  for (i = 0; i < npts; i++)
+    {
+      const json_t *p = json_array_get (pts, i);
+      push_index (c, i);
+      if (!json_is_object (p))
+        return fail (c, "each point must be an object");
+      push_key (c, "name");
+      st = get_name (c, json_object_get (p, "name"), m->pts[i].name,
+                     sizeof m->pts[i].name);
+      if (st)
+        return st;
+      pop (c);
+      push_key (c, "position");
+      st = get_vec3 (c, json_object_get (p, "position"), m->pts[i].pos);
+      if (st)
+        return st;
+      pop (c);
+      pop (c);
+    }
+  pop (c);
+  return CONT_OK;
+}
+
+/* The whole-model checks of m, a failure located at the part it
+ * concerns. */
+static int
+check_mount (ctx *c, const iso_mount *m)
+{
+  char msg[400];
+  size_t idx, ii;
+  int st, what, any_spring = 0, j;
+  st = iso_mount_validate_where (m, msg, sizeof msg, &what, &idx);
+  if (st == CONT_OK)
+    return CONT_OK;
+  for (ii = 0; ii < m->niso; ii++)
+    for (j = 0; j < 3; j++)
+      any_spring |= iso_mount_nl_has_spring (&m->iso[ii], j);
+  if (what == ISO_MOUNT_WHERE_K && any_spring)
+    return CONT_OK; /* e.g. exact QZS: zero tangent stiffness; the
+                       linear analyses refuse the singular K later */
+  c->pos.depth = 0;
+  switch (what)
+    {
+    case ISO_MOUNT_WHERE_MASS:
+      push_key (c, "body");
+      push_key (c, "mass");
+      break;
+    case ISO_MOUNT_WHERE_INERTIA:
+      push_key (c, "body");
+      push_key (c, "inertia");
+      break;
+    case ISO_MOUNT_WHERE_ISOLATOR:
+      push_key (c, "isolators");
+      push_index (c, idx);
+      break;
+    case ISO_MOUNT_WHERE_POINT:
+      push_key (c, "points");
+      push_index (c, idx);
+      break;
+    default:
+      push_key (c, "isolators");
+      break;
+    }
+  return fail (c, "%s", msg);
+}
+
+/* Reads the mount file root into *out (allocated on the way; the caller
+ * frees it on an error) and checks the whole model. */
 static int
 read_all (ctx *c, const json_t *root, iso_mount **out)
 {
   const json_t *isos, *pts;
   iso_mount *m;
   size_t i, npts;
-  int st, what;
+  int st;
   if (!json_is_object (root))
     return fail (c, "the mount file must be a JSON object");
   push_key (c, "isolators");
@@ -556,67 +625,10 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
       pop (c);
     }
   pop (c);
-  push_key (c, "points");
-  for (i = 0; i < npts; i++)
-    {
-      const json_t *p = json_array_get (pts, i);
-      push_index (c, i);
-      if (!json_is_object (p))
-        return fail (c, "each point must be an object");
-      push_key (c, "name");
-      st = get_name (c, json_object_get (p, "name"), m->pts[i].name,
-                     sizeof m->pts[i].name);
-      if (st)
-        return st;
-      pop (c);
-      push_key (c, "position");
-      st = get_vec3 (c, json_object_get (p, "position"), m->pts[i].pos);
-      if (st)
-        return st;
-      pop (c);
-      pop (c);
-    }
-  pop (c);
-  /* whole-model checks, located at the part they concern */
-  {
-    char msg[400];
-    size_t idx;
-    int any_spring = 0, j;
-    size_t ii;
-    st = iso_mount_validate_where (m, msg, sizeof msg, &what, &idx);
-    if (st == CONT_OK)
-      return CONT_OK;
-    for (ii = 0; ii < m->niso; ii++)
-      for (j = 0; j < 3; j++)
-        any_spring |= iso_mount_nl_has_spring (&m->iso[ii], j);
-    if (what == ISO_MOUNT_WHERE_K && any_spring)
-      return CONT_OK; /* e.g. exact QZS: zero tangent stiffness; the
-                         linear analyses refuse the singular K later */
-    c->pos.depth = 0;
-    switch (what)
-      {
-      case ISO_MOUNT_WHERE_MASS:
-        push_key (c, "body");
-        push_key (c, "mass");
-        break;
-      case ISO_MOUNT_WHERE_INERTIA:
-        push_key (c, "body");
-        push_key (c, "inertia");
-        break;
-      case ISO_MOUNT_WHERE_ISOLATOR:
-        push_key (c, "isolators");
-        push_index (c, idx);
-        break;
-      case ISO_MOUNT_WHERE_POINT:
-        push_key (c, "points");
-        push_index (c, idx);
-        break;
-      default:
-        push_key (c, "isolators");
-        break;
-      }
-    return fail (c, "%s", msg);
-  }
+  st = read_points (c, pts, npts, m);
+  if (st)
+    return st;
+  return check_mount (c, m);
 }
 
 /* Parses text and reads the mount into *m (ctx c set up for messages);
@@ -749,11 +761,118 @@ check_keys (ctx *c, const json_t *o, const char *allowed)
   return CONT_OK;
 }
 
+/* One of the two words a (*x = va) or b (*x = vb) in v (path pushed). */
+static int
+get_choice (ctx *c, const json_t *v, const char *a, int va, const char *b,
+            int vb, int *x)
+{
+  if (json_is_string (v) && strcmp (json_string_value (v), a) == 0)
+    *x = va;
+  else if (json_is_string (v) && strcmp (json_string_value (v), b) == 0)
+    *x = vb;
+  else
+    return fail (c, "must be \"%s\" or \"%s\"", a, b);
+  return CONT_OK;
+}
+
+/* The frf block's "output" o: a point name or {"point", "axis"}; the point
+ * must be "cg", a point or an isolator of m. */
+static int
+frf_output (ctx *c, const json_t *o, const iso_mount *m, iso_mount_nlfrf *sp)
+{
+  int st;
+  push_key (c, "output");
+  if (json_is_string (o))
+    {
+      st = get_name (c, o, sp->out_point, sizeof sp->out_point);
+      if (st)
+        return st;
+    }
+  else if (json_is_object (o))
+    {
+      st = check_keys (c, o, "point axis");
+      if (st)
+        return st;
+      push_key (c, "point");
+      st = get_name (c, json_object_get (o, "point"), sp->out_point,
+                     sizeof sp->out_point);
+      if (st)
+        return st;
+      pop (c);
+      push_key (c, "axis");
+      st = get_axis (c, json_object_get (o, "axis"), &sp->out_axis);
+      if (st)
+        return st;
+      pop (c);
+    }
+  else
+    return fail (c, "must be {\"point\": NAME | \"cg\", \"axis\": "
+                    "\"x\"|\"y\"|\"z\"}");
+  if (sp->out_point[0] && strcmp (sp->out_point, "cg") != 0)
+    {
+      size_t i;
+      int found = 0;
+      for (i = 0; i < m->npts; i++)
+        found |= strcmp (m->pts[i].name, sp->out_point) == 0;
+      for (i = 0; i < m->niso; i++)
+        found |= strcmp (m->iso[i].name, sp->out_point) == 0;
+      if (!found)
+        {
+          push_key (c, "point");
+          return fail (c, "\"%s\" is not \"cg\", a point or an "
+                          "isolator of the mount",
+                       sp->out_point);
+        }
+    }
+  pop (c);
+  return CONT_OK;
+}
+
+/* The frf block f's "range_hz" (Hz) or "range" (rad/s), if either, into
+ * sp->range (rad/s). */
+static int
+frf_range (ctx *c, const json_t *f, iso_mount_nlfrf *sp)
+{
+  const json_t *rh = json_object_get (f, "range_hz");
+  const json_t *rr = json_object_get (f, "range");
+  const json_t *r;
+  double w[2];
+  size_t i;
+  int st;
+  if (rh && rr)
+    {
+      push_key (c, "range");
+      return fail (c, "give \"range_hz\" or \"range\", not both");
+    }
+  if (!rh && !rr)
+    return CONT_OK;
+  r = rh ? rh : rr;
+  push_key (c, rh ? "range_hz" : "range");
+  if (!json_is_array (r) || json_array_size (r) != 2)
+    return fail (c, "must be [from, to]");
+  for (i = 0; i < 2; i++)
+    {
+      push_index (c, i);
+      st = get_number (c, json_array_get (r, i), &w[i]);
+      if (st)
+        return st;
+      pop (c);
+    }
+  if (!(w[0] >= 0 && w[1] > w[0]))
+    return fail (c, "must be 0 <= from < to");
+  sp->range[0] = rh ? 2.0 * M_PI * w[0] : w[0];
+  sp->range[1] = rh ? 2.0 * M_PI * w[1] : w[1];
+  pop (c);
+  return CONT_OK;
+}
+
+/* Reads the "frf" block of root (the base excitation, output and range of
+ * the nonlinear FRF of mount m) into *sp. */
 static int
 read_frf (ctx *c, const json_t *root, const iso_mount *m,
           iso_mount_nlfrf *sp)
 {
-  const json_t *f, *v, *o;
+  const json_t *f, *v;
   int st;
   *sp = iso_mount_nlfrf_default ();
   c->pos.depth = 0;
@@ -785,13 +904,9 @@ read_frf (ctx *c, const json_t *root, const iso_mount *m,
   if (v)
     {
       push_key (c, "form");
-      if (json_is_string (v) && strcmp (json_string_value (v), "cos") == 0)
-        sp->form = NSYS_COS;
-      else if (json_is_string (v)
-               && strcmp (json_string_value (v), "sin") == 0)
-        sp->form = NSYS_SIN;
-      else
-        return fail (c, "must be \"cos\" or \"sin\"");
+      st = get_choice (c, v, "cos", NSYS_COS, "sin", NSYS_SIN, &sp->form);
+      if (st)
+        return st;
       pop (c);
     }
   v = json_object_get (f, "normalise");
@@ -807,96 +922,60 @@ read_frf (ctx *c, const json_t *root, const iso_mount *m,
   if (v)
     {
       push_key (c, "harmonics");
-      if (json_is_string (v) && strcmp (json_string_value (v), "all") == 0)
-        sp->harmonics = HB_ALL;
-      else if (json_is_string (v)
-               && strcmp (json_string_value (v), "odd") == 0)
-        sp->harmonics = HB_ODD;
-      else
-        return fail (c, "must be \"all\" or \"odd\"");
+      st = get_choice (c, v, "all", HB_ALL, "odd", HB_ODD, &sp->harmonics);
+      if (st)
+        return st;
       pop (c);
     }
-  o = json_object_get (f, "output");
-  if (o)
+  v = json_object_get (f, "output");
+  if (v)
     {
-      push_key (c, "output");
-      if (json_is_string (o))
-        {
-          st = get_name (c, o, sp->out_point, sizeof sp->out_point);
-          if (st)
-            return st;
-        }
-      else if (json_is_object (o))
-        {
-          st = check_keys (c, o, "point axis");
-          if (st)
-            return st;
-          push_key (c, "point");
-          st = get_name (c, json_object_get (o, "point"), sp->out_point,
-                         sizeof sp->out_point);
-          if (st)
-            return st;
-          pop (c);
-          push_key (c, "axis");
-          st = get_axis (c, json_object_get (o, "axis"), &sp->out_axis);
-          if (st)
-            return st;
-          pop (c);
-        }
-      else
-        return fail (c, "must be {\"point\": NAME | \"cg\", \"axis\": "
-                        "\"x\"|\"y\"|\"z\"}");
-      if (sp->out_point[0] && strcmp (sp->out_point, "cg") != 0)
-        {
-          size_t i;
-          int found = 0;
-          for (i = 0; i < m->npts; i++)
-            found |= strcmp (m->pts[i].name, sp->out_point) == 0;
-          for (i = 0; i < m->niso; i++)
-            found |= strcmp (m->iso[i].name, sp->out_point) == 0;
-          if (!found)
-            {
-              push_key (c, "point");
-              return fail (c, "\"%s\" is not \"cg\", a point or an "
-                              "isolator of the mount",
-                           sp->out_point);
-            }
-        }
-      pop (c);
+      st = frf_output (c, v, m, sp);
+      if (st)
+        return st;
     }
-  {
-    const json_t *rh = json_object_get (f, "range_hz");
-    const json_t *rr = json_object_get (f, "range");
-    if (rh && rr)
-      {
-        push_key (c, "range");
-        return fail (c, "give \"range_hz\" or \"range\", not both");
-      }
-    if (rh || rr)
-      {
-        double w[2];
-        size_t i;
-        const json_t *r = rh ? rh : rr;
-        push_key (c, rh ? "range_hz" : "range");
-        if (!json_is_array (r) || json_array_size (r) != 2)
-          return fail (c, "must be [from, to]");
-        for (i = 0; i < 2; i++)
-          {
-            push_index (c, i);
-            st = get_number (c, json_array_get (r, i), &w[i]);
-            if (st)
-              return st;
-            pop (c);
-          }
-        if (!(w[0] >= 0 && w[1] > w[0]))
-          return fail (c, "must be 0 <= from < to");
-        sp->range[0] = rh ? 2.0 * M_PI * w[0] : w[0];
-        sp->range[1] = rh ? 2.0 * M_PI * w[1] : w[1];
-        pop (c);
-      }
-  }
+  st = frf_range (c, f, sp);
+  if (st)
+    return st;
   pop (c);
   return CONT_OK;
+}
+
+/* Fails with the message msg of iso_mount_nsys, located at the part it
+ * concerns: the frf block, or the element "isolator NAME axis X" it
+ * names. */
+static int
+fail_nsys (ctx *c, const iso_mount *m, const char *msg)
+{
+  const char *q = strstr (msg, "isolator ");
+  char axkey[2] = "?";
+  size_t i, best = (size_t) -1;
+  c->pos.depth = 0;
+  if (strncmp (msg, "frf", 3) == 0)
+    push_key (c, "frf");
+  else
+    {
+      push_key (c, "isolators");
+      for (i = 0; q && i < m->niso; i++)
+        {
+          size_t nl = strlen (m->iso[i].name);
+          if (strncmp (q + 9, m->iso[i].name, nl) == 0
+              && strncmp (q + 9 + nl, " axis ", 6) == 0)
+            best = i;
+        }
+      if (best != (size_t) -1)
+        {
+          const char *ax = q + 9 + strlen (m->iso[best].name) + 6;
+          push_index (c, best);
+          if (*ax == 'P' || *ax == 'Q' || *ax == 'R')
+            {
+              axkey[0] = *ax;
+              push_key (c, "nonlinear");
+              push_key (c, axkey);
+            }
+        }
+    }
+  return fail (c, "%s", msg);
 }
 
 int
@@ -936,39 +1015,7 @@ iso_mount_nsys_read_string (const char *text, const char *source,
       st = iso_mount_nsys (m, &sp, out);
       snprintf (msg, sizeof msg, "%s", iso_mount_message (m));
       if (st != CONT_OK && st != CONT_ENOMEM)
-        {
-          /* locate at the part the message concerns: the frf block, or
-           * the element "isolator NAME axis X" it names */
-          const char *q = strstr (msg, "isolator ");
-          char axkey[2] = "?";
-          size_t i, best = (size_t) -1;
-          c.pos.depth = 0;
-          if (strncmp (msg, "frf", 3) == 0)
-            push_key (&c, "frf");
-          else
-            {
-              push_key (&c, "isolators");
-              for (i = 0; q && i < m->niso; i++)
-                {
-                  size_t nl = strlen (m->iso[i].name);
-                  if (strncmp (q + 9, m->iso[i].name, nl) == 0
-                      && strncmp (q + 9 + nl, " axis ", 6) == 0)
-                    best = i;
-                }
-              if (best != (size_t) -1)
-                {
-                  const char *ax = q + 9 + strlen (m->iso[best].name) + 6;
-                  push_index (&c, best);
-                  if (*ax == 'P' || *ax == 'Q' || *ax == 'R')
-                    {
-                      axkey[0] = *ax;
-                      push_key (&c, "nonlinear");
-                      push_key (&c, axkey);
-                    }
-                }
-            }
-          st = fail (&c, "%s", msg);
-        }
+        st = fail_nsys (&c, m, msg);
     }
   json_decref (root);
   iso_mount_free (m);
