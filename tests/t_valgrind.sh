@@ -2,7 +2,7 @@
 # tests/t_valgrind.sh -- runs the library test programs under valgrind
 # memcheck (leaks, invalid reads/writes, uninitialised values); one TAP line
 # per program.  Skips (TAP SKIP) when valgrind is not installed.
-progs="t_cont t_hb t_flq_linear t_flq_errors t_td_errors t_mount_modal t_mount_stiffness t_nsys_jac t_nsys_linear t_mount_nl_file"
+progs="t_cont t_hb t_flq_linear t_flq_errors t_td_errors t_mount_modal t_mount_stiffness t_nsys_jac t_nsys_linear t_mount_nl_file t_io_elements t_iso_model"
 . "$(dirname "$0")/tap.sh"
 top=${top_builddir:-.}
 for p in $progs; do
