@@ -6,7 +6,9 @@ isolators_core_libiso_core_la_SOURCES = \
 	isolators/core/iso_resolve.h \
 	isolators/core/iso_resolve.c \
 	isolators/core/iso_strerror.c \
-	isolators/core/iso_output.c
+	isolators/core/iso_output.c \
+	isolators/core/iso_sdof.h \
+	isolators/core/iso_sdof.c
 ISO_ALL_SRC += $(isolators_core_libiso_core_la_SOURCES)
 isolators_core_libiso_core_la_CPPFLAGS = $(ISO_INC_CORE)
 isolators_core_libiso_core_la_CFLAGS = $(ISO_LIB_CFLAGS)

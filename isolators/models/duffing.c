@@ -25,6 +25,7 @@
 #include <string.h>
 #include "iso.h"
 #include "iso_resolve.h"
+#include "iso_sdof.h"
 
 /* ---- force-excited --------------------------------------------------- */
 
@@ -88,19 +89,8 @@ static const iso_resolve_spec duffing_spec = {
   sizeof duffing_derive / sizeof duffing_derive[0], duffing_derive, NULL
 };
 
-/* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1. */
-static int
-duffing_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
-             double K[], void *params)
-{
-  (void) ndof;
-  (void) np;
-  (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[1];
-  K[0] = 1.0;
-  return 0;
-}
+/* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1
+ * (iso_sdof_unit_mck). */
 
 /* f = beta q^3, df/dq = 3 beta q^2, df/dq' = 0 (pointwise). */
 static int
@@ -146,27 +136,18 @@ static int
 duffing_base_excite (const hb_plan *hp, double omega, size_t np,
                      const double p[], double Fex[], void *params)
 {
-  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
   (void) np;
   (void) params;
-  if (ib == (size_t) -1)
-    return -1;
-  Fex[ib] = omega * omega * p[3];
-  return 0;
+  return iso_sdof_base_excite (hp, omega, p[3], Fex);
 }
 
 static int
 duffing_system_any (int base, hb_system *sys)
 {
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = 4;
-  sys->iomega = 0;
-  sys->mck = duffing_mck;
+  iso_sdof_system (sys, 4, iso_sdof_unit_mck,
+                   base ? duffing_base_excite : duffing_excite, NULL);
   sys->force = duffing_force;
   sys->force_jac = HB_JAC_LOCAL;
-  sys->excite = base ? duffing_base_excite : duffing_excite;
-  sys->params = NULL;
   return CONT_OK;
 }
 
@@ -194,9 +175,7 @@ static double
 duffing_omega0_of (const iso_param_info *params, size_t n, size_t nset,
                    const char *const names[], const double values[])
 {
-  double v[T_A + 1];
-  iso_param_values (params, n, nset, names, values, v);
-  return (v[T_M] > 0 && v[T_K] > 0) ? sqrt (v[T_K] / v[T_M]) : NAN;
+  return iso_sdof_omega0 (params, n, T_M, T_K, nset, names, values);
 }
 
 static double

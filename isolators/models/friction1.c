@@ -37,6 +37,7 @@ enum { G_DELTA, G_GAMMA, G_XI, G_ZHAT, G_FS, NG };
 /* table indices of the physical parameters and options */
 enum { P_M = NG, P_KV, P_KH, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 #include "friction_resolve.h"
+#include "iso_sdof.h"
 
 static const iso_param_info f1_params[] = {
   { "delta", ISO_GROUP, "1", 2.0, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
@@ -131,9 +132,7 @@ f1_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   (void) ndof;
   (void) np;
   (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[3];
-  K[0] = 0.0;
+  iso_sdof_mck_fill (M, C, K, p[3], 0.0);
   return 0;
 }
 
@@ -184,13 +183,9 @@ static int
 f1_excite (const hb_plan *hp, double omega, size_t np, const double p[],
            double Fex[], void *params)
 {
-  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
   (void) np;
   (void) params;
-  if (ib == (size_t) -1)
-    return -1;
-  Fex[ib] = omega * omega * p[4];
-  return 0;
+  return iso_sdof_base_excite (hp, omega, p[4], Fex);
 }
 
 static int
@@ -201,11 +196,7 @@ f1_system (const double g[], const double opt[], void *data, hb_system *sys)
   d->df = opt[0] != 0;
   if (d->df)
     elem_gl_init (&d->gl);
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = 1 + NG;
-  sys->iomega = 0;
-  sys->mck = f1_mck;
+  iso_sdof_system (sys, 1 + NG, f1_mck, f1_excite, d);
   if (d->df)
     {
       sys->fdres = f1_fdres;
@@ -216,8 +207,6 @@ f1_system (const double g[], const double opt[], void *data, hb_system *sys)
       sys->force = f1_force;
       sys->force_jac = opt[1] != 0 ? HB_JAC_NONE : HB_JAC_DENSE;
     }
-  sys->excite = f1_excite;
-  sys->params = d;
   return CONT_OK;
 }
 
@@ -250,10 +239,8 @@ f1_integrate (const void *data, const double p[], const hb_plan *hp,
 static double
 f1_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double v[sizeof f1_params / sizeof f1_params[0]];
-  iso_param_values (f1_params, sizeof v / sizeof v[0], nset, names, values,
-                    v);
-  return (v[P_M] > 0 && v[P_KV] > 0) ? sqrt (v[P_KV] / v[P_M]) : NAN;
+  return iso_sdof_omega0 (f1_params, sizeof f1_params / sizeof f1_params[0],
+                          P_M, P_KV, nset, names, values);
 }
 
 const iso_model_type iso_friction1_type = {

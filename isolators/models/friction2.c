@@ -36,6 +36,7 @@ enum { G_DELTA, G_GAMMA, G_KAPPA, G_XI, G_ZHAT, G_FS, NG };
 /* table indices of the physical parameters and options */
 enum { P_M = NG, P_KV, P_KH, P_KF, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 #include "friction_resolve.h"
+#include "iso_sdof.h"
 
 static const iso_param_info f2_params[] = {
   { "delta", ISO_GROUP, "1", 1.875, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
@@ -157,9 +158,7 @@ f2_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   (void) ndof;
   (void) np;
   (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[4];
-  K[0] = 1.0 - p[3];
+  iso_sdof_mck_fill (M, C, K, p[4], 1.0 - p[3]);
   return 0;
 }
 
@@ -219,13 +218,9 @@ static int
 f2_excite (const hb_plan *hp, double omega, size_t np, const double p[],
            double Fex[], void *params)
 {
-  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
   (void) np;
   (void) params;
-  if (ib == (size_t) -1)
-    return -1;
-  Fex[ib] = omega * omega * p[5];
-  return 0;
+  return iso_sdof_base_excite (hp, omega, p[5], Fex);
 }
 
 static int
@@ -236,11 +231,7 @@ f2_system (const double g[], const double opt[], void *data, hb_system *sys)
   d->df = opt[0] != 0;
   if (d->df)
     elem_gl_init (&d->gl);
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = 1 + NG;
-  sys->iomega = 0;
-  sys->mck = f2_mck;
+  iso_sdof_system (sys, 1 + NG, f2_mck, f2_excite, d);
   if (d->df)
     {
       sys->fdres = f2_fdres;
@@ -251,8 +242,6 @@ f2_system (const double g[], const double opt[], void *data, hb_system *sys)
       sys->force = f2_force;
       sys->force_jac = opt[1] != 0 ? HB_JAC_NONE : HB_JAC_DENSE;
     }
-  sys->excite = f2_excite;
-  sys->params = d;
   return CONT_OK;
 }
 

@@ -18,6 +18,7 @@
 #include <string.h>
 #include "iso.h"
 #include "iso_resolve.h"
+#include "iso_sdof.h"
 
 static const iso_param_info linear_params[] = {
   { "xi", ISO_GROUP, "1", 0.05, "damping ratio c / (2 sqrt(k m))" },
@@ -63,32 +64,15 @@ static const iso_resolve_spec linear_spec = {
   sizeof linear_derive / sizeof linear_derive[0], linear_derive, NULL
 };
 
-/* p = (Omega, xi, Zhat): M = 1, C = 2 xi, K = 1. */
-static int
-linear_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
-            double K[], void *params)
-{
-  (void) ndof;
-  (void) np;
-  (void) params;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[1];
-  K[0] = 1.0;
-  return 0;
-}
-
-/* Base excitation: sin coefficient of harmonic 1 is Omega^2 Zhat. */
+/* p = (Omega, xi, Zhat): M = 1, C = 2 xi, K = 1 (iso_sdof_unit_mck) and
+ * the base excitation Omega^2 Zhat sin(Omega tau). */
 static int
 linear_excite (const hb_plan *hp, double omega, size_t np, const double p[],
                double Fex[], void *params)
 {
-  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
   (void) np;
   (void) params;
-  if (ib == (size_t) -1)
-    return -1;
-  Fex[ib] = omega * omega * p[2];
-  return 0;
+  return iso_sdof_base_excite (hp, omega, p[2], Fex);
 }
 
 static int
@@ -98,15 +82,7 @@ linear_system (const double g[], const double opt[], void *data,
   (void) g;
   (void) opt;
   (void) data;
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = 3;
-  sys->iomega = 0;
-  sys->mck = linear_mck;
-  sys->force = NULL;
-  sys->force_jac = HB_JAC_NONE;
-  sys->excite = linear_excite;
-  sys->params = NULL;
+  iso_sdof_system (sys, 3, iso_sdof_unit_mck, linear_excite, NULL);
   return CONT_OK;
 }
 
@@ -121,10 +97,9 @@ linear_output (const hb_plan *hp, const double X[], const double p[],
 static double
 linear_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double v[sizeof linear_params / sizeof linear_params[0]];
-  iso_param_values (linear_params, sizeof v / sizeof v[0], nset, names,
-                    values, v);
-  return (v[T_M] > 0 && v[T_K] > 0) ? sqrt (v[T_K] / v[T_M]) : NAN;
+  return iso_sdof_omega0 (linear_params,
+                          sizeof linear_params / sizeof linear_params[0],
+                          T_M, T_K, nset, names, values);
 }
 
 const iso_model_type iso_linear_type = {

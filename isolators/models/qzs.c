@@ -43,6 +43,7 @@
 #include "iso.h"
 #include "elements.h"
 #include "iso_resolve.h"
+#include "iso_sdof.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -88,8 +89,6 @@ enum
  * setting such as gamma = 1/(delta - 1)) before it counts as bistable */
 #define QZS_BISTABLE_TOL 1e-12
 /* samples of one period used to locate max |x| (then refined) */
-#define QZS_XMAX_SAMPLES 256
-#define QZS_XMAX_ITER 60
 /* AFT samples at least: the exact law is not a polynomial, and at the
  * amplitudes of the QZS peaks (|u| ~ 1-3) 16 samples alias at the 1e-4
  * level; 64 give the single-harmonic peaks of Table 4-2 to 1e-9 */
@@ -260,9 +259,7 @@ qzs_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   (void) params;
   if (ndof != 1 || np < QZS_NP)
     return CONT_EINVAL;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[P_XI];
-  K[0] = 1.0;
+  iso_sdof_mck_fill (M, C, K, p[P_XI], 1.0);
   return CONT_OK;
 }
 
@@ -313,12 +310,10 @@ static int
 qzs_excite (const hb_plan *hp, double omega, size_t np, const double p[],
             double Fex[], void *params)
 {
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
   double pw;
   (void) params;
-  if (np < QZS_NP || is == (size_t) -1)
+  if (np < QZS_NP || iso_sdof_base_excite (hp, omega, p[P_ZHAT], Fex) != 0)
     return CONT_EINVAL;
-  Fex[is] = omega * omega * p[P_ZHAT];
   pw = (p[P_WHAT] - 1.0) * sqrt (p[P_DELTA] * p[P_DELTA] - 1.0);
   if (pw != 0.0)
     {
@@ -338,84 +333,10 @@ qzs_system (const double g[], const double opt[], void *data, hb_system *sys)
   if (!d || !sys)
     return CONT_EINVAL;
   d->taylor = (int) opt[0];
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = QZS_NP;
-  sys->iomega = P_OMEGA;
-  sys->mck = qzs_mck;
+  iso_sdof_system (sys, QZS_NP, qzs_mck, qzs_excite, d);
   sys->force = qzs_force;
   sys->force_jac = HB_JAC_LOCAL;
-  sys->fdres = NULL;
-  sys->fdres_jac = 0;
-  sys->excite = qzs_excite;
   sys->pnames = qzs_pnames;
-  sys->params = d;
-  return CONT_OK;
-}
-
-/* x(theta) = u(theta) + Zhat sin(theta) and its theta-derivative. */
-static int
-qzs_abs (const hb_plan *hp, const double X[], double zhat, double th,
-         double *x, double *dx)
-{
-  double q, dq;
-  int st = hb_eval (hp, X, th, &q, &dq);
-  if (st != CONT_OK)
-    return st;
-  *x = q + zhat * sin (th);
-  *dx = dq + zhat * cos (th);
-  return CONT_OK;
-}
-
-/* max over theta of |x(theta)|: sampled, then refined by bisection on
- * d|x|/dtheta in the bracket around the best sample. */
-static int
-qzs_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
-{
-  double best = -1.0, tb = 0.0, h = 2.0 * M_PI / QZS_XMAX_SAMPLES;
-  double lo, hi, x, dx, slo;
-  int i, st;
-  for (i = 0; i < QZS_XMAX_SAMPLES; i++)
-    {
-      double th = h * i;
-      st = qzs_abs (hp, X, zhat, th, &x, &dx);
-      if (st != CONT_OK)
-        return st;
-      if (fabs (x) > best)
-        {
-          best = fabs (x);
-          tb = th;
-        }
-    }
-  lo = tb - h;
-  hi = tb + h;
-  st = qzs_abs (hp, X, zhat, lo, &x, &dx);
-  if (st != CONT_OK)
-    return st;
-  slo = (x >= 0 ? dx : -dx);
-  {
-    double xh, dxh, shi;
-    st = qzs_abs (hp, X, zhat, hi, &xh, &dxh);
-    if (st != CONT_OK)
-      return st;
-    shi = (xh >= 0 ? dxh : -dxh);
-    if (slo > 0.0 && shi < 0.0)
-      for (i = 0; i < QZS_XMAX_ITER; i++)
-        {
-          double mid = 0.5 * (lo + hi), sm;
-          st = qzs_abs (hp, X, zhat, mid, &x, &dx);
-          if (st != CONT_OK)
-            return st;
-          if (fabs (x) > best)
-            best = fabs (x);
-          sm = (x >= 0 ? dx : -dx);
-          if (sm > 0.0)
-            lo = mid;
-          else
-            hi = mid;
-        }
-  }
-  *xmax = best;
   return CONT_OK;
 }
 
@@ -423,37 +344,18 @@ static int
 qzs_output (const hb_plan *hp, const double X[], const double p[],
             const void *data, iso_output *out)
 {
-  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
-  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  double zh, a1, b1;
-  int st;
   (void) data;
-  if (!hp || !X || !p || !out || ic == (size_t) -1 || is == (size_t) -1)
+  if (!hp || !X || !p || !out)
     return CONT_EINVAL;
-  zh = p[P_ZHAT];
-  a1 = X[ic];
-  b1 = X[is];
-  out->A1 = hypot (a1, b1 + zh) / zh;
-  out->phase_deg = atan2 (a1, b1 + zh) * 180.0 / M_PI;
-  out->Tr = hypot (a1, b1) / zh;
-  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / zh;
-  st = qzs_absmax (hp, X, zh, &out->xmax);
-  if (st != CONT_OK)
-    return st;
-  out->xmax /= zh;
-  return CONT_OK;
+  return iso_sdof_output_base (hp, X, p[P_ZHAT], out);
 }
 
 /* omega0 = sqrt(kv/m) from the settings (defaults of Table 3-1). */
 static double
 qzs_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double v[QZS_NTAB];
-  iso_param_values (qzs_params, QZS_NTAB, nset, names, values, v);
-  if (!(v[T_M] > 0.0) || !(v[T_KV] > 0.0))
-    return NAN;
-  return sqrt (v[T_KV] / v[T_M]);
+  return iso_sdof_omega0 (qzs_params, QZS_NTAB, T_M, T_KV, nset, names,
+                          values);
 }
 
 const iso_model_type iso_qzs_type = {

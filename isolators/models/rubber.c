@@ -46,6 +46,7 @@
 
 #include "iso.h"
 #include "iso_resolve.h"
+#include "iso_sdof.h"
 #include "iso_rubber.h"
 
 #ifndef M_PI
@@ -92,8 +93,6 @@ enum
 #define RB_NOPT (RB_NTAB - RB_FIRST_OPT)
 /* largest AFT sample count the callbacks support (stack scratch) */
 #define RB_NT_MAX 512
-#define RB_XMAX_SAMPLES 256
-#define RB_XMAX_ITER 60
 #define RB_BISTABLE_TOL 1e-12
 
 static const iso_param_info rb_params[RB_NTAB] = {
@@ -288,9 +287,7 @@ rb_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
   (void) params;
   if (ndof != 1 || np < RB_NP)
     return CONT_EINVAL;
-  M[0] = 1.0;
-  C[0] = 2.0 * p[P_XI];
-  K[0] = 1.0;
+  iso_sdof_mck_fill (M, C, K, p[P_XI], 1.0);
   return CONT_OK;
 }
 
@@ -431,11 +428,9 @@ static int
 rb_excite (const hb_plan *hp, double omega, size_t np, const double p[],
            double Fex[], void *params)
 {
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
   (void) params;
-  if (np < RB_NP || is == (size_t) -1)
+  if (np < RB_NP || iso_sdof_base_excite (hp, omega, p[P_ZHAT], Fex) != 0)
     return CONT_EINVAL;
-  Fex[is] = omega * omega * p[P_ZHAT];
   return CONT_OK;
 }
 
@@ -455,73 +450,10 @@ rb_system (const double g[], const double opt[], void *data, hb_system *sys)
   for (i = 0; i < 5; i++)
     d->eta[i] = opt[T_E0 - RB_FIRST_OPT + (size_t) i];
   d->U_fit = opt[T_UFIT - RB_FIRST_OPT];
-  memset (sys, 0, sizeof *sys);
-  sys->ndof = 1;
-  sys->np = RB_NP;
-  sys->iomega = P_OMEGA;
-  sys->mck = rb_mck;
-  sys->force = NULL;
-  sys->force_jac = HB_JAC_NONE;
+  iso_sdof_system (sys, RB_NP, rb_mck, rb_excite, d);
   sys->fdres = rb_fdres;
   sys->fdres_jac = 1;
-  sys->excite = rb_excite;
   sys->pnames = rb_pnames;
-  sys->params = d;
-  return CONT_OK;
-}
-
-static int
-rb_abs (const hb_plan *hp, const double X[], double zhat, double th,
-        double *x, double *dx)
-{
-  double q, dq;
-  int st = hb_eval (hp, X, th, &q, &dq);
-  if (st != CONT_OK)
-    return st;
-  *x = q + zhat * sin (th);
-  *dx = dq + zhat * cos (th);
-  return CONT_OK;
-}
-
-static int
-rb_absmax (const hb_plan *hp, const double X[], double zhat, double *xmax)
-{
-  double best = -1.0, tb = 0.0, h = 2.0 * M_PI / RB_XMAX_SAMPLES;
-  double lo, hi, x, dx, xh, dxh, slo, shi;
-  int i, st;
-  for (i = 0; i < RB_XMAX_SAMPLES; i++)
-    {
-      double th = h * i;
-      if ((st = rb_abs (hp, X, zhat, th, &x, &dx)) != CONT_OK)
-        return st;
-      if (fabs (x) > best)
-        {
-          best = fabs (x);
-          tb = th;
-        }
-    }
-  lo = tb - h;
-  hi = tb + h;
-  if ((st = rb_abs (hp, X, zhat, lo, &x, &dx)) != CONT_OK
-      || (st = rb_abs (hp, X, zhat, hi, &xh, &dxh)) != CONT_OK)
-    return st;
-  slo = x >= 0 ? dx : -dx;
-  shi = xh >= 0 ? dxh : -dxh;
-  if (slo > 0.0 && shi < 0.0)
-    for (i = 0; i < RB_XMAX_ITER; i++)
-      {
-        double mid = 0.5 * (lo + hi), sm;
-        if ((st = rb_abs (hp, X, zhat, mid, &x, &dx)) != CONT_OK)
-          return st;
-        if (fabs (x) > best)
-          best = fabs (x);
-        sm = x >= 0 ? dx : -dx;
-        if (sm > 0.0)
-          lo = mid;
-        else
-          hi = mid;
-      }
-  *xmax = best;
   return CONT_OK;
 }
 
@@ -532,37 +464,17 @@ static int
 rb_output (const hb_plan *hp, const double X[], const double p[],
            const void *data, iso_output *out)
 {
-  const rb_data *d = data;
-  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
-  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  double zh, a1, b1;
-  int st;
-  if (!hp || !X || !p || !out || !d || ic == (size_t) -1
-      || is == (size_t) -1 || !(p[P_ZHAT] > 0.0))
+  if (!hp || !X || !p || !out || !data || !(p[P_ZHAT] > 0.0))
     return CONT_EINVAL;
-  zh = p[P_ZHAT];
-  a1 = X[ic];
-  b1 = X[is];
-  out->A1 = hypot (a1, b1 + zh) / zh;
-  out->phase_deg = atan2 (a1, b1 + zh) * 180.0 / M_PI;
-  out->Tr = hypot (a1, b1) / zh;
-  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / zh;
-  if ((st = rb_absmax (hp, X, zh, &out->xmax)) != CONT_OK)
-    return st;
-  out->xmax /= zh;
-  return CONT_OK;
+  return iso_sdof_output_base (hp, X, p[P_ZHAT], out);
 }
 
 /* omega0 = sqrt(kv/m) (6.45 Hz * 2 pi for Table 4-1). */
 static double
 rb_omega0 (size_t nset, const char *const names[], const double values[])
 {
-  double v[RB_NTAB];
-  iso_param_values (rb_params, RB_NTAB, nset, names, values, v);
-  if (!(v[T_M] > 0.0) || !(v[T_KV] > 0.0))
-    return NAN;
-  return sqrt (v[T_KV] / v[T_M]);
+  return iso_sdof_omega0 (rb_params, RB_NTAB, T_M, T_KV, nset, names,
+                          values);
 }
 
 extern const iso_model_type iso_rubber_type;
