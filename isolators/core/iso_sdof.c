@@ -25,6 +25,17 @@ iso_sdof_mck_fill (double M[], double C[], double K[], double xi, double k)
 }
 
 int
+iso_sdof_mck_checked (size_t ndof, size_t np, size_t npmin,
+                      const double p[], size_t ixi, double M[], double C[],
+                      double K[])
+{
+  if (ndof != 1 || np < npmin)
+    return CONT_EINVAL;
+  iso_sdof_mck_fill (M, C, K, p[ixi], 1.0);
+  return CONT_OK;
+}
+
+int
 iso_sdof_unit_mck (size_t ndof, size_t np, const double p[], double M[],
                    double C[], double K[], void *params)
 {

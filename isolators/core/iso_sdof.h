@@ -19,6 +19,13 @@ extern "C" {
 void iso_sdof_mck_fill (double M[], double C[], double K[], double xi,
                         double k);
 
+/* The checked form of iso_sdof_mck_fill with xi = p[ixi], k = 1, for a
+ * model whose p holds at least npmin values: CONT_EINVAL (M, C, K
+ * untouched) if ndof != 1 or np < npmin, else CONT_OK. */
+int iso_sdof_mck_checked (size_t ndof, size_t np, size_t npmin,
+                          const double p[], size_t ixi, double M[],
+                          double C[], double K[]);
+
 /* hb_mck_fn of the dimensionless oscillator with p = (Omega, xi, ...):
  * M = 1, C = 2 xi, K = 1.  Returns 0. */
 int iso_sdof_unit_mck (size_t ndof, size_t np, const double p[], double M[],

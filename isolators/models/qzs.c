@@ -257,10 +257,7 @@ qzs_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
          double K[], void *params)
 {
   (void) params;
-  if (ndof != 1 || np < QZS_NP)
-    return CONT_EINVAL;
-  iso_sdof_mck_fill (M, C, K, p[P_XI], 1.0);
-  return CONT_OK;
+  return iso_sdof_mck_checked (ndof, np, QZS_NP, p, P_XI, M, C, K);
 }
 
 static int

@@ -285,10 +285,7 @@ rb_mck (size_t ndof, size_t np, const double p[], double M[], double C[],
         double K[], void *params)
 {
   (void) params;
-  if (ndof != 1 || np < RB_NP)
-    return CONT_EINVAL;
-  iso_sdof_mck_fill (M, C, K, p[P_XI], 1.0);
-  return CONT_OK;
+  return iso_sdof_mck_checked (ndof, np, RB_NP, p, P_XI, M, C, K);
 }
 
 /* kern[m] = (2/nt) sum_{k=1}^{kmax} sin(2 pi k m / nt), so that
