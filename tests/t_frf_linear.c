@@ -135,10 +135,10 @@ main (void)
               && strstr (r->message, "budget") != NULL,
           "point budget: CONT_EMAXITER with %zu points kept (%s)",
           r ? r->npoints : 0, r ? r->message : "");
-  iso_frf_result_free (r);
   tap_ok (r != NULL && strcmp (iso_frf_errmsg (f), r->message) == 0,
           "the object keeps the message of its failed trace (%s)",
           iso_frf_errmsg (f));
+  iso_frf_result_free (r);
   /* a reused object gives the same curve for another parameter vector */
   {
     double p[3] = { 0, 0.2, 0.1 };
