@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "iso.h"
+#include "iso_sdof.h"
 
 #define ISO_OUT_MAXSAMP 1024
 #define ISO_OUT_PI 3.14159265358979323846
@@ -66,24 +67,32 @@ signal_max (const hb_plan *hp, const double X[], double zamp)
 }
 
 int
+iso_sdof_harmonic1 (const hb_plan *hp, const double X[], double *a1,
+                    double *b1, double *x0)
+{
+  size_t ia = hb_plan_index (hp, 1, HB_COS, 0);
+  size_t ib = hb_plan_index (hp, 1, HB_SIN, 0);
+  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
+  if (ia == (size_t) -1 || ib == (size_t) -1)
+    return CONT_EINVAL;
+  *a1 = X[ia];
+  *b1 = X[ib];
+  *x0 = (i0 == (size_t) -1) ? 0.0 : X[i0];
+  return CONT_OK;
+}
+
+int
 iso_output_base_excited (const hb_plan *hp, const double X[], double Zhat,
                          iso_output *out)
 {
-  size_t ia, ib, i0;
-  double a1, b1;
-  if (hp == NULL || X == NULL || out == NULL || !(Zhat > 0))
+  double a1, b1, x0;
+  if (hp == NULL || X == NULL || out == NULL || !(Zhat > 0)
+      || iso_sdof_harmonic1 (hp, X, &a1, &b1, &x0) != CONT_OK)
     return CONT_EINVAL;
-  ia = hb_plan_index (hp, 1, HB_COS, 0);
-  ib = hb_plan_index (hp, 1, HB_SIN, 0);
-  if (ia == (size_t) -1 || ib == (size_t) -1)
-    return CONT_EINVAL;
-  a1 = X[ia];
-  b1 = X[ib];
   out->A1 = hypot (a1, b1 + Zhat) / Zhat;
   out->phase_deg = atan2 (a1, b1 + Zhat) * (180.0 / ISO_OUT_PI);
   out->Tr = hypot (a1, b1) / Zhat;
-  i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / Zhat;
+  out->mean = x0 / Zhat;
   out->xmax = signal_max (hp, X, Zhat) / Zhat;
   return CONT_OK;
 }
@@ -92,21 +101,14 @@ int
 iso_output_force_excited (const hb_plan *hp, const double X[],
                           iso_output *out)
 {
-  size_t ia, ib, i0;
-  double a1, b1;
-  if (hp == NULL || X == NULL || out == NULL)
+  double a1, b1, x0;
+  if (hp == NULL || X == NULL || out == NULL
+      || iso_sdof_harmonic1 (hp, X, &a1, &b1, &x0) != CONT_OK)
     return CONT_EINVAL;
-  ia = hb_plan_index (hp, 1, HB_COS, 0);
-  ib = hb_plan_index (hp, 1, HB_SIN, 0);
-  if (ia == (size_t) -1 || ib == (size_t) -1)
-    return CONT_EINVAL;
-  a1 = X[ia];
-  b1 = X[ib];
   out->A1 = hypot (a1, b1);
   out->phase_deg = atan2 (-b1, a1) * (180.0 / ISO_OUT_PI);
   out->Tr = NAN;
-  i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0];
+  out->mean = x0;
   out->xmax = signal_max (hp, X, 0.0);
   return CONT_OK;
 }

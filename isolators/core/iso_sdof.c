@@ -149,19 +149,14 @@ int
 iso_sdof_output_base (const hb_plan *hp, const double X[], double zh,
                       iso_output *out)
 {
-  size_t ic = hb_plan_index (hp, 1, HB_COS, 0);
-  size_t is = hb_plan_index (hp, 1, HB_SIN, 0);
-  size_t i0 = hb_plan_index (hp, 0, HB_MEAN, 0);
-  double a1, b1;
+  double a1, b1, x0;
   int st;
-  if (ic == (size_t) -1 || is == (size_t) -1)
+  if (!(zh > 0) || iso_sdof_harmonic1 (hp, X, &a1, &b1, &x0) != CONT_OK)
     return CONT_EINVAL;
-  a1 = X[ic];
-  b1 = X[is];
   out->A1 = hypot (a1, b1 + zh) / zh;
   out->phase_deg = atan2 (a1, b1 + zh) * 180.0 / M_PI;
   out->Tr = hypot (a1, b1) / zh;
-  out->mean = (i0 == (size_t) -1) ? 0.0 : X[i0] / zh;
+  out->mean = x0 / zh;
   st = iso_sdof_absmax (hp, X, zh, ISO_SDOF_XMAX_SAMPLES, ISO_SDOF_XMAX_ITER,
                         &out->xmax);
   if (st != CONT_OK)

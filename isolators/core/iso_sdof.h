@@ -55,6 +55,12 @@ double iso_sdof_omega0 (const iso_param_info *params, size_t n, size_t im,
  * equally spaced samples, then niter bisections on d|x|/dtheta in the
  * bracket around the best sample when it brackets a maximum.  Returns
  * CONT_OK with *xmax, or the status of a failed hb_eval. */
+/* The first harmonic (a1 cos + b1 sin) of DOF 0 of X on plan hp and its
+ * mean x0 (0 when the plan has no harmonic 0).  Returns CONT_OK, or
+ * CONT_EINVAL when the plan has no first harmonic. */
+int iso_sdof_harmonic1 (const hb_plan *hp, const double X[], double *a1,
+                        double *b1, double *x0);
+
 int iso_sdof_absmax (const hb_plan *hp, const double X[], double zhat,
                      int nsamp, int niter, double *xmax);
 
@@ -62,8 +68,8 @@ int iso_sdof_absmax (const hb_plan *hp, const double X[], double zhat,
  * u = X, Zhat = zh > 0: A1 = |u1 + Zhat| / Zhat (T_a), phase of u1 +
  * Zhat in degrees, Tr = |u1| / Zhat, mean = u0 / Zhat, xmax = max |x| /
  * Zhat from iso_sdof_absmax with 256 samples and 60 bisections.
- * Returns CONT_OK, CONT_EINVAL if the plan lacks harmonic 1, or the
- * status of iso_sdof_absmax. */
+ * Returns CONT_OK, CONT_EINVAL if Zhat <= 0 or the plan lacks harmonic
+ * 1, or the status of iso_sdof_absmax. */
 int iso_sdof_output_base (const hb_plan *hp, const double X[], double zh,
                           iso_output *out);
 
