@@ -16,3 +16,6 @@ bench_bench_mount_nl_LDADD = $(BENCH_LIBS)
 noinst_PROGRAMS += bench/bench_opt
 bench_bench_opt_LDADD = $(TEST_LIBS_OPT)
 bench_bench_opt_CFLAGS = $(TEST_CFLAGS_OPT)
+# automatic continuation scaling: the SI two-mass Jenkins chain at the
+# defaults against the hand-tuned run (sh bench/bench_si_scale.sh)
+EXTRA_DIST += bench/bench_si_scale.sh

@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "cmd_maps.h"
 #include "out.h"
+#include "nsys.h"
 
 static void
 folds_usage (FILE *fp)
@@ -228,7 +229,7 @@ cli_folds (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, c, i;
   double q0 = NAN, q1 = NAN, qs = NAN;
-  int quiet = 0, ret = CLI_OK, st;
+  int quiet = 0, ret = CLI_OK, st, omega_set = 0, ds_set = 0;
   iso_map_folds_params par = iso_map_folds_params_default ();
   iso_map_folds_result *r = NULL;
   iso_model *m = NULL;
@@ -251,10 +252,11 @@ cli_folds (int argc, char **argv)
       { "--omega-max", NULL, 0, cli_opt_positive, &par.omega_max, NULL, 0, 0,
         NULL, NULL },
       { "--omega", NULL, 0, cli_opt_range, &par.map.omega_start,
-        &par.map.omega_end, 0, 0, NULL, NULL },
+        &par.map.omega_end, 0, 0, NULL, &omega_set },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.ds_max, NULL, 0, 0, NULL,
-        NULL },
-      { "--ds", NULL, 0, cli_opt_positive, &par.ds, NULL, 0, 0, NULL, NULL },
+        &ds_set },
+      { "--ds", NULL, 0, cli_opt_positive, &par.ds, NULL, 0, 0, NULL,
+        &ds_set },
       { "--max-points", NULL, 0, cli_opt_size, &par.max_points, NULL, 1, 0,
         NULL, NULL }
     };
@@ -285,6 +287,29 @@ cli_folds (int argc, char **argv)
   m = cli_open_model ("folds", model, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  if (nsys_of_type (iso_model_type_of (m)) != NULL)
+    {
+      /* a system file: its range, samples and scales, as for isocont frf
+       * (doc/systems.md, "Automatic continuation scaling") */
+      const iso_model_type *T = iso_model_type_of (m);
+      double xr, wr;
+      if (!omega_set && T->default_range[1] > T->default_range[0])
+        {
+          par.map.omega_start = T->default_range[0];
+          par.map.omega_end = T->default_range[1];
+        }
+      par.map.frf.nh = par.map.nh;
+      par.map.frf.omega_start = par.map.omega_start;
+      par.map.frf.omega_end = par.map.omega_end;
+      if (!ds_set && cli_system_scale (m, &par.map.frf, &xr, &wr))
+        {
+          par.ds *= xr;
+          par.ds_max *= xr;
+          par.map.eps_event *= xr;
+        }
+      else if (ds_set)
+        cli_system_samples (m, &par.map.frf);
+    }
   cmap_progress_init (&prog, "folds", quiet);
   par.progress = folds_progress;
   par.progress_data = &prog;

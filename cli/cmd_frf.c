@@ -213,6 +213,8 @@ cli_frf (int argc, char **argv)
                  "units: x_ref = %.3g, Omega_ref = %.3g (steps ds, --ds and "
                  "--ds-max given explicitly are used unscaled)\n", xref, wref);
     }
+  else
+    cli_system_samples (m, &par);
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     {

@@ -142,34 +142,39 @@ cli_close_model (iso_model *m, iso_model_type *owned)
 }
 
 int
+cli_system_samples (const iso_model *m, iso_frf_params *par)
+{
+  const nsys *S = m ? nsys_of_type (iso_model_type_of (m)) : NULL;
+  size_t nt;
+  if (S == NULL || par == NULL || par->nt != 0)
+    return 0;
+  nt = nsys_hyst_nt (S, par->nh);
+  if (nt == 0)
+    return 0;
+  par->nt = nt;
+  return 1;
+}
+
+int
 cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
                   double *wref)
 {
   const nsys *S = m ? nsys_of_type (iso_model_type_of (m)) : NULL;
-  const double *p;
-  double x, w, mmax = 0.0;
-  size_t i;
+  nsys_scales sc;
   if (S == NULL || par == NULL)
     return 0;
-  p = iso_model_p (m);
-  w = par->omega_start > 0 ? sqrt (par->omega_start * par->omega_end)
-                           : 0.5 * par->omega_end;
-  for (i = 0; i < S->ndof; i++)
-    mmax = fmax (mmax, S->M[i * S->ndof + i]);
-  if (!S->has_base)
-    return 0; /* force-excited: no reliable displacement scale */
-  x = 10 * fabs (nsys_value_eval (S->base_amp, p));
-  if (!(x > 0) || !isfinite (x) || !(w > 0) || !isfinite (w)
-      || !(mmax > 0))
+  cli_system_samples (m, par);
+  if (nsys_scales_get (S, iso_model_p (m), par->omega_start, par->omega_end,
+                       par->nh, &sc)
+          != CONT_OK
+      || sc.unit)
     return 0;
-  if (x >= 0.1 && x <= 10 && w >= 0.1 && w <= 10)
-    return 0;
-  if (iso_frf_params_scale (par, x, w, mmax * w * w * x) != CONT_OK)
+  if (iso_frf_params_scale (par, sc.xref, sc.wref, sc.fref) != CONT_OK)
     return 0;
   if (xref)
-    *xref = x;
+    *xref = sc.xref;
   if (wref)
-    *wref = w;
+    *wref = sc.wref;
   return 1;
 }
 

@@ -102,18 +102,24 @@ iso_model *cli_open_model (const char *cmd, const char *name,
                            size_t nset, iso_model_type **owned);
 void cli_close_model (iso_model *m, iso_model_type *owned); /* NULL-safe */
 
-/* Continuation in the physical units of a system file: for a base-excited
- * system model (nsys) whose natural scales are far from 1 (a six-DOF mount
- * in metres and rad/s), scales the step sizes ds, ds_min, ds_max,
- * ds_corner and eps_event by a reference displacement x_ref = 10 Z (Z the
- * base amplitude: the response near resonance is several Z), sets
- * lambda_scale = x_ref / w_ref with w_ref = sqrt(W0 W1) (W1 / 2 if W0 = 0)
- * and the corrector tolerances epsabs_r = 1e-10 max M_ii w_ref^2 x_ref,
- * epsrel_x = 1e-10 x_ref.  Does nothing (returns 0) for built-in models,
- * force-excited systems and systems with x_ref and w_ref both in
- * [0.1, 10]; returns 1 when it scaled and stores x_ref and w_ref. */
+/* Continuation in the physical units of a system file (doc/systems.md,
+ * "Automatic continuation scaling"): the AFT samples as
+ * cli_system_samples, then, when the system's scales (nsys_scales_get:
+ * x_ref = 10 Z with base motion, else 10 times the linear response at
+ * the range start; w_ref = sqrt(W0 W1)) are far from 1, scales the step
+ * sizes ds, ds_min, ds_max, ds_corner and eps_event by x_ref, sets
+ * lambda_scale = x_ref / w_ref and the corrector tolerances epsabs_r =
+ * 1e-10 max M_ii w_ref^2 x_ref, epsrel_x = 1e-10 x_ref
+ * (iso_frf_params_scale).  Does nothing to the steps (returns 0) for
+ * built-in models and systems with unit scales; returns 1 when it
+ * scaled and stores x_ref and w_ref. */
 int cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
                       double *wref);
+
+/* AFT samples of a hysteretic system file chosen from H when the user
+ * gave none (par->nt == 0): nsys_hyst_nt.  Returns 1 when it set
+ * par->nt, 0 otherwise (built-in models keep their defaults). */
+int cli_system_samples (const iso_model *m, iso_frf_params *par);
 
 /* cli_system_scale for commands that build their models later (sweep,
  * optimise): a temporary model of T with the settings set[0..nset-1]

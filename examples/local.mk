@@ -56,6 +56,7 @@ EXTRA_DIST += \
 	examples/mount/thesis_nonlinear.json \
 	examples/mount/psd_mil810_example.txt \
 	examples/systems/two_mass_cubic.json \
+	examples/systems/two_mass_jenkins_si.json \
 	examples/systems/qzs_sdof.json \
 	examples/systems/friction2_sdof.json \
 	examples/systems/duffing.json

@@ -152,6 +152,13 @@ check_PROGRAMS += tests/t_io_elements
 TESTS += tests/t_io_elements
 tests_t_io_elements_LDADD = $(TEST_LIBS_ISO)
 
+# automatic continuation scaling of system files (nsys_scales_get)
+check_PROGRAMS += tests/t_nsys_scale
+TESTS += tests/t_nsys_scale
+tests_t_nsys_scale_LDADD = $(TEST_LIBS_ISO)
+TESTS += tests/t_system_scale.sh
+EXTRA_DIST += tests/t_system_scale.sh
+
 # ---- optim: design optimisation
 OPT_TESTS = tests/t_opt_spec tests/t_opt_fs tests/t_opt_phase \
 	tests/t_opt_three tests/t_opt_robust tests/t_opt_fail

@@ -266,6 +266,44 @@ void nsys_model_type_free (iso_model_type *T); /* NULL-safe */
  * drivers taking an explicit --samples. */
 int nsys_check_samples (const nsys *S, size_t nt, char *err, size_t errlen);
 
+/* The natural scales of S for continuation settings chosen from the
+ * problem (doc/systems.md, "Automatic continuation scaling"). */
+typedef struct
+{
+  double xref;  /* reference displacement (units of the file): 10 |Z| with
+                   base motion, else 10 max_i |Q_i| of the linear response
+                   at Omega = W0 (at wref if W0 = 0 or singular)         */
+  double wref;  /* reference frequency sqrt(W0 W1) (W1 / 2 if W0 = 0),
+                   rad per unit time of the file                         */
+  double fref;  /* reference force max_i M_ii wref^2 xref                */
+  size_t nt;    /* AFT samples for H (nsys_hyst_nt); 0: no hysteresis   */
+  int unit;     /* 1: the scales are near 1 (base-excited: xref and wref
+                   in [0.1, 10]; force-excited: xref in [1e-3, 1e3],
+                   wref in [0.1, 10]): the unit-scale defaults apply     */
+  size_t nmodes;          /* natural frequencies found (0: not computed,
+                             more than 400 DOFs, or a LAPACK failure)   */
+  size_t nmodes_in_range; /* of them in [W0, W1]                        */
+  double wn_min, wn_max;  /* lowest and highest (rad per unit time), NaN
+                             if none: undamped, elements at their
+                             tangents at rest (sliders stuck)           */
+} nsys_scales;
+
+/* Fills *sc for S at the parameter vector p (p[0] unused, p[1 + i] =
+ * parameter i) over the Omega range [w0, w1] with nh harmonics.
+ * Returns CONT_OK, CONT_EINVAL (NULL, w0 < 0, w1 <= w0, non-finite) or
+ * ISO_EPARAM when no displacement scale exists (Z = 0, no response);
+ * the frequencies and nt are filled in either case but EINVAL. */
+int nsys_scales_get (const nsys *S, const double p[], double w0, double w1,
+                     size_t nh, nsys_scales *sc);
+
+/* AFT samples per period for nh harmonics of a hysteretic system: the
+ * next power of two >= 16 nh, at least 64, at most the default cap of
+ * the dense Jacobian (nsys_model_type: 1024 for 1 and 2 DOFs, ...), at
+ * least 2 nh + 1 and S->nt_min.  The kinks of the stick/slip transitions
+ * make the AFT error decay like (nh / nt)^2.  0 when S has no hysteretic
+ * element (or S == NULL, nh == 0). */
+size_t nsys_hyst_nt (const nsys *S, size_t nh);
+
 /* The system of a type made by nsys_model_type (NULL for other types). */
 const nsys *nsys_of_type (const iso_model_type *T);
 

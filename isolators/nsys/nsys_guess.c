@@ -24,6 +24,26 @@
 #include "nsys_internal.h"
 #include "elements.h"
 
+void
+nsys_elem_tangent (const nsys_element *e, const double p[], double *ke,
+                   double *ce)
+{
+  double f0;
+  *ke = *ce = 0.0;
+  if (nsys_elem_hysteretic (e))
+    {
+      fric_elem el;
+      double ls, fsc, jsc, dg = 0.0;
+      if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc) == 0)
+        {
+          fric_g (&el, 0.0, &dg);
+          *ke = jsc * dg;
+        }
+    }
+  else if (nsys_smooth_eval (e, p, 0.0, 0.0, &f0, ke, ce))
+    *ke = *ce = 0.0;
+}
+
 int
 nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
                    double X[])
@@ -83,20 +103,9 @@ nsys_linear_guess (const nsys *S, const hb_plan *hp, const double p[],
   for (ie = 0; ie < S->nelem; ie++)
     {
       const nsys_element *e = &S->elem[ie];
-      double ke = 0.0, ce = 0.0, f0;
+      double ke, ce;
       double complex ze;
-      if (nsys_elem_hysteretic (e))
-        {
-          fric_elem el;
-          double ls, fsc, jsc, dg = 0.0;
-          if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc) == 0)
-            {
-              fric_g (&el, 0.0, &dg);
-              ke = jsc * dg;
-            }
-        }
-      else if (nsys_smooth_eval (e, p, 0.0, 0.0, &f0, &ke, &ce))
-        ke = ce = 0.0;
+      nsys_elem_tangent (e, p, &ke, &ce);
       ze = ke + I * w * ce;
       for (i = 0; i < n; i++)
         {

@@ -11,6 +11,11 @@
 int nsys_elem_hysteretic (const nsys_element *e);
 /* 1 if any element of S is hysteretic. */
 int nsys_has_hysteresis (const nsys *S);
+/* Tangent stiffness *ke and damping *ce of element e at r = r' = 0 for
+ * the parameter vector p (hysteretic elements stuck: k g'(0); 0 where
+ * the law cannot be evaluated). */
+void nsys_elem_tangent (const nsys_element *e, const double p[], double *ke,
+                        double *ce);
 /* 1 if S has a loss matrix with a nonzero entry (an all-zero Hs is
  * treated as none: LOCAL Jacobian, time integration allowed). */
 int nsys_has_loss (const nsys *S);
