@@ -245,8 +245,11 @@ cli_frf (int argc, char **argv)
     ret = CLI_EINTR; /* the exact code (130/143) is set below */
   else if (st != CONT_OK)
     {
-      fprintf (stderr, "isocont frf: %s; keeping the %zu points computed\n",
-               r->message[0] ? r->message : iso_strerror (st), r->npoints);
+      fprintf (stderr, "isocont frf: %s; keeping the %zu points computed%s"
+               "\n", r->message[0] ? r->message : iso_strerror (st),
+               r->npoints, iso_model_warning (m)[0] != '\0'
+               ? " (the settings drew the warning above: check them first)"
+               : "");
       ret = CLI_ENUMERIC;
     }
   if (r->X != NULL && strcmp (iso_model_type_of (m)->name, "rubber") == 0)

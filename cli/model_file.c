@@ -161,13 +161,18 @@ cli_system_scale (const iso_model *m, iso_frf_params *par, double *xref,
 {
   const nsys *S = m ? nsys_of_type (iso_model_type_of (m)) : NULL;
   nsys_scales sc;
+  int st;
   if (S == NULL || par == NULL)
     return 0;
   cli_system_samples (m, par);
-  if (nsys_scales_get (S, iso_model_p (m), par->omega_start, par->omega_end,
-                       par->nh, &sc)
-          != CONT_OK
-      || sc.unit)
+  st = nsys_scales_get (S, iso_model_p (m), par->omega_start,
+                        par->omega_end, par->nh, &sc);
+  if (st != CONT_EINVAL && sc.nmodes > 0 && sc.nmodes_in_range == 0)
+    fprintf (stderr, "isocont: warning: no natural frequency of the system "
+             "(at rest, sliders stuck: %.6g .. %.6g rad per time unit) lies "
+             "in the range [%g, %g]\n", sc.wn_min, sc.wn_max,
+             par->omega_start, par->omega_end);
+  if (st != CONT_OK || sc.unit)
     return 0;
   if (iso_frf_params_scale (par, sc.xref, sc.wref, sc.fref) != CONT_OK)
     return 0;

@@ -158,6 +158,10 @@ TESTS += tests/t_nsys_scale
 tests_t_nsys_scale_LDADD = $(TEST_LIBS_ISO)
 TESTS += tests/t_system_scale.sh
 EXTRA_DIST += tests/t_system_scale.sh
+# plausibility warnings of SI input (qzs, friction1, friction2)
+check_PROGRAMS += tests/t_si_plausible
+TESTS += tests/t_si_plausible
+tests_t_si_plausible_LDADD = $(TEST_LIBS_ISO)
 
 # ---- optim: design optimisation
 OPT_TESTS = tests/t_opt_spec tests/t_opt_fs tests/t_opt_phase \

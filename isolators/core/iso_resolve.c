@@ -6,6 +6,7 @@
  * "the latest setting wins" between a group and the physical parameters
  * it is derived from is a comparison of those indices. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include "iso_resolve.h"
@@ -228,4 +229,83 @@ iso_resolve_table (const iso_model_type *T, size_t nset,
   if (r.S->warn != NULL && warn != NULL && errlen > 0)
     r.S->warn (r.v, warn, errlen);
   return CONT_OK;
+}
+
+int
+iso_settings_have (size_t nset, const char *const names[],
+                   const char *const which[])
+{
+  size_t i, k;
+  for (i = 0; i < nset && names != NULL && which != NULL; i++)
+    for (k = 0; which[k] != NULL; k++)
+      if (names[i] != NULL && strcmp (names[i], which[k]) == 0)
+        return 1;
+  return 0;
+}
+
+/* Appends the formatted text to warn, after "; " if warn is not empty. */
+static void
+warn_append (char *warn, size_t len, const char *fmt, ...)
+{
+  size_t used = strlen (warn);
+  va_list ap;
+  if (used + 3 >= len)
+    return;
+  if (used > 0)
+    {
+      memcpy (warn + used, "; ", 3);
+      used += 2;
+    }
+  va_start (ap, fmt);
+  vsnprintf (warn + used, len - used, fmt, ap);
+  va_end (ap);
+}
+
+void
+iso_si_isolator_warn (const iso_si_isolator *s, char *warn, size_t len)
+{
+  if (s == NULL || warn == NULL || len == 0)
+    return;
+  if (s->si && s->L0 > s->a && s->a > 0 && s->kv > 0 && s->m > 0)
+    {
+      double x0 = sqrt (s->L0 * s->L0 - s->a * s->a), W = s->kv * x0;
+      double mg = s->m * ISO_G0, ratio = mg / W;
+      double want = isfinite (s->w_hat) ? s->w_hat : 1.0;
+      double x0w = mg / s->kv;
+      if (!s->w_hat_set && fabs (ratio / want - 1.0) > 0.01)
+        {
+          if (isfinite (s->w_hat))
+            warn_append (warn, len,
+                         "%s: static equilibrium: the vertical spring "
+                         "carries kv x0 = %.4g N (x0 = sqrt(L0^2 - a^2) = "
+                         "%.4g m) but m g = %.4g N, i.e. w_hat = m g/(kv x0) "
+                         "= %.4g, not %g: set w_hat=%.4g, or x0 = m g/kv = "
+                         "%.4g m (L0=%.6g), or kv=%.4g",
+                         s->model, W, x0, mg, ratio, want, ratio, x0w,
+                         sqrt (s->a * s->a + x0w * x0w), mg / x0);
+          else
+            warn_append (warn, len,
+                         "%s: static equilibrium: the vertical spring "
+                         "carries kv x0 = %.4g N (x0 = sqrt(L0^2 - a^2) = "
+                         "%.4g m) but m g = %.4g N (ratio %.4g): the model "
+                         "assumes kv x0 = m g; set x0 = m g/kv = %.4g m "
+                         "(L0=%.6g) or kv=%.4g",
+                         s->model, W, x0, mg, ratio, x0w,
+                         sqrt (s->a * s->a + x0w * x0w), mg / x0);
+        }
+    }
+  if (s->Zhat >= 1.0)
+    {
+      if (isfinite (s->Z))
+        warn_append (warn, len,
+                     "%s: Zhat = Z/a = %g >= 1: the base amplitude Z = %g m "
+                     "exceeds the spring length a = %g m (millimetres "
+                     "given as metres?)",
+                     s->model, s->Zhat, s->Z, s->a);
+      else
+        warn_append (warn, len,
+                     "%s: Zhat = Z/a = %g >= 1: the base amplitude exceeds "
+                     "the spring length a at the equilibrium",
+                     s->model, s->Zhat);
+    }
 }

@@ -115,6 +115,37 @@ typedef struct
   void (*warn) (const double v[], char *warn, size_t len);
 } iso_resolve_spec;
 
+/* Standard gravity (m/s^2) of the static-equilibrium checks. */
+#define ISO_G0 9.80665
+
+/* What the plausibility check of an isolator in SI units looks at
+ * (iso_si_isolator_warn). */
+typedef struct
+{
+  const char *model;
+  double m, kv, L0, a; /* the physical values in effect (kg, N/m, m, m)  */
+  int si;              /* 1: m, kv, L0 or a was set (a preset counts)    */
+  double Zhat;         /* the final Z/a                                  */
+  double Z;            /* Z (m) if it was set, else NaN                  */
+  double w_hat;        /* the final w_hat; NaN: the model has none       */
+  int w_hat_set;       /* 1: w_hat was set (the user chose the load)     */
+} iso_si_isolator;
+
+/* Plausibility warnings of an isolator whose vertical spring kv carries
+ * the weight at the equilibrium where the horizontal springs have the
+ * length a (doc/models.md, "Plausibility warnings for SI input"):
+ *   static equilibrium  kv x0 = m g,  x0 = sqrt(L0^2 - a^2): when the
+ *     settings are SI and m g / (kv x0) differs from w_hat (1 for models
+ *     without it) by more than 1 %, the load ratio it implies, offered as
+ *     "set w_hat=..." (models with w_hat), kv=... or L0=...;
+ *   geometry  Zhat >= 1: the base amplitude reaches the spring length a.
+ * Each warning is appended to warn (len bytes, "; " between). */
+void iso_si_isolator_warn (const iso_si_isolator *s, char *warn, size_t len);
+
+/* 1 if one of the NULL-terminated names which[] is among names[0..nset-1]. */
+int iso_settings_have (size_t nset, const char *const names[],
+                       const char *const which[]);
+
 /* The resolve_t of a table-driven type T (T->type_data is its
  * iso_resolve_spec); the contract of iso_model_type.resolve.  err and
  * warn may be NULL. */

@@ -115,6 +115,36 @@ static const iso_resolve_spec f1_spec = {
   sizeof f1_derive / sizeof f1_derive[0], f1_derive, f1_warn
 };
 
+/* The resolve with the plausibility warnings of SI input
+ * (iso_si_isolator_warn; the model has no load deviation, so the check is
+ * kv x0 = m g). */
+static int
+f1_resolve_si (const iso_model_type *T, size_t nset,
+               const char *const names[], const double values[], double g[],
+               double opt[], char *err, char *warn, size_t errlen)
+{
+  static const char *const si[] = { "m", "kv", "L0", "a", NULL };
+  double v[sizeof f1_params / sizeof f1_params[0]];
+  iso_si_isolator s;
+  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
+                              errlen);
+  if (st != CONT_OK || warn == NULL || errlen == 0)
+    return st;
+  iso_param_values (f1_params, sizeof v / sizeof v[0], nset, names, values, v);
+  s.model = "friction1";
+  s.m = v[P_M];
+  s.kv = v[P_KV];
+  s.L0 = v[P_L0];
+  s.a = v[P_A];
+  s.si = iso_settings_have (nset, names, si);
+  s.Zhat = g[G_ZHAT];
+  s.Z = v[P_Z];
+  s.w_hat = NAN;
+  s.w_hat_set = 0;
+  iso_si_isolator_warn (&s, warn, errlen);
+  return st;
+}
+
 /* ---- Callbacks (p = Omega, delta, gamma, xi, Zhat, Fs_hat) ----------- */
 
 static int
@@ -267,5 +297,5 @@ const iso_model_type iso_friction1_type = {
   3,
   f1_omega0,
   { 0.05, 4.0 },
-  &f1_spec, iso_resolve_table, NULL,
+  &f1_spec, f1_resolve_si, NULL,
 };

@@ -141,6 +141,36 @@ static const iso_resolve_spec f2_spec = {
   sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn
 };
 
+/* The resolve with the plausibility warnings of SI input
+ * (iso_si_isolator_warn; the model has no load deviation, so the check is
+ * kv x0 = m g). */
+static int
+f2_resolve_si (const iso_model_type *T, size_t nset,
+               const char *const names[], const double values[], double g[],
+               double opt[], char *err, char *warn, size_t errlen)
+{
+  static const char *const si[] = { "m", "kv", "L0", "a", NULL };
+  double v[sizeof f2_params / sizeof f2_params[0]];
+  iso_si_isolator s;
+  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
+                              errlen);
+  if (st != CONT_OK || warn == NULL || errlen == 0)
+    return st;
+  iso_param_values (f2_params, sizeof v / sizeof v[0], nset, names, values, v);
+  s.model = "friction2";
+  s.m = v[P_M];
+  s.kv = v[P_KV];
+  s.L0 = v[P_L0];
+  s.a = v[P_A];
+  s.si = iso_settings_have (nset, names, si);
+  s.Zhat = g[G_ZHAT];
+  s.Z = v[P_Z];
+  s.w_hat = NAN;
+  s.w_hat_set = 0;
+  iso_si_isolator_warn (&s, warn, errlen);
+  return st;
+}
+
 /* ---- Callbacks (p = Omega, delta, gamma, kappa, xi, Zhat, Fs_hat) ---- */
 
 static int
@@ -308,5 +338,5 @@ const iso_model_type iso_friction2_type = {
   3,
   f2_omega0,
   { 0.1, 1.5 },
-  &f2_spec, iso_resolve_table, NULL,
+  &f2_spec, f2_resolve_si, NULL,
 };

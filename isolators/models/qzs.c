@@ -250,6 +250,36 @@ static const iso_resolve_spec qzs_spec = {
   sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn
 };
 
+/* The resolve with the plausibility warnings of SI input
+ * (iso_si_isolator_warn), after those of qzs_warn. */
+static int
+qzs_resolve_si (const iso_model_type *T, size_t nset,
+                const char *const names[], const double values[], double g[],
+                double opt[], char *err, char *warn, size_t errlen)
+{
+  static const char *const si[] = { "m", "kv", "L0", "a", NULL };
+  static const char *const wh[] = { "w_hat", NULL };
+  double v[QZS_NTAB];
+  iso_si_isolator s;
+  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
+                              errlen);
+  if (st != CONT_OK || warn == NULL || errlen == 0)
+    return st;
+  iso_param_values (qzs_params, QZS_NTAB, nset, names, values, v);
+  s.model = "qzs";
+  s.m = v[T_M];
+  s.kv = v[T_KV];
+  s.L0 = v[T_L0];
+  s.a = v[T_A];
+  s.si = iso_settings_have (nset, names, si);
+  s.Zhat = g[T_ZHAT];
+  s.Z = v[T_Z];
+  s.w_hat = g[T_WHAT];
+  s.w_hat_set = iso_settings_have (nset, names, wh);
+  iso_si_isolator_warn (&s, warn, errlen);
+  return st;
+}
+
 /* ---- callbacks ------------------------------------------------------- */
 
 static int
@@ -379,5 +409,5 @@ const iso_model_type iso_qzs_type = {
   2,
   qzs_omega0,
   { 0.05, 5.0 },
-  &qzs_spec, iso_resolve_table, NULL,
+  &qzs_spec, qzs_resolve_si, NULL,
 };
