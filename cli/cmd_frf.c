@@ -1,6 +1,7 @@
 /* cli/cmd_frf.c -- "isocont frf": frequency response by harmonic balance
  * and continuation, with stability, folds and the exact peak. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +13,10 @@
 #include "flq.h"
 #include "nsys.h"
 #include "out.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 #include "iso_rubber.h"
 
 static void
@@ -41,6 +46,9 @@ frf_usage (FILE *fp)
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
+"  --hz                the --range in Hz; adds f_Hz and omega_rad_s (and x_m)\n"
+"                      to the outputs (also without --hz when physical\n"
+"                      parameters are set)\n"
 "  --per-dof           system models: add the first harmonic of every DOF to\n"
 "                      the CSV (columns A1_<dof>,phase_<dof>)\n"
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
@@ -99,7 +107,8 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
-  int range_set = 0, ds_set = 0;
+  int range_set = 0, ds_set = 0, hz = 0;
+  cli_units units;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
@@ -134,7 +143,8 @@ cli_frf (int argc, char **argv)
       { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
         0, "--max-points must be >= 1", NULL },
       { "--coeffs", NULL, 1, cli_opt_flag, &coeffs, NULL, 0, 0, NULL, NULL },
-      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL }
+      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
+      { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -194,6 +204,18 @@ cli_frf (int argc, char **argv)
     }
   if (strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     par.store_coeffs = 1; /* for the fitted-range check below */
+  if (cli_units_of (m, set, nset, hz, &units) && hz && range_set)
+    {
+      /* --hz: the range is in Hz (doc/models.md, "Physical units") */
+      par.omega_start *= 2 * M_PI / units.w_scale;
+      par.omega_end *= 2 * M_PI / units.w_scale;
+    }
+  else if (hz && !units.on)
+    {
+      fprintf (stderr, "isocont frf: --hz needs a model with a natural "
+               "frequency in rad/s (physical settings or a system file)\n");
+      goto usage_err;
+    }
   if (!range_set)
     {
       /* the model's own default range, where its resonance lies */
@@ -277,12 +299,13 @@ cli_frf (int argc, char **argv)
   info.hp = iso_frf_plan (f);
   info.stability = stab;
   info.model_file = model_file;
+  info.units = &units;
   if (csv != NULL)
     {
       if (demo)
         cli_ensure_dir (csv);
-      if (cli_write_csv_dofs (csv, r, info.hp, coeffs, per_dof ? m : NULL,
-                              err, sizeof err) != 0)
+      if (cli_write_csv_units (csv, r, info.hp, coeffs, per_dof ? m : NULL,
+                               &units, err, sizeof err) != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
@@ -326,6 +349,16 @@ cli_frf (int argc, char **argv)
                  r->peak.stable < 0 ? "stability not computed"
                  : r->peak.stable ? "stable" : "unstable",
                  r->peak_exact ? "" : ", grid maximum");
+      if (r->has_peak && units.on)
+        {
+          char xs[64] = "";
+          if (isfinite (units.x_scale))
+            snprintf (xs, sizeof xs, ", amplitude %.6g m",
+                      r->peak.A1 * units.x_scale);
+          fprintf (o, "  peak at f = %.8g Hz (omega = %.8g rad/s)%s\n",
+                   r->peak.omega * units.w_scale / (2 * M_PI),
+                   r->peak.omega * units.w_scale, xs);
+        }
       for (i = 0; i < r->nfolds; i++)
         fprintf (o, "  fold at Omega = %.10g, A1 = %.10g\n", r->folds[i].omega,
                  r->folds[i].A1);

@@ -129,6 +129,8 @@ usage (FILE *fp, int an)
       fprintf (fp, "  --axis X|Y|Z     base excitation axis (default Z)\n"
                    "  --range F0:F1    frequency range in Hz (default: a "
                    "decade around the modes)\n"
+                   "  --hz             accepted: frequencies are in Hz "
+                   "already\n"
                    "  --npoints N      log-spaced points per decade (default "
                    "100; the grid is\n"
                    "                   refined around the modes)\n");
@@ -241,7 +243,7 @@ is_known_option (const char *a)
                                        "--plot", "--accel", "--axis",
                                        "--range", "--psd", "--amplitude",
                                        "--duration", "--time", "--zeta",
-                                       "--npoints" };
+                                       "--npoints", "--hz" };
   size_t i;
   for (i = 0; i < sizeof known / sizeof known[0]; i++)
     if (strcmp (a, known[i]) == 0)
@@ -270,6 +272,8 @@ parse_args (int argc, char **argv, opts *o, int *help)
                    an_names[o->analysis], a);
           return CLI_EUSAGE;
         }
+      if (strcmp (a, "--hz") == 0)
+        continue; /* the mount commands are in Hz already (as frf --hz) */
       if (!v)
         {
           fprintf (stderr, "isocont mount %s: %s needs a value\n",

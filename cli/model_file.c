@@ -197,3 +197,106 @@ cli_system_scale_type (const iso_model_type *T, const cli_setting *set,
   iso_model_free (m);
   return scaled;
 }
+
+/* Index of parameter name in T's table, (size_t) -1 if none. */
+static size_t
+param_index (const iso_model_type *T, const char *name)
+{
+  size_t k;
+  for (k = 0; k < T->nparams; k++)
+    if (strcmp (T->params[k].name, name) == 0)
+      return k;
+  return (size_t) -1;
+}
+
+/* Expands the settings (presets by their settings strings) into names[]
+ * and values[] (at most cap); *si = 1 if one names a physical parameter
+ * of T or is a preset.  Returns the count. */
+static size_t
+settings_flat (const iso_model_type *T, const cli_setting *set, size_t nset,
+               char names[][64], double values[], size_t cap, int *si)
+{
+  size_t i, k, n = 0;
+  *si = 0;
+  for (i = 0; i < nset; i++)
+    {
+      const char *s = set[i].arg;
+      if (set[i].is_preset)
+        {
+          s = NULL;
+          for (k = 0; k < T->npresets; k++)
+            if (strcmp (T->presets[k].name, set[i].arg) == 0)
+              s = T->presets[k].settings;
+          *si = 1;
+        }
+      while (s != NULL && *s != '\0' && n < cap)
+        {
+          const char *eq = strchr (s, '='), *comma = strchr (s, ',');
+          size_t len = eq ? (size_t) (eq - s) : 0;
+          if (eq != NULL && (comma == NULL || eq < comma) && len < 64)
+            {
+              memcpy (names[n], s, len);
+              names[n][len] = '\0';
+              values[n] = strtod (eq + 1, NULL);
+              k = param_index (T, names[n]);
+              if (k != (size_t) -1 && T->params[k].kind == ISO_PHYSICAL)
+                *si = 1;
+              n++;
+            }
+          s = (set[i].is_preset && comma) ? comma + 1 : NULL;
+        }
+    }
+  return n;
+}
+
+int
+cli_units_of (const iso_model *m, const cli_setting *set, size_t nset,
+              int hz, cli_units *u)
+{
+  const iso_model_type *T = m ? iso_model_type_of (m) : NULL;
+  const nsys *S = T ? nsys_of_type (T) : NULL;
+  char names[64][64];
+  const char *np[64];
+  double values[64], w0;
+  size_t n, i, ia, iz;
+  int si;
+  if (u == NULL)
+    return 0;
+  memset (u, 0, sizeof *u);
+  u->hz = hz;
+  u->w_scale = u->x_scale = NAN;
+  if (T == NULL)
+    return 0;
+  if (S != NULL)
+    {
+      /* a system file: Omega is in rad per time unit of the file */
+      u->on = hz;
+      u->w_scale = 1.0;
+      u->x_scale = S->normalise_base && S->has_base
+                       ? fabs (nsys_value_eval (S->base_amp, iso_model_p (m)))
+                       : 1.0;
+      return u->on;
+    }
+  n = settings_flat (T, set, nset, names, values, 64, &si);
+  for (i = 0; i < n; i++)
+    np[i] = names[i];
+  if ((!si && !hz) || T->omega0 == NULL || T->nparams > 64)
+    return 0;
+  w0 = T->omega0 (n, np, values);
+  if (!(w0 > 0) || !isfinite (w0))
+    return 0;
+  u->on = 1;
+  u->w_scale = w0;
+  ia = param_index (T, "a");
+  iz = iso_model_pindex (m, "Zhat");
+  if (T->base_excited && ia != (size_t) -1
+      && T->params[ia].kind == ISO_PHYSICAL && iz != (size_t) -1)
+    {
+      double a = T->params[ia].def;
+      for (i = 0; i < n; i++)
+        if (strcmp (np[i], "a") == 0)
+          a = values[i]; /* the latest setting wins */
+      u->x_scale = iso_model_p (m)[iz] * a;
+    }
+  return 1;
+}

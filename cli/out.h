@@ -14,6 +14,19 @@
 #include "iso.h"
 #include "iso_frf.h"
 
+/* Physical units of the outputs (cli_units_of; doc/models.md, "Physical
+ * units in the output"). */
+typedef struct
+{
+  int on;         /* 1: add the physical values                          */
+  int hz;         /* 1: --hz (the range was given in Hz)                  */
+  double w_scale; /* rad/s per unit of Omega (omega0 of a built-in model,
+                     1 for a system file)                                */
+  double x_scale; /* metres (units of the file) per unit of A1: Z for
+                     base-normalised outputs, 1 for a system output in
+                     the file's units; NaN: none                         */
+} cli_units;
+
 /* What was run, for the JSON summary and plot titles. */
 typedef struct
 {
@@ -22,7 +35,9 @@ typedef struct
   const hb_plan *hp;
   const char *stability; /* "hill", "monodromy" or "none" */
   const char *model_file; /* the system file of --model, or NULL */
+  const cli_units *units; /* physical units, or NULL (none) */
 } cli_run_info;
+
 
 /* Event label of point i: "" (regular), "peak" (a located maximum),
  * "fold", "PD", "NS", "BP", "stab", "user" (a located minimum). */
@@ -41,6 +56,13 @@ int cli_write_csv (const char *path, const iso_frf_result *r,
 int cli_write_csv_dofs (const char *path, const iso_frf_result *r,
                         const hb_plan *hp, int coeffs, const iso_model *m,
                         char *err, size_t errlen);
+
+/* cli_write_csv_dofs with, when u is on, the columns omega_rad_s
+ * (Omega w_scale), f_Hz and, with a finite x_scale, x_m (A1 x_scale)
+ * after all the others.  u NULL: cli_write_csv_dofs. */
+int cli_write_csv_units (const char *path, const iso_frf_result *r,
+                         const hb_plan *hp, int coeffs, const iso_model *m,
+                         const cli_units *u, char *err, size_t errlen);
 
 /* JSON summary to path ("-" = stdout); for a system model it also names
  * the output ("output") and the file ("model_file"). */
@@ -65,6 +87,15 @@ typedef struct
   int is_preset;
   const char *arg;
 } cli_setting;
+
+/* The units of model m built from the settings set[0..nset-1]: on for a
+ * built-in model when a setting names a physical parameter (or is a
+ * preset) or hz is 1, and the type has a finite omega0 (then w_scale =
+ * omega0; x_scale = Zhat a for base-excited models with a length 'a');
+ * on for a system file only with hz (w_scale 1, x_scale Z or 1).
+ * Returns u->on. */
+int cli_units_of (const iso_model *m, const cli_setting *set, size_t nset,
+                  int hz, cli_units *u);
 
 /* Option value: "--opt VALUE" (advances *i) or "--opt=VALUE".  Returns the
  * value, or NULL if arg is not opt (or the value is missing: then *missing

@@ -6,6 +6,10 @@
 #include "nsys.h"
 #include "out.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 const char *
 cli_point_label (const iso_frf_result *r, size_t i)
 {
@@ -59,6 +63,15 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
                     const hb_plan *hp, int coeffs, const iso_model *m,
                     char *err, size_t errlen)
 {
+  return cli_write_csv_units (path, r, hp, coeffs, m, NULL, err, errlen);
+}
+
+int
+cli_write_csv_units (const char *path, const iso_frf_result *r,
+                     const hb_plan *hp, int coeffs, const iso_model *m,
+                     const cli_units *u, char *err, size_t errlen)
+{
+  int xm = u != NULL && u->on && isfinite (u->x_scale);
   FILE *fp;
   cli_atomic a;
   size_t i, j, ndof = 0;
@@ -92,6 +105,8 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
         coef_name (hp, j, name, sizeof name);
         fprintf (fp, ",%s", name);
       }
+  if (u != NULL && u->on)
+    fprintf (fp, ",omega_rad_s,f_Hz%s", xm ? ",x_m" : "");
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -110,6 +125,11 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
       if (coeffs)
         for (j = 0; j < r->ncoef; j++)
           fprintf (fp, ",%.12g", r->X[i * r->ncoef + j]);
+      if (u != NULL && u->on)
+        fprintf (fp, ",%.12g,%.12g", r->omega[i] * u->w_scale,
+                 r->omega[i] * u->w_scale / (2 * M_PI));
+      if (xm)
+        fprintf (fp, ",%.12g", r->A1[i] * u->x_scale);
       fputc ('\n', fp);
     }
   free (amp);

@@ -6,6 +6,10 @@
 #include "nsys.h"
 #include "out.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* A number, or null if not finite (JSON has no NaN). */
 static json_t *
 jnum (double v)
@@ -30,6 +34,21 @@ mark_obj (const iso_frf_mark *mk, int with_type)
   json_object_set_new (o, "A1", jnum (mk->A1));
   json_object_set_new (o, "stable", jstable (mk->stable));
   return o;
+}
+
+/* The physical values of a mark (peak, maximum, fold) when u is on:
+ * omega_rad_s, f_Hz and x_m (doc/models.md, "Physical units in the
+ * output"). */
+static void
+mark_units (json_t *o, const iso_frf_mark *mk, const cli_units *u)
+{
+  if (u == NULL || !u->on)
+    return;
+  json_object_set_new (o, "omega_rad_s", jnum (mk->omega * u->w_scale));
+  json_object_set_new (o, "f_Hz",
+                       jnum (mk->omega * u->w_scale / (2 * M_PI)));
+  if (isfinite (u->x_scale))
+    json_object_set_new (o, "x_m", jnum (mk->A1 * u->x_scale));
 }
 
 int
@@ -86,17 +105,24 @@ cli_write_json (const char *path, const cli_run_info *info,
     {
       o = mark_obj (&r->peak, 0);
       json_object_set_new (o, "exact", json_boolean (r->peak_exact));
+      mark_units (o, &r->peak, info->units);
       json_object_set_new (root, "peak", o);
     }
   else
     json_object_set_new (root, "peak", json_null ());
   arr = json_array ();
   for (i = 0; i < r->nmaxima; i++)
-    json_array_append_new (arr, mark_obj (&r->maxima[i], 0));
+    {
+      json_array_append_new (arr, o = mark_obj (&r->maxima[i], 0));
+      mark_units (o, &r->maxima[i], info->units);
+    }
   json_object_set_new (root, "maxima", arr);
   arr = json_array ();
   for (i = 0; i < r->nfolds; i++)
-    json_array_append_new (arr, mark_obj (&r->folds[i], 0));
+    {
+      json_array_append_new (arr, o = mark_obj (&r->folds[i], 0));
+      mark_units (o, &r->folds[i], info->units);
+    }
   json_object_set_new (root, "folds", arr);
   arr = json_array ();
   for (i = 0; i < r->nbif; i++)
@@ -123,6 +149,16 @@ cli_write_json (const char *path, const cli_run_info *info,
                        json_string (iso_model_warning (info->model)));
   json_object_set_new (root, "hill_disagreements",
                        json_integer (r->hill_disagreements));
+  if (info->units != NULL && info->units->on)
+    {
+      o = json_object ();
+      json_object_set_new (o, "omega_rad_s_per_Omega",
+                           jnum (info->units->w_scale));
+      json_object_set_new (o, "x_m_per_A1", jnum (info->units->x_scale));
+      json_object_set_new (o, "range_input",
+                           json_string (info->units->hz ? "Hz" : "Omega"));
+      json_object_set_new (root, "units", o);
+    }
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

@@ -3,7 +3,8 @@
  * friction1 and friction2: the static equilibrium kv x0 = m g with
  * x0 = sqrt(L0^2 - a^2), computed here independently, and the w_hat it
  * implies offered as the setting to use (which then silences it); Zhat =
- * Z/a >= 1 named with Z and a; dimensionless settings stay silent.  TAP. */
+ * Z/a >= 1 named with Z and a; dimensionless settings and the values of
+ * the thesis's presets stay silent.  TAP. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -100,13 +101,28 @@ main (void)
             "friction2 SI: %s against m g (%s)", load, w ? w : "?");
   }
   {
-    const char *const s[] = { "m=1", "kv=20000", "kh=20000", "L0=0.16",
+    const char *const s[] = { "m=1.5", "kv=20000", "kh=20000", "L0=0.16",
                               "a=0.08", "Fs=5", NULL };
     w = warn_of (&m, "friction1", s);
     tap_ok (w != NULL && strstr (w, "cannot carry the dead weight") != NULL
             && strstr (w, "; friction1: static equilibrium") != NULL,
             "friction1: the slider warning and the static one, joined (%s)",
             w ? w : "?");
+  }
+  {
+    /* the thesis's presets are exempt (doc/models.md); a changed mass
+     * is not */
+    const char *const s[] = { "m=1", "kv=20000", "kh=10000", "L0=0.16",
+                              "a=0.08", NULL };
+    const char *const s2[] = { "m=1.2", "kv=20000", "kh=10000", "L0=0.16",
+                               "a=0.08", NULL };
+    w = warn_of (&m, "qzs", s);
+    tap_ok (w != NULL && w[0] == '\0',
+            "qzs with the values of preset table3-1: no warning (%s)",
+            w ? w : "?");
+    w = warn_of (&m, "qzs", s2);
+    tap_ok (w != NULL && strstr (w, "static equilibrium") != NULL,
+            "the same with m = 1.2 kg: the static warning");
   }
   iso_model_free (m);
   return tap_done ();

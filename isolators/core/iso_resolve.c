@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "iso_resolve.h"
 
@@ -308,4 +309,41 @@ iso_si_isolator_warn (const iso_si_isolator *s, char *warn, size_t len)
                      "the spring length a at the equilibrium",
                      s->model, s->Zhat);
     }
+}
+
+/* Value of setting name in the preset string ps ("a=1,b=2"); NaN if none. */
+static double
+preset_value (const char *ps, const char *name)
+{
+  size_t len = strlen (name);
+  while (ps != NULL && *ps != '\0')
+    {
+      if (strncmp (ps, name, len) == 0 && ps[len] == '=')
+        return strtod (ps + len + 1, NULL);
+      ps = strchr (ps, ',');
+      if (ps != NULL)
+        ps++;
+    }
+  return NAN;
+}
+
+int
+iso_preset_matches (const iso_model_type *T, const char *const which[],
+                    const double vals[])
+{
+  size_t i, k;
+  if (T == NULL || which == NULL || vals == NULL)
+    return 0;
+  for (i = 0; i < T->npresets; i++)
+    {
+      int all = 1;
+      for (k = 0; which[k] != NULL && all; k++)
+        {
+          double pv = preset_value (T->presets[i].settings, which[k]);
+          all = isfinite (pv) && fabs (pv - vals[k]) <= 1e-12 * fabs (pv);
+        }
+      if (all)
+        return 1;
+    }
+  return 0;
 }

@@ -124,7 +124,10 @@ typedef struct
 {
   const char *model;
   double m, kv, L0, a; /* the physical values in effect (kg, N/m, m, m)  */
-  int si;              /* 1: m, kv, L0 or a was set (a preset counts)    */
+  int si;              /* 1: m, kv, L0 or a was set and (m, kv, L0, a)
+                          are not those of one of the model's presets
+                          (the thesis's cases, doc/models.md: they do not
+                          satisfy the static equilibrium; exempt)        */
   double Zhat;         /* the final Z/a                                  */
   double Z;            /* Z (m) if it was set, else NaN                  */
   double w_hat;        /* the final w_hat; NaN: the model has none       */
@@ -141,6 +144,11 @@ typedef struct
  *   geometry  Zhat >= 1: the base amplitude reaches the spring length a.
  * Each warning is appended to warn (len bytes, "; " between). */
 void iso_si_isolator_warn (const iso_si_isolator *s, char *warn, size_t len);
+
+/* 1 if every preset setting of T named in which[] (NULL-terminated) of
+ * some preset equals vals[] (same order) and that preset sets them all. */
+int iso_preset_matches (const iso_model_type *T, const char *const which[],
+                        const double vals[]);
 
 /* 1 if one of the NULL-terminated names which[] is among names[0..nset-1]. */
 int iso_settings_have (size_t nset, const char *const names[],

@@ -163,6 +163,10 @@ f2_resolve_si (const iso_model_type *T, size_t nset,
   s.L0 = v[P_L0];
   s.a = v[P_A];
   s.si = iso_settings_have (nset, names, si);
+  {
+    const double phys[4] = { v[P_M], v[P_KV], v[P_L0], v[P_A] };
+    s.si = s.si && !iso_preset_matches (T, si, phys);
+  }
   s.Zhat = g[G_ZHAT];
   s.Z = v[P_Z];
   s.w_hat = NAN;

@@ -272,6 +272,10 @@ qzs_resolve_si (const iso_model_type *T, size_t nset,
   s.L0 = v[T_L0];
   s.a = v[T_A];
   s.si = iso_settings_have (nset, names, si);
+  {
+    const double phys[4] = { v[T_M], v[T_KV], v[T_L0], v[T_A] };
+    s.si = s.si && !iso_preset_matches (T, si, phys);
+  }
   s.Zhat = g[T_ZHAT];
   s.Z = v[T_Z];
   s.w_hat = g[T_WHAT];
