@@ -158,6 +158,8 @@ TESTS += tests/t_nsys_scale
 tests_t_nsys_scale_LDADD = $(TEST_LIBS_ISO)
 TESTS += tests/t_system_scale.sh
 EXTRA_DIST += tests/t_system_scale.sh
+TESTS += tests/t_units_cli.sh
+EXTRA_DIST += tests/t_units_cli.sh
 # plausibility warnings of SI input (qzs, friction1, friction2)
 check_PROGRAMS += tests/t_si_plausible
 TESTS += tests/t_si_plausible
