@@ -211,7 +211,7 @@ param_index (const iso_model_type *T, const char *name)
 
 /* Expands the settings (presets by their settings strings) into names[]
  * and values[] (at most cap); *si = 1 if one names a physical parameter
- * of T or is a preset.  Returns the count. */
+ * of T (also inside a preset).  Returns the count. */
 static size_t
 settings_flat (const iso_model_type *T, const cli_setting *set, size_t nset,
                char names[][64], double values[], size_t cap, int *si)
@@ -227,7 +227,6 @@ settings_flat (const iso_model_type *T, const cli_setting *set, size_t nset,
           for (k = 0; k < T->npresets; k++)
             if (strcmp (T->presets[k].name, set[i].arg) == 0)
               s = T->presets[k].settings;
-          *si = 1;
         }
       while (s != NULL && *s != '\0' && n < cap)
         {

@@ -89,8 +89,8 @@ typedef struct
 } cli_setting;
 
 /* The units of model m built from the settings set[0..nset-1]: on for a
- * built-in model when a setting names a physical parameter (or is a
- * preset) or hz is 1, and the type has a finite omega0 (then w_scale =
+ * built-in model when a setting (or a preset's) names a physical
+ * parameter or hz is 1, and the type has a finite omega0 (then w_scale =
  * omega0; x_scale = Zhat a for base-excited models with a length 'a');
  * on for a system file only with hz (w_scale 1, x_scale Z or 1).
  * Returns u->on. */
