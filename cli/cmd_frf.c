@@ -33,7 +33,9 @@ frf_usage (FILE *fp)
 "  --set NAME=VALUE    set a parameter (repeatable; dimensionless groups and\n"
 "                      physical parameters may be mixed; later settings win)\n"
 "  --preset NAME       apply a named preset (in order with --set)\n"
-"  --harmonics H       highest harmonic (default 7)\n"
+"  --harmonics H|auto  highest harmonic (default 7); auto: raised until the\n"
+"                      peak, folds and stability changes move by at most\n"
+"                      1e-6 (relative) at 2 H + 1 (H <= 63, samples follow H)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
 "  --harmonic-set all|odd   harmonic set (default: the model's)\n"
 "  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
@@ -52,8 +54,15 @@ frf_usage (FILE *fp)
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
 "first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
-"Exit status: 0 ok, 1 bad input, 2 the continuation stopped early (the\n"
-"points computed are still written), 3 I/O error, 130/143 interrupted by\n"
+"When the branch leaves the range, turns back or closes on a loop before\n"
+"every Omega of the range has a solution, more parts are traced (from the\n"
+"range end going down, from the middle of what is missing) and merged; a\n"
+"start Newton cannot find comes from a continuation in the excitation level.\n"
+"Every run compares its peak and folds with H_ref = 2 H + 1 and warns with\n"
+"the H it recommends when they move by more than 1e-6 (doc/methods.md).\n"
+"Exit status: 0 ok, 1 bad input, 2 the continuation stopped early or the\n"
+"range is not covered (the points computed are still written), 3 I/O\n"
+"error, 130/143 interrupted by\n"
 "SIGINT/SIGTERM: the trace stops at the next point and the points traced\n"
 "so far are written (JSON \"status\": \"interrupted\"); a second signal\n"
 "kills at once.  Files are written to a temporary .NAME.XXXXXX beside them\n"
@@ -89,6 +98,45 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
 
+/* --harmonics H or auto (*(int *) o->dst2 = 1; H keeps its default). */
+static int
+frf_opt_harmonics (const cli_args *A, const cli_opt *o, const char *val,
+                   const char *word)
+{
+  if (strcmp (val, "auto") == 0)
+    {
+      *(int *) o->dst2 = 1;
+      return 0;
+    }
+  *(int *) o->dst2 = 0;
+  return cli_opt_size (A, o, val, word);
+}
+
+/* The summary lines of the parts and of the harmonic convergence. */
+static void
+frf_summary_cover (FILE *o, const iso_frf_result *r, size_t nh, int hauto)
+{
+  size_t i;
+  if (r->nsegments > 1)
+    for (i = 0; i < r->nsegments; i++)
+      {
+        const iso_frf_segment *g = &r->segments[i];
+        int conn = g->join_first >= 0 || g->join_last >= 0;
+        fprintf (o, "  part %zu: Omega %.8g..%.8g (%zu points), ends: %s, "
+                 "%s%s\n", i + 1, g->omega_lo, g->omega_hi, g->count,
+                 iso_frf_end_name (g->end_first),
+                 iso_frf_end_name (g->end_last),
+                 conn ? "" : "; not connected to the other parts in the "
+                             "range");
+      }
+  if (r->hconv_checked)
+    fprintf (o, "  harmonic convergence: peak and folds move by %.2g "
+             "(relative) at H = %zu: %s%s\n", r->hconv_estimate, r->hconv_href,
+             r->hconv_ok ? "ok" : "NOT converged",
+             hauto ? " (H chosen by --harmonics auto)" : "");
+  (void) nh;
+}
+
 int
 cli_frf (int argc, char **argv)
 {
@@ -99,8 +147,9 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
-  int range_set = 0, ds_set = 0;
+  int range_set = 0, ds_set = 0, hauto = 0;
   iso_frf_params par = iso_frf_params_default ();
+  iso_frf_cover_opts cover = iso_frf_cover_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
   iso_frf_result *r = NULL;
@@ -114,8 +163,8 @@ cli_frf (int argc, char **argv)
     return CLI_EUSAGE;
   {
     const cli_opt opt[] = {
-      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0,
-        "--harmonics must be >= 1", NULL },
+      { "--harmonics", NULL, 0, frf_opt_harmonics, &par.nh, &hauto, 1, 0,
+        "--harmonics must be >= 1 or auto", NULL },
       { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
       { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
         (void *) cli_choice_hbset, 0, 0,
@@ -230,7 +279,26 @@ cli_frf (int argc, char **argv)
   ps.tty = !quiet && isatty (2);
   ps.t0 = wall ();
   ps.last = ps.t0;
-  st = iso_frf_trace (f, NULL, NULL, frf_progress, &ps, &r);
+  st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
+  while (hauto && r != NULL && r->hconv_checked && !r->hconv_ok
+         && r->hconv_recommended > par.nh && r->hconv_recommended <= 63
+         && !cli_interrupted ())
+    {
+      /* --harmonics auto: again at the recommended H */
+      iso_frf *g;
+      iso_frf_params q = par;
+      q.nh = r->hconv_recommended;
+      if (q.nt != 0 && q.nt < 2 * q.nh + 1)
+        q.nt = 0;
+      g = iso_frf_alloc (m, &q, &st);
+      if (g == NULL)
+        break;
+      iso_frf_free (f);
+      f = g;
+      par = q;
+      iso_frf_result_free (r);
+      st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
+    }
   if (ps.tty && ps.last > ps.t0)
     fprintf (stderr, "\r%72s\r", "");
   if (r == NULL)
@@ -247,6 +315,12 @@ cli_frf (int argc, char **argv)
                r->message[0] ? r->message : iso_strerror (st), r->npoints);
       ret = CLI_ENUMERIC;
     }
+  if (r->hconv_checked && !r->hconv_ok)
+    fprintf (stderr, "isocont frf: warning: H = %zu is not converged: the "
+             "peak, folds or stability changes move by %.2g (relative) at H = "
+             "%zu, more than %g; use --harmonics %zu (or --harmonics auto)\n",
+             par.nh, r->hconv_estimate, r->hconv_href, r->hconv_tol,
+             r->hconv_recommended);
   if (r->X != NULL && strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     {
       /* doc/models.md, rubber: the fitted laws hold for U <= U_fit; say when a
@@ -331,6 +405,7 @@ cli_frf (int argc, char **argv)
       for (i = 0; i < r->nunstable; i++)
         fprintf (o, "  unstable for Omega in [%.8g, %.8g]\n",
                  r->unstable[2 * i], r->unstable[2 * i + 1]);
+      frf_summary_cover (o, r, par.nh, hauto);
       if (demo)
         fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);
     }

@@ -92,6 +92,8 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
         coef_name (hp, j, name, sizeof name);
         fprintf (fp, ",%s", name);
       }
+  if (r->segment != NULL)
+    fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -110,6 +112,8 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
       if (coeffs)
         for (j = 0; j < r->ncoef; j++)
           fprintf (fp, ",%.12g", r->X[i * r->ncoef + j]);
+      if (r->segment != NULL)
+        fprintf (fp, ",%d", r->segment[i]);
       fputc ('\n', fp);
     }
   free (amp);

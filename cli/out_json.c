@@ -32,6 +32,59 @@ mark_obj (const iso_frf_mark *mk, int with_type)
   return o;
 }
 
+/* The parts of a covering trace and its harmonic convergence
+ * (doc/methods.md, "Coverage of the range", "Harmonic convergence"). */
+static void
+cli_json_cover (json_t *root, const iso_frf_result *r)
+{
+  json_t *arr = json_array (), *o;
+  size_t i;
+  for (i = 0; i < r->nsegments; i++)
+    {
+      const iso_frf_segment *g = &r->segments[i];
+      json_t *span = json_array (), *pts = json_array ();
+      o = json_object ();
+      json_array_append_new (span, jnum (g->omega_lo));
+      json_array_append_new (span, jnum (g->omega_hi));
+      json_object_set_new (o, "Omega", span);
+      json_array_append_new (pts, json_integer ((json_int_t) g->first));
+      json_array_append_new (pts, json_integer ((json_int_t) (g->first
+                                                              + g->count - 1)));
+      json_object_set_new (o, "points", pts);
+      json_object_set_new (o, "from", jnum (g->omega_first));
+      json_object_set_new (o, "to", jnum (g->omega_last));
+      json_object_set_new (o, "start", json_string (iso_frf_end_name (g->end_first)));
+      json_object_set_new (o, "end", json_string (iso_frf_end_name (g->end_last)));
+      json_object_set_new (o, "connects",
+                           json_boolean (g->join_first >= 0
+                                         || g->join_last >= 0));
+      json_object_set_new (o, "joins",
+                           g->join_last >= 0 ? json_integer (g->join_last)
+                           : g->join_first >= 0 ? json_integer (g->join_first)
+                                                : json_null ());
+      json_object_set_new (o, "level_start", json_boolean (g->level_start));
+      json_object_set_new (o, "status", json_string (g->status == CONT_OK
+                                                     ? "ok"
+                                                     : iso_strerror (g->status)));
+      json_array_append_new (arr, o);
+    }
+  json_object_set_new (root, "segments", arr);
+  json_object_set_new (root, "covered", json_boolean (r->covered));
+  if (!r->hconv_checked)
+    {
+      json_object_set_new (root, "harmonic_convergence", json_null ());
+      return;
+    }
+  o = json_object ();
+  json_object_set_new (o, "estimate", jnum (r->hconv_estimate));
+  json_object_set_new (o, "H_ref", json_integer ((json_int_t) r->hconv_href));
+  json_object_set_new (o, "tolerance", jnum (r->hconv_tol));
+  json_object_set_new (o, "recommended_H",
+                       json_integer ((json_int_t) r->hconv_recommended));
+  json_object_set_new (o, "ok", json_boolean (r->hconv_ok));
+  json_object_set_new (root, "harmonic_convergence", o);
+}
+
 int
 cli_write_json (const char *path, const cli_run_info *info,
                 const iso_frf_result *r, char *err, size_t errlen)
@@ -123,6 +176,7 @@ cli_write_json (const char *path, const cli_run_info *info,
                        json_string (iso_model_warning (info->model)));
   json_object_set_new (root, "hill_disagreements",
                        json_integer (r->hill_disagreements));
+  cli_json_cover (root, r);
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

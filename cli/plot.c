@@ -21,6 +21,8 @@ put_segments (FILE *fp, const iso_frf_result *r, int want)
   for (i = 1; i < r->npoints; i++)
     {
       int cls = (r->stable[i - 1] != 0) && (r->stable[i] != 0);
+      if (r->segment && r->segment[i - 1] != r->segment[i])
+        cls = -1; /* separate parts: no line between them */
       if (cls == want)
         {
           if (!open)

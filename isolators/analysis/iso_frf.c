@@ -42,6 +42,8 @@ struct iso_frf
   frf_user_ctx u;
   double *pv, *x, *xs, *ps;
   char err[256];
+  iso_frf_watch_fn watch; /* iso_frf_set_watch */
+  void *watch_data;
 };
 
 iso_frf_params
@@ -288,6 +290,15 @@ iso_frf_free (iso_frf *f)
   free (f);
 }
 
+void
+iso_frf_set_watch (iso_frf *f, iso_frf_watch_fn watch, void *data)
+{
+  if (f == NULL)
+    return;
+  f->watch = watch;
+  f->watch_data = data;
+}
+
 const char *
 iso_frf_errmsg (const iso_frf *f)
 {
@@ -331,6 +342,8 @@ iso_frf_result_free (iso_frf_result *r)
   free (r->folds);
   free (r->bif);
   free (r->unstable);
+  free (r->segment);
+  free (r->segments);
   free (r);
 }
 
@@ -467,6 +480,13 @@ on_a_fold (const iso_frf_result *r, size_t i)
   return 0;
 }
 
+/* 1 if points i and j belong to the same part (segment) of r. */
+static int
+same_part (const iso_frf_result *r, size_t i, size_t j)
+{
+  return r->segment == NULL || r->segment[i] == r->segment[j];
+}
+
 /* The marked points: located maxima of A1, folds (once), other events
  * unless they lie on a fold.  Returns 0 or -1 (no memory). */
 static int
@@ -481,9 +501,10 @@ post_marks (iso_frf_result *r)
       if (ev == CONT_EV_USER)
         {
           int ismax = 1;
-          if (i > 0 && r->A1[i - 1] > r->A1[i])
+          if (i > 0 && same_part (r, i - 1, i) && r->A1[i - 1] > r->A1[i])
             ismax = 0;
-          if (i + 1 < r->npoints && r->A1[i + 1] > r->A1[i])
+          if (i + 1 < r->npoints && same_part (r, i + 1, i)
+              && r->A1[i + 1] > r->A1[i])
             ismax = 0;
           if (ismax && mark_append (&r->maxima, &r->nmaxima, r, i, ev) != 0)
             return -1;
@@ -551,13 +572,15 @@ post_unstable (iso_frf_result *r)
           continue;
         }
       j = i;
-      while (j + 1 < r->npoints && r->stable[j + 1] == 0)
+      while (j + 1 < r->npoints && r->stable[j + 1] == 0
+             && same_part (r, j + 1, j))
         j++;
       a = r->omega[i];
       b = r->omega[j];
-      if (i > 0 && r->event[i - 1] != CONT_EV_NONE)
+      if (i > 0 && r->event[i - 1] != CONT_EV_NONE && same_part (r, i - 1, i))
         a = r->omega[i - 1];
-      if (j + 1 < r->npoints && r->event[j + 1] != CONT_EV_NONE)
+      if (j + 1 < r->npoints && r->event[j + 1] != CONT_EV_NONE
+          && same_part (r, j + 1, j))
         b = r->omega[j + 1];
       u = realloc (r->unstable, 2 * (r->nunstable + 1) * sizeof *u);
       if (u == NULL)
@@ -575,10 +598,25 @@ post_unstable (iso_frf_result *r)
 static int
 postprocess (iso_frf_result *r)
 {
+  free (r->maxima);
+  free (r->folds);
+  free (r->bif);
+  free (r->unstable);
+  r->maxima = r->folds = r->bif = NULL;
+  r->unstable = NULL;
+  r->nmaxima = r->nfolds = r->nbif = r->nunstable = 0;
   if (post_marks (r) != 0)
     return -1;
   post_peak (r);
   return post_unstable (r);
+}
+
+int
+iso_frf_result_postprocess (iso_frf_result *r)
+{
+  if (r == NULL)
+    return CONT_EINVAL;
+  return postprocess (r) == 0 ? CONT_OK : CONT_ENOMEM;
 }
 
 /* ---- trace ---------------------------------------------------------------- */
@@ -647,15 +685,16 @@ trace_done (iso_frf *f, iso_frf_result *r)
   return CONT_OK;
 }
 
-/* The start: Newton at omega_start from X0 (NULL: zeros), the stepper's
- * first point, recorded.  Returns CONT_OK or why not (message in r). */
+/* The start: Newton at omega0 from X0 (NULL: zeros), the stepper's first
+ * point (Omega moving in the direction dir), recorded.  Returns CONT_OK or
+ * why not (message in r). */
 static int
 trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
-             const double X0[])
+             const double X0[], double omega0, int dir)
 {
   int st;
   memcpy (f->pv, p ? p : iso_model_p (f->m), f->np * sizeof *f->pv);
-  f->pv[0] = f->par.omega_start;
+  f->pv[0] = omega0;
   if (X0)
     memcpy (f->x, X0, f->n * sizeof *f->x);
   else
@@ -668,7 +707,7 @@ trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
                 iso_strerror (st));
       return st;
     }
-  st = cont_stepper_init (f->s, f->x, f->pv, +1);
+  st = cont_stepper_init (f->s, f->x, f->pv, dir);
   if (st != CONT_OK)
     {
       snprintf (r->message, sizeof r->message,
@@ -716,6 +755,12 @@ trace_steps (iso_frf *f, iso_frf_result *r, size_t *cap,
           return st;
         }
       k = r->npoints - 1;
+      if (f->watch && f->watch (r, f->watch_data))
+        {
+          snprintf (r->message, sizeof r->message,
+                    "stopped by the watch at Omega = %g", r->omega[k]);
+          return CONT_ESTOPPED;
+        }
       if (progress && progress (r->npoints, r->omega[k], r->A1[k], data))
         {
           snprintf (r->message, sizeof r->message,
@@ -729,6 +774,15 @@ int
 iso_frf_trace (iso_frf *f, const double p[], const double X0[],
                iso_frf_progress_fn progress, void *data, iso_frf_result **res)
 {
+  return iso_frf_trace_from (f, p, X0, f ? f->par.omega_start : 0.0, +1,
+                             progress, data, res);
+}
+
+int
+iso_frf_trace_from (iso_frf *f, const double p[], const double X0[],
+                    double omega0, int dir, iso_frf_progress_fn progress,
+                    void *data, iso_frf_result **res)
+{
   iso_frf_result *r;
   size_t cap, nfev0, njev0;
   double t0 = now_s ();
@@ -736,7 +790,8 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
 
   if (res)
     *res = NULL;
-  if (f == NULL || res == NULL)
+  if (f == NULL || res == NULL || !(omega0 >= f->cp.lambda_min)
+      || !(omega0 <= f->cp.lambda_max) || (dir != 1 && dir != -1))
     return CONT_EINVAL;
   r = calloc (1, sizeof *r);
   if (r == NULL)
@@ -753,7 +808,7 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
   f->fctx.disagreements = 0;
   nfev0 = cont_stepper_nfev (f->s);
   njev0 = cont_stepper_njev (f->s);
-  ret = trace_start (f, r, &cap, p, X0);
+  ret = trace_start (f, r, &cap, p, X0, omega0, dir);
   if (ret == CONT_OK && progress
       && progress (r->npoints, r->omega[0], r->A1[0], data))
     {

@@ -121,6 +121,19 @@ typedef struct
   double time_s;        /* wall-clock time of the trace (s)              */
   size_t nfev, njev, nfailed;
   int hill_disagreements; /* points where Hill criteria (a), (b) differ  */
+  /* ---- set by iso_frf_cover (zero / NULL from iso_frf_trace) --------- */
+  int *segment;         /* per point: the part (0 .. nsegments - 1) it
+                           belongs to; NULL when there is one part       */
+  size_t nsegments;     /* parts traced (0: not a covering trace)        */
+  struct iso_frf_segment *segments; /* nsegments entries (see below)     */
+  int covered;          /* 1: every Omega of the range has a point       */
+  int hconv_checked;    /* 1: the truncation error was estimated         */
+  double hconv_estimate;/* largest relative move of a peak, fold or
+                           stability change from H to hconv_href        */
+  size_t hconv_href;    /* the H it was compared with                    */
+  size_t hconv_recommended; /* H that meets hconv_tol (= H when ok)      */
+  double hconv_tol;     /* the tolerance it was checked against          */
+  int hconv_ok;         /* 1: hconv_estimate <= hconv_tol                */
 } iso_frf_result;
 
 /* Frees r and its arrays; NULL-safe. */
@@ -181,6 +194,132 @@ int iso_frf_solve (iso_frf *f, const double p[], double X[]);
  * stability).  Returns CONT_OK or an error. */
 int iso_frf_point (iso_frf *f, const double X[], const double p[],
                    iso_output *out, int *stable);
+
+
+/* ---- Complete curves and harmonic convergence (doc/methods.md,
+ * "Coverage of the range" and "Harmonic convergence") -------------------- */
+
+/* iso_frf_trace from Omega = omega0 (in [omega_start, omega_end]) with
+ * Omega first moving in the direction dir (+1 up, -1 down); the range
+ * still bounds the trace.  iso_frf_trace is omega0 = omega_start, dir =
+ * +1.  Returns as iso_frf_trace (CONT_EINVAL for omega0 outside the range
+ * or dir not +-1). */
+int iso_frf_trace_from (iso_frf *f, const double p[], const double X0[],
+                        double omega0, int dir, iso_frf_progress_fn progress,
+                        void *data, iso_frf_result **res);
+
+/* Watch of a trace: called after each point recorded after the start
+ * with the result so far (read-only; its marks not yet computed).  Return
+ * nonzero to end the trace there (status CONT_ESTOPPED, message "stopped
+ * by the watch ...").  Set with iso_frf_set_watch (NULL: none; the
+ * default); it applies to the traces of f that follow. */
+typedef int (*iso_frf_watch_fn) (const iso_frf_result *r, void *data);
+void iso_frf_set_watch (iso_frf *f, iso_frf_watch_fn watch, void *data);
+
+/* Recomputes the maxima, peak, folds, bifurcations and unstable intervals
+ * of r from its points (for a result assembled from parts: neighbours in
+ * different segments are not compared).  Returns CONT_OK or CONT_ENOMEM. */
+int iso_frf_result_postprocess (iso_frf_result *r);
+
+/* Start by continuation in the excitation level: the homotopy
+ *     H(X, s) = R(X, p) - (1 - s) R(0, p),   s from 0 (X = 0) to 1,
+ * traced by pseudo-arclength in s (so folds in s are passed).  For a
+ * model whose excitation is a force F_ex and whose nonlinear force
+ * vanishes at X = 0 (force-excited models, base-excited models in
+ * relative coordinates), H(X, s) = 0 is the response to the level s F_ex
+ * (s F, s Zhat); otherwise it is a path from the rest state.  par gives
+ * the corrector tolerances (those f was allocated with); the steps are
+ * scaled by the size of the linear response at p.  On success X (n
+ * values) holds the solution at p and CONT_OK is returned; else
+ * CONT_ENOCONV (the path turned back or the corrector failed; X
+ * unchanged), CONT_EMODEL, CONT_ENOMEM or CONT_EINVAL. */
+int iso_frf_start_level (iso_frf *f, const iso_frf_params *par,
+                         const double p[], double X[]);
+
+/* How an end of a part ended (iso_frf_segment). */
+enum
+{
+  ISO_FRF_END_LOW = 0,    /* at omega_start (started or left there)     */
+  ISO_FRF_END_HIGH = 1,   /* at omega_end                                */
+  ISO_FRF_END_JOINED = 2, /* ran into another part (join: which)        */
+  ISO_FRF_END_CLOSED = 3, /* closed on itself (a loop)                   */
+  ISO_FRF_END_FAILED = 4, /* the corrector failed (status)               */
+  ISO_FRF_END_BUDGET = 5, /* the point budget was spent                  */
+  ISO_FRF_END_STOPPED = 6 /* stopped by the progress callback            */
+};
+
+/* Short static name of an ISO_FRF_END_* value ("range start", "range
+ * end", "joined", "closed loop", "failed", "point budget", "stopped"). */
+const char *iso_frf_end_name (int end);
+
+/* One part of a covering trace: points first .. first + count - 1 of the
+ * result, in the order of the curve. */
+typedef struct iso_frf_segment
+{
+  size_t first, count;
+  double omega_lo, omega_hi;       /* its Omega span                      */
+  double omega_first, omega_last;  /* Omega of its first and last point   */
+  int end_first, end_last;         /* ISO_FRF_END_* of both ends          */
+  int join_first, join_last;       /* part an end ran into, or -1         */
+  int level_start;                 /* 1: its start came from
+                                      iso_frf_start_level                 */
+  int status;                      /* CONT_OK or the failure of an end    */
+} iso_frf_segment;
+
+/* Options of iso_frf_cover.  Defaults from iso_frf_cover_default(). */
+typedef struct
+{
+  int cover;        /* 1: trace the other parts until the range is
+                       covered (default 1); 0: one trace, as
+                       iso_frf_trace (plus the level start)               */
+  size_t max_parts; /* traces at most (default 6)                         */
+  int level_start;  /* 1: a start Newton misses is sought by
+                       iso_frf_start_level (default 1)                    */
+  int hconv;        /* 1: estimate the truncation error (default 1)       */
+  double hconv_tol; /* relative tolerance on Omega and A1 of the peak,
+                       folds and stability changes (default 1e-6)         */
+  size_t hconv_hmax;/* largest H compared with or recommended (64)        */
+  double hconv_budget; /* the check's short traces may take this multiple
+                          of the trace's points, times (H / H_ref)^2 (at
+                          least 400), and this multiple of its time (plus
+                          5 s), else it is skipped (default 4)            */
+} iso_frf_cover_opts;
+
+iso_frf_cover_opts iso_frf_cover_default (void);
+
+/* The FRF of model m with options par (NULL = defaults) over the whole
+ * range: iso_frf_trace from omega_start (its start found by
+ * iso_frf_start_level when Newton fails); when that branch leaves the
+ * range before covering it, turns back, closes on a loop, or leaves at
+ * omega_end while another solution exists there, more parts are traced
+ * (from omega_end going down; from a point of an uncovered interval both
+ * ways), each stopped where it runs into a traced part, at most
+ * o->max_parts.  The parts are merged into one result (segment[],
+ * segments[]; the marks recomputed); a single part gives exactly the
+ * result of iso_frf_trace.  Then, if o->hconv, iso_frf_hconv fills the
+ * hconv_* fields.  *res receives the result (NULL only on invalid
+ * arguments or no memory).  Returns CONT_OK when the range is covered
+ * (covered = 1), else the reason of the first failure (CONT_ENOCONV when
+ * no part reaches an uncovered interval; CONT_ESTOPPED when progress
+ * asked to stop; CONT_EMAXITER for the point budget). */
+int iso_frf_cover (const iso_model *m, const iso_frf_params *par,
+                   const iso_frf_cover_opts *o, iso_frf_progress_fn progress,
+                   void *data, iso_frf_result **res);
+
+/* Truncation error of the trace r (computed with m, par; r must hold the
+ * coefficients X): its located peak, folds and stability changes are
+ * located again at H_ref = 2 H + 1 (at most o->hconv_hmax) by short traces
+ * from nearby points, and hconv_estimate is the largest relative change
+ * max(|dOmega| / Omega, |dA1| / A1) (a peak at a range end: the change of
+ * A1 at that Omega).  When it exceeds o->hconv_tol, the marks are located
+ * once more at an H between, the error is taken to fall geometrically in
+ * H, and hconv_recommended is the smallest H (of the harmonic set's step)
+ * predicted to meet the tolerance (at most H_ref).  Sets hconv_checked = 0
+ * when there is nothing to check or the check would cost more than
+ * o->hconv_budget times the trace.  Returns CONT_OK or an error (the
+ * result then unchanged but hconv_checked = 0). */
+int iso_frf_hconv (const iso_model *m, const iso_frf_params *par,
+                   const iso_frf_cover_opts *o, iso_frf_result *r);
 
 #ifdef __cplusplus
 }
