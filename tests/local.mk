@@ -194,3 +194,12 @@ tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
 tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
 CLEANFILES += t_mount_cli.*
+
+# ---- complete curves and harmonic convergence of the FRF (iso_frf_cover):
+# the Duffing cases against closed forms, time integration and H = 21; the
+# command line (exit status, JSON segments and harmonic_convergence, the
+# warning, --harmonics auto)
+check_PROGRAMS += tests/t_frf_cover
+TESTS += tests/t_frf_cover tests/t_frf_cover_cli.sh
+tests_t_frf_cover_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_frf_cover_cli.sh

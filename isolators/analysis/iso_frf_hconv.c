@@ -154,20 +154,26 @@ hc_pad (const hc_ctx *c, iso_frf *f, size_t i, double *Y)
     }
 }
 
-/* The start point of the short trace to mark i: back along its part until
- * Omega has moved by dW, or before another fold. */
+/* The start point of a short trace to mark i: along its part (backwards
+ * for sgn = -1, forwards for +1) until Omega has moved by 1 %, or halfway
+ * to another fold. */
 static size_t
-hc_back (const iso_frf_result *r, size_t i)
+hc_side (const iso_frf_result *r, size_t i, int sgn)
 {
   double dW = 0.01 * (fabs (r->omega[i]) + 1e-12);
   size_t j = i;
-  while (j > 0 && (r->segment == NULL || r->segment[j - 1] == r->segment[i])
-         && fabs (r->omega[j] - r->omega[i]) < dW
-         && !(j < i && r->event[j] == CONT_EV_FOLD))
-    j--;
-  if (j < i && r->event[j] == CONT_EV_FOLD)
-    j++;
-  return j;
+  for (;;)
+    {
+      size_t k = sgn < 0 ? j - 1 : j + 1;
+      if ((sgn < 0 && j == 0) || (sgn > 0 && j + 1 >= r->npoints)
+          || (r->segment && r->segment[k] != r->segment[i]))
+        return j;
+      if (r->event[k] == CONT_EV_FOLD)
+        return (k + i) / 2;
+      j = k;
+      if (fabs (r->omega[j] - r->omega[i]) >= dW)
+        return j;
+    }
 }
 
 /* The mark of kind mk in the short trace s nearest to (w, a), or -1. */
@@ -227,22 +233,41 @@ hc_locate (hc_ctx *c, iso_frf *f, const hc_mark *mk, double *Y, double *w,
       free (p);
       return st;
     }
-  j = hc_back (r, mk->index);
-  c->dir = (j < mk->index) ? (r->omega[j + 1] >= r->omega[j] ? 1 : -1)
-           : (j + 1 < r->npoints && r->omega[j + 1] < r->omega[j]) ? -1 : 1;
-  c->turned = 0;
-  c->after = 0;
-  c->last = r->omega[j];
-  c->maxpts = 3 * (mk->index - j) + 40;
-  hc_pad (c, f, j, Y);
-  p[0] = r->omega[j];
-  st = iso_frf_trace_from (f, p, Y, r->omega[j], c->dir, hc_progress, c, &s);
+  {
+    size_t jb = hc_side (r, mk->index, -1), jf = hc_side (r, mk->index, +1);
+    int first = fabs (r->omega[jb] - mk->omega)
+                        >= fabs (r->omega[jf] - mk->omega)
+                    ? -1
+                    : +1,
+        side;
+    st = CONT_ENOCONV;
+    for (side = 0; side < 2 && st == CONT_ENOCONV && !c->late; side++)
+      {
+        int sg = side == 0 ? first : -first;
+        j = sg < 0 ? jb : jf;
+        if (j == mk->index)
+          continue;
+        /* towards the mark along the part */
+        c->dir = (r->omega[mk->index] >= r->omega[j]) ? 1 : -1;
+        if (r->omega[mk->index] == r->omega[j])
+          continue;
+        c->turned = 0;
+        c->after = 0;
+        c->last = r->omega[j];
+        c->maxpts = 3 * (sg < 0 ? mk->index - j : j - mk->index) + 40;
+        hc_pad (c, f, j, Y);
+        p[0] = r->omega[j];
+        s = NULL;
+        st = iso_frf_trace_from (f, p, Y, r->omega[j], c->dir, hc_progress,
+                                 c, &s);
+        if (s == NULL)
+          break;
+        st = (s->npoints > 0 && hc_match (s, mk, w, a) >= 0) ? CONT_OK
+                                                              : CONT_ENOCONV;
+        iso_frf_result_free (s);
+      }
+  }
   free (p);
-  if (s == NULL)
-    return st;
-  st = (s->npoints > 0 && hc_match (s, mk, w, a) >= 0) ? CONT_OK
-                                                        : CONT_ENOCONV;
-  iso_frf_result_free (s);
   return c->late ? CONT_ESTOPPED : st;
 }
 
