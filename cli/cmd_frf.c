@@ -60,13 +60,17 @@ frf_usage (FILE *fp)
 "start Newton cannot find comes from a continuation in the excitation level.\n"
 "Every run compares its peak and folds with H_ref = 2 H + 1 and warns with\n"
 "the H it recommends when they move by more than 1e-6 (doc/methods.md).\n"
+"With several parts the CSV has a last column 'segment' (the part of each\n"
+"point, from 0); the JSON has \"segments\" (each part's Omega span, ends\n"
+"and connection), \"covered\" and \"harmonic_convergence\" {estimate,\n"
+"H_ref, tolerance, recommended_H, ok} (null when not checked).\n"
 "Exit status: 0 ok, 1 bad input, 2 the continuation stopped early or the\n"
 "range is not covered (the points computed are still written), 3 I/O\n"
-"error, 130/143 interrupted by\n"
-"SIGINT/SIGTERM: the trace stops at the next point and the points traced\n"
-"so far are written (JSON \"status\": \"interrupted\"); a second signal\n"
-"kills at once.  Files are written to a temporary .NAME.XXXXXX beside them\n"
-"and renamed when complete, so no truncated file is ever left.\n");
+"error, 130/143 interrupted by SIGINT/SIGTERM: the trace stops at the next\n"
+"point and the points traced so far are written (JSON \"status\":\n"
+"\"interrupted\"); a second signal kills at once.  Files are written to a\n"
+"temporary .NAME.XXXXXX beside them and renamed when complete, so no\n"
+"truncated file is ever left.\n");
 }
 
 typedef struct
@@ -134,7 +138,9 @@ frf_summary_cover (FILE *o, const iso_frf_result *r, size_t nh, int hauto)
              "(relative) at H = %zu: %s%s\n", r->hconv_estimate, r->hconv_href,
              r->hconv_ok ? "ok" : "NOT converged",
              hauto ? " (H chosen by --harmonics auto)" : "");
-  (void) nh;
+  else if (r->npoints > 1)
+    fprintf (o, "  harmonic convergence: not checked at H = %zu (the check "
+             "would cost more than the trace, or H is at its bound)\n", nh);
 }
 
 int

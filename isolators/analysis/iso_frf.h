@@ -282,7 +282,7 @@ typedef struct
   double hconv_budget; /* the check's short traces may take this multiple
                           of the trace's points, times (H / H_ref)^2 (at
                           least 400), and this multiple of its time (plus
-                          5 s), else it is skipped (default 4)            */
+                          5 s), else it is skipped (default 1)            */
 } iso_frf_cover_opts;
 
 iso_frf_cover_opts iso_frf_cover_default (void);

@@ -91,7 +91,7 @@ iso_frf_cover_default (void)
   o.hconv = 1;
   o.hconv_tol = 1e-6;
   o.hconv_hmax = 64;
-  o.hconv_budget = 4.0;
+  o.hconv_budget = 1.0;
   return o;
 }
 
