@@ -31,6 +31,11 @@ ok $? "JSON harmonic_convergence ok false"
 grep -A6 '"harmonic_convergence"' h9.json | grep -q '"recommended_H": 19'
 ok $? "JSON recommended_H 19"
 
+expect 0 "frf duffing H 9 F=1.0 over 0.3..3" -- frf duffing --harmonics 9 \
+  --set zeta=0.01 --set F=1.0 --range 0.3:3
+grep -q 'warning: H = 9 is not converged.*use --harmonics' err.txt
+ok $? "F=1.0 with its superharmonic folds in the range: warning at H = 9"
+
 expect 0 "default frf duffing" -- frf duffing --json d.json
 [ ! -s err.txt ]; ok $? "default run: no warning on stderr"
 grep -A6 '"harmonic_convergence"' d.json | grep -q '"ok": true'
