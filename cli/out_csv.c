@@ -107,6 +107,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
       }
   if (u != NULL && u->on)
     fprintf (fp, ",omega_rad_s,f_Hz%s", xm ? ",x_m" : "");
+  if (r->segment != NULL)
+    fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -130,6 +132,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
                  r->omega[i] * u->w_scale / (2 * M_PI));
       if (xm)
         fprintf (fp, ",%.12g", r->A1[i] * u->x_scale);
+      if (r->segment != NULL)
+        fprintf (fp, ",%d", r->segment[i]);
       fputc ('\n', fp);
     }
   free (amp);
