@@ -179,6 +179,7 @@ cli_frf (int argc, char **argv)
   m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  cli_harmonic_set_note ("frf", m, par.flags);
   if (nsys_of_type (iso_model_type_of (m)) != NULL && par.nt > 0
       && nsys_check_samples (nsys_of_type (iso_model_type_of (m)), par.nt,
                              err, sizeof err) != CONT_OK)

@@ -226,6 +226,7 @@ cli_validate (int argc, char **argv)
   m = cli_open_model ("validate", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  cli_harmonic_set_note ("validate", m, par.flags);
   par.omega_start = w[0];
   par.omega_end = w[nw - 1] + 1.0;
   par.peaks = 0;

@@ -135,6 +135,20 @@ cli_open_model (const char *cmd, const char *name, const char *file,
 }
 
 void
+cli_harmonic_set_note (const char *cmd, const iso_model *m, int flags)
+{
+  const char *why = iso_model_flags_reason (m);
+  if (why[0] == '\0')
+    return;
+  if (flags < 0 && iso_model_flags (m) != iso_model_type_of (m)->default_flags)
+    fprintf (stderr, "isocont %s: harmonic set 'all' chosen, the start at "
+             "the static equilibrium: %s\n", cmd, why);
+  else if (flags == (int) HB_ODD && iso_model_flags (m) == HB_ALL)
+    fprintf (stderr, "isocont %s: warning: --harmonic-set odd is wrong for "
+             "this model: %s; the odd set is used as asked\n", cmd, why);
+}
+
+void
 cli_close_model (iso_model *m, iso_model_type *owned)
 {
   iso_model_free (m);

@@ -101,6 +101,13 @@ iso_model *cli_open_model (const char *cmd, const char *name,
                            const char *file, const cli_setting *set,
                            size_t nset, iso_model_type **owned);
 void cli_close_model (iso_model *m, iso_model_type *owned); /* NULL-safe */
+/* The harmonic set of a run (doc/methods.md, "The harmonic set a model
+ * needs"), flags as iso_frf_params.flags: without --harmonic-set (flags
+ * -1) and a set chosen for m other than its type's default, an info line
+ * on stderr saying so and why; with --harmonic-set odd on a model that
+ * needs all harmonics, a warning naming why (the user's choice is kept).
+ * Nothing otherwise. */
+void cli_harmonic_set_note (const char *cmd, const iso_model *m, int flags);
 
 /* Continuation in the physical units of a system file: for a base-excited
  * system model (nsys) whose natural scales are far from 1 (a six-DOF mount

@@ -117,7 +117,7 @@ static const iso_param_info bad_params[] = {
 static const iso_model_type bad_type = {
   "failing", "test model whose force fails beyond |q| > 0.3", 2, bad_params,
   1, 0, NULL, 0, HB_ODD, 0, bad_resolve, sizeof (int), bad_system,
-  bad_output, NULL, 0, NULL, { 0, 0 }, NULL, NULL, NULL
+  bad_output, NULL, 0, NULL, { 0, 0 }, NULL, NULL, NULL, NULL
 };
 
 
@@ -180,7 +180,7 @@ static const iso_resolve_spec rt_spec = {
 static const iso_model_type rt_type = {
   "rt", "table-driven resolve test type", R_N, rt_params, 2, 0, NULL, 0,
   HB_ODD, 0, NULL, 0, NULL, NULL, NULL, 0, NULL, { 0, 0 },
-  &rt_spec, iso_resolve_table, NULL
+  &rt_spec, iso_resolve_table, NULL, NULL
 };
 
 /* Resolves "n1=v1,n2=v2,..." (at most 8) of rt_type. */

@@ -143,10 +143,11 @@ main (void)
     double *X0, *X, p[7], u0 = static_deflection (2, 1, 1.2), a1, b1, a2, b2;
     size_t n, k;
     int st;
-    tap_ok (m && iso_model_system (m)
-                && strstr (iso_model_warning (m), "all harmonics"),
-            "w_hat != 1 builds, warning that it needs all harmonics (\"%s\")",
-            m ? iso_model_warning (m) : "");
+    tap_ok (m && iso_model_system (m) && iso_model_flags (m) == HB_ALL
+                && strstr (iso_model_flags_reason (m), "all harmonics")
+                && iso_model_warning (m)[0] == '\0',
+            "w_hat != 1 builds and asks for all harmonics, no warning "
+            "(\"%s\")", m ? iso_model_flags_reason (m) : "");
     par.nh = NH;
     par.flags = HB_ALL;
     par.omega_start = 0.2;

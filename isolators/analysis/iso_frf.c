@@ -242,7 +242,7 @@ iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
       if (nt < T->default_nt_min)
         nt = T->default_nt_min;
     }
-  flags = (P.flags < 0) ? T->default_flags : (unsigned) P.flags;
+  flags = (P.flags < 0) ? iso_model_flags (m) : (unsigned) P.flags;
   f->hm = hb_model_alloc (sys, P.nh, nt, flags, &st);
   if (f->hm == NULL)
     goto fail;
@@ -653,14 +653,27 @@ static int
 trace_start (iso_frf *f, iso_frf_result *r, size_t *cap, const double p[],
              const double X0[])
 {
-  int st;
+  size_t k;
+  int st, moved = 0;
   memcpy (f->pv, p ? p : iso_model_p (f->m), f->np * sizeof *f->pv);
   f->pv[0] = f->par.omega_start;
   if (X0)
     memcpy (f->x, X0, f->n * sizeof *f->x);
   else
-    memset (f->x, 0, f->n * sizeof *f->x);
+    {
+      /* from the static equilibrium (the mean under constant loads; X
+       * stays 0 without harmonic 0 or such a load), else from X = 0 */
+      memset (f->x, 0, f->n * sizeof *f->x);
+      if (iso_static_guess (f->hm, f->pv, f->x) == CONT_OK)
+        for (k = 0; k < f->n; k++)
+          moved |= (f->x[k] != 0.0);
+    }
   st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
+  if (st != CONT_OK && moved)
+    {
+      memset (f->x, 0, f->n * sizeof *f->x);
+      st = cont_newton (&f->cm, &f->cpn, f->x, f->pv);
+    }
   if (st != CONT_OK)
     {
       snprintf (r->message, sizeof r->message,

@@ -8,8 +8,9 @@
  * is located on the curve, not read off the grid).
  *
  *   1. The start is solved at Omega = omega_start by Newton at fixed
- *      Omega (from X = 0, i.e. the linear solution after one step, or from
- *      a caller-supplied guess).
+ *      Omega (from X = 0, i.e. the linear solution after one step, with
+ *      the mean at the static equilibrium on plans with harmonic 0,
+ *      iso_static_guess; or from a caller-supplied guess).
  *   2. cont_step is iterated until Omega leaves [omega_start, omega_end],
  *      the point budget is spent, or the corrector fails; in every case the
  *      points computed so far are kept and the reason is recorded.
@@ -55,7 +56,9 @@ typedef struct
   size_t nt;            /* AFT samples per period; 0 = default (alias-
                            free for cubic terms, at least the type's
                            default_nt_min)                               */
-  int flags;            /* HB_ALL, HB_ODD, or -1 = the type's default    */
+  int flags;            /* HB_ALL, HB_ODD, or -1 = what the built model
+                           needs (iso_model_flags: the type's default
+                           unless its response is asymmetric)           */
   double omega_start;   /* Omega of the first point; default 0.5         */
   double omega_end;     /* stop beyond this Omega (> omega_start); 3     */
   int stability;        /* ISO_FRF_STAB_*; default HILL                  */
@@ -157,7 +160,8 @@ size_t iso_frf_n (const iso_frf *f); /* HB unknowns */
 
 /* Traces the branch for parameter vector p (np = iso_model_np values,
  * p[0] ignored and replaced by omega_start; NULL = iso_model_p of the
- * model), starting from the guess X0 (n values; NULL = zeros).  On return
+ * model), starting from the guess X0 (n values; NULL = zeros with the
+ * mean at the static equilibrium, iso_static_guess).  On return
  * *res holds a newly allocated result (even when the trace stopped early;
  * NULL only on invalid arguments or allocation failure).  Returns CONT_OK
  * when the whole range was covered, else the reason (CONT_ENOCONV,

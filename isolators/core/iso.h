@@ -147,6 +147,17 @@ typedef struct iso_model_type
                     size_t errlen);
   int (*system_t) (const struct iso_model_type *T, const double g[],
                    const double opt[], void *data, hb_system *sys);
+  /* Optional (trailing, NULL: always default_flags): the harmonic set
+   * the model needs at the groups g and options opt -- HB_ALL when the
+   * response loses the symmetry u -> -u, theta -> theta + pi that the
+   * odd set assumes (a constant load such as a load deviation, even
+   * powers, a one-sided element), else default_flags.  When it answers
+   * HB_ALL for such a reason it writes the reason, one sentence naming
+   * the parameter or element, into why (size len; "" otherwise).
+   * Dispatched by iso_model_type_flags; doc/methods.md, "The harmonic
+   * set a model needs". */
+  unsigned (*flags_t) (const struct iso_model_type *T, const double g[],
+                       const double opt[], char *why, size_t len);
 } iso_model_type;
 
 /* Resolves settings for type T: resolve_t (T, ...) when set, else
@@ -160,6 +171,13 @@ int iso_model_type_resolve (const iso_model_type *T, size_t nset,
  * CONT_EINVAL if T has neither. */
 int iso_model_type_system (const iso_model_type *T, const double g[],
                            const double opt[], void *data, hb_system *sys);
+/* The harmonic set (HB_ALL or HB_ODD) type T needs at groups g and
+ * options opt: flags_t (T, ...) when set, else T->default_flags (why
+ * then ""); why (may be NULL, size len) receives the reason when the
+ * model needs all harmonics because its response is asymmetric, else
+ * "".  HB_ALL for T == NULL. */
+unsigned iso_model_type_flags (const iso_model_type *T, const double g[],
+                               const double opt[], char *why, size_t len);
 
 /* ---- Registry -------------------------------------------------------- */
 size_t iso_model_count (void);
@@ -217,6 +235,32 @@ int iso_model_output (const iso_model *m, const hb_plan *hp,
 int iso_model_integrate (const iso_model *m, const double p[],
                          const hb_plan *hp, double y[], double X[]);
 size_t iso_model_nstate (const iso_model *m);
+
+/* The harmonic set the built model m needs at its parameters
+ * (iso_model_type_flags at iso_model_p (m) + 1, decided by
+ * iso_model_build): what iso_frf_params.flags = -1 uses.  The type's
+ * default_flags if m is not built; HB_ALL for m == NULL. */
+unsigned iso_model_flags (const iso_model *m);
+/* Why m needs all harmonics (one sentence naming the parameter or
+ * element that makes its response asymmetric, e.g. a load deviation),
+ * "" when nothing does; owned by m, valid until its next build.  Callers
+ * compare iso_model_flags with the type's default_flags to tell a set
+ * chosen for the user from the default. */
+const char *iso_model_flags_reason (const iso_model *m);
+
+/* Static equilibrium as the start of a harmonic-balance solve
+ * (doc/methods.md, "The harmonic set a model needs"): on a plan with
+ * harmonic 0 (HB_ALL), solves the harmonic-0 rows of R(X, p) = 0,
+ *   R_0(c0) = K c0 + mean over theta of f(q(theta)) - F_0 = 0,
+ * for the means c0 (one per DOF) with the other coefficients of X held
+ * at their values (X = 0: the static deflection under the constant
+ * loads), by Newton regularised with mu I, mu adapted to decrease |R_0|
+ * (so it also leaves a point of zero stiffness such as an exact QZS
+ * spring at rest).  X (hb_plan_size values) is changed only on success,
+ * and not at all when |R_0| is already negligible against |R|.
+ * Returns CONT_OK (also: nothing to do, no harmonic 0 in the plan),
+ * CONT_ENOCONV (X unchanged), CONT_ENOMEM, or a callback's status. */
+int iso_static_guess (hb_model *hm, const double p[], double X[]);
 
 /* ---- Output helpers for model files ----------------------------------- */
 

@@ -36,6 +36,8 @@ struct iso_model
   int built;
   char err[ISO_MSGLEN];
   char warn[ISO_MSGLEN];
+  unsigned flags;          /* the harmonic set it needs (at build)     */
+  char why[ISO_MSGLEN];    /* why flags differs from default_flags     */
 };
 
 int
@@ -64,6 +66,24 @@ iso_model_type_system (const iso_model_type *T, const double g[],
   if (T->system != NULL)
     return T->system (g, opt, data, sys);
   return CONT_EINVAL;
+}
+
+unsigned
+iso_model_type_flags (const iso_model_type *T, const double g[],
+                      const double opt[], char *why, size_t len)
+{
+  if (why != NULL && len > 0)
+    why[0] = '\0';
+  if (T == NULL)
+    return HB_ALL;
+  if (T->flags_t == NULL || g == NULL || opt == NULL)
+    return T->default_flags;
+  if (why == NULL || len == 0)
+    {
+      char tmp[ISO_MSGLEN];
+      return T->flags_t (T, g, opt, tmp, sizeof tmp);
+    }
+  return T->flags_t (T, g, opt, why, len);
 }
 
 iso_model *
@@ -290,6 +310,7 @@ iso_model_build (iso_model *m)
     return CONT_EINVAL;
   m->err[0] = '\0';
   m->warn[0] = '\0';
+  m->why[0] = '\0';
   m->built = 0;
   st = iso_model_type_resolve (m->T, m->nset,
                                (const char *const *) m->nameptr, m->values,
@@ -330,6 +351,8 @@ iso_model_build (iso_model *m)
     }
   if (m->sys.pnames == NULL)
     m->sys.pnames = m->pnames;
+  m->flags = iso_model_type_flags (m->T, m->p + 1, m->opt, m->why,
+                                   sizeof m->why);
   m->built = 1;
   return CONT_OK;
 }
@@ -432,4 +455,18 @@ iso_model_nstate (const iso_model *m)
   if (m->T->integrate != NULL)
     return m->T->nstate;
   return 2 * (m->built ? m->sys.ndof : 1);
+}
+
+unsigned
+iso_model_flags (const iso_model *m)
+{
+  if (m == NULL)
+    return HB_ALL;
+  return m->built ? m->flags : m->T->default_flags;
+}
+
+const char *
+iso_model_flags_reason (const iso_model *m)
+{
+  return (m && m->built) ? m->why : "";
 }

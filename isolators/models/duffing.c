@@ -207,6 +207,7 @@ const iso_model_type iso_duffing_type = {
   duffing_omega0,
   { 0.5, 3.0 },
   &duffing_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };
 
 /* ---- base-excited ------------------------------------------------------ */
@@ -310,4 +311,5 @@ const iso_model_type iso_duffing_base_type = {
   duffing_base_omega0,
   { 0.5, 3.0 },
   &duffing_base_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };

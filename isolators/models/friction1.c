@@ -268,4 +268,5 @@ const iso_model_type iso_friction1_type = {
   f1_omega0,
   { 0.05, 4.0 },
   &f1_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };

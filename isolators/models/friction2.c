@@ -309,4 +309,5 @@ const iso_model_type iso_friction2_type = {
   f2_omega0,
   { 0.1, 1.5 },
   &f2_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };

@@ -57,7 +57,7 @@ static const iso_model_type iso_system_placeholder_type = {
   "HSLDS sliders) on relative coordinates; its parameters are the file's",
   0, NULL, 0, 0, NULL, 0, HB_ALL, 0, system_placeholder_resolve, 0,
   system_placeholder_system, NULL, NULL, 0, NULL, { 0.0, 0.0 },
-  NULL, NULL, NULL
+  NULL, NULL, NULL, NULL
 };
 
 static const iso_model_type *const iso_registry[] = {

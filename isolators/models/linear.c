@@ -123,4 +123,5 @@ const iso_model_type iso_linear_type = {
   linear_omega0,
   { 0.05, 5.0 },
   &linear_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };

@@ -30,11 +30,12 @@
  * (0 = exact law, odd 1..15 = Taylor order).
  *
  * Harmonic set: the default is the odd set (the response to w_hat = 1 is
- * odd under u -> -u, theta -> theta + pi).  Load deviation needs HB_ALL;
- * the excitation callback refuses w_hat != 1 on an odd plan.  Note that
- * at X = 0 an exactly-QZS spring has zero stiffness in the mean equation,
- * so an HB_ALL solve should not start from X = 0 (start from the static
- * deflection, or from a small first harmonic).
+ * odd under u -> -u, theta -> theta + pi).  Load deviation needs HB_ALL,
+ * which qzs_flags asks for (iso_model_flags, the set a trace uses unless
+ * the caller picks one); the excitation callback refuses w_hat != 1 on an
+ * odd plan.  At X = 0 an exactly-QZS spring has zero stiffness in the
+ * mean equation, so an HB_ALL solve starts from the static deflection
+ * (iso_static_guess), not from X = 0.
  */
 #include <math.h>
 #include <stdio.h>
@@ -232,13 +233,7 @@ static void
 qzs_warn (const double v[], char *warn, size_t len)
 {
   double lin = 1.0 + v[T_GAMMA] * (1.0 - v[T_DELTA]);
-  if (v[T_WHAT] != 1.0)
-    snprintf (warn, len,
-              "qzs: w_hat = %g != 1 makes the response asymmetric: it needs "
-              "all harmonics (HB_ALL, with the mean), not the default odd "
-              "set, and a start near the static deflection",
-              v[T_WHAT]);
-  else if ((int) v[T_TAYLOR] == 1 && fabs (lin) < 1e-12)
+  if ((int) v[T_TAYLOR] == 1 && fabs (lin) < 1e-12)
     snprintf (warn, len,
               "qzs: taylor = 1 at the QZS point is a spring of zero "
               "stiffness");
@@ -249,6 +244,27 @@ static const iso_resolve_spec qzs_spec = {
   sizeof qzs_checks / sizeof qzs_checks[0], qzs_checks,
   sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn
 };
+
+/* ---- the harmonic set ------------------------------------------------ */
+
+/* The odd set assumes u -> -u, theta -> theta + pi; the constant force
+ * p_w of a load deviation (w_hat != 1) breaks it, so the model needs all
+ * harmonics (with the mean; the start is the static deflection,
+ * iso_static_guess).  doc/methods.md, "The harmonic set a model needs". */
+static unsigned
+qzs_flags (const iso_model_type *T, const double g[], const double opt[],
+           char *why, size_t len)
+{
+  double what = g[P_WHAT - 1];
+  (void) T;
+  (void) opt;
+  if (what == 1.0)
+    return HB_ODD;
+  snprintf (why, len,
+            "qzs: w_hat = %g != 1 (load deviation) makes the response "
+            "asymmetric, so it needs all harmonics (with the mean)", what);
+  return HB_ALL;
+}
 
 /* ---- callbacks ------------------------------------------------------- */
 
@@ -380,4 +396,5 @@ const iso_model_type iso_qzs_type = {
   qzs_omega0,
   { 0.05, 5.0 },
   &qzs_spec, iso_resolve_table, NULL,
+  qzs_flags,
 };

@@ -524,4 +524,5 @@ const iso_model_type iso_rubber_type = {
   rb_omega0,
   { 0.1, 1.5 },
   &rb_spec, iso_resolve_table, NULL,
+  NULL, /* flags_t: always default_flags */
 };

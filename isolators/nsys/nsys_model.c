@@ -371,6 +371,56 @@ needs_smooth_nt (const nsys *S)
   return 0;
 }
 
+/* The harmonic set a system needs (doc/methods.md, "The harmonic set a
+ * model needs"): the odd set assumes q -> -q, theta -> theta + pi, which
+ * a term c r^p of even p (p = 0: a constant force) of a polynomial
+ * spring or an unsigned polynomial damper breaks when c != 0 at the
+ * parameters; then HB_ALL with the element in why, else the file's
+ * "harmonics".  The other elements (HSLDS, geometric damper, Jenkins,
+ * HSLDS slider) are odd. */
+static unsigned
+nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
+              char *why, size_t len)
+{
+  const nsys *S = T->type_data;
+  double *p;
+  size_t ie, j;
+  unsigned flags;
+  (void) opt;
+  if (len > 0)
+    why[0] = '\0';
+  if (S == NULL)
+    return HB_ALL;
+  flags = S->harmonics;
+  p = malloc ((S->nparams + 1) * sizeof *p);
+  if (p == NULL)
+    return HB_ALL;
+  p[0] = 1.0;
+  if (S->nparams > 0)
+    memcpy (p + 1, g, S->nparams * sizeof *p);
+  for (ie = 0; ie < S->nelem && flags != HB_ALL; ie++)
+    {
+      const nsys_element *e = &S->elem[ie];
+      if (!(e->kind == NSYS_POLY_SPRING
+            || (e->kind == NSYS_POLY_DAMPER && !e->signed_powers)))
+        continue;
+      for (j = 0; j < e->nterms; j++)
+        if (e->powers[j] % 2 == 0 && nsys_value_eval (e->coef[j], p) != 0.0)
+          {
+            char lab[NSYS_NAME_MAX + 16];
+            nsys_elem_label (S, ie, lab, sizeof lab);
+            snprintf (why, len,
+                      "%s: the term of even power %d makes the response "
+                      "asymmetric, so it needs all harmonics (with the "
+                      "mean)", lab, e->powers[j]);
+            flags = HB_ALL;
+            break;
+          }
+    }
+  free (p);
+  return flags;
+}
+
 iso_model_type *
 nsys_model_type (const nsys *S, char *err, size_t errlen)
 {
@@ -454,6 +504,7 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.type_data = t->S;
   t->T.resolve_t = nsys_resolve_t;
   t->T.system_t = nsys_system_t;
+  t->T.flags_t = nsys_flags_t;
   return &t->T;
 }
 
