@@ -386,6 +386,7 @@ nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
   double *p;
   size_t ie, j;
   unsigned flags;
+  int found = 0;
   (void) opt;
   if (len > 0)
     why[0] = '\0';
@@ -398,7 +399,7 @@ nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
   p[0] = 1.0;
   if (S->nparams > 0)
     memcpy (p + 1, g, S->nparams * sizeof *p);
-  for (ie = 0; ie < S->nelem && flags != HB_ALL; ie++)
+  for (ie = 0; ie < S->nelem && !found; ie++)
     {
       const nsys_element *e = &S->elem[ie];
       if (!(e->kind == NSYS_POLY_SPRING
@@ -414,6 +415,7 @@ nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
                       "asymmetric, so it needs all harmonics (with the "
                       "mean)", lab, e->powers[j]);
             flags = HB_ALL;
+            found = 1;
             break;
           }
     }
