@@ -30,12 +30,17 @@ folds_usage (FILE *fp)
 "[A, B] with the extended system R = 0, R_x v = 0, c.v = 1 (doc/methods.md).\n"
 "The fold curves (Omega_fold and A1 vs NAME) bound the jump region; where\n"
 "two folds meet (a cusp) the jump disappears, and that value is reported.\n"
+"When the start FRF has no fold the range is searched for one; an empty map\n"
+"says which values were scanned (summary and JSON \"scan\", \"note\").\n"
 "\n"
 "  --param NAME        second parameter: a dimensionless group (Zhat, F, xi,\n"
 "                      delta, gamma, Fs, ...; see isocont models)\n"
 "  --range A:B         its range (A < B)\n"
-"  --start V           value of NAME for the start FRF (default: the model's,\n"
-"                      clipped into the range)\n"
+"  --start V           value of NAME for the start FRF (default: the model's\n"
+"                      value if it lies inside the range, else its middle);\n"
+"                      an FRF without a fold there starts a search of the\n"
+"                      range (fold counts at 9, then 17 values) for a value\n"
+"                      with folds, whose folds are then continued\n"
 "  --model FILE.json   a system file (doc/systems.md; MODEL 'system'); NAME\n"
 "                      may be one of its \"parameters\"\n"
 "  --set NAME=VALUE, --preset NAME   model settings (in order)\n"
@@ -95,6 +100,21 @@ folds_json (const char *path, const iso_map_folds_result *r, const char *model,
   json_object_set_new (root, "harmonics", json_integer ((json_int_t) nh));
   json_object_set_new (root, "folds_at_start",
                        json_integer ((json_int_t) r->nfolds_start));
+  /* the search for folds when the start FRF has none (doc/methods.md) */
+  json_object_set_new (root, "traced_from", isfinite (r->qtrace)
+                                                ? json_real (r->qtrace)
+                                                : json_null ());
+  json_object_set_new (root, "folds_traced",
+                       json_integer ((json_int_t) r->nfolds_trace));
+  {
+    json_t *scan = json_array ();
+    for (i = 0; i < r->nscan; i++)
+      json_array_append_new (scan, json_pack ("{s:f, s:i}", "param",
+                                              r->scan_param[i], "folds",
+                                              r->scan_nfolds[i]));
+    json_object_set_new (root, "scan", scan);
+  }
+  json_object_set_new (root, "note", json_string (r->note));
   for (c = 0; c < r->ncurves; c++)
     {
       json_t *o = json_object (), *pts = json_array ();
@@ -190,6 +210,25 @@ folds_plot (const char *image, const iso_map_folds_result *r, const char *model,
   st = cli_plot_finish (&a, script, image, &rendered, err, errlen);
   free (script);
   return st;
+}
+
+/* The search for folds of the summary: the note and the fold count at
+ * every scanned value ("(failed)" where the FRF stopped without one). */
+static void
+folds_print_search (const iso_map_folds_result *r)
+{
+  size_t i;
+  if (r->nscan == 0)
+    return;
+  printf ("  %s\n  FRF fold counts at %s =", r->note, r->param);
+  for (i = 0; i < r->nscan; i++)
+    {
+      if (r->scan_nfolds[i] < 0)
+        printf (" %.6g: failed", r->scan_param[i]);
+      else
+        printf (" %.6g: %d", r->scan_param[i], r->scan_nfolds[i]);
+      printf ("%s", i + 1 < r->nscan ? "," : "\n");
+    }
 }
 
 /* --range A:B, A < B: the range of the parameter (double[2] dst) */
@@ -311,6 +350,7 @@ cli_folds (int argc, char **argv)
       printf ("%s: FRF at %s = %g has %zu fold(s); %zu fold curve(s) in %s "
               "[%g, %g] (%.3f s)\n", model, param, r->qstart, r->nfolds_start,
               r->ncurves, param, q0, q1, r->time_s);
+      folds_print_search (r);
       for (c = 0; c < r->ncurves; c++)
         {
           const iso_map_fold_curve *cv = &r->curves[c];

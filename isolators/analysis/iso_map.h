@@ -216,7 +216,16 @@ double iso_map_cubic_threshold (double delta, double gamma, double xi);
  *     R(X, Omega; q) = 0,  R_X v = 0,  c . v = 1,
  * unknowns (X, v, Omega).  A fold of that curve (dq/ds = 0) is a cusp:
  * there the two folds of the FRF meet and the jump disappears.  Folds
- * that lie on an already traced curve are not traced again. */
+ * that lie on an already traced curve are not traced again.
+ *
+ * When the FRF at the start has no fold, the range is searched
+ * (doc/methods.md, "Fold maps: the search for folds"): the FRF fold count
+ * at 9 evenly spaced values of q over [q0, q1] (ends included), then, if
+ * none has a fold, at the 8 midpoints; the folds of the FRF at the value
+ * with folds nearest the start are continued as above, so a jump region
+ * born inside the range is found with its cusp.  The values scanned and
+ * their fold counts are kept in the result, and its note says what was
+ * found, or that no scanned value has a fold. */
 
 /* One point of a fold curve. */
 typedef struct
@@ -247,6 +256,16 @@ typedef struct
   int status;               /* CONT_OK or the first failure             */
   char message[256];
   double time_s;
+  /* The search for folds (above), when the FRF at qstart has none. */
+  double qtrace;            /* q of the FRF whose folds were continued:
+                               qstart, a scanned value, or NaN (none)   */
+  size_t nfolds_trace;      /* folds of that FRF                         */
+  size_t nscan;             /* FRFs of the search (0 if none), qstart
+                               included, in ascending q                 */
+  double *scan_param;       /* nscan values of q                         */
+  int *scan_nfolds;         /* their fold counts (-1: trace failed)     */
+  char note[256];           /* "" if the start FRF had folds, else what
+                               the search found or why the map is empty */
 } iso_map_folds_result;
 
 /* Options of a fold map. */
@@ -271,7 +290,8 @@ typedef struct
 iso_map_folds_params iso_map_folds_params_default (void);
 
 /* Fold map of the built model m in its group 'param' over [q0, q1],
- * starting at qstart (NaN: the model's value, clipped into [q0, q1]).
+ * starting at qstart (NaN: the model's value if it lies inside (q0, q1),
+ * else the middle of the range).
  * *res receives a new result (NULL only on bad arguments / no memory).
  * Returns CONT_OK, or the first failure (message in (*res)->message). */
 int iso_map_folds (const iso_model *m, const char *param, double q0,

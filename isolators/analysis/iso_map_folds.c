@@ -20,6 +20,10 @@
  * the curve is turning in q there (|dq/ds| below FOLD_T_RESTART). */
 #define FOLD_V_RESTART 3.0
 #define FOLD_T_RESTART 1e-3
+/* The search for folds: values of the first scan (ends included) and
+ * the number of scan levels (9, then their 8 midpoints: 17 values). */
+#define FOLDS_SCAN_COARSE 9
+#define FOLDS_SCAN_LEVELS 2
 /* Cusp check: points on either side, and the relative turn-back in q. */
 #define CUSP_NEIGH 3
 #define CUSP_TURN_TOL 1e-7
@@ -50,6 +54,8 @@ iso_map_folds_free (iso_map_folds_result *r)
     free (r->curves[i].points);
   free (r->curves);
   free (r->cusps);
+  free (r->scan_param);
+  free (r->scan_nfolds);
   free (r);
 }
 
@@ -416,7 +422,7 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
 }
 
 /* Checks the parameter q = param of m and the start value (NaN: the
- * model's, clipped into [q0, q1]) into r.  Returns CONT_OK, or the error
+ * model's if inside (q0, q1), else the middle of the range) into r.  Returns CONT_OK, or the error
  * with a message in r. */
 static int
 folds_setup (iso_map_folds_result *r, const iso_model *m, const char *param,
@@ -433,8 +439,14 @@ folds_setup (iso_map_folds_result *r, const iso_model *m, const char *param,
   r->iparam = iq;
   r->q0 = q0;
   r->q1 = q1;
+  r->qtrace = NAN;
   if (!isfinite (qstart))
-    qstart = fmin (q1, fmax (q0, iso_model_p (m)[iq]));
+    {
+      /* the model's value if inside, else the middle (not an end) */
+      qstart = iso_model_p (m)[iq];
+      if (!(qstart > q0 && qstart < q1))
+        qstart = 0.5 * (q0 + q1);
+    }
   if (qstart < q0 || qstart > q1)
     {
       snprintf (r->message, sizeof r->message,
@@ -445,8 +457,34 @@ folds_setup (iso_map_folds_result *r, const iso_model *m, const char *param,
   return CONT_OK;
 }
 
+/* The harmonic set the model needs anywhere on the range: all
+ * harmonics if it needs them at q0, qstart or q1 (a fold map in a load
+ * deviation crosses from the symmetric to the asymmetric response). */
+static unsigned
+folds_flags (const iso_map_folds_result *r, const iso_model *m)
+{
+  const iso_model_type *T = iso_model_type_of (m);
+  size_t np = iso_model_np (m), k;
+  unsigned flags = iso_model_flags (m);
+  double *p = malloc (np * sizeof *p);
+  const double qs[3] = { r->q0, r->qstart, r->q1 };
+  if (p == NULL)
+    return flags;
+  for (k = 0; k < 3 && flags != HB_ALL; k++)
+    {
+      memcpy (p, iso_model_p (m), np * sizeof *p);
+      p[r->iparam] = qs[k];
+      if (iso_model_type_flags (T, p + 1, iso_model_options (m), NULL, 0)
+          == HB_ALL)
+        flags = HB_ALL;
+    }
+  free (p);
+  return flags;
+}
+
 /* The FRF machinery of the start trace (coefficients kept, no stability
- * or peaks).  NULL with a message in r. */
+ * or peaks, the harmonic set of folds_flags unless the caller chose one).
+ * NULL with a message in r. */
 static iso_frf *
 folds_frf (iso_map_folds_result *r, const iso_model *m,
            const iso_map_folds_params *P, int *st)
@@ -459,6 +497,8 @@ folds_frf (iso_map_folds_result *r, const iso_model *m,
   fp.stability = ISO_FRF_STAB_NONE;
   fp.peaks = 0;
   fp.store_coeffs = 1;
+  if (fp.flags < 0)
+    fp.flags = (int) folds_flags (r, m);
   f = iso_frf_alloc (m, &fp, st);
   if (f == NULL)
     snprintf (r->message, sizeof r->message, "FRF setup: %s",
@@ -466,14 +506,16 @@ folds_frf (iso_map_folds_result *r, const iso_model *m,
   return f;
 }
 
-/* Continues every fold of the start FRF fr that no traced curve passes
- * through.  p is the start parameter vector (p[0] overwritten).  Returns
+/* Continues every fold of the FRF fr that no traced curve passes
+ * through.  p is its parameter vector (p[iq] the q of fr; p[0]
+ * overwritten).  Returns
  * CONT_OK or the first failure (message in r). */
 static int
 folds_trace_all (iso_map_folds_result *r, const iso_map_folds_params *P,
                  cont_model *base, fold_out *fo, const iso_frf_result *fr,
                  double p[])
 {
+  double qf = p[r->iparam]; /* q of the FRF fr */
   size_t k, curvecap = 0, cuspcap = 0;
   int st = CONT_OK;
   for (k = 0; k < fr->nfolds; k++)
@@ -482,7 +524,7 @@ folds_trace_all (iso_map_folds_result *r, const iso_map_folds_params *P,
       int covered = 0, s2;
       char msg[256] = "";
       for (j = 0; j < r->ncurves; j++)
-        if (curve_passes (&r->curves[j], r->qstart, fr->omega[i], fr->A1[i]))
+        if (curve_passes (&r->curves[j], qf, fr->omega[i], fr->A1[i]))
           covered = 1;
       if (covered)
         continue;
@@ -510,6 +552,147 @@ folds_trace_all (iso_map_folds_result *r, const iso_map_folds_params *P,
         break;
     }
   return st;
+}
+
+/* ---- the search for folds (doc/methods.md, "Fold maps: the search for
+ * folds") ------------------------------------------------------------------ */
+
+/* Appends (q, nf) to the scan of r.  Returns 0 or -1 (no memory). */
+static int
+scan_push (iso_map_folds_result *r, size_t *cap, double q, int nf)
+{
+  if (r->nscan == *cap)
+    {
+      size_t nc = *cap ? 2 * *cap : 2 * FOLDS_SCAN_COARSE;
+      double *a = realloc (r->scan_param, nc * sizeof *a);
+      int *b;
+      if (a == NULL)
+        return -1;
+      r->scan_param = a;
+      b = realloc (r->scan_nfolds, nc * sizeof *b);
+      if (b == NULL)
+        return -1;
+      r->scan_nfolds = b;
+      *cap = nc;
+    }
+  r->scan_param[r->nscan] = q;
+  r->scan_nfolds[r->nscan] = nf;
+  r->nscan++;
+  return 0;
+}
+
+/* Sorts the scan of r by q (insertion sort: a few dozen values). */
+static void
+scan_sort (iso_map_folds_result *r)
+{
+  size_t i, j;
+  for (i = 1; i < r->nscan; i++)
+    {
+      double q = r->scan_param[i];
+      int nf = r->scan_nfolds[i];
+      for (j = i; j > 0 && r->scan_param[j - 1] > q; j--)
+        {
+          r->scan_param[j] = r->scan_param[j - 1];
+          r->scan_nfolds[j] = r->scan_nfolds[j - 1];
+        }
+      r->scan_param[j] = q;
+      r->scan_nfolds[j] = nf;
+    }
+}
+
+/* The k-th value of scan level 'level' (0: the 9 values with the ends,
+ * L >= 1: the midpoints between the values of levels < L), and the
+ * number of values of that level. */
+static double
+scan_value (const iso_map_folds_result *r, size_t level, size_t k)
+{
+  double h = (r->q1 - r->q0) / (double) (FOLDS_SCAN_COARSE - 1);
+  if (level == 0)
+    return k + 1 == FOLDS_SCAN_COARSE ? r->q1 : r->q0 + (double) k * h;
+  h /= (double) ((size_t) 1 << (level - 1));
+  return r->q0 + ((double) k + 0.5) * h;
+}
+
+static size_t
+scan_count (size_t level)
+{
+  return level == 0 ? FOLDS_SCAN_COARSE
+                    : (FOLDS_SCAN_COARSE - 1) << (level - 1);
+}
+
+/* The note of a search: what it found, or why the map is empty. */
+static void
+scan_note (iso_map_folds_result *r, const iso_map_folds_params *P)
+{
+  if (isfinite (r->qtrace))
+    snprintf (r->note, sizeof r->note,
+              "no fold at %s = %g; searched the range (%zu FRFs): the FRF at "
+              "%s = %.8g has %zu fold(s), continued from there", r->param,
+              r->qstart, r->nscan, r->param, r->qtrace, r->nfolds_trace);
+  else
+    snprintf (r->note, sizeof r->note,
+              "no fold at any of the %zu values of %s scanned in [%g, %g] "
+              "(FRFs over Omega %g..%g, H = %zu): no jump region found",
+              r->nscan, r->param, r->q0, r->q1, P->map.omega_start,
+              P->map.omega_end, P->map.nh);
+}
+
+/* The FRF fold count at scanned values of q (p[iq] changed), level by
+ * level until a level has a value with folds.  On return *best is the
+ * FRF with folds at the value nearest qstart (r->qtrace, r->nfolds_trace;
+ * the caller frees it) or NULL when no value has a fold; the scan and the
+ * note are in r.  Returns CONT_OK, CONT_ESTOPPED (progress callback) or
+ * CONT_ENOMEM. */
+static int
+folds_search (iso_map_folds_result *r, iso_frf *f,
+              const iso_map_folds_params *P, double p[],
+              iso_frf_result **best)
+{
+  size_t level, k, cap = 0;
+  int st = CONT_OK;
+  *best = NULL;
+  if (scan_push (r, &cap, r->qstart, 0) != 0)
+    return CONT_ENOMEM;
+  for (level = 0; level < FOLDS_SCAN_LEVELS && *best == NULL; level++)
+    for (k = 0; k < scan_count (level); k++)
+      {
+        iso_frf_result *fr = NULL;
+        double q = scan_value (r, level, k);
+        int nf;
+        if (fabs (q - r->qstart) <= 1e-12 * (fabs (q) + fabs (r->qstart)))
+          continue; /* the start itself */
+        p[r->iparam] = q;
+        st = iso_frf_trace (f, p, NULL, P->progress ? frf_progress : NULL,
+                            (void *) P, &fr);
+        if (fr == NULL || st == CONT_ESTOPPED)
+          {
+            iso_frf_result_free (fr);
+            if (st == CONT_ESTOPPED)
+              snprintf (r->message, sizeof r->message, "FRF at %s = %g: "
+                        "stopped by the progress callback", r->param, q);
+            return st == CONT_ESTOPPED ? st : CONT_ENOMEM;
+          }
+        nf = (st != CONT_OK && fr->nfolds == 0) ? -1 : (int) fr->nfolds;
+        if (scan_push (r, &cap, q, nf) != 0)
+          {
+            iso_frf_result_free (fr);
+            return CONT_ENOMEM;
+          }
+        if (nf > 0
+            && (*best == NULL
+                || fabs (q - r->qstart) < fabs (r->qtrace - r->qstart)))
+          {
+            iso_frf_result_free (*best);
+            *best = fr;
+            r->qtrace = q;
+            r->nfolds_trace = fr->nfolds;
+          }
+        else
+          iso_frf_result_free (fr);
+      }
+  scan_sort (r);
+  scan_note (r, P);
+  return CONT_OK;
 }
 
 int
@@ -565,6 +748,21 @@ iso_map_folds (const iso_model *m, const char *param, double q0, double q1,
       goto out;
     }
   r->nfolds_start = fr->nfolds;
+  r->qtrace = r->qstart;
+  r->nfolds_trace = fr->nfolds;
+  if (fr->nfolds == 0)
+    {
+      /* search the range for a value of q where the FRF has folds */
+      iso_frf_result *fs = NULL;
+      r->qtrace = NAN;
+      r->nfolds_trace = 0;
+      st = folds_search (r, f, &P, p, &fs);
+      if (st != CONT_OK || fs == NULL)
+        goto out; /* CONT_OK: no fold anywhere, the note says so */
+      iso_frf_result_free (fr);
+      fr = fs;
+      p[r->iparam] = r->qtrace;
+    }
   st = hb_model_cont (iso_frf_hb_model (f), &base);
   if (st != CONT_OK)
     goto out;
