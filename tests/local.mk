@@ -96,6 +96,16 @@ tests_t_map_mpi_LDADD = $(TEST_LIBS_ISO)
 check_PROGRAMS += tests/t_identify
 TESTS += tests/t_identify
 tests_t_identify_LDADD = $(TEST_LIBS_ISO)
+# the harmonic set a model needs (load deviation, even powers) with the
+# static start, and the fold map's search for folds
+check_PROGRAMS += tests/t_harmonic_set tests/t_folds_search
+TESTS += tests/t_harmonic_set tests/t_folds_search
+tests_t_harmonic_set_LDADD = $(TEST_LIBS_ISO)
+tests_t_folds_search_LDADD = $(TEST_LIBS_ISO)
+tests_t_folds_search_CPPFLAGS = $(AM_CPPFLAGS) \
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
+TESTS += tests/t_hset_cli.sh
+EXTRA_DIST += tests/t_hset_cli.sh
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \
