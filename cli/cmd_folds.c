@@ -324,6 +324,7 @@ cli_folds (int argc, char **argv)
   m = cli_open_model ("folds", model, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  cli_harmonic_set_note ("folds", m, par.map.frf.flags);
   cmap_progress_init (&prog, "folds", quiet);
   par.progress = folds_progress;
   par.progress_data = &prog;
