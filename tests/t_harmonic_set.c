@@ -20,6 +20,7 @@
 #include "iso.h"
 #include "iso_frf.h"
 #include "iso_io.h"
+#include "iso_map.h"
 #include "nsys.h"
 #include "fixtures.h"
 #include "tap.h"
@@ -176,10 +177,25 @@ check_qzs_load_deviation (void)
           "an explicit odd set with w_hat = 1.1 is kept and fails (%s)",
           r09 ? r09->message : "");
 
-  /* no load deviation: the odd set as before */
+  /* no load deviation: the odd set as before; all harmonics (zero
+   * stiffness at rest, no load: the static guess steps off X = 0) give
+   * the same orbit, with zero even harmonics */
   r1 = trace (m1, 0.05, 5.0, -1, &f1, &st);
   tap_ok (r1 && st == CONT_OK && hb_plan_flags (iso_frf_plan (f1)) == HB_ODD,
           "w_hat = 1 traces on the odd set (%d)", st);
+  {
+    iso_frf *fa = NULL;
+    iso_frf_result *ra = trace (m1, 0.05, 5.0, HB_ALL, &fa, &st);
+    tap_ok (ra && st == CONT_OK && r1 && ra->has_peak && r1->has_peak
+                && fabs (ra->peak.A1 - r1->peak.A1) < 1e-9 * r1->peak.A1
+                && fabs (ra->X[0]) < 1e-12,
+            "w_hat = 1 on all harmonics starts and equals the odd set: "
+            "T_a %.10f vs %.10f, mean %.2g", ra && ra->has_peak
+            ? ra->peak.A1 : NAN, r1 && r1->has_peak ? r1->peak.A1 : NAN,
+            ra && ra->npoints ? ra->X[0] : NAN);
+    iso_frf_result_free (ra);
+    iso_frf_free (fa);
+  }
   iso_frf_result_free (r11);
   iso_frf_result_free (r09);
   iso_frf_result_free (r1);
@@ -218,10 +234,29 @@ check_static_guess (void)
   memcpy (p, iso_model_p (m1), sizeof p);
   p[0] = 0.05;
   st = iso_static_guess (hm1, p, X);
-  for (k = 0, nz = 0; k < n; k++)
+  for (k = 1, nz = 0; k < n; k++)
     nz += X[k] != 0.0;
-  tap_ok (st == CONT_OK && nz == 0,
-          "iso_static_guess without a constant load leaves X = 0");
+  tap_ok (st == CONT_OK && fabs (X[0]) < 1e-15 && nz > 0,
+          "iso_static_guess, no load, zero stiffness at rest: the mean "
+          "stays 0 (%.2g), the harmonics step off X = 0 (%zu nonzero)", X[0], nz);
+  {
+    const char *sd[] = { "F=0.1" };
+    iso_model *md = fx_model ("duffing", NULL, sd, 1, &st);
+    hb_model *hd = hb_model_alloc (iso_model_system (md), 7, 32, HB_ALL, &st);
+    size_t nd = hb_plan_size (hb_model_plan (hd));
+    double *Xd = calloc (nd, sizeof *Xd), pd[4];
+    memcpy (pd, iso_model_p (md), sizeof pd);
+    pd[0] = 0.5;
+    st = iso_static_guess (hd, pd, Xd);
+    for (k = 0, nz = 0; k < nd; k++)
+      nz += Xd[k] != 0.0;
+    tap_ok (st == CONT_OK && nz == 0,
+            "iso_static_guess on duffing (no load, stiffness at rest) "
+            "leaves X = 0");
+    free (Xd);
+    hb_model_free (hd);
+    iso_model_free (md);
+  }
   r = trace (m, 0.05, 1.0, -1, &f, &st);
   tap_ok (r && r->npoints > 10 && fabs (r->X[0] - u0) < 1e-2,
           "w_hat = 1.0001 starts (Newton from X = 0 does not): %zu points, "
@@ -315,11 +350,47 @@ out:
   nsys_free (S);
 }
 
+/* A sweep in w_hat through 1 (one reused model): every cell on all
+ * harmonics, the cells equal to single traces. */
+static void
+check_sweep (void)
+{
+  const char *names[] = { "w_hat" };
+  const double vals[] = { 1.0, 1.1 };
+  const size_t nv[] = { 2 };
+  const double *const v[] = { vals };
+  iso_sweep_spec sp;
+  iso_frf_params par = iso_frf_params_default ();
+  iso_sweep_result *r = NULL;
+  char err[256];
+  int st;
+  memset (&sp, 0, sizeof sp);
+  sp.model = "qzs";
+  sp.nparams = 1;
+  sp.names = names;
+  sp.nvalues = nv;
+  sp.values = v;
+  sp.threads = 1;
+  par.omega_start = 0.05;
+  par.omega_end = 5.0;
+  st = iso_sweep_alloc (&sp, &r, err, sizeof err);
+  if (st == CONT_OK)
+    st = iso_sweep_cells (&sp, &par, r, 0, 1, NULL, NULL);
+  tap_ok (st == CONT_OK && r->cells[0].status == CONT_OK
+              && r->cells[1].status == CONT_OK
+              && fabs (r->cells[0].Tmax - 0.7825254261) < 1e-9
+              && fabs (r->cells[1].Tmax - 21.0669418659) < 1e-8,
+          "sweep w_hat = 1, 1.1: both cells traced (Tmax %.10f, %.10f)",
+          r ? r->cells[0].Tmax : NAN, r ? r->cells[1].Tmax : NAN);
+  iso_sweep_free (r);
+}
+
 int
 main (void)
 {
   check_qzs_load_deviation ();
   check_static_guess ();
   check_system_even_power ();
+  check_sweep ();
   return tap_done ();
 }

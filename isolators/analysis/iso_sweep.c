@@ -274,6 +274,29 @@ sweep_cell (void *v, size_t i, void *data, char *msg, size_t len)
 static const iso_cells_type sweep_type
     = { sweep_ws_alloc, sweep_ws_free, sweep_cell, sweep_fail };
 
+/* The harmonic set of the reused model (all groups swept): all
+ * harmonics if any cell's parameters need them (a sweep in a load
+ * deviation, doc/methods.md "The harmonic set a model needs"). */
+static int
+sweep_flags (const iso_sweep_spec *sp, const iso_model *m0,
+             const iso_sweep_result *res)
+{
+  size_t np = iso_model_np (m0), i, k;
+  double *p = malloc (np * sizeof *p);
+  unsigned flags = iso_model_flags (m0);
+  for (i = 0; p != NULL && i < res->ncells && flags != HB_ALL; i++)
+    {
+      memcpy (p, iso_model_p (m0), np * sizeof *p);
+      for (k = 0; k < sp->nparams; k++)
+        p[iso_model_pindex (m0, sp->names[k])] = res->values[i * sp->nparams
+                                                             + k];
+      flags = iso_model_type_flags (iso_model_type_of (m0), p + 1,
+                                    iso_model_options (m0), NULL, 0);
+    }
+  free (p);
+  return (int) flags;
+}
+
 int
 iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
                  iso_sweep_result *res, size_t first, size_t stride,
@@ -292,6 +315,8 @@ iso_sweep_cells (const iso_sweep_spec *sp, const iso_frf_params *par,
   J.par.store_coeffs = 0;
   J.res = res;
   J.fast = all_groups (sp, m0);
+  if (J.fast && J.par.flags < 0)
+    J.par.flags = sweep_flags (sp, m0, res);
   iso_model_free (m0);
   iso_cells_run (&sweep_type, &J, res->ncells, first, stride, sp->threads,
                  progress, data, &out);

@@ -256,10 +256,13 @@ const char *iso_model_flags_reason (const iso_model *m);
  * at their values (X = 0: the static deflection under the constant
  * loads), by Newton regularised with mu I, mu adapted to decrease |R_0|
  * (so it also leaves a point of zero stiffness such as an exact QZS
- * spring at rest).  X (hb_plan_size values) is changed only on success,
- * and not at all when |R_0| is already negligible against |R|.
- * Returns CONT_OK (also: nothing to do, no harmonic 0 in the plan),
- * CONT_ENOCONV (X unchanged), CONT_ENOMEM, or a callback's status. */
+ * spring at rest); skipped when |R_0| is already negligible against |R|.
+ * If the mean block of dR/dX is then singular (zero stiffness at rest
+ * without a load), one step (dR/dX + mu P_0) d = -R of all coefficients
+ * (P_0: the mean rows) is added when it lowers max |R|.  X (hb_plan_size
+ * values) is changed only on success.  Returns CONT_OK (also: nothing to
+ * do, no harmonic 0 in the plan), CONT_ENOCONV (X unchanged),
+ * CONT_ENOMEM, or a callback's status. */
 int iso_static_guess (hb_model *hm, const double p[], double X[]);
 
 /* ---- Output helpers for model files ----------------------------------- */

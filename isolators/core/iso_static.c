@@ -18,6 +18,9 @@
  * relaxation d = -R_0 / mu along the load), divided by 10 after a step
  * that decreases max |R_0| and multiplied by 10 after one that does not;
  * as mu -> 0 it is Newton's method, with its quadratic convergence.
+ * Where the mean block of dR/dX is then still singular (zero stiffness
+ * at rest without a load), one step of the whole system with mu on the
+ * mean diagonal moves the harmonics off zero (static_unstick).
  * doc/methods.md, "The harmonic set a model needs". */
 #include <math.h>
 #include <stdlib.h>
@@ -32,6 +35,9 @@
 /* mu is kept in [STATIC_MU_MIN, STATIC_MU_MAX] times the stiffness scale */
 #define STATIC_MU_MIN 1e-14
 #define STATIC_MU_MAX 1e14
+/* the mean block counts as singular with a pivot below this times the
+ * stiffness scale */
+#define STATIC_SINGULAR 1e-10
 
 typedef struct
 {
@@ -80,9 +86,10 @@ rows_max (const static_ws *w, const double R[], int mean)
 }
 
 /* Solves A d = b (nd x nd, row-major, overwritten; d into b) by Gaussian
- * elimination with partial pivoting.  Returns 0, or 1 if singular. */
+ * elimination with partial pivoting.  Returns 0, or 1 if singular (a
+ * pivot of magnitude <= tol). */
 static int
-solve_small (double *A, double *b, size_t nd)
+solve_small (double *A, double *b, size_t nd, double tol)
 {
   size_t i, j, k;
   for (k = 0; k < nd; k++)
@@ -91,7 +98,7 @@ solve_small (double *A, double *b, size_t nd)
       for (i = k + 1; i < nd; i++)
         if (fabs (A[i * nd + k]) > fabs (A[piv * nd + k]))
           piv = i;
-      if (!(fabs (A[piv * nd + k]) > 0.0))
+      if (!(fabs (A[piv * nd + k]) > tol))
         return 1;
       if (piv != k)
         {
@@ -183,7 +190,7 @@ static_iterate (static_ws *w, double tol)
           w->b[i] = -w->R[w->idx[i]];
         }
       rt = HUGE_VAL;
-      if (solve_small (w->A, w->b, nd) == 0)
+      if (solve_small (w->A, w->b, nd, 0.0) == 0)
         {
           memcpy (w->xt, w->x, n * sizeof *w->xt);
           for (i = 0; i < nd; i++)
@@ -211,6 +218,60 @@ static_iterate (static_ws *w, double tol)
         }
     }
   return r <= tol ? CONT_OK : CONT_ENOCONV;
+}
+
+/* At w->x the mean block of dR/dX may be singular: zero stiffness at
+ * rest (the exact QZS spring at X = 0 without a load, on all
+ * harmonics), where Newton's method cannot start.  Then one step of the
+ * whole system with mu = the stiffness scale on the mean diagonal,
+ * (J + mu P_0) d = -R, moves the harmonics to the linearised response,
+ * where the mean has stiffness; it is kept if it lowers max |R|.  Returns
+ * 1 when w->x changed, else 0. */
+static int
+static_unstick (static_ws *w)
+{
+  size_t n = w->n, nd = w->nd, i, j;
+  double scale, r, rt;
+  double *A, *d;
+  int moved = 0;
+  if (hb_model_jacobian (w->hm, w->x, w->p, 0, w->J, NULL) != CONT_OK)
+    return 0;
+  scale = stiffness_scale (w);
+  for (i = 0; i < nd; i++)
+    for (j = 0; j < nd; j++)
+      w->A[i * nd + j] = w->J[w->idx[i] * n + w->idx[j]];
+  for (i = 0; i < nd; i++)
+    w->b[i] = 0.0;
+  if (solve_small (w->A, w->b, nd, STATIC_SINGULAR * scale) == 0)
+    return 0; /* the mean has stiffness: Newton can start here */
+  A = malloc (n * n * sizeof *A);
+  d = malloc (n * sizeof *d);
+  if (A != NULL && d != NULL)
+    {
+      memcpy (A, w->J, n * n * sizeof *A);
+      for (i = 0; i < nd; i++)
+        A[w->idx[i] * n + w->idx[i]] += scale;
+      for (i = 0; i < n; i++)
+        d[i] = -w->R[i];
+      r = fmax (rows_max (w, w->R, 0), rows_max (w, w->R, 1));
+      if (solve_small (A, d, n, 0.0) == 0)
+        {
+          for (i = 0; i < n; i++)
+            w->xt[i] = w->x[i] + d[i];
+          if (hb_model_residual (w->hm, w->xt, w->p, w->Rt) == CONT_OK)
+            {
+              rt = fmax (rows_max (w, w->Rt, 0), rows_max (w, w->Rt, 1));
+              if (isfinite (rt) && rt < r)
+                {
+                  memcpy (w->x, w->xt, n * sizeof *w->x);
+                  moved = 1;
+                }
+            }
+        }
+    }
+  free (A);
+  free (d);
+  return moved;
 }
 
 int
@@ -256,14 +317,15 @@ iso_static_guess (hb_model *hm, const double p[], double X[])
     }
   r0 = rows_max (&w, w.R, 1);
   rh = rows_max (&w, w.R, 0);
-  if (!(r0 > STATIC_NEGLIGIBLE * rh) || !isfinite (r0))
-    {
-      ws_free (&w);
-      return isfinite (r0) ? CONT_OK : CONT_ENOCONV;
-    }
-  st = static_iterate (&w, STATIC_TOL * fmax (r0, rh));
+  if (!isfinite (r0) || !isfinite (rh))
+    st = CONT_ENOCONV;
+  else if (r0 > STATIC_NEGLIGIBLE * rh)
+    st = static_iterate (&w, STATIC_TOL * fmax (r0, rh));
   if (st == CONT_OK)
-    memcpy (X, w.x, w.n * sizeof *X);
+    {
+      static_unstick (&w);
+      memcpy (X, w.x, w.n * sizeof *X);
+    }
   ws_free (&w);
   return st;
 }
