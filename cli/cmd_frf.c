@@ -35,7 +35,7 @@ frf_usage (FILE *fp)
 "  --preset NAME       apply a named preset (in order with --set)\n"
 "  --harmonics H       highest harmonic (default 7)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
-"  --harmonic-set all|odd   harmonic set (default: the model's)\n"
+"  --harmonic-set all|odd   harmonic set (default: the one the model needs)\n"
 "  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
 "                      see isocont models; 0.5:3 for duffing)\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
