@@ -42,7 +42,7 @@ frf_usage (FILE *fp)
 "                      peak, folds and stability changes move by at most\n"
 "                      1e-6 (relative) at 2 H + 1 (H <= 63, samples follow H)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
-"  --harmonic-set all|odd   harmonic set (default: the model's)\n"
+"  --harmonic-set all|odd   harmonic set (default: the one the model needs)\n"
 "  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
 "                      see isocont models; 0.5:3 for duffing)\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
@@ -244,6 +244,7 @@ cli_frf (int argc, char **argv)
   m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  cli_harmonic_set_note ("frf", m, par.flags);
   if (nsys_of_type (iso_model_type_of (m)) != NULL && par.nt > 0
       && nsys_check_samples (nsys_of_type (iso_model_type_of (m)), par.nt,
                              err, sizeof err) != CONT_OK)

@@ -302,4 +302,5 @@ const iso_model_type iso_friction1_type = {
   f1_omega0,
   { 0.05, 4.0 },
   &f1_spec, f1_resolve_si, NULL,
+  NULL, /* flags_t: always default_flags */
 };

@@ -343,4 +343,5 @@ const iso_model_type iso_friction2_type = {
   f2_omega0,
   { 0.1, 1.5 },
   &f2_spec, f2_resolve_si, NULL,
+  NULL, /* flags_t: always default_flags */
 };
