@@ -14,7 +14,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include "iso_frf.h"
 
 /* Points the short traces may always take (see iso_frf_hconv). */
@@ -45,31 +44,22 @@ typedef struct
   const iso_frf_result *r;
   hb_plan *hp;     /* the layout of r->X */
   unsigned flags;
-  double deadline; /* CLOCK_MONOTONIC seconds */
   size_t budget, spent; /* points of the short traces, allowed and done */
-  int late;        /* the deadline passed or the budget was spent */
+  int late;        /* the point budget was spent */
   /* the short trace's stop rule */
   size_t maxpts;
   int dir, turned, after;
   double last;
 } hc_ctx;
 
-static double
-hc_now (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
-}
-
 /* Stops the short trace a few points after it turned (a fold passed), at
- * its point budget, or at the deadline. */
+ * or at its point budget. */
 static int
 hc_progress (size_t np, double w, double A1, void *data)
 {
   hc_ctx *c = data;
   (void) A1;
-  if (++c->spent > c->budget || hc_now () > c->deadline)
+  if (++c->spent > c->budget)
     {
       c->late = 1;
       return 1;
@@ -294,7 +284,7 @@ hc_frf (const hc_ctx *c, size_t h, int stab)
 
 /* Locates the marks at h: into their ref_* fields (set_ref), or the
  * largest relative move from the ref_* values into *e.  Returns CONT_OK,
- * CONT_ESTOPPED (deadline) or an error. */
+ * CONT_ESTOPPED (budget spent) or an error. */
 static int
 hc_pass (hc_ctx *c, size_t h, hc_mark *mk, size_t nm, int set_ref, double *e)
 {
@@ -377,7 +367,7 @@ iso_frf_hconv (const iso_model *m, const iso_frf_params *par,
   hc_ctx c;
   iso_frf_cover_opts O = o ? *o : iso_frf_cover_default ();
   size_t H, href, step, nm, hm;
-  double e, em, t0 = hc_now ();
+  double e, em;
   int st;
   if (m == NULL || par == NULL || r == NULL)
     return CONT_EINVAL;
@@ -404,12 +394,12 @@ iso_frf_hconv (const iso_model *m, const iso_frf_params *par,
   if (c.hp == NULL)
     return st;
   /* a budget of points (the cost of a point grows about as n^2 with the
-   * harmonics), and a wall-clock bound for slow models */
+   * harmonics); no wall-clock bound, so the result does not depend on the
+   * machine's load */
   c.budget = (size_t) (O.hconv_budget * (double) r->npoints * (double) H
                        * (double) H / ((double) href * (double) href));
   if (c.budget < HC_MIN_POINTS)
     c.budget = HC_MIN_POINTS;
-  c.deadline = t0 + 5.0 + O.hconv_budget * r->time_s;
   st = hc_pass (&c, href, mk, nm, 1, &e);
   hm = H + step * ((href - H) / step / 2);
   if (st == CONT_OK && e > O.hconv_tol && hm > H && hm < href)
