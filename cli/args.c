@@ -104,11 +104,47 @@ find_opt (const cli_args *A, const cli_opt g[7], int argc, char **argv,
   return o;
 }
 
+/* The option of A (its table and groups) nearest to the misspelt arg
+ * ("--opt" or "--opt=VALUE"), NULL if none is near (iso_suggest). */
+static const char *
+near_option (const cli_args *A, const char *arg)
+{
+  cli_opt g[7];
+  const char *cand[128];
+  char word[64];
+  size_t n = 0, k, len = strcspn (arg, "=");
+  if (len >= sizeof word)
+    return NULL;
+  memcpy (word, arg, len);
+  word[len] = '\0';
+  group_opts (A, g);
+  for (k = 0; k < A->nopt && n < 120; k++)
+    if (A->opt[k].dst != NULL)
+      cand[n++] = A->opt[k].name;
+  for (k = 0; k < 7; k++)
+    if (g[k].dst != NULL)
+      cand[n++] = g[k].name;
+  cand[n++] = "--help";
+  return iso_suggest (word, cand, n);
+}
+
+const char *
+cli_near_model (const char *name)
+{
+  const char *cand[64];
+  size_t n = 0, i;
+  for (i = 0; i < iso_model_count () && n < 63; i++)
+    cand[n++] = iso_model_nth (i)->name;
+  cand[n++] = "system";
+  return iso_suggest (name, cand, n);
+}
+
 /* An argument that is no option: a positional while there are slots. */
 static int
 positional (const cli_args *A, const char *arg, size_t *got)
 {
   int optlike;
+  const char *near;
   if (A->style & CLI_ARGS_NOPOS)
     {
       fprintf (stderr, "isocont %s: unknown argument '%s' (see isocont %s "
@@ -121,14 +157,13 @@ positional (const cli_args *A, const char *arg, size_t *got)
     optlike = arg[0] == '-' && (arg[1] != '\0' || (A->style & CLI_ARGS_DASH));
   if (optlike)
     {
-      if (A->style & CLI_ARGS_TERSE)
-        fprintf (stderr, "isocont %s: unknown option '%s' (see isocont %s "
-                 "--help)\n", A->cmd, arg, A->cmd);
-      else if (A->style & CLI_ARGS_HINT)
-        fprintf (stderr, "isocont %s: unknown option '%s' (see isocont %s "
-                 "--help)\n", A->cmd, arg, A->cmd);
-      else
-        fprintf (stderr, "isocont %s: unknown option '%s'\n", A->cmd, arg);
+      near = near_option (A, arg);
+      fprintf (stderr, "isocont %s: unknown option '%s'", A->cmd, arg);
+      if (near != NULL)
+        fprintf (stderr, " (did you mean '%s'?)", near);
+      if (A->style & (CLI_ARGS_TERSE | CLI_ARGS_HINT))
+        fprintf (stderr, " (see isocont %s --help)", A->cmd);
+      fputc ('\n', stderr);
       return CLI_EUSAGE;
     }
   if (*got >= A->npos)

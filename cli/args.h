@@ -117,6 +117,10 @@ int cli_opt_image (CLI_OPT_ARGS);
  * its value into int (dst); another word: o->bad (%s = val) */
 int cli_opt_choice (CLI_OPT_ARGS);
 
+/* The model name (built-in or "system") nearest to a misspelt one, for
+ * "did you mean" (iso_suggest); NULL if none is near. */
+const char *cli_near_model (const char *name);
+
 typedef struct
 {
   const char *name;

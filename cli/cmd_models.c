@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "args.h"
 #include "cli.h"
 #include "iso.h"
 
@@ -16,6 +17,43 @@ models_usage (FILE *fp)
 "physical (SI) parameters and options, with units, defaults and presets.\n"
 "Any of them can be given to 'isocont frf MODEL --set NAME=VALUE'; a later\n"
 "setting overrides an earlier one that fixes the same quantity.\n");
+}
+
+/* Line width the listing wraps at (whole words; a word longer than a
+ * line stays whole), so no description runs off an 80-column terminal. */
+#define MODELS_WIDTH 79
+
+/* Prints text from column col (the cursor is there), wrapped at
+ * MODELS_WIDTH with the continuation lines indented by indent columns,
+ * then a newline. */
+static void
+put_wrapped (const char *text, size_t col, size_t indent)
+{
+  const char *s = text;
+  size_t c = col, start = col;
+  while (*s != '\0')
+    {
+      size_t n;
+      while (*s == ' ')
+        s++;
+      n = strcspn (s, " ");
+      if (n == 0)
+        break;
+      if (c > start && c + 1 + n > MODELS_WIDTH)
+        {
+          printf ("\n%*s", (int) indent, "");
+          c = start = indent;
+        }
+      else if (c > start)
+        {
+          putchar (' ');
+          c++;
+        }
+      printf ("%.*s", (int) n, s);
+      c += n;
+      s += n;
+    }
+  putchar ('\n');
 }
 
 static void
@@ -35,8 +73,8 @@ print_kind (const iso_model_type *T, int kind, const char *title)
           snprintf (def, sizeof def, "(derived)");
         else
           snprintf (def, sizeof def, "%g", p->def);
-        printf ("    %-10s %-9s default %-10s %s\n", p->name, p->unit, def,
-                p->doc);
+        printf ("    %-10s %-9s default %-10s ", p->name, p->unit, def);
+        put_wrapped (p->doc, 44, 44);
       }
 }
 
@@ -44,7 +82,9 @@ static void
 print_model (const iso_model_type *T)
 {
   size_t i;
-  printf ("%s\n  %s\n", T->name, T->doc);
+  const char *alias, *param;
+  printf ("%s\n  ", T->name);
+  put_wrapped (T->doc, 2, 2);
   printf ("  A1 = %s; harmonic set %s by default\n",
           T->base_excited ? "absolute transmissibility T_a"
                           : "first-harmonic amplitude |x1|",
@@ -55,12 +95,20 @@ print_model (const iso_model_type *T)
   print_kind (T, ISO_GROUP, "dimensionless groups (p[1..])");
   print_kind (T, ISO_PHYSICAL, "physical parameters (SI)");
   print_kind (T, ISO_OPTION, "options");
+  for (i = 0; (alias = iso_model_type_alias (T, i, &param)) != NULL; i++)
+    printf ("%s %s = %s", i == 0 ? "  aliases (other names accepted):\n   "
+                                 : ",", alias, param);
+  if (i > 0)
+    printf ("\n");
   if (T->npresets > 0)
     {
       printf ("  presets:\n");
       for (i = 0; i < T->npresets; i++)
-        printf ("    %-12s %s\n    %-12s (%s)\n", T->presets[i].name,
-                T->presets[i].doc, "", T->presets[i].settings);
+        {
+          printf ("    %-12s ", T->presets[i].name);
+          put_wrapped (T->presets[i].doc, 17, 17);
+          printf ("    %-12s (%s)\n", "", T->presets[i].settings);
+        }
     }
   printf ("\n");
 }
@@ -84,7 +132,10 @@ cli_models (int argc, char **argv)
         }
       if (iso_model_lookup (argv[a]) == NULL)
         {
-          fprintf (stderr, "isocont models: unknown model '%s'\n", argv[a]);
+          const char *near = cli_near_model (argv[a]);
+          fprintf (stderr, "isocont models: unknown model '%s'%s%s%s\n",
+                   argv[a], near ? " (did you mean '" : "", near ? near : "",
+                   near ? "'?)" : "");
           return CLI_EUSAGE;
         }
       nnamed++;

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
+#include "iso.h"
 #include "out.h"
 
 #ifndef PACKAGE_VERSION
@@ -53,6 +54,7 @@ static const struct
   { "mount", cli_mount, "six-DOF linear mount analyses" },
   { "identify", cli_identify, "rubber: k_dyn(U), eta(U) fits from measured t,y,F" },
   { "optimise", cli_optimise, "NLopt optimisation of a design (doc/methods.md)" },
+  { "optimize", cli_optimise, NULL }, /* the US spelling of optimise */
   { "taylor-map", cli_taylor_map, "Taylor-series validity maps (doc/methods.md)" },
   { "folds", cli_folds, "fold curves / jump regions in a second parameter" },
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
@@ -68,7 +70,8 @@ usage (FILE *fp)
                "\nisocont: multi-harmonic balance, continuation and "
                "stability of nonlinear\nvibration isolators.\n\ncommands:\n");
   for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    fprintf (fp, "  %-10s %s\n", commands[i].name, commands[i].doc);
+    if (commands[i].doc != NULL) /* an alias is not listed */
+      fprintf (fp, "  %-10s %s\n", commands[i].name, commands[i].doc);
   fprintf (fp, "\n  --help     this text\n  --version  print the version\n");
 }
 
@@ -117,7 +120,17 @@ main (int argc, char **argv)
           }
         return ret;
       }
-  fprintf (stderr, "isocont: unknown command '%s' (see isocont --help)\n",
-           argv[1]);
+  {
+    const char *cand[sizeof commands / sizeof commands[0] + 2], *near;
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+      cand[i] = commands[i].name;
+    cand[i++] = "--help";
+    cand[i++] = "--version";
+    near = iso_suggest (argv[1], cand, i);
+    fprintf (stderr, "isocont: unknown command '%s'", argv[1]);
+    if (near != NULL)
+      fprintf (stderr, " (did you mean '%s'?)", near);
+    fprintf (stderr, " (see isocont --help)\n");
+  }
   return CLI_EUSAGE;
 }

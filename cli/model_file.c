@@ -13,6 +13,7 @@
 #include <string.h>
 #include "iso_io.h"
 #include "nsys.h"
+#include "args.h"
 #include "out.h"
 
 const iso_model_type *
@@ -66,8 +67,11 @@ cli_model_type_open (const char *cmd, const char *name, const char *file,
   T = iso_model_lookup (name);
   if (T == NULL)
     {
-      fprintf (stderr, "isocont %s: unknown model '%s'; known models:", cmd,
-               name);
+      const char *near = cli_near_model (name);
+      fprintf (stderr, "isocont %s: unknown model '%s'", cmd, name);
+      if (near != NULL)
+        fprintf (stderr, " (did you mean '%s'?)", near);
+      fprintf (stderr, "; known models:");
       for (i = 0; i < iso_model_count (); i++)
         fprintf (stderr, " %s", iso_model_nth (i)->name);
       fprintf (stderr, " (or system --model FILE.json)\n");

@@ -42,7 +42,8 @@ const iso_param_info *
 opt_param_info (const iso_model_type *T, const char *name)
 {
   size_t i;
-  for (i = 0; i < T->nparams; i++)
+  name = iso_model_type_param_name (T, name); /* an alias: its parameter */
+  for (i = 0; name != NULL && i < T->nparams; i++)
     if (strcmp (T->params[i].name, name) == 0)
       return &T->params[i];
   return NULL;

@@ -98,8 +98,10 @@ iso_sweep_alloc (const iso_sweep_spec *sp, iso_sweep_result **res, char *err,
     {
       int known = 0;
       for (j = 0; j < T->nparams; j++)
-        if (strcmp (T->params[j].name, sp->names[i]) == 0)
-          known = 1;
+        if (iso_model_type_param_name (T, sp->names[i]) != NULL
+            && strcmp (iso_model_type_param_name (T, sp->names[i]),
+                       T->params[j].name) == 0)
+          known = 1; /* the name or an alias of it */
       if (!known || sp->nvalues[i] == 0 || strlen (sp->names[i]) >= 32)
         {
           snprintf (err, errlen, "%s: %s", sp->names[i],

@@ -161,6 +161,26 @@ int iso_model_type_resolve (const iso_model_type *T, size_t nset,
 int iso_model_type_system (const iso_model_type *T, const double g[],
                            const double opt[], void *data, hb_system *sys);
 
+/* The parameter of type T that name stands for: name itself when T has
+ * a parameter of that name, else the parameter name is an alias of (e.g.
+ * "zeta" for the damping ratio "xi"; `isocont models` lists them), else
+ * NULL.  Returns a static string of T or name itself. */
+const char *iso_model_type_param_name (const iso_model_type *T,
+                                       const char *name);
+
+/* Alias i (0, 1, ...) of a parameter of type T, with *param (if not NULL)
+ * set to the parameter it stands for; NULL after the last alias.  Static
+ * strings of T. */
+const char *iso_model_type_alias (const iso_model_type *T, size_t i,
+                                  const char **param);
+
+/* "Did you mean": the entry of cand[0..n-1] nearest to the misspelt word
+ * by edit distance (Levenshtein, letters compared without case), if it
+ * is within about one edit per three characters of word; NULL if none is
+ * (or word is one of them).  Returns an entry of cand. */
+const char *iso_suggest (const char *word, const char *const cand[],
+                         size_t n);
+
 /* ---- Registry -------------------------------------------------------- */
 size_t iso_model_count (void);
 const iso_model_type *iso_model_nth (size_t i);
@@ -174,8 +194,10 @@ const iso_model_type *iso_model_lookup (const char *name);
 iso_model *iso_model_alloc (const iso_model_type *T);
 void iso_model_free (iso_model *m); /* NULL-safe */
 
-/* Records a setting NAME=VALUE (applied in order at iso_model_build).
- * Returns CONT_OK, ISO_EUNKNOWN (no such parameter), CONT_EINVAL (value
+/* Records a setting NAME=VALUE (applied in order at iso_model_build); an
+ * alias (iso_model_type_param_name) is recorded as its parameter.
+ * Returns CONT_OK, ISO_EUNKNOWN (no such parameter; the message suggests
+ * the nearest name), CONT_EINVAL (value
  * not finite, name too long) or CONT_ENOMEM, with the message in
  * iso_model_errmsg. */
 int iso_model_set (iso_model *m, const char *name, double value);
@@ -199,7 +221,7 @@ const double *iso_model_p (const iso_model *m);
 size_t iso_model_np (const iso_model *m);
 /* Names of p[]: "Omega", then the group names. */
 const char *const *iso_model_pnames (const iso_model *m);
-/* Index of a group in p[] by name ((size_t)-1 if none). */
+/* Index of a group in p[] by name or alias ((size_t)-1 if none). */
 size_t iso_model_pindex (const iso_model *m, const char *name);
 const double *iso_model_options (const iso_model *m);
 /* The message of the last failure of a function on m ("no model" for

@@ -133,13 +133,16 @@ iso_model_set (iso_model *m, const char *name, double value)
       snprintf (m->err, sizeof m->err, "iso_model_set: no name given");
       return CONT_EINVAL;
     }
-  if (iso_param_find (m->T->params, m->T->nparams, name) == (size_t) -1)
+  if (iso_model_type_param_name (m->T, name) == NULL)
     {
-      snprintf (m->err, sizeof m->err,
-                "model '%s' has no parameter '%s' (see 'isocont models')",
-                m->T->name, name);
+      char prefix[96];
+      snprintf (prefix, sizeof prefix, "model '%s' has no parameter ",
+                m->T->name);
+      iso_param_unknown (m->T, prefix, name, " (see 'isocont models')",
+                         m->err, sizeof m->err);
       return ISO_EUNKNOWN;
     }
+  name = iso_model_type_param_name (m->T, name); /* an alias: its name */
   if (strlen (name) >= ISO_NAMELEN)
     {
       snprintf (m->err, sizeof m->err, "parameter name too long: '%.40s...'",
@@ -253,9 +256,15 @@ iso_model_preset (iso_model *m, const char *preset)
       ps = &m->T->presets[i];
   if (ps == NULL)
     {
+      const char *cand[32], *near;
+      size_t n = 0;
+      for (i = 0; i < m->T->npresets && n < 32; i++)
+        cand[n++] = m->T->presets[i].name;
+      near = iso_suggest (preset, cand, n);
       snprintf (m->err, sizeof m->err,
-                "model '%s' has no preset '%s' (see 'isocont models')",
-                m->T->name, preset);
+                "model '%s' has no preset '%s'%s%s%s (see 'isocont models')",
+                m->T->name, preset, near ? " (did you mean '" : "",
+                near ? near : "", near ? "'?)" : "");
       return ISO_EUNKNOWN;
     }
   s = ps->settings;
@@ -370,6 +379,9 @@ iso_model_pindex (const iso_model *m, const char *name)
   size_t i;
   if (m == NULL || name == NULL)
     return (size_t) -1;
+  if (strcmp (name, "Omega") != 0
+      && (name = iso_model_type_param_name (m->T, name)) == NULL)
+    return (size_t) -1; /* an alias stands for its parameter */
   for (i = 0; i <= m->T->ngroups; i++)
     if (strcmp (m->pnames[i], name) == 0)
       return i;

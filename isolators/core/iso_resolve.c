@@ -25,6 +25,61 @@ iso_param_find (const iso_param_info *params, size_t n, const char *name)
   return (size_t) -1;
 }
 
+/* The resolve spec of T, NULL unless T is table-driven. */
+static const iso_resolve_spec *
+spec_of (const iso_model_type *T)
+{
+  return T != NULL && T->resolve_t == iso_resolve_table ? T->type_data
+                                                          : NULL;
+}
+
+const char *
+iso_model_type_param_name (const iso_model_type *T, const char *name)
+{
+  const iso_resolve_spec *S = spec_of (T);
+  size_t i;
+  if (T == NULL || name == NULL)
+    return NULL;
+  if (iso_param_find (T->params, T->nparams, name) != (size_t) -1)
+    return name;
+  for (i = 0; S != NULL && i < S->naliases; i++)
+    if (strcmp (S->aliases[i].alias, name) == 0)
+      return S->aliases[i].name;
+  return NULL;
+}
+
+const char *
+iso_model_type_alias (const iso_model_type *T, size_t i, const char **param)
+{
+  const iso_resolve_spec *S = spec_of (T);
+  if (S == NULL || i >= S->naliases)
+    return NULL;
+  if (param != NULL)
+    *param = S->aliases[i].name;
+  return S->aliases[i].alias;
+}
+
+void
+iso_param_unknown (const iso_model_type *T, const char *prefix,
+                   const char *name, const char *suffix, char *err,
+                   size_t errlen)
+{
+  const char *cand[ISO_RESOLVE_MAXPARAM + 16], *near, *al;
+  size_t n = 0, i;
+  for (i = 0; T != NULL && i < T->nparams && n < ISO_RESOLVE_MAXPARAM; i++)
+    cand[n++] = T->params[i].name;
+  for (i = 0; (al = iso_model_type_alias (T, i, NULL)) != NULL
+              && n < sizeof cand / sizeof cand[0]; i++)
+    cand[n++] = al;
+  near = iso_suggest (name, cand, n);
+  if (near != NULL)
+    snprintf (err, errlen, "%s'%s' (did you mean '%s'?)%s", prefix,
+              name != NULL ? name : "(null)", near, suffix);
+  else
+    snprintf (err, errlen, "%s'%s'%s", prefix,
+              name != NULL ? name : "(null)", suffix);
+}
+
 void
 iso_param_values (const iso_param_info *params, size_t n, size_t nset,
                   const char *const names[], const double values[],
@@ -124,11 +179,13 @@ read_settings (resolve_state *r, size_t nset, const char *const names[],
       int finite = isfinite (values[i]);
       if (r->S->nonfinite != NULL && r->S->nonfinite_first && !finite)
         goto nonfinite;
-      k = iso_param_find (T->params, T->nparams, nm);
+      k = iso_param_find (T->params, T->nparams,
+                          iso_model_type_param_name (T, nm));
       if (k == (size_t) -1)
         {
-          snprintf (r->err, r->errlen, "%s: unknown parameter '%s'", T->name,
-                    nm != NULL ? nm : "(null)");
+          char prefix[80];
+          snprintf (prefix, sizeof prefix, "%s: unknown parameter ", T->name);
+          iso_param_unknown (T, prefix, nm, "", r->err, r->errlen);
           return ISO_EUNKNOWN;
         }
       if (r->S->nonfinite != NULL && !finite)

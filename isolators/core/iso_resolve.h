@@ -99,6 +99,15 @@ typedef struct
   const char *fmt; /* its message (model name, value)                  */
 } iso_derivation;
 
+/* Another name accepted for a parameter (e.g. "zeta" for "xi"): a
+ * setting, continuation parameter or variable of that name means the
+ * parameter. */
+typedef struct
+{
+  const char *alias; /* the other name                                 */
+  const char *name;  /* the parameter's table name                      */
+} iso_param_alias;
+
 /* The resolve of one model type (its type_data). */
 typedef struct
 {
@@ -113,6 +122,8 @@ typedef struct
   /* Optional warning from the final values v[] (warn of size len holds
    * "" on entry). */
   void (*warn) (const double v[], char *warn, size_t len);
+  size_t naliases;
+  const iso_param_alias *aliases; /* other names of parameters          */
 } iso_resolve_spec;
 
 /* The resolve_t of a table-driven type T (T->type_data is its
@@ -124,9 +135,17 @@ int iso_resolve_table (const iso_model_type *T, size_t nset,
                        size_t errlen);
 
 /* Index of the parameter called name in params[0..n-1], (size_t) -1 if
- * none or name is NULL. */
+ * none or name is NULL (aliases are not looked at: see
+ * iso_model_type_param_name). */
 size_t iso_param_find (const iso_param_info *params, size_t n,
                        const char *name);
+
+/* The message of an unknown parameter name of type T into err (size
+ * errlen): "<prefix>'name'" followed by " (did you mean 'x'?)" when a
+ * parameter or alias of T is near it (iso_suggest) and by suffix. */
+void iso_param_unknown (const iso_model_type *T, const char *prefix,
+                        const char *name, const char *suffix, char *err,
+                        size_t errlen);
 
 /* The values the settings leave in the table params[0..n-1]: v[i] is the
  * last value set for params[i], else its default.  Unknown or NULL names

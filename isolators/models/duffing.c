@@ -84,9 +84,13 @@ static const iso_derivation duffing_derive[] = {
     NULL },
 };
 
+/* Other names of the damping ratio, so every model takes zeta and xi. */
+static const iso_param_alias duffing_aliases[] = { { "xi", "zeta" } };
+
 static const iso_resolve_spec duffing_spec = {
   NULL, 0, sizeof duffing_checks / sizeof duffing_checks[0], duffing_checks,
-  sizeof duffing_derive / sizeof duffing_derive[0], duffing_derive, NULL
+  sizeof duffing_derive / sizeof duffing_derive[0], duffing_derive, NULL,
+  1, duffing_aliases
 };
 
 /* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1
@@ -257,7 +261,7 @@ static const iso_resolve_spec duffing_base_spec = {
   NULL, 0, sizeof duffing_base_checks / sizeof duffing_base_checks[0],
   duffing_base_checks,
   sizeof duffing_base_derive / sizeof duffing_base_derive[0],
-  duffing_base_derive, NULL
+  duffing_base_derive, NULL, 1, duffing_aliases
 };
 
 static int

@@ -41,13 +41,13 @@ enum { P_M = NG, P_KV, P_KH, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 
 static const iso_param_info f1_params[] = {
   { "delta", ISO_GROUP, "1", 2.0, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
-  { "gamma", ISO_GROUP, "1", 1.0, "kh / kv, total horizontal over vertical stiffness (QZS: gamma (delta - 1) = 1)" },
+  { "gamma", ISO_GROUP, "1", 1.0, "kh_total / kv, total horizontal over vertical stiffness (QZS: gamma (delta - 1) = 1)" },
   { "xi", ISO_GROUP, "1", 0.015, "viscous damping ratio c / (2 sqrt(kv m))" },
   { "Zhat", ISO_GROUP, "1", 0.035, "base amplitude Z / a" },
   { "Fs_hat", ISO_GROUP, "1", 0.0125, "slip force Fs / (kv a)" },
   { "m", ISO_PHYSICAL, "kg", 1.0, "isolated mass" },
   { "kv", ISO_PHYSICAL, "N/m", 20000.0, "vertical spring stiffness" },
-  { "kh", ISO_PHYSICAL, "N/m", 20000.0, "total horizontal spring stiffness (sets gamma)" },
+  { "kh_total", ISO_PHYSICAL, "N/m", 20000.0, "total horizontal stiffness, both springs together (alias kh; sets gamma)" },
   { "L0", ISO_PHYSICAL, "m", 0.16, "free length of the horizontal springs (sets delta)" },
   { "a", ISO_PHYSICAL, "m", 0.08, "horizontal spring length at equilibrium (length scale)" },
   { "c", ISO_PHYSICAL, "N s/m", NAN, "viscous damping (sets xi)" },
@@ -59,7 +59,7 @@ static const iso_param_info f1_params[] = {
 
 static const iso_preset f1_presets[] = {
   { "table3-5", "thesis Table 3-5 (L0 = 0.16 m, doc/errata.md), Fs = 20 N, Z/a = 0.035",
-    "m=1,kv=20000,kh=20000,a=0.08,L0=0.16,xi=0.015,Fs=20,Zhat=0.035" },
+    "m=1,kv=20000,kh_total=20000,a=0.08,L0=0.16,xi=0.015,Fs=20,Zhat=0.035" },
 };
 
 typedef struct
@@ -109,10 +109,18 @@ f1_warn (const double v[], char *warn, size_t len)
               "doc/models.md)", Fs, mg);
 }
 
+/* Other names: zeta for the damping ratio, as in every model, and kh,
+ * the former name of kh_total, both springs together (doc/models.md,
+ * "Horizontal stiffness"). */
+static const iso_param_alias f1_aliases[] = {
+  { "zeta", "xi" }, { "kh", "kh_total" }
+};
+
 static const iso_resolve_spec f1_spec = {
   "%s: parameter '%s' is not a finite number", 1,
   sizeof f1_checks / sizeof f1_checks[0], f1_checks,
-  sizeof f1_derive / sizeof f1_derive[0], f1_derive, f1_warn
+  sizeof f1_derive / sizeof f1_derive[0], f1_derive, f1_warn,
+  sizeof f1_aliases / sizeof f1_aliases[0], f1_aliases
 };
 
 /* ---- Callbacks (p = Omega, delta, gamma, xi, Zhat, Fs_hat) ----------- */

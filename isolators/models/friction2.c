@@ -40,14 +40,14 @@ enum { P_M = NG, P_KV, P_KH, P_KF, P_L0, P_A, P_C, P_FS, P_Z, P_DF, P_FDJAC };
 
 static const iso_param_info f2_params[] = {
   { "delta", ISO_GROUP, "1", 1.875, "L0 / a, horizontal spring free length over its length at equilibrium (> 1)" },
-  { "gamma", ISO_GROUP, "1", 0.9, "kh / (kv + kf), horizontal over total vertical stiffness" },
+  { "gamma", ISO_GROUP, "1", 0.9, "kh_total / (kv + kf), horizontal over total vertical stiffness" },
   { "kappa", ISO_GROUP, "1", 0.1, "kf / (kv + kf), friction spring over total vertical stiffness (0 < kappa < 1)" },
   { "xi", ISO_GROUP, "1", 0.02, "viscous damping ratio c / (2 sqrt((kv + kf) m))" },
   { "Zhat", ISO_GROUP, "1", 0.045, "base amplitude Z / a" },
   { "Fs_hat", ISO_GROUP, "1", 0.00625, "slip force Fs / ((kv + kf) a)" },
   { "m", ISO_PHYSICAL, "kg", 1.0, "isolated mass" },
   { "kv", ISO_PHYSICAL, "N/m", 18000.0, "vertical spring stiffness" },
-  { "kh", ISO_PHYSICAL, "N/m", 18000.0, "horizontal spring stiffness (pair counted once; sets gamma)" },
+  { "kh_total", ISO_PHYSICAL, "N/m", 18000.0, "total horizontal stiffness, both springs together (alias kh; sets gamma)" },
   { "kf", ISO_PHYSICAL, "N/m", 2000.0, "stiffness of the friction (Jenkins) spring (sets kappa)" },
   { "L0", ISO_PHYSICAL, "m", 0.15, "free length of the horizontal springs (sets delta)" },
   { "a", ISO_PHYSICAL, "m", 0.08, "horizontal spring length at equilibrium (length scale)" },
@@ -60,7 +60,7 @@ static const iso_param_info f2_params[] = {
 
 static const iso_preset f2_presets[] = {
   { "table3-6", "thesis Table 3-6 (L0 = 0.15 m, doc/errata.md), Fs = 10 N, Z/a = 0.045",
-    "m=1,kv=18000,kh=18000,kf=2000,a=0.08,L0=0.15,xi=0.02,Fs=10,Zhat=0.045" },
+    "m=1,kv=18000,kh_total=18000,kf=2000,a=0.08,L0=0.15,xi=0.02,Fs=10,Zhat=0.045" },
 };
 
 typedef struct
@@ -135,10 +135,18 @@ f2_warn (const double v[], char *warn, size_t len)
               slip);
 }
 
+/* Other names: zeta for the damping ratio, as in every model, and kh,
+ * the former name of kh_total, both springs together (doc/models.md,
+ * "Horizontal stiffness"). */
+static const iso_param_alias f2_aliases[] = {
+  { "zeta", "xi" }, { "kh", "kh_total" }
+};
+
 static const iso_resolve_spec f2_spec = {
   "%s: parameter '%s' is not a finite number", 1,
   sizeof f2_checks / sizeof f2_checks[0], f2_checks,
-  sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn
+  sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn,
+  sizeof f2_aliases / sizeof f2_aliases[0], f2_aliases
 };
 
 /* ---- Callbacks (p = Omega, delta, gamma, kappa, xi, Zhat, Fs_hat) ---- */

@@ -98,7 +98,7 @@ static const iso_param_info qzs_params[QZS_NTAB] = {
   { "delta", ISO_GROUP, "1", 2.0,
     "L0/a: free / equilibrium length of the horizontal springs (> 1)" },
   { "gamma", ISO_GROUP, "1", 1.0,
-    "2 kh/kv: horizontal (both springs) / vertical stiffness" },
+    "2 kh_each/kv: horizontal (both springs) / vertical stiffness" },
   { "xi", ISO_GROUP, "1", 0.015, "c/(2 sqrt(kv m)): viscous damping ratio" },
   { "Zhat", ISO_GROUP, "1", 0.03, "Z/a: base excitation amplitude" },
   { "w_hat", ISO_GROUP, "1", 1.0,
@@ -108,8 +108,8 @@ static const iso_param_info qzs_params[QZS_NTAB] = {
     "dampers" },
   { "m", ISO_PHYSICAL, "kg", 1.0, "isolated mass" },
   { "kv", ISO_PHYSICAL, "N/m", 20000.0, "vertical spring stiffness" },
-  { "kh", ISO_PHYSICAL, "N/m", 10000.0,
-    "stiffness of EACH of the two horizontal springs" },
+  { "kh_each", ISO_PHYSICAL, "N/m", 10000.0,
+    "stiffness of EACH of the two horizontal springs (alias kh)" },
   { "L0", ISO_PHYSICAL, "m", 0.16, "free length of the horizontal springs" },
   { "a", ISO_PHYSICAL, "m", 0.08,
     "horizontal spring length at the static equilibrium" },
@@ -125,12 +125,12 @@ static const iso_preset qzs_presets[] = {
   { "table3-1",
     "Table 3-1 with L0 = 0.16 m (doc/errata.md): delta = 2, gamma = 1 (QZS), "
     "xi = 0.015",
-    "m=1,kv=20000,kh=10000,L0=0.16,a=0.08,xi=0.015" },
+    "m=1,kv=20000,kh_each=10000,L0=0.16,a=0.08,xi=0.015" },
   { "table4-2",
     "QZS column of Tables 4-2/4-3: Table 4-1 geometry (L0 = 50 mm, "
     "a = 47.5 mm, kv = 11.5 N/mm, m = 7 kg), gamma = 1/(delta - 1) = 19, "
     "xi = 0.01",
-    "m=7,kv=11500,kh=109250,L0=0.05,a=0.0475,xi=0.01" },
+    "m=7,kv=11500,kh_each=109250,L0=0.05,a=0.0475,xi=0.01" },
 };
 
 static const char *const qzs_pnames[QZS_NP]
@@ -189,7 +189,7 @@ static const iso_check qzs_checks[] = {
   { T_Z, ISO_CHECK_IF_SET, ISO_REQ_POSITIVE, "%s: Z = %g must be > 0",
     NULL },
   { T_KH, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
-    "%s: kh = %g must be >= 0 (negative stiffness)", NULL },
+    "%s: kh_each = %g must be >= 0 (negative stiffness)", NULL },
   { T_C, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
     "%s: c = %g must be >= 0 (negative damping)", NULL },
   { T_CH, ISO_CHECK_IF_SET, ISO_REQ_NONNEG,
@@ -198,7 +198,7 @@ static const iso_check qzs_checks[] = {
     "%s: delta = L0/a = %g must be > 1 (the horizontal springs must be "
     "compressed at the equilibrium)", NULL },
   { T_GAMMA, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
-    "%s: gamma = 2 kh/kv = %g must be >= 0 (negative stiffness)", NULL },
+    "%s: gamma = 2 kh_each/kv = %g must be >= 0 (negative stiffness)", NULL },
   { T_GAMMA, ISO_CHECK_AFTER, ISO_REQ_FN, NULL, qzs_check_bistable },
   { T_XI, ISO_CHECK_AFTER, ISO_REQ_NONNEG,
     "%s: xi = %g must be >= 0 (negative damping)", NULL },
@@ -244,10 +244,18 @@ qzs_warn (const double v[], char *warn, size_t len)
               "stiffness");
 }
 
+/* Other names: zeta for the damping ratio, as in every model, and kh,
+ * the former name of kh_each, the stiffness of each of the two springs
+ * (doc/models.md, "Horizontal stiffness"). */
+static const iso_param_alias qzs_aliases[] = {
+  { "zeta", "xi" }, { "kh", "kh_each" }
+};
+
 static const iso_resolve_spec qzs_spec = {
   "%s: %s must be a finite number", 0,
   sizeof qzs_checks / sizeof qzs_checks[0], qzs_checks,
-  sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn
+  sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn,
+  sizeof qzs_aliases / sizeof qzs_aliases[0], qzs_aliases
 };
 
 /* ---- callbacks ------------------------------------------------------- */
@@ -358,7 +366,7 @@ qzs_omega0 (size_t nset, const char *const names[], const double values[])
 const iso_model_type iso_qzs_type = {
   "qzs",
   "HSLDS/QZS isolator (doc/models.md, 5.3): vertical spring kv in parallel "
-  "with two compressed horizontal springs kh (free length L0, length a "
+  "with two compressed horizontal springs kh_each (free length L0, length a "
   "at the equilibrium), viscous damper c, optional horizontal dampers ch "
   "(geometric damping xi_h) and load deviation w_hat, base excitation "
   "Z sin(omega t).  Exact law, or Taylor polynomial with taylor=N.  "

@@ -272,10 +272,14 @@ rb_warn (const double v[], char *warn, size_t len)
               v[T_ZHAT] * v[T_A] * 1000.0, v[T_UFIT]);
 }
 
+/* Other names of the damping ratio, so every model takes zeta and xi. */
+static const iso_param_alias rb_aliases[] = { { "zeta", "xi" } };
+
 static const iso_resolve_spec rb_spec = {
   "%s: %s must be a finite number", 0,
   sizeof rb_checks / sizeof rb_checks[0], rb_checks,
-  sizeof rb_derive / sizeof rb_derive[0], rb_derive, rb_warn
+  sizeof rb_derive / sizeof rb_derive[0], rb_derive, rb_warn,
+  1, rb_aliases
 };
 
 /* ---- callbacks ----------------------------------------------------------- */
