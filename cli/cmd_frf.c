@@ -45,6 +45,7 @@ frf_usage (FILE *fp)
 "                      the CSV (columns A1_<dof>,phase_<dof>)\n"
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
+"  --plot-phase        the plot also has the phase in a panel below\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
 "  --quiet             no summary and no progress\n"
@@ -104,7 +105,7 @@ cli_frf (int argc, char **argv)
   iso_model *m = NULL;
   iso_frf *f = NULL;
   iso_frf_result *r = NULL;
-  cli_run_info info;
+  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, 0 };
   progress_state ps;
   char err[512];
 
@@ -134,7 +135,9 @@ cli_frf (int argc, char **argv)
       { "--max-points", NULL, 0, cli_opt_size, &par.cont.max_points, NULL, 1,
         0, "--max-points must be >= 1", NULL },
       { "--coeffs", NULL, 1, cli_opt_flag, &coeffs, NULL, 0, 0, NULL, NULL },
-      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL }
+      { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
+      { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
+        NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };

@@ -591,19 +591,36 @@ loc_name (const iso_mount *m, size_t l)
   return l == 0 ? "cg" : m->pts[l - 1].name;
 }
 
-/* gnuplot "plot" over columns first..last step 'step' (1-based). */
+/* gnuplot "plot" over columns first..last step 'step' (1-based), one
+ * per location of m in order, each titled with the location's name (the
+ * legend names the place, not the CSV column). */
 static char *
 plot_columns (const char *csv, size_t first, size_t last, size_t step,
-              const char *with)
+              const char *with, const iso_mount *m)
 {
-  size_t len = 64 + strlen (csv) + strlen (with) + 20;
-  char *s = malloc (len);
-  if (!s)
+  size_t len = 64, used, c, l;
+  char *s;
+  for (c = first, l = 0; c <= last; c += step, l++)
+    len += 48 + strlen (csv) + strlen (with) + 2 * strlen (loc_name (m, l));
+  if ((s = malloc (len)) == NULL)
     return NULL;
-  snprintf (s, len,
-            "plot for [c=%zu:%zu:%zu] '%s' using 1:c with %s "
-            "title columnheader(c)",
-            first, last, step, csv, with);
+  used = (size_t) snprintf (s, len, "plot");
+  for (c = first, l = 0; c <= last && used < len; c += step, l++)
+    {
+      const char *nm = l == 0 ? "C.G." : loc_name (m, l), *q;
+      used += (size_t) snprintf (s + used, len - used,
+                                 "%s '%s' using 1:%zu with %s title '",
+                                 l ? "," : "", l ? "" : csv, c, with);
+      for (q = nm; *q && used + 3 < len; q++)
+        {
+          if (*q == '\'')
+            s[used++] = '\'';
+          s[used++] = *q;
+        }
+      if (used + 1 < len)
+        s[used++] = '\'';
+      s[used] = '\0';
+    }
   return s;
 }
 
@@ -915,13 +932,14 @@ run_harmonic (const opts *o, iso_mount *m)
             {
               /* the magnitudes along the excitation axis */
               char *cmd = plot_columns (csv, 2 + 2 * (size_t) o->axis,
-                                        1 + 6 * nloc, 6, "lines");
+                                        1 + 6 * nloc, 6, "lines", m);
               char title[128];
               snprintf (title, sizeof title,
                         "Acceleration transmissibility, base along %c",
                         "XYZ"[o->axis]);
-              st = cmd ? make_plot (o, csv, title, "frequency (Hz)",
-                                    "|a / a_base|", 1, 1, cmd)
+              st = cmd ? make_plot (o, csv, title, "frequency f (Hz)",
+                                    "acceleration transmissibility |a/a0| (1)",
+                                    1, 1, cmd)
                        : CLI_EIO;
               free (cmd);
             }
@@ -1068,7 +1086,7 @@ run_random (const opts *o, iso_mount *m)
             {
               /* the input and the responses along the excitation axis */
               char *cmd = plot_columns (csv, 3 + (size_t) o->axis,
-                                        2 + 3 * nloc, 3, "lines");
+                                        2 + 3 * nloc, 3, "lines", m);
               if (cmd)
                 {
                   size_t len = strlen (cmd) + strlen (csv) + 64;
@@ -1082,8 +1100,8 @@ run_random (const opts *o, iso_mount *m)
               char title[128];
               snprintf (title, sizeof title,
                         "Acceleration PSD, base along %c", "XYZ"[o->axis]);
-              st = cmd ? make_plot (o, csv, title, "frequency (Hz)",
-                                    "PSD (g^2/Hz)", 1, 1, cmd)
+              st = cmd ? make_plot (o, csv, title, "frequency f (Hz)",
+                                    "acceleration PSD (g^2/Hz)", 1, 1, cmd)
                        : CLI_EIO;
               free (cmd);
             }
@@ -1284,26 +1302,32 @@ run_shock (const opts *o, iso_mount *m)
         {
           /* base pulse and the absolute accelerations along the axis */
           size_t len = 256 + 64 * (nloc + 1) + strlen (csv) * (nloc + 1);
+          for (l = 1; l < nloc; l++)
+            len += strlen (loc_name (m, l));
           char *cmd = malloc (len), title[128];
           if (!cmd)
             st = CLI_EIO;
           else
             {
+              /* the whole pulse in view: the time axis from a little
+               * before its start and head room above its peak */
               size_t used = (size_t) snprintf (
-                  cmd, len, "plot '%s' using 1:2 with lines title 'base'",
-                  csv);
+                  cmd, len, "set xrange [%.6g:*]\nset offsets 0, 0, "
+                  "graph 0.08, graph 0.08\n"
+                  "plot '%s' using 1:2 with lines lw 2 title 'base pulse'",
+                  -0.02 * t_end, csv);
               for (l = 0; l < nloc && used < len; l++)
                 used += (size_t) snprintf (
                     cmd + used, len - used,
-                    ", '' using 1:%zu with lines title columnheader(%zu)",
+                    ", '' using 1:%zu with lines title '%s'",
                     3 + 3 * l + (size_t) o->axis,
-                    3 + 3 * l + (size_t) o->axis);
+                    l == 0 ? "C.G." : loc_name (m, l));
               snprintf (title, sizeof title,
                         "Half-sine %g g / %g ms along %c: absolute "
                         "acceleration",
                         pulse.amp_g, 1e3 * pulse.dur, "XYZ"[o->axis]);
-              st = make_plot (o, csv, title, "time (s)", "acceleration (g)",
-                              0, 0, cmd);
+              st = make_plot (o, csv, title, "time t (s)",
+                              "absolute acceleration (g)", 0, 0, cmd);
               free (cmd);
             }
         }

@@ -22,6 +22,7 @@ typedef struct
   const hb_plan *hp;
   const char *stability; /* "hill", "monodromy" or "none" */
   const char *model_file; /* the system file of --model, or NULL */
+  int plot_phase; /* 1: the plot has a phase panel below (--plot-phase) */
 } cli_run_info;
 
 /* Event label of point i: "" (regular), "peak" (a located maximum),
@@ -56,6 +57,14 @@ int cli_write_json (const char *path, const cli_run_info *info,
 int cli_write_plot (const char *image, const cli_run_info *info,
                     const iso_frf_result *r, int *rendered, char *err,
                     size_t errlen);
+
+/* The axis labels of an FRF of model m, as gnuplot enhanced text with
+ * units: x the frequency (Omega = omega/omega0, dimensionless, or omega in
+ * rad/s for a system file), y the amplitude A1 (T_a for base-excited
+ * models; the output's name for a system file, in m unless normalised by
+ * the base).  Each is written into a buffer of len bytes. */
+void cli_frf_labels (const iso_model *m, char *xlabel, char *ylabel,
+                     size_t len);
 
 /* ---- shared argument helpers (common.c) -------------------------------- */
 
