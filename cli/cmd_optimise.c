@@ -243,7 +243,8 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   fp = cli_open_atomic (script, &a, err, errlen);
   if (fp == NULL)
     return -1;
-  fprintf (fp, "# gnuplot script written by isocont optimise\n");
+  fprintf (fp, "# gnuplot script written by isocont optimise\n"
+               "set encoding utf8\n");
   if (svg)
     fprintf (fp, "set terminal svg size 900,800 dynamic enhanced font 'Sans,12'\n");
   else
@@ -258,10 +259,10 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   fprintf (fp, "EOD\nset grid\nset multiplot layout 2,1 title 'optimum: %s = %.6g%s' noenhanced\n",
            opt_problem_var_name (op, 0), opt_problem_result (op)->x[0],
            opt_problem_nvar (op) > 1 ? ", ..." : "");
-  fprintf (fp, "set ylabel 'T_a'\nunset xlabel\n"
+  fprintf (fp, "set ylabel 'transmissibility T_a (1)'\nunset xlabel\n"
                "plot $d using 1:2 with lines lw 2 lc rgb '#1f60b4' title 'T_a', "
                "$d using 1:($4==0?$2:NaN) with lines lw 2 dt 2 lc rgb '#d62728' title 'unstable'\n");
-  fprintf (fp, "set ylabel 'phase (deg)'\nset xlabel 'Omega'\n"
+  fprintf (fp, "set ylabel 'phase φ (deg)'\nset xlabel 'Ω = ω/ω_0 (1)'\n"
                "plot $d using 1:3 with lines lw 2 lc rgb '#2ca02c' title 'phase of T_a'\n"
                "unset multiplot\n");
   return cli_plot_finish (&a, script, image, rendered, err, errlen);

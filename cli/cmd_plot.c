@@ -52,8 +52,8 @@ plot_usage (FILE *fp)
 "\n"
 "Overlays frequency responses written by 'isocont frf --csv' (or any CSV\n"
 "with the columns Omega,A1,phase_deg,stable,event) in one figure of two\n"
-"panels: A1 (T_a for base-excited models) on a log scale above, the phase\n"
-"in degrees below.  Stable parts are solid, unstable parts (stable = 0)\n"
+"panels with the same margins: A1 (T_a for base-excited models) on a log\n"
+"scale above, the phase in degrees below, the legend above them.  Stable parts are solid, unstable parts (stable = 0)\n"
 "dashed in the same colour; folds are marked by filled circles and located\n"
 "peaks by open circles (from the event column).  The gnuplot script\n"
 "FILE.gp, with the data inline, is written beside the image and rendered\n"
@@ -63,7 +63,11 @@ plot_usage (FILE *fp)
 "  --label TEXT        legend of the next input file, in order (repeatable;\n"
 "                      default: the file name)\n"
 "  --title TEXT        figure title\n"
-"  --ylabel TEXT       label of the amplitude axis (default T_a)\n"
+"  --ylabel TEXT       label of the amplitude axis, gnuplot enhanced text\n"
+"                      (default 'transmissibility T_a (1)'; T_a sets a as a\n"
+"                      subscript)\n"
+"  --xlabel TEXT       label of the frequency axis (default\n"
+"                      'Ω = ω/ω_0 (1)', the dimensionless Omega)\n"
 "  --xrange W0:W1      Omega range of both panels (default: the data)\n"
 "  --linear            linear amplitude axis instead of log scale\n"
 "  --help              this text\n"
@@ -317,8 +321,8 @@ base_name (const char *p)
 static int
 write_script (const char *script, const char *image, const char *kind,
               plot_curve *cv, const char *const *label, size_t ncv,
-              const char *title, const char *ylabel, int logy,
-              const double *xr)
+              const char *title, const char *xlabel, const char *ylabel,
+              int logy, const double *xr)
 {
   cli_atomic a;
   char err[512];
@@ -331,6 +335,7 @@ write_script (const char *script, const char *image, const char *kind,
       return 3;
     }
   fprintf (fp, "# gnuplot script written by isocont plot (%zu curves)\n", ncv);
+  fprintf (fp, "set encoding utf8\n");
   fprintf (fp, "# top: amplitude, bottom: phase; stable solid, unstable "
                "dashed, folds filled, peaks open circles\n");
   if (strcmp (kind, "svg") == 0)
@@ -358,28 +363,41 @@ write_script (const char *script, const char *image, const char *kind,
         put_events (fp, &cv[k], "peak", panel, logy);
         fprintf (fp, "EOD\n");
       }
-  fprintf (fp, "set multiplot layout 2,1");
+  /* both panels at fixed screen margins, so the plot areas have the
+   * same width and one Omega is at the same place in both; the legend
+   * in a band of its own above the top panel, never over a curve */
+  fprintf (fp, "set multiplot");
   if (title != NULL)
     {
       fprintf (fp, " title ");
       put_quoted (fp, title);
       fprintf (fp, " noenhanced");
     }
-  fprintf (fp, "\nset grid\nset key top right noenhanced\n");
+  fprintf (fp, "\nset grid\nset mxtics\n"
+               "set lmargin at screen 0.11\nset rmargin at screen 0.96\n"
+               "set key at screen 0.535, 0.905 center center horizontal "
+               "noenhanced\n");
   if (xr != NULL)
     fprintf (fp, "set xrange [%.10g:%.10g]\n", xr[0], xr[1]);
   for (panel = 0; panel < 2; panel++)
     {
       if (panel == 0)
         {
-          fprintf (fp, "%s\nset ylabel ", logy ? "set logscale y" : "");
+          fprintf (fp, "set tmargin at screen 0.86\nset bmargin at screen "
+                       "0.47\n%s\nset ylabel ",
+                   logy ? "set logscale y\nset format y '%g'" : "");
           put_quoted (fp, ylabel);
           fprintf (fp, "\nset format x ''\nset xlabel ''\n");
         }
       else
-        fprintf (fp, "unset logscale y\nset ylabel 'phase (deg)'\n"
-                     "set format x '%%g'\nset xlabel 'Omega'\n"
-                     "set key off\n");
+        {
+          fprintf (fp, "set tmargin at screen 0.43\nset bmargin at screen "
+                       "0.09\nunset logscale y\nset format y '%%g'\n"
+                       "set ylabel 'phase φ (deg)'\nset format x '%%g'\n"
+                       "set xlabel ");
+          put_quoted (fp, xlabel);
+          fprintf (fp, "\nset key off\n");
+        }
       fprintf (fp, "plot ");
       for (k = 0; k < ncv; k++)
         {
@@ -410,7 +428,8 @@ write_script (const char *script, const char *image, const char *kind,
 int
 cli_plot (int argc, char **argv)
 {
-  const char **file, **label, *out = NULL, *title = NULL, *ylabel = "T_a";
+  const char **file, **label, *out = NULL, *title = NULL;
+  const char *ylabel = "transmissibility T_a (1)", *xlabel = "Ω = ω/ω_0 (1)";
   const char *dot, *kind;
   size_t nfile = 0, nlabel = 0, k;
   plot_curve *cv = NULL;
@@ -433,6 +452,7 @@ cli_plot (int argc, char **argv)
       { "--label", NULL, 0, cli_opt_append, label, &nlabel, 0, 0, NULL, NULL },
       { "--title", NULL, 0, cli_opt_str, &title, NULL, 0, 0, NULL, NULL },
       { "--ylabel", NULL, 0, cli_opt_str, &ylabel, NULL, 0, 0, NULL, NULL },
+      { "--xlabel", NULL, 0, cli_opt_str, &xlabel, NULL, 0, 0, NULL, NULL },
       { "--xrange", NULL, 0, cli_opt_range, &xr[0], &xr[1], 0, 0, NULL,
         &have_xr },
       { "--linear", NULL, 1, cli_opt_flag, &linear, NULL, 0, 0, NULL, NULL }
@@ -497,8 +517,8 @@ cli_plot (int argc, char **argv)
       ret = CLI_EIO;
       goto done;
     }
-  ret = write_script (script, out, kind, cv, label, nfile, title, ylabel,
-                      logy, have_xr ? xr : NULL);
+  ret = write_script (script, out, kind, cv, label, nfile, title, xlabel,
+                      ylabel, logy, have_xr ? xr : NULL);
   if (ret != 0)
     goto done;
   if (cli_gnuplot_available ())

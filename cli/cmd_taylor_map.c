@@ -658,8 +658,8 @@ write_plot (const char *image, const iso_map_taylor_result *r, char *err,
   fprintf (fp, "set multiplot layout 1,%zu title 'Taylor-model error E_n "
            "[%%] (log colour); x: unbounded'\n", r->norders);
   fprintf (fp, "set logscale cb\nset cbrange [1e-6:1e3]\nset format cb "
-           "'10^{%%L}'\nset palette rgb 33,13,10\nset xlabel '%s'\nset "
-           "ylabel '%s'\nset key bottom right opaque\n",
+           "'10^{%%L}'\nset palette rgb 33,13,10\nset xlabel '%s (1)'\nset "
+           "ylabel '%s (1)'\nset key bottom right opaque\n",
            col == 2 ? "{/Symbol x}" : axis_label[col],
            row == 3 ? "Z/a" : axis_label[row]);
   {

@@ -194,3 +194,7 @@ tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
 tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
 CLEANFILES += t_mount_cli.*
+
+# ---- names, plots, docs and progress a user can rely on (the command line)
+TESTS += tests/t_names.sh tests/t_plot_labels.sh
+EXTRA_DIST += tests/t_names.sh tests/t_plot_labels.sh
