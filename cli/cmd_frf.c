@@ -63,8 +63,9 @@ frf_usage (FILE *fp)
 
 typedef struct
 {
-  int tty;
+  int tty; /* progress wanted (cli_progress_wanted) */
   double t0, last;
+  double w0, w1, lo, hi; /* the Omega range, and the part covered so far */
 } progress_state;
 
 static double
@@ -75,17 +76,26 @@ wall (void)
   return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
 }
 
-/* Progress on stderr when it is a terminal, after 0.5 s, every 0.2 s. */
+/* Progress on stderr (cli_progress_wanted), after 0.5 s (at once when
+ * forced), every 0.2 s: the Omega range covered so far of the whole. */
 static int
 frf_progress (size_t npoints, double omega, double A1, void *data)
 {
   progress_state *ps = data;
   double t = wall ();
-  if (ps->tty && t - ps->t0 > 0.5 && t - ps->last > 0.2)
+  if (npoints <= 1 || omega < ps->lo)
+    ps->lo = omega;
+  if (npoints <= 1 || omega > ps->hi)
+    ps->hi = omega;
+  if (ps->tty && (t - ps->t0 > 0.5 || cli_progress_forced ())
+      && (t - ps->last > 0.2 || ps->last == ps->t0))
     {
-      fprintf (stderr, "\r  %6zu points  Omega = %-10.6g  A1 = %-12.6g", npoints,
-               omega, A1);
-      ps->last = t;
+      char extra[96];
+      snprintf (extra, sizeof extra, "%zu points, Omega = %.6g, A1 = %.6g",
+                npoints, omega, A1);
+      cli_progress_line ("frf", ps->hi - ps->lo, ps->w1 - ps->w0,
+                         "of the Omega range", extra, t - ps->t0);
+      ps->last = t > ps->t0 ? t : ps->t0 + 1e-9;
     }
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
@@ -230,12 +240,14 @@ cli_frf (int argc, char **argv)
                                                      : CLI_ENUMERIC;
       goto out;
     }
-  ps.tty = !quiet && isatty (2);
+  ps.tty = cli_progress_wanted (quiet);
   ps.t0 = wall ();
   ps.last = ps.t0;
+  ps.w0 = ps.lo = par.omega_start;
+  ps.w1 = ps.hi = par.omega_end;
   st = iso_frf_trace (f, NULL, NULL, frf_progress, &ps, &r);
   if (ps.tty && ps.last > ps.t0)
-    fprintf (stderr, "\r%72s\r", "");
+    cli_progress_clear ();
   if (r == NULL)
     {
       fprintf (stderr, "isocont frf: %s\n", iso_strerror (st));

@@ -262,7 +262,7 @@ write_plot (const char *image, const opt_problem *op, int *rendered,
   fprintf (fp, "set ylabel 'transmissibility T_a (1)'\nunset xlabel\n"
                "plot $d using 1:2 with lines lw 2 lc rgb '#1f60b4' title 'T_a', "
                "$d using 1:($4==0?$2:NaN) with lines lw 2 dt 2 lc rgb '#d62728' title 'unstable'\n");
-  fprintf (fp, "set ylabel 'phase φ (deg)'\nset xlabel 'Ω = ω/ω_0 (1)'\n"
+  fprintf (fp, "set ylabel 'phase (deg)'\nset xlabel 'Ω = ω/ω_0 (1)'\n"
                "plot $d using 1:3 with lines lw 2 lc rgb '#2ca02c' title 'phase of T_a'\n"
                "unset multiplot\n");
   return cli_plot_finish (&a, script, image, rendered, err, errlen);

@@ -393,7 +393,7 @@ write_script (const char *script, const char *image, const char *kind,
         {
           fprintf (fp, "set tmargin at screen 0.43\nset bmargin at screen "
                        "0.09\nunset logscale y\nset format y '%%g'\n"
-                       "set ylabel 'phase φ (deg)'\nset format x '%%g'\n"
+                       "set ylabel 'phase (deg)'\nset format x '%%g'\n"
                        "set xlabel ");
           put_quoted (fp, xlabel);
           fprintf (fp, "\nset key off\n");

@@ -69,8 +69,9 @@ static void
 report_usage (FILE *fp)
 {
   fprintf (fp,
-"usage: isocont report --out DIR [--model MODEL] [--set NAME=VALUE]...\n"
+"usage: isocont report --out DIR [MODEL | --model MODEL] [--set NAME=VALUE]...\n"
 "                      [--preset NAME]... [--mount FILE] [options]\n"
+"       isocont report system --model FILE.json --out DIR [options]\n"
 "\n"
 "Runs a set of analyses and writes one self-contained HTML page,\n"
 "DIR/index.html, with its images and data files beside it: the model and\n"
@@ -84,12 +85,17 @@ report_usage (FILE *fp)
 "scripts are still written and the page says the images are missing.\n"
 "\n"
 "  --out DIR           output directory (created; required)\n"
-"  --model MODEL       model of the frequency response (default duffing;\n"
-"                      see isocont models)\n"
+"  MODEL, --model MODEL   model of the frequency response (see isocont\n"
+"                      models); 'system --model FILE.json': a system file\n"
+"                      (doc/systems.md).  Without a model (and without --set\n"
+"                      or --preset) the report has the frequency response\n"
+"                      of duffing when there is no --mount, and none with\n"
+"                      --mount\n"
 "  --set NAME=VALUE    model parameter (repeatable, in order with --preset)\n"
 "  --preset NAME       model preset\n"
 "  --harmonics H       harmonics of the frequency response (frf default)\n"
-"  --range W0:W1       Omega range (frf default)\n"
+"  --range W0:W1       Omega range (default: the model's, as isocont frf;\n"
+"                      see isocont models)\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --no-frf            skip the frequency response (e.g. a mount-only report)\n"
 "  --mount FILE        also analyse this six-DOF mount file (JSON)\n"
@@ -692,6 +698,45 @@ section_modal (FILE *fp, rpt_state *S, const rpt_run *r)
   return r->status != 0;
 }
 
+/* The axis labels of the overlay plot run rp, with units, from what the
+ * frequency response says it computed (frf.json): its output for a
+ * system file (omega in rad/s), else T_a (the plot's default) or |x1|. */
+static void
+plot_labels (rpt_state *S, rpt_run *rp)
+{
+  json_t *js = load_json (S, "frf.json");
+  const char *what = json_string_value (json_object_get (js, "A1"));
+  const char *out = json_string_value (json_object_get (js, "output"));
+  char lab[160];
+  if (out != NULL)
+    {
+      const char *q;
+      size_t n = 0;
+      char name[96];
+      for (q = out; *q && n + 3 < sizeof name; q++)
+        {
+          if (strchr ("_^{}@&~\\", *q) != NULL)
+            name[n++] = '\\';
+          name[n++] = *q;
+        }
+      name[n] = '\0';
+      run_arg (rp, "--xlabel");
+      run_arg (rp, "excitation frequency ω (rad/s)");
+      /* normalised by the base amplitude: dimensionless, else in m */
+      snprintf (lab, sizeof lab, "|%s|%s, first harmonic (%s)", name,
+                what != NULL && strstr (what, "/ Z") ? "/Z" : "",
+                what != NULL && strstr (what, "/ Z") ? "1" : "m");
+      run_arg (rp, "--ylabel");
+      run_arg (rp, lab);
+    }
+  else if (what != NULL && strstr (what, "T_a") == NULL)
+    {
+      run_arg (rp, "--ylabel");
+      run_arg (rp, "first-harmonic amplitude |x_1| (m)");
+    }
+  json_decref (js);
+}
+
 static int
 section_harmonic (FILE *fp, rpt_state *S, const rpt_run *r, const char *axis)
 {
@@ -794,7 +839,9 @@ int
 cli_report (int argc, char **argv)
 {
   rpt_state S;
-  const char *model = "duffing", *mount = NULL, *axis = "Z", *title = NULL;
+  const char *model = NULL, *mount = NULL, *axis = "Z", *title = NULL;
+  const char *pos[1] = { NULL }, *model_file = NULL;
+  size_t npos = 0;
   const char *nh = NULL, *range = NULL, *stab = "hill";
   cli_setting *set;
   size_t nset = 0, j;
@@ -827,7 +874,7 @@ cli_report (int argc, char **argv)
     };
     const cli_model_opts M = { &model, set, &nset };
     const cli_args A = { "report", report_usage, opt,
-                         sizeof opt / sizeof opt[0], NULL, 0, NULL,
+                         sizeof opt / sizeof opt[0], pos, 1, &npos,
                          CLI_ARGS_TERSE,
                          &M, NULL };
     int st = cli_args_parse (&A, argc, argv);
@@ -840,6 +887,34 @@ cli_report (int argc, char **argv)
       }
     do_frf = !no_frf;
   }
+  if (npos == 1 && strcmp (pos[0], "system") == 0)
+    {
+      /* a system file: --model is its path */
+      if (model == NULL)
+        {
+          fprintf (stderr, "isocont report: model 'system' needs --model "
+                   "FILE.json (a system file, see doc/systems.md)\n");
+          ret = CLI_EUSAGE;
+          goto done;
+        }
+      model_file = model;
+      model = "system";
+    }
+  else if (npos == 1 && model != NULL)
+    {
+      fprintf (stderr, "isocont report: the model is given twice ('%s' and "
+               "--model %s)\n", pos[0], model);
+      ret = CLI_EUSAGE;
+      goto done;
+    }
+  else if (npos == 1)
+    model = pos[0];
+  /* the frequency response only when it was asked for: a model or its
+   * settings, or a report without a mount (then the default duffing) */
+  if (model == NULL && (mount == NULL || nset > 0))
+    model = "duffing";
+  if (model == NULL)
+    do_frf = 0;
   if (S.dir == NULL)
     {
       fprintf (stderr, "isocont report: --out DIR is required\n");
@@ -888,24 +963,35 @@ cli_report (int argc, char **argv)
   if (do_frf)
     {
       /* the model's parameter listing, then the FRF, then its overlay plot */
-      rmodels = run_new (&S, "models", "models.log");
-      if (rmodels == NULL)
-        goto oom;
-      run_arg (rmodels, "models");
-      run_arg (rmodels, model);
-      run_exec (&S, rmodels, "models.txt");
-      if (rmodels->status != 0)
+      if (model_file == NULL)
         {
-          fprintf (stderr, "isocont report: unknown model '%s' (see isocont "
-                   "models)\n", model);
-          ret = CLI_EUSAGE;
-          goto done;
+          rmodels = run_new (&S, "models", "models.log");
+          if (rmodels == NULL)
+            goto oom;
+          run_arg (rmodels, "models");
+          run_arg (rmodels, model);
+          run_exec (&S, rmodels, "models.txt");
+          if (rmodels->status != 0)
+            {
+              const char *near = cli_near_model (model);
+              fprintf (stderr, "isocont report: unknown model '%s'%s%s%s "
+                       "(see isocont models)\n", model,
+                       near ? " (did you mean '" : "", near ? near : "",
+                       near ? "'?)" : "");
+              ret = CLI_EUSAGE;
+              goto done;
+            }
         }
       rf = run_new (&S, "frf", "frf.log");
       if (rf == NULL)
         goto oom;
       run_arg (rf, "frf");
       run_arg (rf, model);
+      if (model_file != NULL)
+        {
+          run_arg (rf, "--model");
+          run_arg (rf, model_file);
+        }
       for (j = 0; j < nset; j++)
         {
           run_arg (rf, set[j].is_preset ? "--preset" : "--set");
@@ -948,20 +1034,10 @@ cli_report (int argc, char **argv)
           run_arg (rp, "plot");
           run_arg (rp, path_in (&S, "frf.csv", p, sizeof p));
           run_arg (rp, "--label");
-          run_arg (rp, model);
+          run_arg (rp, model_file ? model_file : model);
           run_arg (rp, "--title");
-          run_arg (rp, model);
-          {
-            /* the amplitude label the model states (T_a or |x1|) */
-            json_t *js = load_json (&S, "frf.json");
-            const char *what = json_string_value (json_object_get (js, "A1"));
-            if (what != NULL)
-              {
-                run_arg (rp, "--ylabel");
-                run_arg (rp, what);
-              }
-            json_decref (js);
-          }
+          run_arg (rp, model_file ? model_file : model);
+          plot_labels (&S, rp);
           snprintf (img, sizeof img, "frf_ta_phase.%s", S.ext);
           run_arg (rp, "--out");
           run_arg (rp, path_in (&S, img, p, sizeof p));
@@ -1049,6 +1125,11 @@ cli_report (int argc, char **argv)
     {
       fputs ("<section id=\"model\"><h2>Model</h2>\n<p>Model <code>", fp);
       h_esc (fp, model);
+      if (model_file != NULL)
+        {
+          fputs ("</code>, the system file <code>", fp);
+          h_esc (fp, model_file);
+        }
       fputs ("</code>; settings in command-line order:", fp);
       if (nset == 0)
         fputs (" the defaults", fp);
@@ -1059,9 +1140,14 @@ cli_report (int argc, char **argv)
           h_esc (fp, set[j].arg);
           fputs ("</code>", fp);
         }
-      fputs (".  Parameters, units and defaults of the model "
-             "(<code>isocont models</code>):</p>\n", fp);
-      h_file_pre (fp, &S, "models.txt", "models", 20000);
+      if (model_file == NULL)
+        {
+          fputs (".  Parameters, units and defaults of the model "
+                 "(<code>isocont models</code>):</p>\n", fp);
+          h_file_pre (fp, &S, "models.txt", "models", 20000);
+        }
+      else
+        fputs (" (doc/systems.md describes the file).</p>\n", fp);
       fputs ("</section>\n", fp);
       bad |= section_frf (fp, &S, rf, rp);
     }

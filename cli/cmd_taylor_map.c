@@ -105,7 +105,7 @@ cmap_parse_list (const char *s, const char *what, double **v, size_t *n)
 void
 cmap_progress_init (cmap_progress *p, const char *what, int quiet)
 {
-  p->tty = !quiet && isatty (2);
+  p->tty = cli_progress_wanted (quiet);
   p->t0 = p->last = cmap_wall ();
   p->what = what;
 }
@@ -117,10 +117,11 @@ cmap_progress_fn (size_t done, size_t total, void *data)
   double t = cmap_wall ();
   if (p->tty && (t - p->last > 0.25 || done == total))
     {
-      double rate = done / fmax (t - p->t0, 1e-9);
-      double eta = (double) (total - done) / fmax (rate, 1e-9);
-      fprintf (stderr, "\r  %s: %zu / %zu cells  %.1f cells/s  ETA %.0f s   ",
-               p->what, done, total, rate, eta);
+      char extra[48];
+      snprintf (extra, sizeof extra, "%.1f cells/s",
+                (double) done / fmax (t - p->t0, 1e-9));
+      cli_progress_line (p->what, (double) done, (double) total, "cells",
+                         extra, t - p->t0);
       p->last = t;
     }
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop after this cell */
@@ -130,7 +131,7 @@ void
 cmap_progress_end (cmap_progress *p)
 {
   if (p->tty && p->last > p->t0)
-    fprintf (stderr, "\r%76s\r", "");
+    cli_progress_clear ();
 }
 
 char *

@@ -188,6 +188,49 @@ cli_progress_stop (void)
   return cli_signal_caught != 0;
 }
 
+/* ---- progress ---------------------------------------------------------- */
+
+int
+cli_progress_forced (void)
+{
+  const char *e = getenv ("ISOCONT_PROGRESS");
+  return e != NULL && strcmp (e, "1") == 0;
+}
+
+int
+cli_progress_wanted (int quiet)
+{
+  return !quiet && (isatty (2) || cli_progress_forced ());
+}
+
+void
+cli_progress_line (const char *what, double done, double total,
+                   const char *unit, const char *extra, double elapsed)
+{
+  int tty = isatty (2);
+  double f = total > 0 ? done / total : 0.0;
+  char left[64];
+  if (f > 1.0)
+    f = 1.0;
+  if (f > 0.0 && elapsed > 0.0)
+    snprintf (left, sizeof left, "about %.0f s left",
+              elapsed / f * (1.0 - f));
+  else
+    snprintf (left, sizeof left, "time left unknown");
+  fprintf (stderr, "%s  %s: %.4g / %.4g %s (%.0f %%)%s%s, %.1f s elapsed, "
+           "%s%s", tty ? "\r" : "", what, done, total, unit, 100.0 * f,
+           extra != NULL ? ", " : "", extra != NULL ? extra : "", elapsed,
+           left, tty ? "   " : "\n");
+  fflush (stderr);
+}
+
+void
+cli_progress_clear (void)
+{
+  if (isatty (2))
+    fprintf (stderr, "\r%100s\r", "");
+}
+
 /* ---- output safety: the cli_* wrappers of atomic.h ------------------- */
 
 FILE *

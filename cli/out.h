@@ -207,6 +207,25 @@ int cli_interrupted (void);
 /* 1 if a signal was caught: the return value for progress callbacks that
  * stop the library run (CONT_ESTOPPED) on a signal. */
 int cli_progress_stop (void);
+
+/* ---- progress of long runs (common.c) ----------------------------------
+ *
+ * Shown on stderr when it is a terminal, or when the environment variable
+ * ISOCONT_PROGRESS is 1 (then from the first update, one line each, for a
+ * log), never with --quiet. */
+
+/* 1 if progress is to be shown (not quiet, and a terminal or forced). */
+int cli_progress_wanted (int quiet);
+/* 1 if the environment forces progress (ISOCONT_PROGRESS=1). */
+int cli_progress_forced (void);
+/* One progress line: "  WHAT: DONE / TOTAL UNIT (P %)[, EXTRA], E s
+ * elapsed, about R s left", the time left estimated at the mean rate so
+ * far, elapsed / done * (total - done) ("time left unknown" before any
+ * progress).  On a terminal it overwrites the previous line (\r). */
+void cli_progress_line (const char *what, double done, double total,
+                        const char *unit, const char *extra, double elapsed);
+/* Clears the progress line of a terminal (nothing for a log). */
+void cli_progress_clear (void);
 /* CLI_EINTR / CLI_ETERM for the signal caught (CLI_OK if none). */
 int cli_interrupt_status (void);
 /* Prints "isocont CMD: interrupted by signal, wrote N WHAT" on stderr

@@ -228,7 +228,7 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
                "unset x2tics\nunset x2label\nset xtics mirror\n"
                "set format y '%%g'\nset format x '%%g'\n"
                "set tmargin at screen 0.40\nset bmargin at screen 0.10\n"
-               "set ylabel 'phase φ (deg)'\nset xlabel '%s'\nset key off\n",
+               "set ylabel 'phase (deg)'\nset xlabel '%s'\nset key off\n",
            xl);
   put_plot (fp, info, 1);
   fprintf (fp, "unset multiplot\n");

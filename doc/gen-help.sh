@@ -76,6 +76,15 @@ man)
       echo ".fi"
     done
   fi
+  # the exit codes every command shares (cli/cli.h, doc/errors.md)
+  echo ".SH EXIT STATUS"
+  echo ".TP"; echo ".B 0"; echo "success"
+  echo ".TP"; echo ".B 1"; echo "bad input (unknown model, parameter, preset or option, invalid value); a message on standard error"
+  echo ".TP"; echo ".B 2"; echo "numerical failure: the run stopped early; what was computed is still written"
+  echo ".TP"; echo ".B 3"; echo "input/output error; no truncated file is left"
+  echo ".TP"; echo ".B 130"; echo "stopped by SIGINT (Ctrl-C): what was finished is written as complete files"
+  echo ".TP"; echo ".B 143"; echo "stopped by SIGTERM, as for 130"
+  echo ".PP"; echo "The full table is doc/errors.md."
   echo ".SH SEE ALSO"
   echo ".BR isocont (1)"
   ;;

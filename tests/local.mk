@@ -196,5 +196,5 @@ tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
 CLEANFILES += t_mount_cli.*
 
 # ---- names, plots, docs and progress a user can rely on (the command line)
-TESTS += tests/t_names.sh tests/t_plot_labels.sh
-EXTRA_DIST += tests/t_names.sh tests/t_plot_labels.sh
+TESTS += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh
+EXTRA_DIST += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh

@@ -59,7 +59,7 @@ grep -q 'Ω = √2' txt; ok $? "frf qzs: the isolation frequency sqrt(2) is mark
 grep -q '^set logscale y' qzs.gp; ok $? "frf qzs: log transmissibility axis"
 "$I" frf qzs --preset table3-1 --set Zhat=0.045 --range 0.01:3 --plot qzsp.svg --plot-phase --quiet > /dev/null 2>&1
 labels_ok "frf qzs --plot-phase" qzsp.svg
-grep -q '^R|phase φ (deg)$' txt; ok $? "frf --plot-phase: a phase panel"
+grep -q '^R|phase (deg)$' txt; ok $? "frf --plot-phase: a phase panel"
 [ "$(grep -c '^set lmargin at screen 0.11' qzsp.gp)" -ge 1 ] \
   && [ "$(grep -c '^set rmargin at screen 0.96' qzsp.gp)" -ge 1 ]
 ok $? "frf --plot-phase: fixed margins, the panels share their Omega axis"
