@@ -117,12 +117,16 @@ exf_plot (const char *base, const char *out, int ncurves, int points,
     return;
   fprintf (g, "set terminal pngcairo size 900,600\nset output '%s.png'\n"
            "set datafile separator ','\nset key autotitle columnheader\n"
-           "set title '%s'\nset xlabel 'Omega'\nset ylabel '%s'\n%s"
+           "set title '%s'\nset xlabel 'Omega = omega/omega0 (1)'\n"
+           "set ylabel '%s'\n%sset key outside right\n"
            "set grid\nplot ", out, title, ylabel,
            logy ? "set logscale y\n" : "");
+  /* stable (and not computed, column 7) parts solid, unstable dashed */
   for (i = 0; i < ncurves; i++)
-    fprintf (g, "%s'%s.csv' index %d using 2:%d with lines title columnhead(1)",
-             i ? ", \\\n     " : "", base, i, ycol);
+    fprintf (g, "%s'%s.csv' index %d using 2:($7 != 0 ? $%d : NaN) with "
+             "lines lc %d title columnhead(1), \\\n     '' index %d using "
+             "2:($7 == 0 ? $%d : NaN) with lines lc %d dt 2 notitle",
+             i ? ", \\\n     " : "", base, i, ycol, i + 1, i, ycol, i + 1);
   if (points)
     fprintf (g, ", \\\n     '%s.csv' index %d using 2:%d with points pt 6 "
              "title columnhead(1)", base, ncurves, ycol);

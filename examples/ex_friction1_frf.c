@@ -84,12 +84,12 @@ main (int argc, char **argv)
     }
   fclose (csv);
   snprintf (s2, sizeof s2, "friction1 (Table 3-5), %s varied", what);
-  exf_plot (base, base, ok, 0, 3, "T_a", 1, s2);
+  exf_plot (base, base, ok, 0, 3, "transmissibility Ta (1)", 1, s2);
   if (strcmp (mode, "xi") == 0)
     {
       /* same CSV, relative transmissibility (Fig. 3-28) */
       snprintf (s1, sizeof s1, "%s_Tr", base);
-      exf_plot (base, s1, ok, 0, 5, "T_r", 1, s2);
+      exf_plot (base, s1, ok, 0, 5, "relative transmissibility Tr (1)", 1, s2);
     }
   printf ("wrote %s.csv\n", base);
   return ok ? 0 : 1;

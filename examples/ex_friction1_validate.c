@@ -72,11 +72,17 @@ main (void)
         fprintf (g, "set terminal pngcairo size 900,600\n"
                  "set output 'ex_friction1_validate.png'\n"
                  "set datafile separator ','\nset key autotitle columnheader\n"
-                 "set logscale y\nset xlabel 'Omega'\nset ylabel 'T_a'\n"
+                 "set logscale y\nset xlabel 'Omega = omega/omega0 (1)'\n"
+                 "set ylabel 'transmissibility Ta (1)'\nset key outside right\n"
                  "set title 'friction1, Z/a = 0.035: HBM vs time "
                  "integration'\nplot 'ex_friction1_validate.csv' index 0 "
-                 "using 2:3 with lines, '' index 1 using 2:3 with lines, "
-                 "'' index 2 using 2:3 with points pt 6\n");
+                 "using 2:($7 != 0 ? $3 : NaN) with lines lc 1 title "
+                 "columnhead(1), '' index 0 using 2:($7 == 0 ? $3 : NaN) "
+                 "with lines lc 1 dt 2 title 'unstable (dashed)', "
+                 "'' index 1 using 2:($7 != 0 ? $3 : NaN) with lines lc 2 "
+                 "title columnhead(1), '' index 1 using 2:($7 == 0 ? $3 : "
+                 "NaN) with lines lc 2 dt 2 notitle, '' index 2 using 2:3 "
+                 "with points pt 6 title 'time integration'\n");
         fclose (g);
         if (GNUPLOT_PATH[0] && system ("'" GNUPLOT_PATH "' "
                                        "ex_friction1_validate.gp") != 0)

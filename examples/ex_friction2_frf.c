@@ -93,13 +93,13 @@ main (int argc, char **argv)
       iso_model_free (m);
     }
   fclose (csv);
-  exf_plot (base, base, ok, isfs, 3, "T_a", 1,
+  exf_plot (base, base, ok, isfs, 3, "transmissibility Ta (1)", 1,
             isfs ? "friction2 (Table 3-6), Fs varied, Z/a = 0.045"
                  : "friction2 (Table 3-6), Z/a varied, Fs = 10 N");
   if (isfs)
     {
       snprintf (fn, sizeof fn, "%s_phase", base);
-      exf_plot (base, fn, ok, 1, 4, "phase of T_a (deg)", 0,
+      exf_plot (base, fn, ok, 1, 4, "phase of Ta (deg)", 0,
                 "friction2 (Table 3-6): phase, Fs varied (Fig. 3-33)");
     }
   printf ("wrote %s.csv\n", base);

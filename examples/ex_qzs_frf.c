@@ -166,11 +166,17 @@ main (int argc, char **argv)
     {
       fprintf (gp, "set terminal pngcairo noenhanced size 900,600\n"
                    "set output 'ex_qzs_%s.png'\nset datafile separator ','\n"
-                   "set logscale y\nset grid\nset xlabel 'Omega'\n"
-                   "set ylabel 'T_a'\nplot ", mode);
+                   "set logscale y\nset grid\n"
+                   "set xlabel 'Omega = omega/omega0 (1)'\n"
+                   "set ylabel 'transmissibility Ta (1)'\n"
+                   "set key outside right\nplot ", mode);
+      /* stable (and not computed) parts solid, unstable dashed */
       for (j = 0; j < ns; j++)
-        fprintf (gp, "%s'ex_qzs_%s.csv' index %d using 2:3 with lines "
-                     "title columnhead(1)", j ? ", \\\n     " : "", mode, j);
+        fprintf (gp, "%s'ex_qzs_%s.csv' index %d using 2:($8 != 0 ? $3 : "
+                     "NaN) with lines lc %d title columnhead(1), \\\n"
+                     "     '' index %d using 2:($8 == 0 ? $3 : NaN) with "
+                     "lines lc %d dt 2 notitle", j ? ", \\\n     " : "", mode,
+                 j, j + 1, j, j + 1);
       fprintf (gp, "\n");
       fclose (gp);
       if (GNUPLOT_PATH[0] != '\0')
