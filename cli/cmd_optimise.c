@@ -95,12 +95,34 @@ jnum (double v)
   return isfinite (v) ? json_real (v) : json_null ();
 }
 
-/* opt_params.stop: ends the optimisation on SIGINT/SIGTERM (after the
- * evaluation running). */
+/* The progress of a run: evaluations done of at most maxeval per start
+ * times the starts (an upper bound: a start may converge earlier). */
+typedef struct
+{
+  int on;
+  size_t done, total;
+  double t0, last;
+} opt_progress;
+
+/* opt_params.stop, polled after every evaluation: the progress line
+ * (every 0.25 s, from the first when forced) and the end of the
+ * optimisation on SIGINT/SIGTERM (after the evaluation running). */
 static int
 opt_stop (void *data)
 {
-  (void) data;
+  opt_progress *pg = data;
+  if (pg != NULL && pg->on)
+    {
+      double t = cli_progress_clock ();
+      pg->done++;
+      if (t - pg->last > 0.25 || (pg->last == pg->t0 && cli_progress_forced ()))
+        {
+          cli_progress_line ("optimise", (double) pg->done,
+                             (double) pg->total, "evaluations (at most)",
+                             NULL, t - pg->t0);
+          pg->last = t > pg->t0 ? t : pg->t0 + 1e-9;
+        }
+    }
   return cli_progress_stop ();
 }
 
@@ -332,6 +354,7 @@ cli_optimise (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, ncons = 0, i;
   int quiet = 0, ret = CLI_OK, st, nz = 0, nx0 = 0, range_set = 0;
+  opt_progress prog;
   double zl[MAXLIST], x0[MAXLIST];
   opt_params par = opt_params_default ();
   const iso_model_type *T;
@@ -440,6 +463,13 @@ cli_optimise (int argc, char **argv)
     goto usage_err;
   if (x0s && (nx0 = parse_list (x0s, "--x0", x0, MAXLIST)) < 0)
     goto usage_err;
+  prog.on = cli_progress_wanted (quiet);
+  prog.done = 0;
+  /* maxeval 0: the library's default, at most 200 (global algorithms) */
+  prog.total = (size_t) (par.maxeval > 0 ? par.maxeval : 200)
+               * (par.multistart > 0 ? par.multistart : 1);
+  prog.t0 = prog.last = cli_progress_clock ();
+  par.stop_data = &prog;
   op = opt_problem_alloc (T, &par, &st);
   if (op == NULL)
     {
@@ -481,6 +511,8 @@ cli_optimise (int argc, char **argv)
       goto usage_err;
     }
   st = opt_problem_solve (op, x0s ? x0 : NULL);
+  if (prog.on && prog.last > prog.t0)
+    cli_progress_clear ();
   r = opt_problem_result (op);
   if (r == NULL)
     {

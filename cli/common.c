@@ -17,6 +17,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <jansson.h>
@@ -222,6 +223,14 @@ cli_progress_line (const char *what, double done, double total,
            extra != NULL ? ", " : "", extra != NULL ? extra : "", elapsed,
            left, tty ? "   " : "\n");
   fflush (stderr);
+}
+
+double
+cli_progress_clock (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
 }
 
 void

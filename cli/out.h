@@ -226,6 +226,8 @@ void cli_progress_line (const char *what, double done, double total,
                         const char *unit, const char *extra, double elapsed);
 /* Clears the progress line of a terminal (nothing for a log). */
 void cli_progress_clear (void);
+/* A monotonic clock (s) for the elapsed time of progress lines. */
+double cli_progress_clock (void);
 /* CLI_EINTR / CLI_ETERM for the signal caught (CLI_OK if none). */
 int cli_interrupt_status (void);
 /* Prints "isocont CMD: interrupted by signal, wrote N WHAT" on stderr

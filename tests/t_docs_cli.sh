@@ -60,6 +60,11 @@ ISOCONT_PROGRESS=1 "$ISOCONT" sweep qzs --param Zhat=0.02:0.03:3 --harmonics 1 >
 grep -q -E '^  sweep: 3 / 3 cells \(100 %\), .* s elapsed, about 0 s left$' err.txt
 r=$?; [ $r -eq 0 ] || diag err.txt
 ok $r "sweep progress: cells done / total, time left"
+ISOCONT_PROGRESS=1 "$ISOCONT" optimise friction2 --preset table3-6 --vars Fs:1:40 \
+  --objective peak --harmonics 1 --maxeval 4 > /dev/null 2> err.txt
+grep -q -E '^  optimise: 1 / 4 evaluations \(at most\) \(25 %\), .* s elapsed, about [0-9]+ s left$' err.txt
+r=$?; [ $r -eq 0 ] || diag err.txt
+ok $r "optimise progress: evaluations done / at most, time left"
 "$ISOCONT" frf qzs --harmonics 3 --csv /dev/null --quiet > /dev/null 2> err.txt
 ! grep -q 'elapsed' err.txt; ok $? "no progress with --quiet or without a terminal"
 tap_done
