@@ -135,6 +135,28 @@ omega_span (const iso_frf_result *r, double *lo, double *hi)
     }
 }
 
+/* omega0 (rad/s) of a built-in model run with SI parameters (a setting
+ * of an ISO_PHYSICAL parameter), from the model's omega0; NaN otherwise. */
+static double
+si_omega0 (const iso_model *m)
+{
+  const iso_model_type *T = iso_model_type_of (m);
+  const char *const *names;
+  const double *values;
+  size_t n = iso_model_settings (m, &names, &values), i, k;
+  int si = 0;
+  double w0;
+  if (T->omega0 == NULL || nsys_of_type (T) != NULL)
+    return NAN;
+  for (i = 0; i < n; i++)
+    for (k = 0; k < T->nparams; k++)
+      if (T->params[k].kind == ISO_PHYSICAL
+          && strcmp (T->params[k].name, names[i]) == 0)
+        si = 1;
+  w0 = si ? T->omega0 (n, names, values) : NAN;
+  return isfinite (w0) && w0 > 0 ? w0 : NAN;
+}
+
 /* A round tic step (1, 2 or 5 times a power of ten) giving about five
  * tics over span > 0. */
 static double
@@ -155,7 +177,7 @@ put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
   const iso_model_type *T = iso_model_type_of (info->model);
   int sysfile = nsys_of_type (T) != NULL;
   char xl[256], yl[256];
-  double lo, hi;
+  double lo, hi, w0 = si_omega0 (info->model);
   cli_frf_labels (info->model, xl, yl, sizeof xl);
   omega_span (r, &lo, &hi);
   fprintf (fp, "set grid xtics ytics\nset mxtics\n");
@@ -173,6 +195,13 @@ put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
                  "set x2tics %.6g\nset format x2 '%%g'\n"
                  "set x2label 'frequency f = ω/2π (Hz)'\n",
              tic_step ((hi - lo) / (2.0 * M_PI)));
+  else if (isfinite (w0) && hi > lo)
+    /* SI parameters: the physical frequency f = Omega omega0 / (2 pi) */
+    fprintf (fp, "set link x2 via x*%.10g inverse x/%.10g\n"
+                 "set x2tics %.6g\nset format x2 '%%g'\n"
+                 "set x2label 'frequency f = Ω ω_0/2π (Hz), ω_0 = %.4g rad/s'\n",
+             w0 / (2.0 * M_PI), w0 / (2.0 * M_PI),
+             tic_step ((hi - lo) * w0 / (2.0 * M_PI)), w0);
   fprintf (fp, "set ylabel '%s'\n", yl);
   if (panels == 1)
     fprintf (fp, "set xlabel '%s'\n", xl);
@@ -220,9 +249,17 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
     }
   fprintf (fp, "set multiplot title '%s, H = %zu' noenhanced\n", T->name,
            info->par->nh);
-  fprintf (fp, "set size 1, 0.62\nset origin 0, 0.38\n"
-               "set tmargin at screen 0.88\nset bmargin at screen 0.45\n");
-  put_axes (fp, info, r, 2);
+  {
+    /* a top (Hz) axis takes room between the legend and the panel */
+    int x2 = nsys_of_type (T) != NULL || isfinite (si_omega0 (info->model));
+    fprintf (fp, "set size 1, 0.62\nset origin 0, 0.38\n"
+                 "set tmargin at screen %.2f\nset bmargin at screen 0.45\n",
+             x2 ? 0.80 : 0.88);
+    put_axes (fp, info, r, 2);
+    if (x2)
+      fprintf (fp, "set key at screen 0.535, 0.935 center center "
+                   "horizontal\n");
+  }
   put_plot (fp, info, 0);
   fprintf (fp, "unset arrow\nunset label\nunset logscale y\n"
                "unset x2tics\nunset x2label\nset xtics mirror\n"

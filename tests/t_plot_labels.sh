@@ -63,6 +63,12 @@ grep -q '^R|phase (deg)$' txt; ok $? "frf --plot-phase: a phase panel"
 [ "$(grep -c '^set lmargin at screen 0.11' qzsp.gp)" -ge 1 ] \
   && [ "$(grep -c '^set rmargin at screen 0.96' qzsp.gp)" -ge 1 ]
 ok $? "frf --plot-phase: fixed margins, the panels share their Omega axis"
+# SI parameters: a physical frequency axis, omega0 = sqrt(kv/m) = 100 rad/s
+"$I" frf qzs --set m=2 --set kv=20000 --harmonics 3 --plot si.svg --quiet > /dev/null 2>&1
+labels_ok "frf qzs in SI units" si.svg
+grep -q '^H|frequency f = Ω ω0/2π (Hz), ω0 = 100 rad/s$' txt; ok $? "SI run: a Hz axis with omega0 = sqrt(kv/m) = 100 rad/s"
+"$I" frf qzs --harmonics 3 --plot nosi.svg --quiet > /dev/null 2>&1
+svgtext nosi.svg > txt2; ! grep -q '(Hz)' txt2; ok $? "dimensionless run: no Hz axis"
 "$I" optimise friction2 --preset table3-6 --set Zhat=0.045 --vars Fs:1:40 --objective peak --harmonics 1 --plot opt.svg > /dev/null 2>&1
 labels_ok "optimise" opt.svg
 "$I" taylor-map --orders 3 --Zhat 0.030,0.034,0.036,0.040 --xi 0.015,0.017,0.02,0.022 --harmonics 1 --plot map.svg > /dev/null 2>&1

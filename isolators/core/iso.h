@@ -224,6 +224,11 @@ const char *const *iso_model_pnames (const iso_model *m);
 /* Index of a group in p[] by name or alias ((size_t)-1 if none). */
 size_t iso_model_pindex (const iso_model *m, const char *name);
 const double *iso_model_options (const iso_model *m);
+/* The settings recorded on m, in order (presets expanded, aliases as
+ * their parameters): *names and *values (either may be NULL) point at
+ * m's arrays, valid until the next setting; returns their count. */
+size_t iso_model_settings (const iso_model *m, const char *const **names,
+                           const double **values);
 /* The message of the last failure of a function on m ("no model" for
  * NULL); owned by m, valid until its next call. */
 const char *iso_model_errmsg (const iso_model *m);

@@ -388,6 +388,17 @@ iso_model_pindex (const iso_model *m, const char *name)
   return (size_t) -1;
 }
 
+size_t
+iso_model_settings (const iso_model *m, const char *const **names,
+                    const double **values)
+{
+  if (names != NULL)
+    *names = m != NULL ? (const char *const *) m->nameptr : NULL;
+  if (values != NULL)
+    *values = m != NULL ? m->values : NULL;
+  return m != NULL ? m->nset : 0;
+}
+
 const double *
 iso_model_options (const iso_model *m)
 {
