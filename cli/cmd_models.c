@@ -56,6 +56,31 @@ put_wrapped (const char *text, size_t col, size_t indent)
   putchar ('\n');
 }
 
+/* Prints a preset's settings "(a=1,b=2,...)" from column indent, broken
+ * after a comma where a line would pass MODELS_WIDTH (no spaces added, so
+ * each line can be copied into --set). */
+static void
+put_settings (const char *set, size_t indent)
+{
+  const char *s = set;
+  size_t c = indent + 1;
+  printf ("%*s(", (int) indent, "");
+  while (*s != '\0')
+    {
+      size_t n = strcspn (s, ",");
+      int comma = s[n] == ',';
+      if (c > indent + 1 && c + n + 2 > MODELS_WIDTH)
+        {
+          printf ("\n%*s", (int) indent + 1, "");
+          c = indent + 1;
+        }
+      printf ("%.*s%s", (int) n, s, comma ? "," : "");
+      c += n + (size_t) comma;
+      s += n + (size_t) comma;
+    }
+  printf (")\n");
+}
+
 static void
 print_kind (const iso_model_type *T, int kind, const char *title)
 {
@@ -107,7 +132,7 @@ print_model (const iso_model_type *T)
         {
           printf ("    %-12s ", T->presets[i].name);
           put_wrapped (T->presets[i].doc, 17, 17);
-          printf ("    %-12s (%s)\n", "", T->presets[i].settings);
+          put_settings (T->presets[i].settings, 17);
         }
     }
   printf ("\n");

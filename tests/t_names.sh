@@ -23,8 +23,12 @@ done
 "$ISOCONT" models qzs > models.txt
 grep -q 'zeta = xi' models.txt && grep -q 'kh = kh_each' models.txt
 ok $? "isocont models lists the aliases"
-! awk 'length > 79 { bad = 1 } END { exit !bad }' models.txt
-ok $? "isocont models: no line is cut off past 79 columns"
+"$ISOCONT" models > all.txt
+! awk 'length > 79 { bad = 1 } END { exit !bad }' all.txt
+ok $? "isocont models: no line of any model runs past 79 columns"
+# the wrapped preset settings still join into the preset's setting list
+tr -d ' \n' < all.txt | grep -q '(m=7,kv=11500,kstc=92000,a=0.0475,L0=0.05,xi=0.01,kdyn_A=-67.39,'
+ok $? "isocont models: wrapped preset settings lose no character"
 # gamma = 2 kh_each/kv (qzs) and kh_total/kv (friction1): the same springs
 g1=$(param qzs gamma --set kv=20000 --set kh=9000)
 g2=$(param qzs gamma --set kv=20000 --set kh_each=9000)
