@@ -55,6 +55,7 @@ frf_usage (FILE *fp)
 "                      the CSV (columns A1_<dof>,phase_<dof>)\n"
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
+"  --plot-phase        the plot also has the phase in a panel below\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
 "  --quiet             no summary and no progress\n"
@@ -83,8 +84,9 @@ frf_usage (FILE *fp)
 
 typedef struct
 {
-  int tty;
+  int tty; /* progress wanted (cli_progress_wanted) */
   double t0, last;
+  double w0, w1, lo, hi; /* the Omega range, and the part covered so far */
 } progress_state;
 
 static double
@@ -95,17 +97,26 @@ wall (void)
   return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
 }
 
-/* Progress on stderr when it is a terminal, after 0.5 s, every 0.2 s. */
+/* Progress on stderr (cli_progress_wanted), after 0.5 s (at once when
+ * forced), every 0.2 s: the Omega range covered so far of the whole. */
 static int
 frf_progress (size_t npoints, double omega, double A1, void *data)
 {
   progress_state *ps = data;
   double t = wall ();
-  if (ps->tty && t - ps->t0 > 0.5 && t - ps->last > 0.2)
+  if (npoints <= 1 || omega < ps->lo)
+    ps->lo = omega;
+  if (npoints <= 1 || omega > ps->hi)
+    ps->hi = omega;
+  if (ps->tty && (t - ps->t0 > 0.5 || cli_progress_forced ())
+      && (t - ps->last > 0.2 || ps->last == ps->t0))
     {
-      fprintf (stderr, "\r  %6zu points  Omega = %-10.6g  A1 = %-12.6g", npoints,
-               omega, A1);
-      ps->last = t;
+      char extra[96];
+      snprintf (extra, sizeof extra, "%zu points, Omega = %.6g, A1 = %.6g",
+                npoints, omega, A1);
+      cli_progress_line ("frf", ps->hi - ps->lo, ps->w1 - ps->w0,
+                         "of the Omega range", extra, t - ps->t0);
+      ps->last = t > ps->t0 ? t : ps->t0 + 1e-9;
     }
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
@@ -168,7 +179,7 @@ cli_frf (int argc, char **argv)
   iso_model *m = NULL;
   iso_frf *f = NULL;
   iso_frf_result *r = NULL;
-  cli_run_info info;
+  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0 };
   progress_state ps;
   char err[512];
 
@@ -199,7 +210,9 @@ cli_frf (int argc, char **argv)
         0, "--max-points must be >= 1", NULL },
       { "--coeffs", NULL, 1, cli_opt_flag, &coeffs, NULL, 0, 0, NULL, NULL },
       { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
-      { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL }
+      { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL },
+      { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
+        NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -307,9 +320,11 @@ cli_frf (int argc, char **argv)
                                                      : CLI_ENUMERIC;
       goto out;
     }
-  ps.tty = !quiet && isatty (2);
+  ps.tty = cli_progress_wanted (quiet);
   ps.t0 = wall ();
   ps.last = ps.t0;
+  ps.w0 = ps.lo = par.omega_start;
+  ps.w1 = ps.hi = par.omega_end;
   st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
   while (hauto && r != NULL && r->hconv_checked && !r->hconv_ok
          && r->hconv_recommended > par.nh && r->hconv_recommended <= 63
@@ -331,7 +346,7 @@ cli_frf (int argc, char **argv)
       st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
     }
   if (ps.tty && ps.last > ps.t0)
-    fprintf (stderr, "\r%72s\r", "");
+    cli_progress_clear ();
   if (r == NULL)
     {
       fprintf (stderr, "isocont frf: %s\n", iso_strerror (st));

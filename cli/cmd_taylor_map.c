@@ -105,7 +105,7 @@ cmap_parse_list (const char *s, const char *what, double **v, size_t *n)
 void
 cmap_progress_init (cmap_progress *p, const char *what, int quiet)
 {
-  p->tty = !quiet && isatty (2);
+  p->tty = cli_progress_wanted (quiet);
   p->t0 = p->last = cmap_wall ();
   p->what = what;
 }
@@ -117,10 +117,11 @@ cmap_progress_fn (size_t done, size_t total, void *data)
   double t = cmap_wall ();
   if (p->tty && (t - p->last > 0.25 || done == total))
     {
-      double rate = done / fmax (t - p->t0, 1e-9);
-      double eta = (double) (total - done) / fmax (rate, 1e-9);
-      fprintf (stderr, "\r  %s: %zu / %zu cells  %.1f cells/s  ETA %.0f s   ",
-               p->what, done, total, rate, eta);
+      char extra[48];
+      snprintf (extra, sizeof extra, "%.1f cells/s",
+                (double) done / fmax (t - p->t0, 1e-9));
+      cli_progress_line (p->what, (double) done, (double) total, "cells",
+                         extra, t - p->t0);
       p->last = t;
     }
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop after this cell */
@@ -130,7 +131,7 @@ void
 cmap_progress_end (cmap_progress *p)
 {
   if (p->tty && p->last > p->t0)
-    fprintf (stderr, "\r%76s\r", "");
+    cli_progress_clear ();
 }
 
 char *
@@ -658,8 +659,8 @@ write_plot (const char *image, const iso_map_taylor_result *r, char *err,
   fprintf (fp, "set multiplot layout 1,%zu title 'Taylor-model error E_n "
            "[%%] (log colour); x: unbounded'\n", r->norders);
   fprintf (fp, "set logscale cb\nset cbrange [1e-6:1e3]\nset format cb "
-           "'10^{%%L}'\nset palette rgb 33,13,10\nset xlabel '%s'\nset "
-           "ylabel '%s'\nset key bottom right opaque\n",
+           "'10^{%%L}'\nset palette rgb 33,13,10\nset xlabel '%s (1)'\nset "
+           "ylabel '%s (1)'\nset key bottom right opaque\n",
            col == 2 ? "{/Symbol x}" : axis_label[col],
            row == 3 ? "Z/a" : axis_label[row]);
   {

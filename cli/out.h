@@ -36,6 +36,7 @@ typedef struct
   const char *stability; /* "hill", "monodromy" or "none" */
   const char *model_file; /* the system file of --model, or NULL */
   const cli_units *units; /* physical units, or NULL (none) */
+  int plot_phase; /* 1: the plot has a phase panel below (--plot-phase) */
 } cli_run_info;
 
 
@@ -78,6 +79,14 @@ int cli_write_json (const char *path, const cli_run_info *info,
 int cli_write_plot (const char *image, const cli_run_info *info,
                     const iso_frf_result *r, int *rendered, char *err,
                     size_t errlen);
+
+/* The axis labels of an FRF of model m, as gnuplot enhanced text with
+ * units: x the frequency (Omega = omega/omega0, dimensionless, or omega in
+ * rad/s for a system file), y the amplitude A1 (T_a for base-excited
+ * models; the output's name for a system file, in m unless normalised by
+ * the base).  Each is written into a buffer of len bytes. */
+void cli_frf_labels (const iso_model *m, char *xlabel, char *ylabel,
+                     size_t len);
 
 /* ---- shared argument helpers (common.c) -------------------------------- */
 
@@ -242,6 +251,27 @@ int cli_interrupted (void);
 /* 1 if a signal was caught: the return value for progress callbacks that
  * stop the library run (CONT_ESTOPPED) on a signal. */
 int cli_progress_stop (void);
+
+/* ---- progress of long runs (common.c) ----------------------------------
+ *
+ * Shown on stderr when it is a terminal, or when the environment variable
+ * ISOCONT_PROGRESS is 1 (then from the first update, one line each, for a
+ * log), never with --quiet. */
+
+/* 1 if progress is to be shown (not quiet, and a terminal or forced). */
+int cli_progress_wanted (int quiet);
+/* 1 if the environment forces progress (ISOCONT_PROGRESS=1). */
+int cli_progress_forced (void);
+/* One progress line: "  WHAT: DONE / TOTAL UNIT (P %)[, EXTRA], E s
+ * elapsed, about R s left", the time left estimated at the mean rate so
+ * far, elapsed / done * (total - done) ("time left unknown" before any
+ * progress).  On a terminal it overwrites the previous line (\r). */
+void cli_progress_line (const char *what, double done, double total,
+                        const char *unit, const char *extra, double elapsed);
+/* Clears the progress line of a terminal (nothing for a log). */
+void cli_progress_clear (void);
+/* A monotonic clock (s) for the elapsed time of progress lines. */
+double cli_progress_clock (void);
 /* CLI_EINTR / CLI_ETERM for the signal caught (CLI_OK if none). */
 int cli_interrupt_status (void);
 /* Prints "isocont CMD: interrupted by signal, wrote N WHAT" on stderr

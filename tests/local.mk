@@ -226,3 +226,6 @@ check_PROGRAMS += tests/t_frf_cover
 TESTS += tests/t_frf_cover tests/t_frf_cover_cli.sh
 tests_t_frf_cover_LDADD = $(TEST_LIBS_ISO)
 EXTRA_DIST += tests/t_frf_cover_cli.sh
+# ---- names, plots, docs and progress a user can rely on (the command line)
+TESTS += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh
+EXTRA_DIST += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh
