@@ -36,8 +36,10 @@ frf_usage (FILE *fp)
 "  --harmonics H       highest harmonic (default 7)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
 "  --harmonic-set all|odd   harmonic set (default: the model's)\n"
-"  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
-"                      see isocont models; 0.5:3 for duffing)\n"
+"  --range W0:W1|auto  Omega range, 0 < W0 < W1 (default: the model's range,\n"
+"                      see isocont models; 0.5:3 for duffing); auto: the\n"
+"                      model's range, its ends moved out (x 2, at most 4\n"
+"                      times) until the peak and the folds are inside\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
@@ -52,6 +54,9 @@ frf_usage (FILE *fp)
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
 "first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
+"The summary gives the peak (largest A1, any stability) and, when that is\n"
+"not stable, the largest stable response; a largest value on a range end is\n"
+"no peak: it is flagged (JSON \"at_range_end\") with a warning on stderr.\n"
 "Exit status: 0 ok, 1 bad input, 2 the continuation stopped early (the\n"
 "points computed are still written), 3 I/O error, 130/143 interrupted by\n"
 "SIGINT/SIGTERM: the trace stops at the next point and the points traced\n"
@@ -89,6 +94,57 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
 
+/* The peak lines of the summary: the peak and, when it is not stable,
+ * the largest stable response (doc/cli.md, "Peaks, stable peaks and range
+ * ends"). */
+static void
+frf_peaks (FILE *o, const iso_frf_result *r, const char *name)
+{
+  if (r->has_peak)
+    fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s%s)\n", name,
+             r->peak.A1, r->peak.omega,
+             r->peak.stable < 0 ? "stability not computed"
+             : r->peak.stable ? "stable" : "unstable",
+             r->peak_exact ? "" : ", grid maximum",
+             r->peak_at_range_end ? ", at the range end: the true peak lies "
+                                    "outside" : "");
+  if (r->has_peak_stable && !(r->has_peak && r->peak.stable == 1))
+    fprintf (o, "  stable peak %s = %.10g at Omega = %.10g (%s%s)\n", name,
+             r->peak_stable.A1, r->peak_stable.omega,
+             r->peak_stable_where == ISO_FRF_PEAK_BOUNDARY
+                 ? "where a stable part ends: "
+                 : "",
+             r->peak_stable_where == ISO_FRF_PEAK_MAXIMUM ? "stable maximum"
+             : r->peak_stable_where == ISO_FRF_PEAK_GRID  ? "grid maximum"
+             : r->peak_stable_where == ISO_FRF_PEAK_RANGE_END
+                 ? "at the range end"
+                 : cli_peak_where (r->peak_stable_where,
+                                   r->peak_stable.type));
+}
+
+/* The warnings of a largest value on a range end (stderr, also --quiet). */
+static void
+frf_range_warn (const iso_frf_result *r, const iso_frf_params *par,
+                const char *name, int range_auto)
+{
+  int stable_end = r->has_peak_stable
+                   && r->peak_stable_where == ISO_FRF_PEAK_RANGE_END
+                   && !(r->peak_at_range_end
+                        && r->peak.index == r->peak_stable.index);
+  if (r->peak_at_range_end)
+    fprintf (stderr, "isocont frf: warning: the largest %s (%.6g at Omega = "
+             "%.6g) lies at the %s of Omega %g..%g: it is no peak, the true "
+             "peak lies outside%s\n", name, r->peak.A1, r->peak.omega,
+             r->status == CONT_OK ? "range end" : "end of the traced part",
+             par->omega_start, par->omega_end,
+             range_auto ? "" : "; try --range auto or a wider --range");
+  if (stable_end)
+    fprintf (stderr, "isocont frf: warning: the largest stable %s (%.6g at "
+             "Omega = %.6g) lies at the range end%s\n", name,
+             r->peak_stable.A1, r->peak_stable.omega,
+             range_auto ? "" : "; try --range auto or a wider --range");
+}
+
 int
 cli_frf (int argc, char **argv)
 {
@@ -99,7 +155,8 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
-  int range_set = 0, ds_set = 0;
+  int range_set = 0, ds_set = 0, range_auto = 0;
+  iso_frf_auto_info ainfo;
   iso_frf_params par = iso_frf_params_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
@@ -113,6 +170,8 @@ cli_frf (int argc, char **argv)
   if (set == NULL)
     return CLI_EUSAGE;
   {
+    cli_omega_range R = { &par.omega_start, &par.omega_end,
+                                &range_auto };
     const cli_opt opt[] = {
       { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0,
         "--harmonics must be >= 1", NULL },
@@ -120,8 +179,8 @@ cli_frf (int argc, char **argv)
       { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
         (void *) cli_choice_hbset, 0, 0,
         "--harmonic-set: 'all' or 'odd', not '%s'", NULL },
-      { "--range", NULL, 0, cli_opt_range, &par.omega_start, &par.omega_end,
-        0, 0, NULL, &range_set },
+      { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
         "--stability: hill, monodromy or none, not '%s'", NULL },
@@ -194,17 +253,8 @@ cli_frf (int argc, char **argv)
     }
   if (strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     par.store_coeffs = 1; /* for the fitted-range check below */
-  if (!range_set)
-    {
-      /* the model's own default range, where its resonance lies */
-      const iso_model_type *T = iso_model_type_of (m);
-      if (T && T->default_range[1] > T->default_range[0]
-          && T->default_range[0] >= 0)
-        {
-          par.omega_start = T->default_range[0];
-          par.omega_end = T->default_range[1];
-        }
-    }
+  if (!range_set || range_auto) /* the model's range: its resonance */
+    cli_model_range (iso_model_type_of (m), &par.omega_start, &par.omega_end);
   if (!ds_set)
     {
       double xref, wref;
@@ -230,7 +280,15 @@ cli_frf (int argc, char **argv)
   ps.tty = !quiet && isatty (2);
   ps.t0 = wall ();
   ps.last = ps.t0;
-  st = iso_frf_trace (f, NULL, NULL, frf_progress, &ps, &r);
+  if (range_auto) /* the range moved out until the answer is inside */
+    {
+      st = iso_frf_trace_auto (m, &par, NULL, NULL, frf_progress, &ps, &r,
+                               &ainfo);
+      par.omega_start = ainfo.omega_start;
+      par.omega_end = ainfo.omega_end;
+    }
+  else
+    st = iso_frf_trace (f, NULL, NULL, frf_progress, &ps, &r);
   if (ps.tty && ps.last > ps.t0)
     fprintf (stderr, "\r%72s\r", "");
   if (r == NULL)
@@ -272,6 +330,9 @@ cli_frf (int argc, char **argv)
   info.hp = iso_frf_plan (f);
   info.stability = stab;
   info.model_file = model_file;
+  info.range_auto = range_auto ? &ainfo : NULL;
+  frf_range_warn (r, &par, iso_model_type_of (m)->base_excited ? "T_a" : "A1",
+                  range_auto);
   if (csv != NULL)
     {
       if (demo)
@@ -315,12 +376,12 @@ cli_frf (int argc, char **argv)
                "%.3g s\n", T->name, model_file ? " " : "",
                model_file ? model_file : "", r->npoints, par.nh,
                hb_plan_nt (info.hp), par.omega_start, par.omega_end, r->time_s);
-      if (r->has_peak)
-        fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s)\n",
-                 T->base_excited ? "T_a" : "A1", r->peak.A1, r->peak.omega,
-                 r->peak.stable < 0 ? "stability not computed"
-                 : r->peak.stable ? "stable" : "unstable",
-                 r->peak_exact ? "" : ", grid maximum");
+      if (range_auto)
+        fprintf (o, "  range auto: Omega %g..%g %s%s%s\n", ainfo.omega_start,
+                 ainfo.omega_end, ainfo.extensions ? "(extended from the "
+                 "model's range)" : "(the model's range)",
+                 ainfo.contained ? "" : "; not contained: ", ainfo.message);
+      frf_peaks (o, r, T->base_excited ? "T_a" : "A1");
       for (i = 0; i < r->nfolds; i++)
         fprintf (o, "  fold at Omega = %.10g, A1 = %.10g\n", r->folds[i].omega,
                  r->folds[i].A1);
@@ -329,7 +390,7 @@ cli_frf (int argc, char **argv)
                  cont_event_name ((cont_event) r->bif[i].type),
                  r->bif[i].omega, r->bif[i].A1);
       for (i = 0; i < r->nunstable; i++)
-        fprintf (o, "  unstable for Omega in [%.8g, %.8g]\n",
+        fprintf (o, "  unstable for Omega in [%.12g, %.12g]\n",
                  r->unstable[2 * i], r->unstable[2 * i + 1]);
       if (demo)
         fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);

@@ -21,6 +21,7 @@
 #include <unistd.h>
 #include <jansson.h>
 #include "cli.h"
+#include "args.h"
 #include "out.h"
 
 const char *
@@ -103,6 +104,65 @@ cli_parse_range (const char *s, double *w0, double *w1)
       return -1;
     }
   return 0;
+}
+
+/* "W0:W1" with 0 < W0 < W1; messages start "isocont CMD: ". */
+static int
+omega_range (const char *cmd, const char *s, double *w0, double *w1)
+{
+  double a, b;
+  if (cli_parse_range (s, &a, &b) != 0)
+    return -1;
+  if (!(a > 0))
+    {
+      fprintf (stderr, "isocont%s%s: --range: the Omega range must start "
+               "above 0 (W0 > 0: at Omega = 0 there is no vibration, only "
+               "the static deflection), got %s\n", cmd ? " " : "",
+               cmd ? cmd : "", s);
+      return -1;
+    }
+  *w0 = a;
+  *w1 = b;
+  return 0;
+}
+
+int
+cli_parse_omega_range (const char *s, double *w0, double *w1)
+{
+  return omega_range (NULL, s, w0, w1);
+}
+
+int
+cli_opt_omega_range (const struct cli_args *A, const struct cli_opt *o,
+                     const char *val, const char *word)
+{
+  const cli_omega_range *R = o->dst;
+  (void) word;
+  if (strcmp (val, "auto") == 0)
+    {
+      if (R->is_auto == NULL)
+        {
+          fprintf (stderr, "isocont %s: --range auto is not available for "
+                   "this command; give W0:W1 (W0 > 0)\n", A->cmd);
+          return CLI_EUSAGE;
+        }
+      *R->is_auto = 1;
+      return CLI_OK;
+    }
+  if (R->is_auto)
+    *R->is_auto = 0;
+  return omega_range (A->cmd, val, R->w0, R->w1) == 0 ? CLI_OK : CLI_EUSAGE;
+}
+
+int
+cli_model_range (const iso_model_type *T, double *w0, double *w1)
+{
+  if (T == NULL || !(T->default_range[1] > T->default_range[0])
+      || !(T->default_range[0] > 0))
+    return 0;
+  *w0 = T->default_range[0];
+  *w1 = T->default_range[1];
+  return 1;
 }
 
 int

@@ -22,7 +22,14 @@ typedef struct
   const hb_plan *hp;
   const char *stability; /* "hill", "monodromy" or "none" */
   const char *model_file; /* the system file of --model, or NULL */
+  const iso_frf_auto_info *range_auto; /* --range auto: what it did; NULL */
 } cli_run_info;
+
+/* Where a peak lies, for the outputs: "maximum", "grid", "range end", or
+ * for the end of a stable part "fold", "stability change", the event's
+ * name ("NS", "PD", "BP") or "stability boundary" (between two points).
+ * where: ISO_FRF_PEAK_*, type: the mark's cont_event. */
+const char *cli_peak_where (int where, int type);
 
 /* Event label of point i: "" (regular), "peak" (a located maximum),
  * "fold", "PD", "NS", "BP", "stab", "user" (a located minimum). */
@@ -78,6 +85,32 @@ int cli_parse_double (const char *s, const char *what, double *v);
 int cli_parse_size (const char *s, const char *what, size_t *v);
 /* "W0:W1" with finite W0 < W1, W0 >= 0. */
 int cli_parse_range (const char *s, double *w0, double *w1);
+
+/* ---- Omega ranges (doc/cli.md, "Ranges") ------------------------------ */
+
+/* "W0:W1" with finite 0 < W0 < W1: an Omega range (at Omega = 0 there is
+ * no vibration to balance).  Returns 0 or -1 (message on stderr). */
+int cli_parse_omega_range (const char *s, double *w0, double *w1);
+
+/* Destination of cli_opt_omega_range: W0, W1 and, when "auto" is
+ * accepted, the flag it sets (NULL: "auto" is refused). */
+typedef struct
+{
+  double *w0, *w1;
+  int *is_auto;
+} cli_omega_range;
+
+/* Option handler (cli_opt_fn of args.h) of --range W0:W1|auto: dst is a
+ * cli_omega_range; "W0:W1" by cli_parse_omega_range clears *is_auto. */
+struct cli_args;
+struct cli_opt;
+int cli_opt_omega_range (const struct cli_args *A, const struct cli_opt *o,
+                         const char *val, const char *word);
+
+/* The model type's default Omega range (iso_model_type.default_range)
+ * into *w0, *w1 when it has one (0 < W0 < W1): returns 1; else 0 and the
+ * values untouched. */
+int cli_model_range (const iso_model_type *T, double *w0, double *w1);
 
 /* ---- models from system files (model_file.c) --------------------------- */
 

@@ -23,6 +23,25 @@ cli_point_label (const iso_frf_result *r, size_t i)
   return cont_event_name ((cont_event) ev);
 }
 
+const char *
+cli_peak_where (int where, int type)
+{
+  switch (where)
+    {
+    case ISO_FRF_PEAK_MAXIMUM:
+      return "maximum";
+    case ISO_FRF_PEAK_RANGE_END:
+      return "range end";
+    case ISO_FRF_PEAK_BOUNDARY:
+      return type == CONT_EV_NONE ? "stability boundary"
+             : type == CONT_EV_FOLD ? "fold"
+             : type == CONT_EV_STAB ? "stability change"
+                                    : cont_event_name ((cont_event) type);
+    default:
+      return "grid";
+    }
+}
+
 static void
 coef_name (const hb_plan *hp, size_t idx, char *buf, size_t len)
 {

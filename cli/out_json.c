@@ -86,10 +86,46 @@ cli_write_json (const char *path, const cli_run_info *info,
     {
       o = mark_obj (&r->peak, 0);
       json_object_set_new (o, "exact", json_boolean (r->peak_exact));
+      json_object_set_new (o, "at_range_end",
+                           json_boolean (r->peak_at_range_end));
+      json_object_set_new (o, "where", json_string (cli_peak_where (
+                                           r->peak_where, r->peak.type)));
       json_object_set_new (root, "peak", o);
     }
   else
     json_object_set_new (root, "peak", json_null ());
+  if (r->has_peak_stable)
+    {
+      int w = r->peak_stable_where;
+      o = mark_obj (&r->peak_stable, 0);
+      json_object_set_new (o, "exact",
+                           json_boolean (w == ISO_FRF_PEAK_MAXIMUM
+                                         || (w == ISO_FRF_PEAK_BOUNDARY
+                                             && r->peak_stable.type
+                                                    != CONT_EV_NONE)));
+      json_object_set_new (o, "at_range_end",
+                           json_boolean (w == ISO_FRF_PEAK_RANGE_END));
+      json_object_set_new (o, "where", json_string (cli_peak_where (
+                                           w, r->peak_stable.type)));
+      json_object_set_new (root, "peak_stable", o);
+    }
+  else
+    json_object_set_new (root, "peak_stable", json_null ());
+  if (info->range_auto != NULL)
+    {
+      const iso_frf_auto_info *ra = info->range_auto;
+      o = json_object ();
+      json_object_set_new (o, "from", json_pack ("[f, f]", ra->start0,
+                                                 ra->end0));
+      json_object_set_new (o, "used", json_pack ("[f, f]", ra->omega_start,
+                                                 ra->omega_end));
+      json_object_set_new (o, "extended", json_boolean (ra->extensions > 0));
+      json_object_set_new (o, "extensions",
+                           json_integer ((json_int_t) ra->extensions));
+      json_object_set_new (o, "contained", json_boolean (ra->contained));
+      json_object_set_new (o, "message", json_string (ra->message));
+      json_object_set_new (root, "range_auto", o);
+    }
   arr = json_array ();
   for (i = 0; i < r->nmaxima; i++)
     json_array_append_new (arr, mark_obj (&r->maxima[i], 0));

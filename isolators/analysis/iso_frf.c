@@ -504,7 +504,9 @@ post_marks (iso_frf_result *r)
   return 0;
 }
 
-/* The peak: the largest located maximum, or the grid maximum if larger. */
+/* The peak: the largest located maximum, or the grid maximum if larger;
+ * a grid maximum on the first or last point (a range end, or where an
+ * incomplete trace stopped) is not a peak: ISO_FRF_PEAK_RANGE_END. */
 static void
 post_peak (iso_frf_result *r)
 {
@@ -516,6 +518,7 @@ post_peak (iso_frf_result *r)
         r->peak = r->maxima[i];
         r->has_peak = 1;
         r->peak_exact = 1;
+        r->peak_where = ISO_FRF_PEAK_MAXIMUM;
       }
   for (i = 0; i < r->npoints; i++)
     if (isfinite (r->A1[i]) && r->A1[i] > r->A1[gi])
@@ -531,18 +534,80 @@ post_peak (iso_frf_result *r)
       r->peak.stable = r->stable[gi];
       r->has_peak = 1;
       r->peak_exact = 0;
+      r->peak_where = (gi == 0 || gi + 1 == r->npoints)
+                          ? ISO_FRF_PEAK_RANGE_END
+                          : ISO_FRF_PEAK_GRID;
     }
+  r->peak_at_range_end = r->has_peak && r->peak_where == ISO_FRF_PEAK_RANGE_END;
+}
+
+/* 1 if point i may carry the largest stable response: a stable point, or
+ * an event (fold, stability change) next to one, where a stable part
+ * ends. */
+static int
+stable_candidate (const iso_frf_result *r, size_t i)
+{
+  int ev = r->event[i];
+  if (r->stable[i] == 1)
+    return 1;
+  if (ev == CONT_EV_NONE || ev == CONT_EV_USER)
+    return 0;
+  return (i > 0 && r->stable[i - 1] == 1)
+         || (i + 1 < r->npoints && r->stable[i + 1] == 1);
+}
+
+/* The largest A1 on the stable parts (none without stability or stable
+ * points): a located stable maximum, the event that ends a stable part
+ * (fold, stability change), a range end, or the largest grid value (next
+ * to an unstable point: a stability boundary between two points). */
+static void
+post_peak_stable (iso_frf_result *r)
+{
+  size_t i, b = 0, k;
+  int found = 0, ev;
+  r->has_peak_stable = 0;
+  for (i = 0; i < r->npoints; i++)
+    if (isfinite (r->A1[i]) && stable_candidate (r, i)
+        && (!found || r->A1[i] > r->A1[b]))
+      {
+        b = i;
+        found = 1;
+      }
+  if (!found)
+    return;
+  ev = r->event[b];
+  r->has_peak_stable = 1;
+  r->peak_stable.type = ev;
+  r->peak_stable.index = b;
+  r->peak_stable.omega = r->omega[b];
+  r->peak_stable.A1 = r->A1[b];
+  r->peak_stable.stable = 1;
+  r->peak_stable_where = ISO_FRF_PEAK_GRID;
+  for (k = 0; k < r->nmaxima; k++)
+    if (r->maxima[k].index == b && r->stable[b] == 1)
+      r->peak_stable_where = ISO_FRF_PEAK_MAXIMUM;
+  if (r->peak_stable_where == ISO_FRF_PEAK_MAXIMUM)
+    return;
+  if (ev != CONT_EV_NONE && ev != CONT_EV_USER)
+    r->peak_stable_where = ISO_FRF_PEAK_BOUNDARY;
+  else if (b == 0 || b + 1 == r->npoints)
+    r->peak_stable_where = ISO_FRF_PEAK_RANGE_END;
+  else if (r->stable[b - 1] == 0 || r->stable[b + 1] == 0)
+    r->peak_stable_where = ISO_FRF_PEAK_BOUNDARY;
 }
 
 /* The unstable Omega intervals: runs of unstable points, widened to the
- * events that bound them.  Returns 0 or -1 (no memory). */
+ * events that bound them; each interval spans the smallest to the largest
+ * Omega of its points (a run may turn back in Omega at folds inside it, so
+ * its end points need not be its extremes).  Returns 0 or -1 (no
+ * memory). */
 static int
 post_unstable (iso_frf_result *r)
 {
   size_t i;
   for (i = 0; i < r->npoints;)
     {
-      size_t j;
+      size_t j, k, k0, k1;
       double a, b;
       double *u;
       if (r->stable[i] != 0)
@@ -553,18 +618,21 @@ post_unstable (iso_frf_result *r)
       j = i;
       while (j + 1 < r->npoints && r->stable[j + 1] == 0)
         j++;
-      a = r->omega[i];
-      b = r->omega[j];
-      if (i > 0 && r->event[i - 1] != CONT_EV_NONE)
-        a = r->omega[i - 1];
-      if (j + 1 < r->npoints && r->event[j + 1] != CONT_EV_NONE)
-        b = r->omega[j + 1];
+      k0 = (i > 0 && r->event[i - 1] != CONT_EV_NONE) ? i - 1 : i;
+      k1 = (j + 1 < r->npoints && r->event[j + 1] != CONT_EV_NONE) ? j + 1
+                                                                     : j;
+      a = b = r->omega[k0];
+      for (k = k0; k <= k1; k++)
+        {
+          a = fmin (a, r->omega[k]);
+          b = fmax (b, r->omega[k]);
+        }
       u = realloc (r->unstable, 2 * (r->nunstable + 1) * sizeof *u);
       if (u == NULL)
         return -1;
       r->unstable = u;
-      u[2 * r->nunstable] = a < b ? a : b;
-      u[2 * r->nunstable + 1] = a < b ? b : a;
+      u[2 * r->nunstable] = a;
+      u[2 * r->nunstable + 1] = b;
       r->nunstable++;
       i = j + 1;
     }
@@ -578,6 +646,7 @@ postprocess (iso_frf_result *r)
   if (post_marks (r) != 0)
     return -1;
   post_peak (r);
+  post_peak_stable (r);
   return post_unstable (r);
 }
 

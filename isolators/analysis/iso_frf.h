@@ -121,7 +121,30 @@ typedef struct
   double time_s;        /* wall-clock time of the trace (s)              */
   size_t nfev, njev, nfailed;
   int hill_disagreements; /* points where Hill criteria (a), (b) differ  */
+  /* ---- where the peaks lie (doc/cli.md, "Peaks, stable peaks and range
+   * ends"): ISO_FRF_PEAK_* ---- */
+  int peak_where;         /* of peak                                      */
+  int peak_at_range_end;  /* 1: peak is the first or last point (a range
+                             end, or where an incomplete trace stopped):
+                             no peak, the true one lies outside           */
+  int has_peak_stable;    /* 1 if peak_stable is set (stability computed
+                             and some point stable)                       */
+  iso_frf_mark peak_stable; /* the largest A1 on the stable parts; type:
+                             CONT_EV_USER a located maximum, an event
+                             (fold, stab, ...) where a stable part ends,
+                             or CONT_EV_NONE (a grid point)               */
+  int peak_stable_where;  /* of peak_stable                               */
 } iso_frf_result;
+
+/* Where a peak of iso_frf_result lies (peak_where, peak_stable_where). */
+enum
+{
+  ISO_FRF_PEAK_MAXIMUM = 0,   /* a located interior maximum (dA1/ds = 0)   */
+  ISO_FRF_PEAK_GRID = 1,      /* the largest grid value inside the range   */
+  ISO_FRF_PEAK_RANGE_END = 2, /* the first or last point: not a peak       */
+  ISO_FRF_PEAK_BOUNDARY = 3   /* the end of a stable part: a fold, a
+                                 stability change (peak_stable only)       */
+};
 
 /* Frees r and its arrays; NULL-safe. */
 void iso_frf_result_free (iso_frf_result *r);
@@ -181,6 +204,53 @@ int iso_frf_solve (iso_frf *f, const double p[], double X[]);
  * stability).  Returns CONT_OK or an error. */
 int iso_frf_point (iso_frf *f, const double X[], const double p[],
                    iso_output *out, int *stable);
+
+/* ---- ranges that contain the answer (iso_frf_range.c) -----------------
+ *
+ * iso_frf_trace_auto traces the FRF over [omega_start, omega_end] of par
+ * and, while the answer is not inside, moves the range ends out and traces
+ * again (doc/cli.md, "--range auto"):
+ *   - the peak, or the largest stable response, on the first point (the
+ *     low end): W0 <- max(W0 / factor, floor);
+ *   - the same on the last point at the high end: W1 <- min(W1 factor, cap);
+ *   - the branch turned back and left by the low end (a fold pair reaches
+ *     below W0): W0 as above;
+ * at most max_extensions times.  A retrace that fails where the previous
+ * one covered its range is dropped and the previous result kept. */
+
+/* Options of iso_frf_trace_auto.  Zeros select the defaults. */
+typedef struct
+{
+  double factor;         /* a moved end: W0 / factor, W1 * factor; 2       */
+  size_t max_extensions; /* retraces at most; 4                            */
+  double omega_floor;    /* W0 never below (> 0); 0: W0 / factor^max_ext.  */
+  double omega_cap;      /* W1 never above; 0: W1 * factor^max_ext         */
+} iso_frf_auto_params;
+
+/* What iso_frf_trace_auto did. */
+typedef struct
+{
+  double start0, end0;        /* the range it began with                  */
+  double omega_start, omega_end; /* the range of the result returned      */
+  size_t extensions;          /* retraces kept (0: the first range held)  */
+  size_t low, high;           /* times W0 / W1 was moved                  */
+  int contained;              /* 1: the peak is a located interior maximum
+                                 (or a grid value inside), the largest
+                                 stable response is not at an end and the
+                                 branch leaves by the high end            */
+  char message[256];          /* "" or why the answer is not contained    */
+} iso_frf_auto_info;
+
+/* The FRF of the built model m (borrowed) with options par (NULL =
+ * defaults; par->peaks is forced on) at the parameter vector p (NULL = the
+ * model's), range extended as above (ap NULL = defaults).  *res and the
+ * return value as for iso_frf_trace (the result kept); *info (may be NULL)
+ * says which range was used and whether it was extended.  CONT_EINVAL for
+ * bad arguments (factor <= 1, a range with W0 <= 0). */
+int iso_frf_trace_auto (const iso_model *m, const iso_frf_params *par,
+                        const double p[], const iso_frf_auto_params *ap,
+                        iso_frf_progress_fn progress, void *data,
+                        iso_frf_result **res, iso_frf_auto_info *info);
 
 #ifdef __cplusplus
 }

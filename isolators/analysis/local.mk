@@ -3,6 +3,7 @@ ISO_PARTS += isolators/analysis/libiso_analysis.la
 isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_frf.h \
 	isolators/analysis/iso_frf.c \
+	isolators/analysis/iso_frf_range.c \
 	isolators/analysis/iso_map.h \
 	isolators/analysis/iso_cells.h \
 	isolators/analysis/iso_cells.c \

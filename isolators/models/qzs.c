@@ -378,6 +378,6 @@ const iso_model_type iso_qzs_type = {
   NULL,
   2,
   qzs_omega0,
-  { 0.05, 5.0 },
+  { 0.01, 5.0 },
   &qzs_spec, iso_resolve_table, NULL,
 };
