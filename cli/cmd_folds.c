@@ -40,7 +40,8 @@ folds_usage (FILE *fp)
 "                      may be one of its \"parameters\"\n"
 "  --set NAME=VALUE, --preset NAME   model settings (in order)\n"
 "  --harmonics H       harmonics (default 1)\n"
-"  --omega W0:W1       Omega range of the start FRF (default 0.01:3)\n"
+"  --omega W0:W1       Omega range of the start FRF, W0 > 0 (default: the\n"
+"                      model's range, see isocont models)\n"
 "  --ds X, --ds-max X  steps of the fold continuation (default 0.01, 0.05)\n"
 "  --max-points N      per curve and direction (default 2000)\n"
 "  --omega-max W       stop a fold that escapes beyond this Omega (default 20)\n"
@@ -228,7 +229,7 @@ cli_folds (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, c, i;
   double q0 = NAN, q1 = NAN, qs = NAN;
-  int quiet = 0, ret = CLI_OK, st;
+  int quiet = 0, ret = CLI_OK, st, omega_set = 0;
   iso_map_folds_params par = iso_map_folds_params_default ();
   iso_map_folds_result *r = NULL;
   iso_model *m = NULL;
@@ -242,6 +243,7 @@ cli_folds (int argc, char **argv)
     return CLI_EUSAGE;
   {
     double q[2] = { NAN, NAN };
+    cli_omega_range R = { &par.map.omega_start, &par.map.omega_end, NULL };
     const cli_opt opt[] = {
       { "--param", NULL, 0, cli_opt_str, &param, NULL, 0, 0, NULL, NULL },
       { "--range", NULL, 0, opt_range, q, NULL, 0, 0, NULL, NULL },
@@ -250,8 +252,8 @@ cli_folds (int argc, char **argv)
         NULL },
       { "--omega-max", NULL, 0, cli_opt_positive, &par.omega_max, NULL, 0, 0,
         NULL, NULL },
-      { "--omega", NULL, 0, cli_opt_range, &par.map.omega_start,
-        &par.map.omega_end, 0, 0, NULL, NULL },
+      { "--omega", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &omega_set },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.ds_max, NULL, 0, 0, NULL,
         NULL },
       { "--ds", NULL, 0, cli_opt_positive, &par.ds, NULL, 0, 0, NULL, NULL },
@@ -285,6 +287,9 @@ cli_folds (int argc, char **argv)
   m = cli_open_model ("folds", model, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  if (!omega_set) /* the model's range: its resonance */
+    cli_model_range (iso_model_type_of (m), &par.map.omega_start,
+                     &par.map.omega_end);
   cmap_progress_init (&prog, "folds", quiet);
   par.progress = folds_progress;
   par.progress_data = &prog;

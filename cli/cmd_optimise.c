@@ -69,8 +69,8 @@ optimise_usage (FILE *fp)
 "  --xtol X            tolerance in normalised variables (default 1e-5)\n"
 "  --Zhat LIST         excitation levels Z/a for robust-peak, e.g. 0.02,0.045\n"
 "  --harmonics H       highest harmonic (default 7); --samples N AFT samples\n"
-"  --range W0:W1       Omega range of every evaluation (default: the\n"
-"                      model's, see isocont models)\n"
+"  --range W0:W1       Omega range of every evaluation, W0 > 0 (default: the\n"
+"                      model's range, see isocont models)\n"
 "  --eval auto|trace   direct peak solves where valid (default) or always trace\n"
 "  --on-failure penalty|stop   a failed evaluation is penalised (default) or\n"
 "                      ends the run (nlopt_force_stop)\n"
@@ -358,6 +358,7 @@ cli_optimise (int argc, char **argv)
     static const cli_choice fails[] = {
       { "penalty", OPT_FAIL_PENALTY }, { "stop", OPT_FAIL_STOP }, { NULL, 0 }
     };
+    cli_omega_range R = { &par.frf.omega_start, &par.frf.omega_end, NULL };
     const cli_opt opt[] = {
       { "--vars", NULL, 0, cli_opt_str, &vars, NULL, 0, 0, NULL, NULL },
       { "--objective", NULL, 0, cli_opt_str, &objective, NULL, 0, 0, NULL,
@@ -382,8 +383,8 @@ cli_optimise (int argc, char **argv)
         NULL },
       { "--samples", NULL, 0, cli_opt_size, &par.frf.nt, NULL, 0, 0, NULL,
         NULL },
-      { "--range", NULL, 0, cli_opt_range, &par.frf.omega_start,
-        &par.frf.omega_end, 0, 0, NULL, &range_set },
+      { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &range_set },
       { "--eval", NULL, 0, cli_opt_choice, &par.eval_mode, (void *) evals, 0,
         0, "--eval: auto or trace", NULL },
       { "--on-failure", NULL, 0, cli_opt_choice, &par.on_failure,
@@ -421,13 +422,8 @@ cli_optimise (int argc, char **argv)
   T = cli_model_type_open ("optimise", model_name, model_file, &owned);
   if (T == NULL)
     goto usage_err;
-  if (!range_set && T->default_range[1] > T->default_range[0]
-      && T->default_range[0] >= 0)
-    {
-      /* the model's own default range, as for isocont frf */
-      par.frf.omega_start = T->default_range[0];
-      par.frf.omega_end = T->default_range[1];
-    }
+  if (!range_set) /* the model's own default range, as for isocont frf */
+    cli_model_range (T, &par.frf.omega_start, &par.frf.omega_end);
   {
     /* a system file in physical units: scaled as for isocont frf */
     double xr, wr;

@@ -37,7 +37,9 @@ sweep_usage (FILE *fp)
 "                      \"parameters\" can be swept\n"
 "  --set NAME=VALUE, --preset NAME   base settings (in order)\n"
 "  --harmonics H       harmonics (default 7)\n"
-"  --range W0:W1       Omega range (default 0.5:3)\n"
+"  --range W0:W1|auto  Omega range, W0 > 0 (default: the model's range, see\n"
+"                      isocont models); auto: per cell, the model's range\n"
+"                      moved out until the peak is inside (as isocont frf)\n"
 "  --stability hill|none   (default hill)\n"
 "  --max-points N      per FRF (default 2000)\n"
 "  --csv FILE          one row per cell\n"
@@ -45,6 +47,8 @@ sweep_usage (FILE *fp)
 "  --threads N         OpenMP threads (default: all)\n"
 "  --quiet             no table, no progress\n"
 "\n"
+"A Tmax on a range end is no peak: the row says so (\"at range end\"; CSV\n"
+"and JSON at_range_end).  Tmax_stable is the largest stable response.\n"
 "Example: isocont sweep duffing --param zeta=0.01,0.02,0.05 --param F=0.05:0.2:4\n"
 "Exit status: 0 ok, 1 bad input, 2 some FRF stopped early, 3 I/O error,\n"
 "130/143 interrupted by SIGINT/SIGTERM: the cells running are finished, the\n"
@@ -71,8 +75,8 @@ cells_done (const iso_sweep_result *r)
 
 static int
 sweep_json (const char *path, const iso_sweep_result *r, const char *model,
-            const iso_frf_params *par, int ranks, int status, char *err,
-            size_t errlen)
+            const iso_frf_params *par, int ranks, int status, int range_auto,
+            char *err, size_t errlen)
 {
   json_t *root = json_object (), *cells = json_array (), *names = json_array ();
   json_t *run = json_object ();
@@ -84,6 +88,7 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
   json_object_set_new (root, "harmonics", json_integer ((json_int_t) par->nh));
   json_object_set_new (root, "range",
                        json_pack ("[f, f]", par->omega_start, par->omega_end));
+  json_object_set_new (root, "range_auto", json_boolean (range_auto));
   json_object_set_new (root, "status",
                        json_string (cli_interrupted () ? "interrupted"
                                     : status == CONT_OK
@@ -111,6 +116,14 @@ sweep_json (const char *path, const iso_sweep_result *r, const char *model,
       json_object_set_new (o, "folds", f);
       json_object_set_new (o, "unstable_ranges",
                            json_integer ((json_int_t) c->nunstable));
+      json_object_set_new (o, "at_range_end", json_boolean (c->at_range_end));
+      json_object_set_new (o, "Tmax_stable", jnum (c->Tmax_stable));
+      json_object_set_new (o, "Omega_stable", jnum (c->Omega_stable));
+      json_object_set_new (o, "stable_at_range_end",
+                           json_boolean (c->stable_at_range_end));
+      if (range_auto)
+        json_object_set_new (o, "range", json_pack ("[f, f]", c->range[0],
+                                                    c->range[1]));
       json_array_append_new (cells, o);
     }
   json_object_set_new (root, "cells", cells);
@@ -129,7 +142,8 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
   const char *sep = csv ? "," : "  ";
   for (k = 0; k < r->nparams; k++)
     fprintf (fp, csv ? "%s%s" : "%12s%s", r->names[k], sep);
-  fprintf (fp, csv ? "Tmax,Omega,located,stable,nfolds,fold1,fold2,status\n"
+  fprintf (fp, csv ? "Tmax,Omega,located,stable,nfolds,fold1,fold2,status,"
+                   "at_range_end,Tmax_stable,Omega_stable\n"
                    : "%14s  %12s  %3s  %6s  %6s  %s\n",
            "Tmax", "Omega", "loc", "stable", "folds", "fold Omegas / status");
   for (i = 0; i < r->ncells; i++)
@@ -139,9 +153,10 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
         fprintf (fp, csv ? "%.10g%s" : "%12.6g%s",
                  r->values[i * r->nparams + k], sep);
       if (csv)
-        fprintf (fp, "%.12g,%.12g,%d,%d,%zu,%.12g,%.12g,%s\n", c->Tmax,
-                 c->Omega, c->exact, c->stable, c->nfolds, c->fold[0],
-                 c->fold[1], iso_strerror (c->status));
+        fprintf (fp, "%.12g,%.12g,%d,%d,%zu,%.12g,%.12g,%s,%d,%.12g,%.12g\n",
+                 c->Tmax, c->Omega, c->exact, c->stable, c->nfolds,
+                 c->fold[0], c->fold[1], iso_strerror (c->status),
+                 c->at_range_end, c->Tmax_stable, c->Omega_stable);
       else
         {
           fprintf (fp, "%14.8g  %12.8g  %3s  %6s  %6zu ", c->Tmax, c->Omega,
@@ -151,6 +166,11 @@ sweep_print (FILE *fp, const iso_sweep_result *r, int csv)
             fprintf (fp, " %.6g", c->fold[k]);
           if (c->status != CONT_OK)
             fprintf (fp, " [%s]", iso_strerror (c->status));
+          if (c->at_range_end)
+            fprintf (fp, " [at range end: no peak]");
+          else if (c->stable == 0 && isfinite (c->Tmax_stable))
+            fprintf (fp, " [stable peak %.8g at %.8g]", c->Tmax_stable,
+                     c->Omega_stable);
           fprintf (fp, "\n");
         }
     }
@@ -233,6 +253,8 @@ cli_sweep (int argc, char **argv)
   double **vals = NULL;
   size_t *nvals = NULL, nset = 0, np = 0, nowned = 0, i;
   int quiet = 0, threads = 0, ret = CLI_OK, rank, size, st;
+  int range_set = 0, range_auto = 0;
+  iso_frf_auto_params auto_par;
   iso_frf_params par = iso_frf_params_default ();
   iso_sweep_spec sp;
   iso_sweep_result *r = NULL;
@@ -249,6 +271,7 @@ cli_sweep (int argc, char **argv)
     goto usage_err;
   {
     sweep_lists L = { sets, &nset, owned, &nowned, names, vals, nvals, &np };
+    cli_omega_range R = { &par.omega_start, &par.omega_end, &range_auto };
     size_t nthreads = 0;
     const cli_opt opt[] = {
       { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
@@ -256,8 +279,8 @@ cli_sweep (int argc, char **argv)
       { "--param", NULL, 0, opt_param, &L, NULL, 0, 0, NULL, NULL },
       { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
         NULL },
-      { "--range", NULL, 0, cli_opt_range, &par.omega_start, &par.omega_end,
-        0, 0, NULL, NULL },
+      { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_hill_none, 0, 0, "--stability: hill or none",
         NULL },
@@ -289,6 +312,8 @@ cli_sweep (int argc, char **argv)
   T = cli_model_type_open ("sweep", model, model_file, &otype);
   if (T == NULL)
     goto usage_err;
+  if (!range_set || range_auto) /* the model's range: its resonance */
+    cli_model_range (T, &par.omega_start, &par.omega_end);
   {
     /* a system file in physical units (a six-DOF mount): the continuation
      * scaled as for isocont frf, from the base settings */
@@ -315,6 +340,8 @@ cli_sweep (int argc, char **argv)
   sp.nvalues = nvals;
   sp.values = (const double *const *) vals;
   sp.threads = threads;
+  memset (&auto_par, 0, sizeof auto_par);
+  sp.range_auto = range_auto ? &auto_par : NULL;
   st = iso_sweep_alloc (&sp, &r, err, sizeof err);
   if (st != CONT_OK)
     {
@@ -386,8 +413,8 @@ cli_sweep (int argc, char **argv)
         }
       err[0] = '\0';
       if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
-                   || sweep_json (json, r, model, &par, size, st, err,
-                                  sizeof err) != 0))
+                   || sweep_json (json, r, model, &par, size, st,
+                                  range_auto, err, sizeof err) != 0))
         {
           fprintf (stderr, "isocont sweep: cannot write %s%s%s\n", json,
                    err[0] ? ": " : "", err);

@@ -310,7 +310,8 @@ tm_usage (FILE *fp)
 "                      model's value; A:B:N = N points from A to B)\n"
 "  --set NAME=VALUE, --preset NAME   model settings (applied in order)\n"
 "  --harmonics H       harmonics (default 1, as the thesis tables)\n"
-"  --range W0:W1       Omega range of the main branch (default 0.01:3)\n"
+"  --range W0:W1       Omega range of the main branch, W0 > 0 (default: the\n"
+"                      model's range, see isocont models)\n"
 "  --csv FILE          one row per cell\n"
 "  --json FILE|-       JSON ('-' = stdout, then no table)\n"
 "  --plot FILE         heat map of E_n (log colour), one panel per order, the\n"
@@ -829,25 +830,6 @@ opt_preset (const cli_args *A, const cli_opt *o, const char *v,
   return CLI_OK;
 }
 
-/* --range W0:W1 with W0 > 0 (an iso_map_params, dst) */
-static int
-opt_range (const cli_args *A, const cli_opt *o, const char *v,
-           const char *word)
-{
-  iso_map_params *par = o->dst;
-  (void) word;
-  if (cli_parse_range (v, &par->omega_start, &par->omega_end) != 0)
-    return CLI_EUSAGE;
-  if (!(par->omega_start > 0))
-    {
-      cli_args_error (A, "--range: W0 must be > 0 (the main branch is "
-                      "started at a small Omega; at 0 a QZS spring has no "
-                      "stiffness)", NULL);
-      return CLI_EUSAGE;
-    }
-  return CLI_OK;
-}
-
 int
 cli_taylor_map (int argc, char **argv)
 {
@@ -863,7 +845,7 @@ cli_taylor_map (int argc, char **argv)
   iso_map_taylor_result *r = NULL;
   cmap_progress prog;
   char err[512];
-  int st;
+  int st, range_set = 0;
 
   gsl_set_error_handler_off ();
   /* settings: at most argc of them, each preset at most 64 entries */
@@ -879,6 +861,7 @@ cli_taylor_map (int argc, char **argv)
     tm_lists L = { &model, snames, svalues, &nset, owned, &nowned, &orders,
                    &norders };
     size_t nthreads = 0;
+    cli_omega_range R = { &par.omega_start, &par.omega_end, NULL };
     const cli_opt opt[] = {
       { "--orders", NULL, 0, opt_orders, &L, NULL, 0, 0, NULL, NULL },
       { "--delta", NULL, 0, opt_axis, &axes[0], &naxes[0], 0, 0, NULL, NULL },
@@ -889,7 +872,8 @@ cli_taylor_map (int argc, char **argv)
       { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
       { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
         NULL },
-      { "--range", NULL, 0, opt_range, &par, NULL, 0, 0, NULL, NULL },
+      { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &range_set },
       { "--threads", NULL, 0, cli_opt_size, &nthreads, NULL, 0, 1024, NULL,
         NULL }
     };
@@ -915,6 +899,9 @@ cli_taylor_map (int argc, char **argv)
         goto usage_err;
       memcpy (orders, def, sizeof def);
     }
+  if (!range_set) /* the model's range: its resonance */
+    cli_model_range (iso_model_lookup (model), &par.omega_start,
+                     &par.omega_end);
   memset (&sp, 0, sizeof sp);
   sp.model = model;
   sp.nset = nset;

@@ -194,3 +194,11 @@ tests_t_mount_cli_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS) -I$(top_srcdir)/cli
 tests_t_mount_cli_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_mount_cli_LDADD = $(TEST_LIBS_ISO)
 CLEANFILES += t_mount_cli.*
+
+# ---- ranges that contain the answer: range-end maxima flagged, the stable
+# peak, --range auto, Omega ranges above 0, unstable intervals as the CSV;
+# the README tour's JSON has no range-end maximum reported as exact
+check_PROGRAMS += tests/t_frf_range
+TESTS += tests/t_frf_range tests/t_ranges.sh tests/t_tour_json.sh
+tests_t_frf_range_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh

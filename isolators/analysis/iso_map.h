@@ -308,6 +308,10 @@ typedef struct
    * registry (run-time types, e.g. a system file's nsys_model_type;
    * borrowed, must outlive the sweep). */
   const iso_model_type *type;
+  /* Optional (trailing): non-NULL traces every cell by
+   * iso_frf_trace_auto with these options (--range auto), from the range
+   * of the FRF options. */
+  const iso_frf_auto_params *range_auto;
 } iso_sweep_spec;
 
 /* Summary of one cell. */
@@ -321,6 +325,12 @@ typedef struct
   double fold[4];               /* Omega of the first four folds         */
   size_t nunstable;             /* unstable Omega intervals              */
   size_t npoints;
+  /* Trailing: where the peak lies and the stable peak (iso_frf_result's
+   * peak_at_range_end, peak_stable) and the Omega range traced. */
+  int at_range_end;             /* 1: Tmax is on a range end: no peak    */
+  double Tmax_stable, Omega_stable; /* largest stable A1 (NaN: none)      */
+  int stable_at_range_end;      /* 1: Tmax_stable is on a range end      */
+  double range[2];              /* the Omega range traced                */
 } iso_sweep_cell;
 
 typedef struct

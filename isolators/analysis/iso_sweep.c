@@ -11,7 +11,7 @@
 #include "iso_map.h"
 #include "iso_cells.h"
 
-#define SWEEP_PACK 14
+#define SWEEP_PACK 18
 
 void
 iso_sweep_free (iso_sweep_result *r)
@@ -145,6 +145,8 @@ iso_sweep_alloc (const iso_sweep_spec *sp, iso_sweep_result **res, char *err,
       r->cells[i].status = CONT_ESTOPPED;
       r->cells[i].Tmax = r->cells[i].Omega = NAN;
       r->cells[i].stable = -1;
+      r->cells[i].Tmax_stable = r->cells[i].Omega_stable = NAN;
+      r->cells[i].range[0] = r->cells[i].range[1] = NAN;
       for (k = 0; k < 4; k++)
         r->cells[i].fold[k] = NAN;
     }
@@ -154,9 +156,18 @@ iso_sweep_alloc (const iso_sweep_spec *sp, iso_sweep_result **res, char *err,
 }
 
 static void
-summarise (const iso_frf_result *fr, int st, iso_sweep_cell *c)
+summarise (const iso_frf_result *fr, int st, const double range[2],
+           iso_sweep_cell *c)
 {
   size_t k;
+  c->at_range_end = fr->has_peak && fr->peak_at_range_end;
+  c->Tmax_stable = fr->has_peak_stable ? fr->peak_stable.A1 : NAN;
+  c->Omega_stable = fr->has_peak_stable ? fr->peak_stable.omega : NAN;
+  c->stable_at_range_end
+      = fr->has_peak_stable
+        && fr->peak_stable_where == ISO_FRF_PEAK_RANGE_END;
+  c->range[0] = range[0];
+  c->range[1] = range[1];
   c->status = st;
   c->npoints = fr->npoints;
   c->Tmax = fr->has_peak ? fr->peak.A1 : NAN;
@@ -245,7 +256,33 @@ sweep_cell (void *v, size_t i, void *data, char *msg, size_t len)
   iso_frf_result *fr = NULL;
   size_t k;
   int cs;
-  if (J->fast)
+  double range[2];
+  range[0] = J->par.omega_start;
+  range[1] = J->par.omega_end;
+  if (sp->range_auto)
+    {
+      /* --range auto: per cell, a fresh trace per range tried */
+      iso_frf_auto_info ai;
+      iso_model *mc = J->fast ? w->m : sweep_model (sp, vals, msg, len);
+      if (J->fast)
+        {
+          memcpy (w->p, iso_model_p (w->m),
+                  iso_model_np (w->m) * sizeof *w->p);
+          for (k = 0; k < sp->nparams; k++)
+            w->p[w->idx[k]] = vals[k];
+        }
+      cs = mc ? iso_frf_trace_auto (mc, &J->par, J->fast ? w->p : NULL,
+                                    sp->range_auto, NULL, NULL, &fr, &ai)
+              : ISO_EPARAM;
+      if (fr)
+        {
+          range[0] = ai.omega_start;
+          range[1] = ai.omega_end;
+        }
+      if (!J->fast)
+        iso_model_free (mc);
+    }
+  else if (J->fast)
     {
       memcpy (w->p, iso_model_p (w->m), iso_model_np (w->m) * sizeof *w->p);
       for (k = 0; k < sp->nparams; k++)
@@ -264,7 +301,7 @@ sweep_cell (void *v, size_t i, void *data, char *msg, size_t len)
       iso_model_free (mc);
     }
   if (fr)
-    summarise (fr, cs, cell);
+    summarise (fr, cs, range, cell);
   else
     cell->status = (cs == CONT_OK) ? CONT_ENOMEM : cs;
   iso_frf_result_free (fr);
@@ -331,8 +368,12 @@ iso_sweep_pack (const iso_sweep_result *r, size_t i, double b[])
   b[9] = c->fold[3];
   b[10] = (double) c->nunstable;
   b[11] = (double) c->npoints;
-  b[12] = 0.0;
-  b[13] = 0.0;
+  b[12] = (double) c->at_range_end;
+  b[13] = c->Tmax_stable;
+  b[14] = c->Omega_stable;
+  b[15] = (double) c->stable_at_range_end;
+  b[16] = c->range[0];
+  b[17] = c->range[1];
 }
 
 void
@@ -351,4 +392,10 @@ iso_sweep_unpack (iso_sweep_result *r, size_t i, const double b[])
   c->fold[3] = b[9];
   c->nunstable = (size_t) b[10];
   c->npoints = (size_t) b[11];
+  c->at_range_end = (int) b[12];
+  c->Tmax_stable = b[13];
+  c->Omega_stable = b[14];
+  c->stable_at_range_end = (int) b[15];
+  c->range[0] = b[16];
+  c->range[1] = b[17];
 }
