@@ -95,7 +95,7 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
 }
 
 /* The peak lines of the summary: the peak and, when it is not stable,
- * the largest stable response (doc/cli.md, "Peaks, stable peaks and range
+ * the largest stable response (doc/methods.md, "Peaks, stable peaks and range
  * ends"). */
 static void
 frf_peaks (FILE *o, const iso_frf_result *r, const char *name)

@@ -86,7 +86,7 @@ int cli_parse_size (const char *s, const char *what, size_t *v);
 /* "W0:W1" with finite W0 < W1, W0 >= 0. */
 int cli_parse_range (const char *s, double *w0, double *w1);
 
-/* ---- Omega ranges (doc/cli.md, "Ranges") ------------------------------ */
+/* ---- Omega ranges (doc/methods.md, "Ranges") ----------------------- */
 
 /* "W0:W1" with finite 0 < W0 < W1: an Omega range (at Omega = 0 there is
  * no vibration to balance).  Returns 0 or -1 (message on stderr). */

@@ -192,8 +192,10 @@ cd .. || exit 1
 mkdir io && cd io || exit 1
 "$ISOCONT" frf duffing --quiet --csv keep.csv > /dev/null 2>&1
 cp keep.csv keep.orig
-# a file-size limit of 2 KiB (SIGXFSZ ignored: write() fails with EFBIG)
-( trap '' XFSZ; ulimit -f 2; exec "$ISOCONT" frf duffing --quiet --csv big.csv \
+# a file-size limit of 4 blocks, 2 or 4 KiB (512- or 1024-byte blocks by
+# shell): above the JSON, below the CSV (SIGXFSZ ignored: write() fails
+# with EFBIG)
+( trap '' XFSZ; ulimit -f 4; exec "$ISOCONT" frf duffing --quiet --csv big.csv \
     --json small.json ) > /dev/null 2> err.txt
 rc=$?
 [ "$rc" -eq 3 ]; ok $? "a write error (EFBIG) exits 3 (got $rc)"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/t_ranges.sh -- ranges that contain the answer (doc/cli.md, "Ranges"
+# tests/t_ranges.sh -- ranges that contain the answer (doc/methods.md, "Ranges"
 # and "Peaks, stable peaks and range ends"), the commands run as a user
 # would:
 #   - frf qzs: the default range holds the resonance (T_a 1.17 at Omega

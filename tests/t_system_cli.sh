@@ -142,7 +142,13 @@ expect 0 "optimise system --vars gamma" -- optimise system \
   --objective peak --harmonics 1 --maxeval 8 --quiet --json ob.json 2> /dev/null
 grep -E '"(objective|A1|Omega|gamma)"' o.json > o.lines
 grep -E '"(objective|A1|Omega|gamma)"' ob.json > ob.lines
-[ -s o.lines ] && cmp -s o.lines ob.lines
+# the same to 1e-9 (the file's model and the built-in one round differently
+# in the last digits)
+[ -s o.lines ] && paste -d ' ' o.lines ob.lines | tr -d ',' | awk '
+  $1 != $3 { bad = 1 }
+  { d = $2 - $4; if (d < 0) d = -d; a = $2 < 0 ? -$2 : $2;
+    if (d > 1e-9 * (a + 1e-300)) bad = 1 }
+  END { exit bad }'
 ok $? "optimise: the same design, objective and peak as optimise qzs ($(grep '"objective"' o.lines | tr -d ' ,'))"
 grep -q '"model_file": ".*qzs_sdof.json"' o.json && grep -q '"output": "x"' o.json
 ok $? "optimise JSON names the model file and the output"

@@ -121,7 +121,7 @@ typedef struct
   double time_s;        /* wall-clock time of the trace (s)              */
   size_t nfev, njev, nfailed;
   int hill_disagreements; /* points where Hill criteria (a), (b) differ  */
-  /* ---- where the peaks lie (doc/cli.md, "Peaks, stable peaks and range
+  /* ---- where the peaks lie (doc/methods.md, "Peaks, stable peaks and range
    * ends"): ISO_FRF_PEAK_* ---- */
   int peak_where;         /* of peak                                      */
   int peak_at_range_end;  /* 1: peak is the first or last point (a range
@@ -209,7 +209,7 @@ int iso_frf_point (iso_frf *f, const double X[], const double p[],
  *
  * iso_frf_trace_auto traces the FRF over [omega_start, omega_end] of par
  * and, while the answer is not inside, moves the range ends out and traces
- * again (doc/cli.md, "--range auto"):
+ * again (doc/methods.md, "Ranges"):
  *   - the peak, or the largest stable response, on the first point (the
  *     low end): W0 <- max(W0 / factor, floor);
  *   - the same on the last point at the high end: W1 <- min(W1 factor, cap);

@@ -1,5 +1,5 @@
 /* isolators/analysis/iso_frf_range.c -- FRF ranges that contain the answer
- * (see iso_frf.h, iso_frf_trace_auto; doc/cli.md, "--range auto").
+ * (see iso_frf.h, iso_frf_trace_auto; doc/methods.md, "Ranges").
  *
  * Part of isocont.  Traces over the given range and moves an end out by a
  * factor while the peak or the largest stable response lies on it, or the
