@@ -7,7 +7,7 @@
 #     JSON peak exact false, at_range_end true, a warning on stderr;
 #   - frf duffing --harmonics 1 --set F=0.3 --range auto: the range is
 #     extended (JSON range_auto) and the peak equals the single-harmonic
-#     closed form;
+#     closed form; the same per cell of sweep --range auto;
 #   - sweep friction2 --preset table3-6 --set Z=0.002 --param Fs=2:10:9:
 #     the model's range; no row on a range end, the optimum Fs inside, the
 #     Fs = 6 row equals frf at Fs = 6; with --range 0.5:3 the rows say
@@ -70,6 +70,19 @@ assert ra["extended"] and ra["contained"] and ra["used"] == [0.5, 6.0], ra
 assert j["range"] == [0.5, 6.0], j["range"]
 assert pk["exact"] and abs(pk["A1"] - A) < 1e-7 and abs(pk["Omega"] - W) < 1e-7, (pk, A, W)
 print("range %s, peak %.9g at %.9g (closed form %.9g at %.9g)" % (ra["used"], pk["A1"], pk["Omega"], A, W))
+PY
+
+expect 0 "sweep duffing --harmonics 1 --param F=0.1,0.3 --range auto" -- \
+  sweep duffing --harmonics 1 --param F=0.1,0.3 --range auto --json sa.json
+py "sweep --range auto: per cell, F = 0.3 extended, peak = closed form" sa.json <<'PY'
+import json, math, sys
+j = json.load(open(sys.argv[1])); c = j["cells"]
+z, F = 0.01, 0.3
+qa, qb, qc = 3*z*z, 4*z*z*(1 - z*z), -F*F
+A = math.sqrt((-qb + math.sqrt(qb*qb - 4*qa*qc)) / (2*qa))
+assert j["range_auto"] is True and c[0]["range"] == [0.5, 3.0] and c[1]["range"] == [0.5, 6.0], c
+assert c[1]["located"] and not c[1]["at_range_end"] and abs(c[1]["Tmax"] - A) < 1e-7, (c[1], A)
+print("F 0.3: range %s, Tmax %.9g (closed form %.9g)" % (c[1]["range"], c[1]["Tmax"], A))
 PY
 
 # ---- case 2: sweep uses the model's range -----------------------------------
