@@ -216,7 +216,8 @@ int iso_frf_point (iso_frf *f, const double X[], const double p[],
  *   - the branch turned back and left by the low end (a fold pair reaches
  *     below W0): W0 as above;
  * at most max_extensions times.  A retrace that fails where the previous
- * one covered its range is dropped and the previous result kept. */
+ * one covered its range is dropped and the previous result kept; a trace
+ * stopped by the progress callback (CONT_ESTOPPED) is not retraced. */
 
 /* Options of iso_frf_trace_auto.  Zeros select the defaults. */
 typedef struct

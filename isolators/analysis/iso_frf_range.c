@@ -113,7 +113,8 @@ iso_frf_trace_auto (const iso_model *m, const iso_frf_params *par,
   I.start0 = I.omega_start = P.omega_start;
   I.end0 = I.omega_end = P.omega_end;
   st = auto_trace (m, &P, p, I.omega_start, I.omega_end, progress, data, res);
-  while (*res != NULL
+  /* a trace stopped by the caller (progress) is not retraced */
+  while (*res != NULL && st != CONT_ESTOPPED
          && (need = auto_needs (*res, I.omega_start, I.omega_end)) != 0)
     {
       iso_frf_result *r2 = NULL;
@@ -148,8 +149,6 @@ iso_frf_trace_auto (const iso_model *m, const iso_frf_params *par,
       I.omega_start = w0;
       I.omega_end = w1;
       I.extensions++;
-      if (st2 == CONT_ESTOPPED)
-        break;
     }
   need = *res ? auto_needs (*res, I.omega_start, I.omega_end) : 0;
   I.contained = *res != NULL && need == 0 && I.message[0] == '\0';
