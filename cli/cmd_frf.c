@@ -43,8 +43,10 @@ frf_usage (FILE *fp)
 "                      1e-6 (relative) at 2 H + 1 (H <= 63, samples follow H)\n"
 "  --samples N         AFT samples per period (default: alias-free for cubics)\n"
 "  --harmonic-set all|odd   harmonic set (default: the one the model needs)\n"
-"  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
-"                      see isocont models; 0.5:3 for duffing)\n"
+"  --range W0:W1|auto  Omega range, 0 < W0 < W1 (default: the model's range,\n"
+"                      see isocont models; 0.5:3 for duffing); auto: the\n"
+"                      model's range, its ends moved out (x 2, at most 4\n"
+"                      times) until the peak and the folds are inside\n"
 "  --stability hill|monodromy|none   Floquet method (default hill)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
@@ -63,6 +65,9 @@ frf_usage (FILE *fp)
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
 "first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
+"The summary gives the peak (largest A1, any stability) and, when that is\n"
+"not stable, the largest stable response; a largest value on a range end is\n"
+"no peak: it is flagged (JSON \"at_range_end\") with a warning on stderr.\n"
 "When the branch leaves the range, turns back or closes on a loop before\n"
 "every Omega of the range has a solution, more parts are traced (from the\n"
 "range end going down, from the middle of what is missing) and merged; a\n"
@@ -162,6 +167,57 @@ frf_summary_cover (FILE *o, const iso_frf_result *r, size_t nh, int hauto)
              "would cost more than the trace, or H is at its bound)\n", nh);
 }
 
+/* The peak lines of the summary: the peak and, when it is not stable,
+ * the largest stable response (doc/methods.md, "Peaks, stable peaks and range
+ * ends"). */
+static void
+frf_peaks (FILE *o, const iso_frf_result *r, const char *name)
+{
+  if (r->has_peak)
+    fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s%s)\n", name,
+             r->peak.A1, r->peak.omega,
+             r->peak.stable < 0 ? "stability not computed"
+             : r->peak.stable ? "stable" : "unstable",
+             r->peak_exact ? "" : ", grid maximum",
+             r->peak_at_range_end ? ", at the range end: the true peak lies "
+                                    "outside" : "");
+  if (r->has_peak_stable && !(r->has_peak && r->peak.stable == 1))
+    fprintf (o, "  stable peak %s = %.10g at Omega = %.10g (%s%s)\n", name,
+             r->peak_stable.A1, r->peak_stable.omega,
+             r->peak_stable_where == ISO_FRF_PEAK_BOUNDARY
+                 ? "where a stable part ends: "
+                 : "",
+             r->peak_stable_where == ISO_FRF_PEAK_MAXIMUM ? "stable maximum"
+             : r->peak_stable_where == ISO_FRF_PEAK_GRID  ? "grid maximum"
+             : r->peak_stable_where == ISO_FRF_PEAK_RANGE_END
+                 ? "at the range end"
+                 : cli_peak_where (r->peak_stable_where,
+                                   r->peak_stable.type));
+}
+
+/* The warnings of a largest value on a range end (stderr, also --quiet). */
+static void
+frf_range_warn (const iso_frf_result *r, const iso_frf_params *par,
+                const char *name, int range_auto)
+{
+  int stable_end = r->has_peak_stable
+                   && r->peak_stable_where == ISO_FRF_PEAK_RANGE_END
+                   && !(r->peak_at_range_end
+                        && r->peak.index == r->peak_stable.index);
+  if (r->peak_at_range_end)
+    fprintf (stderr, "isocont frf: warning: the largest %s (%.6g at Omega = "
+             "%.6g) lies at the %s of Omega %g..%g: it is no peak, the true "
+             "peak lies outside%s\n", name, r->peak.A1, r->peak.omega,
+             r->status == CONT_OK ? "range end" : "end of the traced part",
+             par->omega_start, par->omega_end,
+             range_auto ? "" : "; try --range auto or a wider --range");
+  if (stable_end)
+    fprintf (stderr, "isocont frf: warning: the largest stable %s (%.6g at "
+             "Omega = %.6g) lies at the range end%s\n", name,
+             r->peak_stable.A1, r->peak_stable.omega,
+             range_auto ? "" : "; try --range auto or a wider --range");
+}
+
 int
 cli_frf (int argc, char **argv)
 {
@@ -172,14 +228,15 @@ cli_frf (int argc, char **argv)
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
-  int range_set = 0, ds_set = 0, hz = 0, hauto = 0;
+  int range_set = 0, ds_set = 0, hz = 0, hauto = 0, range_auto = 0;
   cli_units units;
+  iso_frf_auto_info ainfo;
   iso_frf_params par = iso_frf_params_default ();
   iso_frf_cover_opts cover = iso_frf_cover_default ();
   iso_model *m = NULL;
   iso_frf *f = NULL;
   iso_frf_result *r = NULL;
-  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0 };
+  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL };
   progress_state ps;
   char err[512];
 
@@ -188,6 +245,8 @@ cli_frf (int argc, char **argv)
   if (set == NULL)
     return CLI_EUSAGE;
   {
+    cli_omega_range R = { &par.omega_start, &par.omega_end,
+                                &range_auto };
     const cli_opt opt[] = {
       { "--harmonics", NULL, 0, frf_opt_harmonics, &par.nh, &hauto, 1, 0,
         "--harmonics must be >= 1 or auto", NULL },
@@ -195,8 +254,8 @@ cli_frf (int argc, char **argv)
       { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
         (void *) cli_choice_hbset, 0, 0,
         "--harmonic-set: 'all' or 'odd', not '%s'", NULL },
-      { "--range", NULL, 0, cli_opt_range, &par.omega_start, &par.omega_end,
-        0, 0, NULL, &range_set },
+      { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
+        &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
         "--stability: hill, monodromy or none, not '%s'", NULL },
@@ -285,17 +344,8 @@ cli_frf (int argc, char **argv)
                "frequency in rad/s (physical settings or a system file)\n");
       goto usage_err;
     }
-  if (!range_set)
-    {
-      /* the model's own default range, where its resonance lies */
-      const iso_model_type *T = iso_model_type_of (m);
-      if (T && T->default_range[1] > T->default_range[0]
-          && T->default_range[0] >= 0)
-        {
-          par.omega_start = T->default_range[0];
-          par.omega_end = T->default_range[1];
-        }
-    }
+  if (!range_set || range_auto) /* the model's range: its resonance */
+    cli_model_range (iso_model_type_of (m), &par.omega_start, &par.omega_end);
   if (!ds_set)
     {
       double xref, wref;
@@ -325,7 +375,21 @@ cli_frf (int argc, char **argv)
   ps.last = ps.t0;
   ps.w0 = ps.lo = par.omega_start;
   ps.w1 = ps.hi = par.omega_end;
-  st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
+  if (range_auto)
+    {
+      /* the range moved out until the answer is inside, then the complete
+       * curve over that range */
+      st = iso_frf_trace_auto (m, &par, NULL, NULL, frf_progress, &ps, &r,
+                               &ainfo);
+      par.omega_start = ainfo.omega_start;
+      par.omega_end = ainfo.omega_end;
+    }
+  if (r == NULL || !(st == CONT_ESTOPPED && cli_interrupted ()))
+    {
+      iso_frf_result_free (r);
+      r = NULL;
+      st = iso_frf_cover (m, &par, &cover, frf_progress, &ps, &r);
+    }
   while (hauto && r != NULL && r->hconv_checked && !r->hconv_ok
          && r->hconv_recommended > par.nh && r->hconv_recommended <= 63
          && !cli_interrupted ())
@@ -396,6 +460,9 @@ cli_frf (int argc, char **argv)
   info.stability = stab;
   info.model_file = model_file;
   info.units = &units;
+  info.range_auto = range_auto ? &ainfo : NULL;
+  frf_range_warn (r, &par, iso_model_type_of (m)->base_excited ? "T_a" : "A1",
+                  range_auto);
   if (csv != NULL)
     {
       if (demo)
@@ -439,12 +506,12 @@ cli_frf (int argc, char **argv)
                "%.3g s\n", T->name, model_file ? " " : "",
                model_file ? model_file : "", r->npoints, par.nh,
                hb_plan_nt (info.hp), par.omega_start, par.omega_end, r->time_s);
-      if (r->has_peak)
-        fprintf (o, "  peak %s = %.10g at Omega = %.10g (%s%s)\n",
-                 T->base_excited ? "T_a" : "A1", r->peak.A1, r->peak.omega,
-                 r->peak.stable < 0 ? "stability not computed"
-                 : r->peak.stable ? "stable" : "unstable",
-                 r->peak_exact ? "" : ", grid maximum");
+      if (range_auto)
+        fprintf (o, "  range auto: Omega %g..%g %s%s%s\n", ainfo.omega_start,
+                 ainfo.omega_end, ainfo.extensions ? "(extended from the "
+                 "model's range)" : "(the model's range)",
+                 ainfo.contained ? "" : "; not contained: ", ainfo.message);
+      frf_peaks (o, r, T->base_excited ? "T_a" : "A1");
       if (r->has_peak && units.on)
         {
           char xs[64] = "";
@@ -463,7 +530,7 @@ cli_frf (int argc, char **argv)
                  cont_event_name ((cont_event) r->bif[i].type),
                  r->bif[i].omega, r->bif[i].A1);
       for (i = 0; i < r->nunstable; i++)
-        fprintf (o, "  unstable for Omega in [%.8g, %.8g]\n",
+        fprintf (o, "  unstable for Omega in [%.12g, %.12g]\n",
                  r->unstable[2 * i], r->unstable[2 * i + 1]);
       frf_summary_cover (o, r, par.nh, hauto);
       if (demo)

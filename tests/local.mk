@@ -229,3 +229,10 @@ EXTRA_DIST += tests/t_frf_cover_cli.sh
 # ---- names, plots, docs and progress a user can rely on (the command line)
 TESTS += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh
 EXTRA_DIST += tests/t_names.sh tests/t_plot_labels.sh tests/t_docs_cli.sh
+# ---- ranges that contain the answer: range-end maxima flagged, the stable
+# peak, --range auto, Omega ranges above 0, unstable intervals as the CSV;
+# the README tour's JSON has no range-end maximum reported as exact
+check_PROGRAMS += tests/t_frf_range
+TESTS += tests/t_frf_range tests/t_ranges.sh tests/t_tour_json.sh
+tests_t_frf_range_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh

@@ -192,8 +192,9 @@ cd .. || exit 1
 mkdir io && cd io || exit 1
 "$ISOCONT" frf duffing --quiet --csv keep.csv > /dev/null 2>&1
 cp keep.csv keep.orig
-# a file-size limit of 4 blocks (2 or 4 KiB: the JSON fits, the CSV does
-# not; SIGXFSZ ignored: write() fails with EFBIG)
+# a file-size limit of 4 blocks, 2 or 4 KiB (512- or 1024-byte blocks by
+# shell): above the JSON, below the CSV (SIGXFSZ ignored: write() fails
+# with EFBIG)
 ( trap '' XFSZ; ulimit -f 4; exec "$ISOCONT" frf duffing --quiet --csv big.csv \
     --json small.json ) > /dev/null 2> err.txt
 rc=$?

@@ -379,8 +379,7 @@ iso_frf_hconv (const iso_model *m, const iso_frf_params *par,
   c.m = m;
   c.par = par;
   c.r = r;
-  c.flags = par->flags < 0 ? iso_model_type_of (m)->default_flags
-                           : (unsigned) par->flags;
+  c.flags = par->flags < 0 ? iso_model_flags (m) : (unsigned) par->flags;
   H = par->nh;
   step = (c.flags == HB_ODD) ? 2 : 1;
   href = 2 * H + 1;

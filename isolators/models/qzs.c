@@ -436,7 +436,7 @@ const iso_model_type iso_qzs_type = {
   NULL,
   2,
   qzs_omega0,
-  { 0.05, 5.0 },
+  { 0.01, 5.0 },
   &qzs_spec, qzs_resolve_si, NULL,
   qzs_flags,
 };
