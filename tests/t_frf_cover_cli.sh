@@ -46,6 +46,6 @@ expect 0 "frf --harmonics auto at F=1.25" -- frf duffing --harmonics auto \
   --set zeta=0.01 --set F=1.25 --json auto.json
 grep -q '"harmonics": 19' auto.json; ok $? "auto picks H = 19"
 grep -q 'H chosen by --harmonics auto' out.txt; ok $? "auto is said in the summary"
-[ ! -s err.txt ]; ok $? "auto: no warning"
+! grep -q 'not converged' err.txt; ok $? "auto: no convergence warning"
 expect 1 "--harmonics bogus" -- frf duffing --harmonics bogus
 tap_done

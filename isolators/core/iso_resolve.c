@@ -286,6 +286,8 @@ iso_resolve_table (const iso_model_type *T, size_t nset,
       opt[io++] = r.v[i];
   if (r.S->warn != NULL && warn != NULL && errlen > 0)
     r.S->warn (r.v, warn, errlen);
+  if (r.S->warn_settings != NULL && warn != NULL && errlen > 0)
+    r.S->warn_settings (T, nset, names, values, g, warn, errlen);
   return CONT_OK;
 }
 

@@ -124,6 +124,12 @@ typedef struct
   void (*warn) (const double v[], char *warn, size_t len);
   size_t naliases;
   const iso_param_alias *aliases; /* other names of parameters          */
+  /* Optional warning from the settings themselves and the groups g[]
+   * (e.g. the plausibility of SI input, iso_si_isolator_warn), appended
+   * after that of warn. */
+  void (*warn_settings) (const struct iso_model_type *T, size_t nset,
+                         const char *const names[], const double values[],
+                         const double g[], char *warn, size_t len);
 } iso_resolve_spec;
 
 /* Standard gravity (m/s^2) of the static-equilibrium checks. */

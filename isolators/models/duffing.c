@@ -90,7 +90,7 @@ static const iso_param_alias duffing_aliases[] = { { "xi", "zeta" } };
 static const iso_resolve_spec duffing_spec = {
   NULL, 0, sizeof duffing_checks / sizeof duffing_checks[0], duffing_checks,
   sizeof duffing_derive / sizeof duffing_derive[0], duffing_derive, NULL,
-  1, duffing_aliases
+  1, duffing_aliases, NULL
 };
 
 /* p = (Omega, zeta, beta, F or Zhat): M = 1, C = 2 zeta, K = 1
@@ -262,7 +262,7 @@ static const iso_resolve_spec duffing_base_spec = {
   NULL, 0, sizeof duffing_base_checks / sizeof duffing_base_checks[0],
   duffing_base_checks,
   sizeof duffing_base_derive / sizeof duffing_base_derive[0],
-  duffing_base_derive, NULL, 1, duffing_aliases
+  duffing_base_derive, NULL, 1, duffing_aliases, NULL
 };
 
 static int

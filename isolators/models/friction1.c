@@ -116,28 +116,30 @@ static const iso_param_alias f1_aliases[] = {
   { "zeta", "xi" }, { "kh", "kh_total" }
 };
 
+static void f1_warn_si (const iso_model_type *T, size_t nset,
+                        const char *const names[],
+                        const double values[], const double g[],
+                        char *warn, size_t errlen);
+
 static const iso_resolve_spec f1_spec = {
   "%s: parameter '%s' is not a finite number", 1,
   sizeof f1_checks / sizeof f1_checks[0], f1_checks,
   sizeof f1_derive / sizeof f1_derive[0], f1_derive, f1_warn,
-  sizeof f1_aliases / sizeof f1_aliases[0], f1_aliases
+  sizeof f1_aliases / sizeof f1_aliases[0], f1_aliases,
+  f1_warn_si
 };
 
-/* The resolve with the plausibility warnings of SI input
- * (iso_si_isolator_warn; the model has no load deviation, so the check is
+/* The plausibility warnings of SI input (the spec's warn_settings,
+ * iso_si_isolator_warn; the model has no load deviation, so the check is
  * kv x0 = m g). */
-static int
-f1_resolve_si (const iso_model_type *T, size_t nset,
-               const char *const names[], const double values[], double g[],
-               double opt[], char *err, char *warn, size_t errlen)
+static void
+f1_warn_si (const iso_model_type *T, size_t nset,
+            const char *const names[], const double values[],
+            const double g[], char *warn, size_t errlen)
 {
   static const char *const si[] = { "m", "kv", "L0", "a", NULL };
   double v[sizeof f1_params / sizeof f1_params[0]];
   iso_si_isolator s;
-  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
-                              errlen);
-  if (st != CONT_OK || warn == NULL || errlen == 0)
-    return st;
   iso_param_values (f1_params, sizeof v / sizeof v[0], nset, names, values, v);
   s.model = "friction1";
   s.m = v[P_M];
@@ -154,7 +156,6 @@ f1_resolve_si (const iso_model_type *T, size_t nset,
   s.w_hat = NAN;
   s.w_hat_set = 0;
   iso_si_isolator_warn (&s, warn, errlen);
-  return st;
 }
 
 /* ---- Callbacks (p = Omega, delta, gamma, xi, Zhat, Fs_hat) ----------- */
@@ -309,6 +310,6 @@ const iso_model_type iso_friction1_type = {
   3,
   f1_omega0,
   { 0.05, 4.0 },
-  &f1_spec, f1_resolve_si, NULL,
+  &f1_spec, iso_resolve_table, NULL,
   NULL, /* flags_t: always default_flags */
 };

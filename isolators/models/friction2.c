@@ -142,28 +142,30 @@ static const iso_param_alias f2_aliases[] = {
   { "zeta", "xi" }, { "kh", "kh_total" }
 };
 
+static void f2_warn_si (const iso_model_type *T, size_t nset,
+                        const char *const names[],
+                        const double values[], const double g[],
+                        char *warn, size_t errlen);
+
 static const iso_resolve_spec f2_spec = {
   "%s: parameter '%s' is not a finite number", 1,
   sizeof f2_checks / sizeof f2_checks[0], f2_checks,
   sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn,
-  sizeof f2_aliases / sizeof f2_aliases[0], f2_aliases
+  sizeof f2_aliases / sizeof f2_aliases[0], f2_aliases,
+  f2_warn_si
 };
 
-/* The resolve with the plausibility warnings of SI input
- * (iso_si_isolator_warn; the model has no load deviation, so the check is
+/* The plausibility warnings of SI input (the spec's warn_settings,
+ * iso_si_isolator_warn; the model has no load deviation, so the check is
  * kv x0 = m g). */
-static int
-f2_resolve_si (const iso_model_type *T, size_t nset,
-               const char *const names[], const double values[], double g[],
-               double opt[], char *err, char *warn, size_t errlen)
+static void
+f2_warn_si (const iso_model_type *T, size_t nset,
+            const char *const names[], const double values[],
+            const double g[], char *warn, size_t errlen)
 {
   static const char *const si[] = { "m", "kv", "L0", "a", NULL };
   double v[sizeof f2_params / sizeof f2_params[0]];
   iso_si_isolator s;
-  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
-                              errlen);
-  if (st != CONT_OK || warn == NULL || errlen == 0)
-    return st;
   iso_param_values (f2_params, sizeof v / sizeof v[0], nset, names, values, v);
   s.model = "friction2";
   s.m = v[P_M];
@@ -180,7 +182,6 @@ f2_resolve_si (const iso_model_type *T, size_t nset,
   s.w_hat = NAN;
   s.w_hat_set = 0;
   iso_si_isolator_warn (&s, warn, errlen);
-  return st;
 }
 
 /* ---- Callbacks (p = Omega, delta, gamma, kappa, xi, Zhat, Fs_hat) ---- */
@@ -350,6 +351,6 @@ const iso_model_type iso_friction2_type = {
   3,
   f2_omega0,
   { 0.1, 1.5 },
-  &f2_spec, f2_resolve_si, NULL,
+  &f2_spec, iso_resolve_table, NULL,
   NULL, /* flags_t: always default_flags */
 };

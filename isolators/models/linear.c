@@ -65,7 +65,7 @@ static const iso_param_alias linear_aliases[] = { { "zeta", "xi" } };
 static const iso_resolve_spec linear_spec = {
   NULL, 0, sizeof linear_checks / sizeof linear_checks[0], linear_checks,
   sizeof linear_derive / sizeof linear_derive[0], linear_derive, NULL,
-  1, linear_aliases
+  1, linear_aliases, NULL
 };
 
 /* p = (Omega, xi, Zhat): M = 1, C = 2 xi, K = 1 (iso_sdof_unit_mck) and

@@ -246,28 +246,30 @@ static const iso_param_alias qzs_aliases[] = {
   { "zeta", "xi" }, { "kh", "kh_each" }
 };
 
+static void qzs_warn_si (const iso_model_type *T, size_t nset,
+                         const char *const names[],
+                         const double values[], const double g[],
+                         char *warn, size_t errlen);
+
 static const iso_resolve_spec qzs_spec = {
   "%s: %s must be a finite number", 0,
   sizeof qzs_checks / sizeof qzs_checks[0], qzs_checks,
   sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn,
-  sizeof qzs_aliases / sizeof qzs_aliases[0], qzs_aliases
+  sizeof qzs_aliases / sizeof qzs_aliases[0], qzs_aliases,
+  qzs_warn_si
 };
 
-/* The resolve with the plausibility warnings of SI input
- * (iso_si_isolator_warn), after those of qzs_warn. */
-static int
-qzs_resolve_si (const iso_model_type *T, size_t nset,
-                const char *const names[], const double values[], double g[],
-                double opt[], char *err, char *warn, size_t errlen)
+/* The plausibility warnings of SI input (the spec's warn_settings,
+ * iso_si_isolator_warn), after those of qzs_warn. */
+static void
+qzs_warn_si (const iso_model_type *T, size_t nset,
+             const char *const names[], const double values[],
+             const double g[], char *warn, size_t errlen)
 {
   static const char *const si[] = { "m", "kv", "L0", "a", NULL };
   static const char *const wh[] = { "w_hat", NULL };
   double v[QZS_NTAB];
   iso_si_isolator s;
-  int st = iso_resolve_table (T, nset, names, values, g, opt, err, warn,
-                              errlen);
-  if (st != CONT_OK || warn == NULL || errlen == 0)
-    return st;
   iso_param_values (qzs_params, QZS_NTAB, nset, names, values, v);
   s.model = "qzs";
   s.m = v[T_M];
@@ -284,7 +286,6 @@ qzs_resolve_si (const iso_model_type *T, size_t nset,
   s.w_hat = g[T_WHAT];
   s.w_hat_set = iso_settings_have (nset, names, wh);
   iso_si_isolator_warn (&s, warn, errlen);
-  return st;
 }
 
 /* ---- the harmonic set ------------------------------------------------ */
@@ -437,6 +438,6 @@ const iso_model_type iso_qzs_type = {
   2,
   qzs_omega0,
   { 0.01, 5.0 },
-  &qzs_spec, qzs_resolve_si, NULL,
+  &qzs_spec, iso_resolve_table, NULL,
   qzs_flags,
 };

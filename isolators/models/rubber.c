@@ -279,7 +279,7 @@ static const iso_resolve_spec rb_spec = {
   "%s: %s must be a finite number", 0,
   sizeof rb_checks / sizeof rb_checks[0], rb_checks,
   sizeof rb_derive / sizeof rb_derive[0], rb_derive, rb_warn,
-  1, rb_aliases
+  1, rb_aliases, NULL
 };
 
 /* ---- callbacks ----------------------------------------------------------- */
