@@ -228,6 +228,9 @@ write_json (const char *path, const opt_problem *op, const char *algname,
       json_object_set_new (pk, "stable", fr->peak.stable < 0
                                              ? json_null ()
                                              : json_boolean (fr->peak.stable));
+      json_object_set_new (pk, "exact", json_boolean (fr->peak_exact));
+      json_object_set_new (pk, "at_range_end",
+                           json_boolean (fr->peak_at_range_end));
       json_object_set_new (root, "peak", pk);
       json_object_set_new (root, "folds", json_integer ((json_int_t) fr->nfolds));
     }
