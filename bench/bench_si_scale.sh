@@ -31,7 +31,7 @@ run () {   # run NAME ARGS...: prints NAME, time, points, samples, peak
   pts=$(awk -F'[:,]' '/"points":/ { print $2 + 0; exit }' "$tmp/$name.json")
   nt=$(awk -F'[:,]' '/"samples":/ { print $2 + 0; exit }' "$tmp/$name.json")
   printf '%-8s %8.2f s  exit %d  %4s points  %5s samples  peak Omega, A1 = %s\n' \
-    "$name" "$(echo "$t1 - $t0" | bc -l)" "$st" "$pts" "$nt" \
+    "$name" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" "$st" "$pts" "$nt" \
     "$(peak "$tmp/$name.json")"
 }
 
