@@ -18,6 +18,7 @@ const cli_choice cli_choice_hbset[] = {
 const cli_choice cli_choice_stability[] = {
   { "hill", ISO_FRF_STAB_HILL },
   { "monodromy", ISO_FRF_STAB_MONODROMY },
+  { "variational", ISO_FRF_STAB_VARIATIONAL },
   { "none", ISO_FRF_STAB_NONE },
   { NULL, 0 }
 };

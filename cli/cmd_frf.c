@@ -38,7 +38,9 @@ frf_usage (FILE *fp)
 "  --harmonic-set all|odd   harmonic set (default: the model's)\n"
 "  --range W0:W1       Omega range, 0 <= W0 < W1 (default: the model's,\n"
 "                      see isocont models; 0.5:3 for duffing)\n"
-"  --stability hill|monodromy|none   Floquet method (default hill)\n"
+"  --stability hill|variational|monodromy|none   Floquet method (default\n"
+"                      hill; variational: the monodromy of the linearised\n"
+"                      equation by RK4, cost independent of H, doc/methods.md)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
 "  --per-dof           system models: add the first harmonic of every DOF to\n"
@@ -124,7 +126,7 @@ cli_frf (int argc, char **argv)
         0, 0, NULL, &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
-        "--stability: hill, monodromy or none, not '%s'", NULL },
+        "--stability: hill, variational, monodromy or none, not '%s'", NULL },
       { "--plot", NULL, 0, cli_opt_image, &plot, NULL, 0, 0,
         "--plot: '%s' must end in .png or .svg", NULL },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.cont.ds_max, NULL, 0, 0,
@@ -150,9 +152,10 @@ cli_frf (int argc, char **argv)
     if (st != CLI_OK)
       goto usage_err;
   }
-  stab = par.stability == ISO_FRF_STAB_MONODROMY ? "monodromy"
-         : par.stability == ISO_FRF_STAB_NONE    ? "none"
-                                                 : "hill";
+  stab = par.stability == ISO_FRF_STAB_MONODROMY     ? "monodromy"
+         : par.stability == ISO_FRF_STAB_VARIATIONAL ? "variational"
+         : par.stability == ISO_FRF_STAB_NONE        ? "none"
+                                                     : "hill";
   if (model_name == NULL && model_file == NULL)
     {
       /* the built-in default job */
@@ -267,6 +270,12 @@ cli_frf (int argc, char **argv)
                  "mm > U_fit = %.3g mm): the model extrapolates there\n",
                  nout, r->npoints, Umax, Ufit);
     }
+  if (r->nstab_disagree > 0)
+    fprintf (stderr, "isocont frf: warning: the stability methods disagree "
+             "at %zu of %zu cross-checked points (first at Omega = %.8g); "
+             "see stability_disagreements in the JSON and doc/methods.md, "
+             "\"Stability from the variational equation\"\n",
+             r->nstab_disagree, r->nstab_checks, r->stab_disagree[0]);
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);

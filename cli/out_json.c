@@ -123,6 +123,12 @@ cli_write_json (const char *path, const cli_run_info *info,
                        json_string (iso_model_warning (info->model)));
   json_object_set_new (root, "hill_disagreements",
                        json_integer (r->hill_disagreements));
+  arr = json_array ();
+  for (i = 0; i < r->nstab_disagree; i++)
+    json_array_append_new (arr, jnum (r->stab_disagree[i]));
+  json_object_set_new (root, "stability_checks",
+                       json_integer ((json_int_t) r->nstab_checks));
+  json_object_set_new (root, "stability_disagreements", arr);
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

@@ -58,4 +58,5 @@ EXTRA_DIST += \
 	examples/systems/two_mass_cubic.json \
 	examples/systems/qzs_sdof.json \
 	examples/systems/friction2_sdof.json \
-	examples/systems/duffing.json
+	examples/systems/duffing.json \
+	examples/systems/chain.py

@@ -85,13 +85,37 @@ int flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
                    const double p[], double eps, double tol,
                    flq_result *res);
 
+/* Stability from the variational equation (doc/methods.md, "Stability
+ * from the variational equation"): the monodromy matrix Y(T) of
+ *   y' = A(tau) y,  A = [[0, I], [-M^-1 (K + df/dq), -M^-1 (C + df/dq')]],
+ * linearised on the orbit X of hm, integrated over one period T = 2 pi /
+ * omega by fixed-step RK4 with h |lambda(A)| <= 0.8 (a bound on the
+ * spectrum of A over the AFT samples sets the step count, at least nt);
+ * the 2 ndof multipliers are the eigenvalues of Y(T), the exponents
+ * log(mu) / T (principal branch) in *res.  Cost about 32 N ndof^3 flops
+ * for N steps, independent of the harmonic count.  Requires a
+ * time-domain force with HB_JAC_LOCAL derivatives, or no force
+ * (CONT_ENOTSUP otherwise); CONT_EMAXITER if more than 10^6 steps would
+ * be needed. */
+int flq_variational (flq_workspace *w, hb_model *hm, const double X[],
+                     const double p[], double tol, flq_result *res);
+
+/* The RK4 step count flq_variational would use at (X, p), into *nsteps.
+ * Same returns as flq_variational. */
+int flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
+                           const double p[], size_t *nsteps);
+
+/* flq_ctx.method of the variational method (flq_variational). */
+#define FLQ_VARIATIONAL 16
+
 /* Stability callback for cont_model.stability: set m->stability =
  * flq_cont_stability, m->nmu = 2 ndof and m->stab_params to a flq_ctx. */
 typedef struct
 {
   hb_model *hm;
   flq_workspace *w;
-  unsigned method;   /* FLQ_IMAG, FLQ_VECTOR, FLQ_BOTH, or 0 = monodromy */
+  unsigned method;   /* FLQ_IMAG, FLQ_VECTOR, FLQ_BOTH, 0 = monodromy,
+                        FLQ_VARIATIONAL                                 */
   double tol;        /* threshold on Re lambda                           */
   double eps;        /* monodromy integration tolerance                  */
   int disagreements; /* counts points where (a) and (b) disagreed        */

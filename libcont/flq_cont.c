@@ -27,6 +27,8 @@ flq_cont_stability (size_t n, const double x[], size_t np, const double p[],
     return CONT_EINVAL;
   if (c->method == 0)
     st = flq_monodromy (c->w, c->hm, x, p, c->eps, c->tol, &res);
+  else if (c->method == FLQ_VARIATIONAL)
+    st = flq_variational (c->w, c->hm, x, p, c->tol, &res);
   else
     st = flq_hill_model (c->w, c->hm, x, p, c->method, c->tol, &res);
   if (st != CONT_OK)

@@ -41,6 +41,10 @@
 /* Bound on the steps of one monodromy integration (never loop forever). */
 #define FLQ_MONO_MAXSTEPS 1000000
 
+/* flq_variational: the RK4 step h is chosen so that h rho <= FLQ_VAR_HRHO,
+ * rho a bound on |lambda(A(tau))| (flq_variational.c). */
+#define FLQ_VAR_HRHO 0.8
+
 struct flq_workspace
 {
   size_t ndof, nh;
@@ -90,6 +94,18 @@ struct flq_workspace
   gsl_odeiv2_control *ctrl;
   gsl_odeiv2_evolve *evolve;
 
+  /* Variational RK4 (flq_variational). */
+  double *rk;               /* 5 (2 ndof)^2: k1..k4 and the stage state   */
+  double *vg0;              /* ndof * 2 ndof: [M^-1 Kt | M^-1 Ct] at the
+                               step's start                              */
+  double *vg;               /* ndof * 2 ndof scratch                      */
+  size_t nbmax;             /* nodes of one force call (a chunk)          */
+  size_t bbase, bcount;     /* the chunk's first node and node count      */
+  double *bth, *bq, *bqd, *bf; /* nbmax, nbmax ndof (x3): phases, q, q', f */
+  double *bkq, *bkqd;       /* nbmax ndof^2: df/dq, df/dq' at the chunk   */
+  double *bg;               /* nbmax ndof * 2 ndof: the chunk's G rows    */
+  int mdiag;                /* M diagonal                                 */
+
   /* Per-call context of the variational right-hand side. */
   const hb_system *sys;
   const hb_plan *hp;
@@ -97,6 +113,18 @@ struct flq_workspace
   double omega;
   int cb_status;
 };
+
+/* Shared helpers (flq_monodromy.c): the layout of the orbit's harmonics
+ * in X; q(theta), dq/dtheta into w->q, w->dq; M, C, K and M^-1 into w
+ * (CONT_OK, CONT_EMODEL, CONT_ENAN, CONT_ESING); the multipliers and
+ * exponents of the monodromy matrix w->y (row-major) over the period T
+ * into *res. */
+void flq_orbit_layout (flq_workspace *w, const hb_plan *hp);
+void flq_orbit_eval (flq_workspace *w, double theta);
+int flq_linear_part (flq_workspace *w, const hb_system *sys,
+                     const double p[]);
+int flq_monodromy_finish (flq_workspace *w, double T, double tol,
+                          flq_result *res);
 
 /* Shared helpers (flq_hill.c). */
 void flq_sort_by_re (size_t m, double re[], double im[]);

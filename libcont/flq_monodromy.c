@@ -21,8 +21,8 @@
 #include "flq_internal.h"
 
 /* Records where the harmonics of the orbit's plan sit in X. */
-static void
-orbit_layout (flq_workspace *w, const hb_plan *hp)
+void
+flq_orbit_layout (flq_workspace *w, const hb_plan *hp)
 {
   size_t j, nharm = hb_plan_nharm (hp);
   w->nhk = 0;
@@ -43,8 +43,8 @@ orbit_layout (flq_workspace *w, const hb_plan *hp)
 }
 
 /* q(theta) and dq/dtheta of the orbit (w->q, w->dq). */
-static void
-orbit_eval (flq_workspace *w, double theta)
+void
+flq_orbit_eval (flq_workspace *w, double theta)
 {
   const size_t ndof = w->ndof;
   const double *X = w->X;
@@ -85,7 +85,7 @@ mono_rhs (double t, const double y[], double dydt[], void *params)
   double theta = w->omega * t;
   size_t r, c, l;
 
-  orbit_eval (w, theta);
+  flq_orbit_eval (w, theta);
   memcpy (w->Kt, w->Km, ndof * ndof * sizeof (double));
   memcpy (w->Ct, w->Cm, ndof * ndof * sizeof (double));
   if (sys->force != NULL)
@@ -134,8 +134,8 @@ mono_rhs (double t, const double y[], double dydt[], void *params)
 }
 
 /* Fills w->Mm, w->Cm, w->Km from the system and w->Minv = M^-1. */
-static int
-linear_part (flq_workspace *w, const hb_system *sys, const double p[])
+int
+flq_linear_part (flq_workspace *w, const hb_system *sys, const double p[])
 {
   const size_t ndof = w->ndof;
   size_t r, c;
@@ -230,10 +230,8 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
 {
   const hb_system *sys;
   const hb_plan *hp;
-  size_t ndof, m2, m, i;
+  size_t ndof, i;
   double omega, T;
-  lapack_int info;
-  double dummy = 0.0;
   int st;
 
   if (w == NULL || hm == NULL || X == NULL || p == NULL || res == NULL)
@@ -262,21 +260,29 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
     return CONT_EINVAL;
   T = 2.0 * M_PI / omega;
 
-  st = linear_part (w, sys, p);
+  st = flq_linear_part (w, sys, p);
   if (st != CONT_OK)
     return st;
 
   w->sys = sys;
   w->hp = hp;
-  orbit_layout (w, hp);
+  flq_orbit_layout (w, hp);
   w->X = X;
   w->p = p;
   w->omega = omega;
   st = integrate_period (w, eps, T);
   if (st != CONT_OK)
     return st;
-  m2 = 2 * ndof;
-  m = m2 * m2;
+  return flq_monodromy_finish (w, T, tol, res);
+}
+
+int
+flq_monodromy_finish (flq_workspace *w, double T, double tol,
+                      flq_result *res)
+{
+  size_t m2 = 2 * w->ndof, m = m2 * m2, i;
+  lapack_int info;
+  double dummy = 0.0;
 
   /* Row-major Y(T) read as column-major is its transpose: same spectrum. */
   memcpy (w->mono, w->y, m * sizeof (double));

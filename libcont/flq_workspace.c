@@ -77,6 +77,16 @@ flq_workspace_free (flq_workspace *w)
   free (w->hsin);
   free (w->wi2);
   free (w->work2);
+  free (w->rk);
+  free (w->vg0);
+  free (w->bth);
+  free (w->bq);
+  free (w->bqd);
+  free (w->bf);
+  free (w->bkq);
+  free (w->bkqd);
+  free (w->bg);
+  free (w->vg);
   if (w->evolve != NULL)
     gsl_odeiv2_evolve_free (w->evolve);
   if (w->ctrl != NULL)
@@ -190,6 +200,20 @@ flq_workspace_alloc (size_t ndof, size_t nh, int *status)
   w->hk = xcalloc (nh, sizeof (size_t), &bad);
   w->hcos = xcalloc (nh, sizeof (size_t), &bad);
   w->hsin = xcalloc (nh, sizeof (size_t), &bad);
+  w->rk = xcalloc (5 * m, sizeof (double), &bad);
+  w->vg0 = xcalloc (ndof * nexp, sizeof (double), &bad);
+  /* chunks of about 2^18 doubles of tangents, an even count >= 2 */
+  w->nbmax = (size_t) 1 << 18;
+  w->nbmax = w->nbmax / (ndof * ndof) > 256 ? 256 : w->nbmax / (ndof * ndof);
+  w->nbmax = w->nbmax < 2 ? 2 : w->nbmax - w->nbmax % 2;
+  w->bth = xcalloc (w->nbmax, sizeof (double), &bad);
+  w->bq = xcalloc (w->nbmax * ndof, sizeof (double), &bad);
+  w->bqd = xcalloc (w->nbmax * ndof, sizeof (double), &bad);
+  w->bf = xcalloc (w->nbmax * ndof, sizeof (double), &bad);
+  w->bkq = xcalloc (w->nbmax * ndof * ndof, sizeof (double), &bad);
+  w->bkqd = xcalloc (w->nbmax * ndof * ndof, sizeof (double), &bad);
+  w->bg = xcalloc (w->nbmax * nexp * ndof, sizeof (double), &bad);
+  w->vg = xcalloc (ndof * nexp, sizeof (double), &bad);
   if (bad)
     goto nomem;
 

@@ -21,6 +21,7 @@ libcont_libcont_la_SOURCES = \
 	libcont/flq_workspace.c \
 	libcont/flq_hill.c \
 	libcont/flq_monodromy.c \
+	libcont/flq_variational.c \
 	libcont/flq_classify.c \
 	libcont/flq_cont.c \
 	libcont/td.c

@@ -108,6 +108,11 @@ tests_t_nsys_jac_LDADD = $(TEST_LIBS_ISO)
 tests_t_nsys_chain_LDADD = $(TEST_LIBS_ISO)
 tests_t_nsys_td_LDADD = $(TEST_LIBS_ISO)
 tests_t_nsys_loss_LDADD = $(TEST_LIBS_ISO)
+# Stability from the variational equation: against Hill (Duffing, qzs)
+# and against time integration on chains of 2 to 50 DOFs.
+check_PROGRAMS += tests/t_stab_variational
+TESTS += tests/t_stab_variational
+tests_t_stab_variational_LDADD = $(TEST_LIBS_ISO)
 
 # ---- isolators/mount6: the six-DOF mount, linear and nonlinear
 MOUNT_TESTS = \

@@ -17,6 +17,13 @@
 /* Events closer than this (relative, in Omega and A1) are duplicates. */
 #define ISO_FRF_DUP_TOL 1e-7
 /* Samples used for max |x| when the plan's nt is larger than this. */
+/* The stability cross-check runs Hill only when its full harmonic set
+ * ndof (2 H + 1) is at most this (a companion matrix of 2 nf). */
+#define ISO_FRF_CHECK_NF 160
+/* A cross-check point lies more than this (relative, in Omega) from the
+ * last fold: the methods' +1 crossings near a fold may be offset by the
+ * truncation of the harmonic-balance orbit. */
+#define ISO_FRF_CHECK_FOLD 2e-3
 
 typedef struct
 {
@@ -39,6 +46,10 @@ struct iso_frf
   cont_stepper *s;
   flq_workspace *w;
   flq_ctx fctx;
+  int stab_used;   /* ISO_FRF_STAB_* that gives the stability          */
+  int stab_other;  /* the cross-check's method, NONE if none           */
+  int chk_pending; /* an event since the last cross-check              */
+  double chk_fold; /* Omega of the last fold, NAN if none              */
   frf_user_ctx u;
   double *pv, *x, *xs, *ps;
   char err[256];
@@ -136,7 +147,7 @@ frf_check (const iso_frf_params *P, const hb_system *sys,
   if (sys == NULL || T == NULL || P->nh == 0 || !isfinite (P->omega_start)
       || !isfinite (P->omega_end) || !(P->omega_start < P->omega_end)
       || !(P->omega_start >= 0) || P->stability < ISO_FRF_STAB_NONE
-      || P->stability > ISO_FRF_STAB_MONODROMY || P->cont.max_points == 0)
+      || P->stability > ISO_FRF_STAB_VARIATIONAL || P->cont.max_points == 0)
     return CONT_EINVAL;
   /* flq_monodromy integrates pointwise forces with local derivatives */
   if (P->stability == ISO_FRF_STAB_MONODROMY
@@ -146,28 +157,111 @@ frf_check (const iso_frf_params *P, const hb_system *sys,
   return CONT_OK;
 }
 
-/* The Floquet workspace and the stability callback of the stepper model.
- * Returns CONT_OK or the allocation error. */
+/* 1 if the system has what flq_monodromy and flq_variational need: a
+ * pointwise force with local derivatives, or none, and no frequency-domain
+ * term. */
+static int
+frf_pointwise (const hb_system *sys)
+{
+  return sys->fdres == NULL
+         && (sys->force == NULL || sys->force_jac == HB_JAC_LOCAL);
+}
+
+/* The Floquet workspace, the stability callback of the stepper model and
+ * the method of the cross-check (the variational method falls back to
+ * Hill for models it does not apply to).  Returns CONT_OK or the
+ * allocation error. */
 static int
 frf_setup_stability (iso_frf *f)
 {
   const iso_frf_params *P = &f->par;
-  int st = CONT_OK;
+  const hb_system *sys = hb_model_system (f->hm);
+  int st = CONT_OK, pw = frf_pointwise (sys);
+  f->stab_used = P->stability;
+  f->stab_other = ISO_FRF_STAB_NONE;
   if (P->stability == ISO_FRF_STAB_NONE)
     return CONT_OK;
   f->w = flq_workspace_alloc (f->ndof, P->nh, &st);
   if (f->w == NULL)
     return st;
+  if (f->stab_used == ISO_FRF_STAB_VARIATIONAL && !pw)
+    f->stab_used = ISO_FRF_STAB_HILL;
+  if (f->stab_used == ISO_FRF_STAB_HILL && pw)
+    f->stab_other = ISO_FRF_STAB_VARIATIONAL;
+  else if (f->stab_used != ISO_FRF_STAB_HILL
+           && f->ndof * (2 * P->nh + 1) <= ISO_FRF_CHECK_NF)
+    f->stab_other = ISO_FRF_STAB_HILL;
   f->fctx.hm = f->hm;
   f->fctx.w = f->w;
-  f->fctx.method = (P->stability == ISO_FRF_STAB_HILL)
+  f->fctx.method = (f->stab_used == ISO_FRF_STAB_HILL)
                        ? (P->hill_method ? P->hill_method : FLQ_IMAG)
+                   : (f->stab_used == ISO_FRF_STAB_VARIATIONAL)
+                       ? FLQ_VARIATIONAL
                        : 0;
   f->fctx.tol = P->stab_tol;
   f->fctx.eps = P->mono_eps;
   f->cm.stability = flq_cont_stability;
   f->cm.nmu = 2 * f->ndof;
   f->cm.stab_params = &f->fctx;
+  return CONT_OK;
+}
+
+/* Stability (1/0) of the HB solution X at p by the method 'method'
+ * (ISO_FRF_STAB_HILL, _MONODROMY or _VARIATIONAL).  Returns CONT_OK or
+ * the method's error. */
+static int
+frf_stab_eval (iso_frf *f, int method, const double X[], const double p[],
+               int *stable)
+{
+  flq_result fr;
+  int st;
+  if (method == ISO_FRF_STAB_HILL)
+    st = flq_hill_model (f->w, f->hm, X, p,
+                         f->par.hill_method ? f->par.hill_method : FLQ_IMAG,
+                         f->par.stab_tol, &fr);
+  else if (method == ISO_FRF_STAB_VARIATIONAL)
+    st = flq_variational (f->w, f->hm, X, p, f->par.stab_tol, &fr);
+  else
+    st = flq_monodromy (f->w, f->hm, X, p, f->par.mono_eps, f->par.stab_tol,
+                        &fr);
+  if (st == CONT_OK)
+    *stable = (fr.nunstable == 0);
+  return st;
+}
+
+/* The cross-check after recording point k (event ev) at (x, p): after
+ * an event, the next regular point away from the last fold is evaluated
+ * by the other method too; a different verdict is recorded.  A method
+ * that fails there checks nothing.  Returns CONT_OK or CONT_ENOMEM. */
+static int
+frf_stab_check (iso_frf *f, iso_frf_result *r, size_t k, int ev,
+                const double x[], const double p[])
+{
+  int other = 1;
+  double *d;
+  if (f->stab_other == ISO_FRF_STAB_NONE || r->stable[k] < 0)
+    return CONT_OK;
+  if (ev == CONT_EV_FOLD)
+    f->chk_fold = p[0];
+  if (ev != CONT_EV_NONE || k == 0)
+    {
+      f->chk_pending = 1;
+      return CONT_OK;
+    }
+  if (!f->chk_pending
+      || fabs (p[0] - f->chk_fold) <= ISO_FRF_CHECK_FOLD * fabs (p[0]))
+    return CONT_OK;
+  f->chk_pending = 0;
+  if (frf_stab_eval (f, f->stab_other, x, p, &other) != CONT_OK)
+    return CONT_OK;
+  r->nstab_checks++;
+  if (other == r->stable[k])
+    return CONT_OK;
+  d = realloc (r->stab_disagree, (r->nstab_disagree + 1) * sizeof *d);
+  if (d == NULL)
+    return CONT_ENOMEM;
+  r->stab_disagree = d;
+  d[r->nstab_disagree++] = p[0];
   return CONT_OK;
 }
 
@@ -331,6 +425,7 @@ iso_frf_result_free (iso_frf_result *r)
   free (r->folds);
   free (r->bif);
   free (r->unstable);
+  free (r->stab_disagree);
   free (r);
 }
 
@@ -427,7 +522,7 @@ record_point (iso_frf *f, iso_frf_result *r, size_t *cap, int ev)
   if (f->par.store_coeffs)
     memcpy (r->X + k * f->n, x, f->n * sizeof *x);
   r->npoints++;
-  return CONT_OK;
+  return frf_stab_check (f, r, k, ev, x, p);
 }
 
 static int
@@ -467,6 +562,34 @@ on_a_fold (const iso_frf_result *r, size_t i)
   return 0;
 }
 
+/* 1 if the point i is a real multiplier through +1 (a BP label) next to
+ * a fold: within ISO_FRF_CHECK_FOLD of its Omega with no other event
+ * between them.  Then the crossing is the fold's, located off it by the
+ * stability method (the monodromy of the linearised equation and the
+ * harmonic-balance fold differ by the truncation of the orbit), not a
+ * branch point. */
+static int
+fold_crossing (const iso_frf_result *r, size_t i)
+{
+  size_t j;
+  int dir;
+  if (r->event[i] != CONT_EV_BRANCH)
+    return 0;
+  for (dir = -1; dir <= 1; dir += 2)
+    for (j = i; dir < 0 ? j > 0 : j + 1 < r->npoints;)
+      {
+        j = dir < 0 ? j - 1 : j + 1;
+        if (fabs (r->omega[j] - r->omega[i])
+            > ISO_FRF_CHECK_FOLD * fabs (r->omega[i]))
+          break;
+        if (r->event[j] == CONT_EV_FOLD)
+          return 1;
+        if (r->event[j] != CONT_EV_NONE && r->event[j] != CONT_EV_USER)
+          break;
+      }
+  return 0;
+}
+
 /* The marked points: located maxima of A1, folds (once), other events
  * unless they lie on a fold.  Returns 0 or -1 (no memory). */
 static int
@@ -476,6 +599,11 @@ post_marks (iso_frf_result *r)
   for (i = 0; i < r->npoints; i++)
     {
       int ev = r->event[i];
+      if (fold_crossing (r, i))
+        {
+          r->event[i] = CONT_EV_STAB; /* explained by the fold */
+          continue;
+        }
       if (ev == CONT_EV_NONE)
         continue;
       if (ev == CONT_EV_USER)
@@ -611,19 +739,7 @@ iso_frf_point (iso_frf *f, const double X[], const double p[],
   *stable = -1;
   if (f->par.stability == ISO_FRF_STAB_NONE)
     return CONT_OK;
-  {
-    flq_result fr;
-    if (f->par.stability == ISO_FRF_STAB_HILL)
-      st = flq_hill_model (f->w, f->hm, X, p, f->fctx.method, f->par.stab_tol,
-                           &fr);
-    else
-      st = flq_monodromy (f->w, f->hm, X, p, f->par.mono_eps,
-                          f->par.stab_tol, &fr);
-    if (st != CONT_OK)
-      return st;
-    *stable = (fr.nunstable == 0);
-  }
-  return CONT_OK;
+  return frf_stab_eval (f, f->stab_used, X, p, stable);
 }
 
 /* Why a trace ended: cont_step returned CONT_DONE at Omega = lam (point
@@ -751,6 +867,9 @@ iso_frf_trace (iso_frf *f, const double p[], const double X0[],
   *res = r;
   f->err[0] = '\0';
   f->fctx.disagreements = 0;
+  f->chk_pending = 0;
+  f->chk_fold = NAN;
+  r->stab_used = f->stab_used;
   nfev0 = cont_stepper_nfev (f->s);
   njev0 = cont_stepper_njev (f->s);
   ret = trace_start (f, r, &cap, p, X0);

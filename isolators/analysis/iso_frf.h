@@ -44,7 +44,11 @@ enum
 {
   ISO_FRF_STAB_NONE = 0,     /* no stability                              */
   ISO_FRF_STAB_HILL = 1,     /* Hill's method (flq_hill, criterion below) */
-  ISO_FRF_STAB_MONODROMY = 2 /* monodromy matrix (flq_monodromy)          */
+  ISO_FRF_STAB_MONODROMY = 2, /* monodromy matrix (flq_monodromy)         */
+  ISO_FRF_STAB_VARIATIONAL = 3 /* monodromy of the variational equation by
+                                  fixed-step RK4 (flq_variational); Hill
+                                  for models without a pointwise force
+                                  with local derivatives                  */
 };
 
 /* Options of a trace.  Get the defaults from iso_frf_params_default() and
@@ -121,6 +125,15 @@ typedef struct
   double time_s;        /* wall-clock time of the trace (s)              */
   size_t nfev, njev, nfailed;
   int hill_disagreements; /* points where Hill criteria (a), (b) differ  */
+  /* Cross-check of the stability (doc/methods.md, "Stability from the
+   * variational equation"): after every event, at the next regular point
+   * away from a fold, the other method (Hill for the variational or
+   * monodromy method, the variational one for Hill) is evaluated too when
+   * it applies and is cheap. */
+  int stab_used;          /* ISO_FRF_STAB_* that gave the stability      */
+  size_t nstab_checks;    /* points evaluated by both methods            */
+  size_t nstab_disagree;  /* of them, points where stable/unstable differ */
+  double *stab_disagree;  /* their Omegas (nstab_disagree values)        */
 } iso_frf_result;
 
 /* Frees r and its arrays; NULL-safe. */

@@ -1,0 +1,266 @@
+/* libcont/flq_variational.c -- Floquet multipliers from the monodromy of
+ * the variational equation, integrated with a fixed-step RK4.
+ *
+ * Part of isocont (doc/methods.md, "Stability from the variational
+ * equation").  Along the harmonic-balance orbit q(theta), theta =
+ * omega tau, the linearised equation
+ *
+ *     y' = A(tau) y,  A = [[0, I], [-M^-1 Kt(tau), -M^-1 Ct(tau)]],
+ *     Kt = K + df/dq(tau),  Ct = C + df/dq'(tau),
+ *
+ * is integrated from Y(0) = I over one period T = 2 pi / omega by the
+ * classical fourth-order Runge-Kutta scheme with N equal steps h = T / N.
+ * df/dq and df/dq' are the system's pointwise (HB_JAC_LOCAL) tangent at
+ * the nodes t_k and t_k + h / 2 (the force evaluated on the orbit there,
+ * the same call the AFT makes at its samples).  The step count is
+ *
+ *     N = max(nt, ceil(T rho / FLQ_VAR_HRHO)),
+ *     rho = c / 2 + sqrt(c^2 / 4 + k),
+ *
+ * with k and c the largest infinity norms of M^-1 Kt and M^-1 Ct over the
+ * plan's nt samples: rho bounds |lambda| of every eigenvalue of A(tau)
+ * (|lambda|^2 <= c |lambda| + k), so h |lambda| <= FLQ_VAR_HRHO, inside
+ * RK4's stability interval (2.8 on the imaginary axis) with a relative
+ * amplitude error of (h |lambda|)^6 / 144 a step.  The multipliers are the
+ * eigenvalues of Y(T) (dgeev), the exponents log(mu) / T.  Cost: 4 N
+ * products of an ndof x 2 ndof by a 2 ndof x 2 ndof matrix (dgemm), i.e.
+ * 32 N ndof^3 flops, independent of the harmonic count.
+ */
+#include <cblas.h>
+#include <math.h>
+#include <string.h>
+#include "flq_internal.h"
+
+/* The tangent rows G = [M^-1 Kt | M^-1 Ct] (ndof x 2 ndof, row-major)
+ * at the nb phases th[0..nb-1] into g (nb blocks), with one call of the
+ * force for all of them.  Returns CONT_OK, CONT_EMODEL or CONT_ENAN. */
+static int
+tangent_rows (flq_workspace *w, size_t nb, const double th[], double g[])
+{
+  const hb_system *sys = w->sys;
+  const size_t n = w->ndof, n2 = 2 * n, nn = n * n;
+  size_t j, r, c;
+  for (j = 0; j < nb; j++)
+    {
+      flq_orbit_eval (w, th[j]);
+      for (r = 0; r < n; r++)
+        {
+          w->bq[j * n + r] = w->q[r];
+          w->bqd[j * n + r] = w->omega * w->dq[r];
+        }
+    }
+  memset (w->bkq, 0, nb * nn * sizeof (double));
+  memset (w->bkqd, 0, nb * nn * sizeof (double));
+  if (sys->force != NULL
+      && sys->force (n, nb, th, w->bq, w->bqd, sys->np, w->p, w->bf, w->bkq,
+                     w->bkqd, sys->params)
+             != 0)
+    return CONT_EMODEL;
+  for (j = 0; j < nb; j++)
+    {
+      double *gj = g + j * n * n2;
+      const double *kq = w->bkq + j * nn, *kqd = w->bkqd + j * nn;
+      for (r = 0; r < n; r++)
+        for (c = 0; c < n; c++)
+          {
+            gj[r * n2 + c] = w->Km[r * n + c] + kq[r * n + c];
+            gj[r * n2 + n + c] = w->Cm[r * n + c] + kqd[r * n + c];
+          }
+      if (!w->mdiag)
+        {
+          /* gj = Minv [Kt Ct] (Minv row-major), through w->vg */
+          memcpy (w->vg, gj, n * n2 * sizeof (double));
+          cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) n,
+                       (int) n2, (int) n, 1.0, w->Minv, (int) n, w->vg,
+                       (int) n2, 0.0, gj, (int) n2);
+        }
+      else
+        for (r = 0; r < n; r++)
+          for (c = 0; c < n2; c++)
+            gj[r * n2 + c] *= w->Minv[r * n + r];
+    }
+  for (r = 0; r < nb * n * n2; r++)
+    if (!isfinite (g[r]))
+      return CONT_ENAN;
+  return CONT_OK;
+}
+
+/* dY = A Y for the tangent rows g: the top half of dY is the bottom half
+ * of Y, the bottom half -G Y (all 2 ndof x 2 ndof, row-major). */
+static void
+apply_a (size_t n, const double g[], const double y[], double dy[])
+{
+  const size_t n2 = 2 * n;
+  memcpy (dy, y + n * n2, n * n2 * sizeof (double));
+  cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) n, (int) n2,
+               (int) n2, -1.0, g, (int) n2, y, (int) n2, 0.0, dy + n * n2,
+               (int) n2);
+}
+
+/* The bound rho on |lambda(A)| over the plan's nt samples. */
+static int
+spectral_bound (flq_workspace *w, size_t nt, double *rho)
+{
+  const size_t n = w->ndof, n2 = 2 * n;
+  double kmax = 0.0, cmax = 0.0;
+  size_t j0, j, c;
+  for (j0 = 0; j0 < nt; j0 += w->nbmax)
+    {
+      size_t nb = nt - j0 < w->nbmax ? nt - j0 : w->nbmax;
+      int st;
+      for (j = 0; j < nb; j++)
+        w->bth[j] = 2.0 * M_PI * (double) (j0 + j) / (double) nt;
+      if ((st = tangent_rows (w, nb, w->bth, w->bg)) != CONT_OK)
+        return st;
+      for (j = 0; j < nb * n; j++)
+        {
+          const double *row = w->bg + j * n2;
+          double sk = 0.0, sc = 0.0;
+          for (c = 0; c < n; c++)
+            {
+              sk += fabs (row[c]);
+              sc += fabs (row[n + c]);
+            }
+          kmax = fmax (kmax, sk);
+          cmax = fmax (cmax, sc);
+        }
+    }
+  *rho = 0.5 * cmax + sqrt (0.25 * cmax * cmax + kmax);
+  return CONT_OK;
+}
+
+/* The tangent rows at node i of the 2 N nodes t = i h / 2 (i odd or
+ * even, requested in increasing order, i >= 1): from the chunk in w->bg,
+ * refilled from node i on when i lies beyond it (chunks start at odd
+ * nodes and hold an even count, so a step's nodes 2 s + 1 and 2 s + 2
+ * share a chunk).  NULL on error (*st says why). */
+static const double *
+node_rows (flq_workspace *w, size_t i, size_t N, double dth, int *st)
+{
+  const size_t blk = 2 * w->ndof * w->ndof;
+  if (i >= w->bbase + w->bcount || i < w->bbase)
+    {
+      size_t j, nb = 2 * N + 1 - i;
+      if (nb > w->nbmax)
+        nb = w->nbmax;
+      for (j = 0; j < nb; j++)
+        w->bth[j] = 0.5 * dth * (double) (i + j);
+      w->bbase = i;
+      w->bcount = nb;
+      if ((*st = tangent_rows (w, nb, w->bth, w->bg)) != CONT_OK)
+        return NULL;
+    }
+  return w->bg + (i - w->bbase) * blk;
+}
+
+/* Y(T) by N RK4 steps into w->y; w->vg0 holds the tangent rows at the
+ * step's start (node 0 = node 2 N by periodicity, then the previous
+ * step's end). */
+static int
+rk4_period (flq_workspace *w, size_t N, double T)
+{
+  const size_t n = w->ndof, m2 = 2 * n, m = m2 * m2;
+  const double h = T / (double) N, dth = w->omega * h, th0 = 0.0;
+  double *y = w->y, *k1 = w->rk, *k2 = k1 + m, *k3 = k2 + m, *k4 = k3 + m;
+  double *yt = k4 + m;
+  size_t s, i;
+  int st = CONT_OK;
+  memset (y, 0, m * sizeof (double));
+  for (i = 0; i < m2; i++)
+    y[i * m2 + i] = 1.0;
+  if ((st = tangent_rows (w, 1, &th0, w->vg0)) != CONT_OK)
+    return st;
+  w->bbase = w->bcount = 0;
+  for (s = 0; s < N; s++)
+    {
+      const double *gh = node_rows (w, 2 * s + 1, N, dth, &st), *g1;
+      if (gh == NULL || (g1 = node_rows (w, 2 * s + 2, N, dth, &st)) == NULL)
+        return st;
+      apply_a (n, w->vg0, y, k1);
+      for (i = 0; i < m; i++)
+        yt[i] = y[i] + 0.5 * h * k1[i];
+      apply_a (n, gh, yt, k2);
+      for (i = 0; i < m; i++)
+        yt[i] = y[i] + 0.5 * h * k2[i];
+      apply_a (n, gh, yt, k3);
+      for (i = 0; i < m; i++)
+        yt[i] = y[i] + h * k3[i];
+      apply_a (n, g1, yt, k4);
+      for (i = 0; i < m; i++)
+        y[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+      memcpy (w->vg0, g1, n * m2 * sizeof (double));
+    }
+  for (i = 0; i < m; i++)
+    if (!isfinite (y[i]))
+      return CONT_ENAN;
+  return CONT_OK;
+}
+
+int
+flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
+                       const double p[], size_t *nsteps)
+{
+  const hb_system *sys;
+  const hb_plan *hp;
+  size_t i, nt;
+  double omega, T, rho = 0.0, Nd;
+  int st;
+
+  if (w == NULL || hm == NULL || X == NULL || p == NULL || nsteps == NULL)
+    return CONT_EINVAL;
+  sys = hb_model_system (hm);
+  hp = hb_model_plan (hm);
+  if (sys == NULL || hp == NULL || sys->mck == NULL || sys->ndof != w->ndof
+      || hb_plan_ndof (hp) != w->ndof || sys->iomega >= sys->np)
+    return CONT_EINVAL;
+  if (sys->fdres != NULL
+      || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL))
+    return CONT_ENOTSUP;
+  for (i = 0; i < sys->np; i++)
+    if (!isfinite (p[i]))
+      return CONT_ENAN;
+  for (i = 0; i < hb_plan_size (hp); i++)
+    if (!isfinite (X[i]))
+      return CONT_ENAN;
+  omega = p[sys->iomega];
+  if (!(omega > 0.0))
+    return CONT_EINVAL;
+  T = 2.0 * M_PI / omega;
+  if ((st = flq_linear_part (w, sys, p)) != CONT_OK)
+    return st;
+  w->mdiag = 1;
+  for (i = 0; i < w->ndof * w->ndof; i++)
+    if (i / w->ndof != i % w->ndof && w->Minv[i] != 0.0)
+      w->mdiag = 0;
+  w->sys = sys;
+  w->hp = hp;
+  flq_orbit_layout (w, hp);
+  w->X = X;
+  w->p = p;
+  w->omega = omega;
+  nt = hb_plan_nt (hp);
+  if ((st = spectral_bound (w, nt, &rho)) != CONT_OK)
+    return st;
+  Nd = ceil (T * rho / FLQ_VAR_HRHO);
+  if (!(Nd <= (double) FLQ_MONO_MAXSTEPS))
+    return CONT_EMAXITER;
+  *nsteps = (size_t) Nd > nt ? (size_t) Nd : nt;
+  return CONT_OK;
+}
+
+int
+flq_variational (flq_workspace *w, hb_model *hm, const double X[],
+                 const double p[], double tol, flq_result *res)
+{
+  size_t N = 0;
+  int st;
+  if (res == NULL || !(tol >= 0.0) || !isfinite (tol))
+    return CONT_EINVAL;
+  st = flq_variational_steps (w, hm, X, p, &N);
+  if (st != CONT_OK)
+    return st;
+  st = rk4_period (w, N, 2.0 * M_PI / w->omega);
+  if (st != CONT_OK)
+    return st;
+  return flq_monodromy_finish (w, 2.0 * M_PI / w->omega, tol, res);
+}
