@@ -16,3 +16,7 @@ bench_bench_mount_nl_LDADD = $(BENCH_LIBS)
 noinst_PROGRAMS += bench/bench_opt
 bench_bench_opt_LDADD = $(TEST_LIBS_OPT)
 bench_bench_opt_CFLAGS = $(TEST_CFLAGS_OPT)
+# the stability methods: Duffing H 7 and H 31 and the 20-DOF chain H 7,
+# none / Hill / variational
+noinst_PROGRAMS += bench/bench_stab
+bench_bench_stab_LDADD = $(BENCH_LIBS)

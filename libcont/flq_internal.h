@@ -44,6 +44,11 @@
 /* flq_variational: the RK4 step h is chosen so that h rho <= FLQ_VAR_HRHO,
  * rho a bound on |lambda(A(tau))| (flq_variational.c). */
 #define FLQ_VAR_HRHO 0.8
+/* flq_variational drops the orbit's trailing harmonics below this
+ * fraction of its largest coefficient. */
+#define FLQ_VAR_NEGLIGIBLE 1e-15
+/* Up to this many DOFs flq_variational multiplies by loops, not dgemm. */
+#define FLQ_VAR_SMALL 6
 
 struct flq_workspace
 {
@@ -121,6 +126,8 @@ struct flq_workspace
  * into *res. */
 void flq_orbit_layout (flq_workspace *w, const hb_plan *hp);
 void flq_orbit_eval (flq_workspace *w, double theta);
+void flq_orbit_eval_cs (flq_workspace *w, double cos_theta,
+                        double sin_theta); /* the same from cos, sin */
 int flq_linear_part (flq_workspace *w, const hb_system *sys,
                      const double p[]);
 int flq_monodromy_finish (flq_workspace *w, double T, double tol,

@@ -46,9 +46,15 @@ flq_orbit_layout (flq_workspace *w, const hb_plan *hp)
 void
 flq_orbit_eval (flq_workspace *w, double theta)
 {
+  flq_orbit_eval_cs (w, cos (theta), sin (theta));
+}
+
+void
+flq_orbit_eval_cs (flq_workspace *w, double c1, double s1)
+{
   const size_t ndof = w->ndof;
   const double *X = w->X;
-  double c1 = cos (theta), s1 = sin (theta), ck = 1.0, sk = 0.0;
+  double ck = 1.0, sk = 0.0;
   size_t i, j, k = 0;
 
   for (i = 0; i < ndof; i++)

@@ -14,11 +14,12 @@
  * the nodes t_k and t_k + h / 2 (the force evaluated on the orbit there,
  * the same call the AFT makes at its samples).  The step count is
  *
- *     N = max(nt, ceil(T rho / FLQ_VAR_HRHO)),
+ *     N = max(ns, ceil(T rho / FLQ_VAR_HRHO)),
  *     rho = c / 2 + sqrt(c^2 / 4 + k),
  *
- * with k and c the largest infinity norms of M^-1 Kt and M^-1 Ct over the
- * plan's nt samples: rho bounds |lambda| of every eigenvalue of A(tau)
+ * with k and c the largest infinity norms of M^-1 Kt and M^-1 Ct over ns
+ * equidistant samples, ns the alias-free sample count of the orbit's
+ * significant harmonics (at most the plan's nt): rho bounds |lambda| of every eigenvalue of A(tau)
  * (|lambda|^2 <= c |lambda| + k), so h |lambda| <= FLQ_VAR_HRHO, inside
  * RK4's stability interval (2.8 on the imaginary axis) with a relative
  * amplitude error of (h |lambda|)^6 / 144 a step.  The multipliers are the
@@ -32,7 +33,9 @@
 #include "flq_internal.h"
 
 /* The tangent rows G = [M^-1 Kt | M^-1 Ct] (ndof x 2 ndof, row-major)
- * at the nb phases th[0..nb-1] into g (nb blocks), with one call of the
+ * at the nb equidistant phases th[0..nb-1] into g (nb blocks; cos and sin
+ * of the phases by rotation, good to rounding over a chunk of at most 256
+ * phases), with one call of the
  * force for all of them.  Returns CONT_OK, CONT_EMODEL or CONT_ENAN. */
 static int
 tangent_rows (flq_workspace *w, size_t nb, const double th[], double g[])
@@ -40,9 +43,16 @@ tangent_rows (flq_workspace *w, size_t nb, const double th[], double g[])
   const hb_system *sys = w->sys;
   const size_t n = w->ndof, n2 = 2 * n, nn = n * n;
   size_t j, r, c;
+  /* equidistant phases: cos, sin by rotation from th[0] */
+  double cj = cos (th[0]), sj = sin (th[0]);
+  double cd = nb > 1 ? cos (th[1] - th[0]) : 1.0;
+  double sd = nb > 1 ? sin (th[1] - th[0]) : 0.0;
   for (j = 0; j < nb; j++)
     {
-      flq_orbit_eval (w, th[j]);
+      double cn = cj * cd - sj * sd;
+      flq_orbit_eval_cs (w, cj, sj);
+      sj = sj * cd + cj * sd;
+      cj = cn;
       for (r = 0; r < n; r++)
         {
           w->bq[j * n + r] = w->q[r];
@@ -91,10 +101,23 @@ static void
 apply_a (size_t n, const double g[], const double y[], double dy[])
 {
   const size_t n2 = 2 * n;
+  size_t r, c, l;
   memcpy (dy, y + n * n2, n * n2 * sizeof (double));
-  cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) n, (int) n2,
-               (int) n2, -1.0, g, (int) n2, y, (int) n2, 0.0, dy + n * n2,
-               (int) n2);
+  if (n > FLQ_VAR_SMALL)
+    {
+      cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) n,
+                   (int) n2, (int) n2, -1.0, g, (int) n2, y, (int) n2, 0.0,
+                   dy + n * n2, (int) n2);
+      return;
+    }
+  for (r = 0; r < n; r++) /* small: a loop beats the call overhead */
+    for (c = 0; c < n2; c++)
+      {
+        double sum = 0.0;
+        for (l = 0; l < n2; l++)
+          sum += g[r * n2 + l] * y[l * n2 + c];
+        dy[(n + r) * n2 + c] = -sum;
+      }
 }
 
 /* The bound rho on |lambda(A)| over the plan's nt samples. */
@@ -196,6 +219,37 @@ rk4_period (flq_workspace *w, size_t N, double T)
   return CONT_OK;
 }
 
+/* Drops the orbit's trailing harmonics whose coefficients are all below
+ * FLQ_VAR_NEGLIGIBLE max |X| (they change q by rounding only) and returns
+ * the sample count for the rest: the next power of two >= 4 k + 1 for the
+ * highest harmonic k kept, at least 16, at most nt. */
+static size_t
+significant_harmonics (flq_workspace *w, size_t nx, size_t nt)
+{
+  const size_t n = w->ndof;
+  double xmax = 0.0;
+  size_t i, j, kmax = 1, ns = 16;
+  for (i = 0; i < nx; i++)
+    xmax = fmax (xmax, fabs (w->X[i]));
+  while (w->nhk > 1)
+    {
+      int keep = 0;
+      j = w->nhk - 1;
+      for (i = 0; i < n; i++)
+        if (fabs (w->X[w->hcos[j] + i]) > FLQ_VAR_NEGLIGIBLE * xmax
+            || fabs (w->X[w->hsin[j] + i]) > FLQ_VAR_NEGLIGIBLE * xmax)
+          keep = 1;
+      if (keep)
+        break;
+      w->nhk--;
+    }
+  if (w->nhk > 0)
+    kmax = w->hk[w->nhk - 1];
+  while (ns < 4 * kmax + 1)
+    ns *= 2;
+  return ns < nt ? ns : nt;
+}
+
 int
 flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
                        const double p[], size_t *nsteps)
@@ -238,7 +292,7 @@ flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
   w->X = X;
   w->p = p;
   w->omega = omega;
-  nt = hb_plan_nt (hp);
+  nt = significant_harmonics (w, hb_plan_size (hp), hb_plan_nt (hp));
   if ((st = spectral_bound (w, nt, &rho)) != CONT_OK)
     return st;
   Nd = ceil (T * rho / FLQ_VAR_HRHO);

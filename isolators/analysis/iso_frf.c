@@ -230,7 +230,8 @@ frf_stab_eval (iso_frf *f, int method, const double X[], const double p[],
 }
 
 /* The cross-check after recording point k (event ev) at (x, p): after
- * an event, the next regular point away from the last fold is evaluated
+ * a fold or a stability event (not a maximum), the next regular point away
+ * from the last fold is evaluated
  * by the other method too; a different verdict is recorded.  A method
  * that fails there checks nothing.  Returns CONT_OK or CONT_ENOMEM. */
 static int
@@ -243,7 +244,9 @@ frf_stab_check (iso_frf *f, iso_frf_result *r, size_t k, int ev,
     return CONT_OK;
   if (ev == CONT_EV_FOLD)
     f->chk_fold = p[0];
-  if (ev != CONT_EV_NONE || k == 0)
+  if (ev == CONT_EV_USER)
+    return CONT_OK;
+  if (ev != CONT_EV_NONE)
     {
       f->chk_pending = 1;
       return CONT_OK;

@@ -126,7 +126,8 @@ typedef struct
   size_t nfev, njev, nfailed;
   int hill_disagreements; /* points where Hill criteria (a), (b) differ  */
   /* Cross-check of the stability (doc/methods.md, "Stability from the
-   * variational equation"): after every event, at the next regular point
+   * variational equation"): after every fold or stability event, at the
+   * next regular point
    * away from a fold, the other method (Hill for the variational or
    * monodromy method, the variational one for Hill) is evaluated too when
    * it applies and is cheap. */
