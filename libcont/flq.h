@@ -90,8 +90,9 @@ int flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
  *   y' = A(tau) y,  A = [[0, I], [-M^-1 (K + df/dq), -M^-1 (C + df/dq')]],
  * linearised on the orbit X of hm, integrated over one period T = 2 pi /
  * omega by fixed-step RK4 with h |lambda(A)| <= 0.8 (a bound on the
- * spectrum of A over the AFT samples sets the step count, at least the
- * alias-free sample count of the orbit's significant harmonics, <= nt);
+ * spectrum of A over the AFT samples sets the step count) and
+ * h 2 kb omega <= 0.8 (kb the orbit's highest significant harmonic, so
+ * that A's time variation is resolved);
  * the 2 ndof multipliers are the eigenvalues of Y(T), the exponents
  * log(mu) / T (principal branch) in *res.  Cost about 32 N ndof^3 flops
  * for N steps, independent of the harmonic count.  Requires a

@@ -47,6 +47,10 @@
 /* flq_variational drops the orbit's trailing harmonics below this
  * fraction of its largest coefficient. */
 #define FLQ_VAR_NEGLIGIBLE 1e-15
+/* flq_variational resolves the time variation of A(tau) up to twice the
+ * highest harmonic of the orbit above this fraction of its largest
+ * coefficient. */
+#define FLQ_VAR_BAND 1e-8
 /* Up to this many DOFs flq_variational multiplies by loops, not dgemm. */
 #define FLQ_VAR_SMALL 6
 

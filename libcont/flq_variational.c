@@ -14,13 +14,17 @@
  * the nodes t_k and t_k + h / 2 (the force evaluated on the orbit there,
  * the same call the AFT makes at its samples).  The step count is
  *
- *     N = max(ns, ceil(T rho / FLQ_VAR_HRHO)),
+ *     N = max(ns, ceil(T rho / FLQ_VAR_HRHO), ceil(4 pi kb / FLQ_VAR_HRHO)),
  *     rho = c / 2 + sqrt(c^2 / 4 + k),
  *
  * with k and c the largest infinity norms of M^-1 Kt and M^-1 Ct over ns
- * equidistant samples, ns the alias-free sample count of the orbit's
- * significant harmonics (at most the plan's nt): rho bounds |lambda| of every eigenvalue of A(tau)
- * (|lambda|^2 <= c |lambda| + k), so h |lambda| <= FLQ_VAR_HRHO, inside
+ * equidistant samples (ns the alias-free sample count of the orbit's
+ * significant harmonics, at most the plan's nt): rho bounds |lambda| of
+ * every eigenvalue of A(tau) (|lambda|^2 <= c |lambda| + k), so
+ * h |lambda| <= FLQ_VAR_HRHO; kb is the orbit's band (its highest harmonic
+ * above FLQ_VAR_BAND of its largest coefficient), so that the harmonics of
+ * A(tau), up to about 2 kb, are resolved as finely (h 2 kb omega <=
+ * FLQ_VAR_HRHO).  h |lambda| is then inside
  * RK4's stability interval (2.8 on the imaginary axis) with a relative
  * amplitude error of (h |lambda|)^6 / 144 a step.  The multipliers are the
  * eigenvalues of Y(T) (dgeev), the exponents log(mu) / T.  Cost: 4 N
@@ -250,6 +254,26 @@ significant_harmonics (flq_workspace *w, size_t nx, size_t nt)
   return ns < nt ? ns : nt;
 }
 
+/* The orbit's band: its highest harmonic with a coefficient above
+ * FLQ_VAR_BAND max |X| (1 if none). */
+static size_t
+orbit_band (const flq_workspace *w)
+{
+  const size_t n = w->ndof;
+  double xmax = 0.0;
+  size_t i, j, kb = 1;
+  for (j = 0; j < w->nhk; j++)
+    for (i = 0; i < n; i++)
+      xmax = fmax (xmax, fmax (fabs (w->X[w->hcos[j] + i]),
+                               fabs (w->X[w->hsin[j] + i])));
+  for (j = 0; j < w->nhk; j++)
+    for (i = 0; i < n; i++)
+      if (fabs (w->X[w->hcos[j] + i]) > FLQ_VAR_BAND * xmax
+          || fabs (w->X[w->hsin[j] + i]) > FLQ_VAR_BAND * xmax)
+        kb = w->hk[j];
+  return kb;
+}
+
 int
 flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
                        const double p[], size_t *nsteps)
@@ -295,7 +319,11 @@ flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
   nt = significant_harmonics (w, hb_plan_size (hp), hb_plan_nt (hp));
   if ((st = spectral_bound (w, nt, &rho)) != CONT_OK)
     return st;
-  Nd = ceil (T * rho / FLQ_VAR_HRHO);
+  /* the stiffness: h rho <= FLQ_VAR_HRHO; the time variation of A, whose
+   * harmonics reach about twice the orbit's band kb: h 2 kb omega <=
+   * FLQ_VAR_HRHO too */
+  Nd = fmax (ceil (T * rho / FLQ_VAR_HRHO),
+             ceil (4.0 * M_PI * (double) orbit_band (w) / FLQ_VAR_HRHO));
   if (!(Nd <= (double) FLQ_MONO_MAXSTEPS))
     return CONT_EMAXITER;
   *nsteps = (size_t) Nd > nt ? (size_t) Nd : nt;
