@@ -47,7 +47,9 @@ frf_usage (FILE *fp)
 "                      see isocont models; 0.5:3 for duffing); auto: the\n"
 "                      model's range, its ends moved out (x 2, at most 4\n"
 "                      times) until the peak and the folds are inside\n"
-"  --stability hill|monodromy|none   Floquet method (default hill)\n"
+"  --stability hill|variational|monodromy|none   Floquet method (default\n"
+"                      hill; variational: the monodromy of the linearised\n"
+"                      equation by RK4, cost independent of H, doc/methods.md)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
 "  --hz                the --range in Hz; adds f_Hz and omega_rad_s (and x_m)\n"
@@ -64,7 +66,8 @@ frf_usage (FILE *fp)
 "  --help              this text\n"
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
-"first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n"
+"first-harmonic amplitude |x1| for force-excited ones; see 'isocont models'.\n");
+  fprintf (fp,
 "The summary gives the peak (largest A1, any stability) and, when that is\n"
 "not stable, the largest stable response; a largest value on a range end is\n"
 "no peak: it is flagged (JSON \"at_range_end\") with a warning on stderr.\n"
@@ -258,7 +261,7 @@ cli_frf (int argc, char **argv)
         &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
-        "--stability: hill, monodromy or none, not '%s'", NULL },
+        "--stability: hill, variational, monodromy or none, not '%s'", NULL },
       { "--plot", NULL, 0, cli_opt_image, &plot, NULL, 0, 0,
         "--plot: '%s' must end in .png or .svg", NULL },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.cont.ds_max, NULL, 0, 0,
@@ -287,9 +290,10 @@ cli_frf (int argc, char **argv)
     if (st != CLI_OK)
       goto usage_err;
   }
-  stab = par.stability == ISO_FRF_STAB_MONODROMY ? "monodromy"
-         : par.stability == ISO_FRF_STAB_NONE    ? "none"
-                                                 : "hill";
+  stab = par.stability == ISO_FRF_STAB_MONODROMY     ? "monodromy"
+         : par.stability == ISO_FRF_STAB_VARIATIONAL ? "variational"
+         : par.stability == ISO_FRF_STAB_NONE        ? "none"
+                                                     : "hill";
   if (model_name == NULL && model_file == NULL)
     {
       /* the built-in default job */
@@ -454,6 +458,12 @@ cli_frf (int argc, char **argv)
                  "mm > U_fit = %.3g mm): the model extrapolates there\n",
                  nout, r->npoints, Umax, Ufit);
     }
+  if (r->nstab_disagree > 0)
+    fprintf (stderr, "isocont frf: warning: the stability methods disagree "
+             "at %zu of %zu cross-checked points (first at Omega = %.8g); "
+             "see stability_disagreements in the JSON and doc/methods.md, "
+             "\"Stability from the variational equation\"\n",
+             r->nstab_disagree, r->nstab_checks, r->stab_disagree[0]);
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);

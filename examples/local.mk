@@ -59,4 +59,5 @@ EXTRA_DIST += \
 	examples/systems/two_mass_jenkins_si.json \
 	examples/systems/qzs_sdof.json \
 	examples/systems/friction2_sdof.json \
-	examples/systems/duffing.json
+	examples/systems/duffing.json \
+	examples/systems/chain.py

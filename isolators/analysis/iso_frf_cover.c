@@ -570,13 +570,30 @@ cv_copy (iso_frf_result *r, size_t k, const iso_frf_result *s, size_t i,
   r->segment[k] = seg;
 }
 
-static void
+/* Adds the counters and stability cross-checks of part s to r.  Returns 1,
+ * or 0 when out of memory. */
+static int
 cv_counters (iso_frf_result *r, const iso_frf_result *s)
 {
   r->nfev += s->nfev;
   r->njev += s->njev;
   r->nfailed += s->nfailed;
   r->hill_disagreements += s->hill_disagreements;
+  r->stab_used = s->stab_used;
+  r->nstab_checks += s->nstab_checks;
+  if (s->nstab_disagree > 0)
+    {
+      double *d = realloc (r->stab_disagree, (r->nstab_disagree
+                                              + s->nstab_disagree)
+                                                 * sizeof *d);
+      if (d == NULL)
+        return 0;
+      memcpy (d + r->nstab_disagree, s->stab_disagree,
+              s->nstab_disagree * sizeof *d);
+      r->stab_disagree = d;
+      r->nstab_disagree += s->nstab_disagree;
+    }
+  return 1;
 }
 
 /* The parts' points in one result (down pieces reversed), marks
@@ -614,11 +631,11 @@ cv_merge (const cv_run *c)
         {
           for (i = P->down.r->npoints; i-- > 0;)
             cv_copy (r, at++, P->down.r, i, (int) k);
-          cv_counters (r, P->down.r);
+          ok = cv_counters (r, P->down.r);
         }
       for (i = P->down.r ? 1 : 0; i < P->up.r->npoints; i++)
         cv_copy (r, at++, P->up.r, i, (int) k);
-      cv_counters (r, P->up.r);
+      ok = ok && cv_counters (r, P->up.r);
     }
   r->nsegments = c->nparts;
   if (!ok || iso_frf_result_postprocess (r) != CONT_OK)
