@@ -988,6 +988,32 @@ file_exists (const char *path)
   return 1;
 }
 
+/* 1 (with a message naming the PSD) if the input grms or a response
+ * (grms, PSD at a frequency) is not finite: a PSD so large that its
+ * results overflow cannot be meant, and JSON has no inf. */
+static int
+random_overflows (const iso_mount *m, const iso_mount_psd *psd,
+                  const double *so, size_t nf, const double *grms)
+{
+  size_t nloc = m->npts + 1, i, bad = (size_t) -1;
+  double gin = iso_mount_psd_grms (psd);
+  for (i = 0; i < 3 * nloc && bad == (size_t) -1; i++)
+    if (!isfinite (grms[i]))
+      bad = i / 3;
+  for (i = 0; i < nf * 3 * nloc && bad == (size_t) -1; i++)
+    if (!isfinite (so[i]))
+      bad = i / (3 * nf);
+  if (isfinite (gin) && bad == (size_t) -1)
+    return 0;
+  fprintf (stderr, "isocont mount random: --psd: the levels are too large, "
+           "%s overflows (input %g grms); scale the PSD down\n",
+           isfinite (gin) ? "the response" : "the input grms", gin);
+  if (bad != (size_t) -1)
+    fprintf (stderr, "isocont mount random: first at %s\n",
+             loc_name (m, bad));
+  return 1;
+}
+
 static int
 run_random (const opts *o, iso_mount *m)
 {
@@ -1055,6 +1081,11 @@ run_random (const opts *o, iso_mount *m)
     {
       fprintf (stderr, "isocont mount random: %s\n", iso_strerror (st));
       st = CLI_ENUMERIC;
+      goto done;
+    }
+  if (random_overflows (m, psd, so, nf, grms))
+    {
+      st = CLI_EUSAGE; /* nothing written: no key may go missing */
       goto done;
     }
   fprintf (out, "input: %.5g grms along %c\n", iso_mount_psd_grms (psd),

@@ -82,7 +82,8 @@ optimise_usage (FILE *fp)
 "  --plot FILE         FRF of the optimum, T_a and phase (.png or .svg)\n"
 "  --quiet             no summary\n"
 "Exit status: 0 converged, 1 bad input, 2 the optimisation failed or stopped\n"
-"(what was found is still written), 3 I/O error, 130/143 SIGINT/SIGTERM: the\n"
+"or its optimum violates a constraint (named on stderr; what was found is\n"
+"still written), 3 I/O error, 130/143 SIGINT/SIGTERM: the\n"
 "run ends after the evaluation running (nlopt_force_stop), the best design\n"
 "so far is verified and the history of the finished evaluations, the JSON\n"
 "(\"status\": \"interrupted\") and the plot are written.  Files go to a\n"
@@ -345,6 +346,26 @@ opt_algorithm (const cli_args *A, const cli_opt *o, const char *v,
   return CLI_OK;
 }
 
+/* Names on stderr every constraint the returned design violates (its
+ * recomputed value above the tolerance).  Returns their number. */
+static size_t
+report_violated (const opt_problem *op, const opt_result *r)
+{
+  size_t i, n = 0;
+  for (i = 0; i < opt_problem_ncons (op); i++)
+    if (!r->satisfied[i])
+      {
+        if (n++ == 0)
+          fprintf (stderr, "isocont optimise: the optimum found does not "
+                   "satisfy every constraint:");
+        fprintf (stderr, "%s %s (value %.6g > 0)", n > 1 ? "," : "",
+                 opt_problem_cons_spec (op, i), r->c[i]);
+      }
+  if (n)
+    fprintf (stderr, "; no feasible design found\n");
+  return n;
+}
+
 int
 cli_optimise (int argc, char **argv)
 {
@@ -527,6 +548,8 @@ cli_optimise (int argc, char **argv)
       fprintf (stderr, "isocont optimise: %s\n", opt_problem_errmsg (op));
       ret = CLI_ENUMERIC;
     }
+  else if (report_violated (op, r))
+    ret = CLI_ENUMERIC; /* an infeasible optimum is no solution */
   if (history && write_history (history, op, err, sizeof err) != 0)
     {
       fprintf (stderr, "isocont optimise: %s\n", err);

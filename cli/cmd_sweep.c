@@ -32,7 +32,8 @@ sweep_usage (FILE *fp)
 "physical parameters, options); the cells run in parallel and the result\n"
 "does not depend on the number of threads or MPI ranks.\n"
 "\n"
-"  --param NAME=LIST   values \"v1,v2,...\" or \"A:B:N\" (repeatable)\n"
+"  --param NAME=LIST   values \"v1,v2,...\" or \"A:B:N\" (repeatable, once\n"
+"                      per parameter); every value is checked as --set is\n"
 "  --model FILE.json   a system file (doc/systems.md; MODEL 'system'): its\n"
 "                      \"parameters\" can be swept\n"
 "  --set NAME=VALUE, --preset NAME   base settings (in order)\n"
@@ -221,7 +222,7 @@ opt_param (const cli_args *A, const cli_opt *o, const char *v,
 {
   sweep_lists *L = o->dst;
   const char *eq = strchr (v, '=');
-  size_t np = *L->np;
+  size_t np = *L->np, k;
   char *nm;
   (void) word;
   if (eq == NULL || eq == v)
@@ -235,6 +236,12 @@ opt_param (const cli_args *A, const cli_opt *o, const char *v,
   memcpy (nm, v, (size_t) (eq - v));
   nm[eq - v] = '\0';
   L->owned[(*L->nowned)++] = nm;
+  for (k = 0; k < np; k++)
+    if (strcmp (L->names[k], nm) == 0)
+      {
+        cli_args_error (A, "--param %s given twice", nm);
+        return CLI_EUSAGE;
+      }
   L->names[np] = nm;
   if (cmap_parse_list (eq + 1, nm, &L->vals[np], &L->nvals[np]) != 0)
     return CLI_EUSAGE;

@@ -241,3 +241,8 @@ check_PROGRAMS += tests/t_frf_range
 TESTS += tests/t_frf_range tests/t_ranges.sh tests/t_tour_json.sh
 tests_t_frf_range_LDADD = $(TEST_LIBS_ISO)
 EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh
+# ---- silently wrong answers refused: sweep values checked as --set, a
+# parameter swept twice, an infeasible optimum, overflowing mount inputs,
+# an undamped Taylor map; a softening FRF that leaves through its start
+TESTS += tests/t_refuse_wrong.sh
+EXTRA_DIST += tests/t_refuse_wrong.sh

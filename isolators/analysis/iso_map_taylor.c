@@ -192,6 +192,16 @@ iso_map_taylor_alloc (const iso_map_taylor_spec *spec,
       return CONT_EINVAL;
     }
   iso_model_free (m);
+  for (j = 0; j < r->nxi; j++)
+    if (isfinite (r->xi[j]) && !(r->xi[j] > 0))
+      {
+        /* undamped: the resonance peak is unbounded, no Tmax to map */
+        snprintf (err, errlen, "xi = %g: the map needs xi > 0 (with no "
+                  "damping the peak of the resonance is unbounded)",
+                  r->xi[j]);
+        iso_map_taylor_free (r);
+        return CONT_EINVAL;
+      }
   r->norders = K = spec->norders;
   r->ncells = r->ndelta * r->ngamma * r->nxi * r->nzhat;
   r->orders = malloc (K * sizeof *r->orders);

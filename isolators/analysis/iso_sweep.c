@@ -57,6 +57,40 @@ sweep_model (const iso_sweep_spec *sp, const double *vals, char *err,
   return m ? iso_cells_model_build (m, err, errlen) : NULL;
 }
 
+/* Every cell's values go through the model's own checks (iso_model_set
+ * and the resolve of iso_model_build), as --set does for isocont frf: the
+ * fast path of iso_sweep_cells writes the values into the parameter
+ * vector directly and would skip them.  The first refused cell names its
+ * values and the reason in err. */
+static int
+sweep_check_cells (const iso_sweep_spec *sp, const iso_sweep_result *r,
+                   char *err, size_t errlen)
+{
+  size_t i, k, len;
+  char why[384];
+  for (i = 0; i < r->ncells; i++)
+    {
+      const double *vals = r->values + i * sp->nparams;
+      iso_model *m = sweep_model (sp, vals, why, sizeof why);
+      if (m != NULL)
+        {
+          iso_model_free (m);
+          continue;
+        }
+      err[0] = '\0';
+      for (k = 0, len = 0; k < sp->nparams && len < errlen; k++)
+        {
+          snprintf (err + len, errlen - len, "%s%s = %.10g",
+                    k ? ", " : "cell ", sp->names[k], vals[k]);
+          len = strlen (err);
+        }
+      if (len < errlen)
+        snprintf (err + len, errlen - len, ": %s", why);
+      return ISO_EPARAM;
+    }
+  return CONT_OK;
+}
+
 /* 1 if every swept parameter is a dimensionless group (fast path). */
 static int
 all_groups (const iso_sweep_spec *sp, const iso_model *m)
@@ -117,6 +151,16 @@ iso_sweep_alloc (const iso_sweep_spec *sp, iso_sweep_result **res, char *err,
             iso_model_free (m);
             return CONT_EINVAL;
           }
+      for (j = 0; j < i; j++)
+        if (strcmp (iso_model_type_param_name (T, sp->names[i]),
+                    iso_model_type_param_name (T, sp->names[j])) == 0)
+          {
+            snprintf (err, errlen, "%s: swept twice (as '%s' and '%s')",
+                      iso_model_type_param_name (T, sp->names[i]),
+                      sp->names[j], sp->names[i]);
+            iso_model_free (m);
+            return CONT_EINVAL;
+          }
       n *= sp->nvalues[i];
     }
   iso_model_free (m);
@@ -153,6 +197,11 @@ iso_sweep_alloc (const iso_sweep_spec *sp, iso_sweep_result **res, char *err,
         r->cells[i].fold[k] = NAN;
     }
   r->threads = 1;
+  if (sweep_check_cells (sp, r, err, errlen) != CONT_OK)
+    {
+      iso_sweep_free (r);
+      return ISO_EPARAM;
+    }
   *res = r;
   return CONT_OK;
 }

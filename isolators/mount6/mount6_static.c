@@ -10,6 +10,33 @@
 #include "mount6.h"
 #include "mount6_internal.h"
 
+/* ISO_EPARAM with a message when a deflection (C.G., isolators, points;
+ * also in mm, as reported) is not finite: the acceleration is too large
+ * for the stiffness, the result overflows. */
+static int
+static_check (const iso_mount *m, const double accel_g[3], const double q[6],
+              char *err, size_t errlen)
+{
+  double d[3];
+  size_t l;
+  int a, ok = 1;
+  for (a = 0; a < 6; a++)
+    ok = ok && isfinite (1e3 * q[a]);
+  for (l = 0; ok && l < m->niso + m->npts; l++)
+    {
+      iso_mount_point_motion (l < m->niso ? m->iso[l].pos
+                                          : m->pts[l - m->niso].pos, q, d);
+      for (a = 0; a < 3; a++)
+        ok = ok && isfinite (1e3 * d[a]);
+    }
+  if (ok)
+    return CONT_OK;
+  iso_mount_errf (err, errlen, "acceleration (%g, %g, %g) g: the static "
+                  "deflection overflows (not finite)", accel_g[0], accel_g[1],
+                  accel_g[2]);
+  return ISO_EPARAM;
+}
+
 /* K q = F,  F = [m g0 accel_g; 0; 0; 0]  (Cholesky, LAPACKE dposv). */
 static int
 static_solve (const iso_mount *m, const double accel_g[3], double q[6],
@@ -34,6 +61,13 @@ static_solve (const iso_mount *m, const double accel_g[3], double q[6],
     {
       q[i] = m->mass * ISO_MOUNT_G0 * accel_g[i];
       q[i + 3] = 0.0;
+      if (!isfinite (q[i]))
+        {
+          iso_mount_errf (err, errlen, "acceleration (%g, %g, %g) g: the "
+                          "force m g0 a overflows", accel_g[0], accel_g[1],
+                          accel_g[2]);
+          return ISO_EPARAM;
+        }
     }
   info = LAPACKE_dposv (LAPACK_ROW_MAJOR, 'U', 6, 1, K, 6, q, 1);
   if (info < 0)
@@ -48,7 +82,7 @@ static_solve (const iso_mount *m, const double accel_g[3], double q[6],
                                    "definite");
       return ISO_EPARAM;
     }
-  return CONT_OK;
+  return static_check (m, accel_g, q, err, errlen);
 }
 
 void
