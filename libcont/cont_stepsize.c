@@ -114,6 +114,14 @@ cont_clip_to_bounds (cont_stepper *s, cont_trial *tr)
       if (cont_wdot (s, s->ttry, s->t) < 0)
         for (i = 0; i < N; i++)
           s->ttry[i] = -s->ttry[i];
+      /* The BP test is sign det A with the tangent as the last row; the
+       * corrector on the bound had the row e_lambda instead.  With t the
+       * kernel direction, det [R_y; (W t)^T] = c <t, t> and det [R_y;
+       * e_lambda^T] = c t_lambda: the same sign only where t_lambda > 0,
+       * so a branch that leaves through lambda_min (t_lambda < 0) would
+       * show a spurious BP on its last point. */
+      if (s->ttry[n] < 0.0)
+        tr->sg = -tr->sg;
       memcpy (s->tpend, s->ttry, N * sizeof (double));
       s->done = 1;
       return 0;
