@@ -241,3 +241,11 @@ check_PROGRAMS += tests/t_frf_range
 TESTS += tests/t_frf_range tests/t_ranges.sh tests/t_tour_json.sh
 tests_t_frf_range_LDADD = $(TEST_LIBS_ISO)
 EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh
+# ---- strict input: unknown keys of mount files (with the nearest valid
+# key), implausible masses of system files, non-finite stability matrices;
+# output streams: /dev/stdout-style paths written in place, stdout write
+# errors exit 3
+check_PROGRAMS += tests/t_strict_mount
+TESTS += tests/t_strict_mount
+tests_t_strict_mount_LDADD = $(TEST_LIBS_ISO)
+tests_t_strict_mount_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)

@@ -94,12 +94,14 @@ main (void)
   iso_mount_free (m);
   free (text);
 
-  expect ("missing body.mass", 1, "{\"body\": {\"massx\": 12.5,",
+  /* a "comment" in place of the key: the key is missing (and the comment
+   * is accepted) */
+  expect ("missing body.mass", 1, "{\"body\": {\"comment\": 12.5,",
           "bad.json:1:10:", "body.mass", "missing");
   expect ("negative mass", 1, "{\"body\": {\"mass\": -12.5,",
           "bad.json:1:19:", "body.mass", "positive");
   expect ("missing inertia", 2,
-          "          \"inertiax\": {\"Ixx\": 0.21, \"Iyy\": 0.25, \"Izz\": 0.3,",
+          "          \"_comment\": {\"Ixx\": 0.21, \"Iyy\": 0.25, \"Izz\": 0.3,",
           "body.inertia", "missing", "bad.json:1:10:");
   expect ("inertia not positive definite", 3,
           "                      \"Ixy\": 0.3, \"Iyz\": 0, \"Ixz\": 0}},",
@@ -121,7 +123,7 @@ main (void)
           "isolators[3].orientation", "not orthogonal", NULL);
   expect ("syntax error", 4, " \"isolators\": [,", "bad.json:4:", "syntax",
           NULL);
-  expect ("missing isolators", 4, " \"isolatorz\": [",
+  expect ("missing isolators", 4, " \"comment\": [",
           "isolators", "missing", "bad.json:1:1:");
   /* singular K: only vertical stiffness -> free horizontal translation */
   {

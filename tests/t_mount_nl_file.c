@@ -98,7 +98,7 @@ static const err_case errs[] = {
     "   \"nonlinear\": {\"Z\": {\"type\": \"jenkins\", \"k\": 1, \"fs\": "
     "1}}}],\n"
     " \"frf\": {\"base_amplitude\": 0.001}}\n",
-    "t:4:23: key 'isolators[0].nonlinear.Z'" },
+    "t:4:18: key 'isolators[0].nonlinear.Z'" },
   { "bad power",
     BODY " \"isolators\": [\n" ISO1
     "   \"nonlinear\": {\"P\": {\"type\": \"polynomial_spring\", "
@@ -133,7 +133,7 @@ static const err_case errs[] = {
   { "unknown frf key",
     BODY " \"isolators\": [\n" ISO4 "   \"damping\": 1}],\n"
     " \"frf\": {\"base_amplitude\": 0.001, \"amplitude\": 1}}\n",
-    "t:6:48: key 'frf.amplitude'" },
+    "t:6:35: key 'frf.amplitude'" },
   { "range_hz and range",
     BODY " \"isolators\": [\n" ISO4 "   \"damping\": 1}],\n"
     " \"frf\": {\"base_amplitude\": 0.001, \"range\": [1, 2], \"range_hz\": "

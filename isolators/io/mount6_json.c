@@ -53,6 +53,82 @@ ctx_init (ctx *c, const char *text, const char *source, char *err,
   c->errlen = errlen;
 }
 
+/* ---- unknown keys ----------------------------------------------------- */
+
+/* The keys of the top-level "frf" block (read_frf). */
+#define FRF_KEYS \
+  "base_axis base_amplitude form output normalise harmonics range range_hz"
+
+/* 1 if key is one of the space-separated words of list. */
+static int
+key_in (const char *key, const char *list)
+{
+  size_t kl = strlen (key);
+  const char *p = list;
+  while (*p)
+    {
+      const char *e = strchr (p, ' ');
+      size_t wl = e ? (size_t) (e - p) : strlen (p);
+      if (wl == kl && strncmp (p, key, kl) == 0)
+        return 1;
+      if (!e)
+        break;
+      p = e + 1;
+    }
+  return 0;
+}
+
+/* Largest number of words in an allowed-key list. */
+#define KEYS_MAX 16
+
+/* Every key of the object o must be one of the space-separated words of
+ * allowed, or "comment" / "_comment" (ignored, as in system files).  An
+ * unknown key fails at the key, with the nearest allowed key (iso_suggest)
+ * and the list; what (NULL: "key") names the kind of key in the
+ * message. */
+static int
+check_keys_what (ctx *c, const json_t *o, const char *allowed,
+                 const char *what)
+{
+  const char *key;
+  const json_t *v;
+  json_object_foreach ((json_t *) o, key, v)
+  {
+    char words[256];
+    const char *cand[KEYS_MAX], *sug;
+    size_t n = 0;
+    char *p;
+    (void) v;
+    if (iso_elem_is_comment (key) || key_in (key, allowed))
+      continue;
+    snprintf (words, sizeof words, "%s", allowed);
+    for (p = words; *p && n < KEYS_MAX;)
+      {
+        cand[n++] = p;
+        p += strcspn (p, " ");
+        if (*p)
+          *p++ = '\0';
+      }
+    sug = iso_suggest (key, cand, n);
+    push_key (c, key);
+    if (sug)
+      return iso_json_fail (&c->pos, 1, c->err, c->errlen,
+                            "unknown %s '%s', did you mean '%s'? "
+                            "(allowed: %s)",
+                            what ? what : "key", key, sug, allowed);
+    return iso_json_fail (&c->pos, 1, c->err, c->errlen,
+                          "unknown %s '%s' (allowed: %s)",
+                          what ? what : "key", key, allowed);
+  }
+  return CONT_OK;
+}
+
+static int
+check_keys (ctx *c, const json_t *o, const char *allowed)
+{
+  return check_keys_what (c, o, allowed, NULL);
+}
+
 /* ---- typed getters (path already pushed) ------------------------------ */
 
 static int
@@ -140,6 +216,9 @@ read_body (ctx *c, const json_t *root, iso_mount *m)
                     "required)");
   if (!json_is_object (body))
     return fail (c, "must be an object");
+  st = check_keys (c, body, "mass inertia");
+  if (st)
+    return st;
   push_key (c, "mass");
   st = get_number (c, json_object_get (body, "mass"), &m->mass);
   if (st)
@@ -154,6 +233,9 @@ read_body (ctx *c, const json_t *root, iso_mount *m)
                     "Ixz] in kg m^2 is required)");
   if (!json_is_object (in))
     return fail (c, "must be an object with Ixx, Iyy, Izz, Ixy, Iyz, Ixz");
+  st = check_keys (c, in, "Ixx Iyy Izz Ixy Iyz Ixz");
+  if (st)
+    return st;
   for (i = 0; i < 6; i++)
     {
       const json_t *v = json_object_get (in, inames[i]);
@@ -217,6 +299,9 @@ read_table (ctx *c, const json_t *t, iso_mount_isolator *s)
   if (!json_is_object (t))
     return fail (c, "must be an object {\"freq_hz\", \"stiffness\", "
                     "\"loss_factor\"}");
+  st = check_keys (c, t, "freq_hz stiffness loss_factor");
+  if (st)
+    return st;
   f = json_object_get (t, "freq_hz");
   k = json_object_get (t, "stiffness");
   e = json_object_get (t, "loss_factor");
@@ -261,6 +346,9 @@ read_orientation (ctx *c, const json_t *o, double R[9])
   if (!json_is_object (o))
     return fail (c, "must be an object {\"zyx_deg\": [psi, theta, phi]} "
                     "or {\"axes\": [[P], [Q], [R]]}");
+  st = check_keys (c, o, "zyx_deg axes");
+  if (st)
+    return st;
   zyx = json_object_get (o, "zyx_deg");
   axes = json_object_get (o, "axes");
   if (zyx && axes)
@@ -366,24 +454,14 @@ static int
 read_nonlinear (ctx *c, const json_t *o, iso_mount_isolator *s)
 {
   static const char *const ax[3] = { "P", "Q", "R" };
-  const char *key;
   const json_t *v;
   int j, st;
   if (!json_is_object (o))
     return fail (c, "must be an object {\"P\"|\"Q\"|\"R\": element or "
                     "[elements]}");
-  json_object_foreach ((json_t *) o, key, v)
-  {
-    int found = 0;
-    (void) v;
-    for (j = 0; j < 3; j++)
-      found |= strcmp (key, ax[j]) == 0;
-    if (!found)
-      {
-        push_key (c, key);
-        return fail (c, "unknown axis (the principal axes are P, Q, R)");
-      }
-  }
+  st = check_keys_what (c, o, "P Q R", "principal axis");
+  if (st)
+    return st;
   for (j = 0; j < 3; j++)
     {
       size_t n, l;
@@ -437,6 +515,10 @@ read_isolator (ctx *c, const json_t *v, iso_mount_isolator *s)
   int st, a;
   if (!json_is_object (v))
     return fail (c, "each isolator must be an object");
+  st = check_keys (c, v, "name position stiffness loss_factor orientation "
+                         "table damping nonlinear");
+  if (st)
+    return st;
   push_key (c, "name");
   st = get_name (c, json_object_get (v, "name"), s->name, sizeof s->name);
   if (st)
@@ -523,6 +605,9 @@ read_points (ctx *c, const json_t *pts, size_t npts, iso_mount *m)
       push_index (c, i);
       if (!json_is_object (p))
         return fail (c, "each point must be an object");
+      st = check_keys (c, p, "name position");
+      if (st)
+        return st;
       push_key (c, "name");
       st = get_name (c, json_object_get (p, "name"), m->pts[i].name,
                      sizeof m->pts[i].name);
@@ -583,6 +668,29 @@ check_mount (ctx *c, const iso_mount *m)
   return fail (c, "%s", msg);
 }
 
+/* The keys of the "frf" block of root and of its "output" object, if
+ * they are objects (read_frf reads the values; the linear analyses ignore
+ * the block but refuse a misspelt key in it). */
+static int
+check_frf_keys (ctx *c, const json_t *root)
+{
+  const json_t *f = json_object_get (root, "frf"), *o;
+  int st = CONT_OK;
+  if (!json_is_object (f))
+    return CONT_OK;
+  push_key (c, "frf");
+  st = check_keys (c, f, FRF_KEYS);
+  o = json_object_get (f, "output");
+  if (st == CONT_OK && json_is_object (o))
+    {
+      push_key (c, "output");
+      st = check_keys (c, o, "point axis");
+      pop (c);
+    }
+  pop (c);
+  return st;
+}
+
 /* Reads the mount file root into *out (allocated on the way; the caller
  * frees it on an error) and checks the whole model. */
 static int
@@ -594,6 +702,9 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
   int st;
   if (!json_is_object (root))
     return fail (c, "the mount file must be a JSON object");
+  st = check_keys (c, root, "body isolators points frf description");
+  if (st)
+    return st;
   push_key (c, "isolators");
   isos = json_object_get (root, "isolators");
   if (!isos)
@@ -626,6 +737,9 @@ read_all (ctx *c, const json_t *root, iso_mount **out)
     }
   pop (c);
   st = read_points (c, pts, npts, m);
+  if (st)
+    return st;
+  st = check_frf_keys (c, root);
   if (st)
     return st;
   return check_mount (c, m);
@@ -722,42 +836,6 @@ get_axis (ctx *c, const json_t *v, int *axis)
     *axis = ISO_MOUNT_Z;
   else
     return fail (c, "must be \"x\", \"y\" or \"z\" (got \"%s\")", t);
-  return CONT_OK;
-}
-
-/* 1 if key is one of the space-separated words of list. */
-static int
-key_in (const char *key, const char *list)
-{
-  size_t kl = strlen (key);
-  const char *p = list;
-  while (*p)
-    {
-      const char *e = strchr (p, ' ');
-      size_t wl = e ? (size_t) (e - p) : strlen (p);
-      if (wl == kl && strncmp (p, key, kl) == 0)
-        return 1;
-      if (!e)
-        break;
-      p = e + 1;
-    }
-  return 0;
-}
-
-static int
-check_keys (ctx *c, const json_t *o, const char *allowed)
-{
-  const char *key;
-  const json_t *v;
-  json_object_foreach ((json_t *) o, key, v)
-  {
-    (void) v;
-    if (!key_in (key, allowed))
-      {
-        push_key (c, key);
-        return fail (c, "unknown key (allowed: %s)", allowed);
-      }
-  }
   return CONT_OK;
 }
 
@@ -884,8 +962,7 @@ read_frf (ctx *c, const json_t *root, const iso_mount *m,
                     "\"range_hz\"]}");
   if (!json_is_object (f))
     return fail (c, "must be an object");
-  st = check_keys (c, f, "base_axis base_amplitude form output normalise "
-                         "harmonics range range_hz");
+  st = check_keys (c, f, FRF_KEYS);
   if (st)
     return st;
   push_key (c, "base_axis");
