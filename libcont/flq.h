@@ -65,7 +65,8 @@ void flq_workspace_free (flq_workspace *w); /* NULL-safe */
  * plan hp (from hb_model_hill_matrices), omega the frequency, method a mask
  * of FLQ_IMAG / FLQ_VECTOR, tol the threshold on Re lambda for
  * instability.  Fills *res.  Returns CONT_OK, CONT_ESING (D2 singular),
- * CONT_ELAPACK, CONT_EINVAL. */
+ * CONT_ENAN (a non-finite entry, also one from D2^-1 [J D1] overflowing:
+ * LAPACK never sees it), CONT_ELAPACK, CONT_EINVAL. */
 int flq_hill (flq_workspace *w, const hb_plan *hp, const double J[],
               const double D1[], const double D2[], double omega,
               unsigned method, double tol, flq_result *res);

@@ -304,6 +304,18 @@ components (flq_workspace *w, const double J[], const double D1[],
 
 /* ---- One component: D2^-1 [J D1], companion, dgeev ----------------------- */
 
+/* 1 if the m entries of a are all finite. */
+static int
+all_finite (const double a[], size_t m)
+{
+  size_t i;
+  for (i = 0; i < m; i++)
+    if (!isfinite (a[i]))
+      return 0;
+  return 1;
+}
+
+
 static int
 is_block_diagonal (const double a[], size_t m, size_t b)
 {
@@ -418,6 +430,11 @@ solve_component (flq_workspace *w, const size_t R[], size_t m,
     for (r = 0; r < m; r++)
       w->A[(m + r) + c * mc] = -B[r + c * m];
 
+  /* D2_c^-1 may overflow although D2 is finite (a mass near the smallest
+   * double): dgeev must never see inf or NaN (it may then write out of
+   * bounds) */
+  if (!all_finite (w->A, mc * mc))
+    return CONT_ENAN;
   info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', want_b ? 'V' : 'N',
                              (lapack_int) mc, w->A, (lapack_int) mc,
                              w->wr + off, w->wi + off, &dummy, 1,
@@ -438,16 +455,6 @@ solve_component (flq_workspace *w, const size_t R[], size_t m,
         }
     }
   return CONT_OK;
-}
-
-static int
-all_finite (const double a[], size_t m)
-{
-  size_t i;
-  for (i = 0; i < m; i++)
-    if (!isfinite (a[i]))
-      return 0;
-  return 1;
 }
 
 /* Imaginary parts to the principal strip (-omega/2, omega/2]; those

@@ -290,6 +290,10 @@ flq_monodromy_finish (flq_workspace *w, double T, double tol,
   lapack_int info;
   double dummy = 0.0;
 
+  /* dgeev must never see inf or NaN (it may then write out of bounds) */
+  for (i = 0; i < m; i++)
+    if (!isfinite (w->y[i]))
+      return CONT_ENAN;
   /* Row-major Y(T) read as column-major is its transpose: same spectrum. */
   memcpy (w->mono, w->y, m * sizeof (double));
   info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', 'N', (lapack_int) m2,

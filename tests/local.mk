@@ -249,3 +249,7 @@ check_PROGRAMS += tests/t_strict_mount
 TESTS += tests/t_strict_mount
 tests_t_strict_mount_LDADD = $(TEST_LIBS_ISO)
 tests_t_strict_mount_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+check_PROGRAMS += tests/t_strict_flq
+TESTS += tests/t_strict_flq tests/t_strict_input.sh
+tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
+EXTRA_DIST += tests/t_strict_input.sh

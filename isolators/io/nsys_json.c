@@ -1046,6 +1046,40 @@ alloc_system (rd *r, const shape *sh, nsys **out)
   return CONT_OK;
 }
 
+/* Diagonal masses that cannot be meant, in the file's units: outside
+ * [NSYS_JSON_MASS_MIN, NSYS_JSON_MASS_MAX] the scaled equations overflow
+ * or lose all precision (a subnormal mass makes M^-1 infinite). */
+#define NSYS_JSON_MASS_MIN 1e-12
+#define NSYS_JSON_MASS_MAX 1e9
+
+/* The positive diagonal entries of S->M (read from v) lie in the range
+ * above, the failure located at the entry (zero and negative ones are
+ * left to the positive-definiteness check). */
+static int
+check_masses (rd *r, const json_t *v)
+{
+  const nsys *S = r->S;
+  size_t n = S->ndof, i;
+  for (i = 0; i < n; i++)
+    {
+      double d = S->M[i * n + i];
+      if (!(d > 0) || (d >= NSYS_JSON_MASS_MIN && d <= NSYS_JSON_MASS_MAX))
+        continue;
+      if (json_is_array (v))
+        {
+          push_index (r, i);
+          if (!json_is_number (json_array_get (v, 0)))
+            push_index (r, i);
+        }
+      return fail (r, "mass of DOF '%s' is %g: a diagonal mass must lie in "
+                      "[%g, %g] in the file's units (rescale the units: "
+                      "doc/systems.md, \"Top level\")",
+                   S->dof_names[i], d, NSYS_JSON_MASS_MIN,
+                   NSYS_JSON_MASS_MAX);
+    }
+  return CONT_OK;
+}
+
 /* Reads the matrices "M" (required), "K", "C" and "H" (zero K and C,
  * no H, when absent). */
 static int
@@ -1060,6 +1094,8 @@ read_matrices (rd *r, const json_t *root)
   if (!x)
     return fail (r, "missing \"M\" (the mass matrix)");
   st = get_matrix (r, x, S->M);
+  if (st == CONT_OK)
+    st = check_masses (r, x);
   if (st)
     return st;
   pop (r);
