@@ -7,6 +7,7 @@
 #include "config.h"
 #endif
 #include <errno.h>
+#include <fcntl.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -99,6 +100,109 @@ atomic_resolve_link (const char *path)
   return cur;
 }
 
+/* The descriptor a name of one of this process's open files stands for:
+ * /dev/stdin, /dev/stdout, /dev/stderr (0, 1, 2), /dev/fd/N,
+ * /proc/self/fd/N, /proc/thread-self/fd/N, /proc/PID/fd/N of our PID;
+ * -1 for any other name. */
+static int
+atomic_fd_name (const char *p)
+{
+  static const char *const std[3] = { "/dev/stdin", "/dev/stdout",
+                                      "/dev/stderr" };
+  char own[64];
+  const char *q = NULL;
+  long fd = 0;
+  int i;
+  for (i = 0; i < 3; i++)
+    if (strcmp (p, std[i]) == 0)
+      return i;
+  snprintf (own, sizeof own, "/proc/%ld/fd/", (long) getpid ());
+  if (strncmp (p, "/dev/fd/", 8) == 0)
+    q = p + 8;
+  else if (strncmp (p, "/proc/self/fd/", 14) == 0)
+    q = p + 14;
+  else if (strncmp (p, "/proc/thread-self/fd/", 21) == 0)
+    q = p + 21;
+  else if (strncmp (p, own, strlen (own)) == 0)
+    q = p + strlen (own);
+  if (q == NULL || *q == '\0')
+    return -1;
+  for (; *q; q++)
+    {
+      if (*q < '0' || *q > '9' || fd > 1000000)
+        return -1;
+      fd = 10 * fd + (*q - '0');
+    }
+  return (int) fd;
+}
+
+/* The descriptor path names (atomic_fd_name), itself or through a chain of
+ * symbolic links (at most 16); -1 if it names none. */
+static int
+atomic_stream_fd (const char *path)
+{
+  char *cur = NULL, buf[4096];
+  int depth, fd = atomic_fd_name (path);
+  for (depth = 0; fd < 0 && depth < 16; depth++)
+    {
+      const char *p = cur ? cur : path, *slash;
+      char *next;
+      ssize_t n;
+      size_t dlen;
+      struct stat lsb;
+      if (lstat (p, &lsb) != 0 || !S_ISLNK (lsb.st_mode))
+        break;
+      n = readlink (p, buf, sizeof buf - 1);
+      if (n <= 0)
+        break;
+      buf[n] = '\0';
+      slash = strrchr (p, '/');
+      dlen = (buf[0] != '/' && slash) ? (size_t) (slash - p) + 1 : 0;
+      next = malloc (dlen + (size_t) n + 1);
+      if (next == NULL)
+        break;
+      memcpy (next, p, dlen);
+      memcpy (next + dlen, buf, (size_t) n + 1);
+      free (cur);
+      cur = next;
+      fd = atomic_fd_name (cur);
+    }
+  free (cur);
+  return fd;
+}
+
+/* Opens a stream on a copy of the open descriptor fd (in place: at the
+ * descriptor's offset, appending if it was opened to append; never
+ * truncated, never renamed over); stdout and stderr are flushed first so
+ * the outputs keep their order.  NULL with a message in err. */
+static FILE *
+atomic_open_fd (const char *path, int fd, cli_atomic *a, char *err,
+                size_t errlen)
+{
+  int d, fl;
+  fflush (stdout);
+  fflush (stderr);
+  fl = fcntl (fd, F_GETFL);
+  if (fl < 0 || (fl & O_ACCMODE) == O_RDONLY)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path,
+                fl < 0 ? strerror (errno) : "descriptor not open for writing");
+      return NULL;
+    }
+  d = dup (fd);
+  a->fp = d < 0 ? NULL : fdopen (d, "w");
+  if (a->fp == NULL)
+    {
+      snprintf (err, errlen, "cannot write '%s': %s", path, strerror (errno));
+      if (d >= 0)
+        close (d);
+      return NULL;
+    }
+  a->path = atomic_dupstr (path);
+  a->direct = 1;
+  return a->fp;
+}
+
 static int
 atomic_make_temp (const char *path, const char *tail, char **tmp)
 {
@@ -141,8 +245,15 @@ atomic_open (const char *path, cli_atomic *a, char *err, size_t errlen)
       return stdout;
     }
   {
-    /* not a regular file (a device such as /dev/null or /dev/stdout, a
-     * FIFO): write it directly, never rename over it */
+    /* a name of an open descriptor (/dev/stdout, /proc/self/fd/1, ...):
+     * write through the descriptor, whatever file it is */
+    int sfd = atomic_stream_fd (path);
+    if (sfd >= 0)
+      return atomic_open_fd (path, sfd, a, err, errlen);
+  }
+  {
+    /* not a regular file (a device such as /dev/null, a FIFO): write it
+     * directly, never rename over it */
     struct stat sb;
     if (stat (path, &sb) == 0 && !S_ISREG (sb.st_mode))
       {
@@ -218,6 +329,7 @@ atomic_commit (cli_atomic *a, int ok)
           snprintf (a->err, sizeof a->err, "error writing to stdout: %s",
                     strerror (errno));
           bad = 1;
+          clearerr (stdout); /* reported here, not again at the exit */
         }
       a->fp = NULL;
       return (bad || !ok) ? -1 : 0;

@@ -7,9 +7,12 @@
  * completely (fflush, fsync, fclose all succeeded): an interrupted or
  * failing run never leaves a truncated file under the final name, and an
  * older file of that name stays until the new one is complete.  "-" is
- * stdout, and an existing non-regular file (/dev/null, /dev/stdout, a
- * FIFO) is written in place; for a symbolic link the file it points to is
- * replaced.
+ * stdout; a name of an open descriptor of the process (/dev/stdout,
+ * /dev/stderr, /dev/fd/N, /proc/self/fd/N, also through symbolic links) is
+ * written through a copy of that descriptor (in place, at its offset, so
+ * "--csv /dev/stdout >> log" appends); an existing non-regular file
+ * (/dev/null, a FIFO) is written in place; for a symbolic link the file it
+ * points to is replaced.
  *
  * Implemented in cli/atomic.c (POSIX: mkstemp, lstat, posix_spawn); the
  * rest of cli/ uses the cli_* wrappers of out.h, cmd_mount.c (linked

@@ -236,6 +236,23 @@ cli_interrupt_status (void)
 }
 
 int
+cli_stdout_status (const char *cmd, int ret)
+{
+  int e = 0, bad = 0;
+  errno = 0;
+  if (fflush (stdout) != 0)
+    bad = 1, e = errno;
+  if (ferror (stdout))
+    bad = 1;
+  if (!bad)
+    return ret;
+  fprintf (stderr, "isocont%s%s: error writing to stdout: %s\n",
+           cmd ? " " : "", cmd ? cmd : "", strerror (e ? e : EIO));
+  clearerr (stdout);
+  return ret == CLI_EUSAGE ? ret : CLI_EIO;
+}
+
+int
 cli_interrupt_exit (const char *cmd, size_t npoints, const char *what)
 {
   fprintf (stderr, "isocont %s: interrupted by signal, wrote %zu %s\n", cmd,

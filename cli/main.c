@@ -90,12 +90,12 @@ main (int argc, char **argv)
       || strcmp (argv[1], "help") == 0)
     {
       usage (stdout);
-      return CLI_OK;
+      return cli_stdout_status (NULL, CLI_OK);
     }
   if (strcmp (argv[1], "--version") == 0)
     {
       printf ("isocont %s\n", PACKAGE_VERSION);
-      return CLI_OK;
+      return cli_stdout_status (NULL, CLI_OK);
     }
   for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp (argv[1], commands[i].name) == 0)
@@ -118,7 +118,9 @@ main (int argc, char **argv)
                      "run had finished)\n", argv[1]);
             ret = cli_interrupt_status ();
           }
-        return ret;
+        /* every command's stdout (tables, listings, "-" outputs) is
+         * checked here: a lost write is exit 3, never 0 */
+        return cli_stdout_status (argv[1], ret);
       }
   {
     const char *cand[sizeof commands / sizeof commands[0] + 2], *near;

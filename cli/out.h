@@ -306,6 +306,12 @@ void cli_progress_clear (void);
 double cli_progress_clock (void);
 /* CLI_EINTR / CLI_ETERM for the signal caught (CLI_OK if none). */
 int cli_interrupt_status (void);
+/* The exit status of command cmd that returned ret, once its stdout is
+ * flushed: a write error on stdout (now or earlier: ferror) prints
+ * "isocont CMD: error writing to stdout: REASON" and gives CLI_EIO
+ * (unless ret is CLI_EUSAGE), so no command exits 0 with its output lost
+ * (doc/errors.md, "isocont exit codes"). */
+int cli_stdout_status (const char *cmd, int ret);
 /* Prints "isocont CMD: interrupted by signal, wrote N WHAT" on stderr
  * (WHAT NULL = "points") and returns cli_interrupt_status(). */
 int cli_interrupt_exit (const char *cmd, size_t npoints, const char *what);
