@@ -415,10 +415,61 @@ atomic_gp_available (void)
   return GNUPLOT_PATH[0] != '\0' && access (GNUPLOT_PATH, X_OK) == 0;
 }
 
+/* 1 if path is written in place rather than renamed onto: a name of an
+ * open descriptor or an existing file that is not a regular file. */
+static int
+atomic_in_place (const char *path)
+{
+  struct stat sb;
+  return atomic_stream_fd (path) >= 0
+         || (stat (path, &sb) == 0 && !S_ISREG (sb.st_mode));
+}
+
+/* Copies the file src into dst through atomic_open (in place for a
+ * stream).  0 or -1 (message in err). */
+static int
+atomic_copy_into (const char *src, const char *dst, char *err, size_t errlen)
+{
+  char buf[65536];
+  cli_atomic a;
+  size_t n;
+  int ok = 1;
+  FILE *in = fopen (src, "rb"), *out;
+  if (in == NULL)
+    {
+      snprintf (err, errlen, "cannot read the rendered image: %s",
+                strerror (errno));
+      return -1;
+    }
+  out = atomic_open (dst, &a, err, errlen);
+  if (out == NULL)
+    {
+      fclose (in);
+      return -1;
+    }
+  while (ok && (n = fread (buf, 1, sizeof buf, in)) > 0)
+    ok = fwrite (buf, 1, n, out) == n;
+  if (ferror (in))
+    ok = 0;
+  fclose (in);
+  if (atomic_commit (&a, ok) != 0)
+    {
+      snprintf (err, errlen, "%s", a.err[0] ? a.err : "cannot write the image");
+      return -1;
+    }
+  return 0;
+}
+
 int
 atomic_gp_render (const char *script, const char *image, int *rendered,
                     char *err, size_t errlen)
 {
+  /* an image on a stream or device is rendered into a temporary of TMPDIR
+   * and copied in place (never a temporary beside /dev/stdout renamed
+   * over it) */
+  const int inplace = atomic_in_place (image);
+  const char *tdir = getenv ("TMPDIR");
+  char tbase[4096];
   char *tmp = NULL, *def = NULL, *argv[5];
   size_t n, k = 0;
   pid_t pid;
@@ -427,7 +478,9 @@ atomic_gp_render (const char *script, const char *image, int *rendered,
   if (!atomic_gp_available ())
     return 0;
   /* DIR/.NAME.png.XXXXXX: hidden, and no image extension */
-  fd = atomic_make_temp (image, ".", &tmp);
+  snprintf (tbase, sizeof tbase, "%s/isocont-image",
+            tdir && tdir[0] ? tdir : "/tmp");
+  fd = atomic_make_temp (inplace ? tbase : image, ".", &tmp);
   if (fd < 0)
     {
       snprintf (err, errlen, "cannot write '%s': %s", image, strerror (errno));
@@ -481,7 +534,12 @@ atomic_gp_render (const char *script, const char *image, int *rendered,
       }
   }
   (void) chmod (tmp, atomic_file_mode ());
-  if (rename (tmp, image) != 0)
+  if (inplace)
+    {
+      if (atomic_copy_into (tmp, image, err, errlen) != 0)
+        goto done;
+    }
+  else if (rename (tmp, image) != 0)
     {
       snprintf (err, errlen, "cannot rename the temporary image onto '%s': %s",
                 image, strerror (errno));
@@ -490,7 +548,7 @@ atomic_gp_render (const char *script, const char *image, int *rendered,
   *rendered = 1;
   ret = 0;
 done:
-  if (ret != 0)
+  if (ret != 0 || inplace)
     unlink (tmp);
   free (tmp);
   free (def);

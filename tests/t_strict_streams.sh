@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/t_strict_streams.sh -- output streams are honest: an output path
 # naming an open descriptor (/dev/stdout, /dev/stderr, /proc/self/fd/N,
-# a link to one) is written in place through it, so "--csv /dev/stdout
+# a link to one; an image linked there) is written in place through it, so "--csv /dev/stdout
 # >> log" appends to log and keeps its earlier content; a FIFO is written
 # in place; a write error on stdout (/dev/full) exits 3 with a message in
 # every command that writes there.  TAP.
@@ -55,6 +55,19 @@ if mkfifo fifo 2> /dev/null; then
   ok $? "a FIFO is written in place (exit $st)"
 else
   skip "a FIFO" "mkfifo failed"
+fi
+# an image whose name links to /dev/stdout: rendered aside and copied in
+# place (the link is kept, the log keeps its content)
+if [ -e /dev/stdout ] && command -v gnuplot > /dev/null 2>&1; then
+  ln -s /dev/stdout img.png
+  echo "EARLIER LINE" > log
+  "$ISOCONT" frf duffing --quiet --csv c.csv --plot img.png >> log
+  st=$?
+  [ "$st" -eq 0 ] && [ -L img.png ] && [ "$(head -n 1 log)" = "EARLIER LINE" ] \
+    && sed -n 2p log | grep -q PNG
+  ok $? "--plot LINK-TO-/dev/stdout >> log: the PNG is appended, the link kept (exit $st)"
+else
+  skip "--plot through /dev/stdout" "no gnuplot or /dev/stdout"
 fi
 # the file a path resolves to is still replaced atomically for regular files
 echo "OLD" > plain.csv
