@@ -1,9 +1,9 @@
 #!/bin/sh
 # tests/t_strict_streams.sh -- output streams are honest: an output path
 # naming an open descriptor (/dev/stdout, /dev/stderr, /proc/self/fd/N,
-# a link to one; an image linked there) is written in place through it, so "--csv /dev/stdout
-# >> log" appends to log and keeps its earlier content; a FIFO is written
-# in place; a write error on stdout (/dev/full) exits 3 with a message in
+# a link to one; an image linked there) is written in place through it,
+# so "--csv /dev/stdout >> log" appends to log and keeps its earlier
+# content; a FIFO is written in place; a write error on stdout (/dev/full) exits 3 with a message in
 # every command that writes there.  TAP.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
