@@ -246,3 +246,15 @@ EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh
 # an undamped Taylor map; a softening FRF that leaves through its start
 TESTS += tests/t_refuse_wrong.sh
 EXTRA_DIST += tests/t_refuse_wrong.sh
+# ---- strict input: unknown keys of mount files (with the nearest valid
+# key), implausible masses of system files, non-finite stability matrices;
+# output streams: /dev/stdout-style paths written in place, stdout write
+# errors exit 3
+check_PROGRAMS += tests/t_strict_mount
+TESTS += tests/t_strict_mount
+tests_t_strict_mount_LDADD = $(TEST_LIBS_ISO)
+tests_t_strict_mount_CPPFLAGS = $(MOUNT_TEST_CPPFLAGS)
+check_PROGRAMS += tests/t_strict_flq
+TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
+tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
+EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
