@@ -249,6 +249,47 @@ derive_groups (resolve_state *r)
   return CONT_OK;
 }
 
+/* The plausibility warnings of SI input of T, its values found by F
+ * (iso_si_isolator_warn).  The thesis presets' own values are exempt:
+ * they do not satisfy the static equilibrium (doc/models.md). */
+static void
+si_fields_warn (const iso_model_type *T, const iso_si_fields *F, size_t nset,
+                const char *const names[], const double values[],
+                const double g[], char *warn, size_t len)
+{
+  double v[ISO_RESOLVE_MAXPARAM];
+  const char *si[5], *wh[2];
+  iso_si_isolator s;
+  iso_param_values (T->params, T->nparams, nset, names, values, v);
+  si[0] = T->params[F->m].name;
+  si[1] = T->params[F->kv].name;
+  si[2] = T->params[F->L0].name;
+  si[3] = T->params[F->a].name;
+  si[4] = NULL;
+  s.model = T->name;
+  s.m = v[F->m];
+  s.kv = v[F->kv];
+  s.L0 = v[F->L0];
+  s.a = v[F->a];
+  s.si = iso_settings_have (nset, names, si);
+  {
+    const double phys[4] = { s.m, s.kv, s.L0, s.a };
+    s.si = s.si && !iso_preset_matches (T, si, phys);
+  }
+  s.Zhat = g[F->Zhat];
+  s.Z = v[F->Z];
+  s.w_hat = NAN;
+  s.w_hat_set = 0;
+  if (F->w_hat != (size_t) -1)
+    {
+      wh[0] = T->params[F->w_hat].name;
+      wh[1] = NULL;
+      s.w_hat = g[F->w_hat];
+      s.w_hat_set = iso_settings_have (nset, names, wh);
+    }
+  iso_si_isolator_warn (&s, warn, len);
+}
+
 int
 iso_resolve_table (const iso_model_type *T, size_t nset,
                    const char *const names[], const double values[],
@@ -286,8 +327,8 @@ iso_resolve_table (const iso_model_type *T, size_t nset,
       opt[io++] = r.v[i];
   if (r.S->warn != NULL && warn != NULL && errlen > 0)
     r.S->warn (r.v, warn, errlen);
-  if (r.S->warn_settings != NULL && warn != NULL && errlen > 0)
-    r.S->warn_settings (T, nset, names, values, g, warn, errlen);
+  if (r.S->si != NULL && warn != NULL && errlen > 0)
+    si_fields_warn (T, r.S->si, nset, names, values, g, warn, errlen);
   return CONT_OK;
 }
 

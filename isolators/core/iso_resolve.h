@@ -124,13 +124,21 @@ typedef struct
   void (*warn) (const double v[], char *warn, size_t len);
   size_t naliases;
   const iso_param_alias *aliases; /* other names of parameters          */
-  /* Optional warning from the settings themselves and the groups g[]
-   * (e.g. the plausibility of SI input, iso_si_isolator_warn), appended
-   * after that of warn. */
-  void (*warn_settings) (const struct iso_model_type *T, size_t nset,
-                         const char *const names[], const double values[],
-                         const double g[], char *warn, size_t len);
+  /* Optional: where the plausibility check of SI input finds its values
+   * (iso_si_fields); its warnings are appended after those of warn. */
+  const struct iso_si_fields *si;
 } iso_resolve_spec;
+
+/* The table indices (into T->params; groups first, so a group's table
+ * index is its index in g[]) of the values the plausibility check of an
+ * isolator in SI units reads (iso_si_isolator_warn): the physical m, kv,
+ * L0, a and Z, the group Zhat, and the group w_hat or (size_t) -1 when the
+ * model has no load deviation. */
+typedef struct iso_si_fields
+{
+  size_t m, kv, L0, a, Z;
+  size_t Zhat, w_hat;
+} iso_si_fields;
 
 /* Standard gravity (m/s^2) of the static-equilibrium checks. */
 #define ISO_G0 9.80665

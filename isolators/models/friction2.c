@@ -142,47 +142,18 @@ static const iso_param_alias f2_aliases[] = {
   { "zeta", "xi" }, { "kh", "kh_total" }
 };
 
-static void f2_warn_si (const iso_model_type *T, size_t nset,
-                        const char *const names[],
-                        const double values[], const double g[],
-                        char *warn, size_t errlen);
+/* Where the plausibility check of SI input finds its values. */
+static const iso_si_fields f2_si = {
+  P_M, P_KV, P_L0, P_A, P_Z, G_ZHAT, (size_t) -1
+};
 
 static const iso_resolve_spec f2_spec = {
   "%s: parameter '%s' is not a finite number", 1,
   sizeof f2_checks / sizeof f2_checks[0], f2_checks,
   sizeof f2_derive / sizeof f2_derive[0], f2_derive, f2_warn,
   sizeof f2_aliases / sizeof f2_aliases[0], f2_aliases,
-  f2_warn_si
+  &f2_si
 };
-
-/* The plausibility warnings of SI input (the spec's warn_settings,
- * iso_si_isolator_warn; the model has no load deviation, so the check is
- * kv x0 = m g). */
-static void
-f2_warn_si (const iso_model_type *T, size_t nset,
-            const char *const names[], const double values[],
-            const double g[], char *warn, size_t errlen)
-{
-  static const char *const si[] = { "m", "kv", "L0", "a", NULL };
-  double v[sizeof f2_params / sizeof f2_params[0]];
-  iso_si_isolator s;
-  iso_param_values (f2_params, sizeof v / sizeof v[0], nset, names, values, v);
-  s.model = "friction2";
-  s.m = v[P_M];
-  s.kv = v[P_KV];
-  s.L0 = v[P_L0];
-  s.a = v[P_A];
-  s.si = iso_settings_have (nset, names, si);
-  {
-    const double phys[4] = { v[P_M], v[P_KV], v[P_L0], v[P_A] };
-    s.si = s.si && !iso_preset_matches (T, si, phys);
-  }
-  s.Zhat = g[G_ZHAT];
-  s.Z = v[P_Z];
-  s.w_hat = NAN;
-  s.w_hat_set = 0;
-  iso_si_isolator_warn (&s, warn, errlen);
-}
 
 /* ---- Callbacks (p = Omega, delta, gamma, kappa, xi, Zhat, Fs_hat) ---- */
 

@@ -246,47 +246,18 @@ static const iso_param_alias qzs_aliases[] = {
   { "zeta", "xi" }, { "kh", "kh_each" }
 };
 
-static void qzs_warn_si (const iso_model_type *T, size_t nset,
-                         const char *const names[],
-                         const double values[], const double g[],
-                         char *warn, size_t errlen);
+/* Where the plausibility check of SI input finds its values. */
+static const iso_si_fields qzs_si = {
+  T_M, T_KV, T_L0, T_A, T_Z, T_ZHAT, T_WHAT
+};
 
 static const iso_resolve_spec qzs_spec = {
   "%s: %s must be a finite number", 0,
   sizeof qzs_checks / sizeof qzs_checks[0], qzs_checks,
   sizeof qzs_derive / sizeof qzs_derive[0], qzs_derive, qzs_warn,
   sizeof qzs_aliases / sizeof qzs_aliases[0], qzs_aliases,
-  qzs_warn_si
+  &qzs_si
 };
-
-/* The plausibility warnings of SI input (the spec's warn_settings,
- * iso_si_isolator_warn), after those of qzs_warn. */
-static void
-qzs_warn_si (const iso_model_type *T, size_t nset,
-             const char *const names[], const double values[],
-             const double g[], char *warn, size_t errlen)
-{
-  static const char *const si[] = { "m", "kv", "L0", "a", NULL };
-  static const char *const wh[] = { "w_hat", NULL };
-  double v[QZS_NTAB];
-  iso_si_isolator s;
-  iso_param_values (qzs_params, QZS_NTAB, nset, names, values, v);
-  s.model = "qzs";
-  s.m = v[T_M];
-  s.kv = v[T_KV];
-  s.L0 = v[T_L0];
-  s.a = v[T_A];
-  s.si = iso_settings_have (nset, names, si);
-  {
-    const double phys[4] = { v[T_M], v[T_KV], v[T_L0], v[T_A] };
-    s.si = s.si && !iso_preset_matches (T, si, phys);
-  }
-  s.Zhat = g[T_ZHAT];
-  s.Z = v[T_Z];
-  s.w_hat = g[T_WHAT];
-  s.w_hat_set = iso_settings_have (nset, names, wh);
-  iso_si_isolator_warn (&s, warn, errlen);
-}
 
 /* ---- the harmonic set ------------------------------------------------ */
 
