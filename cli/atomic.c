@@ -65,35 +65,44 @@ atomic_file_mode (void)
   return (mode_t) (0666 & ~um);
 }
 
-/* Creates the temporary beside path; returns the open descriptor and the
- * name in *tmp, or -1 (errno set). */
+/* One step along a symbolic link: the target of the link p as a new
+ * string (a relative target is taken from p's directory); NULL if p is
+ * not a link (or on error). */
+static char *
+atomic_link_next (const char *p)
+{
+  char buf[4096], *next;
+  const char *slash;
+  ssize_t n;
+  size_t dlen;
+  struct stat lsb;
+  if (lstat (p, &lsb) != 0 || !S_ISLNK (lsb.st_mode))
+    return NULL;
+  n = readlink (p, buf, sizeof buf - 1);
+  if (n <= 0)
+    return NULL;
+  buf[n] = '\0';
+  slash = strrchr (p, '/');
+  dlen = (buf[0] != '/' && slash) ? (size_t) (slash - p) + 1 : 0;
+  next = malloc (dlen + (size_t) n + 1);
+  if (next == NULL)
+    return NULL;
+  memcpy (next, p, dlen);
+  memcpy (next + dlen, buf, (size_t) n + 1);
+  return next;
+}
+
 /* The file a chain of symbolic links (at most 16) ends at, as a new
  * string; NULL if path is not a link (or on error). */
 static char *
 atomic_resolve_link (const char *path)
 {
-  char *cur = NULL, buf[4096];
+  char *cur = NULL, *next;
   int depth;
-  struct stat lsb;
-  for (depth = 0; depth < 16; depth++)
+  for (depth = 0;
+       depth < 16 && (next = atomic_link_next (cur ? cur : path)) != NULL;
+       depth++)
     {
-      const char *p = cur ? cur : path, *slash;
-      char *next;
-      ssize_t n;
-      size_t dlen;
-      if (lstat (p, &lsb) != 0 || !S_ISLNK (lsb.st_mode))
-        break;
-      n = readlink (p, buf, sizeof buf - 1);
-      if (n <= 0)
-        break;
-      buf[n] = '\0';
-      slash = strrchr (p, '/');
-      dlen = (buf[0] != '/' && slash) ? (size_t) (slash - p) + 1 : 0;
-      next = malloc (dlen + (size_t) n + 1);
-      if (next == NULL)
-        break;
-      memcpy (next, p, dlen);
-      memcpy (next + dlen, buf, (size_t) n + 1);
       free (cur);
       cur = next;
     }
@@ -141,28 +150,12 @@ atomic_fd_name (const char *p)
 static int
 atomic_stream_fd (const char *path)
 {
-  char *cur = NULL, buf[4096];
+  char *cur = NULL, *next;
   int depth, fd = atomic_fd_name (path);
-  for (depth = 0; fd < 0 && depth < 16; depth++)
+  for (depth = 0; fd < 0 && depth < 16
+                  && (next = atomic_link_next (cur ? cur : path)) != NULL;
+       depth++)
     {
-      const char *p = cur ? cur : path, *slash;
-      char *next;
-      ssize_t n;
-      size_t dlen;
-      struct stat lsb;
-      if (lstat (p, &lsb) != 0 || !S_ISLNK (lsb.st_mode))
-        break;
-      n = readlink (p, buf, sizeof buf - 1);
-      if (n <= 0)
-        break;
-      buf[n] = '\0';
-      slash = strrchr (p, '/');
-      dlen = (buf[0] != '/' && slash) ? (size_t) (slash - p) + 1 : 0;
-      next = malloc (dlen + (size_t) n + 1);
-      if (next == NULL)
-        break;
-      memcpy (next, p, dlen);
-      memcpy (next + dlen, buf, (size_t) n + 1);
       free (cur);
       cur = next;
       fd = atomic_fd_name (cur);
@@ -203,6 +196,8 @@ atomic_open_fd (const char *path, int fd, cli_atomic *a, char *err,
   return a->fp;
 }
 
+/* Creates the temporary beside path; returns the open descriptor and the
+ * name in *tmp, or -1 (errno set). */
 static int
 atomic_make_temp (const char *path, const char *tail, char **tmp)
 {
