@@ -192,6 +192,26 @@ main (void)
         iso_mount_psd_free (p);
       }
   }
+  /* levels far apart (a subnormal one): S = 1e-310 (f/10)^b, b =
+   * 310 ln 10 / ln 11, finite everywhere; the integral is
+   * (S1 f1 - S0 f0) / (b + 1), almost all of it from the top end */
+  {
+    iso_mount_psd *p = iso_mount_psd_parse ("10:1e-310,110:1", err,
+                                            sizeof err);
+    tap_ok (p != NULL, "PSD with a subnormal level parses");
+    if (p)
+      {
+        double b = 310 * log (10.0) / log (11.0);
+        double want = 1e-310 * pow (6.0, b); /* at f = 60, = (6/11)^b */
+        tap_close (iso_mount_psd_eval (p, 60), want, 1e-12 * want,
+                   "PSD from 1e-310 to 1: S(60) = %.4g, finite", want);
+        want = sqrt (110 / (b + 1));
+        tap_close (iso_mount_psd_grms (p), want, 1e-12 * want,
+                   "PSD from 1e-310 to 1: grms = sqrt(110 / (b + 1)) = %.6g",
+                   want);
+        iso_mount_psd_free (p);
+      }
+  }
   /* grms of the vertical response under a flat PSD: closed form */
   {
     double S0 = 0.04, f0 = 5, f1 = 2000, *f = NULL, *grms;

@@ -224,13 +224,18 @@ iso_mount_psd_eval (const iso_mount_psd *p, double f)
       else
         hi = mid;
     }
-  b = log (p->s[hi] / p->s[lo]) / log (p->f[hi] / p->f[lo]);
-  return p->s[lo] * pow (f / p->f[lo], b);
+  /* S = S_lo (f/f_lo)^b in logarithms, so that neither the ratio of the
+   * levels nor the power overflows for levels far apart (1e-310, 1) */
+  b = (log (p->s[hi]) - log (p->s[lo])) / (log (p->f[hi]) - log (p->f[lo]));
+  return exp (log (p->s[lo]) + b * (log (f) - log (p->f[lo])));
 }
 
 /* integral_{f_j}^{f_j+1} S_j (f/f_j)^b df
- *   = S_j f_j ((f_j+1/f_j)^(b+1) - 1) / (b + 1),   b != -1
- *   = S_j f_j ln(f_j+1/f_j),                        b == -1 */
+ *   = S_j f_j ((f_j+1/f_j)^(b+1) - 1) / (b + 1)
+ *   = (S_j+1 f_j+1 - S_j f_j) / (b + 1),           b != -1
+ *   = S_j f_j ln(f_j+1/f_j),                        b == -1
+ * (the second form: no power that can overflow; expm1 of the first
+ * where b is near -1) */
 double
 iso_mount_psd_grms (const iso_mount_psd *p)
 {
@@ -240,12 +245,14 @@ iso_mount_psd_grms (const iso_mount_psd *p)
     return 0.0;
   for (j = 0; j + 1 < p->n; j++)
     {
-      double r = p->f[j + 1] / p->f[j];
-      double b = log (p->s[j + 1] / p->s[j]) / log (r);
+      double lr = log (p->f[j + 1]) - log (p->f[j]);
+      double b = (log (p->s[j + 1]) - log (p->s[j])) / lr;
       if (fabs (b + 1) < 1e-12)
-        s += p->s[j] * p->f[j] * log (r);
+        s += p->s[j] * p->f[j] * lr;
+      else if (fabs ((b + 1) * lr) < 1) /* no cancellation near b = -1 */
+        s += p->s[j] * p->f[j] * expm1 ((b + 1) * lr) / (b + 1);
       else
-        s += p->s[j] * p->f[j] * (pow (r, b + 1) - 1) / (b + 1);
+        s += (p->s[j + 1] * p->f[j + 1] - p->s[j] * p->f[j]) / (b + 1);
     }
   return sqrt (s);
 }
