@@ -174,7 +174,8 @@ rt_warn (const double v[], char *warn, size_t len)
 
 static const iso_resolve_spec rt_spec = {
   "%s: %s is not finite", 0, sizeof rt_checks / sizeof rt_checks[0],
-  rt_checks, sizeof rt_derive / sizeof rt_derive[0], rt_derive, rt_warn
+  rt_checks, sizeof rt_derive / sizeof rt_derive[0], rt_derive, rt_warn,
+  0, NULL, NULL
 };
 
 static const iso_model_type rt_type = {
