@@ -252,6 +252,12 @@ cli_opt_size (const cli_args *A, const cli_opt *o, const char *val,
     {
       if (o->bad)
         cli_args_error (A, o->bad, val);
+      else if (o->hi > 0)
+        fprintf (stderr, "isocont %s: %s '%s': must be an integer from %.0f "
+                 "to %.0f\n", A->cmd, o->name, val, o->lo, o->hi);
+      else
+        fprintf (stderr, "isocont %s: %s '%s': must be an integer of at "
+                 "least %.0f\n", A->cmd, o->name, val, o->lo);
       return CLI_EUSAGE;
     }
   return CLI_OK;
@@ -277,6 +283,9 @@ cli_opt_positive (const cli_args *A, const cli_opt *o, const char *val,
     {
       if (o->bad)
         cli_args_error (A, o->bad, val);
+      else
+        fprintf (stderr, "isocont %s: %s '%s': must be greater than %g\n",
+                 A->cmd, o->name, val, o->lo);
       return CLI_EUSAGE;
     }
   return CLI_OK;

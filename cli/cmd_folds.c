@@ -288,7 +288,8 @@ cli_folds (int argc, char **argv)
       { "--param", NULL, 0, cli_opt_str, &param, NULL, 0, 0, NULL, NULL },
       { "--range", NULL, 0, opt_range, q, NULL, 0, 0, NULL, NULL },
       { "--start", NULL, 0, cli_opt_double, &qs, NULL, 0, 0, NULL, NULL },
-      { "--harmonics", NULL, 0, cli_opt_size, &par.map.nh, NULL, 1, 0, NULL,
+      { "--harmonics", NULL, 0, cli_opt_size, &par.map.nh, NULL, 1,
+        CLI_MAX_HARMONICS, NULL,
         NULL },
       { "--omega-max", NULL, 0, cli_opt_positive, &par.omega_max, NULL, 0, 0,
         NULL, NULL },
@@ -406,7 +407,7 @@ cli_folds (int argc, char **argv)
         printf ("  no cusp in the range\n");
     }
   err[0] = '\0';
-  if (csv && (cli_ensure_dir (csv) != 0
+  if (csv && (cli_parent_dir_ok (csv, err, sizeof err) != 0
               || folds_csv (csv, r, err, sizeof err) != 0))
     {
       fprintf (stderr, "isocont folds: cannot write %s%s%s\n", csv,
@@ -414,7 +415,7 @@ cli_folds (int argc, char **argv)
       ret = CLI_EIO;
     }
   err[0] = '\0';
-  if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
+  if (json && ((strcmp (json, "-") != 0 && cli_parent_dir_ok (json, err, sizeof err) != 0)
                || folds_json (json, r, model, par.map.nh, err, sizeof err)
                       != 0))
     {
@@ -423,7 +424,7 @@ cli_folds (int argc, char **argv)
       ret = CLI_EIO;
     }
   err[0] = '\0';
-  if (plot && (cli_ensure_dir (plot) != 0
+  if (plot && (cli_parent_dir_ok (plot, err, sizeof err) != 0
                || folds_plot (plot, r, model, err, sizeof err) != 0))
     {
       fprintf (stderr, "isocont folds: cannot write %s%s%s\n", plot,

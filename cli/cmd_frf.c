@@ -251,8 +251,9 @@ cli_frf (int argc, char **argv)
     cli_omega_range R = { &par.omega_start, &par.omega_end,
                                 &range_auto };
     const cli_opt opt[] = {
-      { "--harmonics", NULL, 0, frf_opt_harmonics, &par.nh, &hauto, 1, 0,
-        "--harmonics must be >= 1 or auto", NULL },
+      { "--harmonics", NULL, 0, frf_opt_harmonics, &par.nh, &hauto, 1,
+        CLI_MAX_HARMONICS, "--harmonics must be auto or an integer from 1 to "
+        "1000, not '%s'", NULL },
       { "--samples", NULL, 0, cli_opt_size, &par.nt, NULL, 0, 0, NULL, NULL },
       { "--harmonic-set", NULL, 0, cli_opt_choice, &par.flags,
         (void *) cli_choice_hbset, 0, 0,

@@ -19,6 +19,7 @@
 #include "args.h"
 #include "cli.h"
 #include "out.h"
+#include "iso.h"
 #include "rubber_identify.h"
 
 static const char usage_text[] =
@@ -108,20 +109,20 @@ rec_push (id_rec *r, double t, double y, double F)
   return 0;
 }
 
-/* Reads one CSV file into tests.  Returns 0, or CLI_EIO / CLI_EUSAGE. */
+/* Reads one CSV file into tests.  Returns 0 or CLI_EUSAGE (unreadable
+ * or bad input, message printed). */
 static int
 read_csv (const char *path, id_set *s)
 {
-  FILE *fp = fopen (path, "r");
-  char line[1024], src[96];
+  char line[1024], src[96], *text = NULL, msg[512];
+  FILE *fp = iso_input_open (path, 0, &text, msg, sizeof msg);
   id_rec *r;
   double last_id = NAN;
   size_t lineno = 0, k = 1;
   if (!fp)
     {
-      fprintf (stderr, "isocont identify: cannot open '%s': %s\n", path,
-               strerror (errno));
-      return CLI_EIO;
+      fprintf (stderr, "isocont identify: %s\n", msg);
+      return CLI_EUSAGE;
     }
   snprintf (src, sizeof src, "%s#%zu", path, k);
   r = set_new (s, src);
@@ -162,6 +163,7 @@ read_csv (const char *path, id_set *s)
           fprintf (stderr, "isocont identify: %s:%zu: expected t,y,F or "
                            "test,t,y,F\n", path, lineno);
           fclose (fp);
+          free (text);
           return CLI_EUSAGE;
         }
       if (nv == 4)
@@ -182,6 +184,7 @@ read_csv (const char *path, id_set *s)
         r = NULL;
     }
   fclose (fp);
+  free (text);
   if (!r)
     {
       fprintf (stderr, "isocont identify: out of memory\n");

@@ -26,6 +26,14 @@
 #include "mount6.h"
 #include "atomic.h"
 
+/* Highest frequency a mount analysis takes (Hz): beyond any mechanical
+ * vibration; the dynamic stiffness would overflow long before 1e300. */
+#define MOUNT_F_MAX 1e7
+/* Most frequencies of a harmonic or random grid, and most time samples
+ * and highest-mode cycles of a shock run. */
+#define MOUNT_NF_MAX 1e6
+#define MOUNT_CYCLES_MAX 1e6
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -177,11 +185,19 @@ static int
 parse_double (const char *s, const char *opt, double *x)
 {
   char *end;
+  const char *why;
   errno = 0;
   *x = strtod (s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite (*x))
+  why = (end == s || *end != '\0') ? "is not a number"
+        : !isfinite (*x) ? "is not a finite number"
+        : errno != ERANGE ? NULL
+        : fabs (*x) < 1.0 ? "is too small to be represented in full "
+                            "precision (below 2.2e-308 in magnitude; write 0 "
+                            "for zero)"
+                          : "is too large (beyond 1.8e308 in magnitude)";
+  if (why != NULL)
     {
-      fprintf (stderr, "isocont mount: %s: not a number: '%s'\n", opt, s);
+      fprintf (stderr, "isocont mount: %s: '%s' %s\n", opt, s, why);
       return CLI_EUSAGE;
     }
   return CLI_OK;
@@ -302,6 +318,12 @@ parse_args (int argc, char **argv, opts *o, int *help)
             {
               fprintf (stderr, "isocont mount: --range: need 0 < F0 < F1, "
                                "got '%s'\n", v);
+              st = CLI_EUSAGE;
+            }
+          else if (st == CLI_OK && r[1] > MOUNT_F_MAX)
+            {
+              fprintf (stderr, "isocont mount: --range: %g Hz is beyond "
+                       "%g Hz, no mechanical vibration\n", r[1], MOUNT_F_MAX);
               st = CLI_EUSAGE;
             }
           o->f0 = r[0];
@@ -628,6 +650,24 @@ plot_columns (const char *csv, size_t first, size_t last, size_t step,
   return s;
 }
 
+
+/* 1 (with a message) if per_decade log-spaced frequencies on [f0, f1] Hz
+ * are more than MOUNT_NF_MAX: the run would take minutes and gigabytes. */
+static int
+grid_too_big (const char *an, size_t per_decade, double f0, double f1)
+{
+  double nf = (double) per_decade * log10 (f1 / f0);
+  if (!(nf <= MOUNT_NF_MAX))
+    {
+      fprintf (stderr, "isocont mount %s: %zu points per decade on %g:%g Hz "
+               "are %.3g frequencies, more than the %g allowed; lower "
+               "--npoints or narrow --range\n", an, per_decade, f0, f1, nf,
+               MOUNT_NF_MAX);
+      return 1;
+    }
+  return 0;
+}
+
 /* ---- the analyses ------------------------------------------------------ */
 
 static int
@@ -827,6 +867,8 @@ run_harmonic (const opts *o, iso_mount *m)
   gp.per_decade = o->npoints ? o->npoints : 100;
   gp.per_band = 10;
   gp.band = 3;
+  if (grid_too_big ("harmonic", gp.per_decade, f0, f1))
+    return CLI_EUSAGE;
   st = iso_mount_grid (&r, NULL, f0, f1, &gp, &f, &nf);
   if (st != CONT_OK)
     {
@@ -1185,6 +1227,14 @@ run_shock (const opts *o, iso_mount *m)
   pulse.amp_g = o->amplitude;
   pulse.dur = o->duration;
   t_end = o->t_end > 0 ? o->t_end : pulse.dur + 5.0 / r.freq_hz[0];
+  if (!(t_end * r.freq_hz[5] <= MOUNT_CYCLES_MAX) || nt > MOUNT_NF_MAX)
+    {
+      fprintf (stderr, "isocont mount shock: %g s simulated (--duration, "
+               "--time) are %.3g cycles of the highest mode at %g Hz and %zu "
+               "samples (--npoints); at most %g of each\n", t_end,
+               t_end * r.freq_hz[5], r.freq_hz[5], nt, MOUNT_NF_MAX);
+      return CLI_EUSAGE;
+    }
   iso_mount_viscous (m, &r, C);
   fprintf (stderr, "mount: shock, half-sine %g g / %g ms along %c, %g s "
                    "simulated\n",

@@ -23,6 +23,7 @@
 #include "args.h"
 #include "cli.h"
 #include "out.h"
+#include "iso.h"
 
 #ifndef GNUPLOT_PATH
 #define GNUPLOT_PATH ""
@@ -158,20 +159,20 @@ parse_num (const char *s, double *v)
 
 #define PLOT_MAXF 512
 
-/* Reads one CSV; returns 0, 1 (bad content, message printed) or 3 (I/O). */
+/* Reads one CSV; returns 0 or 1 (unreadable or bad content, message
+ * printed). */
 static int
 curve_read (const char *path, plot_curve *c)
 {
-  FILE *fp = fopen (path, "r");
-  char *line = NULL, *f[PLOT_MAXF];
+  char *line = NULL, *f[PLOT_MAXF], *text = NULL, msg[512];
+  FILE *fp = iso_input_open (path, 0, &text, msg, sizeof msg);
   size_t cap = 0, nf, lineno = 0, k;
   long iw = -1, ia = -1, ip = -1, is = -1, ie = -1;
   int ret = 0;
   if (fp == NULL)
     {
-      fprintf (stderr, "isocont plot: cannot read '%s': %s\n", path,
-               strerror (errno));
-      return 3;
+      fprintf (stderr, "isocont plot: %s\n", msg);
+      return 1;
     }
   if (getline (&line, &cap, fp) < 0)
     {
@@ -240,6 +241,7 @@ curve_read (const char *path, plot_curve *c)
 done:
   free (line);
   fclose (fp);
+  free (text);
   return ret;
 }
 
@@ -435,7 +437,7 @@ cli_plot (int argc, char **argv)
   plot_curve *cv = NULL;
   double xr[2];
   int have_xr = 0, logy = 1, ret = CLI_OK;
-  char *script = NULL;
+  char *script = NULL, msg[600];
 
   file = calloc ((size_t) argc + 1, sizeof *file);
   label = calloc ((size_t) argc + 1, sizeof *label);
@@ -510,10 +512,9 @@ cli_plot (int argc, char **argv)
       goto done;
   memcpy (script, out, (size_t) (dot - out));
   strcpy (script + (dot - out), ".gp");
-  if (cli_ensure_dir (out) != 0)
+  if (cli_parent_dir_ok (out, msg, sizeof msg) != 0)
     {
-      fprintf (stderr, "isocont plot: cannot create the directory of '%s'\n",
-               out);
+      fprintf (stderr, "isocont plot: cannot write %s: %s\n", out, msg);
       ret = CLI_EIO;
       goto done;
     }

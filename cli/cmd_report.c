@@ -849,6 +849,7 @@ cli_report (int argc, char **argv)
   rpt_run *rf = NULL, *rp = NULL, *rm = NULL, *rh = NULL, *rmodels = NULL;
   char p[4200], img[64];
   ssize_t len;
+  struct stat sb;
   FILE *fp;
   cli_atomic ahtml;
   char aerr[512];
@@ -947,6 +948,13 @@ cli_report (int argc, char **argv)
       fprintf (stderr, "isocont report: cannot create '%s': %s\n", S.dir,
                strerror (errno));
       ret = CLI_EIO;
+      goto done;
+    }
+  if (stat (S.dir, &sb) != 0 || !S_ISDIR (sb.st_mode))
+    {
+      fprintf (stderr, "isocont report: --out '%s' exists and is not a "
+               "directory (the report is a directory of files)\n", S.dir);
+      ret = CLI_EUSAGE;
       goto done;
     }
   len = readlink ("/proc/self/exe", S.exe, sizeof S.exe - 1);

@@ -284,7 +284,8 @@ cli_sweep (int argc, char **argv)
       { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
       { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
       { "--param", NULL, 0, opt_param, &L, NULL, 0, 0, NULL, NULL },
-      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
+      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1,
+        CLI_MAX_HARMONICS, NULL,
         NULL },
       { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
         &range_set },
@@ -406,7 +407,7 @@ cli_sweep (int argc, char **argv)
       if (csv)
         {
           cli_atomic at;
-          FILE *fp = (cli_ensure_dir (csv) == 0)
+          FILE *fp = (cli_parent_dir_ok (csv, err, sizeof err) == 0)
                          ? cli_open_atomic (csv, &at, err, sizeof err)
                          : NULL;
           if (fp)
@@ -419,7 +420,7 @@ cli_sweep (int argc, char **argv)
             }
         }
       err[0] = '\0';
-      if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
+      if (json && ((strcmp (json, "-") != 0 && cli_parent_dir_ok (json, err, sizeof err) != 0)
                    || sweep_json (json, r, model, &par, size, st,
                                   range_auto, err, sizeof err) != 0))
         {

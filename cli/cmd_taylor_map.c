@@ -871,7 +871,8 @@ cli_taylor_map (int argc, char **argv)
       { "--Zhat", NULL, 0, opt_axis, &axes[3], &naxes[3], 0, 0, NULL, NULL },
       { "--set", NULL, 0, opt_set, &L, NULL, 0, 0, NULL, NULL },
       { "--preset", NULL, 0, opt_preset, &L, NULL, 0, 0, NULL, NULL },
-      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1, 0, NULL,
+      { "--harmonics", NULL, 0, cli_opt_size, &par.nh, NULL, 1,
+        CLI_MAX_HARMONICS, NULL,
         NULL },
       { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
         &range_set },
@@ -976,7 +977,7 @@ cli_taylor_map (int argc, char **argv)
                   r->threads == 1 ? "" : "s", size > 1 ? ", MPI" : "");
         }
       err[0] = '\0';
-      if (csv && (cli_ensure_dir (csv) != 0
+      if (csv && (cli_parent_dir_ok (csv, err, sizeof err) != 0
                   || write_csv (csv, r, err, sizeof err) != 0))
         {
           fprintf (stderr, "isocont taylor-map: cannot write %s%s%s\n", csv,
@@ -984,7 +985,7 @@ cli_taylor_map (int argc, char **argv)
           ret = CLI_EIO;
         }
       err[0] = '\0';
-      if (json && ((strcmp (json, "-") != 0 && cli_ensure_dir (json) != 0)
+      if (json && ((strcmp (json, "-") != 0 && cli_parent_dir_ok (json, err, sizeof err) != 0)
                    || write_json (json, r, model, par.nh, par.omega_start,
                                   par.omega_end, size, st, err, sizeof err)
                           != 0))
@@ -994,7 +995,7 @@ cli_taylor_map (int argc, char **argv)
           ret = CLI_EIO;
         }
       err[0] = '\0';
-      if (plot && (cli_ensure_dir (plot) != 0
+      if (plot && (cli_parent_dir_ok (plot, err, sizeof err) != 0
                    || write_plot (plot, r, err, sizeof err) != 0))
         {
           fprintf (stderr, "isocont taylor-map: cannot write %s%s%s\n", plot,

@@ -150,9 +150,11 @@ opt_harmonics (const cli_args *A, const cli_opt *o, const char *val,
                const char *word)
 {
   (void) word;
-  if (cli_parse_size (val, o->name, o->dst) != 0 || *(size_t *) o->dst == 0)
+  if (cli_parse_size (val, o->name, o->dst) != 0 || *(size_t *) o->dst == 0
+      || *(size_t *) o->dst > CLI_MAX_HARMONICS)
     {
-      cli_args_error (A, "--harmonics must be >= 1", NULL);
+      cli_args_error (A, "--harmonics must be an integer from 1 to 1000, "
+                      "not '%s'", val);
       return CLI_EUSAGE;
     }
   return CLI_OK;

@@ -49,14 +49,31 @@ int
 cli_parse_double (const char *s, const char *what, double *v)
 {
   char *end;
+  const char *why;
   errno = 0;
   *v = strtod (s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite (*v))
+  why = cli_number_why (s, end, errno, *v);
+  if (why != NULL)
     {
-      fprintf (stderr, "isocont: %s: '%s' is not a finite number\n", what, s);
+      fprintf (stderr, "isocont: %s: '%s' %s\n", what, s, why);
       return -1;
     }
   return 0;
+}
+
+const char *
+cli_number_why (const char *s, const char *end, int err, double v)
+{
+  if (end == s || *end != '\0')
+    return "is not a number";
+  if (!isfinite (v))
+    return "is not a finite number";
+  if (err == ERANGE && fabs (v) < 1.0)
+    return "is too small to be represented in full precision (below "
+           "2.2e-308 in magnitude; write 0 for zero)";
+  if (err == ERANGE)
+    return "is too large (beyond 1.8e308 in magnitude)";
+  return NULL;
 }
 
 int
@@ -164,6 +181,28 @@ cli_model_range (const iso_model_type *T, double *w0, double *w1)
   *w0 = T->default_range[0];
   *w1 = T->default_range[1];
   return 1;
+}
+
+int
+cli_parent_dir_ok (const char *path, char *err, size_t errlen)
+{
+  const char *slash = strrchr (path, '/');
+  char dir[4096];
+  size_t len;
+  struct stat sb;
+  if (slash == NULL || slash == path)
+    return 0;
+  len = (size_t) (slash - path);
+  if (len >= sizeof dir)
+    len = sizeof dir - 1;
+  memcpy (dir, path, len);
+  dir[len] = '\0';
+  if (stat (dir, &sb) == 0 && S_ISDIR (sb.st_mode))
+    return 0;
+  if (err != NULL && errlen > 0)
+    snprintf (err, errlen, "the directory '%s' does not exist (isocont "
+              "creates none; make it first)", dir);
+  return -1;
 }
 
 int

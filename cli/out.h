@@ -120,7 +120,15 @@ const char *cli_optval (int argc, char **argv, int *i, const char *opt,
 
 /* Strict number parsers: return 0 and the value, or -1 (message printed
  * on stderr naming what). */
+/* The largest --harmonics any command takes (the Hill matrix of a
+ * one-DOF model is then 4002 x 4002 complex numbers, 256 MB). */
+#define CLI_MAX_HARMONICS 1000
+
 int cli_parse_double (const char *s, const char *what, double *v);
+/* Why text S, read by strtod up to END with errno ERR into V, is no
+ * usable number ("is not a number", "is too small ...", ...), or NULL. */
+const char *cli_number_why (const char *s, const char *end, int err,
+                            double v);
 int cli_parse_size (const char *s, const char *what, size_t *v);
 /* "W0:W1" with finite W0 < W1, W0 >= 0. */
 int cli_parse_range (const char *s, double *w0, double *w1);
@@ -209,8 +217,14 @@ int cli_system_scale_type (const iso_model_type *T, const cli_setting *set,
                            size_t nset, iso_frf_params *par, double *xref,
                            double *wref);
 
-/* Creates the directory part of path if missing (one level, like mkdir).
- * Returns 0 or -1. */
+/* 0 if the directory part of path exists (or path has none); -1 with
+ * "the directory 'D' does not exist ..." in err otherwise.  Outputs
+ * never create directories the user did not ask for. */
+int cli_parent_dir_ok (const char *path, char *err, size_t errlen);
+
+/* Creates the directory part of path if missing (one level, like mkdir):
+ * only for the built-in demo run, which chose the path itself.  Returns
+ * 0 or -1. */
 int cli_ensure_dir (const char *path);
 
 /* ---- output safety (common.c) ------------------------------------------

@@ -246,6 +246,10 @@ EXTRA_DIST += tests/t_ranges.sh tests/t_tour_json.sh
 # an undamped Taylor map; a softening FRF that leaves through its start
 TESTS += tests/t_refuse_wrong.sh
 EXTRA_DIST += tests/t_refuse_wrong.sh
+# ---- bounded inputs: special files refused, work capped, a message for
+# every refused option, no directories created by outputs
+TESTS += tests/t_bounded_input.sh
+EXTRA_DIST += tests/t_bounded_input.sh
 # ---- strict input: unknown keys of mount files (with the nearest valid
 # key), implausible masses of system files, non-finite stability matrices;
 # output streams: /dev/stdout-style paths written in place, stdout write

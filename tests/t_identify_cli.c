@@ -159,7 +159,7 @@ main (void)
   snprintf (cmd, sizeof cmd,
             "%s identify rubber --csv /nonexistent/x.csv > /dev/null 2>&1",
             tool);
-  tap_ok (run (cmd) == 3, "missing file: I/O error (exit 3)");
+  tap_ok (run (cmd) == 1, "missing file: input error (exit 1)");
   snprintf (cmd, sizeof cmd,
             "%s identify qzs --csv %s > /dev/null 2>&1", tool, f1);
   tap_ok (run (cmd) == 1, "a model other than rubber: usage error");

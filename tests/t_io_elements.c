@@ -344,8 +344,8 @@ static const struct
       "\"-3\": 1}", 0 } },
   { "power with a sign",
     { "\"type\": \"polynomial_spring\", \"coefficients\": {\"+3\": 1}", 0 } },
-  { "power over 99",
-    { "\"type\": \"polynomial_spring\", \"coefficients\": {\"100\": 1}",
+  { "power over 64",
+    { "\"type\": \"polynomial_spring\", \"coefficients\": {\"65\": 1}",
       0 } },
   { "power given twice",
     { "\"type\": \"polynomial_spring\", \"coefficients\": {\"1\": 1, "

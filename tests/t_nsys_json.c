@@ -663,7 +663,7 @@ test_errors (void)
                 "\"coefficients\": {\"1\": 1, \"-3\": 1}}],\n"
                 " \"forcing\": [{\"dof\": \"x\", \"amplitude\": 1}]}",
                 "sys.json:2:55: key elements[0].coefficients.\"-3\": ",
-                "a power must be an integer from 0 to 99");
+                "a power must be an integer from 0 to 64");
   /* parameter references */
   expect_error ("undeclared parameter",
                 "{\"dofs\": [\"x\"], \"M\": 1, \"parameters\": {\"F\": 1},\n"

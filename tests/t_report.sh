@@ -47,8 +47,8 @@ else
 fi
 "$ISOCONT" plot a.csv --out cmp.jpg > /dev/null 2> err.txt; [ $? -eq 1 ] && [ -s err.txt ]
 ok $? "plot rejects an unknown image type (exit 1)"
-"$ISOCONT" plot missing.csv --out x.png > /dev/null 2> err.txt; [ $? -eq 3 ] && [ -s err.txt ]
-ok $? "plot: unreadable CSV is an I/O error (exit 3)"
+"$ISOCONT" plot missing.csv --out x.png > /dev/null 2> err.txt; [ $? -eq 1 ] && [ -s err.txt ]
+ok $? "plot: a missing CSV is an input error (exit 1)"
 printf 'x,y\n1,2\n' > bad.csv
 "$ISOCONT" plot bad.csv --out x.png > /dev/null 2> err.txt; [ $? -eq 1 ] && grep -q Omega err.txt
 ok $? "plot: CSV without the FRF columns is rejected, naming them"

@@ -24,6 +24,7 @@
 #define ISO_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "cont.h"
 #include "hb.h"
 
@@ -198,6 +199,27 @@ const char *iso_model_type_alias (const iso_model_type *T, size_t i,
  * (or word is one of them).  Returns an entry of cand. */
 const char *iso_suggest (const char *word, const char *const cand[],
                          size_t n);
+
+/* ---- Input files ----------------------------------------------------- */
+
+/* The bound iso_input_read applies when given max_bytes 0 (256 MiB). */
+#define ISO_INPUT_MAX_BYTES ((size_t) 256 << 20)
+
+/* Reads the whole input file path into a NUL-terminated buffer *text
+ * (*len bytes; the caller frees it with free()).  Refuses directories,
+ * devices and sockets, files larger than max_bytes (0: ISO_INPUT_MAX_BYTES;
+ * pipes and FIFOs are read up to that bound) and text with a NUL byte, so
+ * that no input makes a reader loop or allocate without end.  Returns
+ * CONT_OK, CONT_EINVAL (the message, naming path, in err) or
+ * CONT_ENOMEM; *text is NULL on error. */
+int iso_input_read (const char *path, size_t max_bytes, char **text,
+                    size_t *len, char *err, size_t errlen);
+
+/* The file path read as iso_input_read and opened as a stream over the
+ * text for line-by-line parsing.  Returns the stream (fclose it, then
+ * free *buf), or NULL with the message in err (*buf is then NULL). */
+FILE *iso_input_open (const char *path, size_t max_bytes, char **buf,
+                      char *err, size_t errlen);
 
 /* ---- Registry -------------------------------------------------------- */
 size_t iso_model_count (void);

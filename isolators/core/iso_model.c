@@ -251,8 +251,13 @@ iso_model_set_str (iso_model *m, const char *assignment)
     end++;
   if (end == v || *end != '\0' || errno == ERANGE)
     {
-      snprintf (m->err, sizeof m->err,
-                "parameter '%s': '%.100s' is not a number", name, v);
+      int tiny = end != v && *end == '\0' && fabs (value) < 1.0;
+      snprintf (m->err, sizeof m->err, "parameter '%s': '%.100s' %s", name, v,
+                tiny ? "is too small to be represented in full precision "
+                       "(below 2.2e-308 in magnitude; write 0 for zero)"
+                     : end != v && *end == '\0'
+                           ? "is too large (beyond 1.8e308 in magnitude)"
+                           : "is not a number");
       return CONT_EINVAL;
     }
   return iso_model_set (m, name, value);

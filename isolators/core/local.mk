@@ -7,6 +7,7 @@ isolators_core_libiso_core_la_SOURCES = \
 	isolators/core/iso_resolve.c \
 	isolators/core/iso_strerror.c \
 	isolators/core/iso_suggest.c \
+	isolators/core/iso_input.c \
 	isolators/core/iso_output.c \
 	isolators/core/iso_sdof.h \
 	isolators/core/iso_sdof.c \

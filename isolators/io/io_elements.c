@@ -12,8 +12,8 @@
 #include "iso.h"
 #include "io_elements.h"
 
-/* Largest power of a polynomial element. */
-#define ELEM_MAX_POWER 99
+/* Largest power of a polynomial element (as nsys_validate). */
+#define ELEM_MAX_POWER 64
 /* 1 + gamma (1 - delta) may be this much below 0 before a slider's spring
  * counts as bistable (the tolerance of nsys_validate) */
 #define ELEM_BISTABLE_TOL 1e-12

@@ -307,49 +307,7 @@ int
 iso_json_slurp (const char *path, char **text, size_t *len, char *err,
                 size_t errlen)
 {
-  FILE *fp;
-  char *buf = NULL;
-  size_t n = 0, cap = 0;
-  *text = NULL;
-  fp = fopen (path, "rb");
-  if (!fp)
-    {
-      iso_json_errf (err, errlen, "%s: cannot open: %s", path, strerror (errno));
-      return CONT_EINVAL;
-    }
-  for (;;)
-    {
-      size_t got;
-      if (n + 4096 + 1 > cap)
-        {
-          size_t ncap = cap ? 2 * cap : 8192;
-          char *nb = realloc (buf, ncap);
-          if (!nb)
-            {
-              free (buf);
-              fclose (fp);
-              iso_json_errf (err, errlen, "%s: out of memory", path);
-              return CONT_ENOMEM;
-            }
-          buf = nb;
-          cap = ncap;
-        }
-      got = fread (buf + n, 1, 4096, fp);
-      n += got;
-      if (got < 4096)
-        break;
-    }
-  if (ferror (fp))
-    {
-      free (buf);
-      fclose (fp);
-      iso_json_errf (err, errlen, "%s: read error", path);
-      return CONT_EINVAL;
-    }
-  fclose (fp);
-  buf[n] = '\0';
-  *text = buf;
-  if (len)
-    *len = n;
-  return CONT_OK;
+  if (err != NULL && errlen > 0)
+    err[0] = '\0';
+  return iso_input_read (path, 0, text, len, err, errlen);
 }

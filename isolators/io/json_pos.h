@@ -98,9 +98,10 @@ json_t *iso_json_parse (const char *text, const char *source, char *err,
                         size_t errlen);
 
 /* Reads the file path into a NUL-terminated buffer *text (free()) of
- * *len bytes (len may be NULL; the text may hold NUL bytes before it).
- * CONT_OK, CONT_EINVAL ("PATH: cannot open: REASON", "PATH: read error")
- * or CONT_ENOMEM ("PATH: out of memory"), the message in err. */
+ * *len bytes (len may be NULL), bounded as iso_input_read (directories,
+ * devices, NUL bytes and files over ISO_INPUT_MAX_BYTES refused).
+ * CONT_OK, CONT_EINVAL ("PATH: cannot open: REASON", "PATH: is a
+ * directory, not a file", ...) or CONT_ENOMEM, the message in err. */
 int iso_json_slurp (const char *path, char **text, size_t *len, char *err,
                     size_t errlen);
 

@@ -52,10 +52,11 @@ psd_check (const iso_mount_psd *p, char *err, size_t errlen)
     }
   for (j = 0; j < p->n; j++)
     {
-      if (!isfinite (p->f[j]) || !(p->f[j] > 0))
+      if (!isfinite (p->f[j]) || !(p->f[j] > 0) || p->f[j] > 1e7)
         {
           iso_mount_errf (err, errlen, "PSD breakpoint %zu: frequency must "
-                          "be > 0 (got %g)", j + 1, p->f[j]);
+                          "be > 0 and at most 1e7 Hz (got %g)", j + 1,
+                          p->f[j]);
           return ISO_EPARAM;
         }
       if (!isfinite (p->s[j]) || !(p->s[j] > 0))
@@ -131,20 +132,17 @@ iso_mount_psd_parse (const char *spec, char *err, size_t errlen)
 iso_mount_psd *
 iso_mount_psd_read (const char *path, char *err, size_t errlen)
 {
-  FILE *fp = fopen (path, "r");
-  char line[512];
+  char line[512], *text = NULL;
+  FILE *fp = iso_input_open (path, (size_t) 16 << 20, &text, err, errlen);
   size_t n = 0, cap = 16, lineno = 0;
   iso_mount_psd *p;
   if (!fp)
-    {
-      iso_mount_errf (err, errlen, "%s: cannot open: %s", path,
-                      strerror (errno));
-      return NULL;
-    }
+    return NULL;
   p = iso_mount_psd_alloc (cap);
   if (!p)
     {
       fclose (fp);
+      free (text);
       iso_mount_errf (err, errlen, "out of memory");
       return NULL;
     }
@@ -187,10 +185,12 @@ iso_mount_psd_read (const char *path, char *err, size_t errlen)
       iso_mount_errf (err, errlen, "%s:%zu: expected two numbers "
                       "\"FREQ_HZ LEVEL_G2_PER_HZ\"", path, lineno);
       fclose (fp);
+      free (text);
       iso_mount_psd_free (p);
       return NULL;
     }
   fclose (fp);
+  free (text);
   p->n = n;
   if (psd_check (p, err, errlen) != CONT_OK)
     {
@@ -203,6 +203,7 @@ iso_mount_psd_read (const char *path, char *err, size_t errlen)
   return p;
 oom:
   fclose (fp);
+  free (text);
   iso_mount_psd_free (p);
   iso_mount_errf (err, errlen, "out of memory");
   return NULL;

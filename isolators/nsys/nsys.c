@@ -469,10 +469,45 @@ check_odd (const nsys *S, char *err, size_t errlen)
 
 /* Checks that the arrays of S exist and its DOF and parameter names are
  * set and unique (parameter defaults finite). */
+/* The name of names[0..n-1] that occurs twice, or NULL, by sorting
+ * pointers to them (n log n: a system may have 1e5 parameters).  *oom is
+ * set when the sort array cannot be allocated. */
+static int
+cmp_name (const void *a, const void *b)
+{
+  return strcmp (*(const char *const *) a, *(const char *const *) b);
+}
+
+static const char *
+duplicate_name (const char (*names)[NSYS_NAME_MAX], size_t n, int *oom)
+{
+  const char **v, *dup = NULL;
+  size_t i;
+  *oom = 0;
+  if (n < 2)
+    return NULL;
+  v = malloc (n * sizeof *v);
+  if (v == NULL)
+    {
+      *oom = 1;
+      return NULL;
+    }
+  for (i = 0; i < n; i++)
+    v[i] = names[i];
+  qsort (v, n, sizeof *v, cmp_name);
+  for (i = 1; i < n && dup == NULL; i++)
+    if (strcmp (v[i], v[i - 1]) == 0)
+      dup = v[i];
+  free (v);
+  return dup;
+}
+
 static int
 check_arrays_names (const nsys *S, char *err, size_t errlen)
 {
-  size_t n = S->ndof, i, j;
+  size_t n = S->ndof, i;
+  const char *dup;
+  int oom;
   if (n == 0 || S->M == NULL || S->K == NULL || S->w_out == NULL
       || S->dof_names == NULL || (S->rayleigh == 0 && S->C == NULL)
       || (S->nelem > 0 && S->elem == NULL)
@@ -480,13 +515,13 @@ check_arrays_names (const nsys *S, char *err, size_t errlen)
       || (S->nparams > 0 && (S->param_names == NULL || S->param_def == NULL)))
     return FAIL ("system: missing arrays (build it with nsys_alloc)");
   for (i = 0; i < n; i++)
-    {
-      if (S->dof_names[i][0] == '\0')
-        return FAIL ("DOF %zu has no name", i + 1);
-      for (j = 0; j < i; j++)
-        if (strcmp (S->dof_names[i], S->dof_names[j]) == 0)
-          return FAIL ("DOF name '%s' is used twice", S->dof_names[i]);
-    }
+    if (S->dof_names[i][0] == '\0')
+      return FAIL ("DOF %zu has no name", i + 1);
+  if ((dup = duplicate_name ((const char (*)[NSYS_NAME_MAX]) S->dof_names, n,
+                             &oom)) != NULL)
+    return FAIL ("DOF name '%s' is used twice", dup);
+  if (oom)
+    return CONT_ENOMEM;
   for (i = 0; i < S->nparams; i++)
     {
       if (S->param_names[i][0] == '\0')
@@ -494,15 +529,14 @@ check_arrays_names (const nsys *S, char *err, size_t errlen)
       if (strcmp (S->param_names[i], "Omega") == 0)
         return FAIL ("parameter 'Omega' is reserved (the excitation "
                      "frequency)");
-      for (j = 0; j < i; j++)
-        if (strcmp (S->param_names[i], S->param_names[j]) == 0)
-          return FAIL ("parameter '%s' is declared twice",
-                       S->param_names[i]);
       if (!isfinite (S->param_def[i]))
         return FAIL ("parameter '%s': default is not finite",
                      S->param_names[i]);
     }
-  return CONT_OK;
+  if ((dup = duplicate_name ((const char (*)[NSYS_NAME_MAX]) S->param_names,
+                             S->nparams, &oom)) != NULL)
+    return FAIL ("parameter '%s' is declared twice", dup);
+  return oom ? CONT_ENOMEM : CONT_OK;
 }
 
 /* Checks M, K, C (or Rayleigh alpha, beta at p), Hs: finite, M symmetric
