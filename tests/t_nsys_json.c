@@ -634,6 +634,10 @@ test_errors (void)
   expect_error ("unknown top-level key",
                 "{\"dofs\": [\"x\"],\n \"M\": 1, \"Mass\": 2}",
                 "sys.json:2:10: key Mass: ", "unknown key");
+  expect_error ("misspelt top-level key: the nearest valid key",
+                "{\"dofs\": [\"x\"],\n \"M\": 1, \"forcng\": []}",
+                "sys.json:2:10: key forcng: ",
+                "unknown key; did you mean 'forcing'?");
   expect_error ("unknown element key",
                 "{\"dofs\": [\"x\"], \"M\": 1, \"elements\": [\n"
                 "  {\"type\": \"jenkins\", \"between\": [\"ground\", \"x\"],\n"

@@ -70,7 +70,10 @@ check_keys (rd *r, const json_t *obj, const char *const allowed[])
     if (!ok)
       {
         char list[400];
-        size_t used = 0;
+        size_t used = 0, n = 0;
+        const char *near;
+        while (allowed[n] != NULL)
+          n++;
         list[0] = '\0';
         for (i = 0; allowed[i] && used < sizeof list; i++)
           {
@@ -80,7 +83,11 @@ check_keys (rd *r, const json_t *obj, const char *const allowed[])
               break;
             used += (size_t) w;
           }
+        near = iso_suggest (key, allowed, n);
         push_key (r, key);
+        if (near != NULL)
+          return fail_key (r, "unknown key; did you mean '%s'? (expected "
+                           "one of: %s)", near, list);
         return fail_key (r, "unknown key (expected one of: %s)", list);
       }
   }
