@@ -15,7 +15,9 @@
 #     leaves through the range start): no BP on the boundary point, no
 #     point twice, the parts end at the range start, and at H = 1 every
 #     point and the number of branches at Omega = 0.55 ... 2 agree with
-#     the closed form A^2 ((1 - W^2 + 3/4 beta A^2)^2 + (2 zeta W)^2) = F^2.
+#     the closed form A^2 ((1 - W^2 + 3/4 beta A^2)^2 + (2 zeta W)^2) = F^2;
+#   - a quantity --set twice to different values (by its name or an
+#     alias) warns; the same value twice, or a preset then --set, does not.
 # TAP.  Runs from the build directory; $ISOCONT overrides the binary.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -155,4 +157,14 @@ else
   skip "softening FRF checks" "python3 not found"
   skip "softening FRF closed form" "python3 not found"
 fi
+# ---- a quantity set twice to different values warns (the last wins)
+expect 0 "frf with zeta and its alias xi set to different values" -- frf \
+  duffing --set zeta=0.1 --set xi=0.2 --harmonics 1 --quiet --csv c.csv
+has "zeta then xi" "parameter 'zeta' is set twice (0.1, then 0.2"
+expect 0 "frf with zeta set twice to the same value" -- frf duffing \
+  --set zeta=0.1 --set zeta=0.1 --harmonics 1 --quiet --csv c.csv
+grep -q "set twice" err.txt; [ $? -ne 0 ]; ok $? "the same value twice: no warning"
+expect 0 "a preset and a --set of one of its quantities" -- frf qzs \
+  --preset table3-1 --set Zhat=0.045 --harmonics 1 --quiet --csv c.csv
+grep -q "set twice" err.txt; [ $? -ne 0 ]; ok $? "preset then --set: no warning"
 tap_done

@@ -272,7 +272,9 @@ size_t iso_model_settings (const iso_model *m, const char *const **names,
 /* The message of the last failure of a function on m ("no model" for
  * NULL); owned by m, valid until its next call. */
 const char *iso_model_errmsg (const iso_model *m);
-/* The warning of the last iso_model_build ("" if none); owned by m. */
+/* The warning of the last iso_model_build ("" if none; e.g. a quantity
+ * set twice to different values by iso_model_set, by its name or an
+ * alias, outside a preset); owned by m. */
 const char *iso_model_warning (const iso_model *m);
 
 /* Output of a solution (delegates to the type's 'output'). */

@@ -27,6 +27,9 @@ struct iso_model
   char (*names)[ISO_NAMELEN];
   const char **nameptr;    /* nameptr[i] = names[i] (for resolve)      */
   double *values;
+  unsigned char *by_preset; /* 1: setting i came from a preset          */
+  int in_preset;           /* iso_model_preset is applying its settings */
+  char twice[ISO_MSGLEN];  /* a quantity --set twice to different values */
   size_t nopt;             /* ISO_OPTION entries                       */
   double *p;               /* 1 + ngroups                               */
   double *opt;             /* nopt (at least 1 allocated)               */
@@ -135,11 +138,33 @@ iso_model_free (iso_model *m)
   free (m->names);
   free (m->nameptr);
   free (m->values);
+  free (m->by_preset);
   free (m->p);
   free (m->opt);
   free (m->pnames);
   free (m->data);
   free (m);
+}
+
+/* Notes in m->twice the first quantity set explicitly (not by a preset)
+ * twice to different values, by its name or an alias: the last value
+ * wins, but the two settings contradict each other. */
+static void
+note_twice (iso_model *m, const char *name, double value)
+{
+  size_t i;
+  if (m->twice[0] != '\0')
+    return;
+  for (i = m->nset; i-- > 0;)
+    if (!m->by_preset[i] && strcmp (m->names[i], name) == 0)
+      {
+        if (m->values[i] != value)
+          snprintf (m->twice, sizeof m->twice, "parameter '%s' is set twice "
+                    "(%.10g, then %.10g, by its name or an alias): the last "
+                    "value, %.10g, is used", name, m->values[i], value,
+                    value);
+        return;
+      }
 }
 
 int
@@ -188,6 +213,11 @@ iso_model_set (iso_model *m, const char *name, double value)
       if (a != NULL)
         {
           m->values = a;
+          a = realloc (m->by_preset, cap * sizeof *m->by_preset);
+        }
+      if (a != NULL)
+        {
+          m->by_preset = a;
           a = realloc (m->nameptr, cap * sizeof *m->nameptr);
         }
       if (a == NULL)
@@ -200,8 +230,11 @@ iso_model_set (iso_model *m, const char *name, double value)
       m->nameptr = a;
       m->cap = cap;
     }
+  if (!m->in_preset)
+    note_twice (m, name, value);
   strcpy (m->names[m->nset], name);
   m->values[m->nset] = value;
+  m->by_preset[m->nset] = (unsigned char) (m->in_preset != 0);
   m->nset++;
   for (i = 0; i < m->nset; i++)
     m->nameptr[i] = m->names[i];
@@ -308,7 +341,10 @@ iso_model_preset (iso_model *m, const char *preset)
         }
       memcpy (item, s, len);
       item[len] = '\0';
-      if (len > 0 && (st = iso_model_set_str (m, item)) != CONT_OK)
+      m->in_preset = 1;
+      st = len > 0 ? iso_model_set_str (m, item) : CONT_OK;
+      m->in_preset = 0;
+      if (st != CONT_OK)
         return st;
       s = comma ? comma + 1 : NULL;
     }
@@ -336,6 +372,12 @@ iso_model_build (iso_model *m)
         snprintf (m->err, sizeof m->err, "model '%s': invalid parameters",
                   m->T->name);
       return st < 0 ? st : ISO_EPARAM;
+    }
+  if (m->twice[0] != '\0')
+    {
+      size_t used = strlen (m->warn);
+      snprintf (m->warn + used, sizeof m->warn - used, "%s%s",
+                used > 0 ? "; " : "", m->twice);
     }
   for (i = 1; i <= m->T->ngroups; i++)
     if (!isfinite (m->p[i]))
