@@ -258,3 +258,9 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+# ---- continuation in a model parameter at a fixed frequency (iso_cont_run):
+# the Duffing S-curve in F against the H = 1 closed form (points, the two
+# folds, stability), physical parameters (f0, the mass at a fixed omega)
+check_PROGRAMS += tests/t_cont_param
+TESTS += tests/t_cont_param
+tests_t_cont_param_LDADD = $(TEST_LIBS_ISO)

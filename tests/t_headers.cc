@@ -7,6 +7,7 @@
 #include "iso_frf.h"
 #include "iso_io.h"
 #include "iso_map.h"
+#include "iso_cont.h"
 #include "iso_rubber.h"
 #include "mount6.h"
 #include "nsys.h"

@@ -1,0 +1,94 @@
+/* isolators/analysis/iso_cont.h -- continuation in any model parameter at a
+ * fixed frequency, backbone curves (nonlinear modes) and the periodic orbit
+ * at one frequency.
+ *
+ * Part of isocont.  doc/methods.md, "Continuation in a model parameter",
+ * "Backbone curves and nonlinear modes" and "Orbits".
+ *
+ * Continuation in a parameter q (iso_cont_run): the harmonic-balance
+ * equations R(X, p(q)) = 0 at a fixed Omega are continued in q by
+ * pseudo-arclength (libcont), where p(q) is the parameter vector of the
+ * model with
+ *   - a dimensionless group: p = p_model with p[i_q] = q;
+ *   - a physical parameter: p[1..] = the groups the type's resolve gives
+ *     for the model's settings followed by NAME = q (the options must not
+ *     change with q);
+ * and p[0] = Omega, or, at a fixed physical frequency omega (rad per time
+ * unit), p[0] = omega / omega0(q) with omega0 the type's natural frequency
+ * at those settings (1 for types without one, e.g. system files).
+ * Every point carries its stability and Floquet multipliers; folds in q
+ * (dq/ds = 0), branch points, stability changes and the maxima of A1
+ * along the branch are located as in iso_frf_trace.
+ */
+#ifndef ISO_CONT_H
+#define ISO_CONT_H
+
+#include <stddef.h>
+#include "cont.h"
+#include "hb.h"
+#include "iso.h"
+#include "iso_frf.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Options of iso_cont_run.  Defaults from iso_cont_params_default(). */
+typedef struct
+{
+  iso_frf_params frf;  /* harmonics, samples, set, stability, steps and
+                          point budget as for iso_frf_trace; its Omega
+                          range is not used.  The arclength weight of q is
+                          frf.cont.lambda_scale / (q1 - q0)              */
+  double omega;        /* the fixed Omega (default 1)                    */
+  double omega_phys;   /* > 0: the fixed frequency in rad per time unit
+                          instead, Omega = omega_phys / omega0(q); 0:
+                          use omega (default)                             */
+  double q0, q1;       /* range of the parameter, q0 < q1 (finite)       */
+} iso_cont_params;
+
+iso_cont_params iso_cont_params_default (void);
+
+/* Result of iso_cont_run.  Owned arrays; free with iso_cont_result_free. */
+typedef struct
+{
+  iso_frf_result *branch; /* the points and their marks, as a trace of
+                             iso_frf_trace but with the PARAMETER q in
+                             place of Omega: branch->omega[i] is q at point
+                             i, the marks (folds: dq/ds = 0, maxima of A1,
+                             bifurcations) and the unstable intervals are in
+                             q; status, message, time_s, nfev as there    */
+  double *Omega;          /* Omega of every point (npoints values)         */
+  size_t nmu;             /* multipliers per point (2 ndof; 0 without
+                             stability)                                    */
+  double *mu_re, *mu_im;  /* npoints * nmu Floquet multipliers (NULL when
+                             nmu = 0), point i at [i nmu ...], sorted as
+                             the stability method returns them            */
+  char param[32];         /* the parameter's name (an alias resolved)     */
+  int physical;           /* 1: a physical parameter (groups resolved)    */
+} iso_cont_result;
+
+void iso_cont_result_free (iso_cont_result *r); /* NULL-safe */
+
+/* Continues the periodic response of the built model m (borrowed) in its
+ * parameter 'param' (a group, a physical parameter, or an alias of one)
+ * from q0 to q1 with options par (NULL: defaults, which have q0 = q1 = 0
+ * and so are invalid).  The start at q0 is found by Newton from the
+ * static equilibrium, else by continuation in the excitation level
+ * (iso_frf_start_level).  The trace ends when q leaves [q0, q1] (through
+ * any number of folds), the point budget is spent, or the corrector
+ * fails; the points so far are kept.  *res receives a new result (NULL
+ * only on bad arguments or no memory).  Returns CONT_OK when q reached
+ * q1 or returned below q0, else ISO_EUNKNOWN (no such parameter),
+ * ISO_EPARAM (an option, or Omega, is not a continuation parameter;
+ * resolve fails at q0), CONT_EINVAL (bad range or options), or why the
+ * trace stopped (message in (*res)->branch->message). */
+int iso_cont_run (const iso_model *m, const char *param,
+                  const iso_cont_params *par, iso_frf_progress_fn progress,
+                  void *data, iso_cont_result **res);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ISO_CONT_H */
