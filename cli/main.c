@@ -56,6 +56,7 @@ static const struct
   { "optimise", cli_optimise, "NLopt optimisation of a design (doc/methods.md)" },
   { "optimize", cli_optimise, NULL }, /* the US spelling of optimise */
   { "taylor-map", cli_taylor_map, "Taylor-series validity maps (doc/methods.md)" },
+  { "cont", cli_cont, "continuation in any parameter at a fixed frequency" },
   { "folds", cli_folds, "fold curves / jump regions in a second parameter" },
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
   { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },

@@ -86,6 +86,26 @@ int cli_write_plot (const char *image, const cli_run_info *info,
                     const iso_frf_result *r, int *rendered, char *err,
                     size_t errlen);
 
+/* What cli_write_plot_ex adds to the plot of cli_write_plot: the x axis
+ * a model parameter instead of Omega (xname: its label; isocont cont),
+ * a curve overlaid on the amplitude panel (over_x, over_y, nover points,
+ * NaN breaks the line; e.g. the backbone of frf --backbone), a title
+ * suffix, and the command named in the script.  NULL members: none. */
+typedef struct
+{
+  const char *cmd;         /* "cont": the script's comment; NULL: "frf"  */
+  const char *xname;       /* x-axis label; NULL: the frequency          */
+  const char *title_extra; /* appended to the title, or NULL             */
+  size_t nover;
+  const double *over_x, *over_y;
+  const char *over_title;  /* its legend entry                          */
+} cli_plot_extra;
+
+/* cli_write_plot with the additions of ex (NULL: cli_write_plot). */
+int cli_write_plot_ex (const char *image, const cli_run_info *info,
+                       const iso_frf_result *r, const cli_plot_extra *ex,
+                       int *rendered, char *err, size_t errlen);
+
 /* The axis labels of an FRF of model m, as gnuplot enhanced text with
  * units: x the frequency (Omega = omega/omega0, dimensionless, or omega in
  * rad/s for a system file), y the amplitude A1 (T_a for base-excited

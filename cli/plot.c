@@ -174,7 +174,7 @@ tic_step (double span)
  * file, aligned margins for the two panels. */
 static void
 put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
-          int panels)
+          int panels, const cli_plot_extra *ex)
 {
   const iso_model_type *T = iso_model_type_of (info->model);
   int sysfile = nsys_of_type (T) != NULL;
@@ -182,10 +182,19 @@ put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
   double lo, hi, w0 = si_omega0 (info->model);
   cli_frf_labels (info->model, xl, yl, sizeof xl);
   omega_span (r, &lo, &hi);
+  if (ex != NULL && ex->xname != NULL)
+    {
+      /* the x axis is a model parameter (isocont cont): no frequency
+       * markers or second axis */
+      snprintf (xl, sizeof xl, "%s", ex->xname);
+      w0 = NAN;
+      sysfile = 0;
+      lo = hi = 0;
+    }
   fprintf (fp, "set grid xtics ytics\nset mxtics\n");
   /* fixed margins: both panels share the same plot width */
   fprintf (fp, "set lmargin at screen 0.11\nset rmargin at screen 0.96\n");
-  if (T->base_excited || sysfile)
+  if (T->base_excited || nsys_of_type (T) != NULL)
     fprintf (fp, "set logscale y\nset format y '%%g'\n");
   if (T->base_excited && !sysfile && lo < sqrt (2.0) && hi > sqrt (2.0))
     fprintf (fp, "set arrow 1 from first sqrt(2), graph 0 to first sqrt(2), "
@@ -205,7 +214,9 @@ put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
              w0 / (2.0 * M_PI), w0 / (2.0 * M_PI),
              tic_step ((hi - lo) * w0 / (2.0 * M_PI)), w0);
   fprintf (fp, "set ylabel '%s'\n", yl);
-  if (panels == 1)
+  if (panels == 1 && ex != NULL && ex->xname != NULL)
+    fprintf (fp, "set xlabel '%s' noenhanced\n", xl);
+  else if (panels == 1)
     fprintf (fp, "set xlabel '%s'\n", xl);
   else
     fprintf (fp, "set xlabel ''\nset format x ''\n");
@@ -219,20 +230,43 @@ put_axes (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
 
 /* The plot commands of panel 'phase' (0 amplitude, 1 phase). */
 static void
-put_plot (FILE *fp, const cli_run_info *info, int phase)
+put_plot (FILE *fp, const cli_run_info *info, int phase,
+          const cli_plot_extra *ex)
 {
+  int over = ex != NULL && ex->nover > 0 && !phase;
   fprintf (fp,
            "plot $stable%d using 1:2 with lines lw 2 lc rgb '#1f60b4' title '%s', \\\n"
            "     $unstable%d using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'unstable', \\\n"
            "     $folds%d using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'folds', \\\n"
-           "     $peak%d using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'\n",
+           "     $peak%d using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'%s\n",
            phase, (info->par->stability == ISO_FRF_STAB_NONE) ? "branch" : "stable",
-           phase, phase, phase);
+           phase, phase, phase, over ? ", \\" : "");
+  if (over)
+    fprintf (fp, "     $overlay using 1:2 with lines lw 2 dt 4 lc rgb "
+                 "'#9467bd' title '%s'\n",
+             ex->over_title ? ex->over_title : "overlay");
+}
+
+/* The overlaid curve (cli_plot_extra), NaN y values break it. */
+static void
+put_overlay (FILE *fp, const cli_plot_extra *ex)
+{
+  size_t i;
+  if (ex == NULL || ex->nover == 0)
+    return;
+  fprintf (fp, "$overlay << EOD\n");
+  for (i = 0; i < ex->nover; i++)
+    if (isfinite (ex->over_x[i]) && isfinite (ex->over_y[i]))
+      fprintf (fp, "%.10g %.10g\n", ex->over_x[i], ex->over_y[i]);
+    else
+      fprintf (fp, "\n");
+  fprintf (fp, "EOD\n");
 }
 
 /* The whole script after the terminal and output. */
 static void
-put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
+put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r,
+            const cli_plot_extra *ex)
 {
   const iso_model_type *T = iso_model_type_of (info->model);
   int panels = info->plot_phase ? 2 : 1;
@@ -240,13 +274,16 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
   put_blocks (fp, r, 0);
   if (panels == 2)
     put_blocks (fp, r, 1);
+  put_overlay (fp, ex);
   cli_frf_labels (info->model, xl, yl, sizeof xl);
+  if (ex != NULL && ex->xname != NULL)
+    snprintf (xl, sizeof xl, "%s", ex->xname);
   if (panels == 1)
     {
-      fprintf (fp, "set title '%s, H = %zu' noenhanced\n", T->name,
-               info->par->nh);
-      put_axes (fp, info, r, 1);
-      put_plot (fp, info, 0);
+      fprintf (fp, "set title '%s, H = %zu%s' noenhanced\n", T->name,
+               info->par->nh, ex && ex->title_extra ? ex->title_extra : "");
+      put_axes (fp, info, r, 1, ex);
+      put_plot (fp, info, 0, ex);
       return;
     }
   fprintf (fp, "set multiplot title '%s, H = %zu' noenhanced\n", T->name,
@@ -257,19 +294,19 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
     fprintf (fp, "set size 1, 0.62\nset origin 0, 0.38\n"
                  "set tmargin at screen %.2f\nset bmargin at screen 0.45\n",
              x2 ? 0.80 : 0.88);
-    put_axes (fp, info, r, 2);
+    put_axes (fp, info, r, 2, ex);
     if (x2)
       fprintf (fp, "set key at screen 0.535, 0.935 center center "
                    "horizontal\n");
   }
-  put_plot (fp, info, 0);
+  put_plot (fp, info, 0, ex);
   fprintf (fp, "unset arrow\nunset label\nunset logscale y\n"
                "unset x2tics\nunset x2label\nset xtics mirror\n"
                "set format y '%%g'\nset format x '%%g'\n"
                "set tmargin at screen 0.40\nset bmargin at screen 0.10\n"
                "set ylabel 'phase (deg)'\nset xlabel '%s'\nset key off\n",
            xl);
-  put_plot (fp, info, 1);
+  put_plot (fp, info, 1, ex);
   fprintf (fp, "unset multiplot\n");
 }
 
@@ -277,6 +314,14 @@ int
 cli_write_plot (const char *image, const cli_run_info *info,
                 const iso_frf_result *r, int *rendered, char *err,
                 size_t errlen)
+{
+  return cli_write_plot_ex (image, info, r, NULL, rendered, err, errlen);
+}
+
+int
+cli_write_plot_ex (const char *image, const cli_run_info *info,
+                   const iso_frf_result *r, const cli_plot_extra *ex,
+                   int *rendered, char *err, size_t errlen)
 {
   const char *dot = strrchr (image, '.');
   const iso_model_type *T = iso_model_type_of (info->model);
@@ -307,7 +352,8 @@ cli_write_plot (const char *image, const cli_run_info *info,
       free (script);
       return -1;
     }
-  fprintf (fp, "# gnuplot script written by isocont frf %s\n", T->name);
+  fprintf (fp, "# gnuplot script written by isocont %s %s\n",
+           ex && ex->cmd ? ex->cmd : "frf", T->name);
   fprintf (fp, "# stable branch solid, unstable dashed, folds and peak marked\n");
   fprintf (fp, "set encoding utf8\n");
   if (svg)
@@ -319,7 +365,7 @@ cli_write_plot (const char *image, const cli_run_info *info,
                  "} else {\n  set terminal png size 900,%d\n}\n",
              height, height);
   cli_gnuplot_output (fp, image);
-  put_script (fp, info, r);
+  put_script (fp, info, r, ex);
   st = cli_plot_finish (&at, script, image, rendered, err, errlen);
   free (script);
   return st;

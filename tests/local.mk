@@ -262,5 +262,6 @@ EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
 # the Duffing S-curve in F against the H = 1 closed form (points, the two
 # folds, stability), physical parameters (f0, the mass at a fixed omega)
 check_PROGRAMS += tests/t_cont_param
-TESTS += tests/t_cont_param
+TESTS += tests/t_cont_param tests/t_cont_param_cli.sh
 tests_t_cont_param_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_cont_param_cli.sh
