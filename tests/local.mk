@@ -265,3 +265,11 @@ check_PROGRAMS += tests/t_cont_param
 TESTS += tests/t_cont_param tests/t_cont_param_cli.sh
 tests_t_cont_param_LDADD = $(TEST_LIBS_ISO)
 EXTRA_DIST += tests/t_cont_param_cli.sh
+# ---- backbone curves and nonlinear modes (iso_backbone_run): the Duffing
+# backbone against the exact elliptic-integral period (both signs of beta),
+# the modal damping ratio of viscous damping, a Jenkins element against its
+# describing function (H = 1)
+check_PROGRAMS += tests/t_backbone
+TESTS += tests/t_backbone
+tests_t_backbone_LDADD = $(TEST_LIBS_ISO)
+tests_t_backbone_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)

@@ -307,6 +307,8 @@ open_run (pcont_run *R, const iso_model *m, const char *param,
   if (R->f == NULL)
     return st;
   R->n = iso_frf_n (R->f);
+  res->nt = hb_plan_nt (iso_frf_plan (R->f));
+  res->flags = hb_plan_flags (iso_frf_plan (R->f));
   st = iso_cont_map_open (&R->map, m, iso_frf_hb_model (R->f), param,
                           P->omega, P->omega_phys);
   snprintf (res->param, sizeof res->param, "%s",

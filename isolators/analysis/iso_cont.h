@@ -64,6 +64,8 @@ typedef struct
   double *mu_re, *mu_im;  /* npoints * nmu Floquet multipliers (NULL when
                              nmu = 0), point i at [i nmu ...], sorted as
                              the stability method returns them            */
+  size_t nt;              /* AFT samples per period of the plan used      */
+  unsigned flags;         /* its harmonic set, HB_ALL or HB_ODD           */
   char param[32];         /* the parameter's name (an alias resolved)     */
   int physical;           /* 1: a physical parameter (groups resolved)    */
 } iso_cont_result;
@@ -86,6 +88,69 @@ void iso_cont_result_free (iso_cont_result *r); /* NULL-safe */
 int iso_cont_run (const iso_model *m, const char *param,
                   const iso_cont_params *par, iso_frf_progress_fn progress,
                   void *data, iso_cont_result **res);
+
+/* ---- Backbone curves and nonlinear modes (iso_backbone_run) -------------
+ *
+ * The extended periodic motion concept (doc/methods.md, "Backbone curves
+ * and nonlinear modes"): the free oscillation of the model with its
+ * excitation removed and a negative mass-proportional damping -xi M q'
+ * that cancels the dissipation,
+ *     M q'' + (C - xi M) q' + K q + f_nl(q, q') = 0,
+ * is balanced on the harmonics of its unknown frequency Omega, with the
+ * phase fixed by b_1 = 0 and the amplitude a_1 = a of the first-harmonic
+ * cosine of one DOF; (X, Omega, xi) are continued in a.  For a
+ * conservative system xi = 0 and the branch is the backbone of the
+ * undamped free oscillation; otherwise the modal damping ratio is
+ *     D = xi / (2 Omega)
+ * (for a linear viscous system with C = 2 zeta M, D = zeta).  The branch
+ * starts at a0 on mode N of the linearisation at rest (K + df/dq at q = 0,
+ * M).  The excitation is removed by dropping the system's excitation
+ * callback; base-excited models are treated in their relative
+ * coordinate. */
+
+/* Options of iso_backbone_run.  Defaults from iso_backbone_params_default. */
+typedef struct
+{
+  size_t nh;         /* highest harmonic (default 7)                       */
+  size_t nt;         /* AFT samples (0: as iso_frf)                        */
+  int flags;         /* HB_ALL, HB_ODD or -1: what the model needs         */
+  size_t mode;       /* mode N >= 1 of the linearisation (default 1)       */
+  size_t dof;        /* DOF whose first harmonic is the amplitude (0)      */
+  double a0, a1;     /* amplitude range, 0 < a0 < a1, in the DOF's units
+                        (default 0.01, 1)                                  */
+  cont_params cont;  /* steps (ds 0.02, ds_max 0.1), point budget (2000)  */
+} iso_backbone_params;
+
+iso_backbone_params iso_backbone_params_default (void);
+
+/* Result: npoints entries per array (owned; iso_backbone_result_free). */
+typedef struct
+{
+  size_t npoints;
+  double *Omega;         /* frequency of the free oscillation               */
+  double *amp;           /* a = first-harmonic amplitude of the DOF          */
+  double *A1;            /* amp normalised as iso_output.A1: divided by Zhat
+                            for base-excited built-in models                 */
+  double *xmax;          /* max |q_dof| over the period, normalised as A1   */
+  double *xi;            /* the negative damping coefficient                */
+  double *damping_ratio; /* xi / (2 Omega)                                  */
+  double omega_lin;      /* the linearised natural frequency of the mode   */
+  int status;            /* CONT_OK: a1 reached, else why it stopped        */
+  char message[256];
+  double time_s;
+  size_t nfev, njev;
+} iso_backbone_result;
+
+void iso_backbone_result_free (iso_backbone_result *r); /* NULL-safe */
+
+/* The nonlinear mode of the built model m (borrowed) with options par
+ * (NULL: defaults).  *res receives a new result (NULL only on bad
+ * arguments or no memory).  Returns CONT_OK when the amplitude reached
+ * a1, CONT_EINVAL (bad options, a mode or DOF beyond the model's),
+ * ISO_EPARAM (the mode has no positive stiffness at rest), or why the
+ * continuation stopped (message in the result; the points so far kept). */
+int iso_backbone_run (const iso_model *m, const iso_backbone_params *par,
+                      iso_backbone_result **res);
 
 #ifdef __cplusplus
 }

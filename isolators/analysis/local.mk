@@ -19,7 +19,8 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_cont.h \
 	isolators/analysis/iso_cont_map.h \
 	isolators/analysis/iso_cont_map.c \
-	isolators/analysis/iso_cont.c
+	isolators/analysis/iso_cont.c \
+	isolators/analysis/iso_backbone.c
 ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
 isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
 isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
