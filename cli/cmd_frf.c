@@ -60,6 +60,8 @@ frf_usage (FILE *fp)
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
 "  --plot-phase        the plot also has the phase in a panel below\n"
+"  --backbone          overlay the backbone curve (nonlinear mode 1, see\n"
+"                      isocont backbone) on the plot\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
 "  --quiet             no summary and no progress\n"
@@ -227,7 +229,7 @@ cli_frf (int argc, char **argv)
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
   const char *stab = "hill", *model_file = NULL;
   iso_model_type *owned = NULL;
-  int per_dof = 0;
+  int per_dof = 0, backbone = 0;
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
@@ -274,7 +276,9 @@ cli_frf (int argc, char **argv)
       { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
       { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL },
       { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
-        NULL, NULL }
+        NULL, NULL },
+      { "--backbone", NULL, 1, cli_opt_flag, &backbone, NULL, 0, 0, NULL,
+        NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -499,7 +503,18 @@ cli_frf (int argc, char **argv)
       int rendered = 0;
       if (demo)
         cli_ensure_dir (plot);
-      if (cli_write_plot (plot, &info, r, &rendered, err, sizeof err) != 0)
+      cli_plot_extra ex;
+      double *bb = NULL;
+      memset (&ex, 0, sizeof ex);
+      if (backbone && r->npoints > 0
+          && cli_backbone_overlay (m, par.nh, r->has_peak ? r->peak.A1
+                                                          : r->A1[0],
+                                   par.omega_start, par.omega_end, &ex, &bb)
+                 != CONT_OK)
+        fprintf (stderr, "isocont frf: warning: the backbone stopped early "
+                 "(isocont backbone says why); plotting what it traced\n");
+      if (cli_write_plot_ex (plot, &info, r, &ex, &rendered, err, sizeof err)
+          != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
@@ -507,6 +522,7 @@ cli_frf (int argc, char **argv)
       else if (!rendered && !quiet)
         fprintf (stderr, "isocont frf: gnuplot not found; wrote the script "
                  "beside %s (render it with gnuplot)\n", plot);
+      free (bb);
     }
   if (!quiet)
     {

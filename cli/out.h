@@ -106,6 +106,15 @@ int cli_write_plot_ex (const char *image, const cli_run_info *info,
                        const iso_frf_result *r, const cli_plot_extra *ex,
                        int *rendered, char *err, size_t errlen);
 
+/* The backbone of model m (iso_backbone_run, mode 1, H = nh) up to 1.2
+ * amax (amax in A1's units) as the overlay of ex (cmd_backbone.c; frf
+ * --backbone), its points outside Omega w0..w1 left out; *buf receives
+ * the arrays (free it after the plot).  Returns the status of the run
+ * (the overlay is set when it has points). */
+int cli_backbone_overlay (const iso_model *m, size_t nh, double amax,
+                          double w0, double w1, cli_plot_extra *ex,
+                          double **buf);
+
 /* The axis labels of an FRF of model m, as gnuplot enhanced text with
  * units: x the frequency (Omega = omega/omega0, dimensionless, or omega in
  * rad/s for a system file), y the amplitude A1 (T_a for base-excited

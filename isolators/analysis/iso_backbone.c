@@ -167,12 +167,13 @@ bb_jacobian (size_t n, const double z[], size_t np, const double pe[],
 }
 
 /* Mode N of the linearisation at rest: K_eff = the harmonic-1 cosine
- * block of dR/dX at X = 0, Omega = 0; K_eff phi = w^2 M phi.  Fills phi
+ * block of dR/dX at X = 0 (amp = 0; else the first-harmonic cosine of the
+ * DOF at amp), Omega -> 0; K_eff phi = w^2 M phi.  Fills phi
  * (ndof, scaled to phi[dof] = 1) and *w.  Returns CONT_OK, ISO_EPARAM (no
  * positive stiffness, phi[dof] = 0) or an error. */
 static int
-bb_mode (bb_ctx *c, size_t mode, double phi[], double *w, char *msg,
-         size_t len)
+bb_mode (bb_ctx *c, size_t mode, double amp, double phi[], double *w,
+         char *msg, size_t len)
 {
   size_t nd = c->ndof, i, l, ic = hb_plan_index (c->hp, 1, HB_COS, 0);
   gsl_matrix *A = gsl_matrix_alloc (nd, nd), *B = gsl_matrix_alloc (nd, nd);
@@ -183,6 +184,7 @@ bb_mode (bb_ctx *c, size_t mode, double phi[], double *w, char *msg,
   int st = CONT_ENOMEM;
   if (!A || !B || !V || !e || !ws || !x0)
     goto out;
+  x0[c->ia] = amp;
   c->p[0] = BB_W_REST;
   st = hb_model_jacobian (c->hm, x0, c->p, 0, c->J, NULL);
   if (st != 0)
@@ -449,8 +451,17 @@ iso_backbone_run (const iso_model *m, const iso_backbone_params *par,
   if (st == CONT_OK && (phi = calloc (c.ndof, sizeof *phi)) == NULL)
     st = CONT_ENOMEM;
   if (st == CONT_OK)
-    st = bb_mode (&c, P.mode, phi, &r->omega_lin, r->message,
+    st = bb_mode (&c, P.mode, 0.0, phi, &r->omega_lin, r->message,
                   sizeof r->message);
+  if (st == ISO_EPARAM)
+    {
+      /* no stiffness at rest (an exact QZS spring): the linearisation at
+       * the first amplitude starts the branch */
+      st = bb_mode (&c, P.mode, P.a0, phi, &r->omega_lin, r->message,
+                    sizeof r->message);
+      if (st == CONT_OK)
+        r->message[0] = '\0';
+    }
   if (st == CONT_OK)
     st = bb_trace (&c, &P, norm, phi, r);
   if (st != CONT_OK && r->message[0] == '\0')

@@ -104,7 +104,8 @@ int iso_cont_run (const iso_model *m, const char *param,
  *     D = xi / (2 Omega)
  * (for a linear viscous system with C = 2 zeta M, D = zeta).  The branch
  * starts at a0 on mode N of the linearisation at rest (K + df/dq at q = 0,
- * M).  The excitation is removed by dropping the system's excitation
+ * M; at amplitude a0 when the stiffness at rest is not positive, e.g. an
+ * exact QZS spring).  The excitation is removed by dropping the system's excitation
  * callback; base-excited models are treated in their relative
  * coordinate. */
 
@@ -134,7 +135,8 @@ typedef struct
   double *xmax;          /* max |q_dof| over the period, normalised as A1   */
   double *xi;            /* the negative damping coefficient                */
   double *damping_ratio; /* xi / (2 Omega)                                  */
-  double omega_lin;      /* the linearised natural frequency of the mode   */
+  double omega_lin;      /* the linearised natural frequency of the mode
+                            (at rest, or at a0 without stiffness at rest) */
   int status;            /* CONT_OK: a1 reached, else why it stopped        */
   char message[256];
   double time_s;
