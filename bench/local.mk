@@ -23,3 +23,6 @@ EXTRA_DIST += bench/bench_si_scale.sh
 # none / Hill / variational
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
+# cost per point of cont and backbone against frf on the same models
+noinst_PROGRAMS += bench/bench_cont
+bench_bench_cont_LDADD = $(BENCH_LIBS)

@@ -36,6 +36,7 @@ int cli_taylor_map (int argc, char **argv); /* isocont taylor-map ... */
 int cli_folds (int argc, char **argv);    /* isocont folds MODEL ...      */
 int cli_cont (int argc, char **argv);     /* isocont cont MODEL ...       */
 int cli_backbone (int argc, char **argv); /* isocont backbone MODEL ...   */
+int cli_orbit (int argc, char **argv);    /* isocont orbit MODEL ...      */
 int cli_sweep (int argc, char **argv);    /* isocont sweep MODEL ...      */
 int cli_plot (int argc, char **argv);     /* isocont plot A.csv B.csv ... */
 int cli_report (int argc, char **argv);   /* isocont report --out DIR ... */

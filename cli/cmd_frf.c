@@ -18,6 +18,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 #include "iso_rubber.h"
+#include "iso_cont.h"
 
 static void
 frf_usage (FILE *fp)
@@ -60,6 +61,9 @@ frf_usage (FILE *fp)
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
 "  --plot-phase        the plot also has the phase in a panel below\n"
+"  --multipliers       the Floquet multipliers of every point: CSV columns\n"
+"                      mu<k>_re,mu<k>_im (last), JSON \"multipliers\" and\n"
+"                      the critical one of every fold and bifurcation\n"
 "  --backbone          overlay the backbone curve (nonlinear mode 1, see\n"
 "                      isocont backbone) on the plot\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
@@ -229,7 +233,9 @@ cli_frf (int argc, char **argv)
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
   const char *stab = "hill", *model_file = NULL;
   iso_model_type *owned = NULL;
-  int per_dof = 0, backbone = 0;
+  int per_dof = 0, backbone = 0, mult = 0;
+  size_t nmu = 0;
+  double *mu_re = NULL, *mu_im = NULL;
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
@@ -278,6 +284,8 @@ cli_frf (int argc, char **argv)
       { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
         NULL, NULL },
       { "--backbone", NULL, 1, cli_opt_flag, &backbone, NULL, 0, 0, NULL,
+        NULL },
+      { "--multipliers", NULL, 1, cli_opt_flag, &mult, NULL, 0, 0, NULL,
         NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
@@ -319,7 +327,7 @@ cli_frf (int argc, char **argv)
     }
   if (par.cont.ds > par.cont.ds_max)
     par.cont.ds = par.cont.ds_max;
-  par.store_coeffs = coeffs || per_dof;
+  par.store_coeffs = coeffs || per_dof || mult;
 
   m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
@@ -477,12 +485,17 @@ cli_frf (int argc, char **argv)
   info.range_auto = range_auto ? &ainfo : NULL;
   frf_range_warn (r, &par, iso_model_type_of (m)->base_excited ? "T_a" : "A1",
                   range_auto);
+  if (mult && (st = iso_frf_multipliers (m, &par, r, &nmu, &mu_re, &mu_im))
+                  != CONT_OK)
+    fprintf (stderr, "isocont frf: warning: no multipliers: %s\n",
+             iso_strerror (st));
   if (csv != NULL)
     {
       if (demo)
         cli_ensure_dir (csv);
-      if (cli_write_csv_units (csv, r, info.hp, coeffs, per_dof ? m : NULL,
-                               &units, err, sizeof err) != 0)
+      if (cli_write_csv_mult (csv, r, info.hp, coeffs, per_dof ? m : NULL,
+                              &units, nmu, mu_re, mu_im, err, sizeof err)
+          != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
@@ -492,7 +505,8 @@ cli_frf (int argc, char **argv)
     {
       if (demo)
         cli_ensure_dir (json);
-      if (cli_write_json (json, &info, r, err, sizeof err) != 0)
+      if (cli_write_json_mult (json, &info, r, nmu, mu_re, mu_im, err,
+                               sizeof err) != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
@@ -565,6 +579,8 @@ cli_frf (int argc, char **argv)
   if (ret == CLI_EINTR) /* an I/O error (3) takes precedence */
     ret = cli_interrupt_exit ("frf", r->npoints, NULL);
 out:
+  free (mu_re);
+  free (mu_im);
   iso_frf_result_free (r);
   iso_frf_free (f);
   cli_close_model (m, owned);

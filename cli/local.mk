@@ -27,7 +27,8 @@ cli_isocont_SOURCES = \
 	cli/cmd_plot.c \
 	cli/cmd_report.c \
 	cli/cmd_cont.c \
-	cli/cmd_backbone.c
+	cli/cmd_backbone.c \
+	cli/cmd_orbit.c
 # OpenMP and MPI (optional, ./configure --with-mpi) drive the map and sweep
 # subcommands.
 cli_isocont_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS) $(NLOPT_CFLAGS) \

@@ -58,6 +58,7 @@ static const struct
   { "taylor-map", cli_taylor_map, "Taylor-series validity maps (doc/methods.md)" },
   { "cont", cli_cont, "continuation in any parameter at a fixed frequency" },
   { "backbone", cli_backbone, "backbone curves / nonlinear modes, damping vs amplitude" },
+  { "orbit", cli_orbit, "periodic solutions at one frequency: time, phase, force" },
   { "folds", cli_folds, "fold curves / jump regions in a second parameter" },
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
   { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },

@@ -76,6 +76,22 @@ int cli_write_csv_units (const char *path, const iso_frf_result *r,
 int cli_write_json (const char *path, const cli_run_info *info,
                     const iso_frf_result *r, char *err, size_t errlen);
 
+/* cli_write_json with the Floquet multipliers (nmu per point, point i at
+ * [i nmu ...]; frf --multipliers): "multipliers" [[re, im], ...] per point
+ * and a "critical_multiplier" {re, im, abs} (nearest the unit circle) on
+ * every fold and bifurcation.  mu_re NULL: cli_write_json. */
+int cli_write_json_mult (const char *path, const cli_run_info *info,
+                         const iso_frf_result *r, size_t nmu,
+                         const double *mu_re, const double *mu_im, char *err,
+                         size_t errlen);
+
+/* cli_write_csv_units with the multipliers as the last columns
+ * mu<k>_re,mu<k>_im (k = 1 .. nmu); mu_re NULL: cli_write_csv_units. */
+int cli_write_csv_mult (const char *path, const iso_frf_result *r,
+                        const hb_plan *hp, int coeffs, const iso_model *m,
+                        const cli_units *u, size_t nmu, const double *mu_re,
+                        const double *mu_im, char *err, size_t errlen);
+
 /* Writes the gnuplot script beside the image (FILE.png -> FILE.gp; the
  * terminal follows the extension, .png or .svg) with the branch inline
  * (stable solid, unstable dashed, folds and peak marked), then renders it

@@ -90,6 +90,16 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
                      const hb_plan *hp, int coeffs, const iso_model *m,
                      const cli_units *u, char *err, size_t errlen)
 {
+  return cli_write_csv_mult (path, r, hp, coeffs, m, u, 0, NULL, NULL, err,
+                             errlen);
+}
+
+int
+cli_write_csv_mult (const char *path, const iso_frf_result *r,
+                    const hb_plan *hp, int coeffs, const iso_model *m,
+                    const cli_units *u, size_t nmu, const double *mu_re,
+                    const double *mu_im, char *err, size_t errlen)
+{
   int xm = u != NULL && u->on && isfinite (u->x_scale);
   FILE *fp;
   cli_atomic a;
@@ -128,6 +138,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
     fprintf (fp, ",omega_rad_s,f_Hz%s", xm ? ",x_m" : "");
   if (r->segment != NULL)
     fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
+  for (j = 0; mu_re != NULL && j < nmu; j++)
+    fprintf (fp, ",mu%zu_re,mu%zu_im", j + 1, j + 1);
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -153,6 +165,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
         fprintf (fp, ",%.12g", r->A1[i] * u->x_scale);
       if (r->segment != NULL)
         fprintf (fp, ",%d", r->segment[i]);
+      for (j = 0; mu_re != NULL && j < nmu; j++)
+        fprintf (fp, ",%.12g,%.12g", mu_re[i * nmu + j], mu_im[i * nmu + j]);
       fputc ('\n', fp);
     }
   free (amp);

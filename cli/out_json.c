@@ -104,9 +104,66 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
   json_object_set_new (root, "harmonic_convergence", o);
 }
 
+/* The critical multiplier (nearest the unit circle) of point i. */
+static json_t *
+critical_mu (size_t i, size_t nmu, const double *re, const double *im)
+{
+  size_t k, b = 0;
+  double d = INFINITY;
+  for (k = 0; k < nmu; k++)
+    {
+      double a = fabs (hypot (re[i * nmu + k], im[i * nmu + k]) - 1.0);
+      if (a < d)
+        {
+          d = a;
+          b = k;
+        }
+    }
+  return json_pack ("{s:o, s:o, s:o}", "re", jnum (re[i * nmu + b]), "im",
+                    jnum (im[i * nmu + b]), "abs",
+                    jnum (hypot (re[i * nmu + b], im[i * nmu + b])));
+}
+
+/* The multipliers of every point ("multipliers") and the critical one of
+ * each fold and bifurcation. */
+static void
+cli_json_mult (json_t *root, const iso_frf_result *r, size_t nmu,
+               const double *re, const double *im)
+{
+  json_t *arr = json_array (), *marks;
+  size_t i, k;
+  for (i = 0; i < r->npoints; i++)
+    {
+      json_t *pt = json_array ();
+      for (k = 0; k < nmu; k++)
+        json_array_append_new (pt, json_pack ("[o, o]",
+                                              jnum (re[i * nmu + k]),
+                                              jnum (im[i * nmu + k])));
+      json_array_append_new (arr, pt);
+    }
+  json_object_set_new (root, "multipliers", arr);
+  marks = json_object_get (root, "folds");
+  for (i = 0; i < r->nfolds && i < json_array_size (marks); i++)
+    json_object_set_new (json_array_get (marks, i), "critical_multiplier",
+                         critical_mu (r->folds[i].index, nmu, re, im));
+  marks = json_object_get (root, "bifurcations");
+  for (i = 0; i < r->nbif && i < json_array_size (marks); i++)
+    json_object_set_new (json_array_get (marks, i), "critical_multiplier",
+                         critical_mu (r->bif[i].index, nmu, re, im));
+}
+
 int
 cli_write_json (const char *path, const cli_run_info *info,
                 const iso_frf_result *r, char *err, size_t errlen)
+{
+  return cli_write_json_mult (path, info, r, 0, NULL, NULL, err, errlen);
+}
+
+int
+cli_write_json_mult (const char *path, const cli_run_info *info,
+                     const iso_frf_result *r, size_t nmu,
+                     const double *mu_re, const double *mu_im, char *err,
+                     size_t errlen)
 {
   json_t *root = json_object (), *params = json_object (), *arr, *o;
   const iso_model_type *T = iso_model_type_of (info->model);
@@ -255,6 +312,8 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "stability_checks",
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
+  if (mu_re != NULL && mu_im != NULL && nmu > 0)
+    cli_json_mult (root, r, nmu, mu_re, mu_im);
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

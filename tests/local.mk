@@ -273,3 +273,8 @@ check_PROGRAMS += tests/t_backbone
 TESTS += tests/t_backbone
 tests_t_backbone_LDADD = $(TEST_LIBS_ISO)
 tests_t_backbone_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+# ---- the periodic solutions at one frequency (iso_orbit_find) and their
+# reconstruction: Duffing against the H = 1 closed form, a Jenkins loop area
+check_PROGRAMS += tests/t_orbit
+TESTS += tests/t_orbit
+tests_t_orbit_LDADD = $(TEST_LIBS_ISO)

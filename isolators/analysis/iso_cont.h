@@ -154,6 +154,76 @@ void iso_backbone_result_free (iso_backbone_result *r); /* NULL-safe */
 int iso_backbone_run (const iso_model *m, const iso_backbone_params *par,
                       iso_backbone_result **res);
 
+/* ---- Floquet multipliers of an FRF (iso_frf_multipliers) --------------- */
+
+/* The Floquet multipliers mu = exp(lambda T) of every point of the trace
+ * r of model m, traced with options par (r must hold the coefficients X;
+ * the stability method of par, Hill when it has none): *nmu = 2 ndof per
+ * point, *mu_re and *mu_im newly allocated npoints * nmu values (point i
+ * at [i nmu ...]; free them), NaN at a point where the method fails.
+ * Returns CONT_OK, CONT_EINVAL (no coefficients), CONT_ENOTSUP or
+ * CONT_ENOMEM. */
+int iso_frf_multipliers (const iso_model *m, const iso_frf_params *par,
+                         const iso_frf_result *r, size_t *nmu,
+                         double **mu_re, double **mu_im);
+
+/* ---- Orbits at one frequency (iso_orbit_find, iso_orbit_time) ----------
+ *
+ * Every periodic solution of the FRF at one Omega: the complete FRF over
+ * the range of par (iso_frf_cover, coefficients kept) is cut at Omega =
+ * omega between consecutive points of a part, each cut is polished by
+ * Newton at that Omega and duplicates are dropped; then each solution is
+ * reconstructed over one period from its harmonics,
+ *     q_i(theta) = X_0,i + sum_k a_k,i cos k theta + b_k,i sin k theta,
+ * with its velocity dq/dtau = Omega dq/dtheta and the nonlinear force of
+ * every DOF, f_nl(theta) (time-domain force and the synthesis of any
+ * frequency-domain term; hysteretic elements run over the period). */
+
+/* The solutions at one Omega, sorted by A1 (smallest first). */
+typedef struct
+{
+  size_t nsol;       /* solutions found                                   */
+  size_t n;          /* HB coefficients per solution                      */
+  size_t nh;         /* harmonics and set of their layout                 */
+  unsigned flags;
+  double omega;
+  double *X;         /* nsol * n coefficients                             */
+  double *A1, *xmax; /* nsol outputs (iso_output)                         */
+  int *stable;       /* nsol: 1, 0, -1 (not computed)                     */
+  size_t np;
+  double *p;         /* the parameter vector (p[0] = omega)               */
+  int status;        /* CONT_OK or why the FRF was incomplete             */
+  char message[256];
+} iso_orbit_set;
+
+void iso_orbit_set_free (iso_orbit_set *s); /* NULL-safe */
+
+/* The periodic solutions of the built model m at omega (inside the range
+ * of par, which needs omega_start < omega < omega_end; store_coeffs is
+ * forced on).  *res receives the set (NULL only on bad arguments or no
+ * memory); an FRF that did not cover its range still gives the solutions
+ * on the parts traced (status says why).  Returns CONT_OK, CONT_EINVAL or
+ * the FRF's status. */
+int iso_orbit_find (const iso_model *m, const iso_frf_params *par,
+                    double omega, iso_orbit_set **res);
+
+/* One period of a solution: nt samples, arrays [j ndof + i]. */
+typedef struct
+{
+  size_t nt, ndof;
+  double *theta;     /* nt phases 2 pi j / nt                             */
+  double *t;         /* nt dimensionless times theta / Omega              */
+  double *q, *v, *f; /* displacement, velocity dq/dtau, nonlinear force   */
+} iso_orbit_time;
+
+void iso_orbit_time_free (iso_orbit_time *o); /* NULL-safe */
+
+/* Solution k of s reconstructed at nt samples (nt >= 2 nh + 1; 0: 256).
+ * *out receives it.  Returns CONT_OK, CONT_EINVAL or the force callback's
+ * error. */
+int iso_orbit_time_of (const iso_model *m, const iso_orbit_set *s, size_t k,
+                       size_t nt, iso_orbit_time **out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -20,7 +20,9 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_cont_map.h \
 	isolators/analysis/iso_cont_map.c \
 	isolators/analysis/iso_cont.c \
-	isolators/analysis/iso_backbone.c
+	isolators/analysis/iso_backbone.c \
+	isolators/analysis/iso_orbit.c \
+	isolators/analysis/iso_cont_mult.c
 ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
 isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
 isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
