@@ -175,7 +175,7 @@ setup_stability (pcont_run *R, const hb_system *sys)
   if (P->stability == ISO_FRF_STAB_VARIATIONAL && pw)
     R->map.fctx.method = FLQ_VARIATIONAL;
   else if (P->stability == ISO_FRF_STAB_MONODROMY)
-    R->map.fctx.method = 0; /* iso_frf_alloc refused it where it fails */
+    R->map.fctx.method = 0; /* refused above where it does not apply */
   return CONT_OK;
 }
 
@@ -300,9 +300,23 @@ open_run (pcont_run *R, const iso_model *m, const char *param,
           const iso_cont_params *P, iso_cont_result *res)
 {
   iso_frf_params fp = P->frf;
+  const hb_system *sys = iso_model_system (m);
   int st;
-  fp.omega_start = 0.0; /* the range of the iso_frf object is not used */
+  /* the iso_frf object gives the HB model, Newton and the level start:
+   * no range, stability or peak test of its own */
+  fp.omega_start = 0.0;
   fp.omega_end = 1.0;
+  fp.stability = ISO_FRF_STAB_NONE;
+  fp.peaks = 0;
+  if (sys != NULL && P->frf.stability == ISO_FRF_STAB_MONODROMY
+      && (sys->fdres != NULL
+          || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL)))
+    {
+      snprintf (res->branch->message, sizeof res->branch->message,
+                "monodromy stability needs a pointwise time-domain force "
+                "(this model is hysteretic or frequency-domain); use hill");
+      return CONT_ENOTSUP;
+    }
   R->f = iso_frf_alloc (m, &fp, &st);
   if (R->f == NULL)
     return st;
