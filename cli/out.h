@@ -76,6 +76,22 @@ int cli_write_csv_units (const char *path, const iso_frf_result *r,
 int cli_write_json (const char *path, const cli_run_info *info,
                     const iso_frf_result *r, char *err, size_t errlen);
 
+/* cli_write_json with the Floquet multipliers (nmu per point, point i at
+ * [i nmu ...]; frf --multipliers): "multipliers" [[re, im], ...] per point
+ * and a "critical_multiplier" {re, im, abs} (nearest the unit circle) on
+ * every fold and bifurcation.  mu_re NULL: cli_write_json. */
+int cli_write_json_mult (const char *path, const cli_run_info *info,
+                         const iso_frf_result *r, size_t nmu,
+                         const double *mu_re, const double *mu_im, char *err,
+                         size_t errlen);
+
+/* cli_write_csv_units with the multipliers as the last columns
+ * mu<k>_re,mu<k>_im (k = 1 .. nmu); mu_re NULL: cli_write_csv_units. */
+int cli_write_csv_mult (const char *path, const iso_frf_result *r,
+                        const hb_plan *hp, int coeffs, const iso_model *m,
+                        const cli_units *u, size_t nmu, const double *mu_re,
+                        const double *mu_im, char *err, size_t errlen);
+
 /* Writes the gnuplot script beside the image (FILE.png -> FILE.gp; the
  * terminal follows the extension, .png or .svg) with the branch inline
  * (stable solid, unstable dashed, folds and peak marked), then renders it
@@ -85,6 +101,35 @@ int cli_write_json (const char *path, const cli_run_info *info,
 int cli_write_plot (const char *image, const cli_run_info *info,
                     const iso_frf_result *r, int *rendered, char *err,
                     size_t errlen);
+
+/* What cli_write_plot_ex adds to the plot of cli_write_plot: the x axis
+ * a model parameter instead of Omega (xname: its label; isocont cont),
+ * a curve overlaid on the amplitude panel (over_x, over_y, nover points,
+ * NaN breaks the line; e.g. the backbone of frf --backbone), a title
+ * suffix, and the command named in the script.  NULL members: none. */
+typedef struct
+{
+  const char *cmd;         /* "cont": the script's comment; NULL: "frf"  */
+  const char *xname;       /* x-axis label; NULL: the frequency          */
+  const char *title_extra; /* appended to the title, or NULL             */
+  size_t nover;
+  const double *over_x, *over_y;
+  const char *over_title;  /* its legend entry                          */
+} cli_plot_extra;
+
+/* cli_write_plot with the additions of ex (NULL: cli_write_plot). */
+int cli_write_plot_ex (const char *image, const cli_run_info *info,
+                       const iso_frf_result *r, const cli_plot_extra *ex,
+                       int *rendered, char *err, size_t errlen);
+
+/* The backbone of model m (iso_backbone_run, mode 1, H = nh) up to 1.2
+ * amax (amax in A1's units) as the overlay of ex (cmd_backbone.c; frf
+ * --backbone), its points outside Omega w0..w1 left out; *buf receives
+ * the arrays (free it after the plot).  Returns the status of the run
+ * (the overlay is set when it has points). */
+int cli_backbone_overlay (const iso_model *m, size_t nh, double amax,
+                          double w0, double w1, cli_plot_extra *ex,
+                          double **buf);
 
 /* The axis labels of an FRF of model m, as gnuplot enhanced text with
  * units: x the frequency (Omega = omega/omega0, dimensionless, or omega in

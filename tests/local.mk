@@ -262,3 +262,23 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+# ---- continuation in a model parameter at a fixed frequency (iso_cont_run):
+# the Duffing S-curve in F against the H = 1 closed form (points, the two
+# folds, stability), physical parameters (f0, the mass at a fixed omega)
+check_PROGRAMS += tests/t_cont_param
+TESTS += tests/t_cont_param tests/t_cont_param_cli.sh
+tests_t_cont_param_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_cont_param_cli.sh
+# ---- backbone curves and nonlinear modes (iso_backbone_run): the Duffing
+# backbone against the exact elliptic-integral period (both signs of beta),
+# the modal damping ratio of viscous damping, a Jenkins element against its
+# describing function (H = 1)
+check_PROGRAMS += tests/t_backbone
+TESTS += tests/t_backbone
+tests_t_backbone_LDADD = $(TEST_LIBS_ISO)
+tests_t_backbone_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+# ---- the periodic solutions at one frequency (iso_orbit_find) and their
+# reconstruction: Duffing against the H = 1 closed form, a Jenkins loop area
+check_PROGRAMS += tests/t_orbit
+TESTS += tests/t_orbit
+tests_t_orbit_LDADD = $(TEST_LIBS_ISO)
