@@ -39,6 +39,7 @@ include tests/fuzz/fuzz.mk
 include bench/local.mk
 include examples/local.mk
 include doc/doc.mk
+include python/local.mk
 
 # Each library exports the functions its folder's installed headers declare
 # and nothing else: FOLDER/LIB.sym lists them for libtool -export-symbols,

@@ -78,5 +78,53 @@ AC_SUBST([MPI_LIBS])
 AC_SUBST([MPIRUN])
 AM_CONDITIONAL([HAVE_MPI], [test "x$with_mpi" != xno])
 
+# Optional Python binding (python/, doc/python.md): a CPython extension over
+# libiso and libopt, built when the Python 3 headers and numpy are present
+# (--enable-python, default auto; --disable-python skips it).  The
+# interpreter is Debian's /usr/bin/python3 when it exists (a python3 first
+# on PATH, e.g. a pyenv one, may lack numpy); PYTHON=... chooses another.
+AC_ARG_ENABLE([python],
+  [AS_HELP_STRING([--enable-python], [build the Python binding (needs Python 3 headers and numpy: apt-get install python3-dev python3-numpy; default auto)])],
+  [enable_python=$enableval], [enable_python=auto])
+AC_ARG_VAR([PYTHON], [Python 3 interpreter of the binding (default /usr/bin/python3 when present)])
+build_python=no
+python_why="disabled by --disable-python"
+PYTHON_CPPFLAGS=""
+AS_IF([test "x$enable_python" != xno], [
+  AS_IF([test -z "$PYTHON" && test -x /usr/bin/python3], [PYTHON=/usr/bin/python3])
+  AM_PATH_PYTHON([3.7], [], [PYTHON=""])
+  python_why=""
+  AS_IF([test -z "$PYTHON" || test "x$PYTHON" = x:],
+    [python_why="no Python 3 interpreter found (apt-get install python3-dev python3-numpy)"])
+  AS_IF([test -z "$python_why"], [
+    py_inc=`$PYTHON -c "import sysconfig; print(sysconfig.get_paths()[['include']])" 2>/dev/null`
+    AS_IF([test -n "$py_inc" && test -f "$py_inc/Python.h"], [],
+      [python_why="the Python 3 headers (Python.h) are missing (apt-get install python3-dev)"])])
+  AS_IF([test -z "$python_why"], [
+    np_inc=`$PYTHON -c "import numpy; print(numpy.get_include())" 2>/dev/null`
+    AS_IF([test -n "$np_inc" && test -f "$np_inc/numpy/arrayobject.h"], [],
+      [python_why="numpy for $PYTHON is missing (apt-get install python3-numpy)"])])
+  AC_MSG_CHECKING([whether to build the Python binding])
+  AS_IF([test -z "$python_why"], [
+    build_python=yes
+    PYTHON_CPPFLAGS="-isystem $py_inc -isystem $np_inc"
+    # Debian's python3 reads PREFIX/lib/python3.X/dist-packages, not the
+    # site-packages AM_PATH_PYTHON names: install where it looks.
+    py_pfx=$exec_prefix
+    test "x$py_pfx" = xNONE && py_pfx=$prefix
+    test "x$py_pfx" = xNONE && py_pfx=$ac_default_prefix
+    AS_IF([$PYTHON -c "import sys; sys.exit(0 if '$py_pfx/lib/python$PYTHON_VERSION/dist-packages' in sys.path else 1)" 2>/dev/null],
+      [pyexecdir='${exec_prefix}/lib/python'$PYTHON_VERSION'/dist-packages'
+       pythondir='${prefix}/lib/python'$PYTHON_VERSION'/dist-packages'])
+    AC_MSG_RESULT([yes ($PYTHON)])
+  ], [
+    AC_MSG_RESULT([no: $python_why])
+    AS_IF([test "x$enable_python" = xyes], [AC_MSG_ERROR([--enable-python: $python_why])])
+  ])
+])
+AC_SUBST([PYTHON_CPPFLAGS])
+AC_SUBST([PYTHON_WHY], [$python_why])
+AM_CONDITIONAL([BUILD_PYTHON], [test "x$build_python" = xyes])
+
 AC_CONFIG_FILES([Makefile libcont.pc libiso.pc libopt.pc])
 AC_OUTPUT

@@ -1,0 +1,281 @@
+"""isocont: harmonic balance and continuation for nonlinear vibration isolators.
+
+A Python binding of the isocont C libraries (libiso, libopt, libcont): a
+CPython C-API extension (``isocont._isocont``) that calls the libraries
+directly, with numpy arrays in and out.  See doc/python.md.
+
+    >>> import isocont
+    >>> r = isocont.frf("duffing", zeta=0.01)
+    >>> r.peak["A1"], r.folds
+    >>> r.to_json() == open("frf.json").read()   # as ``isocont frf --json``
+
+Errors are ``isocont.Error`` (a ValueError) with the library's message.
+Ctrl-C during a computation raises ``isocont.Interrupted`` (a
+KeyboardInterrupt) whose ``result`` holds the points computed so far.
+"""
+
+import json as _json
+import re as _re
+
+import numpy as _np
+
+from . import _isocont
+
+__all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
+           "folds", "FoldsResult", "mount"]
+
+Error = _isocont.Error
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C stopped a computation; ``result`` holds what was finished
+    (its ``status`` is ``"interrupted"``)."""
+
+    def __init__(self, result):
+        super().__init__("interrupted: kept %d points" % _npoints(result))
+        self.result = result
+
+
+def _npoints(result):
+    try:
+        return len(result.Omega)
+    except AttributeError:
+        return 0
+
+
+def models():
+    """Every model as a dict: ``name``, ``doc``, ``base_excited``,
+    ``params`` (``name``, ``kind`` group/physical/option, ``unit``,
+    ``default`` or None, ``doc``), ``presets`` (``name``, ``doc``,
+    ``settings``) and ``default_range`` (Omega range or None)."""
+    return _isocont.models()
+
+
+def _number(name, value):
+    """The text of one setting NAME=VALUE (exact: repr of the float)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, _np.number)):
+        raise Error("setting %s: a number is needed, not %r" % (name, value))
+    return "%s=%r" % (name, float(value))
+
+
+def _settings(preset, settings):
+    """Presets first (a name or a list of names), then the settings in the
+    order given, as the CLI applies ``--preset P --set NAME=VALUE``."""
+    out = []
+    if preset is not None:
+        for p in ([preset] if isinstance(preset, str) else list(preset)):
+            out.append((True, str(p)))
+    for name, value in settings.items():
+        out.append((False, _number(name, value)))
+    return out
+
+
+def _range(rng):
+    if rng is None:
+        return None, None
+    try:
+        w0, w1 = rng
+        return float(w0), float(w1)
+    except (TypeError, ValueError):
+        raise Error("range: a pair (W0, W1), not %r" % (rng,)) from None
+
+
+_TOP_STATUS = _re.compile(r'(\n  "status": )"[^"]*"')
+
+
+class FRFResult:
+    """A frequency response: one entry per continuation point in the numpy
+    arrays ``Omega``, ``A1``, ``phase_deg``, ``xmax``, ``Tr`` (float64),
+    ``stable`` (int8: 1 stable, 0 unstable, -1 not computed), ``events``
+    (labels as the CSV's event column), the harmonic coefficients ``X``
+    (points x coefficients, columns named by ``coef_names``), and the
+    summary of ``isocont frf --json``: ``peak``, ``peak_stable``,
+    ``maxima``, ``folds``, ``bifurcations``, ``unstable``, ``time_s``,
+    ``status``, ``message``, ``summary`` (the whole JSON as a dict)."""
+
+    def __init__(self, d):
+        self.Omega = d["Omega"]
+        self.A1 = d["A1"]
+        self.phase_deg = d["phase_deg"]
+        self.xmax = d["xmax"]
+        self.Tr = d["Tr"]
+        self.stable = d["stable"]
+        self.events = d["events"]
+        self.X = d["X"]
+        self.coef_names = d["coef_names"]
+        self.ndof = d["ndof"]
+        self.interrupted = d["interrupted"]
+        text = d["json"]
+        if self.interrupted:
+            text = _TOP_STATUS.sub(r'\1"interrupted"', text, count=1)
+        self._json = text
+        self.summary = _json.loads(text)
+        s = self.summary
+        self.model = s["model"]
+        self.params = s["params"]
+        self.harmonics = s["harmonics"]
+        self.samples = s["samples"]
+        self.peak = s["peak"]
+        self.peak_stable = s["peak_stable"]
+        self.maxima = s["maxima"]
+        self.folds = s["folds"]
+        self.bifurcations = s["bifurcations"]
+        self.unstable = s["unstable"]
+        self.time_s = s["time_s"]
+        self.status = s["status"]
+        self.message = s["message"]
+        self.warning = s["warning"]
+
+    def to_json(self):
+        """The JSON summary, the text ``isocont frf ... --json FILE`` writes
+        for the same settings (``status`` "interrupted" after Ctrl-C)."""
+        return self._json
+
+    def coeff(self, name):
+        """The column of harmonic coefficient ``name`` (``c0``, ``a1``,
+        ``b1``, ...; ``a1_0`` etc. for systems) over the points."""
+        try:
+            return self.X[:, self.coef_names.index(name)]
+        except ValueError:
+            raise Error("no coefficient %r (have %s)"
+                        % (name, ", ".join(self.coef_names))) from None
+
+    def __len__(self):
+        return len(self.Omega)
+
+    def __repr__(self):
+        pk = self.peak
+        return ("<FRFResult %s: %d points, H = %d, peak A1 = %s at Omega = %s, "
+                "%d folds, status %s>"
+                % (self.model, len(self), self.harmonics,
+                   pk and pk["A1"], pk and pk["Omega"], len(self.folds),
+                   self.status))
+
+
+def _model_args(model):
+    """(name, file, text, force) of a model argument: a registered name, a
+    System, or a Python force callable."""
+    if isinstance(model, System):
+        return None, model.path, model.text, None
+    if isinstance(model, str):
+        return model, None, None, None
+    if callable(model):
+        return None, None, None, model
+    raise Error("model: a model name, an isocont.System or a force "
+                "callable f(x, xdot), not %r" % (model,))
+
+
+def frf(model="duffing", harmonics=7, range=None, stability="hill",
+        preset=None, samples=0, harmonic_set=None, max_points=0, ds=0.0,
+        ds_max=0.0, force=None, force_jac=None, **settings):
+    """The frequency response of ``model`` by harmonic balance and
+    pseudo-arclength continuation, as ``isocont frf MODEL``.
+
+    model: a name of ``models()``, an ``isocont.System``, or a Python
+    callable ``f(x, xdot)`` (vectorised over the AFT samples) for the
+    oscillator x'' + 2 zeta x' + x + f(x, x') = F cos(Omega tau)
+    (settings ``zeta``, ``F``); ``force_jac(x, xdot)`` may return
+    ``(df/dx, df/dxdot)``, else libcont uses finite differences.
+    range: (W0, W1), default the model's range.  stability: "hill",
+    "variational", "monodromy" or "none".  preset: a preset name (or a
+    list), applied before the settings; settings: NAME=VALUE as ``--set``.
+    The GIL is released while the trace runs.  Returns an FRFResult;
+    Ctrl-C raises Interrupted with the points so far."""
+    name, file, text, f = _model_args(model)
+    if force is not None:
+        f = force
+    w0, w1 = _range(range)
+    d = _isocont.frf(name, file, text, _settings(preset, settings),
+                     int(harmonics), w0, w1, str(stability), int(samples),
+                     harmonic_set, int(max_points), float(ds), float(ds_max),
+                     force=f, force_jac=force_jac)
+    r = FRFResult(d)
+    if r.interrupted:
+        raise Interrupted(r)
+    return r
+
+
+class System:
+    """A user's n-DOF system (doc/systems.md): ``System.from_json(path)``
+    or ``System.from_dict(d)``.  ``M``, ``C``, ``K`` are numpy arrays
+    (C zero for Rayleigh damping), ``dofs`` the DOF names, ``params`` the
+    file's parameters; ``.frf(...)`` takes the arguments of isocont.frf."""
+
+    def __init__(self, path=None, text=None):
+        self.path = path
+        self.text = text
+        info = _isocont.system_info(path, text)
+        self.M = info["M"]
+        self.C = info["C"]
+        self.K = info["K"]
+        self.dofs = info["dofs"]
+        self.params = dict(zip(info["params"], info["param_defaults"]))
+        self.output = info["output"]
+        self.rayleigh = info["rayleigh"]
+        self.base = info["base"]
+
+    @classmethod
+    def from_json(cls, path):
+        """The system of a system file (also a six-DOF mount file)."""
+        return cls(path=str(path))
+
+    @classmethod
+    def from_dict(cls, d):
+        """The system of a dict in the system-file layout (numpy arrays
+        are accepted for matrices)."""
+        def conv(o):
+            if isinstance(o, _np.ndarray):
+                return o.tolist()
+            if isinstance(o, _np.generic):
+                return o.item()
+            raise TypeError("not JSON: %r" % (o,))
+        return cls(text=_json.dumps(d, default=conv))
+
+    def frf(self, **kw):
+        """isocont.frf of this system."""
+        return frf(self, **kw)
+
+    def __repr__(self):
+        return "<System %d DOFs %s, output %s>" % (len(self.dofs), self.dofs,
+                                                  self.output)
+
+
+class FoldsResult(dict):
+    """The fold curves of ``isocont folds`` (the keys of its JSON):
+    ``curves`` (each a dict of arrays ``param``, ``Omega``, ``A1`` and a
+    ``status``), ``cusps`` (arrays), ``folds_at_start``, ``status``."""
+
+    def __getattr__(self, k):
+        try:
+            return self[k]
+        except KeyError:
+            raise AttributeError(k) from None
+
+
+def folds(model, param, range, harmonics=1, omega_range=None, start=None,
+          preset=None, **settings):
+    """Fold curves (jump region) of ``model`` in the parameter ``param``
+    over ``range`` = (Q0, Q1), as ``isocont folds MODEL --param P
+    --range Q0:Q1``.  Ctrl-C raises Interrupted with the curves so far."""
+    name, file, _, _ = _model_args(model)
+    q0, q1 = _range(range)
+    w0, w1 = _range(omega_range)
+    kw = {}
+    if start is not None:
+        kw["start"] = float(start)
+    d = _isocont.folds(name, file, _settings(preset, settings), str(param),
+                       q0, q1, int(harmonics), w0, w1, **kw)
+    r = FoldsResult(d)
+    if r.pop("interrupted"):
+        raise Interrupted(r)
+    return r
+
+
+def mount(analysis, model):
+    """Analyses of a six-DOF mount file (doc/mount-nonlinear.md), as
+    ``isocont mount ANALYSIS --model FILE``.  ``modal``: a dict with the
+    keys of its JSON (``frequencies_hz``, ``modes``, ...) as arrays."""
+    if analysis == "modal":
+        return _isocont.mount_modal(str(model))
+    raise Error("mount: analysis %r is not in the Python binding yet "
+                "(modal)" % (analysis,))

@@ -1,0 +1,76 @@
+"""Ctrl-C during a computation: KeyboardInterrupt (isocont.Interrupted) with
+the points so far kept, the JSON saying "interrupted"; the GIL is released
+meanwhile (another thread runs)."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+import isocont
+
+# a long trace (tiny steps, about a minute); FORCE: in a Python force
+CHILD = r'''
+import json, signal, sys, time
+signal.signal(signal.SIGINT, signal.default_int_handler)
+import pytest
+
+import isocont
+model = "duffing" if sys.argv[1] == "builtin" else (lambda x, v: x * x * x)
+print("go", flush=True)
+t0 = time.monotonic()
+try:
+    r = isocont.frf(model, harmonics=7, ds_max=1e-5, max_points=10**7,
+                    stability="none")
+    print(json.dumps({"finished": True, "n": len(r)}))
+except isocont.Interrupted as e:
+    r = e.result
+    print(json.dumps({"finished": False, "n": len(r.Omega),
+                      "status": json.loads(r.to_json())["status"],
+                      "points": json.loads(r.to_json())["points"],
+                      "kb": isinstance(e, KeyboardInterrupt),
+                      "t": time.monotonic() - t0}))
+'''
+
+
+@pytest.mark.parametrize("where", ["builtin", "force"])
+def test_ctrl_c_keeps_points(where):
+    env = dict(os.environ)
+    p = subprocess.Popen([sys.executable, "-c", CHILD, where],
+                         stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env)
+    assert p.stdout.readline().strip() == "go"
+    time.sleep(1.5)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    d = json.loads(out.strip().splitlines()[-1])
+    assert d["finished"] is False, "the run ended before the signal"
+    assert d["kb"] is True
+    assert d["status"] == "interrupted"
+    assert d["n"] == d["points"] and d["n"] > 0
+    assert d["t"] < 10  # stopped soon after the signal, not at the end
+
+
+def test_gil_released_during_frf():
+    ticks = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.005)
+
+    th = threading.Thread(target=tick)
+    th.start()
+    t0 = time.monotonic()
+    isocont.frf("duffing", harmonics=9)
+    t1 = time.monotonic()
+    stop.set()
+    th.join()
+    inside = [t for t in ticks if t0 < t < t1]
+    # the other thread ran all along (every 5 ms), not only before and after
+    assert t1 - t0 < 0.05 or len(inside) >= 0.3 * (t1 - t0) / 0.005
