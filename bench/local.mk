@@ -23,3 +23,7 @@ EXTRA_DIST += bench/bench_si_scale.sh
 # none / Hill / variational
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
+# the Python binding's cost over the C library call (sh bench/bench_python.sh)
+noinst_PROGRAMS += bench/bench_python_c
+bench_bench_python_c_LDADD = $(BENCH_LIBS)
+EXTRA_DIST += bench/bench_python.sh bench/bench_python.py

@@ -71,8 +71,14 @@ int cli_write_csv_units (const char *path, const iso_frf_result *r,
                          const hb_plan *hp, int coeffs, const iso_model *m,
                          const cli_units *u, char *err, size_t errlen);
 
-/* JSON summary to path ("-" = stdout); for a system model it also names
- * the output ("output") and the file ("model_file"). */
+/* The JSON summary of r as a new jansson object (the caller owns it);
+ * for a system model it also names the output ("output") and the file
+ * ("model_file").  Written with CLI_FRF_JSON_FLAGS. */
+json_t *cli_frf_json (const cli_run_info *info, const iso_frf_result *r);
+#define CLI_FRF_JSON_FLAGS                                                   \
+  (JSON_INDENT (2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION (12))
+
+/* cli_frf_json written to path ("-" = stdout). */
 int cli_write_json (const char *path, const cli_run_info *info,
                     const iso_frf_result *r, char *err, size_t errlen);
 

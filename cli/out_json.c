@@ -104,9 +104,8 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
   json_object_set_new (root, "harmonic_convergence", o);
 }
 
-int
-cli_write_json (const char *path, const cli_run_info *info,
-                const iso_frf_result *r, char *err, size_t errlen)
+json_t *
+cli_frf_json (const cli_run_info *info, const iso_frf_result *r)
 {
   json_t *root = json_object (), *params = json_object (), *arr, *o;
   const iso_model_type *T = iso_model_type_of (info->model);
@@ -114,7 +113,6 @@ cli_write_json (const char *path, const cli_run_info *info,
   const char *const *pn = iso_model_pnames (info->model);
   const double *opt = iso_model_options (info->model);
   size_t i, k;
-  int st;
   const nsys *S = nsys_of_type (T);
 
   json_object_set_new (root, "model", json_string (T->name));
@@ -255,10 +253,15 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "stability_checks",
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
+  return root;
+}
 
-  st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
-                                      | JSON_REAL_PRECISION (12),
-                       err, errlen);
+int
+cli_write_json (const char *path, const cli_run_info *info,
+                const iso_frf_result *r, char *err, size_t errlen)
+{
+  json_t *root = cli_frf_json (info, r);
+  int st = cli_json_write (root, path, CLI_FRF_JSON_FLAGS, err, errlen);
   json_decref (root);
   if (st != 0)
     return -1;

@@ -15,7 +15,6 @@ KeyboardInterrupt) whose ``result`` holds the points computed so far.
 """
 
 import json as _json
-import re as _re
 
 import numpy as _np
 
@@ -80,9 +79,6 @@ def _range(rng):
         raise Error("range: a pair (W0, W1), not %r" % (rng,)) from None
 
 
-_TOP_STATUS = _re.compile(r'(\n  "status": )"[^"]*"')
-
-
 class FRFResult:
     """A frequency response: one entry per continuation point in the numpy
     arrays ``Omega``, ``A1``, ``phase_deg``, ``xmax``, ``Tr`` (float64),
@@ -106,8 +102,6 @@ class FRFResult:
         self.ndof = d["ndof"]
         self.interrupted = d["interrupted"]
         text = d["json"]
-        if self.interrupted:
-            text = _TOP_STATUS.sub(r'\1"interrupted"', text, count=1)
         self._json = text
         self.summary = _json.loads(text)
         s = self.summary

@@ -14,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #include <numpy/arrayobject.h>
 #include "nsys.h"
 #include "out.h"
@@ -28,52 +27,26 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
   return isopy_run_poll (data);
 }
 
-/* The CLI's JSON summary of r as a Python str (cli_write_json into a
- * temporary file, read back). */
+/* The CLI's JSON summary of r (cli_frf_json, the text "isocont frf
+ * --json" writes) as a Python str; "status" is "interrupted" when Ctrl-C
+ * stopped the run, as the CLI writes after SIGINT. */
 static PyObject *
-frf_json_text (const cli_run_info *info, const iso_frf_result *r)
+frf_json_text (const cli_run_info *info, const iso_frf_result *r,
+               int interrupted)
 {
-  const char *dir = getenv ("TMPDIR");
-  char path[4096], err[512];
-  FILE *fp;
-  long len;
-  char *buf;
+  json_t *root = cli_frf_json (info, r);
+  char *text;
   PyObject *s;
-  int fd;
-  snprintf (path, sizeof path, "%s/isocont-py-XXXXXX",
-            dir && dir[0] ? dir : "/tmp");
-  fd = mkstemp (path);
-  if (fd < 0)
-    return PyErr_SetFromErrnoWithFilename (PyExc_OSError, path);
-  close (fd);
-  if (cli_write_json (path, info, r, err, sizeof err) != 0)
-    {
-      unlink (path);
-      PyErr_SetString (PyExc_OSError, err);
-      return NULL;
-    }
-  fp = fopen (path, "rb");
-  if (fp == NULL || fseek (fp, 0, SEEK_END) != 0 || (len = ftell (fp)) < 0)
-    {
-      if (fp)
-        fclose (fp);
-      unlink (path);
-      return PyErr_SetFromErrnoWithFilename (PyExc_OSError, path);
-    }
-  rewind (fp);
-  buf = PyMem_Malloc ((size_t) len + 1);
-  if (buf == NULL || fread (buf, 1, (size_t) len, fp) != (size_t) len)
-    {
-      PyMem_Free (buf);
-      fclose (fp);
-      unlink (path);
-      return buf ? PyErr_SetFromErrno (PyExc_OSError) : PyErr_NoMemory ();
-    }
-  fclose (fp);
-  unlink (path);
-  buf[len] = '\0';
-  s = PyUnicode_FromStringAndSize (buf, (Py_ssize_t) len);
-  PyMem_Free (buf);
+  if (root == NULL)
+    return PyErr_NoMemory ();
+  if (interrupted)
+    json_object_set_new (root, "status", json_string ("interrupted"));
+  text = json_dumps (root, CLI_FRF_JSON_FLAGS);
+  json_decref (root);
+  if (text == NULL)
+    return PyErr_NoMemory ();
+  s = PyUnicode_FromFormat ("%s\n", text);
+  free (text);
   return s;
 }
 
@@ -90,7 +63,7 @@ frf_result_dict (const cli_run_info *info, const iso_frf_result *r,
   stable = PyArray_SimpleNew (1, dim, NPY_INT8);
   events = PyList_New ((Py_ssize_t) r->npoints);
   X = PyArray_ZEROS (2, dim, NPY_DOUBLE, 0);
-  json = frf_json_text (info, r);
+  json = frf_json_text (info, r, interrupted);
   if (stable == NULL || events == NULL || X == NULL || json == NULL)
     {
       Py_XDECREF (stable);

@@ -47,7 +47,7 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize("what,call,args,frag", CASES, ids=[c[0] for c in CASES])
+@pytest.mark.parametrize("what,call,args,frag", CASES, ids=[c[0].replace(" ", "_").replace(":", "") for c in CASES])
 def test_bad_input_raises(what, call, args, frag, cli):
     with pytest.raises(isocont.Error) as e:
         call()

@@ -56,21 +56,22 @@ def test_ctrl_c_keeps_points(where):
 
 
 def test_gil_released_during_frf():
-    ticks = []
-    stop = threading.Event()
+    # the trace (about 1 s) runs in a worker thread; meanwhile the main
+    # thread keeps running Python code, which it could not while the
+    # worker held the GIL (it would get a turn only before and after)
+    started = threading.Event()
 
-    def tick():
-        while not stop.is_set():
-            ticks.append(time.monotonic())
-            time.sleep(0.005)
+    def work():
+        started.set()
+        isocont.frf("duffing", harmonics=3, ds_max=1e-4, max_points=60000,
+                    stability="none")
 
-    th = threading.Thread(target=tick)
+    th = threading.Thread(target=work)
     th.start()
-    t0 = time.monotonic()
-    isocont.frf("duffing", harmonics=9)
-    t1 = time.monotonic()
-    stop.set()
+    started.wait()
+    turns = 0
+    while th.is_alive():
+        turns += 1
+        time.sleep(0.002)
     th.join()
-    inside = [t for t in ticks if t0 < t < t1]
-    # the other thread ran all along (every 5 ms), not only before and after
-    assert t1 - t0 < 0.05 or len(inside) >= 0.3 * (t1 - t0) / 0.005
+    assert turns >= 20, turns
