@@ -21,6 +21,7 @@ import numpy as _np
 from . import _isocont
 
 __all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
+           "optimise", "optimize", "taylor_map", "Result",
            "folds", "FoldsResult", "mount"]
 
 Error = _isocont.Error
@@ -265,11 +266,137 @@ def folds(model, param, range, harmonics=1, omega_range=None, start=None,
     return r
 
 
-def mount(analysis, model):
+def mount(analysis, model, axis="Z", range=None, npoints=0,
+          accel=(0.0, 0.0, -1.0)):
     """Analyses of a six-DOF mount file (doc/mount-nonlinear.md), as
-    ``isocont mount ANALYSIS --model FILE``.  ``modal``: a dict with the
-    keys of its JSON (``frequencies_hz``, ``modes``, ...) as arrays."""
+    ``isocont mount ANALYSIS --model FILE``, with the keys of its JSON:
+
+    - ``modal``: ``frequencies_hz``, ``modes`` (6 x 6, mode j in row j),
+      ``effective_mass_fraction``, ``effective_mass``, ``loss_factors``,
+      ``elastic_centre``;
+    - ``static`` (``accel`` in g, default gravity along -Z): ``cg``
+      (translation m, rotation rad), ``isolators`` {name: {global,
+      local}}, ``points``;
+    - ``harmonic`` (``axis`` X, Y or Z, ``range`` (F0, F1) in Hz,
+      ``npoints`` per decade): ``points`` {cg | name: {freq_hz, x, y, z:
+      {mag, phase_deg}}}, the transmissibility on the CLI's grid.
+    """
+    model = str(model)
     if analysis == "modal":
-        return _isocont.mount_modal(str(model))
-    raise Error("mount: analysis %r is not in the Python binding yet "
-                "(modal)" % (analysis,))
+        return Result(_isocont.mount_modal(model))
+    if analysis == "static":
+        a = tuple(float(v) for v in accel)
+        if len(a) != 3:
+            raise Error("mount static: accel is 3 values (g), not %r" % (accel,))
+        return Result(_isocont.mount_static(model, a))
+    if analysis == "harmonic":
+        axes = {"X": 0, "Y": 1, "Z": 2}
+        if str(axis).upper() not in axes:
+            raise Error("mount: axis: expected X, Y or Z, got '%s'" % (axis,))
+        f0, f1 = _range(range)
+        return Result(_isocont.mount_harmonic(model, axes[str(axis).upper()],
+                                              f0, f1, int(npoints)))
+    raise Error("mount: analysis %r is not in the Python binding (modal, "
+                "static, harmonic; random and shock: isocont mount)"
+                % (analysis,))
+
+
+class Result(dict):
+    """A dict with attribute access: the keys of the CLI's JSON."""
+
+    def __getattr__(self, k):
+        try:
+            return self[k]
+        except KeyError:
+            raise AttributeError(k) from None
+
+
+def _interrupt_check(d):
+    r = Result(d)
+    if r.pop("interrupted", False):
+        raise Interrupted(r)
+    return r
+
+
+def _vars_text(vars):
+    """Design variables: "Fs:1:40,kv:1e4:3e4" or {"Fs": (1, 40), ...}."""
+    if isinstance(vars, str):
+        return vars
+    if isinstance(vars, dict):
+        return ",".join("%s:%r:%r" % (k, float(lo), float(hi))
+                        for k, (lo, hi) in vars.items())
+    raise Error("vars: 'NAME:LO:HI,...' or a dict NAME -> (LO, HI), not %r"
+                % (vars,))
+
+
+def optimise(model, vars, objective, constraints=(), harmonics=7,
+             range=None, algorithm="LN_COBYLA", x0=None, levels=None,
+             multistart=1, seed=0, maxeval=0, samples=0, preset=None,
+             **settings):
+    """Design optimisation (libopt, NLopt), as ``isocont optimise MODEL
+    --vars VARS --objective OBJ [--constraint C]...``: ``vars``,
+    ``objective`` and ``constraints`` are spelt as the CLI's options
+    (doc/methods.md), e.g. ``vars="Fs:1:40"``, ``objective="peak"``.
+    ``levels`` is the CLI's ``--Zhat`` list.  Returns a Result with the
+    keys of the CLI's JSON (``design``, ``groups``, ``objective``,
+    ``peak``, ...) plus ``history`` (``x``, ``objective`` arrays) and the
+    optimum's FRF ``Omega``, ``A1``.  Ctrl-C raises Interrupted with the
+    best design so far."""
+    name, file, text, _ = _model_args(model)
+    if text is not None:
+        raise Error("optimise: a System from a file (System.from_json)")
+    w0, w1 = _range(range)
+    cons = [constraints] if isinstance(constraints, str) else list(constraints)
+    d = _isocont.optimise(name, file, _settings(preset, settings),
+                          _vars_text(vars), str(objective),
+                          [str(c) for c in cons], int(harmonics), w0, w1,
+                          str(algorithm), x0, levels, int(multistart),
+                          int(seed), int(maxeval), int(samples))
+    return _interrupt_check(d)
+
+
+optimize = optimise
+
+
+def _preset_pairs(model, preset):
+    """The NAME=VALUE pairs of a preset of model (as ``models()`` lists)."""
+    for m in models():
+        if m["name"] == model:
+            for p in m["presets"]:
+                if p["name"] == preset:
+                    out = []
+                    for kv in p["settings"].split(","):
+                        k, v = kv.split("=")
+                        out.append((k, float(v)))
+                    return out
+            raise Error("%s: unknown preset '%s'" % (model, preset))
+    raise Error("unknown model '%s'" % model)
+
+
+def taylor_map(model="qzs", orders=(3, 5, 7), delta=None, gamma=None,
+               xi=None, Zhat=None, harmonics=1, range=None, threads=0,
+               preset=None, **settings):
+    """Validity map of the Taylor-series models (doc/methods.md), as
+    ``isocont taylor-map``: every cell of the axes ``delta``, ``gamma``,
+    ``xi``, ``Zhat`` (lists; None: the model's value), the exact peak and
+    each order's.  Returns a Result of numpy arrays, one entry per cell
+    (``delta``, ``gamma``, ``xi``, ``Zhat``, ``Zhat_cubic``,
+    ``exact_Tmax``, ``exact_Omega``; per cell and order ``Tmax``,
+    ``Omega``, ``E`` in percent, ``located``, ``unbounded``)."""
+    pairs = []
+    if preset is not None:
+        for p in ([preset] if isinstance(preset, str) else preset):
+            pairs += _preset_pairs(model, p)
+    for k, v in settings.items():
+        _number(k, v)
+        pairs.append((k, float(v)))
+    w0, w1 = _range(range)
+
+    def axis(a):
+        return None if a is None else [float(x) for x in _np.atleast_1d(a)]
+
+    d = _isocont.taylor_map(str(model), [k for k, _ in pairs],
+                            [v for _, v in pairs], [int(o) for o in orders],
+                            axis(delta), axis(gamma), axis(xi), axis(Zhat),
+                            int(harmonics), w0, w1, int(threads))
+    return _interrupt_check(d)

@@ -195,7 +195,9 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
       PyObject *names = frf_coef_names (info.hp);
       PyDict_SetItemString (d, "coef_names", names);
       Py_XDECREF (names);
-      PyDict_SetItemString (d, "samples", PyLong_FromSize_t (hb_plan_nt (info.hp)));
+      PyObject *nt = PyLong_FromSize_t (hb_plan_nt (info.hp));
+      PyDict_SetItemString (d, "samples", nt);
+      Py_XDECREF (nt);
     }
   iso_frf_result_free (r);
   iso_frf_free (f);

@@ -76,6 +76,10 @@ PyObject *isopy_frf (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_system_info (PyObject *self, PyObject *args);
 PyObject *isopy_folds (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
+PyObject *isopy_mount_static (PyObject *self, PyObject *args);
+PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);
+PyObject *isopy_optimise (PyObject *self, PyObject *args, PyObject *kw);
+PyObject *isopy_taylor_map (PyObject *self, PyObject *args, PyObject *kw);
 
 /* The model type of a Python force f(x, xdot) (python/src/custom.c):
  * x'' + 2 zeta x' + x + f(x, x') = F cos(Omega tau), force-excited,

@@ -258,9 +258,12 @@ type_dict (const iso_model_type *T)
                      T->base_excited ? Py_True : Py_False, "params", params,
                      "presets", presets);
   if (d != NULL && T->default_range[1] > T->default_range[0])
-    PyDict_SetItemString (d, "default_range",
-                          Py_BuildValue ("(dd)", T->default_range[0],
-                                         T->default_range[1]));
+    {
+      PyObject *r = Py_BuildValue ("(dd)", T->default_range[0],
+                                   T->default_range[1]);
+      PyDict_SetItemString (d, "default_range", r);
+      Py_XDECREF (r);
+    }
   else if (d != NULL)
     PyDict_SetItemString (d, "default_range", Py_None);
   return d;
@@ -299,6 +302,14 @@ static PyMethodDef isopy_methods[] = {
     METH_VARARGS | METH_KEYWORDS, "folds(...): see isocont.folds" },
   { "mount_modal", isopy_mount_modal, METH_VARARGS,
     "mount_modal(path): see isocont.mount" },
+  { "mount_static", isopy_mount_static, METH_VARARGS,
+    "mount_static(path, accel_g): see isocont.mount" },
+  { "mount_harmonic", isopy_mount_harmonic, METH_VARARGS,
+    "mount_harmonic(path, axis, f0, f1, npoints): see isocont.mount" },
+  { "optimise", (PyCFunction) (void (*) (void)) isopy_optimise,
+    METH_VARARGS | METH_KEYWORDS, "optimise(...): see isocont.optimise" },
+  { "taylor_map", (PyCFunction) (void (*) (void)) isopy_taylor_map,
+    METH_VARARGS | METH_KEYWORDS, "taylor_map(...): see isocont.taylor_map" },
   { NULL, NULL, 0, NULL }
 };
 

@@ -39,3 +39,74 @@ def test_mount_modal_tour_equals_cli(cli, tmp_path):
         assert np.allclose(r[k], a, rtol=1e-9, atol=1e-12), k
     assert np.allclose(r["elastic_centre"]["position"],
                        d["elastic_centre"]["position"], rtol=1e-9, atol=1e-12)
+
+
+def test_mount_static_and_harmonic_tour_equal_cli(cli, tmp_path):
+    # tour: mount harmonic --model examples/mount/thesis_table2.json
+    #       --axis Z --range 5:60
+    path = src("examples/mount/thesis_table2.json")
+    h = isocont.mount("harmonic", path, axis="Z", range=(5, 60))
+    _, d = cli_json(["mount", "harmonic", "--model", path, "--axis", "Z",
+                     "--range", "5:60"], tmp_path)
+    assert h.axis == d["axis"] == "z"
+    assert list(h.points) == list(d["points"])
+    for loc, e in d["points"].items():
+        assert np.allclose(h.points[loc]["freq_hz"], e["freq_hz"], rtol=1e-11)
+        for a in "xyz":
+            for k in ("mag", "phase_deg"):
+                got = h.points[loc][a][k]
+                assert got.dtype == np.float64
+                assert np.allclose(got, e[a][k], rtol=1e-10, atol=1e-12)
+    s = isocont.mount("static", path)
+    _, d = cli_json(["mount", "static", "--model", path], tmp_path, "s.json")
+    assert np.allclose(s.cg, d["cg"], rtol=1e-10, atol=1e-18)
+    assert set(s.isolators) == set(d["isolators"])
+    for name, e in d["isolators"].items():
+        for k in ("global", "local"):
+            assert np.allclose(s.isolators[name][k], e[k], rtol=1e-10,
+                               atol=1e-18)
+
+
+def test_taylor_map_tour_equals_cli(cli, tmp_path):
+    # tour: taylor-map --orders 3 --Zhat 0.030,0.034,0.036,0.040
+    #       --xi 0.015,0.017,0.02,0.022 --harmonics 1
+    zh, xi = [0.030, 0.034, 0.036, 0.040], [0.015, 0.017, 0.02, 0.022]
+    r = isocont.taylor_map(orders=[3], Zhat=zh, xi=xi, harmonics=1)
+    _, d = cli_json(["taylor-map", "--orders", "3", "--Zhat",
+                     ",".join(map(str, zh)), "--xi", ",".join(map(str, xi)),
+                     "--harmonics", "1", "--quiet"], tmp_path)
+    assert r.status == d["status"] and r.orders == d["orders"] == [3]
+    assert r.cells == len(d["cells"]) == 16 and r.E.shape == (16, 1)
+    for i, c in enumerate(d["cells"]):
+        for k in ("delta", "gamma", "xi", "Zhat", "Zhat_cubic"):
+            assert abs(r[k][i] - c[k]) <= 1e-11 * abs(c[k])
+        assert abs(r.exact_Tmax[i] - c["exact"]["Tmax"]) <= 1e-11 * c["exact"]["Tmax"]
+        o = c["orders"]["3"]
+        if o.get("unbounded"):
+            assert r.unbounded[i, 0] == 1 and np.isnan(r.E[i, 0])
+        else:
+            assert abs(r.E[i, 0] - o["E"]) <= 1e-10 * max(1.0, abs(o["E"]))
+            assert abs(r.Tmax[i, 0] - o["Tmax"]) <= 1e-11 * o["Tmax"]
+
+
+def test_optimise_tour_equals_cli(cli, tmp_path):
+    # tour: optimise friction2 --preset table3-6 --set Zhat=0.045
+    #       --vars Fs:1:40 --objective peak --harmonics 1 (a short run:
+    #       --maxeval 6; the optimum itself is checked by tests/t_opt_fs)
+    r = isocont.optimise("friction2", preset="table3-6", Zhat=0.045,
+                         vars="Fs:1:40", objective="peak", harmonics=1,
+                         maxeval=6)
+    _, d = cli_json(["optimise", "friction2", "--preset", "table3-6", "--set",
+                     "Zhat=0.045", "--vars", "Fs:1:40", "--objective", "peak",
+                     "--harmonics", "1", "--maxeval", "6", "--quiet"],
+                    tmp_path)
+    for k in ("model", "algorithm", "objective_spec", "evaluations",
+              "failed_evaluations", "traces", "direct_solves", "status",
+              "status_text", "nlopt_result", "verified", "folds"):
+        assert r[k] == d[k], k
+    assert abs(r.design["Fs"] - d["design"]["Fs"]) <= 1e-11 * d["design"]["Fs"]
+    assert abs(r.objective - d["objective"]) <= 1e-11 * d["objective"]
+    for k, v in d["groups"].items():
+        assert abs(r.groups[k] - v) <= 1e-11 * abs(v)
+    assert r.history["x"].shape == (r.evaluations, 1)
+    assert r.A1.dtype == np.float64 and abs(r.A1.max() - r.peak["A1"]) < 1e-6
