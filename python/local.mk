@@ -52,3 +52,5 @@ clean-local: clean-python-local
 clean-python-local:
 	-test "$(top_srcdir)" = "$(top_builddir)" || rm -f python/isocont/__init__.py
 	-rm -rf python/isocont/__pycache__ python/tests/__pycache__ .pytest_cache
+EXTRA_DIST += examples/python/tour.py examples/python/friction2_contour.py \
+	doc/python.md
