@@ -9,7 +9,9 @@ by default, as the optimisation of the tour).  Run from the build tree:
     PYTHONPATH=python /usr/bin/python3 examples/python/friction2_contour.py \
         [OUT.png] [NFS] [NZ]
 
-(defaults out/python/friction2_contour.png, 16 x 10 points).
+(defaults out/python/friction2_contour.png, 12 x 8 points; the harmonic-
+convergence check and the stability of each FRF are skipped: only the peak
+is needed).
 """
 import os
 import sys
@@ -24,8 +26,8 @@ import isocont
 
 out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
     "out", "python", "friction2_contour.png")
-nfs = int(sys.argv[2]) if len(sys.argv) > 2 else 16
-nz = int(sys.argv[3]) if len(sys.argv) > 3 else 10
+nfs = int(sys.argv[2]) if len(sys.argv) > 2 else 12
+nz = int(sys.argv[3]) if len(sys.argv) > 3 else 8
 os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
 
 Fs = np.linspace(2.0, 40.0, nfs)          # slip force (N)
@@ -36,7 +38,8 @@ for i, z in enumerate(Zhat):
     for j, fs in enumerate(Fs):
         try:
             r = isocont.frf("friction2", preset="table3-6", Zhat=z, Fs=fs,
-                            harmonics=1)
+                            harmonics=1, stability="none",
+                            check_harmonics=False)
         except isocont.Error as e:
             print("Zhat = %.3f, Fs = %.2f: %s" % (z, fs, e))
             continue

@@ -162,7 +162,8 @@ def _model_args(model):
 
 def frf(model="duffing", harmonics=7, range=None, stability="hill",
         preset=None, samples=0, harmonic_set=None, max_points=0, ds=0.0,
-        ds_max=0.0, force=None, force_jac=None, **settings):
+        ds_max=0.0, force=None, force_jac=None, check_harmonics=True,
+        **settings):
     """The frequency response of ``model`` by harmonic balance and
     pseudo-arclength continuation, as ``isocont frf MODEL``.
 
@@ -171,6 +172,10 @@ def frf(model="duffing", harmonics=7, range=None, stability="hill",
     oscillator x'' + 2 zeta x' + x + f(x, x') = F cos(Omega tau)
     (settings ``zeta``, ``F``); ``force_jac(x, xdot)`` may return
     ``(df/dx, df/dxdot)``, else libcont uses finite differences.
+    check_harmonics=False skips the harmonic-convergence check (the
+    comparison with H_ref = 2 H + 1, doc/methods.md, "Harmonic
+    convergence"; JSON "harmonic_convergence": null), which costs about
+    as much as the trace, for studies of many FRFs.
     range: (W0, W1), default the model's range.  stability: "hill",
     "variational", "monodromy" or "none".  preset: a preset name (or a
     list), applied before the settings; settings: NAME=VALUE as ``--set``.
@@ -183,7 +188,8 @@ def frf(model="duffing", harmonics=7, range=None, stability="hill",
     d = _isocont.frf(name, file, text, _settings(preset, settings),
                      int(harmonics), w0, w1, str(stability), int(samples),
                      harmonic_set, int(max_points), float(ds), float(ds_max),
-                     force=f, force_jac=force_jac)
+                     force=f, force_jac=force_jac,
+                     check_harmonics=bool(check_harmonics))
     r = FRFResult(d)
     if r.interrupted:
         raise Interrupted(r)

@@ -148,7 +148,8 @@ frf_cli_settings (const isopy_settings *s)
  * done by the caller. */
 static PyObject *
 frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
-           const char *file, const cli_units *units, isopy_run *run)
+           const char *file, const cli_units *units, int hconv,
+           isopy_run *run)
 {
   iso_frf_cover_opts cover = iso_frf_cover_default ();
   cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL };
@@ -156,6 +157,7 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
   iso_frf *f;
   PyObject *d = NULL;
   int st;
+  cover.hconv = hconv;
   f = iso_frf_alloc (m, par, &st);
   if (f == NULL)
     {
@@ -273,12 +275,13 @@ isopy_frf (PyObject *self, PyObject *args, PyObject *kw)
   static char *kwlist[] = { "model", "file", "text", "settings", "harmonics",
                             "w0", "w1", "stability", "samples",
                             "harmonic_set", "max_points", "ds", "ds_max",
-                            "force", "force_jac", NULL };
+                            "force", "force_jac", "check_harmonics", NULL };
   const char *name = NULL, *file = NULL, *text = NULL, *stab = "hill";
   const char *hset = NULL;
   PyObject *setl = NULL, *w0o = Py_None, *w1o = Py_None, *force = Py_None;
   PyObject *fjac = Py_None, *d = NULL;
   Py_ssize_t nh = 7, nt = 0, maxp = 0;
+  int hconv = 1;
   double ds = 0, ds_max = 0;
   iso_frf_params par = iso_frf_params_default ();
   iso_model_type *owned = NULL, *custom = NULL;
@@ -290,10 +293,10 @@ isopy_frf (PyObject *self, PyObject *args, PyObject *kw)
   iso_model *m = NULL;
   (void) self;
   memset (&run, 0, sizeof run);
-  if (!PyArg_ParseTupleAndKeywords (args, kw, "zzzO!|nOOsnzndd$OO", kwlist,
+  if (!PyArg_ParseTupleAndKeywords (args, kw, "zzzO!|nOOsnzndd$OOp", kwlist,
                                     &name, &file, &text, &PyList_Type, &setl,
                                     &nh, &w0o, &w1o, &stab, &nt, &hset, &maxp,
-                                    &ds, &ds_max, &force, &fjac))
+                                    &ds, &ds_max, &force, &fjac, &hconv))
     return NULL;
   if ((par.stability = frf_stability (stab)) < 0
       || frf_options (&par, nh, nt, hset, maxp, ds, ds_max) != 0)
@@ -342,7 +345,7 @@ isopy_frf (PyObject *self, PyObject *args, PyObject *kw)
     cli_system_scale (m, &par, NULL, NULL);
   else
     cli_system_samples (m, &par);
-  d = frf_trace (m, &par, stab, file, &units, &run);
+  d = frf_trace (m, &par, stab, file, &units, hconv, &run);
 out:
   PyMem_Free (cs);
   iso_model_free (m);

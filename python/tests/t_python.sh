@@ -20,7 +20,7 @@ if ! "$PY" -c "import pytest" > /dev/null 2>&1; then
 fi
 log=python/tests/pytest.log
 mkdir -p python/tests
-PYTHONPATH="$(pwd)/python" ISOCONT_CLI="$(pwd)/cli/isocont" \
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH="$(pwd)/python" ISOCONT_CLI="$(pwd)/cli/isocont" \
 ISOCONT_SRCDIR="$SRC" OPENBLAS_NUM_THREADS=1 \
   "$PY" -m pytest -p no:cacheprovider -q -rA "$SRC/python/tests" > "$log" 2>&1
 rc=$?
