@@ -42,7 +42,7 @@ python_isocont__isocont_la_LIBADD = optim/libopt.la isolators/libiso.la \
 # the package (and, in a VPATH build, the package's Python files copied).
 all-local: python/isocont/_isocont.so
 python/isocont/_isocont.so: python/isocont/_isocont.la $(PY_SRC)
-	$(AM_V_GEN)cp -f python/isocont/.libs/_isocont.so $@ && \
+	$(AM_V_GEN)cp -f python/isocont/.libs/_isocont.so $@-t && mv -f $@-t $@ && \
 	if test ! -f python/isocont/__init__.py; then \
 	  cp -f $(top_srcdir)/python/isocont/__init__.py python/isocont/; fi
 CLEANFILES += python/isocont/_isocont.so

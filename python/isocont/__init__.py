@@ -273,7 +273,7 @@ def folds(model, param, range, harmonics=1, omega_range=None, start=None,
 
 
 def mount(analysis, model, axis="Z", range=None, npoints=0,
-          accel=(0.0, 0.0, -1.0)):
+          accel=(0.0, 0.0, -1.0), psd=None):
     """Analyses of a six-DOF mount file (doc/mount-nonlinear.md), as
     ``isocont mount ANALYSIS --model FILE``, with the keys of its JSON:
 
@@ -285,7 +285,11 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
       local}}, ``points``;
     - ``harmonic`` (``axis`` X, Y or Z, ``range`` (F0, F1) in Hz,
       ``npoints`` per decade): ``points`` {cg | name: {freq_hz, x, y, z:
-      {mag, phase_deg}}}, the transmissibility on the CLI's grid.
+      {mag, phase_deg}}}, the transmissibility on the CLI's grid;
+    - ``random`` (``psd`` "F1:S1,F2:S2,..." in Hz and g^2/Hz or a file,
+      ``axis``, ``range``): ``grms`` {cg | name: {x, y, z}}, ``axis``,
+      ``input_grms``, ``range_hz``, and the PSDs ``freq_hz``, ``psd_in``,
+      ``psd`` {cg | name: {x, y, z}} (g^2/Hz).
     """
     model = str(model)
     if analysis == "modal":
@@ -302,8 +306,18 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
         f0, f1 = _range(range)
         return Result(_isocont.mount_harmonic(model, axes[str(axis).upper()],
                                               f0, f1, int(npoints)))
+    if analysis == "random":
+        if psd is None:
+            raise Error("mount random: psd is needed (\"F1:S1,F2:S2,...\" "
+                        "in Hz and g^2/Hz, or a file)")
+        axes = {"X": 0, "Y": 1, "Z": 2}
+        if str(axis).upper() not in axes:
+            raise Error("mount: axis: expected X, Y or Z, got '%s'" % (axis,))
+        f0, f1 = _range(range)
+        return Result(_isocont.mount_random(model, str(psd),
+                                            axes[str(axis).upper()], f0, f1))
     raise Error("mount: analysis %r is not in the Python binding (modal, "
-                "static, harmonic; random and shock: isocont mount)"
+                "static, harmonic, random; shock: isocont mount shock)"
                 % (analysis,))
 
 

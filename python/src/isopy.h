@@ -26,6 +26,7 @@ typedef struct
   int interrupted;    /* 1: KeyboardInterrupt arrived, the run stopped */
   PyObject *etype, *evalue, *etb; /* a callback's exception (or NULL)  */
   double last_check;  /* clock of the last signal check (s)            */
+  int blas_threads;   /* the caller's OpenBLAS threads, restored       */
 } isopy_run;
 
 /* Releases the GIL for a computation (Py_BEGIN_ALLOW_THREADS). */
@@ -78,6 +79,7 @@ PyObject *isopy_folds (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
 PyObject *isopy_mount_static (PyObject *self, PyObject *args);
 PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);
+PyObject *isopy_mount_random (PyObject *self, PyObject *args);
 PyObject *isopy_optimise (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_taylor_map (PyObject *self, PyObject *args, PyObject *kw);
 

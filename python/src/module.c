@@ -23,10 +23,20 @@ clock_s (void)
   return (double) t.tv_sec + 1e-9 * (double) t.tv_nsec;
 }
 
+/* OpenBLAS (configure requires it): the library's matrices are small, for
+ * which one BLAS thread is fastest, and the CLI runs with one; a run of
+ * the binding does the same (the same sums, so the same last digits) and
+ * gives the caller's setting back afterwards. */
+void openblas_set_num_threads (int num_threads);
+int openblas_get_num_threads (void);
+
 void
 isopy_run_begin (isopy_run *r)
 {
   r->last_check = clock_s ();
+  r->blas_threads = openblas_get_num_threads ();
+  if (r->blas_threads != 1)
+    openblas_set_num_threads (1);
   r->ts = PyEval_SaveThread ();
 }
 
@@ -36,6 +46,8 @@ isopy_run_end (isopy_run *r)
   if (r->ts != NULL)
     PyEval_RestoreThread (r->ts);
   r->ts = NULL;
+  if (r->blas_threads > 1)
+    openblas_set_num_threads (r->blas_threads);
 }
 
 void
@@ -306,6 +318,8 @@ static PyMethodDef isopy_methods[] = {
     "mount_static(path, accel_g): see isocont.mount" },
   { "mount_harmonic", isopy_mount_harmonic, METH_VARARGS,
     "mount_harmonic(path, axis, f0, f1, npoints): see isocont.mount" },
+  { "mount_random", isopy_mount_random, METH_VARARGS,
+    "mount_random(path, psd, axis, f0, f1): see isocont.mount" },
   { "optimise", (PyCFunction) (void (*) (void)) isopy_optimise,
     METH_VARARGS | METH_KEYWORDS, "optimise(...): see isocont.optimise" },
   { "taylor_map", (PyCFunction) (void (*) (void)) isopy_taylor_map,

@@ -1,13 +1,16 @@
-/* python/src/mount.c -- isocont.mount("static" | "harmonic", ...): the
- * six-DOF linear mount's static deflection and base transmissibility
- * (mount6.h) as "isocont mount static" and "isocont mount harmonic".
+/* python/src/mount.c -- isocont.mount("static" | "harmonic" | "random",
+ * ...): the six-DOF linear mount's static deflection, base
+ * transmissibility and random response (mount6.h) as "isocont mount
+ * static", "isocont mount harmonic" and "isocont mount random".
  *
  * Part of isocont.  The keys and numbers are those of the CLI's JSON:
  * static {cg, accel_g, isolators {name: {global, local}}, points {name}};
  * harmonic {axis, points {cg | name: {freq_hz, x|y|z: {mag, phase_deg}}}}
  * on the CLI's frequency grid (iso_mount_grid: 100 per decade, 10 per
  * band of 3 about each natural frequency, default range f1 / 10 .. 10 f6),
- * phases unwrapped along the sweep. */
+ * phases unwrapped along the sweep; random {grms {cg | name: {x, y, z}},
+ * axis, input_grms, range_hz} on the grid of the PSD's range, with the
+ * response PSDs. */
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #define PY_ARRAY_UNIQUE_SYMBOL isopy_ARRAY_API
 #define NO_IMPORT_ARRAY
@@ -235,6 +238,149 @@ out:
   free (f);
   PyMem_Free (mag);
   PyMem_Free (ph);
+  iso_mount_free (m);
+  return d;
+}
+
+/* The PSD of spec: "F1:S1,F2:S2,..." or a file (as the CLI's --psd). */
+static iso_mount_psd *
+random_psd (const char *spec)
+{
+  char err[512];
+  iso_mount_psd *psd;
+  FILE *fp = strchr (spec, ':') ? fopen (spec, "r") : NULL;
+  if (fp != NULL)
+    fclose (fp);
+  psd = (strchr (spec, ':') && fp == NULL)
+            ? iso_mount_psd_parse (spec, err, sizeof err)
+            : iso_mount_psd_read (spec, err, sizeof err);
+  if (psd == NULL)
+    PyErr_Format (isopy_error, "mount random: psd: %s", err);
+  return psd;
+}
+
+/* The response PSDs so[] and grms[] of m on f[0..nf-1] as a dict (the
+ * CLI's JSON keys grms, axis, input_grms, range_hz, plus the PSDs). */
+static PyObject *
+random_dict (const iso_mount *m, const iso_mount_psd *psd, int axis,
+             const double *f, size_t nf, const double *so, const double *grms,
+             double f0, double f1)
+{
+  PyObject *d = PyDict_New (), *g = PyDict_New (), *ps = PyDict_New ();
+  double *sin_ = PyMem_Malloc ((nf + 1) * sizeof *sin_);
+  size_t l, k, nloc = m->npts + 1;
+  int a;
+  if (sin_ == NULL)
+    {
+      Py_XDECREF (d);
+      Py_XDECREF (g);
+      Py_XDECREF (ps);
+      return PyErr_NoMemory ();
+    }
+  for (k = 0; k < nf; k++)
+    sin_[k] = iso_mount_psd_eval (psd, f[k]);
+  for (l = 0; l < nloc; l++)
+    {
+      const char *name = l == 0 ? "cg" : m->pts[l - 1].name;
+      PyObject *e = PyDict_New (), *o = PyDict_New ();
+      for (a = 0; a < 3; a++)
+        {
+          put (e, axis_names[a], PyFloat_FromDouble (grms[3 * l + (size_t) a]));
+          put (o, axis_names[a],
+               isopy_darray (so + nf * (3 * l + (size_t) a), nf));
+        }
+      put (g, name, e);
+      put (ps, name, o);
+    }
+  put (d, "grms", g);
+  put (d, "axis", PyUnicode_FromString (axis_names[axis]));
+  put (d, "input_grms", PyFloat_FromDouble (iso_mount_psd_grms (psd)));
+  put (d, "range_hz", Py_BuildValue ("(dd)", f0, f1));
+  put (d, "freq_hz", isopy_darray (f, nf));
+  put (d, "psd_in", isopy_darray (sin_, nf));
+  put (d, "psd", ps);
+  PyMem_Free (sin_);
+  if (PyErr_Occurred ())
+    Py_CLEAR (d);
+  return d;
+}
+
+PyObject *
+isopy_mount_random (PyObject *self, PyObject *args)
+{
+  const char *file, *spec;
+  int axis;
+  PyObject *f0o, *f1o, *d = NULL;
+  iso_mount_modal r;
+  iso_mount_psd *psd = NULL;
+  iso_mount *m = NULL;
+  double f0, f1, *f = NULL, *so = NULL, *grms = NULL;
+  size_t nf = 0, nloc, i;
+  int st;
+  (void) self;
+  if (!PyArg_ParseTuple (args, "ssiOO", &file, &spec, &axis, &f0o, &f1o))
+    return NULL;
+  if (axis < 0 || axis > 2)
+    {
+      PyErr_SetString (isopy_error, "mount random: axis X, Y or Z");
+      return NULL;
+    }
+  if ((psd = random_psd (spec)) == NULL || (m = mount_open (file)) == NULL)
+    goto out;
+  st = iso_mount_modal_solve (m, &r);
+  if (st != CONT_OK)
+    {
+      PyErr_SetString (st == ISO_EPARAM ? isopy_error : PyExc_RuntimeError,
+                       iso_mount_message (m));
+      goto out;
+    }
+  f0 = psd->f[0];
+  f1 = psd->f[psd->n - 1];
+  if (f0o != Py_None)
+    f0 = fmax (f0, PyFloat_AsDouble (f0o));
+  if (f1o != Py_None)
+    f1 = fmin (f1, PyFloat_AsDouble (f1o));
+  if (PyErr_Occurred ())
+    goto out;
+  if (!(f1 > f0))
+    {
+      PyErr_Format (isopy_error, "mount random: the range does not overlap "
+                    "the PSD (%g to %g Hz)", psd->f[0], psd->f[psd->n - 1]);
+      goto out;
+    }
+  if (iso_mount_grid (&r, psd, f0, f1, NULL, &f, &nf) != CONT_OK)
+    {
+      PyErr_SetString (PyExc_RuntimeError, "mount random: cannot build the "
+                       "grid");
+      goto out;
+    }
+  nloc = m->npts + 1;
+  so = PyMem_Malloc (nf * 3 * nloc * sizeof *so + 1);
+  grms = PyMem_Malloc (3 * nloc * sizeof *grms + 1);
+  if (so == NULL || grms == NULL)
+    {
+      PyErr_NoMemory ();
+      goto out;
+    }
+  st = iso_mount_random (m, axis, psd, f, nf, so, grms);
+  if (st != CONT_OK)
+    {
+      PyErr_Format (PyExc_RuntimeError, "mount random: %s", iso_strerror (st));
+      goto out;
+    }
+  for (i = 0; i < 3 * nloc; i++)
+    if (!isfinite (grms[i]) || !isfinite (iso_mount_psd_grms (psd)))
+      {
+        PyErr_SetString (isopy_error, "mount random: psd: the levels are too "
+                         "large, the response overflows; scale the PSD down");
+        goto out;
+      }
+  d = random_dict (m, psd, axis, f, nf, so, grms, f0, f1);
+out:
+  free (f);
+  PyMem_Free (so);
+  PyMem_Free (grms);
+  iso_mount_psd_free (psd);
   iso_mount_free (m);
   return d;
 }

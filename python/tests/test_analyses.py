@@ -110,3 +110,20 @@ def test_optimise_tour_equals_cli(cli, tmp_path):
         assert abs(r.groups[k] - v) <= 1e-11 * abs(v)
     assert r.history["x"].shape == (r.evaluations, 1)
     assert r.A1.dtype == np.float64 and abs(r.A1.max() - r.peak["A1"]) < 1e-6
+
+
+def test_mount_random_equals_cli(cli, tmp_path):
+    path = src("examples/mount/thesis_table2.json")
+    psd = src("examples/mount/psd_mil810_example.txt")
+    r = isocont.mount("random", path, psd=psd, axis="Z")
+    _, d = cli_json(["mount", "random", "--model", path, "--psd", psd,
+                     "--axis", "Z"], tmp_path)
+    assert r.axis == d["axis"] and list(r.range_hz) == d["range_hz"]
+    assert abs(r.input_grms - d["input_grms"]) <= 1e-11 * d["input_grms"]
+    assert list(r.grms) == list(d["grms"])
+    for loc, g in d["grms"].items():
+        for a in "xyz":
+            assert abs(r.grms[loc][a] - g[a]) <= 1e-11 * abs(g[a])
+    # the response PSD integrates to the grms (trapezoid on the grid)
+    z = np.trapz(r.psd["cg"]["z"], r.freq_hz)
+    assert abs(np.sqrt(z) - r.grms["cg"]["z"]) <= 1e-9 * r.grms["cg"]["z"]

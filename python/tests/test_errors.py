@@ -43,6 +43,12 @@ CASES = [
      lambda: isocont.folds("duffing", param="nosuch", range=(0.01, 0.2)), None, "nosuch"),
     ("folds: Q0 >= Q1",
      lambda: isocont.folds("duffing", param="F", range=(0.2, 0.01)), None, "Q0 < Q1"),
+    ("mount random: bad PSD",
+     lambda: isocont.mount("random", src("examples/mount/thesis_table2.json"),
+                           psd="10:abc"), None, "psd"),
+    ("mount: bad axis",
+     lambda: isocont.mount("harmonic", src("examples/mount/thesis_table2.json"),
+                           axis="W"), None, "X, Y or Z"),
     ("mount: missing file", lambda: isocont.mount("modal", "/nonexistent.json"), None, "nonexistent"),
 ]
 
