@@ -18,6 +18,12 @@
 #include "nsys.h"
 #include "out.h"
 
+/* The largest H, as the CLI's --harmonics (its Hill matrix for one DOF is
+ * 4002 x 4002 complex numbers, 256 MB). */
+#ifndef CLI_MAX_HARMONICS
+#define CLI_MAX_HARMONICS 1000
+#endif
+
 static int
 frf_progress (size_t npoints, double omega, double A1, void *data)
 {
@@ -229,9 +235,10 @@ frf_options (iso_frf_params *par, Py_ssize_t nh, Py_ssize_t nt,
              const char *hset, Py_ssize_t max_points, double ds,
              double ds_max)
 {
-  if (nh < 1)
+  if (nh < 1 || nh > CLI_MAX_HARMONICS)
     {
-      PyErr_Format (isopy_error, "harmonics must be >= 1 (got %zd)", nh);
+      PyErr_Format (isopy_error, "harmonics must be >= 1 and <= %d (got "
+                    "%zd)", CLI_MAX_HARMONICS, nh);
       return -1;
     }
   if (nt < 0 || (nt != 0 && nt < 2 * nh + 1))

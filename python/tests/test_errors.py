@@ -27,6 +27,7 @@ CASES = [
      ["frf", "qzs", "--set", "delta=0.5"], "delta"),
     ("not a number", lambda: isocont.frf("duffing", xi="abc"), None, "xi"),
     ("H = 0", lambda: isocont.frf("duffing", harmonics=0), None, "harmonics must be >= 1"),
+    ("H too large", lambda: isocont.frf("duffing", harmonics=10**6), None, "<= 1000"),
     ("W0 >= W1", lambda: isocont.frf("duffing", range=(2, 1)), None, "W0 < W1"),
     ("W0 <= 0", lambda: isocont.frf("duffing", range=(0, 1)), None, "0 < W0"),
     ("bad range", lambda: isocont.frf("duffing", range="0.5:3"), None, "range"),
