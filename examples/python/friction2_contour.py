@@ -52,7 +52,7 @@ levels = np.geomspace(np.nanmin(peak), np.nanmax(peak), 15)
 cs = ax.contourf(Fs, Zhat, peak, levels=levels, cmap="viridis",
                  locator=matplotlib.ticker.LogLocator())
 ax.contour(Fs, Zhat, peak, levels=levels, colors="k", linewidths=0.4)
-fig.colorbar(cs, label="peak $T_a$")
+fig.colorbar(cs, label="peak $T_a$", format="%.3g")
 best = [Fs[np.nanargmin(row)] if np.isfinite(row).any() else np.nan
         for row in peak]
 ax.plot(best, Zhat, "r-o", ms=4, label="lowest peak for each $\\hat Z$")
