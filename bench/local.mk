@@ -26,3 +26,7 @@ bench_bench_stab_LDADD = $(BENCH_LIBS)
 # cost per point of cont and backbone against frf on the same models
 noinst_PROGRAMS += bench/bench_cont
 bench_bench_cont_LDADD = $(BENCH_LIBS)
+# the Python binding's cost over the C library call (sh bench/bench_python.sh)
+noinst_PROGRAMS += bench/bench_python_c
+bench_bench_python_c_LDADD = $(BENCH_LIBS)
+EXTRA_DIST += bench/bench_python.sh bench/bench_python.py

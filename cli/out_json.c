@@ -152,18 +152,8 @@ cli_json_mult (json_t *root, const iso_frf_result *r, size_t nmu,
                          critical_mu (r->bif[i].index, nmu, re, im));
 }
 
-int
-cli_write_json (const char *path, const cli_run_info *info,
-                const iso_frf_result *r, char *err, size_t errlen)
-{
-  return cli_write_json_mult (path, info, r, 0, NULL, NULL, err, errlen);
-}
-
-int
-cli_write_json_mult (const char *path, const cli_run_info *info,
-                     const iso_frf_result *r, size_t nmu,
-                     const double *mu_re, const double *mu_im, char *err,
-                     size_t errlen)
+json_t *
+cli_frf_json (const cli_run_info *info, const iso_frf_result *r)
 {
   json_t *root = json_object (), *params = json_object (), *arr, *o;
   const iso_model_type *T = iso_model_type_of (info->model);
@@ -171,7 +161,6 @@ cli_write_json_mult (const char *path, const cli_run_info *info,
   const char *const *pn = iso_model_pnames (info->model);
   const double *opt = iso_model_options (info->model);
   size_t i, k;
-  int st;
   const nsys *S = nsys_of_type (T);
 
   json_object_set_new (root, "model", json_string (T->name));
@@ -312,14 +301,29 @@ cli_write_json_mult (const char *path, const cli_run_info *info,
   json_object_set_new (root, "stability_checks",
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
+  return root;
+}
+
+int
+cli_write_json_mult (const char *path, const cli_run_info *info,
+                     const iso_frf_result *r, size_t nmu,
+                     const double *mu_re, const double *mu_im, char *err,
+                     size_t errlen)
+{
+  json_t *root = cli_frf_json (info, r);
+  int st;
   if (mu_re != NULL && mu_im != NULL && nmu > 0)
     cli_json_mult (root, r, nmu, mu_re, mu_im);
-
-  st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
-                                      | JSON_REAL_PRECISION (12),
-                       err, errlen);
+  st = cli_json_write (root, path, CLI_FRF_JSON_FLAGS, err, errlen);
   json_decref (root);
   if (st != 0)
     return -1;
   return 0;
+}
+
+int
+cli_write_json (const char *path, const cli_run_info *info,
+                const iso_frf_result *r, char *err, size_t errlen)
+{
+  return cli_write_json_mult (path, info, r, 0, NULL, NULL, err, errlen);
 }

@@ -1,0 +1,129 @@
+"""isocont.folds and isocont.mount against the CLI's JSON (README tour)."""
+import numpy as np
+
+import isocont
+from conftest import cli_json, src
+
+
+def test_folds_tour_equals_cli(cli, tmp_path):
+    # tour: folds duffing --set zeta=0.05 --param F --range 0.01:0.2 --harmonics 1
+    r = isocont.folds("duffing", param="F", range=(0.01, 0.2), harmonics=1,
+                      zeta=0.05)
+    _, d = cli_json(["folds", "duffing", "--set", "zeta=0.05", "--param", "F",
+                     "--range", "0.01:0.2", "--harmonics", "1"], tmp_path)
+    assert r.status == d["status"] and r.param == d["param"] == "F"
+    assert r.folds_at_start == d["folds_at_start"]
+    assert len(r.curves) == len(d["curves"])
+    for c, dc in zip(r.curves, d["curves"]):
+        assert c["status"] == dc["status"]
+        for k in ("param", "Omega", "A1"):
+            ref = np.array([p[k] for p in dc["points"]], dtype=float)
+            assert c[k].dtype == np.float64 and c[k].shape == ref.shape
+            # the CLI's JSON has 12 significant digits
+            assert np.allclose(c[k], ref, rtol=1e-11, atol=0)
+    cusp = np.array([[p["param"], p["Omega"], p["A1"]] for p in d["cusps"]])
+    assert len(d["cusps"]) == 1
+    assert np.allclose([r.cusps["param"][0], r.cusps["Omega"][0],
+                        r.cusps["A1"][0]], cusp[0], rtol=1e-11)
+
+
+def test_mount_modal_tour_equals_cli(cli, tmp_path):
+    # tour: mount modal --model examples/mount/thesis_table2.json
+    path = src("examples/mount/thesis_table2.json")
+    r = isocont.mount("modal", path)
+    _, d = cli_json(["mount", "modal", "--model", path], tmp_path)
+    for k in ("frequencies_hz", "loss_factors", "modes",
+              "effective_mass_fraction", "effective_mass"):
+        a = np.asarray(d[k], dtype=float)
+        assert r[k].dtype == np.float64 and r[k].shape == a.shape, k
+        assert np.allclose(r[k], a, rtol=1e-9, atol=1e-12), k
+    assert np.allclose(r["elastic_centre"]["position"],
+                       d["elastic_centre"]["position"], rtol=1e-9, atol=1e-12)
+
+
+def test_mount_static_and_harmonic_tour_equal_cli(cli, tmp_path):
+    # tour: mount harmonic --model examples/mount/thesis_table2.json
+    #       --axis Z --range 5:60
+    path = src("examples/mount/thesis_table2.json")
+    h = isocont.mount("harmonic", path, axis="Z", range=(5, 60))
+    _, d = cli_json(["mount", "harmonic", "--model", path, "--axis", "Z",
+                     "--range", "5:60"], tmp_path)
+    assert h.axis == d["axis"] == "z"
+    assert list(h.points) == list(d["points"])
+    for loc, e in d["points"].items():
+        assert np.allclose(h.points[loc]["freq_hz"], e["freq_hz"], rtol=1e-11)
+        for a in "xyz":
+            for k in ("mag", "phase_deg"):
+                got = h.points[loc][a][k]
+                assert got.dtype == np.float64
+                assert np.allclose(got, e[a][k], rtol=1e-10, atol=1e-12)
+    s = isocont.mount("static", path)
+    _, d = cli_json(["mount", "static", "--model", path], tmp_path, "s.json")
+    assert np.allclose(s.cg, d["cg"], rtol=1e-10, atol=1e-18)
+    assert set(s.isolators) == set(d["isolators"])
+    for name, e in d["isolators"].items():
+        for k in ("global", "local"):
+            assert np.allclose(s.isolators[name][k], e[k], rtol=1e-10,
+                               atol=1e-18)
+
+
+def test_taylor_map_tour_equals_cli(cli, tmp_path):
+    # tour: taylor-map --orders 3 --Zhat 0.030,0.034,0.036,0.040
+    #       --xi 0.015,0.017,0.02,0.022 --harmonics 1
+    zh, xi = [0.030, 0.034, 0.036, 0.040], [0.015, 0.017, 0.02, 0.022]
+    r = isocont.taylor_map(orders=[3], Zhat=zh, xi=xi, harmonics=1)
+    _, d = cli_json(["taylor-map", "--orders", "3", "--Zhat",
+                     ",".join(map(str, zh)), "--xi", ",".join(map(str, xi)),
+                     "--harmonics", "1", "--quiet"], tmp_path)
+    assert r.status == d["status"] and r.orders == d["orders"] == [3]
+    assert r.cells == len(d["cells"]) == 16 and r.E.shape == (16, 1)
+    for i, c in enumerate(d["cells"]):
+        for k in ("delta", "gamma", "xi", "Zhat", "Zhat_cubic"):
+            assert abs(r[k][i] - c[k]) <= 1e-11 * abs(c[k])
+        assert abs(r.exact_Tmax[i] - c["exact"]["Tmax"]) <= 1e-11 * c["exact"]["Tmax"]
+        o = c["orders"]["3"]
+        if o.get("unbounded"):
+            assert r.unbounded[i, 0] == 1 and np.isnan(r.E[i, 0])
+        else:
+            assert abs(r.E[i, 0] - o["E"]) <= 1e-10 * max(1.0, abs(o["E"]))
+            assert abs(r.Tmax[i, 0] - o["Tmax"]) <= 1e-11 * o["Tmax"]
+
+
+def test_optimise_tour_equals_cli(cli, tmp_path):
+    # tour: optimise friction2 --preset table3-6 --set Zhat=0.045
+    #       --vars Fs:1:40 --objective peak --harmonics 1 (a short run:
+    #       --maxeval 6; the optimum itself is checked by tests/t_opt_fs)
+    r = isocont.optimise("friction2", preset="table3-6", Zhat=0.045,
+                         vars="Fs:1:40", objective="peak", harmonics=1,
+                         maxeval=6)
+    _, d = cli_json(["optimise", "friction2", "--preset", "table3-6", "--set",
+                     "Zhat=0.045", "--vars", "Fs:1:40", "--objective", "peak",
+                     "--harmonics", "1", "--maxeval", "6", "--quiet"],
+                    tmp_path)
+    for k in ("model", "algorithm", "objective_spec", "evaluations",
+              "failed_evaluations", "traces", "direct_solves", "status",
+              "status_text", "nlopt_result", "verified", "folds"):
+        assert r[k] == d[k], k
+    assert abs(r.design["Fs"] - d["design"]["Fs"]) <= 1e-11 * d["design"]["Fs"]
+    assert abs(r.objective - d["objective"]) <= 1e-11 * d["objective"]
+    for k, v in d["groups"].items():
+        assert abs(r.groups[k] - v) <= 1e-11 * abs(v)
+    assert r.history["x"].shape == (r.evaluations, 1)
+    assert r.A1.dtype == np.float64 and abs(r.A1.max() - r.peak["A1"]) < 1e-6
+
+
+def test_mount_random_equals_cli(cli, tmp_path):
+    path = src("examples/mount/thesis_table2.json")
+    psd = src("examples/mount/psd_mil810_example.txt")
+    r = isocont.mount("random", path, psd=psd, axis="Z")
+    _, d = cli_json(["mount", "random", "--model", path, "--psd", psd,
+                     "--axis", "Z"], tmp_path)
+    assert r.axis == d["axis"] and list(r.range_hz) == d["range_hz"]
+    assert abs(r.input_grms - d["input_grms"]) <= 1e-11 * d["input_grms"]
+    assert list(r.grms) == list(d["grms"])
+    for loc, g in d["grms"].items():
+        for a in "xyz":
+            assert abs(r.grms[loc][a] - g[a]) <= 1e-11 * abs(g[a])
+    # the response PSD integrates to the grms (trapezoid on the grid)
+    z = np.trapz(r.psd["cg"]["z"], r.freq_hz)
+    assert abs(np.sqrt(z) - r.grms["cg"]["z"]) <= 1e-9 * r.grms["cg"]["z"]
