@@ -78,5 +78,16 @@ AC_SUBST([MPI_LIBS])
 AC_SUBST([MPIRUN])
 AM_CONDITIONAL([HAVE_MPI], [test "x$with_mpi" != xno])
 
+# Optional libmicrohttpd for "isocont serve" (the local design server,
+# doc/serve.md); without it the command says it was not built and why.
+PKG_CHECK_MODULES([MHD], [libmicrohttpd >= 0.9.71],
+  [have_mhd=yes
+   AC_DEFINE([HAVE_MHD], [1], [Define to 1 to build isocont serve (libmicrohttpd)])],
+  [have_mhd=no
+   AC_MSG_WARN([libmicrohttpd not found: isocont serve is not built (apt-get install libmicrohttpd-dev)])])
+AM_CONDITIONAL([HAVE_MHD], [test "x$have_mhd" = xyes])
+AC_PATH_PROG([NODE], [node], [])
+AC_SUBST([NODE])
+
 AC_CONFIG_FILES([Makefile libcont.pc libiso.pc libopt.pc])
 AC_OUTPUT

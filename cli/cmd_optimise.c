@@ -103,7 +103,29 @@ typedef struct
   int on;
   size_t done, total;
   double t0, last;
+  const opt_problem *op; /* for the live history (NULL until allocated) */
+  FILE *live;            /* ISOCONT_LIVE_HISTORY stream, or NULL       */
+  size_t nlive;          /* history records already written to it      */
 } opt_progress;
+
+/* The live history for a front end (isocont serve, doc/serve.md): when
+ * the environment variable ISOCONT_LIVE_HISTORY names an open file
+ * descriptor, every evaluation is written to it as it finishes, one line
+ * "index,objective,status" (objective NaN when it failed). */
+static void
+opt_live (opt_progress *pg)
+{
+  if (pg->live == NULL || pg->op == NULL)
+    return;
+  for (; pg->nlive < opt_problem_nhistory (pg->op); pg->nlive++)
+    {
+      const opt_record *r = opt_problem_history (pg->op, pg->nlive);
+      if (r != NULL)
+        fprintf (pg->live, "%zu,%.10g,%d\n", r->index, r->objective,
+                 r->status);
+    }
+  fflush (pg->live);
+}
 
 /* opt_params.stop, polled after every evaluation: the progress line
  * (every 0.25 s, from the first when forced) and the end of the
@@ -112,6 +134,8 @@ static int
 opt_stop (void *data)
 {
   opt_progress *pg = data;
+  if (pg != NULL)
+    opt_live (pg);
   if (pg != NULL && pg->on)
     {
       double t = cli_progress_clock ();
@@ -490,7 +514,14 @@ cli_optimise (int argc, char **argv)
                * (par.multistart > 0 ? par.multistart : 1);
   prog.t0 = prog.last = cli_progress_clock ();
   par.stop_data = &prog;
+  prog.op = NULL;
+  prog.live = NULL;
+  prog.nlive = 0;
+  if (getenv ("ISOCONT_LIVE_HISTORY") != NULL
+      && atoi (getenv ("ISOCONT_LIVE_HISTORY")) > 2)
+    prog.live = fdopen (atoi (getenv ("ISOCONT_LIVE_HISTORY")), "w");
   op = opt_problem_alloc (T, &par, &st);
+  prog.op = op;
   if (op == NULL)
     {
       fprintf (stderr, "isocont optimise: %s\n", opt_strerror (st));
@@ -531,6 +562,7 @@ cli_optimise (int argc, char **argv)
       goto usage_err;
     }
   st = opt_problem_solve (op, x0s ? x0 : NULL);
+  opt_live (&prog);
   if (prog.on && prog.last > prog.t0)
     cli_progress_clear ();
   r = opt_problem_result (op);

@@ -34,3 +34,29 @@ cli_isocont_LDADD = optim/libopt.la isolators/libiso.la libcont/libcont.la \
 	$(GSL_LIBS) $(JANSSON_LIBS) $(NLOPT_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) \
 	$(MPI_LIBS) -lm
 cli_isocont_LDFLAGS = $(AM_LDFLAGS) $(OPENMP_CFLAGS)
+
+# "isocont serve" (cli/serve/, doc/serve.md): the local design server on
+# libmicrohttpd, its page (page.html + page.css + page.js, embedded by
+# embed.sh into one self-contained document); without libmicrohttpd a stub
+# says why the command is missing.
+SERVE_PAGE = cli/serve/page.html cli/serve/page.css cli/serve/page.js
+EXTRA_DIST += $(SERVE_PAGE) cli/serve/embed.sh
+if HAVE_MHD
+cli_isocont_SOURCES += cli/serve/serve.h cli/serve/serve_main.c \
+	cli/serve/serve_http.c cli/serve/serve_api.c cli/serve/serve_job.c \
+	cli/serve/serve_files.c cli/serve/serve_models.c
+nodist_cli_isocont_SOURCES = cli/serve/serve_assets.c
+BUILT_SOURCES += cli/serve/serve_assets.c
+CLEANFILES += cli/serve/serve_assets.c
+cli_isocont_CFLAGS += $(MHD_CFLAGS) -I$(top_srcdir)/cli
+cli_isocont_LDADD += $(MHD_LIBS) -lpthread
+EXTRA_DIST += cli/serve/serve_stub.c
+cli/serve/serve_assets.c: $(SERVE_PAGE) $(top_srcdir)/cli/serve/embed.sh
+	@$(MKDIR_P) cli/serve
+	$(AM_V_GEN)$(SHELL) $(top_srcdir)/cli/serve/embed.sh $(top_srcdir)/cli/serve > $@-t && mv $@-t $@
+else
+cli_isocont_SOURCES += cli/serve/serve_stub.c
+EXTRA_DIST += cli/serve/serve.h cli/serve/serve_main.c cli/serve/serve_http.c \
+	cli/serve/serve_api.c cli/serve/serve_job.c cli/serve/serve_files.c \
+	cli/serve/serve_models.c
+endif
