@@ -258,3 +258,11 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+# ---- isocont serve: hostile requests, concurrent clients, cancelled jobs
+# (t_serve), and the page in headless chromium over the DevTools protocol
+# (t_serve_browser.sh; skipped without node, chromium or libmicrohttpd)
+check_PROGRAMS += tests/t_serve
+TESTS += tests/t_serve tests/t_serve_browser.sh
+tests_t_serve_CFLAGS = $(AM_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_serve_LDADD = $(JANSSON_LIBS) -lpthread -lm
+EXTRA_DIST += tests/t_serve_browser.sh tests/browser/serve_tour.js

@@ -146,7 +146,7 @@ for (const b of document.querySelectorAll('header nav button')) {
 function view () { return document.querySelector('section.view.on').id; }
 
 /* ---- isolator designer ------------------------------------------------ */
-const iso = { models: [], model: null, touched: new Map(), res: null, pins: [], ctl: null, t0: 0, timer: 0 };
+const iso = { models: [], model: null, touched: new Map(), res: null, pins: [], ctl: null, t0: 0, timer: 0, seq: 0 };
 const PIN_COLORS = ['#868e96', '#e599f7', '#74c0fc', '#ffa94d'];
 
 function isoArgs (cmd) {
@@ -254,12 +254,13 @@ async function runFrf () {
   for (const el of document.querySelectorAll('.err')) el.classList.remove('err');
   let r;
   try {
-    r = await api('/api/run', { argv, slot: sess + '-frf' }, ctl.signal);
+    r = await api('/api/run', { argv, slot: sess + '-frf', seq: ++iso.seq }, ctl.signal);
   } catch (e) {
     if (e.name !== 'AbortError') $('#frfmsg').textContent = 'server unreachable: ' + e;
     return;
   }
-  if (ctl !== iso.ctl || r.cancelled) return;
+  if (ctl !== iso.ctl) return;
+  if (r.cancelled) { iso.t0 = t0; schedule(); return; } /* the newest was cancelled: again */
   if (r.command) $('#cmd').textContent = r.command;
   $('#frfmsg').textContent = r.status === 0 ? '' : r.message || r.stderr;
   if (!r.csv) { markField(r.message || ''); $('#frfstat').textContent = `exit ${r.status}`; return; }
@@ -326,7 +327,7 @@ $('#dl-json').addEventListener('click', () => iso.res && download('frf.json', 'a
 $('#dl-png').addEventListener('click', () => { const s = $('#frfplot svg'); if (s) svgToPng(s, 'frf.png'); });
 
 /* ---- mount designer --------------------------------------------------- */
-const mount = { obj: null, name: '', timer: 0, ctl: null, gen: 0 };
+const mount = { obj: null, name: '', timer: 0, ctl: null, gen: 0, seq: 0 };
 const ISO_FIELDS = [['position', 3, 'm'], ['stiffness', 3, 'N/m'], ['loss_factor', 1, '–'], ['orientation.zyx_deg', 3, 'deg']];
 function getPath (o, path) { return path.split('.').reduce((a, k) => (a == null ? a : a[k]), o); }
 function setPath (o, path, v) {
@@ -406,7 +407,8 @@ async function mountRun () {
   const ctl = mount.ctl = new AbortController(), gen = ++mount.gen;
   const text = JSON.stringify(mount.obj, null, 1), name = mount.name || 'mount.json';
   const ax = $('#maxis').value;
-  const run = (slot, argv) => api('/api/run', { argv, slot: sess + slot, text, text_name: name }, ctl.signal);
+  const seq = ++mount.seq;
+  const run = (slot, argv) => api('/api/run', { argv, slot: sess + slot, seq, text, text_name: name }, ctl.signal);
   drawSketch();
   let rs;
   try {
@@ -418,6 +420,7 @@ async function mountRun () {
     ]);
   } catch (e) { if (e.name !== 'AbortError') $('#mmsg').textContent = 'server unreachable: ' + e; return; }
   if (gen !== mount.gen) return;
+  if (rs.some((r) => r.cancelled)) { mountSchedule(); return; }
   const [mo, ha, ra, sh] = rs;
   const bad = rs.find((r) => r.status !== 0 && !r.cancelled);
   $('#mmsg').textContent = bad ? bad.message : '';

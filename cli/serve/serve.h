@@ -54,13 +54,15 @@ void serve_jobs_shutdown (void);
 
 /* Runs argv (argv[0] = the subcommand, NULL-terminated) as a child of
  * this binary in a new scratch directory, under slot (a client's name for
- * its job; a new job in a busy slot cancels the running one).  When live
+ * its job; a new job in a busy slot cancels the running one; seq > 0 is
+ * the client's sequence number of the request in the slot: a request
+ * with a lower number than one already seen is superseded at once).  When live
  * is set the child's live history (ISOCONT_LIVE_HISTORY) is collected for
  * serve_job_poll.  files: name/content pairs written into the scratch
  * directory before the start (NULL-terminated; may be NULL).  Blocks
  * until the child ends; fills res.  Returns 0, or -1 when the job could
  * not start (busy, no memory; message in res->err). */
-int serve_job_run (const char *slot, char *const argv[],
+int serve_job_run (const char *slot, double seq, char *const argv[],
                    const char *const files[], int live, serve_result *res);
 
 /* Cancels the job of slot: stop = 1 sends SIGTERM (the CLI writes what

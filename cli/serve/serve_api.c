@@ -279,6 +279,12 @@ result_json (const serve_result *res, const char *cmd, int live,
     }
   snprintf (first, sizeof first, "%.*s", (int) (k < 1000 ? k : 1000),
             m != NULL ? m : "");
+  if (first[0] == '\0' && res->cancelled)
+    snprintf (first, sizeof first, "isocont serve: cancelled (a newer request "
+              "of the same slot, or /api/cancel)");
+  else if (first[0] == '\0' && res->timed_out)
+    snprintf (first, sizeof first, "isocont serve: stopped at the time bound "
+              "(--timeout)");
   json_object_set_new (o, "ok", json_boolean (res->status == 0));
   json_object_set_new (o, "status", json_integer (res->status));
   json_object_set_new (o, "message", json_string (first));
@@ -490,7 +496,8 @@ serve_api_run (const serve_conf *c, json_t *req, int *http)
       files[0] = "input.json";
       files[1] = text;
     }
-  if (serve_job_run (slot, (char *const *) words, uses_text ? files : NULL,
+  if (serve_job_run (slot, json_number_value (json_object_get (req, "seq")),
+                     (char *const *) words, uses_text ? files : NULL,
                      commands[ci].live, &res) != 0)
     {
       out = fail (http, 503, res.err != NULL ? res.err : "isocont serve: busy");

@@ -33,6 +33,11 @@ typedef struct
   int used;
   char slot[SERVE_SLOTLEN + 1];
   unsigned long gen;  /* which job of the slot this is                  */
+  unsigned long latest; /* the newest request of the slot: only it may
+                           start; older waiting ones give up          */
+  double latest_seq;    /* the client's sequence number of it (requests
+                           on different connections may arrive out of
+                           order: a lower number never supersedes)    */
   int running;
   int kill_sig;       /* 0, or the signal the waiter must send          */
   int cancelled;
@@ -49,7 +54,7 @@ static struct
   unsigned long counter;
   slot_state s[SERVE_MAX_SLOTS];
 } J = { PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, NULL, 0, 0,
-        { { 0, "", 0, 0, 0, 0, 0, NULL } } };
+        { { 0, "", 0, 0, 0.0, 0, 0, 0, 0, NULL } } };
 
 static double
 now (void)
@@ -102,11 +107,18 @@ slot_get (const char *name, int create)
   return freeslot;
 }
 
+/* Returns once the job has ended and its place is free (a request after
+ * the cancel is served at once), or after 10 s (a stopped optimisation
+ * finishes its evaluation first; the time bound still applies). */
 int
 serve_job_cancel (const char *slot, int stop)
 {
   slot_state *s;
   int was = 0;
+  unsigned long gen;
+  struct timespec dl;
+  clock_gettime (CLOCK_REALTIME, &dl);
+  dl.tv_sec += 10;
   pthread_mutex_lock (&J.mu);
   s = slot_get (slot, 0);
   if (s != NULL && s->running)
@@ -114,6 +126,10 @@ serve_job_cancel (const char *slot, int stop)
       s->kill_sig = stop ? SIGTERM : SIGKILL;
       s->cancelled = 1;
       was = 1;
+      gen = s->gen;
+      while (s->running && s->gen == gen)
+        if (pthread_cond_timedwait (&J.cv, &J.mu, &dl) == ETIMEDOUT)
+          break;
     }
   pthread_mutex_unlock (&J.mu);
   return was;
@@ -220,17 +236,35 @@ write_files (const char *dir, const char *const files[])
 /* Takes a job place (waiting at most queue_wait s) and the slot; kills
  * the slot's running job.  Returns the slot or NULL (busy). */
 static slot_state *
-job_enter (const char *slot, unsigned long *gen)
+job_enter (const char *slot, double seq, unsigned long *gen,
+           int *superseded)
 {
   slot_state *s;
   struct timespec dl;
   double wait = J.conf->queue_wait;
+  unsigned long me;
   clock_gettime (CLOCK_REALTIME, &dl);
   dl.tv_sec += (time_t) wait;
   pthread_mutex_lock (&J.mu);
+  me = ++J.counter;
   s = slot_get (slot, 1);
+  if (s != NULL && seq > 0 && seq < s->latest_seq)
+    {
+      *superseded = 1; /* a newer request of the slot came first */
+      pthread_mutex_unlock (&J.mu);
+      return NULL;
+    }
+  if (s != NULL)
+    {
+      s->latest = me;
+      s->latest_seq = seq;
+    }
   if (s != NULL && s->running)
-    s->kill_sig = SIGKILL, s->cancelled = 1; /* superseded */
+    {
+      s->kill_sig = SIGKILL; /* superseded: ends within a poll period */
+      s->cancelled = 1;
+      dl.tv_sec += 2;
+    }
   while (s != NULL && (J.running >= J.conf->max_jobs || s->running))
     {
       if (pthread_cond_timedwait (&J.cv, &J.mu, &dl) == ETIMEDOUT)
@@ -238,9 +272,14 @@ job_enter (const char *slot, unsigned long *gen)
           s = NULL;
           break;
         }
-      s = slot_get (slot, 1);
-      if (s != NULL && s->running && s->kill_sig == 0)
-        s->kill_sig = SIGKILL, s->cancelled = 1;
+      s = slot_get (slot, 0);
+      if (s == NULL || s->latest != me)
+        {
+          /* a newer request of the slot came while this one waited */
+          *superseded = 1;
+          s = NULL;
+          break;
+        }
     }
   if (s != NULL)
     {
@@ -248,7 +287,7 @@ job_enter (const char *slot, unsigned long *gen)
       s->running = 1;
       s->kill_sig = 0;
       s->cancelled = 0;
-      s->gen = *gen = ++J.counter;
+      s->gen = *gen = me;
       s->nlive = 0;
     }
   pthread_mutex_unlock (&J.mu);
@@ -370,7 +409,7 @@ job_wait (pid_t pid, int fo, int fe, int fl, slot_state *s,
 }
 
 int
-serve_job_run (const char *slot, char *const argv[],
+serve_job_run (const char *slot, double seq, char *const argv[],
                const char *const files[], int live, serve_result *res)
 {
   int po[2] = { -1, -1 }, pe[2] = { -1, -1 }, pl[2] = { -1, -1 };
@@ -379,6 +418,7 @@ serve_job_run (const char *slot, char *const argv[],
   size_t i, ne = 0;
   slot_state *s;
   unsigned long gen = 0;
+  int superseded = 0;
   pid_t pid;
   extern char **environ;
   memset (res, 0, sizeof *res);
@@ -413,7 +453,16 @@ serve_job_run (const char *slot, char *const argv[],
   for (i = 0; argv[i] != NULL && i < SERVE_MAX_ARGS; i++)
     args[i + 1] = argv[i];
   args[i + 1] = NULL;
-  s = job_enter (slot, &gen);
+  s = job_enter (slot, seq, &gen, &superseded);
+  if (s == NULL && superseded)
+    {
+      free (envp);
+      res->cancelled = 1;
+      res->out = strdup ("");
+      res->err = strdup ("isocont serve: superseded by a newer request of "
+                         "the same slot");
+      return 0;
+    }
   if (s == NULL)
     {
       free (envp);

@@ -22,7 +22,7 @@ serve_usage (FILE *fp)
 {
   fprintf (fp,
 "usage: isocont serve [--port N] [--bind ADDRESS] [--jobs N] [--timeout S]\n"
-"                     [--quiet]\n"
+"                     [--wait S] [--quiet]\n"
 "\n"
 "Serves the interactive designer (isolator FRF, six-DOF mount, optimiser,\n"
 "report) as one self-contained page at http://ADDRESS:N/ with a JSON API\n"
@@ -34,6 +34,8 @@ serve_usage (FILE *fp)
 "                  another address lets other machines run jobs here)\n"
 "  --jobs N        jobs computed at once (default 2; the others wait)\n"
 "  --timeout S     seconds a job may run before it is stopped (default 120)\n"
+"  --wait S        seconds a request waits for a job place before it is\n"
+"                  answered 503 busy (default 30; 0: at once)\n"
 "  --quiet         no request log on stderr\n");
 }
 
@@ -65,7 +67,7 @@ int
 cli_serve (int argc, char **argv)
 {
   const char *bind = "127.0.0.1", *tmpdir = getenv ("TMPDIR");
-  long port = 8080, jobs = 2, timeout = 120;
+  long port = 8080, jobs = 2, timeout = 120, wait = 30;
   int a, bound = 0;
   char err[512];
   ssize_t n;
@@ -93,6 +95,12 @@ cli_serve (int argc, char **argv)
       else if (strcmp (argv[a], "--timeout") == 0)
         {
           if (int_arg ("--timeout", v, 1, 86400, &timeout) != 0)
+            return CLI_EUSAGE;
+          a++;
+        }
+      else if (strcmp (argv[a], "--wait") == 0)
+        {
+          if (int_arg ("--wait", v, 0, 3600, &wait) != 0)
             return CLI_EUSAGE;
           a++;
         }
@@ -138,7 +146,7 @@ cli_serve (int argc, char **argv)
     }
   conf.max_jobs = (int) jobs;
   conf.timeout = (double) timeout;
-  conf.queue_wait = 30.0;
+  conf.queue_wait = (double) wait;
   signal (SIGPIPE, SIG_IGN);
   serve_jobs_init (&conf);
   if (serve_http_start (&conf, bind, (int) port, &bound, err, sizeof err)
