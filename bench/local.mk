@@ -23,3 +23,6 @@ EXTRA_DIST += bench/bench_si_scale.sh
 # none / Hill / variational
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
+# isocont serve: slider -> redrawn FRF in the browser, Duffing H 7 and QZS
+# H 5 (sh bench/bench_serve.sh; node and chromium)
+EXTRA_DIST += bench/bench_serve.sh bench/bench_serve.js

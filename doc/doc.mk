@@ -7,7 +7,7 @@
 # Every subcommand (and every mount analysis) is run with --help at build
 # time, so the reference cannot drift from the binary.
 DOC_COMMANDS = frf demo models validate mount identify optimise taylor-map \
-	folds sweep plot report
+	folds sweep plot report serve
 DOC_MOUNT_ANALYSES = modal static harmonic random shock
 DOC_GEN = $(SHELL) $(top_srcdir)/doc/gen-help.sh
 
@@ -15,7 +15,8 @@ dist_man_MANS = doc/isocont.1
 nodist_man_MANS = doc/isocont-frf.1 doc/isocont-demo.1 doc/isocont-models.1 \
 	doc/isocont-validate.1 doc/isocont-mount.1 doc/isocont-identify.1 \
 	doc/isocont-optimise.1 doc/isocont-taylor-map.1 doc/isocont-folds.1 \
-	doc/isocont-sweep.1 doc/isocont-plot.1 doc/isocont-report.1
+	doc/isocont-sweep.1 doc/isocont-plot.1 doc/isocont-report.1 \
+	doc/isocont-serve.1
 noinst_DATA = doc/cli.md
 
 doc/cli.md: cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
@@ -32,6 +33,7 @@ $(nodist_man_MANS): cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
 CLEANFILES += doc/cli.md $(nodist_man_MANS) doc/Doxyfile doc/doxygen.log
 EXTRA_DIST += doc/gen-help.sh doc/README.md doc/.gitignore doc/models.md doc/methods.md \
 	doc/errata.md doc/validation.md doc/systems.md doc/mount-nonlinear.md doc/Doxyfile.in doc/doxygen-filter.sh doc/api-main.md
+EXTRA_DIST += doc/serve.md
 
 # ---- API reference: make doc ------------------------------------------
 # Doxygen over the installed headers; warnings are errors.  Without

@@ -374,8 +374,9 @@ main (void)
   snprintf (isocont, sizeof isocont, "%s/cli/isocont", tb ? tb : ".");
   if (realpath (isocont, path) != NULL)
     snprintf (isocont, sizeof isocont, "%.4000s", path);
-  snprintf (path, sizeof path, "%s serve --help > /dev/null 2>&1", isocont);
-  if (system (path) != 0)
+  snprintf (path, sizeof path, "%s serve --help 2>&1 | grep -q 'Not built'",
+            isocont);
+  if (system (path) == 0)
     {
       tap_skip ("isocont serve", "built without libmicrohttpd "
                 "(apt-get install libmicrohttpd-dev, then ./configure)");

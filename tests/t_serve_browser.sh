@@ -12,7 +12,7 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 . "$(dirname "$0")/tap.sh"
 tap_tmpdir t_serve_browser
 why=""
-"$ISOCONT" serve --help > /dev/null 2>&1 || why="isocont built without libmicrohttpd (apt-get install -y libmicrohttpd-dev)"
+"$ISOCONT" serve --help 2>/dev/null | grep -q "Not built" && why="isocont built without libmicrohttpd (apt-get install -y libmicrohttpd-dev)"
 NODE=$(command -v node || command -v nodejs)
 [ -n "$why" ] || [ -n "$NODE" ] || why="node not installed (apt-get install -y nodejs)"
 CHROMIUM=""

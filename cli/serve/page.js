@@ -232,7 +232,7 @@ function selectModel (name) {
 function schedule () {
   if (!iso.t0) iso.t0 = performance.now();
   clearTimeout(iso.timer);
-  iso.timer = setTimeout(runFrf, 15);
+  iso.timer = setTimeout(runFrf, 8);
 }
 function markField (msg) {
   for (const el of document.querySelectorAll('#params .err')) el.classList.remove('err');

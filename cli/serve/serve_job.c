@@ -435,7 +435,7 @@ serve_job_run (const char *slot, double seq, char *const argv[],
    * locale), without the progress and live-history settings it sets */
   for (i = 0; environ[i] != NULL; i++)
     ;
-  envp = malloc ((i + 3) * sizeof *envp);
+  envp = malloc ((i + 4) * sizeof *envp);
   if (envp == NULL)
     {
       res->err = strdup ("isocont serve: out of memory");
@@ -446,6 +446,9 @@ serve_job_run (const char *slot, double seq, char *const argv[],
         && strncmp (environ[i], "ISOCONT_LIVE_HISTORY=", 21) != 0)
       envp[ne++] = environ[i];
   envp[ne++] = (char *) "ISOCONT_PROGRESS=0";
+  if (getenv ("OPENBLAS_NUM_THREADS") == NULL)
+    envp[ne++] = (char *) "OPENBLAS_NUM_THREADS=1"; /* no BLAS thread pool
+                                                      started per job */
   if (live)
     envp[ne++] = (char *) "ISOCONT_LIVE_HISTORY=3";
   envp[ne] = NULL;

@@ -10,24 +10,63 @@
 #include "iso.h"
 #include "serve.h"
 
-/* The slider of a parameter: logarithmic over two decades around a
- * positive default (every positive group and SI value of the table is a
- * scale: stiffness, mass, damping, amplitude), linear [0, 1] around a zero
- * default, none for a derived value or an option (a number field only).
- * The CLI validates whatever value is sent. */
-static json_t *
-slider (const iso_param_info *p)
+/* 1 if the model accepts name = v with every other setting at its
+ * default (the model's own validation: iso_model_set + iso_model_build). */
+static int
+valid (const iso_model_type *T, const char *name, double v)
 {
-  if (p->kind == ISO_OPTION || isnan (p->def))
+  iso_model *m = iso_model_alloc (T);
+  int st = m != NULL ? iso_model_set (m, name, v) : CONT_ENOMEM;
+  if (st == CONT_OK)
+    st = iso_model_build (m);
+  iso_model_free (m);
+  return st == CONT_OK;
+}
+
+/* The valid end of [good, bad] (good accepted, bad refused), by
+ * bisection (geometric when log) to 1e-4 relative. */
+static double
+valid_end (const iso_model_type *T, const char *name, double good, double bad,
+           int log)
+{
+  int k;
+  for (k = 0; k < 40; k++)
+    {
+      double mid = log ? sqrt (good * bad) : 0.5 * (good + bad);
+      if (fabs (bad - good) <= 1e-4 * fabs (good) + 1e-12)
+        break;
+      if (valid (T, name, mid))
+        good = mid;
+      else
+        bad = mid;
+    }
+  return good;
+}
+
+/* The slider of a parameter: logarithmic over two decades around a
+ * positive default (the positive groups and SI values of the table are
+ * scales: stiffness, mass, damping, amplitude), linear [0, 1] around a
+ * zero default, each end pulled in to the values the model accepts (its
+ * validation, e.g. delta = L0/a > 1 of the QZS isolator); none for a
+ * derived value or an option (a number field only).  The CLI validates
+ * whatever value is sent. */
+static json_t *
+slider (const iso_model_type *T, const iso_param_info *p)
+{
+  double lo, hi, d = p->def;
+  int log = d > 0;
+  if (p->kind == ISO_OPTION || isnan (d) || !valid (T, p->name, d))
     return json_null ();
-  if (p->def > 0)
-    return json_pack ("{s:s,s:f,s:f}", "scale", "log", "min", p->def / 10.0,
-                      "max", p->def * 10.0);
-  if (p->def == 0)
-    return json_pack ("{s:s,s:f,s:f}", "scale", "lin", "min", 0.0, "max",
-                      1.0);
-  return json_pack ("{s:s,s:f,s:f}", "scale", "lin", "min", 2.0 * p->def,
-                    "max", -2.0 * p->def);
+  lo = log ? d / 10.0 : d == 0 ? 0.0 : 2.0 * d;
+  hi = log ? d * 10.0 : d == 0 ? 1.0 : -2.0 * d;
+  if (!valid (T, p->name, lo))
+    lo = valid_end (T, p->name, d, lo, log);
+  if (!valid (T, p->name, hi))
+    hi = valid_end (T, p->name, d, hi, log);
+  if (!(hi > lo))
+    return json_null ();
+  return json_pack ("{s:s,s:f,s:f}", "scale", log ? "log" : "lin", "min", lo,
+                    "max", hi);
 }
 
 static json_t *
@@ -57,7 +96,7 @@ model_json (const iso_model_type *T)
           ps, json_pack ("{s:s,s:s,s:s,s:o,s:s,s:o}", "name", p->name, "kind",
                          kinds[k], "unit", p->unit, "default",
                          isfinite (p->def) ? json_real (p->def) : json_null (),
-                         "doc", p->doc, "slider", slider (p)));
+                         "doc", p->doc, "slider", slider (T, p)));
     }
   json_object_set_new (m, "params", ps);
   for (i = 0; (alias = iso_model_type_alias (T, i, &param)) != NULL; i++)
