@@ -151,6 +151,7 @@ const PIN_COLORS = ['#868e96', '#e599f7', '#74c0fc', '#ffa94d'];
 
 function isoArgs (cmd) {
   const a = [cmd || 'frf', iso.model.name];
+  if (iso.model.name === 'system') a.push('--model', $('#sysfile').value);
   const pre = $('#preset').value;
   if (pre) a.push('--preset', pre);
   for (const [k, v] of iso.touched) a.push('--set', `${k}=${v}`);
@@ -224,6 +225,7 @@ function selectModel (name) {
   $('#range').value = '';
   $('#range').placeholder = iso.model.range ? iso.model.range.join(':') : 'W0:W1';
   $('#mdoc').textContent = iso.model.doc;
+  $('#sysrow').style.display = iso.model.name === 'system' ? '' : 'none';
   buildParams();
   schedule();
 }
@@ -307,7 +309,7 @@ function listEvents (j) {
 }
 $('#model').addEventListener('change', () => selectModel($('#model').value));
 $('#preset').addEventListener('change', () => { iso.touched = new Map(); buildParams(); schedule(); });
-for (const id of ['#harm', '#range', '#stab']) $(id).addEventListener('change', schedule);
+for (const id of ['#harm', '#range', '#stab', '#sysfile']) $(id).addEventListener('change', schedule);
 for (const id of ['#logx', '#logy']) $(id).addEventListener('change', drawFrf);
 $('#reset').addEventListener('click', () => { iso.touched = new Map(); buildParams(); schedule(); });
 $('#pin').addEventListener('click', () => {
@@ -372,6 +374,8 @@ $('#mtext').addEventListener('change', () => {
 });
 async function mountFiles () {
   const files = await api('/api/files');
+  const sys = files.filter((f) => f.endsWith('.json') && !/mount/.test(f));
+  $('#sysfile').innerHTML = sys.map((f) => `<option>${esc(f)}</option>`).join('');
   const sel = $('#mfile');
   sel.innerHTML = files.map((f) => `<option>${esc(f)}</option>`).join('');
   const pref = files.find((f) => /thesis_table2\.json$/.test(f)) || files.find((f) => /mount/.test(f));

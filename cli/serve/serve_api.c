@@ -82,7 +82,7 @@ static const struct
     { "--json", "out.json", "--history", "history.csv", "--quiet", NULL }, 1 },
   { "mount", 2, mount_rules,
     { "--csv", "out.csv", "--json", "out.json", NULL, NULL }, 0 },
-  { "report", 1, report_rules, { "--out", "report", "--quiet", NULL, NULL, NULL },
+  { "report", 1, report_rules, { "--out", "report", NULL, NULL, NULL, NULL },
     0 },
   { "models", 1, none_rules, { NULL, NULL, NULL, NULL, NULL, NULL }, 0 },
 };

@@ -320,8 +320,10 @@ child (const char *dir, int out, int err, int live, char *const argv[],
   dup2 (err, 2);
   if (live >= 0)
     dup2 (live, 3);
+#ifndef __SANITIZE_ADDRESS__ /* AddressSanitizer reserves terabytes */
   rl.rlim_cur = rl.rlim_max = (rlim_t) 2 << 30; /* 2 GiB of memory */
   setrlimit (RLIMIT_AS, &rl);
+#endif
   rl.rlim_cur = rl.rlim_max = 64 << 20;         /* 64 MiB per file  */
   setrlimit (RLIMIT_FSIZE, &rl);
   if (chdir (dir) != 0)

@@ -49,7 +49,10 @@ function cdp (method, params, sessionId) {
   const m = { id: ++id, method, params: params || {} };
   if (sessionId) m.sessionId = sessionId;
   toB.write(JSON.stringify(m) + '\0');
-  return new Promise((resolve, reject) => waiting.set(m.id, { resolve, reject }));
+  return new Promise((resolve, reject) => {
+    const t = setTimeout(() => reject(new Error(method + ': no answer in 60 s')), 60000);
+    waiting.set(m.id, { resolve: (v) => { clearTimeout(t); resolve(v); }, reject: (e) => { clearTimeout(t); reject(e); } });
+  });
 }
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 let S;
@@ -149,6 +152,12 @@ async function type (sel, text) {
     ok(await until("document.querySelector('#miso input.err') === null && document.querySelector('#mmsg').textContent === ''", 20000), 'corrected: the error goes');
     ok(await until("document.querySelector('#msketch svg') !== null && document.querySelector('#mharm svg') !== null", 5000), 'three-view sketch and transmissibility drawn');
     ok(await shot('serve-mount.png') > 10000, 'screenshot of the mount designer');
+    // the report opens in a new window: kept here (a background tab
+    // would stop this page's frames, and so its screenshots)
+    await ev("window.open = (u) => { window.isocontOpened = u; return null; }, 1");
+    await click('#report');
+    ok(await until("isocontStats.report && isocontStats.report.status === 0 && isocontStats.report.html.includes('data:image') && String(window.isocontOpened).startsWith('blob:')", 60000),
+      'Report: the HTML report of the edited mount, its images inlined');
 
     // optimiser: friction isolator 2 of Table 3-6, the slip force
     await click('#tab-iso');
