@@ -442,6 +442,20 @@ main (void)
     free (b);
   }
 
+  /* saving: a .json under the start directory, atomically */
+  {
+    char *b = NULL;
+    int code = post (port, "/api/save", "{\"path\":\"saved.json\",\"text\":"
+                     "\"{\\\"body\\\": {}}\"}", &b);
+    snprintf (path, sizeof path, "%s/saved.json", dir);
+    fp = fopen (path, "r");
+    tap_ok (code == 200 && fp != NULL, "/api/save writes saved.json in the "
+            "start directory (%d %.200s)", code, b ? b : "");
+    if (fp != NULL)
+      fclose (fp);
+    free (b);
+  }
+
   /* 8 concurrent clients */
   {
     client c[8];
