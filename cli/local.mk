@@ -56,6 +56,7 @@ cli/serve/serve_assets.c: $(SERVE_PAGE) $(top_srcdir)/cli/serve/embed.sh
 	$(AM_V_GEN)$(SHELL) $(top_srcdir)/cli/serve/embed.sh $(top_srcdir)/cli/serve > $@-t && mv $@-t $@
 else
 cli_isocont_SOURCES += cli/serve/serve_stub.c
+cli_isocont_CFLAGS += -I$(top_srcdir)/cli
 EXTRA_DIST += cli/serve/serve.h cli/serve/serve_main.c cli/serve/serve_http.c \
 	cli/serve/serve_api.c cli/serve/serve_job.c cli/serve/serve_files.c \
 	cli/serve/serve_models.c
