@@ -18,7 +18,8 @@ function esc (s) {
 }
 function fmt (v, p) {
   if (v === null || v === undefined || !isFinite(v)) return '–';
-  return Number(v).toPrecision(p || 4).replace(/\.?0+(e|$)/, '$1');
+  const s = Number(v).toPrecision(p || 4);
+  return s.includes('.') ? s.replace(/\.?0+(e|$)/, '$1') : s; /* 100 stays 100 */
 }
 function download (name, type, data) {
   const a = document.createElement('a');
