@@ -30,3 +30,6 @@ bench_bench_cont_LDADD = $(BENCH_LIBS)
 noinst_PROGRAMS += bench/bench_python_c
 bench_bench_python_c_LDADD = $(BENCH_LIBS)
 EXTRA_DIST += bench/bench_python.sh bench/bench_python.py
+# isocont serve: slider -> redrawn FRF in the browser, Duffing H 7 and QZS
+# H 5 (sh bench/bench_serve.sh; node and chromium)
+EXTRA_DIST += bench/bench_serve.sh bench/bench_serve.js

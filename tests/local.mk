@@ -282,3 +282,11 @@ tests_t_backbone_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 check_PROGRAMS += tests/t_orbit
 TESTS += tests/t_orbit
 tests_t_orbit_LDADD = $(TEST_LIBS_ISO)
+# ---- isocont serve: hostile requests, concurrent clients, cancelled jobs
+# (t_serve), and the page in headless chromium over the DevTools protocol
+# (t_serve_browser.sh; skipped without node, chromium or libmicrohttpd)
+check_PROGRAMS += tests/t_serve
+TESTS += tests/t_serve tests/t_serve_browser.sh
+tests_t_serve_CFLAGS = $(AM_CFLAGS) $(JANSSON_CFLAGS)
+tests_t_serve_LDADD = $(JANSSON_LIBS) -lpthread -lm
+EXTRA_DIST += tests/t_serve_browser.sh tests/browser/serve_tour.js
