@@ -106,6 +106,11 @@ tests_t_folds_search_CPPFLAGS = $(AM_CPPFLAGS) \
 	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
 TESTS += tests/t_hset_cli.sh
 EXTRA_DIST += tests/t_hset_cli.sh
+# branch switching: period-2 branches from a period doubling (against
+# time integration), attractor scans
+check_PROGRAMS += tests/t_switch_pd
+TESTS += tests/t_switch_pd
+tests_t_switch_pd_LDADD = $(TEST_LIBS_ISO)
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \

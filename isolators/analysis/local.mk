@@ -15,8 +15,13 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_map_folds.c \
 	isolators/analysis/iso_sweep.c \
 	isolators/analysis/rubber_identify.h \
-	isolators/analysis/rubber_identify.c
+	isolators/analysis/rubber_identify.c \
+	isolators/analysis/iso_branch.h \
+	isolators/analysis/iso_branch_internal.h \
+	isolators/analysis/iso_branch.c \
+	isolators/analysis/iso_branch_model.c \
+	isolators/analysis/iso_branch_pd.c
 ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
 isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
 isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
-pkginclude_HEADERS += isolators/analysis/iso_frf.h isolators/analysis/iso_map.h isolators/analysis/rubber_identify.h
+pkginclude_HEADERS += isolators/analysis/iso_frf.h isolators/analysis/iso_map.h isolators/analysis/rubber_identify.h isolators/analysis/iso_branch.h

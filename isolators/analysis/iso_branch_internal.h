@@ -1,0 +1,58 @@
+/* isolators/analysis/iso_branch_internal.h -- shared by iso_branch*.c (not
+ * installed): the period-N machinery of iso_branch.h. */
+#ifndef ISO_BRANCH_INTERNAL_H
+#define ISO_BRANCH_INTERNAL_H
+
+#include "iso_branch.h"
+
+/* Growable scratch owned by iso_subharm (callbacks of the period-N
+ * model borrow it; one thread at a time). */
+typedef struct
+{
+  double *v;
+  size_t cap;
+} sh_buf;
+
+struct iso_subharm
+{
+  const iso_model *m;      /* the model (borrowed)                       */
+  size_t N;                /* period in excitation periods               */
+  size_t np;               /* parameters of m                            */
+  size_t off;              /* offset of m's data in the period-N data    */
+  iso_model_type T;        /* the period-N type (type_data = this)       */
+  char name[80];
+  iso_model *ms;           /* the period-N model                         */
+  iso_frf_params par;      /* its trace options                          */
+  iso_frf *f;
+  const hb_plan *hp;       /* base plan                                  */
+  size_t n;
+  sh_buf th, fx, xo;       /* scratch of the callbacks                   */
+  double *pv;              /* np values: p of the callbacks              */
+  double *xa, *xb;         /* n values: scratch of outputs and starts    */
+  double *ps;              /* np values: p of iso_subharm_* calls        */
+};
+
+/* Builds sh->T (the period-N type of sh->m) and sh->ms.  Returns
+ * CONT_OK or an error. */
+int iso_subharm_build_model (iso_subharm *sh);
+
+/* The base-plan T-periodic part of Xs (harmonics N k only) into X1,
+ * re-indexed as harmonic k, on the same base plan. */
+void iso_subharm_periodic_part (const iso_subharm *sh, const double Xs[],
+                                double X1[]);
+
+/* Dense LU with partial pivoting of the n x n row-major A (overwritten
+ * by its factors, piv[n] the row swaps).  A pivot below tiny times the
+ * largest entry is replaced by that value (inverse iteration on a
+ * singular matrix).  Returns CONT_OK or CONT_ESING (A is zero). */
+int iso_branch_lu (size_t n, double A[], size_t piv[]);
+/* Solves with the factors of iso_branch_lu: b overwritten by x. */
+void iso_branch_lusolve (size_t n, const double A[], const size_t piv[],
+                         double b[]);
+/* The part of Xs on the base harmonics j that are not multiples of N
+ * (the period-N content): its 2-norm, and if ref != NULL the cosine of
+ * the angle with that part of ref (0 when either is zero). */
+double iso_subharm_content (const iso_subharm *sh, const double Xs[],
+                            const double ref[], double *cosang);
+
+#endif /* ISO_BRANCH_INTERNAL_H */
