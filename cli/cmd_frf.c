@@ -13,6 +13,7 @@
 #include "flq.h"
 #include "nsys.h"
 #include "out.h"
+#include "branches.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -62,6 +63,14 @@ frf_usage (FILE *fp)
 "  --plot-phase        the plot also has the phase in a panel below\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
+"  --switch pd|bp|all  branch switching at the detected bifurcations: the\n"
+"                      period-2 branch of every period doubling (harmonic\n"
+"                      balance on Omega/2) and the other branch through every\n"
+"                      branch point (also the symmetry-breaking pitchfork of\n"
+"                      an odd-harmonic branch); JSON \"branches\", own colour\n"
+"                      in the plot; the step is capped at ds_max / 5 so that\n"
+"                      close event pairs are not stepped over (unless --ds or\n"
+"                      --ds-max is given)\n"
 "  --quiet             no summary and no progress\n"
 "  --help              this text\n"
 "\n"
@@ -232,6 +241,8 @@ cli_frf (int argc, char **argv)
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
   int range_set = 0, ds_set = 0, hz = 0, hauto = 0, range_auto = 0;
+  int sw = 0; /* --switch: CLI_SWITCH_* mask */
+  cli_branches branches = { 0, NULL, 0, "" };
   cli_units units;
   iso_frf_auto_info ainfo;
   iso_frf_params par = iso_frf_params_default ();
@@ -239,7 +250,7 @@ cli_frf (int argc, char **argv)
   iso_model *m = NULL;
   iso_frf *f = NULL;
   iso_frf_result *r = NULL;
-  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL };
+  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL };
   progress_state ps;
   char err[512];
 
@@ -274,7 +285,9 @@ cli_frf (int argc, char **argv)
       { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
       { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL },
       { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
-        NULL, NULL }
+        NULL, NULL },
+      { "--switch", NULL, 0, cli_opt_choice, &sw, (void *) cli_choice_switch,
+        0, 0, "--switch: 'pd', 'bp' or 'all', not '%s'", NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -360,6 +373,17 @@ cli_frf (int argc, char **argv)
     }
   else
     cli_system_samples (m, &par);
+  if (sw != 0)
+    {
+      /* branch switching needs the coefficients and the located events */
+      par.store_coeffs = 1;
+      if (!ds_set)
+        {
+          par.cont.ds_max /= 5.0;
+          if (par.cont.ds > par.cont.ds_max)
+            par.cont.ds = par.cont.ds_max;
+        }
+    }
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     {
@@ -464,6 +488,15 @@ cli_frf (int argc, char **argv)
              "see stability_disagreements in the JSON and doc/methods.md, "
              "\"Stability from the variational equation\"\n",
              r->nstab_disagree, r->nstab_checks, r->stab_disagree[0]);
+  if (sw != 0 && r->X != NULL && !cli_interrupted ())
+    {
+      int sb = cli_branches_switch (m, &par, r, iso_frf_plan (f),
+                                    (unsigned) sw, &branches);
+      if (sb != CONT_OK || branches.nskipped > 0)
+        fprintf (stderr, "isocont frf: warning: branch switching: %s\n",
+                 branches.note[0] ? branches.note : iso_strerror (sb));
+    }
+  info.branches = sw != 0 ? &branches : NULL;
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);
@@ -543,12 +576,14 @@ cli_frf (int argc, char **argv)
         fprintf (o, "  unstable for Omega in [%.12g, %.12g]\n",
                  r->unstable[2 * i], r->unstable[2 * i + 1]);
       frf_summary_cover (o, r, par.nh, hauto);
+      cli_branches_summary (o, &branches);
       if (demo)
         fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);
     }
   if (ret == CLI_EINTR) /* an I/O error (3) takes precedence */
     ret = cli_interrupt_exit ("frf", r->npoints, NULL);
 out:
+  cli_branches_free (&branches);
   iso_frf_result_free (r);
   iso_frf_free (f);
   cli_close_model (m, owned);

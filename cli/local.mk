@@ -25,7 +25,9 @@ cli_isocont_SOURCES = \
 	cli/cmd_sweep.c \
 	cli/cmd_optimise.c \
 	cli/cmd_plot.c \
-	cli/cmd_report.c
+	cli/cmd_report.c \
+	cli/branches.h \
+	cli/frf_branches.c
 # OpenMP and MPI (optional, ./configure --with-mpi) drive the map and sweep
 # subcommands.
 cli_isocont_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS) $(NLOPT_CFLAGS) \

@@ -38,6 +38,8 @@ typedef struct
   const cli_units *units; /* physical units, or NULL (none) */
   int plot_phase; /* 1: the plot has a phase panel below (--plot-phase) */
   const iso_frf_auto_info *range_auto; /* --range auto: what it did; NULL */
+  const struct cli_branches *branches; /* frf --switch: the branches traced
+                                          (cli/branches.h), or NULL */
 } cli_run_info;
 
 /* Where a peak lies, for the outputs: "maximum", "grid", "range end", or

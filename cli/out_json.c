@@ -5,6 +5,7 @@
 #include <jansson.h>
 #include "nsys.h"
 #include "out.h"
+#include "branches.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -102,6 +103,56 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
                        json_integer ((json_int_t) r->hconv_recommended));
   json_object_set_new (o, "ok", json_boolean (r->hconv_ok));
   json_object_set_new (root, "harmonic_convergence", o);
+}
+
+/* "branches": the branches of frf --switch (cli/branches.h), each
+ * {kind, N, from{type, Omega, A1}, points[{Omega, A1, A_sub, stable}],
+ * folds[{Omega, A1, A_sub}], status, message}. */
+static void
+cli_json_branches (json_t *root, const cli_branches *B)
+{
+  json_t *arr = json_array ();
+  size_t i, k;
+  for (i = 0; i < B->n; i++)
+    {
+      const iso_branch *b = B->b[i];
+      json_t *o = json_object (), *from = json_object ();
+      json_t *pts = json_array (), *folds = json_array ();
+      json_object_set_new (o, "kind", json_string (cli_branch_kind (b)));
+      json_object_set_new (o, "N", json_integer ((json_int_t) b->N));
+      json_object_set_new (from, "type", json_string (cont_event_name (
+                                             (cont_event) b->from_type)));
+      json_object_set_new (from, "Omega", jnum (b->from_omega));
+      json_object_set_new (from, "A1", jnum (b->from_A1));
+      json_object_set_new (o, "from", from);
+      for (k = 0; k < b->npoints; k++)
+        {
+          json_t *q = json_object ();
+          json_object_set_new (q, "Omega", jnum (b->omega[k]));
+          json_object_set_new (q, "A1", jnum (b->A1[k]));
+          json_object_set_new (q, "A_sub", jnum (b->A_sub[k]));
+          json_object_set_new (q, "stable", jstable (b->stable[k]));
+          json_array_append_new (pts, q);
+        }
+      json_object_set_new (o, "points", pts);
+      for (k = 0; k < b->nfolds; k++)
+        {
+          json_t *q = json_object ();
+          size_t j = b->folds[k];
+          json_object_set_new (q, "Omega", jnum (b->omega[j]));
+          json_object_set_new (q, "A1", jnum (b->A1[j]));
+          json_object_set_new (q, "A_sub", jnum (b->A_sub[j]));
+          json_array_append_new (folds, q);
+        }
+      json_object_set_new (o, "folds", folds);
+      json_object_set_new (o, "status", json_string (b->status == CONT_OK
+                                                     ? "ok"
+                                                     : iso_strerror (
+                                                         b->status)));
+      json_object_set_new (o, "message", json_string (b->message));
+      json_array_append_new (arr, o);
+    }
+  json_object_set_new (root, "branches", arr);
 }
 
 int
@@ -256,6 +307,8 @@ cli_write_json (const char *path, const cli_run_info *info,
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
 
+  if (info->branches != NULL)
+    cli_json_branches (root, info->branches);
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),
                        err, errlen);

@@ -19,6 +19,7 @@
 #include <string.h>
 #include "nsys.h"
 #include "out.h"
+#include "branches.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -119,6 +120,74 @@ put_blocks (FILE *fp, const iso_frf_result *r, int phase)
   else
     fprintf (fp, "NaN NaN\n");
   fprintf (fp, "EOD\n");
+}
+
+/* ---- the branches of frf --switch (cli/branches.h), each in its own
+ * colour: the Omega/N component of a period-N branch (A1 of a branch
+ * through a branch point), stable solid, unstable dashed. ---- */
+static const char *const branch_colour[] = { "#9467bd", "#ff7f0e", "#17becf",
+                                             "#8c564b", "#e377c2" };
+
+static void
+put_branch_part (FILE *fp, const iso_branch *b, int want)
+{
+  size_t i;
+  int open = 0, any = 0;
+  const double *y = b->N > 1 ? b->A_sub : b->A1;
+  for (i = 1; i < b->npoints; i++)
+    {
+      int cls = (b->stable[i - 1] != 0) && (b->stable[i] != 0);
+      if (cls == want && y[i - 1] > 0.0 && y[i] > 0.0)
+        {
+          if (!open)
+            fprintf (fp, "%.10g %.10g\n", b->omega[i - 1], y[i - 1]);
+          fprintf (fp, "%.10g %.10g\n", b->omega[i], y[i]);
+          open = any = 1;
+        }
+      else if (open)
+        {
+          fprintf (fp, "\n");
+          open = 0;
+        }
+    }
+  if (!any)
+    fprintf (fp, "NaN NaN\n");
+}
+
+static void
+put_branch_blocks (FILE *fp, const cli_run_info *info)
+{
+  size_t i;
+  for (i = 0; info->branches != NULL && i < info->branches->n; i++)
+    {
+      fprintf (fp, "$bstable%zu << EOD\n", i);
+      put_branch_part (fp, info->branches->b[i], 1);
+      fprintf (fp, "EOD\n$bunstable%zu << EOD\n", i);
+      put_branch_part (fp, info->branches->b[i], 0);
+      fprintf (fp, "EOD\n");
+    }
+}
+
+/* The plot clauses of the branches (amplitude panel only). */
+static void
+put_branch_plot (FILE *fp, const cli_run_info *info, int phase)
+{
+  size_t i, nc = sizeof branch_colour / sizeof branch_colour[0];
+  for (i = 0; !phase && info->branches != NULL && i < info->branches->n; i++)
+    {
+      const iso_branch *b = info->branches->b[i];
+      char title[96];
+      if (b->N > 1)
+        snprintf (title, sizeof title, "%s: Ω/%zu component",
+                  cli_branch_kind (b), b->N);
+      else
+        snprintf (title, sizeof title, "branch from the %s at Ω = %.4g",
+                  cont_event_name ((cont_event) b->from_type), b->from_omega);
+      fprintf (fp, ", \\\n     $bstable%zu using 1:2 with lines lw 2 lc rgb "
+               "'%s' title '%s', \\\n     $bunstable%zu using 1:2 with lines "
+               "lw 2 dt 2 lc rgb '%s' notitle", i, branch_colour[i % nc], title,
+               i, branch_colour[i % nc]);
+    }
 }
 
 /* The Omega range the branch covers. */
@@ -225,9 +294,11 @@ put_plot (FILE *fp, const cli_run_info *info, int phase)
            "plot $stable%d using 1:2 with lines lw 2 lc rgb '#1f60b4' title '%s', \\\n"
            "     $unstable%d using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'unstable', \\\n"
            "     $folds%d using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'folds', \\\n"
-           "     $peak%d using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'\n",
+           "     $peak%d using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '#2ca02c' title 'peak'",
            phase, (info->par->stability == ISO_FRF_STAB_NONE) ? "branch" : "stable",
            phase, phase, phase);
+  put_branch_plot (fp, info, phase);
+  fprintf (fp, "\n");
 }
 
 /* The whole script after the terminal and output. */
@@ -238,6 +309,7 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
   int panels = info->plot_phase ? 2 : 1;
   char xl[256], yl[256];
   put_blocks (fp, r, 0);
+  put_branch_blocks (fp, info);
   if (panels == 2)
     put_blocks (fp, r, 1);
   cli_frf_labels (info->model, xl, yl, sizeof xl);
@@ -246,6 +318,8 @@ put_script (FILE *fp, const cli_run_info *info, const iso_frf_result *r)
       fprintf (fp, "set title '%s, H = %zu' noenhanced\n", T->name,
                info->par->nh);
       put_axes (fp, info, r, 1);
+      if (info->branches != NULL && info->branches->n > 0)
+        fprintf (fp, "set bmargin %zu\n", 6 + info->branches->n);
       put_plot (fp, info, 0);
       return;
     }

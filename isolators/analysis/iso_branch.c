@@ -60,7 +60,7 @@ iso_subharm_alloc (const iso_model *m, size_t N, const iso_frf_params *par,
   int st = CONT_OK;
   if (status)
     *status = CONT_EINVAL;
-  if (m == NULL || sys == NULL || N < 2 || N > 64
+  if (m == NULL || sys == NULL || N < 1 || N > 64
       || iso_model_type_of (m)->output == NULL)
     return NULL;
   if (sys->fdres != NULL || sys->hill_d1 != NULL)
@@ -217,7 +217,7 @@ iso_subharm_output (iso_subharm *sh, const double Xs[], double Omega,
   double r0, i0, r1, i1;
   size_t i, ndof;
   int st;
-  if (sh == NULL || Xs == NULL)
+  if (sh == NULL || Xs == NULL || (sh->N == 1 && A_sub && !A1))
     return CONT_EINVAL;
   ndof = hb_plan_ndof (sh->hp);
   memcpy (sh->ps, iso_model_p (sh->m), sh->np * sizeof *sh->ps);
@@ -244,7 +244,7 @@ iso_subharm_output (iso_subharm *sh, const double Xs[], double Omega,
   if (st == CONT_OK)
     st = out_c (sh, sh->xa, &r1, &i1, &o);
   if (st == CONT_OK && A_sub)
-    *A_sub = hypot (r1 - r0, i1 - i0);
+    *A_sub = sh->N == 1 ? *A1 : hypot (r1 - r0, i1 - i0);
   return st;
 }
 
@@ -254,9 +254,27 @@ typedef struct
 {
   iso_subharm *sh;
   const double *ref; /* the start orbit */
+  const double *dir, *z0; /* projection test (n + 1 values) or NULL */
   double smax;       /* largest period-N content of the part so far */
   int merged;        /* 1: stopped because it merged back */
 } merge_watch;
+
+/* The watch's measure of point X at omega_b: the period-N content (c its
+ * cosine with the start's), or the projection on dir (c its sign
+ * relative to the start's). */
+static double
+watch_measure (const merge_watch *w, const double X[], double wb, double *c)
+{
+  size_t i, n = w->sh->n;
+  double p;
+  if (w->dir == NULL)
+    return iso_subharm_content (w->sh, X, w->ref, c);
+  p = w->dir[n] * (wb - w->z0[n]);
+  for (i = 0; i < n; i++)
+    p += w->dir[i] * (X[i] - w->z0[i]);
+  *c = p;
+  return fabs (p);
+}
 
 static int
 watch_merge (const iso_frf_result *r, void *data)
@@ -265,8 +283,8 @@ watch_merge (const iso_frf_result *r, void *data)
   double c, s;
   if (r->X == NULL || r->npoints < 2)
     return 0;
-  s = iso_subharm_content (w->sh, r->X + (r->npoints - 1) * r->ncoef, w->ref,
-                           &c);
+  s = watch_measure (w, r->X + (r->npoints - 1) * r->ncoef,
+                     r->omega[r->npoints - 1], &c);
   if (s > w->smax)
     w->smax = s;
   if (s < SH_MERGE_SHARE * w->smax || c < 0.0)
@@ -301,6 +319,26 @@ branch_append (iso_subharm *sh, iso_branch *b, const iso_frf_result *r,
       b->npoints++;
     }
   return CONT_OK;
+}
+
+/* A period-N branch turns in Omega where it merges with the T-periodic
+ * one (Omega - Omega_PD grows with the square of its Omega/N part): such
+ * a turn is that period doubling (event PD), not a fold of the branch. */
+static void
+merge_vertices (iso_branch *b)
+{
+  size_t k, j = 0;
+  double amax = 0.0;
+  if (b->N < 2)
+    return;
+  for (k = 0; k < b->npoints; k++)
+    amax = fmax (amax, b->A_sub[k]);
+  for (k = 0; k < b->nfolds; k++)
+    if (b->A_sub[b->folds[k]] < SH_MERGE_SHARE * amax)
+      b->event[b->folds[k]] = CONT_EV_PD;
+    else
+      b->folds[j++] = b->folds[k];
+  b->nfolds = j;
 }
 
 static iso_branch *
@@ -340,6 +378,15 @@ int
 iso_subharm_trace (iso_subharm *sh, const double Xs0[], double Omega0,
                    int from_type, double from_A1, iso_branch **res)
 {
+  return iso_subharm_trace_dir (sh, Xs0, Omega0, from_type, from_A1, NULL,
+                                NULL, res);
+}
+
+int
+iso_subharm_trace_dir (iso_subharm *sh, const double Xs0[], double Omega0,
+                       int from_type, double from_A1, const double dir[],
+                       const double z0[], iso_branch **res)
+{
   iso_frf_result *rp[2] = { NULL, NULL };
   merge_watch w;
   iso_branch *b;
@@ -357,9 +404,13 @@ iso_subharm_trace (iso_subharm *sh, const double Xs0[], double Omega0,
   sh->ps[0] = wb;
   w.sh = sh;
   w.ref = sh->xb;
+  w.dir = dir;
+  w.z0 = z0;
   for (d = 0; d < 2; d++)
     {
-      w.smax = iso_subharm_content (sh, Xs0, NULL, NULL);
+      double c;
+      w.smax = watch_measure (&w, Xs0, wb, &c);
+      (void) c;
       w.merged = 0;
       iso_frf_set_watch (sh->f, watch_merge, &w);
       stp = iso_frf_trace_from (sh->f, sh->ps, sh->xb, wb, d == 0 ? -1 : 1,
@@ -387,6 +438,8 @@ iso_subharm_trace (iso_subharm *sh, const double Xs0[], double Omega0,
       if (branch_append (sh, b, rp[0], 1) != CONT_OK
           || branch_append (sh, b, rp[1], 0) != CONT_OK)
         st = CONT_EMODEL;
+      else
+        merge_vertices (b);
       b->status = st;
       if (st != CONT_OK)
         snprintf (b->message, sizeof b->message, "%s",

@@ -77,7 +77,8 @@ void iso_branch_free (iso_branch *b);
 typedef struct iso_subharm iso_subharm;
 
 /* Allocates it for the built model m (borrowed, must outlive it), period
- * N >= 2 and the options par of the primary trace (copied; NULL =
+ * N >= 1 (N = 1: the T-periodic orbits on all harmonics, for branch
+ * points) and the options par of the primary trace (copied; NULL =
  * defaults): the base plan has N par->nh harmonics (all of them, with
  * the mean) and at least N times the samples, the Omega range of par is
  * kept.  Returns NULL on error with *status (may be NULL): CONT_EINVAL,
@@ -127,6 +128,27 @@ int iso_subharm_trace (iso_subharm *sh, const double Xs0[], double Omega0,
  * CONT_EINVAL if sh has N != 2 or the mark is not a PD, CONT_ENOCONV when
  * no first point is found. */
 int iso_branch_from_pd (iso_subharm *sh, const iso_frf_result *r,
+                        const hb_plan *hp1, size_t ibif, iso_branch **res);
+
+/* The direction test of iso_branch_from_bp: |J_SS v| / max |J_SS| of the
+ * critical block at the branch point must be below this. */
+#define ISO_BRANCH_BP_TOL 1e-3
+
+/* Branch switching at a branch point r->bif[ibif] (any event type: a BP,
+ * or a stability change of an odd-harmonic branch that is a
+ * symmetry-breaking pitchfork) with sh of N = 1.  The bifurcating
+ * direction v (n + 1 values in (X, Omega)): on a primary branch of the
+ * odd set (hp1 HB_ODD) the null vector of the Jacobian block on the even
+ * harmonics and the mean (the symmetry-breaking direction); else the
+ * null vector of [[R_X, R_Omega], [t^T]] (t the primary's tangent), the
+ * second null vector of the augmented Jacobian.  The first point of the
+ * other branch solves R = 0, v . (z - z_BP) = eps; it is traced both
+ * ways until its projection on v changes sign (it crosses back through
+ * the branch point) or it leaves the range.  Kind ISO_BRANCH_BP (A_sub =
+ * A1).  Returns as iso_subharm_trace; CONT_ENOTSUP when the block is not
+ * singular there (not a branch point), CONT_ENOCONV when no first point
+ * is found. */
+int iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
                         const hb_plan *hp1, size_t ibif, iso_branch **res);
 
 #ifdef __cplusplus

@@ -55,4 +55,34 @@ void iso_branch_lusolve (size_t n, const double A[], const size_t piv[],
 double iso_subharm_content (const iso_subharm *sh, const double Xs[],
                             const double ref[], double *cosang);
 
+/* Null vector v (n values, zero outside S[0..m-1]) of the block J_SS of
+ * the n x n row-major J, by inverse iteration; *resid receives
+ * |J_SS v|_2 / max |J_SS| (small at a singular block).  CONT_OK or an
+ * error. */
+int iso_branch_null (size_t n, const double J[], const size_t S[], size_t m,
+                     double v[], double *resid);
+
+/* Newton in (X, omega_b) on the bordered system
+ *   R(X, omega_b) = 0,   v . (z - z0) - eps = 0,   z = (X, omega_b),
+ * v and z0 of n + 1 values, from X (n values) and *w (both updated), with
+ * sh's period-N model.  CONT_OK or CONT_ENOCONV (or a model error). */
+int iso_branch_bordered (iso_subharm *sh, const double v[], const double z0[],
+                         double eps, double X[], double *w);
+
+/* The first point of the branch leaving z0 = (X0, omega_b) along the unit
+ * direction v (n + 1 values): iso_branch_bordered from z0 + eps v with
+ * eps a few shares (5, 2, 10, 1, 20 %) of |X0|.  X (n values) and *w
+ * receive it.  CONT_OK or CONT_ENOCONV. */
+int iso_branch_start (iso_subharm *sh, const double v[], const double z0[],
+                      double X[], double *w);
+
+/* iso_subharm_trace with, when dir != NULL, a part ending where the
+ * projection dir . (z - z0) (n + 1 values, z = (X, omega_b)) changes sign
+ * or falls below a small share of its largest value (the other branch
+ * through a branch point crossing back), instead of the period-N
+ * content test. */
+int iso_subharm_trace_dir (iso_subharm *sh, const double Xs0[], double Omega0,
+                           int from_type, double from_A1, const double dir[],
+                           const double z0[], iso_branch **res);
+
 #endif /* ISO_BRANCH_INTERNAL_H */

@@ -18,20 +18,22 @@
 /* Newton iterations of the bordered start. */
 #define PD_NEWTON 40
 
-/* Null vector v (n values, zero outside S[0..m-1]) of the block J_SS of
- * the n x n Jacobian J, by inverse iteration. */
-static int
-null_vector (size_t n, const double J[], const size_t S[], size_t m,
-             double v[])
+int
+iso_branch_null (size_t n, const double J[], const size_t S[], size_t m,
+                 double v[], double *resid)
 {
   double *A = malloc (m * m * sizeof *A), *x = malloc (m * sizeof *x);
   size_t *piv = malloc (m * sizeof *piv), i, j, it;
+  double amax = 0.0, rr = 0.0;
   int st = CONT_ENOMEM;
   if (A && x && piv)
     {
       for (i = 0; i < m; i++)
         for (j = 0; j < m; j++)
-          A[i * m + j] = J[S[i] * n + S[j]];
+          {
+            A[i * m + j] = J[S[i] * n + S[j]];
+            amax = fmax (amax, fabs (A[i * m + j]));
+          }
       st = iso_branch_lu (m, A, piv);
       for (i = 0; i < m; i++)
         x[i] = 1.0 + 0.1 * (double) (i % 7);
@@ -53,141 +55,170 @@ null_vector (size_t n, const double J[], const size_t S[], size_t m,
           memset (v, 0, n * sizeof *v);
           for (i = 0; i < m; i++)
             v[S[i]] = x[i];
+          for (i = 0; i < m; i++)
+            {
+              double s = 0.0;
+              for (j = 0; j < m; j++)
+                s += J[S[i] * n + S[j]] * x[j];
+              rr += s * s;
+            }
         }
     }
+  if (resid)
+    *resid = amax > 0.0 ? sqrt (rr) / amax : HUGE_VAL;
   free (A);
   free (x);
   free (piv);
   return st;
 }
 
-/* Newton on the bordered system from (X, *w); X (n values) and *w updated.
- * B: (n + 1)^2 scratch, rhs: n + 1, J: n * n, R: n. */
+/* One Newton step of the bordered system into B (n1 x n1) and rhs. */
 static int
-bordered_newton (iso_subharm *sh, const double v[], const double Xpd[],
-                 double eps, double X[], double *w, double *B, double *rhs,
-                 double *J, double *R, size_t *piv)
+bordered_step (iso_subharm *sh, const double v[], const double z0[],
+               double eps, const double X[], double w, double *B,
+               double *rhs, double *J, double *R, double *rmax)
 {
   hb_model *hm = iso_frf_hb_model (sh->f);
-  size_t n = sh->n, n1 = n + 1, i, j, it;
-  double tol = sh->par.cont.epsabs_r, xtol = sh->par.cont.epsrel_x;
-  for (it = 0; it < PD_NEWTON; it++)
+  size_t n = sh->n, n1 = n + 1, i, j;
+  double g = v[n] * (w - z0[n]) - eps;
+  int st;
+  sh->ps[0] = w;
+  st = hb_model_jacobian (hm, X, sh->ps, 0, J, rhs);
+  if (st == CONT_OK)
+    st = hb_model_residual (hm, X, sh->ps, R);
+  if (st != CONT_OK)
+    return st < 0 ? st : CONT_ENOCONV;
+  *rmax = 0.0;
+  for (i = 0; i < n; i++)
     {
-      double rmax = 0.0, dmax = 0.0, xmax = 0.0, g = -eps;
-      int st;
-      sh->ps[0] = *w;
-      st = hb_model_jacobian (hm, X, sh->ps, 0, J, rhs);
-      if (st == CONT_OK)
-        st = hb_model_residual (hm, X, sh->ps, R);
-      if (st != CONT_OK)
-        return st < 0 ? st : CONT_ENOCONV;
-      for (i = 0; i < n; i++)
-        {
-          for (j = 0; j < n; j++)
-            B[i * n1 + j] = J[i * n + j];
-          B[i * n1 + n] = rhs[i];
-          B[n * n1 + i] = v[i];
-          g += v[i] * (X[i] - Xpd[i]);
-          if (fabs (R[i]) > rmax)
-            rmax = fabs (R[i]);
-          if (fabs (X[i]) > xmax)
-            xmax = fabs (X[i]);
-        }
-      B[n * n1 + n] = 0.0;
-      for (i = 0; i < n; i++)
-        rhs[i] = -R[i];
-      rhs[n] = -g;
-      if (!isfinite (rmax))
-        return CONT_ENAN;
-      if (iso_branch_lu (n1, B, piv) != CONT_OK)
-        return CONT_ESING;
-      iso_branch_lusolve (n1, B, piv, rhs);
-      for (i = 0; i < n; i++)
-        {
-          X[i] += rhs[i];
-          if (fabs (rhs[i]) > dmax)
-            dmax = fabs (rhs[i]);
-        }
-      *w += rhs[n];
-      if (!(*w > 0.0))
-        return CONT_ENOCONV;
-      if (rmax <= tol && dmax <= xtol * (1.0 + xmax))
-        return CONT_OK;
+      for (j = 0; j < n; j++)
+        B[i * n1 + j] = J[i * n + j];
+      B[i * n1 + n] = rhs[i];
+      B[n * n1 + i] = v[i];
+      g += v[i] * (X[i] - z0[i]);
+      *rmax = fmax (*rmax, fabs (R[i]));
     }
-  return CONT_ENOCONV;
+  B[n * n1 + n] = v[n];
+  for (i = 0; i < n; i++)
+    rhs[i] = -R[i];
+  rhs[n] = -g;
+  return isfinite (*rmax) ? CONT_OK : CONT_ENAN;
+}
+
+int
+iso_branch_bordered (iso_subharm *sh, const double v[], const double z0[],
+                     double eps, double X[], double *w)
+{
+  size_t n = sh->n, n1 = n + 1, i, it;
+  double tol = sh->par.cont.epsabs_r, xtol = sh->par.cont.epsrel_x;
+  double *B = malloc (n1 * n1 * sizeof *B), *rhs = malloc (n1 * sizeof *rhs);
+  double *J = malloc (n * n * sizeof *J), *R = malloc (n * sizeof *R);
+  size_t *piv = malloc (n1 * sizeof *piv);
+  int st = (B && rhs && J && R && piv) ? CONT_ENOCONV : CONT_ENOMEM;
+  for (it = 0; st == CONT_ENOCONV && it < PD_NEWTON; it++)
+    {
+      double rmax, dmax = 0.0, xmax = 0.0;
+      int s1 = bordered_step (sh, v, z0, eps, X, *w, B, rhs, J, R, &rmax);
+      if (s1 != CONT_OK)
+        st = s1;
+      else if (iso_branch_lu (n1, B, piv) != CONT_OK)
+        st = CONT_ESING;
+      else
+        {
+          iso_branch_lusolve (n1, B, piv, rhs);
+          for (i = 0; i < n; i++)
+            {
+              X[i] += rhs[i];
+              dmax = fmax (dmax, fabs (rhs[i]));
+              xmax = fmax (xmax, fabs (X[i]));
+            }
+          *w += rhs[n];
+          if (!(*w > 0.0))
+            st = CONT_EINVAL;
+          else if (rmax <= tol && dmax <= xtol * (1.0 + xmax))
+            st = CONT_OK;
+        }
+    }
+  free (B);
+  free (rhs);
+  free (J);
+  free (R);
+  free (piv);
+  return st == CONT_EINVAL ? CONT_ENOCONV : st;
 }
 
 int
 iso_branch_from_pd (iso_subharm *sh, const iso_frf_result *r,
                     const hb_plan *hp1, size_t ibif, iso_branch **res)
 {
-  static const double shares[] = { 0.05, 0.02, 0.1, 0.01, 0.2 };
-  size_t n, n1, i, m = 0, k, c, ndof, idx;
-  double *Xpd, *v, *X, *B, *rhs, *J, *R, Om, w = 0.0, scale = 0.0;
-  size_t *S, *piv;
-  int st = CONT_ENOCONV;
+  size_t n, i, m = 0, k, c, ndof, idx;
+  double *z0, *v, *J, *X, Om, w = 0.0, resid;
+  size_t *S;
+  int st;
   if (res)
     *res = NULL;
   if (sh == NULL || r == NULL || hp1 == NULL || res == NULL || sh->N != 2
       || ibif >= r->nbif || r->bif[ibif].type != CONT_EV_PD || r->X == NULL)
     return CONT_EINVAL;
   n = sh->n;
-  n1 = n + 1;
   ndof = hb_plan_ndof (sh->hp);
   idx = r->bif[ibif].index;
   Om = r->omega[idx];
-  Xpd = malloc (n * sizeof *Xpd);
-  v = malloc (n * sizeof *v);
+  z0 = calloc (n + 1, sizeof *z0);
+  v = calloc (n + 1, sizeof *v);
   X = malloc (n * sizeof *X);
-  B = malloc (n1 * n1 * sizeof *B);
-  rhs = malloc (n1 * sizeof *rhs);
   J = malloc (n * n * sizeof *J);
-  R = malloc (n * sizeof *R);
   S = malloc (n * sizeof *S);
-  piv = malloc (n1 * sizeof *piv);
-  if (!Xpd || !v || !X || !B || !rhs || !J || !R || !S || !piv)
+  if (!z0 || !v || !X || !J || !S)
     st = CONT_ENOMEM;
-  else if ((st = iso_subharm_embed (sh, hp1, r->X + idx * r->ncoef, Xpd))
+  else if ((st = iso_subharm_embed (sh, hp1, r->X + idx * r->ncoef, z0))
            == CONT_OK)
     {
+      z0[n] = Om / 2.0;
       memcpy (sh->ps, iso_model_p (sh->m), sh->np * sizeof *sh->ps);
-      sh->ps[0] = Om / 2.0;
-      st = hb_model_jacobian (iso_frf_hb_model (sh->f), Xpd, sh->ps, 0, J,
+      sh->ps[0] = z0[n];
+      st = hb_model_jacobian (iso_frf_hb_model (sh->f), z0, sh->ps, 0, J,
                               NULL);
+      /* the odd base harmonics: the critical block of a period doubling */
       for (k = 1; k <= hb_plan_nh (sh->hp); k += 2)
         for (c = HB_COS; c <= HB_SIN; c++)
           for (i = 0; i < ndof; i++)
             S[m++] = hb_plan_index (sh->hp, k, (int) c, i);
       if (st == CONT_OK)
-        st = null_vector (n, J, S, m, v);
-      for (i = 0; i < n; i++)
-        scale += Xpd[i] * Xpd[i];
-      scale = scale > 0.0 ? sqrt (scale) : 1e-3;
-      for (k = 0; st == CONT_OK && k < sizeof shares / sizeof shares[0]; k++)
-        {
-          double eps = shares[k] * scale;
-          for (i = 0; i < n; i++)
-            X[i] = Xpd[i] + eps * v[i];
-          w = Om / 2.0;
-          if (bordered_newton (sh, v, Xpd, eps, X, &w, B, rhs, J, R, piv)
-              == CONT_OK)
-            break;
-        }
-      if (st == CONT_OK && k == sizeof shares / sizeof shares[0])
-        st = CONT_ENOCONV;
+        st = iso_branch_null (n, J, S, m, v, &resid);
+      if (st == CONT_OK)
+        st = iso_branch_start (sh, v, z0, X, &w);
     }
   if (st == CONT_OK)
     st = iso_subharm_trace (sh, X, 2.0 * w, CONT_EV_PD, r->bif[ibif].A1, res);
   if (*res != NULL)
     (*res)->from_omega = Om;
-  free (Xpd);
+  free (z0);
   free (v);
   free (X);
-  free (B);
-  free (rhs);
   free (J);
-  free (R);
   free (S);
-  free (piv);
   return st;
+}
+
+int
+iso_branch_start (iso_subharm *sh, const double v[], const double z0[],
+                  double X[], double *w)
+{
+  static const double shares[] = { 0.05, 0.02, 0.1, 0.01, 0.2 };
+  size_t i, k, n = sh->n;
+  double scale = 0.0;
+  for (i = 0; i < n; i++)
+    scale += z0[i] * z0[i];
+  scale = scale > 0.0 ? sqrt (scale) : 1e-3;
+  for (k = 0; k < sizeof shares / sizeof shares[0]; k++)
+    {
+      double eps = shares[k] * scale;
+      for (i = 0; i < n; i++)
+        X[i] = z0[i] + eps * v[i];
+      *w = z0[n] + eps * v[n];
+      if (iso_branch_bordered (sh, v, z0, eps, X, w) == CONT_OK)
+        return CONT_OK;
+    }
+  return CONT_ENOCONV;
 }

@@ -20,7 +20,8 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_branch_internal.h \
 	isolators/analysis/iso_branch.c \
 	isolators/analysis/iso_branch_model.c \
-	isolators/analysis/iso_branch_pd.c
+	isolators/analysis/iso_branch_pd.c \
+	isolators/analysis/iso_branch_bp.c
 ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
 isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
 isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
