@@ -68,8 +68,8 @@ traced_end (const cli_branches *B, size_t N, double omega)
       const iso_branch *b = B->b[i];
       if (b->N != N || b->npoints == 0)
         continue;
-      if (fabs (b->omega[0] - omega) <= 1e-4 * omega
-          || fabs (b->omega[b->npoints - 1] - omega) <= 1e-4 * omega
+      if (fabs (b->omega[0] - omega) <= 2e-3 * omega
+          || fabs (b->omega[b->npoints - 1] - omega) <= 2e-3 * omega
           || fabs (b->from_omega - omega) <= 1e-9 * omega)
         return 1;
     }

@@ -111,6 +111,11 @@ EXTRA_DIST += tests/t_hset_cli.sh
 check_PROGRAMS += tests/t_switch_pd
 TESTS += tests/t_switch_pd
 tests_t_switch_pd_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_switch_bp
+TESTS += tests/t_switch_bp
+tests_t_switch_bp_LDADD = $(TEST_LIBS_ISO)
+tests_t_switch_bp_CPPFLAGS = $(AM_CPPFLAGS) \
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \

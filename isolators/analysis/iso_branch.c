@@ -172,25 +172,36 @@ iso_subharm_embed (const iso_subharm *sh, const hb_plan *hp1,
   return CONT_OK;
 }
 
+/* 1 if coefficient ix (harmonic k) belongs to the content. */
+static int
+in_content (const iso_subharm *sh, size_t ix, size_t k)
+{
+  return sh->mask ? sh->mask[ix] != 0 : k % sh->N != 0;
+}
+
 double
 iso_subharm_content (const iso_subharm *sh, const double Xs[],
                      const double ref[], double *cosang)
 {
   size_t k, i, c, ndof = hb_plan_ndof (sh->hp), nh = hb_plan_nh (sh->hp);
   double s = 0.0, r = 0.0, d = 0.0;
-  for (k = 1; k <= nh; k++)
-    if (k % sh->N != 0)
-      for (c = HB_COS; c <= HB_SIN; c++)
-        for (i = 0; i < ndof; i++)
-          {
-            size_t ix = hb_plan_index (sh->hp, k, (int) c, i);
-            s += Xs[ix] * Xs[ix];
-            if (ref)
-              {
-                r += ref[ix] * ref[ix];
-                d += ref[ix] * Xs[ix];
-              }
-          }
+  for (k = 0; k <= nh; k++)
+    for (c = HB_MEAN; c <= HB_SIN; c++)
+      for (i = 0; i < ndof; i++)
+        {
+          size_t ix;
+          if ((k == 0) != (c == HB_MEAN))
+            continue;
+          ix = hb_plan_index (sh->hp, k, (int) c, i);
+          if (ix == (size_t) -1 || !in_content (sh, ix, k))
+            continue;
+          s += Xs[ix] * Xs[ix];
+          if (ref)
+            {
+              r += ref[ix] * ref[ix];
+              d += ref[ix] * Xs[ix];
+            }
+        }
   if (cosang)
     *cosang = (s > 0.0 && r > 0.0) ? d / sqrt (s * r) : 0.0;
   return sqrt (s);
@@ -287,7 +298,7 @@ watch_merge (const iso_frf_result *r, void *data)
                      r->omega[r->npoints - 1], &c);
   if (s > w->smax)
     w->smax = s;
-  if (s < SH_MERGE_SHARE * w->smax || c < 0.0)
+  if (s < SH_MERGE_SHARE * w->smax || c < (w->dir ? 0.0 : -0.5))
     {
       w->merged = 1;
       return 1;
@@ -322,20 +333,23 @@ branch_append (iso_subharm *sh, iso_branch *b, const iso_frf_result *r,
 }
 
 /* A period-N branch turns in Omega where it merges with the T-periodic
- * one (Omega - Omega_PD grows with the square of its Omega/N part): such
- * a turn is that period doubling (event PD), not a fold of the branch. */
+ * one (Omega - Omega_PD grows with the square of its Omega/N part), and
+ * so does the other branch of a symmetric pitchfork: such a turn is that
+ * bifurcation (event PD or BP), not a fold of the branch. */
 static void
-merge_vertices (iso_branch *b)
+merge_vertices (const iso_subharm *sh, iso_branch *b)
 {
   size_t k, j = 0;
   double amax = 0.0;
-  if (b->N < 2)
+  if (sh->N < 2 && sh->mask == NULL)
     return;
   for (k = 0; k < b->npoints; k++)
-    amax = fmax (amax, b->A_sub[k]);
+    amax = fmax (amax, iso_subharm_content (sh, b->X + k * b->ncoef, NULL,
+                                            NULL));
   for (k = 0; k < b->nfolds; k++)
-    if (b->A_sub[b->folds[k]] < SH_MERGE_SHARE * amax)
-      b->event[b->folds[k]] = CONT_EV_PD;
+    if (iso_subharm_content (sh, b->X + b->folds[k] * b->ncoef, NULL, NULL)
+        < SH_MERGE_SHARE * amax)
+      b->event[b->folds[k]] = sh->N < 2 ? CONT_EV_BRANCH : CONT_EV_PD;
     else
       b->folds[j++] = b->folds[k];
   b->nfolds = j;
@@ -439,7 +453,7 @@ iso_subharm_trace_dir (iso_subharm *sh, const double Xs0[], double Omega0,
           || branch_append (sh, b, rp[1], 0) != CONT_OK)
         st = CONT_EMODEL;
       else
-        merge_vertices (b);
+        merge_vertices (sh, b);
       b->status = st;
       if (st != CONT_OK)
         snprintf (b->message, sizeof b->message, "%s",

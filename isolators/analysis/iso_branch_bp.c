@@ -76,7 +76,8 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
   size_t n, i, m = 0, ndof, idx, k;
   double *z0, *v, *t, *J, *dR, *X, w = 0.0, resid = HUGE_VAL;
   size_t *S;
-  int st;
+  unsigned char *mask;
+  int st, sym = 0;
   if (res)
     *res = NULL;
   if (sh == NULL || r == NULL || hp1 == NULL || res == NULL || sh->N != 1
@@ -92,7 +93,8 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
   J = malloc (n * n * sizeof *J);
   dR = malloc (n * sizeof *dR);
   S = malloc (n * sizeof *S);
-  if (!z0 || !v || !t || !X || !J || !dR || !S)
+  mask = calloc (n, 1);
+  if (!z0 || !v || !t || !X || !J || !dR || !S || !mask)
     st = CONT_ENOMEM;
   else if ((st = iso_subharm_embed (sh, hp1, r->X + idx * r->ncoef, z0))
            == CONT_OK)
@@ -111,10 +113,12 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
                 if (i == hb_plan_index (sh->hp, k, HB_COS, i % ndof)
                     || i == hb_plan_index (sh->hp, k, HB_SIN, i % ndof))
                   even = 0;
+              mask[i] = (unsigned char) even;
               if (even)
                 S[m++] = i;
             }
           st = iso_branch_null (n, J, S, m, v, &resid);
+          sym = 1;
         }
       else if (st == CONT_OK)
         {
@@ -128,8 +132,14 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
         st = iso_branch_start (sh, v, z0, X, &w);
     }
   if (st == CONT_OK)
-    st = iso_subharm_trace_dir (sh, X, w, r->bif[ibif].type, r->bif[ibif].A1,
-                                v, z0, res);
+    {
+      /* symmetric: the branch ends where its even part vanishes (or it
+       * turns into its mirror image); else by the projection on v */
+      sh->mask = sym ? mask : NULL;
+      st = iso_subharm_trace_dir (sh, X, w, r->bif[ibif].type,
+                                  r->bif[ibif].A1, sym ? NULL : v, z0, res);
+      sh->mask = NULL;
+    }
   if (*res != NULL)
     {
       (*res)->kind = ISO_BRANCH_BP;
@@ -142,5 +152,6 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
   free (J);
   free (dR);
   free (S);
+  free (mask);
   return st;
 }

@@ -30,6 +30,10 @@ struct iso_subharm
   double *pv;              /* np values: p of the callbacks              */
   double *xa, *xb;         /* n values: scratch of outputs and starts    */
   double *ps;              /* np values: p of iso_subharm_* calls        */
+  const unsigned char *mask; /* n values or NULL: the coefficients that
+                                make up the "content" of the other
+                                branch (NULL: harmonics not multiples of
+                                N)                                        */
 };
 
 /* Builds sh->T (the period-N type of sh->m) and sh->ms.  Returns
@@ -50,7 +54,7 @@ int iso_branch_lu (size_t n, double A[], size_t piv[]);
 void iso_branch_lusolve (size_t n, const double A[], const size_t piv[],
                          double b[]);
 /* The part of Xs on the base harmonics j that are not multiples of N
- * (the period-N content): its 2-norm, and if ref != NULL the cosine of
+ * (the period-N content; on sh->mask when set): its 2-norm, and if ref != NULL the cosine of
  * the angle with that part of ref (0 when either is zero). */
 double iso_subharm_content (const iso_subharm *sh, const double Xs[],
                             const double ref[], double *cosang);
