@@ -40,7 +40,7 @@ typedef struct
 /* Primary trace on the odd set, the pitchfork in 0.7..0.9 and the
  * branch from it. */
 static int
-run (iso_model *m, const char *what, bp_run *out)
+run (iso_model *m, const char *what, int flags, bp_run *out)
 {
   iso_frf_params par = iso_frf_params_default ();
   iso_frf_result *r = NULL;
@@ -54,12 +54,15 @@ run (iso_model *m, const char *what, bp_run *out)
   par.omega_end = 1.2;
   par.store_coeffs = 1;
   par.cont.ds_max = 0.03;
+  par.flags = flags;
   f = iso_frf_alloc (m, &par, &st);
   if (f == NULL)
     return st;
   st = iso_frf_trace (f, NULL, NULL, NULL, NULL, &r);
-  tap_ok (r != NULL && hb_plan_flags (iso_frf_plan (f)) == HB_ODD,
-          "%s: primary trace on the odd set (%s)", what, iso_strerror (st));
+  tap_ok (r != NULL && hb_plan_flags (iso_frf_plan (f))
+                           == (unsigned) (flags < 0 ? HB_ODD : flags),
+          "%s: primary trace on the %s set (%s)", what,
+          flags == HB_ALL ? "full" : "odd", iso_strerror (st));
   for (i = 0; r && i < r->nbif; i++)
     if (r->bif[i].omega > 0.7 && r->bif[i].omega < 0.9
         && ib == (size_t) -1)
@@ -140,7 +143,7 @@ main (void)
   iso_model_set_str (m, "zeta=0.01");
   iso_model_set_str (m, "F=1.5");
   tap_ok (iso_model_build (m) == CONT_OK, "duffing zeta 0.01 F 1.5 built");
-  run (m, "duffing", &a);
+  run (m, "duffing", -1, &a);
   if (a.b == NULL)
     return tap_done ();
   printf ("# branch Omega %.6f..%.6f, largest |mean| %.4f\n", a.lo, a.hi,
@@ -189,7 +192,7 @@ main (void)
           "system file duffing.json with F = 1.5 (%s)", ms ? "" : err);
   if (ms != NULL && iso_model_system (ms) != NULL)
     {
-      run (ms, "duffing.json", &s);
+      run (ms, "duffing.json", -1, &s);
       tap_close (s.lo, a.lo, 1e-4, "system file: the branch starts at the "
                  "same Omega");
       tap_close (s.hi, a.hi, 1e-4, "system file: the branch ends at the "
@@ -198,6 +201,15 @@ main (void)
                  "system file: the same largest |mean|");
       iso_branch_free (s.b);
     }
+  /* on all harmonics: the direction from the augmented Jacobian */
+  run (m, "duffing, all harmonics", HB_ALL, &s);
+  tap_close (s.lo, a.lo, 1e-4, "all harmonics (augmented Jacobian): the "
+             "branch starts at the same Omega");
+  tap_close (s.hi, a.hi, 1e-4, "all harmonics: the branch ends at the same "
+             "Omega");
+  tap_close (s.mean_max, a.mean_max, 1e-4 * a.mean_max,
+             "all harmonics: the same largest |mean|");
+  iso_branch_free (s.b);
   iso_branch_free (a.b);
   iso_model_free (ms);
   nsys_model_type_free (T);

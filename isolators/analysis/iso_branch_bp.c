@@ -69,6 +69,28 @@ augmented_direction (iso_subharm *sh, const double J[], const double dRdw[],
   return st;
 }
 
+/* A symmetric system traced on all harmonics: 1 when v (n + 1 values)
+ * lies (to 1 %) on the coefficients where the primary orbit z0 is zero,
+ * which mask then marks (the symmetry-breaking harmonics); else 0. */
+static int
+zero_support (size_t n, const double z0[], const double v[],
+              unsigned char mask[])
+{
+  size_t i;
+  double xmax = 0.0, on = 0.0, all = 0.0;
+  for (i = 0; i < n; i++)
+    xmax = fmax (xmax, fabs (z0[i]));
+  for (i = 0; i < n; i++)
+    {
+      mask[i] = (unsigned char) (fabs (z0[i]) <= 1e-10 * xmax);
+      all += v[i] * v[i];
+      if (mask[i])
+        on += v[i] * v[i];
+    }
+  all += v[n] * v[n];
+  return all > 0.0 && on >= 0.99 * all;
+}
+
 int
 iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
                     const hb_plan *hp1, size_t ibif, iso_branch **res)
@@ -125,6 +147,8 @@ iso_branch_from_bp (iso_subharm *sh, const iso_frf_result *r,
           st = primary_tangent (sh, r, hp1, idx, t);
           if (st == CONT_OK)
             st = augmented_direction (sh, J, dR, t, v, &resid);
+          if (st == CONT_OK)
+            sym = zero_support (n, z0, v, mask);
         }
       if (st == CONT_OK && !(resid < ISO_BRANCH_BP_TOL))
         st = CONT_ENOTSUP; /* no singular direction there: no branch point */
