@@ -37,6 +37,7 @@ int cli_folds (int argc, char **argv);    /* isocont folds MODEL ...      */
 int cli_sweep (int argc, char **argv);    /* isocont sweep MODEL ...      */
 int cli_plot (int argc, char **argv);     /* isocont plot A.csv B.csv ... */
 int cli_report (int argc, char **argv);   /* isocont report --out DIR ... */
+int cli_attractors (int argc, char **argv); /* isocont attractors MODEL ... */
 
 #ifdef __cplusplus
 }

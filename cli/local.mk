@@ -27,7 +27,8 @@ cli_isocont_SOURCES = \
 	cli/cmd_plot.c \
 	cli/cmd_report.c \
 	cli/branches.h \
-	cli/frf_branches.c
+	cli/frf_branches.c \
+	cli/cmd_attractors.c
 # OpenMP and MPI (optional, ./configure --with-mpi) drive the map and sweep
 # subcommands.
 cli_isocont_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS) $(NLOPT_CFLAGS) \

@@ -60,6 +60,7 @@ static const struct
   { "sweep", cli_sweep, "parallel parameter sweeps of FRF peaks" },
   { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },
   { "report", cli_report, "run analyses and write a self-contained HTML report" },
+  { "attractors", cli_attractors, "every attractor at given Omegas, from random starts" },
 };
 
 static void

@@ -21,8 +21,10 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_branch.c \
 	isolators/analysis/iso_branch_model.c \
 	isolators/analysis/iso_branch_pd.c \
-	isolators/analysis/iso_branch_bp.c
+	isolators/analysis/iso_branch_bp.c \
+	isolators/analysis/iso_attractors.h \
+	isolators/analysis/iso_attractors.c
 ISO_ALL_SRC += $(isolators_analysis_libiso_analysis_la_SOURCES)
 isolators_analysis_libiso_analysis_la_CPPFLAGS = $(ISO_INC_ANALYSIS)
 isolators_analysis_libiso_analysis_la_CFLAGS = $(ISO_LIB_CFLAGS)
-pkginclude_HEADERS += isolators/analysis/iso_frf.h isolators/analysis/iso_map.h isolators/analysis/rubber_identify.h isolators/analysis/iso_branch.h
+pkginclude_HEADERS += isolators/analysis/iso_frf.h isolators/analysis/iso_map.h isolators/analysis/rubber_identify.h isolators/analysis/iso_branch.h isolators/analysis/iso_attractors.h
