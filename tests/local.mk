@@ -116,6 +116,9 @@ TESTS += tests/t_switch_bp
 tests_t_switch_bp_LDADD = $(TEST_LIBS_ISO)
 tests_t_switch_bp_CPPFLAGS = $(AM_CPPFLAGS) \
 	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
+check_PROGRAMS += tests/t_attractors
+TESTS += tests/t_attractors
+tests_t_attractors_LDADD = $(TEST_LIBS_ISO)
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \
