@@ -63,6 +63,8 @@ frf_usage (FILE *fp)
 "  --plot-phase        the plot also has the phase in a panel below\n"
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
+);
+  fprintf (fp,
 "  --switch pd|bp|all  branch switching at the detected bifurcations: the\n"
 "                      period-2 branch of every period doubling (harmonic\n"
 "                      balance on Omega/2) and the other branch through every\n"
@@ -71,6 +73,18 @@ frf_usage (FILE *fp)
 "                      in the plot; the step is capped at ds_max / 5 so that\n"
 "                      close event pairs are not stepped over (unless --ds or\n"
 "                      --ds-max is given)\n"
+"  --subharmonic N     the 1/N-subharmonic branches (base Omega/N, 2 <= N <=\n"
+"                      8): continued from every period-N orbit an attractor\n"
+"                      scan finds (20 random starts at 5 Omegas of the range;\n"
+"                      see isocont attractors) and, for N = 2, from the PDs\n"
+"  --all-branches      a continuation from every periodic attractor of that\n"
+"                      scan (periods up to 8) that lies on no traced branch\n"
+"                      (subharmonic ones on their own base frequency)\n"
+"                      With any of these, every NS point is reported with its\n"
+"                      critical multipliers and the second frequency omega_2\n"
+"                      of the quasi-periodic response born there (JSON\n"
+"                      \"neimark_sacker\"); continuing the torus is out of\n"
+"                      scope\n"
 "  --quiet             no summary and no progress\n"
 "  --help              this text\n"
 "\n"
@@ -242,7 +256,9 @@ cli_frf (int argc, char **argv)
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
   int range_set = 0, ds_set = 0, hz = 0, hauto = 0, range_auto = 0;
   int sw = 0; /* --switch: CLI_SWITCH_* mask */
-  cli_branches branches = { 0, NULL, 0, "" };
+  size_t subh = 0; /* --subharmonic N */
+  int allb = 0;     /* --all-branches */
+  cli_branches branches = { 0, NULL, 0, NULL, 0, "" };
   cli_units units;
   iso_frf_auto_info ainfo;
   iso_frf_params par = iso_frf_params_default ();
@@ -287,7 +303,11 @@ cli_frf (int argc, char **argv)
       { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
         NULL, NULL },
       { "--switch", NULL, 0, cli_opt_choice, &sw, (void *) cli_choice_switch,
-        0, 0, "--switch: 'pd', 'bp' or 'all', not '%s'", NULL }
+        0, 0, "--switch: 'pd', 'bp' or 'all', not '%s'", NULL },
+      { "--subharmonic", NULL, 0, cli_opt_size, &subh, NULL, 2, 8,
+        "--subharmonic N needs 2 <= N <= 8", NULL },
+      { "--all-branches", NULL, 1, cli_opt_flag, &allb, NULL, 0, 0, NULL,
+        NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -373,7 +393,9 @@ cli_frf (int argc, char **argv)
     }
   else
     cli_system_samples (m, &par);
-  if (sw != 0)
+  if (subh == 2)
+    sw |= CLI_SWITCH_PD; /* the period-2 branches of the PDs as well */
+  if (sw != 0 || subh != 0 || allb)
     {
       /* branch switching needs the coefficients and the located events */
       par.store_coeffs = 1;
@@ -488,15 +510,25 @@ cli_frf (int argc, char **argv)
              "see stability_disagreements in the JSON and doc/methods.md, "
              "\"Stability from the variational equation\"\n",
              r->nstab_disagree, r->nstab_checks, r->stab_disagree[0]);
-  if (sw != 0 && r->X != NULL && !cli_interrupted ())
+  if ((sw != 0 || subh != 0 || allb) && r->X != NULL && !cli_interrupted ())
     {
-      int sb = cli_branches_switch (m, &par, r, iso_frf_plan (f),
-                                    (unsigned) sw, &branches);
+      int sb = CONT_OK, s2;
+      if (sw != 0)
+        sb = cli_branches_switch (m, &par, r, iso_frf_plan (f),
+                                  (unsigned) sw, &branches);
+      if (subh != 0 && (s2 = cli_branches_attractors (m, &par, r, subh,
+                                                      &branches)) != CONT_OK
+          && sb == CONT_OK)
+        sb = s2;
+      if (allb && (s2 = cli_branches_attractors (m, &par, r, 0, &branches))
+                      != CONT_OK && sb == CONT_OK)
+        sb = s2;
+      cli_branches_ns (m, f, r, &branches);
       if (sb != CONT_OK || branches.nskipped > 0)
         fprintf (stderr, "isocont frf: warning: branch switching: %s\n",
                  branches.note[0] ? branches.note : iso_strerror (sb));
     }
-  info.branches = sw != 0 ? &branches : NULL;
+  info.branches = (sw != 0 || subh != 0 || allb) ? &branches : NULL;
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);

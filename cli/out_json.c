@@ -120,8 +120,11 @@ cli_json_branches (json_t *root, const cli_branches *B)
       json_t *pts = json_array (), *folds = json_array ();
       json_object_set_new (o, "kind", json_string (cli_branch_kind (b)));
       json_object_set_new (o, "N", json_integer ((json_int_t) b->N));
-      json_object_set_new (from, "type", json_string (cont_event_name (
-                                             (cont_event) b->from_type)));
+      json_object_set_new (from, "type",
+                           json_string (b->from_type == CONT_EV_NONE
+                                        ? "attractor"
+                                        : cont_event_name (
+                                            (cont_event) b->from_type)));
       json_object_set_new (from, "Omega", jnum (b->from_omega));
       json_object_set_new (from, "A1", jnum (b->from_A1));
       json_object_set_new (o, "from", from);
@@ -132,6 +135,7 @@ cli_json_branches (json_t *root, const cli_branches *B)
           json_object_set_new (q, "A1", jnum (b->A1[k]));
           json_object_set_new (q, "A_sub", jnum (b->A_sub[k]));
           json_object_set_new (q, "stable", jstable (b->stable[k]));
+          json_object_set_new (q, "mean", jnum (b->mean[k]));
           json_array_append_new (pts, q);
         }
       json_object_set_new (o, "points", pts);
@@ -153,6 +157,25 @@ cli_json_branches (json_t *root, const cli_branches *B)
       json_array_append_new (arr, o);
     }
   json_object_set_new (root, "branches", arr);
+  arr = json_array ();
+  for (i = 0; i < B->nns; i++)
+    {
+      const cli_ns_point *q = &B->ns[i];
+      json_t *o = json_object ();
+      json_object_set_new (o, "Omega", jnum (q->omega));
+      json_object_set_new (o, "A1", jnum (q->A1));
+      json_object_set_new (o, "mu_re", jnum (q->mu_re));
+      json_object_set_new (o, "mu_im", jnum (q->mu_im));
+      json_object_set_new (o, "floquet_frequency", jnum (q->omega2));
+      json_object_set_new (o, "quasi_periodic_frequencies",
+                           json_pack ("[o, o]", jnum (q->omega),
+                                      jnum (q->omega2)));
+      json_object_set_new (o, "torus", json_string ("not continued: torus "
+                                                    "continuation is out of "
+                                                    "scope"));
+      json_array_append_new (arr, o);
+    }
+  json_object_set_new (root, "neimark_sacker", arr);
 }
 
 int
