@@ -7,7 +7,7 @@
 # Every subcommand (and every mount analysis) is run with --help at build
 # time, so the reference cannot drift from the binary.
 DOC_COMMANDS = frf demo models validate mount identify optimise taylor-map \
-	folds sweep plot report
+	folds sweep plot report attractors
 DOC_MOUNT_ANALYSES = modal static harmonic random shock
 DOC_GEN = $(SHELL) $(top_srcdir)/doc/gen-help.sh
 
@@ -15,7 +15,8 @@ dist_man_MANS = doc/isocont.1
 nodist_man_MANS = doc/isocont-frf.1 doc/isocont-demo.1 doc/isocont-models.1 \
 	doc/isocont-validate.1 doc/isocont-mount.1 doc/isocont-identify.1 \
 	doc/isocont-optimise.1 doc/isocont-taylor-map.1 doc/isocont-folds.1 \
-	doc/isocont-sweep.1 doc/isocont-plot.1 doc/isocont-report.1
+	doc/isocont-sweep.1 doc/isocont-plot.1 doc/isocont-report.1 \
+	doc/isocont-attractors.1
 noinst_DATA = doc/cli.md
 
 doc/cli.md: cli/isocont$(EXEEXT) $(top_srcdir)/doc/gen-help.sh
