@@ -119,6 +119,8 @@ tests_t_switch_bp_CPPFLAGS = $(AM_CPPFLAGS) \
 check_PROGRAMS += tests/t_attractors
 TESTS += tests/t_attractors
 tests_t_attractors_LDADD = $(TEST_LIBS_ISO)
+TESTS += tests/t_switch_pd_cli.sh tests/t_attractors_cli.sh
+EXTRA_DIST += tests/t_switch_pd_cli.sh tests/t_attractors_cli.sh
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \

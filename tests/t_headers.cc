@@ -5,6 +5,8 @@
 #include "td.h"
 #include "iso.h"
 #include "iso_frf.h"
+#include "iso_branch.h"
+#include "iso_attractors.h"
 #include "iso_io.h"
 #include "iso_map.h"
 #include "iso_rubber.h"

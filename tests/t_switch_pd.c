@@ -61,6 +61,10 @@ td_sub (const iso_model *m, iso_subharm *sh, const double Xs[], double Om,
   memcpy (y1, y, sizeof y);
   td_integrate (sys, p, Om, y1, 1.0, &tp);
   *alt = hypot (y1[0] - y[0], y1[1] - y[1]);
+  td_integrate (sys, p, Om, y1, 1.0, &tp);
+  /* after 2 T the section repeats */
+  if (hypot (y1[0] - y[0], y1[1] - y[1]) > 1e-7)
+    *alt = -1.0;
   /* the steady state of the period-2 system from there (section every
    * 2 T), its Omega/2 component */
   p[0] = Om / 2.0;
@@ -151,8 +155,9 @@ main (void)
       tap_close (A, b->A_sub[best], 2e-3 * b->A_sub[best],
                  "Omega/2 amplitude agrees with time integration at "
                  "Omega = %.4f", b->omega[best]);
-      tap_ok (alt > 1e-3, "the integrated orbit is not T-periodic "
-              "(section points one period apart differ by %.3g)", alt);
+      tap_ok (alt > 1e-3, "the integrated orbit has period 2 T (section "
+              "points one period apart differ by %.3g, two periods apart "
+              "agree)", alt);
     }
   iso_branch_free (b);
   iso_subharm_free (sh);

@@ -7,13 +7,16 @@
 #include <string.h>
 
 #include "iso_attractors.h"
-#include "iso_branch.h"
+#include "iso_branch_internal.h"
 #include "td.h"
 
 /* Attractors at one Omega at most (distinct orbits kept). */
 #define ATTR_MAX 64
 /* Two orbits are one attractor when A1, A_sub and mean agree to this. */
 #define ATTR_SAME 1e-4
+/* A period-p orbit with less than this share on the Omega/p harmonics is
+ * T-periodic. */
+#define ATTR_ALIAS 1e-6
 /* A state beyond this multiple of the box has left the physical range. */
 #define ATTR_ESCAPE 1e6
 
@@ -168,6 +171,20 @@ describe (scan_ctx *c, size_t per, double omega, const double y[],
   return st;
 }
 
+/* The share of the orbit a->X on the harmonics of Omega / p that are not
+ * harmonics of Omega (its period-p content). */
+static double
+period_content (scan_ctx *c, const iso_attractor *a)
+{
+  iso_subharm *sh = c->sh[a->period];
+  double all = 0.0;
+  size_t i;
+  for (i = 0; i < a->ncoef; i++)
+    all += a->X[i] * a->X[i];
+  return all > 0.0 ? iso_subharm_content (sh, a->X, NULL, NULL) / sqrt (all)
+                   : 0.0;
+}
+
 /* Newton on the harmonic balance from the integrated orbit, then Hill. */
 static void
 refine (scan_ctx *c, iso_attractor *a)
@@ -266,19 +283,29 @@ scan_starts (scan_ctx *c, double omega, iso_attractor_set *s)
       a.stable = -1;
       a.A1 = a.A_sub = a.mean = NAN;
       a.period = settle (sys, c->ps, omega, y, o, sec);
-      if (a.period >= 1 && describe (c, (size_t) a.period, omega, y, &a)
-                               != CONT_OK)
+      if (a.period >= 1)
         {
-          free (a.X);
-          memset (&a, 0, sizeof a);
-          a.omega = omega;
-          a.count = 1;
-          a.stable = -1;
-          a.A1 = a.A_sub = a.mean = NAN;
-          a.period = ISO_ATTR_NOT_SETTLED;
+          int ds = describe (c, (size_t) a.period, omega, y, &a);
+          if (ds == CONT_OK && a.period > 1
+              && period_content (c, &a) < ATTR_ALIAS)
+            {
+              /* a transient decaying like (-1)^k repeats after 2 T before
+               * it repeats after T: no Omega/p part, the orbit has period 1 */
+              free (a.X);
+              a.X = NULL;
+              a.period = 1;
+              ds = describe (c, 1, omega, y, &a);
+            }
+          if (ds != CONT_OK)
+            {
+              free (a.X);
+              a.X = NULL;
+              a.A1 = a.A_sub = a.mean = NAN;
+              a.period = ISO_ATTR_NOT_SETTLED;
+            }
+          else
+            refine (c, &a);
         }
-      else if (a.period >= 1)
-        refine (c, &a);
       st = record (s, &a);
     }
   free (y);
