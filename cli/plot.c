@@ -180,6 +180,9 @@ put_branch_plot (FILE *fp, const cli_run_info *info, int phase)
       if (b->N > 1)
         snprintf (title, sizeof title, "%s: Ω/%zu component",
                   cli_branch_kind (b), b->N);
+      else if (b->from_type == CONT_EV_NONE)
+        snprintf (title, sizeof title, "T-periodic branch of an attractor at "
+                  "Ω = %.4g", b->from_omega);
       else
         snprintf (title, sizeof title, "branch from the %s at Ω = %.4g",
                   cont_event_name ((cont_event) b->from_type), b->from_omega);

@@ -42,6 +42,24 @@ grep -q '"kind": "period-N"' s3.json && grep -q '"N": 3' s3.json \
   && grep -q '"type": "attractor"' s3.json
 ok $? "JSON: a period-3 branch from an attractor"
 
+expect 0 "frf --all-branches" -- frf $Q --set Zhat=0.045 --range 0.2:2 \
+  --all-branches --json all.json
+if command -v python3 > /dev/null 2>&1; then
+python3 - all.json <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))["branches"]
+n = sorted(x["N"] for x in b)
+ok = n == [1, 3] and all(x["from"]["type"] == "attractor" for x in b)
+# the detached T-periodic branch lies far above the traced one
+ok = ok and max(p["A1"] for x in b if x["N"] == 1 for p in x["points"]) > 20
+sys.exit(0 if ok else 1)
+PY
+ok $? "JSON: the detached T-periodic branch and the 1/3 subharmonic"
+else
+  skip "JSON: the detached T-periodic branch and the 1/3 subharmonic" \
+    "python3 not found"
+fi
+
 expect 1 "--switch bogus is refused" -- frf duffing --switch bogus
 grep -q "switch: 'pd', 'bp' or 'all', not 'bogus'" err.txt
 ok $? "the message names the value"
