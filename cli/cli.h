@@ -41,6 +41,7 @@ int cli_sweep (int argc, char **argv);    /* isocont sweep MODEL ...      */
 int cli_plot (int argc, char **argv);     /* isocont plot A.csv B.csv ... */
 int cli_report (int argc, char **argv);   /* isocont report --out DIR ... */
 int cli_serve (int argc, char **argv);    /* isocont serve [--port N] ... */
+int cli_attractors (int argc, char **argv); /* isocont attractors MODEL ... */
 
 #ifdef __cplusplus
 }

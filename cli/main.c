@@ -64,6 +64,7 @@ static const struct
   { "plot", cli_plot, "overlay FRF CSV files: T_a (log) and phase panels" },
   { "report", cli_report, "run analyses and write a self-contained HTML report" },
   { "serve", cli_serve, "local web designer: isolator, mount, optimiser (HTTP)" },
+  { "attractors", cli_attractors, "every attractor at given Omegas, from random starts" },
 };
 
 static void

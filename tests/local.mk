@@ -106,6 +106,21 @@ tests_t_folds_search_CPPFLAGS = $(AM_CPPFLAGS) \
 	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
 TESTS += tests/t_hset_cli.sh
 EXTRA_DIST += tests/t_hset_cli.sh
+# branch switching: period-2 branches from a period doubling (against
+# time integration), attractor scans
+check_PROGRAMS += tests/t_switch_pd
+TESTS += tests/t_switch_pd
+tests_t_switch_pd_LDADD = $(TEST_LIBS_ISO)
+check_PROGRAMS += tests/t_switch_bp
+TESTS += tests/t_switch_bp
+tests_t_switch_bp_LDADD = $(TEST_LIBS_ISO)
+tests_t_switch_bp_CPPFLAGS = $(AM_CPPFLAGS) \
+	-DSYSTEM_EXAMPLES='"$(abs_top_srcdir)/examples/systems"'
+check_PROGRAMS += tests/t_attractors
+TESTS += tests/t_attractors
+tests_t_attractors_LDADD = $(TEST_LIBS_ISO)
+TESTS += tests/t_switch_pd_cli.sh tests/t_attractors_cli.sh
+EXTRA_DIST += tests/t_switch_pd_cli.sh tests/t_attractors_cli.sh
 
 # ---- isolators/nsys: user-defined n-DOF systems
 check_PROGRAMS += tests/t_nsys_sdof tests/t_nsys_linear tests/t_nsys_jac \
