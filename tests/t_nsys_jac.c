@@ -160,9 +160,9 @@ check_jacobians (void)
     { NSYS_HSLDS, 1, 0, 0, 64, 1e-7, "HSLDS exact, horizontal springs only" },
     { NSYS_HSLDS, 1, 5, 0, 64, 1e-7, "HSLDS Taylor order 5" },
     { NSYS_GEOM_DAMPER, 0, 0, 0, 64, 1e-7, "geometric damper" },
-    { NSYS_JENKINS, 0, 0, 0, 256, 1e-5, "Jenkins element (dense AFT)" },
+    { NSYS_JENKINS, 0, 0, 0, 256, 1e-5, "Jenkins element (per-element AFT)" },
     { NSYS_JENKINS, 1, 0, 0, 256, 1e-5, "Jenkins element to the base (one-DOF path)" },
-    { NSYS_HSLDS_SLIDER, 0, 0, 0, 256, 1e-5, "HSLDS spring + slider (dense AFT)" },
+    { NSYS_HSLDS_SLIDER, 0, 0, 0, 256, 1e-5, "HSLDS spring + slider (per-element AFT)" },
   };
   size_t c;
   for (c = 0; c < sizeof cs / sizeof cs[0]; c++)
@@ -239,8 +239,10 @@ check_jacobians (void)
                   X[i] = 0.2 * cos (0.9 * (double) i) / (1.0 + (double) (i / 6));
                 hb_model_cont (hm, &cm);
                 st = cont_check_jacobian (&cm, X, p, 0, &e);
-                tap_ok (sys.force_jac == HB_JAC_DENSE,
-                        "all kinds + Hs: dense Jacobian layout");
+                tap_ok (sys.force_jac == HB_JAC_LOCAL && sys.fdres != NULL
+                            && sys.fdres_jac && sys.hill_d1 != NULL,
+                        "all kinds + Hs: smooth elements LOCAL, hysteretic "
+                        "elements and Hs frequency-domain terms");
               }
             free (X);
             hb_model_free (hm);

@@ -431,22 +431,32 @@ check_budget (void)
       }
       if (T != NULL && nd[i] == 6)
         {
-          /* the force refuses before touching df_dq */
+          /* the hysteretic element is a frequency-domain term with a
+           * per-element Jacobian: nt 2048 on 6 DOFs needs no dense
+           * (6 nt)^2 matrix (2304 MB before) */
           hb_system sys;
-          size_t nt = 2048, m = nt * 6;
-          double *q = calloc (3 * m + nt, sizeof *q), dummy[1], p[1] = { 1.0 };
+          hb_model *hm = NULL;
+          double p[1] = { 1.0 }, *X = NULL, *J = NULL;
           memset (&sys, 0, sizeof sys);
-          if (q != NULL && nsys_hb_system (S, &sys) == CONT_OK)
+          if (nsys_hb_system (S, &sys) == CONT_OK)
+            hm = hb_model_alloc (&sys, 3, 2048, HB_ALL, &st3);
+          if (hm != NULL)
             {
-              for (j = 0; j < nt; j++)
-                q[3 * m + j] = 2.0 * M_PI * (double) j / (double) nt;
-              st3 = sys.force (6, nt, q + 3 * m, q, q + m, 1, p, q + 2 * m,
-                               dummy, dummy, sys.params);
+              size_t n = hb_plan_size (hb_model_plan (hm));
+              X = calloc (n + n * n, sizeof *X);
+              if (X != NULL)
+                {
+                  J = X + n;
+                  X[hb_plan_index (hb_model_plan (hm), 1, HB_COS, 0)] = 0.3;
+                  st3 = hb_model_jacobian (hm, X, p, 0, J, NULL);
+                }
             }
-          free (q);
-          tap_ok (st3 == ISO_EPARAM && sys.force_jac == HB_JAC_DENSE,
-                  "6-DOF Jenkins at nt 2048 (2304 MB): the force returns "
-                  "ISO_EPARAM (%d)", st3);
+          tap_ok (st3 == CONT_OK && sys.force == NULL && sys.fdres != NULL
+                      && J != NULL && isfinite (J[0]),
+                  "6-DOF Jenkins at nt 2048: frequency-domain term, "
+                  "Jacobian without the dense (6 nt)^2 matrix (%d)", st3);
+          free (X);
+          hb_model_free (hm);
         }
       nsys_model_type_free (T);
       nsys_free (S);

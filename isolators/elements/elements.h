@@ -156,6 +156,34 @@ int fric_aft (const fric_elem *el, size_t nt, const double u[],
               const double ud[], double ud_scale, int correct, double f[],
               double df_du[], double df_dud[], int *mode0, double *e0);
 
+/* A projection of the AFT Jacobian onto nc directions z_c (plain data,
+ * borrowed arrays): the sample Jacobian d f_j / d u_l, d f_j / d ud_l of
+ * fric_aft is never formed; instead its rows are ADDED, projected, to
+ *   g[j*nc + c] += sum_l (d f_j / d u_l) bu[l*nc + c]
+ *                        + (d f_j / d ud_l) bd[l*nc + c],
+ * with bu[l*nc + c] = d u_l / d z_c and bd[l*nc + c] = d ud_l / d z_c
+ * (either may be NULL: zero).  Row j of the sample Jacobian has a few
+ * nonzeros only (the sample itself, the four Hermite data of the cell of
+ * the last stick onset, those of a kink cell next to it), so the cost is
+ * O(nt nc) instead of the O(nt^2 nc) of a dense product.  For harmonic
+ * coefficients z (u = E z, ud = Omega dE z): bu = E, bd = Omega dE; for
+ * the Galerkin matrix of the velocity dependence: bu = NULL, bd = E. */
+typedef struct
+{
+  size_t nc;        /* directions                          */
+  const double *bu; /* nt*nc or NULL                        */
+  const double *bd; /* nt*nc or NULL                        */
+  double *g;        /* nt*nc, added to                      */
+} fric_proj;
+
+/* fric_aft with the Jacobian delivered through npr projections pr
+ * (NULL or npr = 0: none) instead of dense nt*nt matrices; f, mode0, e0
+ * and the arithmetic of the force are those of fric_aft.  Returns 0. */
+int fric_aft_proj (const fric_elem *el, size_t nt, const double u[],
+                   const double ud[], double ud_scale, int correct,
+                   double f[], const fric_proj pr[], size_t npr, int *mode0,
+                   double *e0);
+
 /* ---- Describing functions (friction_df.c) --------------------------- */
 
 /* Points of the Gauss-Legendre rule of the describing functions. */

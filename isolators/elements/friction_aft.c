@@ -215,8 +215,39 @@ typedef struct
 {
   size_t nt;
   double hd;      /* d = hd * ud: h * ud_scale */
-  double *du, *dud;
+  double *du, *dud;          /* dense rows (NULL: none)  */
+  const fric_proj *pr;       /* projected rows (npr)     */
+  size_t npr;
 } jacacc;
+
+/* Adds scale * (w0 du_m + w1 dd_m + w2 du_m1 + w3 dd_m1) to the
+ * projected row 'row' of every projection (d = hd ud). */
+static void
+acc_proj (const jacacc *A, size_t row, size_t m, size_t m1,
+          const double w[4], double scale)
+{
+  size_t k, c;
+  for (k = 0; k < A->npr; k++)
+    {
+      const fric_proj *P = &A->pr[k];
+      size_t nc = P->nc;
+      double *g = P->g + row * nc;
+      double a0 = scale * w[0], a1 = scale * w[1] * A->hd;
+      double a2 = scale * w[2], a3 = scale * w[3] * A->hd;
+      if (P->bu != NULL)
+        {
+          const double *u0 = P->bu + m * nc, *u1 = P->bu + m1 * nc;
+          for (c = 0; c < nc; c++)
+            g[c] += a0 * u0[c] + a2 * u1[c];
+        }
+      if (P->bd != NULL)
+        {
+          const double *d0 = P->bd + m * nc, *d1 = P->bd + m1 * nc;
+          for (c = 0; c < nc; c++)
+            g[c] += a1 * d0[c] + a3 * d1[c];
+        }
+    }
+}
 
 /* Adds scale * d(H-combination w of cell m)/d(u, ud) to row 'row'. */
 static void
@@ -224,10 +255,25 @@ acc_cell (const jacacc *A, size_t row, size_t m, const double w[4],
           double scale)
 {
   size_t nt = A->nt, m1 = (m + 1) % nt;
+  if (A->npr > 0)
+    acc_proj (A, row, m, m1, w, scale);
+  if (A->du == NULL)
+    return;
   A->du[row * nt + m] += scale * w[0];
   A->dud[row * nt + m] += scale * w[1] * A->hd;
   A->du[row * nt + m1] += scale * w[2];
   A->dud[row * nt + m1] += scale * w[3] * A->hd;
+}
+
+/* Adds scale * d u_m / d(u, ud) (the sample itself) to row 'row'. */
+static void
+acc_sample (const jacacc *A, size_t row, size_t m, double scale)
+{
+  static const double w[4] = { 1.0, 0.0, 0.0, 0.0 };
+  if (A->npr > 0)
+    acc_proj (A, row, m, m, w, scale);
+  if (A->du != NULL)
+    A->du[row * A->nt + m] += scale;
 }
 
 /* Kink correction of a slip onset at ts in cell j (data P), sign sig,
@@ -286,23 +332,18 @@ kink (const fric_elem *el, size_t nt, size_t j, const double P[4], double ts,
   }
 }
 
-int
-fric_aft (const fric_elem *el, size_t nt, const double u[], const double ud[],
-          double ud_scale, int correct, double f[], double df_du[],
-          double df_dud[], int *mode0, double *e0)
+/* The sample loop of fric_aft and fric_aft_proj: Jacobian rows into Ap
+ * (NULL: none). */
+static void
+aft_run (const fric_elem *el, size_t nt, const double u[], const double ud[],
+         double ud_scale, int correct, double f[], const jacacc *Ap,
+         int *mode0, double *e0)
 {
   double h = 2.0 * M_PI / nt, y = el->y, s, u0 = u[0];
   int mode = FRIC_STUCK;
   sdep sd;
-  jacacc A, *Ap = NULL;
   size_t c;
   memset (f, 0, nt * sizeof f[0]);
-  A.nt = nt;
-  A.hd = h * ud_scale;
-  A.du = df_du;
-  A.dud = df_dud;
-  if (df_du != NULL && df_dud != NULL)
-    Ap = &A;
   /* stuck start, centred slider */
   sd.has = 0;
   sd.cell = 0;
@@ -372,7 +413,7 @@ fric_aft (const fric_elem *el, size_t nt, const double u[], const double ud[],
               f[j1] += fric_g (el, e, &dg);
               if (Ap)
                 {
-                  df_du[j1 * nt + j1] += dg;
+                  acc_sample (Ap, j1, j1, dg);
                   if (sd.has)
                     acc_cell (Ap, j1, sd.cell, sd.w, -dg);
                 }
@@ -389,5 +430,38 @@ fric_aft (const fric_elem *el, size_t nt, const double u[], const double ud[],
             *mode0 = mode;
         }
     }
+}
+
+int
+fric_aft (const fric_elem *el, size_t nt, const double u[], const double ud[],
+          double ud_scale, int correct, double f[], double df_du[],
+          double df_dud[], int *mode0, double *e0)
+{
+  jacacc A;
+  A.nt = nt;
+  A.hd = 2.0 * M_PI / nt * ud_scale;
+  A.du = df_du;
+  A.dud = df_dud;
+  A.pr = NULL;
+  A.npr = 0;
+  aft_run (el, nt, u, ud, ud_scale, correct, f,
+           (df_du != NULL && df_dud != NULL) ? &A : NULL, mode0, e0);
+  return 0;
+}
+
+int
+fric_aft_proj (const fric_elem *el, size_t nt, const double u[],
+               const double ud[], double ud_scale, int correct, double f[],
+               const fric_proj pr[], size_t npr, int *mode0, double *e0)
+{
+  jacacc A;
+  A.nt = nt;
+  A.hd = 2.0 * M_PI / nt * ud_scale;
+  A.du = NULL;
+  A.dud = NULL;
+  A.pr = pr;
+  A.npr = pr != NULL ? npr : 0;
+  aft_run (el, nt, u, ud, ud_scale, correct, f, A.npr > 0 ? &A : NULL,
+           mode0, e0);
   return 0;
 }

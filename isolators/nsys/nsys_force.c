@@ -188,15 +188,15 @@ nsys_hyst_elem (const nsys_element *e, const double p[], fric_elem *el,
 
 /* Adds the smooth element e with r, r' at the nt samples to f and, if
  * df_dq != NULL, its pointwise Jacobian w f_r w^T (and w f_r' w^T to
- * df_dqd) to the diagonal blocks, of the dense (dense != 0) or of the
- * LOCAL layout.  Returns 0, or 1 outside the element's domain. */
+ * df_dqd) in the LOCAL layout.  Returns 0, or 1 outside the element's
+ * domain. */
 static int
 smooth_contrib (const nsys_element *e, const double p[], size_t n,
-                size_t nt, int dense, const double r[], const double rd[],
-                double f[], double df_dq[], double df_dqd[])
+                size_t nt, const double r[], const double rd[], double f[],
+                double df_dq[], double df_dqd[])
 {
   const double *w = e->w;
-  size_t j, i, l, N = nt * n;
+  size_t j, i, l;
   for (j = 0; j < nt; j++)
     {
       double fv, dfr, dfv;
@@ -211,8 +211,7 @@ smooth_contrib (const nsys_element *e, const double p[], size_t n,
         for (l = 0; l < n; l++)
           {
             double ww = w[i] * w[l];
-            size_t idx = dense ? (j * n + i) * N + j * n + l
-                               : (j * n + i) * n + l;
+            size_t idx = (j * n + i) * n + l;
             if (ww == 0.0)
               continue;
             df_dq[idx] += ww * dfr;
@@ -221,41 +220,6 @@ smooth_contrib (const nsys_element *e, const double p[], size_t n,
           }
     }
   return 0;
-}
-
-/* Chain rule of a hysteretic element's AFT Jacobian A = d f / d u,
- * B = d f / d u' (nt*nt) to the dense df_dq, df_dqd:
- * d f_i(theta_j) / d q_m(theta_l) = w_i jsc A[j][l] w_m (the 1/ls of
- * u = r/ls cancels against the ls in fsc = jsc ls). */
-static void
-hyst_chain (const double w[], double jsc, size_t n, size_t nt,
-            const double A[], const double B[], double df_dq[],
-            double df_dqd[])
-{
-  size_t j, l, i, m, N = nt * n;
-  for (j = 0; j < nt; j++)
-    for (l = 0; l < nt; l++)
-      {
-        double aj = A[j * nt + l], bj = B[j * nt + l];
-        if (aj == 0.0 && bj == 0.0)
-          continue;
-        for (i = 0; i < n; i++)
-          {
-            double wi;
-            if (w[i] == 0.0)
-              continue;
-            wi = w[i] * jsc;
-            for (m = 0; m < n; m++)
-              {
-                size_t idx = (j * n + i) * N + l * n + m;
-                if (w[m] == 0.0)
-                  continue;
-                df_dq[idx] += wi * aj * w[m];
-                if (df_dqd != NULL)
-                  df_dqd[idx] += wi * bj * w[m];
-              }
-          }
-      }
 }
 
 /* r_e, r_e' of element e at the nt samples of q, q' and the base motion
@@ -281,126 +245,46 @@ elem_coords (const nsys_element *e, size_t n, size_t nt, const double q[],
     }
 }
 
-/* Adds the hysteretic element e, with r, r' at the nt samples (scaled in
- * place), to f and, if df_dq != NULL, its AFT Jacobian to the dense df_dq,
- * df_dqd; *touched: a Jacobian was added before; *A: the AFT Jacobian
- * scratch (2 nt^2, allocated on first use, freed by the caller); fe: nt
- * values of scratch.  Returns 0, 1 outside the domain or CONT_ENOMEM. */
-static int
-hyst_contrib (const nsys_element *e, const double p[], size_t n, size_t nt,
-              double r[], double rd[], double fe[], double f[],
-              double df_dq[], double df_dqd[], int *touched, double **A)
-{
-  const double *w = e->w;
-  fric_elem el;
-  double ls, fsc, jsc, *B = NULL;
-  size_t j, i;
-  int direct, st = 0;
-  if (nsys_hyst_elem (e, p, &el, &ls, &fsc, &jsc))
-    return 1;
-  if (ls != 1.0)
-    for (j = 0; j < nt; j++)
-      {
-        r[j] /= ls;
-        rd[j] /= ls;
-      }
-  /* one DOF, first Jacobian contribution: fric_aft adds into the
-   * zeroed df_dq, scaled below by the chain factor jsc w0^2 */
-  direct = n == 1 && !*touched && df_dqd != NULL;
-  *touched = 1;
-  if (df_dq != NULL && !direct && *A == NULL)
-    {
-      *A = malloc (2 * nt * nt * sizeof **A);
-      if (*A == NULL)
-        return CONT_ENOMEM;
-    }
-  if (*A != NULL)
-    B = *A + nt * nt;
-  if (df_dq != NULL && !direct)
-    memset (*A, 0, 2 * nt * nt * sizeof **A);
-  fric_aft (&el, nt, r, rd, 1.0 / p[0], 1, fe,
-            df_dq == NULL ? NULL : direct ? df_dq : *A,
-            df_dq == NULL ? NULL : direct ? df_dqd : B, NULL, NULL);
-  for (j = 0; j < nt; j++)
-    {
-      if (!isfinite (fe[j]))
-        st = 1;
-      for (i = 0; i < n; i++)
-        if (w[i] != 0.0)
-          f[j * n + i] += w[i] * fsc * fe[j];
-    }
-  if (df_dq == NULL)
-    return st;
-  if (direct)
-    {
-      double fac = jsc * w[0] * w[0];
-      if (fac != 1.0)
-        for (j = 0; j < nt * nt; j++)
-          {
-            df_dq[j] *= fac;
-            df_dqd[j] *= fac;
-          }
-      return st;
-    }
-  hyst_chain (w, jsc, n, nt, *A, B, df_dq, df_dqd);
-  return st;
-}
-
 static int
 nsys_force_cb (size_t ndof, size_t nt, const double theta[], const double q[],
                const double qd[], size_t np, const double p[], double f[],
                double df_dq[], double df_dqd[], void *params)
 {
   const nsys *S = params;
-  size_t n, j, pass, N;
-  int dense, st = 0, touched = 0;
-  double *work = NULL, *zs, *dzs, *r, *rd, *fe, *A = NULL;
+  size_t n, j, ie, N;
+  int st = 0;
+  double *work = NULL, *zs, *dzs, *r, *rd;
+  (void) theta;
   if (S == NULL || ndof != S->ndof || np < 1 + S->nparams || nt == 0)
     return CONT_EINVAL;
   n = ndof;
   N = nt * n;
-  dense = nsys_has_hysteresis (S);
-  if (dense && df_dq != NULL
-      && nsys_dense_bytes (ndof, nt) > NSYS_DENSE_MAX_BYTES)
-    return ISO_EPARAM; /* refuse rather than thrash (nsys_check_samples) */
   memset (f, 0, N * sizeof *f);
   if (df_dq != NULL)
     {
-      size_t sz = dense ? N * N : N * n;
-      memset (df_dq, 0, sz * sizeof *df_dq);
+      memset (df_dq, 0, N * n * sizeof *df_dq);
       if (df_dqd != NULL)
-        memset (df_dqd, 0, sz * sizeof *df_dqd);
+        memset (df_dqd, 0, N * n * sizeof *df_dqd);
     }
-  if (dense && (nt < 4 || !(p[0] > 0)))
-    return 1; /* the hysteretic AFT needs a period of samples */
-  if (dense && fabs (theta[1] - theta[0] - 2.0 * M_PI / (double) nt) > 1e-9)
-    return CONT_ENOTSUP; /* not the equidistant samples of an HB plan */
-  work = malloc (5 * nt * sizeof *work);
+  work = malloc (4 * nt * sizeof *work);
   if (work == NULL)
     return CONT_ENOMEM;
   zs = work;
   dzs = work + nt;
   r = work + 2 * nt;
   rd = work + 3 * nt;
-  fe = work + 4 * nt;
   for (j = 0; j < nt; j++)
     nsys_base_motion (S, p, theta[j], &zs[j], &dzs[j]);
-  /* hysteretic elements first (pass 0), so that with one DOF the first
-   * of them can write its AFT Jacobian straight into the still-zero
-   * df_dq and scale it in place; smooth elements after (pass 1) */
-  for (pass = 0; pass < 2 * S->nelem && st == 0; pass++)
+  /* the smooth elements; the hysteretic ones are frequency-domain terms
+   * (nsys_fd_cb) */
+  for (ie = 0; ie < S->nelem && st == 0; ie++)
     {
-      const nsys_element *e = &S->elem[pass % S->nelem];
-      if ((pass < S->nelem) != (nsys_elem_hysteretic (e) != 0))
+      const nsys_element *e = &S->elem[ie];
+      if (nsys_elem_hysteretic (e))
         continue;
       elem_coords (e, n, nt, q, qd, zs, dzs, r, rd);
-      if (!nsys_elem_hysteretic (e))
-        st = smooth_contrib (e, p, n, nt, dense, r, rd, f, df_dq, df_dqd);
-      else
-        st = hyst_contrib (e, p, n, nt, r, rd, fe, f, df_dq, df_dqd,
-                           &touched, &A);
+      st = smooth_contrib (e, p, n, nt, r, rd, f, df_dq, df_dqd);
     }
-  free (A);
   free (work);
   return st;
 }
@@ -478,10 +362,10 @@ nsys_excite_cb (const hb_plan *hp, double omega, size_t np, const double p[],
   return 0;
 }
 
-/* The loss matrix as a frequency-domain term (see the header comment):
- * F = 0 except F_c(k) = s Hs b_k, F_s(k) = -s Hs a_k on harmonic k >= 1,
- * s = sgn(omega); dF_dX (n*n, may be NULL) its constant matrix.  The
- * system has Hs (nsys_hb_system sets fdres only then). */
+/* The loss matrix as a frequency-domain term (see the header comment),
+ * added to F: F_c(k) += s Hs b_k, F_s(k) -= s Hs a_k on harmonic k >= 1,
+ * s = sgn(omega); dF_dX (n*n, may be NULL) += its constant matrix.  The
+ * system has Hs. */
 static int
 nsys_loss_fdres (const hb_plan *hp, const double X[], double omega,
                  size_t np, const double p[], double F[], double dF_dX[],
@@ -501,9 +385,6 @@ nsys_loss_fdres (const hb_plan *hp, const double X[], double omega,
   nd = S->ndof;
   nh = hb_plan_nharm (hp);
   s = omega > 0 ? 1.0 : -1.0;
-  memset (F, 0, n * sizeof *F);
-  if (dF_dX != NULL)
-    memset (dF_dX, 0, n * n * sizeof *dF_dX);
   for (j = 0; j < nh; j++)
     {
       size_t k = hb_plan_harmonic (hp, j), ic, is;
@@ -572,9 +453,51 @@ nsys_loss_hill_d1 (const hb_plan *hpf, const double X[], double omega,
   return 0;
 }
 
+/* The frequency-domain terms of S (fdres): the loss matrix and the
+ * hysteretic elements (nsys_hyst.c), F and dF_dX zeroed first. */
+static int
+nsys_fd_cb (const hb_plan *hp, const double X[], double omega, size_t np,
+            const double p[], double F[], double dF_dX[], void *params)
+{
+  const nsys *S = params;
+  size_t n;
+  int st = 0;
+  if (S == NULL || hp == NULL || X == NULL || F == NULL
+      || np < 1 + S->nparams || hb_plan_ndof (hp) != S->ndof)
+    return CONT_EINVAL;
+  n = hb_plan_size (hp);
+  memset (F, 0, n * sizeof *F);
+  if (dF_dX != NULL)
+    memset (dF_dX, 0, n * n * sizeof *dF_dX);
+  if (nsys_has_loss (S))
+    st = nsys_loss_fdres (hp, X, omega, np, p, F, dF_dX, params);
+  if (st == 0 && nsys_has_hysteresis (S))
+    st = nsys_hyst_fdres (S, hp, X, omega, p, F, dF_dX);
+  return st;
+}
+
+/* Hill's D1 terms of S (hill_d1): the loss matrix's equivalent viscous
+ * matrix and the hysteretic elements' velocity Galerkin matrix. */
+static int
+nsys_d1_cb (const hb_plan *hpf, const double X[], double omega, size_t np,
+            const double p[], double D1[], void *params)
+{
+  const nsys *S = params;
+  int st = 0;
+  if (S == NULL || hpf == NULL || X == NULL || D1 == NULL
+      || np < 1 + S->nparams || hb_plan_ndof (hpf) != S->ndof)
+    return CONT_EINVAL;
+  if (nsys_has_loss (S))
+    st = nsys_loss_hill_d1 (hpf, X, omega, np, p, D1, params);
+  if (st == 0 && nsys_has_hysteresis (S))
+    st = nsys_hyst_hill_d1 (S, hpf, X, omega, p, D1);
+  return st;
+}
+
 int
 nsys_hb_system (const nsys *S, hb_system *sys)
 {
+  size_t i;
   if (S == NULL || sys == NULL || S->ndof == 0)
     return CONT_EINVAL;
   memset (sys, 0, sizeof *sys);
@@ -582,17 +505,17 @@ nsys_hb_system (const nsys *S, hb_system *sys)
   sys->np = 1 + S->nparams;
   sys->iomega = 0;
   sys->mck = nsys_mck;
-  if (S->nelem > 0)
+  for (i = 0; i < S->nelem; i++)
+    if (!nsys_elem_hysteretic (&S->elem[i]))
+      {
+        sys->force = nsys_force_cb;
+        sys->force_jac = HB_JAC_LOCAL;
+      }
+  if (nsys_has_loss (S) || nsys_has_hysteresis (S))
     {
-      sys->force = nsys_force_cb;
-      sys->force_jac
-          = nsys_has_hysteresis (S) ? HB_JAC_DENSE : HB_JAC_LOCAL;
-    }
-  if (nsys_has_loss (S))
-    {
-      sys->fdres = nsys_loss_fdres;
+      sys->fdres = nsys_fd_cb;
       sys->fdres_jac = 1;
-      sys->hill_d1 = nsys_loss_hill_d1;
+      sys->hill_d1 = nsys_d1_cb;
     }
   sys->excite = nsys_excite_cb;
   sys->params = (void *) S;

@@ -46,6 +46,19 @@ void nsys_excitation_time (const nsys *S, const double p[], double theta,
 int nsys_td_integrate (const void *data, const double p[], const hb_plan *hp,
                        double y[], double X[]);
 
+/* The hysteretic elements of S as frequency-domain terms (nsys_hyst.c):
+ * their harmonic force on plan hp at (X, omega, p) ADDED to F and, if
+ * dF_dX != NULL, their Jacobian (n*n, built per element in the harmonic
+ * basis) added to dF_dX.  Returns 0, 1 outside the domain (omega <= 0,
+ * element parameters), CONT_ENOMEM or CONT_ENOTSUP. */
+int nsys_hyst_fdres (const nsys *S, const hb_plan *hp, const double X[],
+                     double omega, const double p[], double F[],
+                     double dF_dX[]);
+/* Their velocity Galerkin matrix (d F / d q' in the harmonic basis of
+ * the full plan hpf, at X on hpf) ADDED to Hill's D1 (n*n). */
+int nsys_hyst_hill_d1 (const nsys *S, const hb_plan *hpf, const double X[],
+                       double omega, const double p[], double D1[]);
+
 /* Memory budgets of the dense AFT Jacobian (df/dq and df/dq', each
  * (ndof nt)^2 doubles) of hysteretic systems: the default nt_min keeps
  * it within NSYS_DENSE_DEFAULT_BYTES, larger nt beyond
