@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "flq.h"
 #include "nsys.h"
+#include "iso_io.h"
 #include "out.h"
 
 #ifndef M_PI
@@ -141,6 +142,32 @@ frf_opt_harmonics (const cli_args *A, const cli_opt *o, const char *val,
     }
   *(int *) o->dst2 = 0;
   return cli_opt_size (A, o, val, word);
+}
+
+/* The summary lines of the element travel of a system model
+ * (doc/systems.md, "Element travel"). */
+static void
+frf_summary_travel (FILE *o, const cli_run_info *info,
+                    const iso_frf_result *r)
+{
+  const nsys *S = nsys_of_type (iso_model_type_of (info->model));
+  size_t ie;
+  for (ie = 0; S != NULL && ie < S->nelem; ie++)
+    {
+      double lo, hi, am, wm;
+      char lab[NSYS_NAME_MAX + 16];
+      if (cli_element_travel (info, r, ie, &lo, &hi, &am, &wm) != 0)
+        return;
+      if (S->elem[ie].name[0] != '\0')
+        snprintf (lab, sizeof lab, "'%s'", S->elem[ie].name);
+      else
+        snprintf (lab, sizeof lab, "%zu", ie + 1);
+      fprintf (o, "  element %s (%s): r from %.6g to %.6g, max |r| = %.6g "
+               "at Omega = %.8g\n", lab,
+               iso_elem_type_name (S->elem[ie].kind)
+                   ? iso_elem_type_name (S->elem[ie].kind) : "?",
+               lo, hi, am, wm);
+    }
 }
 
 /* The summary lines of the parts and of the harmonic convergence. */
@@ -336,6 +363,8 @@ cli_frf (int argc, char **argv)
     }
   if (strcmp (iso_model_type_of (m)->name, "rubber") == 0)
     par.store_coeffs = 1; /* for the fitted-range check below */
+  if (nsys_of_type (iso_model_type_of (m)) != NULL)
+    par.store_coeffs = 1; /* for the element travel (doc/systems.md) */
   if (cli_units_of (m, set, nset, hz, &units) && hz && range_set)
     {
       /* --hz: the range is in Hz (doc/models.md, "Physical units") */
@@ -542,6 +571,7 @@ cli_frf (int argc, char **argv)
       for (i = 0; i < r->nunstable; i++)
         fprintf (o, "  unstable for Omega in [%.12g, %.12g]\n",
                  r->unstable[2 * i], r->unstable[2 * i + 1]);
+      frf_summary_travel (o, &info, r);
       frf_summary_cover (o, r, par.nh, hauto);
       if (demo)
         fprintf (o, "  wrote %s, %s, %s\n", csv, json, plot);

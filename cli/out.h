@@ -50,6 +50,15 @@ const char *cli_peak_where (int where, int type);
  * "fold", "PD", "NS", "BP", "stab", "user" (a located minimum). */
 const char *cli_point_label (const iso_frf_result *r, size_t i);
 
+/* The travel of element ie of a system model over the points of r
+ * (which has the coefficients): *rmin, *rmax the least and largest
+ * relative displacement r_e (nsys_element_travel), *amax = max |r_e| and
+ * *wmax the Omega where it occurs.  Returns 0, or -1 if the model is no
+ * system, r has no coefficients or a point fails. */
+int cli_element_travel (const cli_run_info *info, const iso_frf_result *r,
+                        size_t ie, double *rmin, double *rmax, double *amax,
+                        double *wmax);
+
 /* CSV: header Omega,A1,phase_deg,xmax,stable,event, then, if coeffs, one
  * column per harmonic coefficient (c0, a1, b1, ... for one DOF; c0_i,
  * a1_i, ... for more).  stable is 1, 0, or -1 (not computed). */

@@ -3,7 +3,9 @@
 #include <stdio.h>
 #include <string.h>
 #include <jansson.h>
+#include <stdlib.h>
 #include "nsys.h"
+#include "iso_io.h"
 #include "out.h"
 
 #ifndef M_PI
@@ -102,6 +104,86 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
                        json_integer ((json_int_t) r->hconv_recommended));
   json_object_set_new (o, "ok", json_boolean (r->hconv_ok));
   json_object_set_new (root, "harmonic_convergence", o);
+}
+
+int
+cli_element_travel (const cli_run_info *info, const iso_frf_result *r,
+                    size_t ie, double *rmin, double *rmax, double *amax,
+                    double *wmax)
+{
+  const nsys *S = nsys_of_type (iso_model_type_of (info->model));
+  double *lo, *hi;
+  size_t k;
+  int st = 0;
+  if (S == NULL || r->X == NULL || ie >= S->nelem || r->npoints == 0)
+    return -1;
+  lo = malloc (2 * S->nelem * sizeof *lo);
+  if (lo == NULL)
+    return -1;
+  hi = lo + S->nelem;
+  *rmin = INFINITY;
+  *rmax = -INFINITY;
+  *amax = -1.0;
+  *wmax = NAN;
+  for (k = 0; k < r->npoints && st == 0; k++)
+    {
+      double a;
+      if (nsys_element_travel (info->model, info->hp, r->X + k * r->ncoef,
+                               r->omega[k], lo, hi) != CONT_OK)
+        {
+          st = -1;
+          break;
+        }
+      if (lo[ie] < *rmin)
+        *rmin = lo[ie];
+      if (hi[ie] > *rmax)
+        *rmax = hi[ie];
+      a = fabs (lo[ie]) > fabs (hi[ie]) ? fabs (lo[ie]) : fabs (hi[ie]);
+      if (a > *amax)
+        {
+          *amax = a;
+          *wmax = r->omega[k];
+        }
+    }
+  free (lo);
+  return st;
+}
+
+/* "elements": the type, name, DOFs and travel of every element of a
+ * system model (doc/systems.md, "Element travel"); NULL without. */
+static json_t *
+elements_json (const cli_run_info *info, const iso_frf_result *r)
+{
+  const nsys *S = nsys_of_type (iso_model_type_of (info->model));
+  json_t *arr;
+  size_t ie, i;
+  if (S == NULL || r->X == NULL || S->nelem == 0)
+    return NULL;
+  arr = json_array ();
+  for (ie = 0; ie < S->nelem; ie++)
+    {
+      const nsys_element *e = &S->elem[ie];
+      const char *tn = iso_elem_type_name (e->kind);
+      json_t *o = json_object (), *d = json_object ();
+      double lo, hi, am, wm;
+      json_object_set_new (o, "type", json_string (tn ? tn : "?"));
+      json_object_set_new (o, "name", json_string (e->name));
+      for (i = 0; i < S->ndof; i++)
+        if (e->w[i] != 0.0)
+          json_object_set_new (d, S->dof_names[i], jnum (e->w[i]));
+      if (e->wb != 0.0)
+        json_object_set_new (d, "base", jnum (e->wb));
+      json_object_set_new (o, "dofs", d);
+      if (cli_element_travel (info, r, ie, &lo, &hi, &am, &wm) == 0)
+        {
+          json_object_set_new (o, "r_min", jnum (lo));
+          json_object_set_new (o, "r_max", jnum (hi));
+          json_object_set_new (o, "max_rel_disp", jnum (am));
+          json_object_set_new (o, "Omega_at_max", jnum (wm));
+        }
+      json_array_append_new (arr, o);
+    }
+  return arr;
 }
 
 int
@@ -255,6 +337,8 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "stability_checks",
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
+  if ((arr = elements_json (info, r)) != NULL)
+    json_object_set_new (root, "elements", arr);
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

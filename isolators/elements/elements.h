@@ -10,6 +10,8 @@
  * the laws to their own units.
  *
  * Smooth laws (smooth.c): pointwise force and analytic derivatives.
+ * Contact (contact.c): the unilateral spring with a gap, pointwise and
+ * piecewise linear.
  *
  * Dry-friction elements (friction_aft.c, friction_df.c, friction_td.c):
  * the friction1 and friction2 isolators (doc/models.md) and the
@@ -107,6 +109,26 @@ double elem_poly_spring_term (double c, int p, double r, double *df);
  * Returns the term; *df = its derivative in v. */
 double elem_poly_damper_term (double c, int p, int sgn_powers, double v,
                               double *df);
+
+/* ---- Contact (contact.c) ----------------------------------------- */
+
+/* Sides of a contact element. */
+enum
+{
+  ELEM_CONTACT_BOTH = 0, /* stops at r = gap and at r = -gap */
+  ELEM_CONTACT_POS = 1,  /* a stop at r = gap only           */
+  ELEM_CONTACT_NEG = 2   /* a stop at r = -gap only          */
+};
+
+/* Unilateral spring with a gap (doc/models.md, "Contact"): with the
+ * penetration d = r - gap (r > gap, sides BOTH or POS) or d = r + gap
+ * (r < -gap, sides BOTH or NEG),
+ *   f = k d + c v  in contact,   f = 0  otherwise,
+ * v = r' (Kelvin-Voigt penalty; at the release the damping term may pull
+ * briefly).  Returns f; *dfr = k or 0, *dfv = c or 0 (either may be
+ * NULL). */
+double elem_contact (double k, double c, double gap, int sides, double r,
+                     double v, double *dfr, double *dfv);
 
 /* ---- Dry-friction elements (friction_aft.c) ------------------------- */
 

@@ -3,6 +3,7 @@ ISO_PARTS += isolators/elements/libiso_elements.la
 isolators_elements_libiso_elements_la_SOURCES = \
 	isolators/elements/elements.h \
 	isolators/elements/smooth.c \
+	isolators/elements/contact.c \
 	isolators/elements/friction_aft.c \
 	isolators/elements/friction_df.c \
 	isolators/elements/hybrid.c \

@@ -11,6 +11,7 @@
 #include "cont.h"
 #include "iso.h"
 #include "io_elements.h"
+#include "iso_io.h"
 
 /* Largest power of a polynomial element. */
 #define ELEM_MAX_POWER 99
@@ -24,7 +25,8 @@ enum
   EK_SCALAR, /* nsys_value: number or parameter name            */
   EK_POLY,   /* {"POWER": coefficient, ...}                      */
   EK_BOOL,   /* true / false (or 1 / 0), an int field            */
-  EK_TAYLOR  /* 0 or an odd order 1..15, an int field            */
+  EK_TAYLOR, /* 0 or an odd order 1..15, an int field            */
+  EK_SIDES   /* "both", "positive" or "negative", an int field    */
 };
 
 /* Range of a scalar. */
@@ -88,8 +90,23 @@ static const elem_type types[] = {
       K_FS, K_END } },
   { "hslds_slider", NSYS_HSLDS_SLIDER,
     { K_K, K_A, K_GAMMA, K_DELTA, K_FS, K_END } },
+  { "contact", NSYS_CONTACT,
+    { { "k", EK_SCALAR, OFF (k), ER_NONNEG,
+        "the contact (penalty) stiffness, >= 0" },
+      { "gap", EK_SCALAR, OFF (gap), ER_NONNEG, NULL },
+      { "c", EK_SCALAR, OFF (c), ER_NONNEG, NULL },
+      { "sides", EK_SIDES, OFF (sides), ER_ANY, NULL }, K_END } },
 };
 #define NTYPES (sizeof types / sizeof types[0])
+
+static const elem_type *type_of (int kind);
+
+const char *
+iso_elem_type_name (int kind)
+{
+  const elem_type *T = type_of (kind);
+  return T != NULL ? T->name : NULL;
+}
 
 int
 iso_elem_is_comment (const char *key)
@@ -361,6 +378,22 @@ read_key (iso_elem_rd *r, const elem_key *k, const json_t *v,
       return CONT_OK;
     case EK_TAYLOR:
       return read_taylor (r, v, (int *) (void *) field);
+    case EK_SIDES:
+      {
+        static const char *const names[] = { "both", "positive",
+                                             "negative" };
+        int i;
+        for (i = 0; i < 3 && json_is_string (v); i++)
+          if (strcmp (json_string_value (v), names[i]) == 0)
+            {
+              /* NSYS_SIDES_BOTH, _POS, _NEG in this order */
+              *(int *) (void *) field = i;
+              return CONT_OK;
+            }
+        return iso_elem_fail (r, 0, "expected \"both\", \"positive\" "
+                                    "(a stop at r = gap) or \"negative\" "
+                                    "(a stop at r = -gap)");
+      }
     default:
       return CONT_OK;
     }
@@ -413,12 +446,13 @@ iso_elem_law (iso_elem_rd *r, const json_t *v, nsys_element *e)
   int st;
   if (T == NULL)
     return iso_elem_fail (r, 0, "unknown element kind %d", e->kind);
-  e->k = e->a = e->gamma = e->delta = e->c = e->fs = zero;
+  e->k = e->a = e->gamma = e->delta = e->c = e->fs = e->gap = zero;
   e->k.v = 1.0;
   e->a.v = 1.0;
   e->lin = 1;
   e->taylor = 0;
   e->signed_powers = 0;
+  e->sides = NSYS_SIDES_BOTH;
   for (i = 0; T->keys[i].key; i++)
     {
       const json_t *x = json_object_get (v, T->keys[i].key);

@@ -85,6 +85,11 @@ int iso_mount_nsys_read_string (const char *text, const char *source,
 int iso_mount_nsys_read_file (const char *path, nsys **out, char *err,
                               size_t errlen);
 
+/* The system-file "type" of element kind NSYS_* ("jenkins", "contact",
+ * ...; "qzs" is read as "hslds"), or NULL for an unknown kind.  A static
+ * string. */
+const char *iso_elem_type_name (int kind);
+
 #ifdef __cplusplus
 }
 #endif

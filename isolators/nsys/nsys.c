@@ -72,6 +72,7 @@ nsys_alloc (size_t ndof, size_t nelem, size_t nforce, size_t nparams)
           return NULL;
         }
       e->k.ip = e->a.ip = e->gamma.ip = e->delta.ip = e->c.ip = e->fs.ip = -1;
+      e->gap.ip = -1;
       e->k.v = e->a.v = 1.0;
       e->lin = 1;
     }
@@ -377,7 +378,7 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
   int any = 0, st;
   double k, a, gam, del, c, fs;
   nsys_elem_label (S, ie, lab, sizeof lab);
-  if (e->kind < NSYS_POLY_SPRING || e->kind > NSYS_HSLDS_SLIDER)
+  if (e->kind < NSYS_POLY_SPRING || e->kind > NSYS_CONTACT)
     return FAIL ("%s: unknown or unset kind %d", lab, e->kind);
   if (e->w == NULL || !all_finite (e->w, S->ndof) || !isfinite (e->wb))
     return FAIL ("%s: the weights of its relative coordinate are not "
@@ -392,7 +393,8 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
   if (e->kind == NSYS_POLY_SPRING || e->kind == NSYS_POLY_DAMPER)
     return check_poly (S, e, lab, p, err, errlen);
   if (!value_ok (S, e->k) || !value_ok (S, e->a) || !value_ok (S, e->gamma)
-      || !value_ok (S, e->delta) || !value_ok (S, e->c) || !value_ok (S, e->fs))
+      || !value_ok (S, e->delta) || !value_ok (S, e->c) || !value_ok (S, e->fs)
+      || (e->kind == NSYS_CONTACT && !value_ok (S, e->gap)))
     return FAIL ("%s: a parameter is not finite or names no parameter", lab);
   k = nsys_value_eval (e->k, p);
   a = nsys_value_eval (e->a, p);
@@ -440,6 +442,10 @@ check_element (const nsys *S, size_t ie, const double p[], char *err,
                        "domain (monotone spring, fs > 0)", lab);
       }
       break;
+    case NSYS_CONTACT:
+      if ((st = nsys_check_contact (e, p, lab, err, errlen)) != CONT_OK)
+        return st;
+      break;
     default:
       break;
     }
@@ -463,6 +469,10 @@ check_odd (const nsys *S, char *err, size_t errlen)
             return FAIL ("%s: power %d makes the system not odd: "
                          "harmonics \"odd\" needs odd powers (use all "
                          "harmonics)", lab, e->powers[j]);
+      if (e->kind == NSYS_CONTACT && e->sides != NSYS_SIDES_BOTH)
+        return FAIL ("%s: a one-sided contact makes the system not odd: "
+                     "harmonics \"odd\" needs stops on both sides (use "
+                     "all harmonics)", lab);
     }
   return CONT_OK;
 }

@@ -51,6 +51,10 @@
  *                      ghat(x) = x + gamma (1 - delta / sqrt(x^2 + 1)) x,
  *                      in series with a slider fs (doc/models.md, isolator 1;
  *                      elements.h kind FRIC_QZS after scaling by k a)
+ *   NSYS_CONTACT       unilateral spring with a gap (end stop, snubber):
+ *                      f = k (r - gap) + c r' for r > gap (sides BOTH or
+ *                      POS), f = k (r + gap) + c r' for r < -gap (BOTH or
+ *                      NEG), else 0 (doc/models.md, "Contact")
  *
  * Parameters: a system may declare named parameters (nparams, with
  * defaults).  They are the groups p[1..nparams] of the model (so they can
@@ -88,7 +92,8 @@ enum
   NSYS_HSLDS = 3,
   NSYS_GEOM_DAMPER = 4,
   NSYS_JENKINS = 5,
-  NSYS_HSLDS_SLIDER = 6
+  NSYS_HSLDS_SLIDER = 6,
+  NSYS_CONTACT = 7
 };
 
 /* Harmonic forms (forcing and base motion). */
@@ -127,7 +132,17 @@ typedef struct
   nsys_value fs;            /* slip force (> 0)                        */
   int lin;                  /* HSLDS: include the rho term (1/0)       */
   int taylor;               /* HSLDS: 0 exact, odd 1..15 Taylor order  */
+  nsys_value gap;           /* CONTACT: clearance (>= 0, length)       */
+  int sides;                /* CONTACT: NSYS_SIDES_*                   */
 } nsys_element;
+
+/* Sides of a contact element (nsys_element.sides). */
+enum
+{
+  NSYS_SIDES_BOTH = 0, /* stops at r = gap and r = -gap */
+  NSYS_SIDES_POS = 1,  /* a stop at r = gap only        */
+  NSYS_SIDES_NEG = 2   /* a stop at r = -gap only       */
+};
 
 /* One harmonic force on a DOF: F Omega^omega_power form(Omega t). */
 typedef struct
@@ -306,6 +321,18 @@ size_t nsys_hyst_nt (const nsys *S, size_t nh);
 
 /* The system of a type made by nsys_model_type (NULL for other types). */
 const nsys *nsys_of_type (const iso_model_type *T);
+
+/* The travel of every element of a system model over one period of
+ * solution X on plan hp at frequency omega (doc/systems.md, "Element
+ * travel"): rmin[e] = min_theta r_e(theta), rmax[e] = max_theta
+ * r_e(theta), r_e = w_e . q + wb_e z in the file's length unit (not
+ * normalised), nelem entries each (caller's arrays).  Sampled at
+ * max(512, nt) phases, refined by a parabola at the extreme samples.
+ * CONT_OK, CONT_ENOMEM, or CONT_EINVAL if m is not a system model or hp
+ * does not fit. */
+int nsys_element_travel (const iso_model *m, const hb_plan *hp,
+                         const double X[], double omega, double rmin[],
+                         double rmax[]);
 
 /* First-harmonic amplitude (and phase, deg, may be NULL) of every DOF of
  * solution X of a system model on plan hp: amp[i], phase[i], i < ndof,

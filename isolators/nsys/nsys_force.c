@@ -50,6 +50,7 @@
  * to the dense chain rule of hb_model).
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -157,9 +158,50 @@ nsys_smooth_eval (const nsys_element *e, const double p[], double r,
         *dfr = dfu / a;
         return 0;
       }
+    case NSYS_CONTACT:
+      {
+        /* the sides enums of nsys.h and elements.h agree */
+        double k = nsys_value_eval (e->k, p), c = nsys_value_eval (e->c, p);
+        double g = nsys_value_eval (e->gap, p);
+        if (!(k >= 0) || !(c >= 0) || !(g >= 0))
+          return 1;
+        *f = elem_contact (k, c, g, e->sides, r, v, dfr, dfv);
+        return 0;
+      }
     default:
       return 1;
     }
+}
+
+int
+nsys_check_contact (const nsys_element *e, const double p[], const char *lab,
+                    char *err, size_t errlen)
+{
+  double k = nsys_value_eval (e->k, p), c = nsys_value_eval (e->c, p);
+  double g = nsys_value_eval (e->gap, p);
+  const char *bad = NULL;
+  double v = 0.0;
+  if (!(k >= 0) || !isfinite (k))
+    bad = "k", v = k;
+  else if (!(c >= 0) || !isfinite (c))
+    bad = "c", v = c;
+  else if (!(g >= 0) || !isfinite (g))
+    bad = "gap", v = g;
+  if (bad != NULL)
+    {
+      if (err != NULL && errlen > 0)
+        snprintf (err, errlen, "%s: %s = %g must be >= 0", lab, bad, v);
+      return ISO_EPARAM;
+    }
+  if (e->sides != NSYS_SIDES_BOTH && e->sides != NSYS_SIDES_POS
+      && e->sides != NSYS_SIDES_NEG)
+    {
+      if (err != NULL && errlen > 0)
+        snprintf (err, errlen, "%s: sides = %d must be both (0), positive "
+                               "(1) or negative (2)", lab, e->sides);
+      return ISO_EPARAM;
+    }
+  return CONT_OK;
 }
 
 int

@@ -78,7 +78,7 @@ ws_alloc (hyst_ws *w, const hb_plan *hp, double omega)
   memset (w, 0, sizeof *w);
   if (nt < 4 || nd == 0 || nb * nd != n)
     return CONT_EINVAL;
-  tot = 6 * nt * nb + nb * nb + nb + 4 * nt + nb + 2 * nt;
+  tot = 6 * nt * nb + nb * nb + nb + 4 * nt + nb + 2 * nt + 2 * nt;
   m = malloc (tot * sizeof *m);
   if (m == NULL)
     return CONT_ENOMEM;
@@ -100,6 +100,16 @@ ws_alloc (hyst_ws *w, const hb_plan *hp, double omega)
   w->zs = w->fe + nt;
   w->Fe = w->zs + nt;
   w->dzs = w->Fe + nb;
+  {
+    /* cos and sin of 2 pi m / nt, m < nt: the angles of hb_plan.c */
+    double *ct = w->dzs + nt, *st = ct + nt;
+    for (j = 0; j < nt; j++)
+      {
+        double ang = 2.0 * M_PI * (double) j / (double) nt;
+        ct[j] = cos (ang);
+        st[j] = sin (ang);
+      }
+  }
   for (jh = 0; jh < nh; jh++)
     {
       size_t k = hb_plan_harmonic (hp, jh), kind, nk = k == 0 ? 1 : 2;
@@ -116,14 +126,15 @@ ws_alloc (hyst_ws *w, const hb_plan *hp, double omega)
           b = ix / nd;
           for (j = 0; j < nt; j++)
             {
-              double ang = 2.0 * M_PI * (double) ((k * j) % nt) / (double) nt;
+              const double *ct = w->dzs + nt, *st = ct + nt;
+              size_t a = (k * j) % nt;
               double e, de, wt;
               if (knd == HB_MEAN)
                 e = 1.0, de = 0.0, wt = 1.0 / (double) nt;
               else if (knd == HB_COS)
-                e = cos (ang), de = -kk * sin (ang), wt = 2.0 / (double) nt;
+                e = ct[a], de = -kk * st[a], wt = 2.0 / (double) nt;
               else
-                e = sin (ang), de = kk * cos (ang), wt = 2.0 / (double) nt;
+                e = st[a], de = kk * ct[a], wt = 2.0 / (double) nt;
               w->E[j * nb + b] = e;
               w->dE[j * nb + b] = de;
               w->bd[j * nb + b] = omega * de;

@@ -30,6 +30,11 @@ void nsys_base_motion (const nsys *S, const double p[], double theta,
  * parameters are outside the domain. */
 int nsys_smooth_eval (const nsys_element *e, const double p[], double r,
                       double v, double *f, double *dfr, double *dfv);
+/* Checks the contact element e (label lab) at p: k >= 0, c >= 0,
+ * gap >= 0, sides one of NSYS_SIDES_*.  CONT_OK or ISO_EPARAM with the
+ * message in err. */
+int nsys_check_contact (const nsys_element *e, const double p[],
+                        const char *lab, char *err, size_t errlen);
 /* The elements.h element of a hysteretic element at p and its scales:
  * AFT input u = r / lscale, force = fscale * f_aft, df/dr = jscale *
  * df_aft/du.  Returns 0, or 1 outside the domain. */
