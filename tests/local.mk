@@ -259,7 +259,10 @@ TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
 # ---- friction at the speed of smooth elements: the per-element harmonic
-# Jacobian of the hysteretic AFT (projected rows vs dense, vs differences)
+# Jacobian of the hysteretic AFT (projected rows vs dense, vs differences);
+# the contact element against time integration and closed forms, the
+# element travel
 check_PROGRAMS += tests/t_fric_jac
-TESTS += tests/t_fric_jac
+TESTS += tests/t_fric_jac tests/t_contact.sh
 tests_t_fric_jac_LDADD = $(TEST_LIBS_ELEMENTS)
+EXTRA_DIST += tests/t_contact.sh

@@ -100,6 +100,12 @@ make_one (int kind, int variant, int taylor, int sgn)
       e->delta = nsys_value_literal (2.0);
       e->fs = nsys_value_literal (0.1);
       break;
+    case NSYS_CONTACT:
+      e->k = nsys_value_literal (1.5);
+      e->c = fx_nsys_param (1);
+      e->gap = nsys_value_literal (0.05);
+      e->sides = variant == 0 ? NSYS_SIDES_BOTH : NSYS_SIDES_POS;
+      break;
     default:
       break;
     }
@@ -163,6 +169,8 @@ check_jacobians (void)
     { NSYS_JENKINS, 0, 0, 0, 256, 1e-5, "Jenkins element (per-element AFT)" },
     { NSYS_JENKINS, 1, 0, 0, 256, 1e-5, "Jenkins element to the base (one-DOF path)" },
     { NSYS_HSLDS_SLIDER, 0, 0, 0, 256, 1e-5, "HSLDS spring + slider (per-element AFT)" },
+    { NSYS_CONTACT, 0, 0, 0, 64, 1e-6, "contact, both sides, with damping" },
+    { NSYS_CONTACT, 1, 0, 0, 64, 1e-6, "contact, one side, to the base" },
   };
   size_t c;
   for (c = 0; c < sizeof cs / sizeof cs[0]; c++)
