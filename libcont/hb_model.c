@@ -494,7 +494,7 @@ force_jac_dense (const hb_scratch *s, double w, double J[], double Vel[])
 {
   const hb_plan *hp = s->hp;
   size_t nd = hp->ndof, nt = hp->nt, nb = hp->nb, n = hp->n, m = nt * nd;
-  size_t i, l, j, b, c, pass;
+  size_t i, pass;
   if (nd == 1)
     {
       int ntI = (int) nt, nbI = (int) nb;
@@ -515,36 +515,34 @@ force_jac_dense (const hb_scratch *s, double w, double J[], double Vel[])
     }
   for (pass = 0; pass < (Vel ? 2u : 1u); pass++)
     {
-      /* pass 0: full chain rule into J; pass 1: velocity Galerkin */
+      /* pass 0: full chain rule into J; pass 1: velocity Galerkin.
+       * Row i of dfq is nt x nd (sample l, DOF m), so its block of G,
+       * G[i][c][m] = sum_l row_i[l][m] E[l][c], is E^T row_i (nb x nd);
+       * then, per DOF i', J[b nd + i'] += sum_j P[b][j] G[j nd + i'] is
+       * one nb x n x nt product on rows of G strided by nd n. */
       double *dst = pass == 0 ? J : Vel;
+      int ntI = (int) nt, nbI = (int) nb, ndI = (int) nd, nI = (int) n;
       for (i = 0; i < m; i++)
-        for (c = 0; c < nb; c++)
-          for (l = 0; l < nd; l++)
+        {
+          double *Gi = s->G + i * n;
+          if (pass == 0)
             {
-              double acc = 0.0;
-              const double *fq = s->dfq + i * m, *fv = s->dfv + i * m;
-              for (j = 0; j < nt; j++)
-                {
-                  double e = hp->E[j * nb + c], de = hp->dE[j * nb + c];
-                  if (pass == 0)
-                    acc += fq[j * nd + l] * e + w * fv[j * nd + l] * de;
-                  else
-                    acc += fv[j * nd + l] * e;
-                }
-              s->G[i * n + c * nd + l] = acc;
+              cblas_dgemm (CblasRowMajor, CblasTrans, CblasNoTrans, nbI, ndI,
+                           ntI, 1.0, hp->E, nbI, s->dfq + i * m, ndI, 0.0,
+                           Gi, ndI);
+              cblas_dgemm (CblasRowMajor, CblasTrans, CblasNoTrans, nbI, ndI,
+                           ntI, w, hp->dE, nbI, s->dfv + i * m, ndI, 1.0,
+                           Gi, ndI);
             }
-      for (b = 0; b < nb; b++)
-        for (i = 0; i < nd; i++)
-          {
-            double *row = dst + (b * nd + i) * n;
-            for (j = 0; j < nt; j++)
-              {
-                double pb = hp->P[b * nt + j];
-                if (pb == 0.0)
-                  continue;
-                cblas_daxpy ((int) n, pb, s->G + (j * nd + i) * n, 1, row, 1);
-              }
-          }
+          else
+            cblas_dgemm (CblasRowMajor, CblasTrans, CblasNoTrans, nbI, ndI,
+                         ntI, 1.0, hp->E, nbI, s->dfv + i * m, ndI, 0.0, Gi,
+                         ndI);
+        }
+      for (i = 0; i < nd; i++)
+        cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, nbI, nI, ntI,
+                     1.0, hp->P, ntI, s->G + i * n, ndI * nI, 1.0,
+                     dst + i * n, ndI * nI);
     }
 }
 
