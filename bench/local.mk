@@ -19,6 +19,9 @@ bench_bench_opt_CFLAGS = $(TEST_CFLAGS_OPT)
 # automatic continuation scaling: the SI two-mass Jenkins chain at the
 # defaults against the hand-tuned run (sh bench/bench_si_scale.sh)
 EXTRA_DIST += bench/bench_si_scale.sh
+# NLvib example 07 (isocont, and NLvib in Octave when available):
+# NLVIB_DIR=... sh bench/bench_nlvib07.sh
+EXTRA_DIST += bench/bench_nlvib07.sh
 # the stability methods: Duffing H 7 and H 31 and the 20-DOF chain H 7,
 # none / Hill / variational
 noinst_PROGRAMS += bench/bench_stab
