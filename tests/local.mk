@@ -305,3 +305,11 @@ TESTS += tests/t_serve tests/t_serve_browser.sh
 tests_t_serve_CFLAGS = $(AM_CFLAGS) $(JANSSON_CFLAGS)
 tests_t_serve_LDADD = $(JANSSON_LIBS) -lpthread -lm
 EXTRA_DIST += tests/t_serve_browser.sh tests/browser/serve_tour.js
+# ---- friction at the speed of smooth elements: the per-element harmonic
+# Jacobian of the hysteretic AFT (projected rows vs dense, vs differences);
+# the contact element against time integration and closed forms, the
+# element travel
+check_PROGRAMS += tests/t_fric_jac
+TESTS += tests/t_fric_jac tests/t_contact.sh
+tests_t_fric_jac_LDADD = $(TEST_LIBS_ELEMENTS)
+EXTRA_DIST += tests/t_contact.sh

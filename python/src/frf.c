@@ -158,7 +158,7 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
            isopy_run *run)
 {
   iso_frf_cover_opts cover = iso_frf_cover_default ();
-  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL };
+  cli_run_info info = { NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL };
   iso_frf_result *r = NULL;
   iso_frf *f;
   PyObject *d = NULL;
