@@ -136,7 +136,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
                cli_point_label (r, i));
       if (ndof > 0)
         {
-          if (nsys_dof_amplitudes (m, hp, r->X + i * r->ncoef, amp, ph)
+          if (nsys_dof_amplitudes_at (m, hp, r->X + i * r->ncoef, r->omega[i],
+                                      amp, ph)
               != CONT_OK)
             for (j = 0; j < ndof; j++)
               amp[j] = ph[j] = NAN;

@@ -258,3 +258,9 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+# ---- condensed systems: linear DOFs eliminated per harmonic, the
+# recovered response against the full system, same folds, peak and
+# unstable ranges; the automatic rule and the refusals
+check_PROGRAMS += tests/t_nsys_condense
+TESTS += tests/t_nsys_condense
+tests_t_nsys_condense_LDADD = $(TEST_LIBS_ISO)

@@ -4,6 +4,7 @@ isolators_nsys_libiso_nsys_la_SOURCES = \
 	isolators/nsys/nsys.h \
 	isolators/nsys/nsys_internal.h \
 	isolators/nsys/nsys.c \
+	isolators/nsys/nsys_condense.c \
 	isolators/nsys/nsys_force.c \
 	isolators/nsys/nsys_guess.c \
 	isolators/nsys/nsys_model.c \

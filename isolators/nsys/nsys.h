@@ -77,6 +77,9 @@
 extern "C" {
 #endif
 
+/* A condensation of the linear DOFs (nsys_cond_alloc, below). */
+typedef struct nsys_cond nsys_cond;
+
 /* Maximum length of DOF, parameter and element names, including NUL. */
 #define NSYS_NAME_MAX 64
 
@@ -167,7 +170,22 @@ typedef struct
   unsigned harmonics; /* HB_ALL (default) or HB_ODD (odd system)          */
   size_t nt_min;      /* minimum AFT samples (hysteretic elements)        */
   double range[2];    /* default Omega range, {0, 0}: none                */
+  int condense;       /* NSYS_COND_AUTO (0, default), _ON or _OFF        */
+  size_t cond_modes;  /* modes kept by the condensed model, 0: default   */
 } nsys;
+
+/* Condensation of the linear DOFs (nsys.condense; doc/systems.md,
+ * "Condensed systems"). */
+enum
+{
+  NSYS_COND_AUTO = 0, /* condensed when nsys_cond_pays                   */
+  NSYS_COND_ON = 1,   /* condensed (an error when not applicable)        */
+  NSYS_COND_OFF = 2   /* every DOF an HB unknown                         */
+};
+/* Fixed-interface modes kept by default in the condensed model. */
+#define NSYS_COND_MODES 12
+/* The automatic rule condenses systems of at least this many DOFs. */
+#define NSYS_COND_AUTO_MIN 40
 
 /* Allocates a system of ndof DOFs (M = I, C = K = 0, no Hs), nelem
  * elements (kind 0 = unset, w zeroed), nforce forces and nparams
@@ -304,6 +322,19 @@ int nsys_scales_get (const nsys *S, const double p[], double w0, double w1,
  * element (or S == NULL, nh == 0). */
 size_t nsys_hyst_nt (const nsys *S, size_t nh);
 
+/* Sets the condensation of a system type (NSYS_COND_AUTO, _ON, _OFF;
+ * doc/systems.md, "Condensed systems"); models allocated afterwards use
+ * it.  A condensed type's HB unknowns are those of nsys_cond_system, its
+ * output and nsys_dof_amplitudes_at recover every DOF, and it has no
+ * time integration (CONT_ENOTSUP).  Its models share the type's
+ * condensation (one thread at a time).  Returns CONT_OK, ISO_EPARAM (ON
+ * on a system that cannot be condensed: reason in err; AUTO then keeps
+ * the full system), CONT_EINVAL (not a system type), CONT_ENOMEM. */
+int nsys_model_type_condense (iso_model_type *T, int mode, char *err,
+                              size_t errlen);
+/* The condensation of a system type (NULL: the full system is solved). */
+const nsys_cond *nsys_model_type_cond (const iso_model_type *T);
+
 /* The system of a type made by nsys_model_type (NULL for other types). */
 const nsys *nsys_of_type (const iso_model_type *T);
 
@@ -315,6 +346,64 @@ const nsys *nsys_of_type (const iso_model_type *T);
  * is not a system model or hp does not fit. */
 int nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp,
                          const double X[], double amp[], double phase[]);
+
+/* nsys_dof_amplitudes of a solution X at the frequency omega (a
+ * condensed model recovers its linear DOFs at omega; X may then be on
+ * the reduced plan, nsys_model_type_cond). */
+int nsys_dof_amplitudes_at (const iso_model *m, const hb_plan *hp,
+                            const double X[], double omega, double amp[],
+                            double phase[]);
+
+/* ---- condensed systems (nsys_condense.c) ------------------------------
+ * doc/methods.md, "Condensation of the linear DOFs".  The DOFs N that an
+ * element acts on (m of them) stay HB unknowns; the others L are written
+ * q_L = Psi q_N + Phi eta with Psi = -K_LL^-1 K_LN and Phi the modes of
+ * (K_LL, M_LL); the nm lowest modal coordinates eta stay unknowns (the
+ * reduced second-order model M_r, C_r, K_r of m + nm DOFs), the others
+ * are eliminated per harmonic k (w = k Omega) exactly,
+ *   dS(w) = -sum_j c_j c_j^T / d_j,  dF(w) = -sum_j c_j Phi_j^T F_L / d_j,
+ *   c_j = -w^2 Mx_j + i w Cx_j,  d_j = lambda_j - w^2 + i w gamma_j,
+ * so the solution equals the full system's (to round-off). */
+
+/* CONT_OK if S can be condensed: some element, a DOF no element acts on,
+ * no loss matrix, K and C symmetric; else ISO_EPARAM with the reason in
+ * err (may be NULL).  (Modal damping of the linear part and a
+ * restrained linear part are checked by nsys_cond_alloc.) */
+int nsys_cond_applicable (const nsys *S, char *err, size_t errlen);
+
+/* The automatic rule: 1 if S is applicable, has at least
+ * NSYS_COND_AUTO_MIN DOFs and the elements act on at most a quarter of
+ * them; else 0. */
+int nsys_cond_pays (const nsys *S);
+
+/* Builds the condensation of S (borrowed: S must outlive it) keeping
+ * nmodes modes (0: NSYS_COND_MODES; at most the linear DOFs).  Dense
+ * eigenproblem of the linear DOFs (cost ~ 9 n^3 once).  NULL on failure:
+ * *status ISO_EPARAM with the reason in err (damping not modal, linear
+ * part unrestrained, not applicable), CONT_ENOMEM. */
+nsys_cond *nsys_cond_alloc (const nsys *S, size_t nmodes, char *err,
+                            size_t errlen, int *status);
+void nsys_cond_free (nsys_cond *c); /* NULL-safe */
+
+/* The reduced HB system (ndof = m + nm, DOFs: q_N in the order of
+ * nsys_cond_dofs, then the modal coordinates; params = c, borrowed).
+ * Returns CONT_OK or CONT_EINVAL. */
+int nsys_cond_system (nsys_cond *c, hb_system *sys);
+
+size_t nsys_cond_ndof (const nsys_cond *c);   /* m + nm                  */
+size_t nsys_cond_nnl (const nsys_cond *c);    /* m                       */
+size_t nsys_cond_nmodes (const nsys_cond *c); /* nm                      */
+/* The m nonlinear DOF indices (into S), then the n - m linear ones. */
+const size_t *nsys_cond_dofs (const nsys_cond *c);
+/* The reduced second-order system (owned by c). */
+const nsys *nsys_cond_reduced (const nsys_cond *c);
+
+/* Every DOF's harmonics from a solution Xr of the reduced system on plan
+ * hp at p (p[0] = Omega): Xf in the layout of a plan of S's ndof with the
+ * same harmonic set (hb_plan_size (hp) / (m + nm) blocks of ndof values).
+ * Returns CONT_OK, CONT_EINVAL, CONT_ENOMEM or the excitation's status. */
+int nsys_cond_expand (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                      const double p[], double Xf[]);
 
 #ifdef __cplusplus
 }

@@ -60,4 +60,10 @@ double nsys_dense_bytes (size_t ndof, size_t nt);
  * DOFs, 512 for 3 and 4, 256 for 5..8, 128 for 9..16, ...; >= 16). */
 size_t nsys_hyst_nt_default (size_t ndof);
 
+/* Every DOF's harmonics of the reduced solution Xr (plan hp) at p into a
+ * buffer of c on a full plan with hp's harmonic set (both owned by c,
+ * valid until the next call): *hpf, *Xf.  nsys_cond_expand's returns. */
+int nsys_cond_full (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                    const double p[], const hb_plan **hpf, const double **Xf);
+
 #endif /* ISO_NSYS_INTERNAL_H */

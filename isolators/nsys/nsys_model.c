@@ -52,12 +52,15 @@ typedef struct
   nsys *S;                 /* deep copy, owned                  */
   iso_param_info *params;  /* nparams entries (names into S)    */
   char doc[NSYS_DOC_MAX];
+  nsys_cond *cond;         /* condensation of S, or NULL (owned) */
 } nsys_type;
 
-/* The model's data block: the system the callbacks use. */
+/* The model's data block: the system the callbacks use and, for a
+ * condensed type, its condensation (the type's). */
 typedef struct
 {
   const nsys *S;
+  nsys_cond *cond;
 } nsys_mdata;
 
 static int nsys_resolve_t (const iso_model_type *T, size_t nset,
@@ -134,6 +137,9 @@ nsys_system_t (const iso_model_type *T, const double g[], const double opt[],
   if (S == NULL || d == NULL || sys == NULL)
     return CONT_EINVAL;
   d->S = S;
+  d->cond = ((const nsys_type *) T)->cond;
+  if (d->cond != NULL)
+    return nsys_cond_system (d->cond, sys);
   st = nsys_hb_system (S, sys);
   if (st != CONT_OK)
     return st;
@@ -275,6 +281,9 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   if (d == NULL || d->S == NULL || hp == NULL || X == NULL || out == NULL)
     return CONT_EINVAL;
   S = d->S;
+  if (d->cond != NULL && hb_plan_ndof (hp) == nsys_cond_ndof (d->cond)
+      && (st = nsys_cond_full (d->cond, hp, X, p, &hp, &X)) != CONT_OK)
+    return st;
   if (hb_plan_ndof (hp) != S->ndof)
     return CONT_EINVAL;
   st = out_coeffs (S, hp, X, p, S->w_out, S->wb_out, &a, &b, &mean);
@@ -423,6 +432,80 @@ nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
   return flags;
 }
 
+/* Sets the condensation of t for mode (NSYS_COND_*): builds it (ON, or
+ * AUTO when nsys_cond_pays) or drops it (OFF); the sample minimum and
+ * time integration follow (a condensed type has no time integration).
+ * ON on a system that cannot be condensed is ISO_EPARAM (reason in err);
+ * AUTO falls back to the full system then. */
+static int
+type_condense (nsys_type *t, int mode, char *err, size_t errlen)
+{
+  const nsys *S = t->S;
+  size_t nd = S->ndof, i;
+  int st = CONT_OK;
+  if (mode < NSYS_COND_AUTO || mode > NSYS_COND_OFF)
+    {
+      if (err != NULL && errlen > 0)
+        snprintf (err, errlen, "condense: mode %d must be auto, on or off",
+                  mode);
+      return ISO_EPARAM;
+    }
+  nsys_cond_free (t->cond);
+  t->cond = NULL;
+  t->S->condense = mode;
+  if (mode == NSYS_COND_ON || (mode == NSYS_COND_AUTO && nsys_cond_pays (S)))
+    {
+      t->cond = nsys_cond_alloc (S, S->cond_modes, err, errlen, &st);
+      if (t->cond == NULL && mode == NSYS_COND_AUTO && st == ISO_EPARAM)
+        st = CONT_OK;
+      if (st != CONT_OK)
+        return st;
+    }
+  if (t->cond != NULL)
+    nd = nsys_cond_ndof (t->cond);
+  t->T.default_nt_min = S->nt_min;
+  if (nsys_has_hysteresis (S)
+      && t->T.default_nt_min < nsys_hyst_nt_default (nd))
+    t->T.default_nt_min = nsys_hyst_nt_default (nd);
+  else if (needs_smooth_nt (S) && t->T.default_nt_min < NSYS_NT_SMOOTH)
+    t->T.default_nt_min = NSYS_NT_SMOOTH;
+  t->T.integrate = NULL;
+  t->T.nstate = 0;
+  if (nsys_has_loss (S) || t->cond != NULL)
+    {
+      t->T.integrate = nsys_integrate_none;
+      t->T.nstate = 2 * S->ndof;
+    }
+  else if (nsys_has_hysteresis (S))
+    {
+      size_t m = 0;
+      for (i = 0; i < S->nelem; i++)
+        m += nsys_elem_hysteretic (&S->elem[i]) != 0;
+      t->T.integrate = nsys_td_integrate;
+      t->T.nstate = 2 * S->ndof + m;
+    }
+  return CONT_OK;
+}
+
+int
+nsys_model_type_condense (iso_model_type *T, int mode, char *err,
+                          size_t errlen)
+{
+  if (err != NULL && errlen > 0)
+    err[0] = '\0';
+  if (nsys_of_type (T) == NULL)
+    return CONT_EINVAL;
+  return type_condense ((nsys_type *) T, mode, err, errlen);
+}
+
+const nsys_cond *
+nsys_model_type_cond (const iso_model_type *T)
+{
+  if (nsys_of_type (T) == NULL)
+    return NULL;
+  return ((const nsys_type *) T)->cond;
+}
+
 iso_model_type *
 nsys_model_type (const nsys *S, char *err, size_t errlen)
 {
@@ -477,28 +560,14 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.presets = NULL;
   t->T.base_excited = S->normalise_base ? 1 : 0;
   t->T.default_flags = S->harmonics;
-  t->T.default_nt_min = S->nt_min;
-  if (nsys_has_hysteresis (S)
-      && t->T.default_nt_min < nsys_hyst_nt_default (S->ndof))
-    t->T.default_nt_min = nsys_hyst_nt_default (S->ndof);
-  else if (needs_smooth_nt (S) && t->T.default_nt_min < NSYS_NT_SMOOTH)
-    t->T.default_nt_min = NSYS_NT_SMOOTH;
   t->T.resolve = NULL;
   t->T.data_size = sizeof (nsys_mdata);
   t->T.system = NULL;
   t->T.output = nsys_output;
-  if (nsys_has_loss (S))
+  if (type_condense (t, S->condense, err, errlen) != CONT_OK)
     {
-      t->T.integrate = nsys_integrate_none;
-      t->T.nstate = 2 * S->ndof;
-    }
-  else if (nsys_has_hysteresis (S))
-    {
-      size_t m = 0;
-      for (i = 0; i < S->nelem; i++)
-        m += nsys_elem_hysteretic (&S->elem[i]) != 0;
-      t->T.integrate = nsys_td_integrate;
-      t->T.nstate = 2 * S->ndof + m;
+      nsys_model_type_free (&t->T);
+      return NULL;
     }
   t->T.omega0 = nsys_omega0;
   t->T.default_range[0] = S->range[0];
@@ -517,6 +586,7 @@ nsys_model_type_free (iso_model_type *T)
   if (T == NULL || T->resolve_t != nsys_resolve_t)
     return;
   t = (nsys_type *) T;
+  nsys_cond_free (t->cond);
   nsys_free (t->S);
   free (t->params);
   free (t);
@@ -526,10 +596,38 @@ int
 nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp, const double X[],
                      double amp[], double phase[])
 {
-  const nsys *S = nsys_of_type (iso_model_type_of (m));
+  const double *p = iso_model_p (m);
+  if (p == NULL)
+    return CONT_EINVAL;
+  return nsys_dof_amplitudes_at (m, hp, X, p[0], amp, phase);
+}
+
+int
+nsys_dof_amplitudes_at (const iso_model *m, const hb_plan *hp,
+                        const double X[], double omega, double amp[],
+                        double phase[])
+{
+  const iso_model_type *T = iso_model_type_of (m);
+  const nsys *S = nsys_of_type (T);
   const double *p = iso_model_p (m);
   size_t i, ic, is;
   double nrm;
+  if (S != NULL && hp != NULL && X != NULL && p != NULL
+      && ((const nsys_type *) T)->cond != NULL
+      && hb_plan_ndof (hp) == nsys_cond_ndof (((const nsys_type *) T)->cond))
+    {
+      double *pw = malloc ((1 + S->nparams) * sizeof *pw);
+      int st;
+      if (pw == NULL)
+        return CONT_ENOMEM;
+      memcpy (pw, p, (1 + S->nparams) * sizeof *pw);
+      pw[0] = omega;
+      st = nsys_cond_full (((const nsys_type *) T)->cond, hp, X, pw, &hp,
+                           &X);
+      free (pw);
+      if (st != CONT_OK)
+        return st;
+    }
   if (S == NULL || hp == NULL || X == NULL || amp == NULL || p == NULL
       || hb_plan_ndof (hp) != S->ndof)
     return CONT_EINVAL;
