@@ -57,6 +57,11 @@ frf_usage (FILE *fp)
 "                      parameters are set)\n"
 "  --per-dof           system models: add the first harmonic of every DOF to\n"
 "                      the CSV (columns A1_<dof>,phase_<dof>)\n"
+"  --condense auto|on|off   system models: eliminate the linear DOFs per\n"
+"                      harmonic, the nonlinear DOFs and the lowest modes\n"
+"                      as unknowns (default: the file's \"condense\", auto:\n"
+"                      40 DOFs or more, elements on at most a quarter of\n"
+"                      them; doc/systems.md, \"Condensed systems\")\n"
 "  --json FILE|-       JSON summary ('-' = stdout)\n"
 "  --plot FILE.png|FILE.svg   plot (gnuplot script FILE.gp written beside it)\n"
 "  --plot-phase        the plot also has the phase in a panel below\n"
@@ -128,6 +133,12 @@ frf_progress (size_t npoints, double omega, double A1, void *data)
     }
   return cli_progress_stop (); /* SIGINT/SIGTERM: stop, keep the points */
 }
+
+/* --condense (doc/systems.md, "Condensed systems") */
+static const cli_choice frf_choice_condense[] = {
+  { "auto", NSYS_COND_AUTO }, { "on", NSYS_COND_ON },
+  { "off", NSYS_COND_OFF }, { NULL, 0 }
+};
 
 /* --harmonics H or auto (*(int *) o->dst2 = 1; H keeps its default). */
 static int
@@ -227,7 +238,7 @@ cli_frf (int argc, char **argv)
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
   const char *stab = "hill", *model_file = NULL;
   iso_model_type *owned = NULL;
-  int per_dof = 0;
+  int per_dof = 0, condense = -1;
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
@@ -259,6 +270,9 @@ cli_frf (int argc, char **argv)
         "--harmonic-set: 'all' or 'odd', not '%s'", NULL },
       { "--range", NULL, 0, cli_opt_omega_range, &R, NULL, 0, 0, NULL,
         &range_set },
+      { "--condense", NULL, 0, cli_opt_choice, &condense,
+        (void *) frf_choice_condense, 0, 0,
+        "--condense: auto, on or off, not '%s'", NULL },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
         "--stability: hill, variational, monodromy or none, not '%s'", NULL },
@@ -320,6 +334,23 @@ cli_frf (int argc, char **argv)
   m = cli_open_model ("frf", model_name, model_file, set, nset, &owned);
   if (m == NULL)
     goto usage_err;
+  if (condense >= 0)
+    {
+      if (owned == NULL || nsys_of_type (owned) == NULL)
+        {
+          fprintf (stderr, "isocont frf: --condense applies to system "
+                   "files only\n");
+          goto usage_err;
+        }
+      if (nsys_model_type_condense (owned, condense, err, sizeof err)
+              != CONT_OK
+          || iso_model_build (m) != CONT_OK)
+        {
+          fprintf (stderr, "isocont frf: %s\n", err[0] ? err
+                   : iso_model_errmsg (m));
+          goto usage_err;
+        }
+    }
   cli_harmonic_set_note ("frf", m, par.flags);
   if (nsys_of_type (iso_model_type_of (m)) != NULL && par.nt > 0
       && nsys_check_samples (nsys_of_type (iso_model_type_of (m)), par.nt,

@@ -125,6 +125,21 @@ cli_write_json (const char *path, const cli_run_info *info,
       json_object_set_new (root, "model_file",
                            info->model_file ? json_string (info->model_file)
                                             : json_null ());
+      /* condensation used (doc/systems.md, "Condensed systems") */
+      {
+        const nsys_cond *c = nsys_model_type_cond (T);
+        json_t *cj = json_object ();
+        json_object_set_new (cj, "used", json_boolean (c != NULL));
+        json_object_set_new (cj, "dofs", json_integer ((json_int_t) S->ndof));
+        json_object_set_new (
+            cj, "unknown_dofs",
+            json_integer ((json_int_t) (c ? nsys_cond_ndof (c) : S->ndof)));
+        json_object_set_new (cj, "nonlinear_dofs",
+                             json_integer ((json_int_t) nsys_cond_nnl (c)));
+        json_object_set_new (cj, "modes",
+                             json_integer ((json_int_t) nsys_cond_nmodes (c)));
+        json_object_set_new (root, "condense", cj);
+      }
     }
   for (i = 1; i < iso_model_np (info->model); i++)
     json_object_set_new (params, pn[i], jnum (p[i]));

@@ -31,7 +31,7 @@
 #include "nsys.h"
 
 /* Largest number of DOFs (the matrices are dense). */
-#define NSYS_JSON_MAX_DOF 1000
+#define NSYS_JSON_MAX_DOF 4000
 
 typedef struct
 {
@@ -225,13 +225,47 @@ get_dof (rd *r, const json_t *v, size_t *dof)
   return CONT_OK;
 }
 
+/* {"mtx": "FILE"}: the Matrix Market file FILE, relative to the
+ * directory of the system file (doc/systems.md, "Matrices from Matrix
+ * Market files"). */
+static int
+get_mtx (rd *r, const json_t *v, double *A)
+{
+  static const char *const keys[] = { "mtx", NULL };
+  const json_t *f = json_object_get (v, "mtx");
+  const char *src = r->pos.source, *name, *slash;
+  char path[4096], msg[512];
+  int st = check_keys (r, v, keys);
+  if (st)
+    return st;
+  push_key (r, "mtx");
+  if (!json_is_string (f) || json_string_value (f)[0] == '\0')
+    return fail (r, "expected the name of a Matrix Market file");
+  name = json_string_value (f);
+  slash = (src != NULL && name[0] != '/') ? strrchr (src, '/') : NULL;
+  if (slash != NULL)
+    snprintf (path, sizeof path, "%.*s/%s", (int) (slash - src), src, name);
+  else
+    snprintf (path, sizeof path, "%s", name);
+  st = nsys_mtx_read (path, r->S->ndof, A, msg, sizeof msg);
+  if (st == ISO_EPARAM)
+    return fail (r, "%s", msg);
+  if (st)
+    return st;
+  pop (r);
+  return CONT_OK;
+}
+
 /* ndof x ndof matrix: a number (times the identity), an array of ndof
- * numbers (the diagonal) or an array of ndof rows of ndof numbers. */
+ * numbers (the diagonal), an array of ndof rows of ndof numbers or
+ * {"mtx": FILE}. */
 static int
 get_matrix (rd *r, const json_t *v, double *A)
 {
   size_t n = r->S->ndof, i, j;
   int st;
+  if (json_is_object (v) && json_object_get (v, "mtx"))
+    return get_mtx (r, v, A);
   if (json_is_number (v))
     {
       double x;
@@ -433,7 +467,7 @@ read_damping (rd *r, const json_t *v)
 {
   nsys *S = r->S;
   push_key (r, "C");
-  if (json_is_object (v))
+  if (json_is_object (v) && !json_object_get (v, "mtx"))
     {
       static const char *const keys[] = { "rayleigh", NULL };
       const json_t *ab = json_object_get (v, "rayleigh");
@@ -852,6 +886,30 @@ read_options (rd *r, const json_t *root)
         return fail (r, "expected \"all\" or \"odd\"");
       pop (r);
     }
+  if ((x = json_object_get (root, "condense")))
+    {
+      const char *s = json_is_string (x) ? json_string_value (x) : NULL;
+      push_key (r, "condense");
+      if (s && strcmp (s, "auto") == 0)
+        S->condense = NSYS_COND_AUTO;
+      else if (s && strcmp (s, "on") == 0)
+        S->condense = NSYS_COND_ON;
+      else if (s && strcmp (s, "off") == 0)
+        S->condense = NSYS_COND_OFF;
+      else
+        return fail (r, "expected \"auto\", \"on\" or \"off\"");
+      pop (r);
+    }
+  if ((x = json_object_get (root, "condense_modes")))
+    {
+      long n;
+      push_key (r, "condense_modes");
+      st = get_int (r, x, 1, 100000, &n);
+      if (st)
+        return st;
+      S->cond_modes = (size_t) n;
+      pop (r);
+    }
   if ((x = json_object_get (root, "nt_min")))
     {
       long n;
@@ -958,7 +1016,7 @@ read_shape (rd *r, const json_t *root, shape *sh)
 {
   static const char *const keys[] = { "dofs", "M", "C", "K", "H",
     "parameters", "elements", "forcing", "base", "output", "harmonics",
-    "nt_min", "range", "description", NULL };
+    "nt_min", "range", "description", "condense", "condense_modes", NULL };
   const json_t *x;
   int st;
 

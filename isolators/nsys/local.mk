@@ -8,6 +8,7 @@ isolators_nsys_libiso_nsys_la_SOURCES = \
 	isolators/nsys/nsys_force.c \
 	isolators/nsys/nsys_guess.c \
 	isolators/nsys/nsys_model.c \
+	isolators/nsys/nsys_mtx.c \
 	isolators/nsys/nsys_scale.c \
 	isolators/nsys/nsys_td.c
 ISO_ALL_SRC += $(isolators_nsys_libiso_nsys_la_SOURCES)

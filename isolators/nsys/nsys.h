@@ -354,6 +354,14 @@ int nsys_dof_amplitudes_at (const iso_model *m, const hb_plan *hp,
                             const double X[], double omega, double amp[],
                             double phase[]);
 
+/* Reads the n x n matrix of the Matrix Market file path (coordinate,
+ * real or integer, general or symmetric; 1-based entries, repeated ones
+ * summed) into A (n*n row-major, owned by the caller; doc/systems.md,
+ * "Matrices from Matrix Market files").  CONT_OK, CONT_EINVAL, or
+ * ISO_EPARAM with a message naming the file and the entry in err. */
+int nsys_mtx_read (const char *path, size_t n, double *A, char *err,
+                   size_t errlen);
+
 /* ---- condensed systems (nsys_condense.c) ------------------------------
  * doc/methods.md, "Condensation of the linear DOFs".  The DOFs N that an
  * element acts on (m of them) stay HB unknowns; the others L are written
