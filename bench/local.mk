@@ -23,3 +23,5 @@ EXTRA_DIST += bench/bench_si_scale.sh
 # none / Hill / variational
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
+# condensed FE beam models of 250..2000 DOFs: time vs n (sh bench/bench_fe.sh)
+EXTRA_DIST += bench/bench_fe.sh examples/fe/beam.py

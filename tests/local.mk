@@ -264,3 +264,7 @@ EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
 check_PROGRAMS += tests/t_nsys_condense
 TESTS += tests/t_nsys_condense
 tests_t_nsys_condense_LDADD = $(TEST_LIBS_ISO)
+# ---- matrices from Matrix Market files and condensed FE beams through
+# the command line
+TESTS += tests/t_nsys_mtx.sh
+EXTRA_DIST += tests/t_nsys_mtx.sh

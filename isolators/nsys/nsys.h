@@ -182,8 +182,13 @@ enum
   NSYS_COND_ON = 1,   /* condensed (an error when not applicable)        */
   NSYS_COND_OFF = 2   /* every DOF an HB unknown                         */
 };
-/* Fixed-interface modes kept by default in the condensed model. */
+/* Fixed-interface modes kept by default in the condensed model: those
+ * below NSYS_COND_WCUT times the upper end of the file's range (the
+ * harmonics of an H = 7 FRF reach them), at least NSYS_COND_MODES_MIN,
+ * at most NSYS_COND_MODES (also the count without a range). */
 #define NSYS_COND_MODES 12
+#define NSYS_COND_MODES_MIN 2
+#define NSYS_COND_WCUT 8.0
 /* The automatic rule condenses systems of at least this many DOFs. */
 #define NSYS_COND_AUTO_MIN 40
 
@@ -385,7 +390,8 @@ int nsys_cond_applicable (const nsys *S, char *err, size_t errlen);
 int nsys_cond_pays (const nsys *S);
 
 /* Builds the condensation of S (borrowed: S must outlive it) keeping
- * nmodes modes (0: NSYS_COND_MODES; at most the linear DOFs).  Dense
+ * nmodes modes (0: the default of NSYS_COND_MODES; at most the linear
+ * DOFs).  Dense
  * eigenproblem of the linear DOFs (cost ~ 9 n^3 once).  NULL on failure:
  * *status ISO_EPARAM with the reason in err (damping not modal, linear
  * part unrestrained, not applicable), CONT_ENOMEM. */

@@ -385,8 +385,29 @@ cond_reduced (nsys_cond *c, const double *MG, const double *KG,
 }
 
 /* Linear algebra of nsys_cond_alloc after the index sets. */
+/* The default count of kept modes: those with sqrt(lambda_j) <=
+ * NSYS_COND_WCUT W1 (the file's range), in [NSYS_COND_MODES_MIN,
+ * NSYS_COND_MODES]; NSYS_COND_MODES without a range.  At most nl. */
+static size_t
+cond_default_modes (const nsys_cond *c)
+{
+  size_t nm = NSYS_COND_MODES, j;
+  double w1 = c->S->range[1];
+  if (w1 > 0)
+    {
+      for (j = 0; j < c->nl && sqrt (c->lam[j]) <= NSYS_COND_WCUT * w1; j++)
+        ;
+      nm = j;
+      if (nm < NSYS_COND_MODES_MIN)
+        nm = NSYS_COND_MODES_MIN;
+      if (nm > NSYS_COND_MODES)
+        nm = NSYS_COND_MODES;
+    }
+  return nm;
+}
+
 static int
-cond_build (nsys_cond *c, char *err, size_t errlen)
+cond_build (nsys_cond *c, size_t nmodes, char *err, size_t errlen)
 {
   const nsys *S = c->S;
   size_t m = c->m, nl = c->nl;
@@ -400,6 +421,9 @@ cond_build (nsys_cond *c, char *err, size_t errlen)
   cond_block (S->K, c->n, c->iL, nl, c->iN, m, KLN);
   if ((st = cond_modes (c, KLN, err, errlen)) != CONT_OK)
     goto done;
+  c->nm = nmodes ? nmodes : cond_default_modes (c);
+  if (c->nm > nl)
+    c->nm = nl;
   /* KG = K_NN + K_NL Psi (K_LN + K_LL Psi = 0) */
   if ((st = cond_project (c, S->K, KLN, KG)) != CONT_OK
       || (st = cond_project (c, S->M, c->Mx, MG)) != CONT_OK)
@@ -456,9 +480,7 @@ nsys_cond_alloc (const nsys *S, size_t nmodes, char *err, size_t errlen,
   c->nl = n - c->m;
   memmove (c->iN + c->m, c->iN + n, c->nl * sizeof *c->iN);
   c->iL = c->iN + c->m;
-  c->nm = nmodes ? nmodes : NSYS_COND_MODES;
-  if (c->nm > c->nl)
-    c->nm = c->nl;
+  c->nm = nmodes;
   c->lam = malloc (c->nl * sizeof *c->lam);
   c->gam = calloc (c->nl, sizeof *c->gam);
   c->Phi = malloc (c->nl * c->nl * sizeof *c->Phi);
@@ -478,7 +500,7 @@ nsys_cond_alloc (const nsys *S, size_t nmodes, char *err, size_t errlen,
     }
   c->pf = c->fL + c->nl;
   c->cw = c->pf + c->nl;
-  if ((st = cond_build (c, err, errlen)) != CONT_OK
+  if ((st = cond_build (c, nmodes, err, errlen)) != CONT_OK
       || (st = nsys_hb_system (c->Sr, &c->inner)) != CONT_OK
       || (st = nsys_hb_system (S, &c->full)) != CONT_OK)
     goto fail;
