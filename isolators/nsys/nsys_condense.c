@@ -65,6 +65,8 @@ struct nsys_cond
   int pvalid;
   hb_plan *hpF;       /* full plan of nsys_cond_full                   */
   double *XF;         /* its solution buffer                            */
+  hb_plan *hpY;       /* one-DOF plan of nsys_cond_series              */
+  double *XY;         /* its series                                     */
 };
 
 #define FAIL(...) (snprintf (err, errlen, __VA_ARGS__), ISO_EPARAM)
@@ -163,6 +165,8 @@ nsys_cond_free (nsys_cond *c)
   free (c->pkey);
   hb_plan_free (c->hpF);
   free (c->XF);
+  hb_plan_free (c->hpY);
+  free (c->XY);
   free (c);
 }
 
@@ -858,4 +862,40 @@ nsys_cond_full (nsys_cond *c, const hb_plan *hp, const double Xr[],
   *hpf = c->hpF;
   *Xf = c->XF;
   return st;
+}
+
+int
+nsys_cond_series (nsys_cond *c, const hb_plan *hpf, const double Xf[],
+                  const double w[], const hb_plan **hpy, const double **Y)
+{
+  size_t nb, b, i;
+  int st;
+  if (c == NULL || hpf == NULL || Xf == NULL || w == NULL
+      || hb_plan_ndof (hpf) != c->n)
+    return CONT_EINVAL;
+  if (c->hpY == NULL || hb_plan_nh (c->hpY) != hb_plan_nh (hpf)
+      || hb_plan_flags (c->hpY) != hb_plan_flags (hpf))
+    {
+      hb_plan_free (c->hpY);
+      free (c->XY);
+      c->XY = NULL;
+      c->hpY = hb_plan_alloc (1, hb_plan_nh (hpf), 0, hb_plan_flags (hpf),
+                              &st);
+      if (c->hpY == NULL)
+        return st;
+      c->XY = calloc (hb_plan_size (c->hpY), sizeof *c->XY);
+      if (c->XY == NULL)
+        return CONT_ENOMEM;
+    }
+  nb = hb_plan_size (c->hpY);
+  for (b = 0; b < nb; b++)
+    {
+      double s = 0.0;
+      for (i = 0; i < c->n; i++)
+        s += w[i] * Xf[b * c->n + i];
+      c->XY[b] = s;
+    }
+  *hpy = c->hpY;
+  *Y = c->XY;
+  return CONT_OK;
 }

@@ -66,4 +66,11 @@ size_t nsys_hyst_nt_default (size_t ndof);
 int nsys_cond_full (nsys_cond *c, const hb_plan *hp, const double Xr[],
                     const double p[], const hb_plan **hpf, const double **Xf);
 
+/* The series of y = w . q (w: ndof weights) of a full solution Xf on
+ * hpf (from nsys_cond_full) on a one-DOF plan of the same harmonic set,
+ * both owned by c (valid until the next call): *hpy, *Y.  CONT_OK,
+ * CONT_EINVAL, CONT_ENOMEM. */
+int nsys_cond_series (nsys_cond *c, const hb_plan *hpf, const double Xf[],
+                      const double w[], const hb_plan **hpy, const double **Y);
+
 #endif /* ISO_NSYS_INTERNAL_H */

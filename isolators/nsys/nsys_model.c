@@ -198,21 +198,22 @@ out_norm (const nsys *S, const double p[])
   return 1.0;
 }
 
-/* y(theta) and dy/dtheta; q, dq scratch of ndof values. */
+/* y(theta) and dy/dtheta of y = w . q + wb_out z for X on hp (w: the
+ * plan's DOFs); q, dq scratch of ndof values. */
 static int
 out_eval (const nsys *S, const hb_plan *hp, const double X[],
-          const double p[], double th, double *q, double *dq, double *y,
-          double *dy)
+          const double p[], const double w[], double th, double *q,
+          double *dq, double *y, double *dy)
 {
   size_t i;
   int st = hb_eval (hp, X, th, q, dq);
   if (st != CONT_OK)
     return st;
   *y = *dy = 0.0;
-  for (i = 0; i < S->ndof; i++)
+  for (i = 0; i < hb_plan_ndof (hp); i++)
     {
-      *y += S->w_out[i] * q[i];
-      *dy += S->w_out[i] * dq[i];
+      *y += w[i] * q[i];
+      *dy += w[i] * dq[i];
     }
   if (S->has_base && S->wb_out != 0.0)
     {
@@ -227,17 +228,18 @@ out_eval (const nsys *S, const hb_plan *hp, const double X[],
 
 static int
 out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
-         double *ymax)
+         const double w[], double *ymax)
 {
   double best = -1.0, tb = 0.0, h = 2.0 * M_PI / NSYS_XMAX_SAMPLES;
   double lo, hi, y, dy, slo, shi, *q;
+  size_t nd = hb_plan_ndof (hp);
   int i, st = CONT_OK;
-  q = malloc (2 * S->ndof * sizeof *q);
+  q = malloc (2 * nd * sizeof *q);
   if (q == NULL)
     return CONT_ENOMEM;
   for (i = 0; i < NSYS_XMAX_SAMPLES && st == CONT_OK; i++)
     {
-      st = out_eval (S, hp, X, p, h * i, q, q + S->ndof, &y, &dy);
+      st = out_eval (S, hp, X, p, w, h * i, q, q + nd, &y, &dy);
       if (fabs (y) > best)
         {
           best = fabs (y);
@@ -247,16 +249,16 @@ out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
   lo = tb - h;
   hi = tb + h;
   if (st == CONT_OK)
-    st = out_eval (S, hp, X, p, lo, q, q + S->ndof, &y, &dy);
+    st = out_eval (S, hp, X, p, w, lo, q, q + nd, &y, &dy);
   slo = y >= 0 ? dy : -dy;
   if (st == CONT_OK)
-    st = out_eval (S, hp, X, p, hi, q, q + S->ndof, &y, &dy);
+    st = out_eval (S, hp, X, p, w, hi, q, q + nd, &y, &dy);
   shi = y >= 0 ? dy : -dy;
   if (st == CONT_OK && slo > 0.0 && shi < 0.0)
     for (i = 0; i < NSYS_XMAX_ITER && st == CONT_OK; i++)
       {
         double mid = 0.5 * (lo + hi), sm;
-        st = out_eval (S, hp, X, p, mid, q, q + S->ndof, &y, &dy);
+        st = out_eval (S, hp, X, p, w, mid, q, q + nd, &y, &dy);
         if (fabs (y) > best)
           best = fabs (y);
         sm = y >= 0 ? dy : -dy;
@@ -296,7 +298,18 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   out->phase_deg = out_phase (S, a, b);
   out->Tr = NAN;
   out->mean = mean / nrm;
-  st = out_max (S, hp, X, p, &ymax);
+  if (d->cond != NULL)
+    {
+      /* the output's own series: max |y| costs one DOF, not ndof */
+      static const double one = 1.0;
+      const hb_plan *hpy;
+      const double *Y;
+      st = nsys_cond_series (d->cond, hp, X, S->w_out, &hpy, &Y);
+      if (st == CONT_OK)
+        st = out_max (S, hpy, Y, p, &one, &ymax);
+    }
+  else
+    st = out_max (S, hp, X, p, S->w_out, &ymax);
   if (st != CONT_OK)
     return st;
   out->xmax = ymax / nrm;
