@@ -134,10 +134,13 @@ cli_write_json (const char *path, const cli_run_info *info,
         json_object_set_new (
             cj, "unknown_dofs",
             json_integer ((json_int_t) (c ? nsys_cond_ndof (c) : S->ndof)));
-        json_object_set_new (cj, "nonlinear_dofs",
-                             json_integer ((json_int_t) nsys_cond_nnl (c)));
-        json_object_set_new (cj, "modes",
-                             json_integer ((json_int_t) nsys_cond_nmodes (c)));
+        if (c != NULL)
+          {
+            json_object_set_new (cj, "nonlinear_dofs",
+                                 json_integer ((json_int_t) nsys_cond_nnl (c)));
+            json_object_set_new (
+                cj, "modes", json_integer ((json_int_t) nsys_cond_nmodes (c)));
+          }
         json_object_set_new (root, "condense", cj);
       }
     }
