@@ -67,6 +67,7 @@ struct nsys_cond
   double *XF;         /* its solution buffer                            */
   hb_plan *hpY;       /* one-DOF plan of nsys_cond_series              */
   double *XY;         /* its series                                     */
+  double *wu, *wv, *wkey; /* output weights of nsys_cond_output        */
 };
 
 #define FAIL(...) (snprintf (err, errlen, __VA_ARGS__), ISO_EPARAM)
@@ -167,6 +168,7 @@ nsys_cond_free (nsys_cond *c)
   free (c->XF);
   hb_plan_free (c->hpY);
   free (c->XY);
+  free (c->wu);
   free (c);
 }
 
@@ -895,6 +897,105 @@ nsys_cond_series (nsys_cond *c, const hb_plan *hpf, const double Xf[],
         s += w[i] * Xf[b * c->n + i];
       c->XY[b] = s;
     }
+  *hpy = c->hpY;
+  *Y = c->XY;
+  return CONT_OK;
+}
+
+/* u = Phi^T w_L, v = w_N + Psi^T w_L for the weights w (into c->wu, c->wv),
+ * recomputed when w changes. */
+static int
+cond_out_weights (nsys_cond *c, const double w[])
+{
+  size_t i, j, m = c->m, nl = c->nl;
+  if (c->wu == NULL)
+    {
+      c->wu = malloc ((nl + m + c->n) * sizeof *c->wu);
+      if (c->wu == NULL)
+        return CONT_ENOMEM;
+      c->wv = c->wu + nl;
+      c->wkey = c->wv + m;
+    }
+  else if (memcmp (c->wkey, w, c->n * sizeof *w) == 0)
+    return CONT_OK;
+  memcpy (c->wkey, w, c->n * sizeof *w);
+  for (j = 0; j < nl; j++)
+    {
+      double s = 0.0;
+      for (i = 0; i < nl; i++)
+        s += c->Phi[i * nl + j] * w[c->iL[i]];
+      c->wu[j] = s;
+    }
+  for (j = 0; j < m; j++)
+    {
+      double s = w[c->iN[j]];
+      for (i = 0; i < nl; i++)
+        s += c->Psi[i * m + j] * w[c->iL[i]];
+      c->wv[j] = s;
+    }
+  return CONT_OK;
+}
+
+int
+nsys_cond_output (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                  const double p[], const double w[], const hb_plan **hpy,
+                  const double **Y)
+{
+  size_t nr, jh, i, j, m, nl;
+  int st;
+  if (c == NULL || hp == NULL || Xr == NULL || p == NULL || w == NULL
+      || hb_plan_ndof (hp) != c->m + c->nm)
+    return CONT_EINVAL;
+  nr = c->m + c->nm;
+  m = c->m;
+  nl = c->nl;
+  if ((st = cond_out_weights (c, w)) != CONT_OK
+      || (st = cond_forcing (c, p[0], p)) != CONT_OK)
+    return st;
+  if (c->hpY == NULL || hb_plan_nh (c->hpY) != hb_plan_nh (hp)
+      || hb_plan_flags (c->hpY) != hb_plan_flags (hp))
+    {
+      hb_plan_free (c->hpY);
+      free (c->XY);
+      c->XY = NULL;
+      c->hpY = hb_plan_alloc (1, hb_plan_nh (hp), 0, hb_plan_flags (hp), &st);
+      if (c->hpY == NULL)
+        return st;
+      c->XY = calloc (hb_plan_size (c->hpY), sizeof *c->XY);
+      if (c->XY == NULL)
+        return CONT_ENOMEM;
+    }
+  for (jh = 0; jh < hb_plan_nharm (hp); jh++)
+    {
+      size_t k = hb_plan_harmonic (hp, jh);
+      size_t ia = hb_plan_index (hp, k, k == 0 ? HB_MEAN : HB_COS, 0);
+      size_t ib = k == 0 ? 0 : hb_plan_index (hp, k, HB_SIN, 0);
+      const double *xa = Xr + ia, *xb = k == 0 ? NULL : Xr + ib;
+      double complex y = 0.0;
+      for (i = 0; i < m; i++)
+        y += c->wv[i] * (xa[i] - (xb ? I * xb[i] : 0.0));
+      for (j = 0; j < c->nm; j++)
+        y += c->wu[j] * (xa[m + j] - (xb ? I * xb[m + j] : 0.0));
+      if (k > 0)
+        for (j = c->nm; j < nl; j++)
+          {
+            double complex d = cond_mode (c, p, (double) k * p[0], j, c->cw);
+            double complex s = (k == 1) ? c->pf[j] : 0.0;
+            if (c->wu[j] == 0.0)
+              continue;
+            for (i = 0; i < m; i++)
+              s -= c->cw[i] * (xa[i] - I * xb[i]);
+            y += c->wu[j] * s / d;
+          }
+      if (k == 0)
+        c->XY[hb_plan_index (c->hpY, 0, HB_MEAN, 0)] = creal (y);
+      else
+        {
+          c->XY[hb_plan_index (c->hpY, k, HB_COS, 0)] = creal (y);
+          c->XY[hb_plan_index (c->hpY, k, HB_SIN, 0)] = -cimag (y);
+        }
+    }
+  (void) nr;
   *hpy = c->hpY;
   *Y = c->XY;
   return CONT_OK;

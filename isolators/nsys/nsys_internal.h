@@ -73,4 +73,12 @@ int nsys_cond_full (nsys_cond *c, const hb_plan *hp, const double Xr[],
 int nsys_cond_series (nsys_cond *c, const hb_plan *hpf, const double Xf[],
                       const double w[], const hb_plan **hpy, const double **Y);
 
+/* The series of y = w . q (w: ndof weights) straight from the reduced
+ * solution Xr on hp at p, without recovering every DOF (O(n) a harmonic
+ * once w is known), on a one-DOF plan: *hpy, *Y owned by c as for
+ * nsys_cond_series. */
+int nsys_cond_output (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                      const double p[], const double w[], const hb_plan **hpy,
+                      const double **Y);
+
 #endif /* ISO_NSYS_INTERNAL_H */

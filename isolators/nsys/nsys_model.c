@@ -272,6 +272,34 @@ out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
   return st;
 }
 
+/* First harmonic (a, b) and mean of the one-DOF series Y of w_out . q
+ * (plan hpy), plus the base term wb_out z. */
+static int
+out_coeffs1 (const nsys *S, const hb_plan *hpy, const double Y[],
+             const double p[], double *a, double *b, double *mean)
+{
+  static const double one = 1.0;
+  nsys S1 = *S;
+  S1.ndof = 1;
+  return out_coeffs (&S1, hpy, Y, p, &one, S->wb_out, a, b, mean);
+}
+
+/* *out from the output's coefficients (a, b), mean and max |y|. */
+static int
+out_fill (const nsys *S, const double p[], double a, double b, double mean,
+          double ymax, iso_output *out)
+{
+  double nrm = out_norm (S, p);
+  if (!(nrm > 0))
+    return CONT_EINVAL;
+  out->A1 = hypot (a, b) / nrm;
+  out->phase_deg = out_phase (S, a, b);
+  out->Tr = NAN;
+  out->mean = mean / nrm;
+  out->xmax = ymax / nrm;
+  return CONT_OK;
+}
+
 static int
 nsys_output (const hb_plan *hp, const double X[], const double p[],
              const void *data, iso_output *out)
@@ -283,9 +311,21 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   if (d == NULL || d->S == NULL || hp == NULL || X == NULL || out == NULL)
     return CONT_EINVAL;
   S = d->S;
-  if (d->cond != NULL && hb_plan_ndof (hp) == nsys_cond_ndof (d->cond)
-      && (st = nsys_cond_full (d->cond, hp, X, p, &hp, &X)) != CONT_OK)
-    return st;
+  if (d->cond != NULL && hb_plan_ndof (hp) == nsys_cond_ndof (d->cond))
+    {
+      /* the output's own series straight from the reduced unknowns */
+      static const double one = 1.0;
+      const hb_plan *hpy;
+      const double *Y;
+      st = nsys_cond_output (d->cond, hp, X, p, S->w_out, &hpy, &Y);
+      if (st == CONT_OK)
+        st = out_coeffs1 (S, hpy, Y, p, &a, &b, &mean);
+      if (st == CONT_OK)
+        st = out_max (S, hpy, Y, p, &one, &ymax);
+      if (st != CONT_OK)
+        return st;
+      return out_fill (S, p, a, b, mean, ymax, out);
+    }
   if (hb_plan_ndof (hp) != S->ndof)
     return CONT_EINVAL;
   st = out_coeffs (S, hp, X, p, S->w_out, S->wb_out, &a, &b, &mean);
@@ -298,18 +338,7 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   out->phase_deg = out_phase (S, a, b);
   out->Tr = NAN;
   out->mean = mean / nrm;
-  if (d->cond != NULL)
-    {
-      /* the output's own series: max |y| costs one DOF, not ndof */
-      static const double one = 1.0;
-      const hb_plan *hpy;
-      const double *Y;
-      st = nsys_cond_series (d->cond, hp, X, S->w_out, &hpy, &Y);
-      if (st == CONT_OK)
-        st = out_max (S, hpy, Y, p, &one, &ymax);
-    }
-  else
-    st = out_max (S, hp, X, p, S->w_out, &ymax);
+  st = out_max (S, hp, X, p, S->w_out, &ymax);
   if (st != CONT_OK)
     return st;
   out->xmax = ymax / nrm;
