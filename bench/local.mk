@@ -36,3 +36,5 @@ EXTRA_DIST += bench/bench_python.sh bench/bench_python.py
 # isocont serve: slider -> redrawn FRF in the browser, Duffing H 7 and QZS
 # H 5 (sh bench/bench_serve.sh; node and chromium)
 EXTRA_DIST += bench/bench_serve.sh bench/bench_serve.js
+# condensed FE beam models of 250..2000 DOFs: time vs n (sh bench/bench_fe.sh)
+EXTRA_DIST += bench/bench_fe.sh examples/fe/beam.py

@@ -313,3 +313,13 @@ check_PROGRAMS += tests/t_fric_jac
 TESTS += tests/t_fric_jac tests/t_contact.sh
 tests_t_fric_jac_LDADD = $(TEST_LIBS_ELEMENTS)
 EXTRA_DIST += tests/t_contact.sh
+# ---- condensed systems: linear DOFs eliminated per harmonic, the
+# recovered response against the full system, same folds, peak and
+# unstable ranges; the automatic rule and the refusals
+check_PROGRAMS += tests/t_nsys_condense
+TESTS += tests/t_nsys_condense
+tests_t_nsys_condense_LDADD = $(TEST_LIBS_ISO)
+# ---- matrices from Matrix Market files and condensed FE beams through
+# the command line
+TESTS += tests/t_nsys_mtx.sh
+EXTRA_DIST += tests/t_nsys_mtx.sh

@@ -78,4 +78,25 @@ double nsys_dense_bytes (size_t ndof, size_t nt);
  * DOFs, 512 for 3 and 4, 256 for 5..8, 128 for 9..16, ...; >= 16). */
 size_t nsys_hyst_nt_default (size_t ndof);
 
+/* Every DOF's harmonics of the reduced solution Xr (plan hp) at p into a
+ * buffer of c on a full plan with hp's harmonic set (both owned by c,
+ * valid until the next call): *hpf, *Xf.  nsys_cond_expand's returns. */
+int nsys_cond_full (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                    const double p[], const hb_plan **hpf, const double **Xf);
+
+/* The series of y = w . q (w: ndof weights) of a full solution Xf on
+ * hpf (from nsys_cond_full) on a one-DOF plan of the same harmonic set,
+ * both owned by c (valid until the next call): *hpy, *Y.  CONT_OK,
+ * CONT_EINVAL, CONT_ENOMEM. */
+int nsys_cond_series (nsys_cond *c, const hb_plan *hpf, const double Xf[],
+                      const double w[], const hb_plan **hpy, const double **Y);
+
+/* The series of y = w . q (w: ndof weights) straight from the reduced
+ * solution Xr on hp at p, without recovering every DOF (O(n) a harmonic
+ * once w is known), on a one-DOF plan: *hpy, *Y owned by c as for
+ * nsys_cond_series. */
+int nsys_cond_output (nsys_cond *c, const hb_plan *hp, const double Xr[],
+                      const double p[], const double w[], const hb_plan **hpy,
+                      const double **Y);
+
 #endif /* ISO_NSYS_INTERNAL_H */

@@ -52,12 +52,15 @@ typedef struct
   nsys *S;                 /* deep copy, owned                  */
   iso_param_info *params;  /* nparams entries (names into S)    */
   char doc[NSYS_DOC_MAX];
+  nsys_cond *cond;         /* condensation of S, or NULL (owned) */
 } nsys_type;
 
-/* The model's data block: the system the callbacks use. */
+/* The model's data block: the system the callbacks use and, for a
+ * condensed type, its condensation (the type's). */
 typedef struct
 {
   const nsys *S;
+  nsys_cond *cond;
 } nsys_mdata;
 
 static int nsys_resolve_t (const iso_model_type *T, size_t nset,
@@ -134,6 +137,9 @@ nsys_system_t (const iso_model_type *T, const double g[], const double opt[],
   if (S == NULL || d == NULL || sys == NULL)
     return CONT_EINVAL;
   d->S = S;
+  d->cond = ((const nsys_type *) T)->cond;
+  if (d->cond != NULL)
+    return nsys_cond_system (d->cond, sys);
   st = nsys_hb_system (S, sys);
   if (st != CONT_OK)
     return st;
@@ -192,21 +198,22 @@ out_norm (const nsys *S, const double p[])
   return 1.0;
 }
 
-/* y(theta) and dy/dtheta; q, dq scratch of ndof values. */
+/* y(theta) and dy/dtheta of y = w . q + wb_out z for X on hp (w: the
+ * plan's DOFs); q, dq scratch of ndof values. */
 static int
 out_eval (const nsys *S, const hb_plan *hp, const double X[],
-          const double p[], double th, double *q, double *dq, double *y,
-          double *dy)
+          const double p[], const double w[], double th, double *q,
+          double *dq, double *y, double *dy)
 {
   size_t i;
   int st = hb_eval (hp, X, th, q, dq);
   if (st != CONT_OK)
     return st;
   *y = *dy = 0.0;
-  for (i = 0; i < S->ndof; i++)
+  for (i = 0; i < hb_plan_ndof (hp); i++)
     {
-      *y += S->w_out[i] * q[i];
-      *dy += S->w_out[i] * dq[i];
+      *y += w[i] * q[i];
+      *dy += w[i] * dq[i];
     }
   if (S->has_base && S->wb_out != 0.0)
     {
@@ -221,17 +228,18 @@ out_eval (const nsys *S, const hb_plan *hp, const double X[],
 
 static int
 out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
-         double *ymax)
+         const double w[], double *ymax)
 {
   double best = -1.0, tb = 0.0, h = 2.0 * M_PI / NSYS_XMAX_SAMPLES;
   double lo, hi, y, dy, slo, shi, *q;
+  size_t nd = hb_plan_ndof (hp);
   int i, st = CONT_OK;
-  q = malloc (2 * S->ndof * sizeof *q);
+  q = malloc (2 * nd * sizeof *q);
   if (q == NULL)
     return CONT_ENOMEM;
   for (i = 0; i < NSYS_XMAX_SAMPLES && st == CONT_OK; i++)
     {
-      st = out_eval (S, hp, X, p, h * i, q, q + S->ndof, &y, &dy);
+      st = out_eval (S, hp, X, p, w, h * i, q, q + nd, &y, &dy);
       if (fabs (y) > best)
         {
           best = fabs (y);
@@ -241,16 +249,16 @@ out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
   lo = tb - h;
   hi = tb + h;
   if (st == CONT_OK)
-    st = out_eval (S, hp, X, p, lo, q, q + S->ndof, &y, &dy);
+    st = out_eval (S, hp, X, p, w, lo, q, q + nd, &y, &dy);
   slo = y >= 0 ? dy : -dy;
   if (st == CONT_OK)
-    st = out_eval (S, hp, X, p, hi, q, q + S->ndof, &y, &dy);
+    st = out_eval (S, hp, X, p, w, hi, q, q + nd, &y, &dy);
   shi = y >= 0 ? dy : -dy;
   if (st == CONT_OK && slo > 0.0 && shi < 0.0)
     for (i = 0; i < NSYS_XMAX_ITER && st == CONT_OK; i++)
       {
         double mid = 0.5 * (lo + hi), sm;
-        st = out_eval (S, hp, X, p, mid, q, q + S->ndof, &y, &dy);
+        st = out_eval (S, hp, X, p, w, mid, q, q + nd, &y, &dy);
         if (fabs (y) > best)
           best = fabs (y);
         sm = y >= 0 ? dy : -dy;
@@ -264,6 +272,34 @@ out_max (const nsys *S, const hb_plan *hp, const double X[], const double p[],
   return st;
 }
 
+/* First harmonic (a, b) and mean of the one-DOF series Y of w_out . q
+ * (plan hpy), plus the base term wb_out z. */
+static int
+out_coeffs1 (const nsys *S, const hb_plan *hpy, const double Y[],
+             const double p[], double *a, double *b, double *mean)
+{
+  static const double one = 1.0;
+  nsys S1 = *S;
+  S1.ndof = 1;
+  return out_coeffs (&S1, hpy, Y, p, &one, S->wb_out, a, b, mean);
+}
+
+/* *out from the output's coefficients (a, b), mean and max |y|. */
+static int
+out_fill (const nsys *S, const double p[], double a, double b, double mean,
+          double ymax, iso_output *out)
+{
+  double nrm = out_norm (S, p);
+  if (!(nrm > 0))
+    return CONT_EINVAL;
+  out->A1 = hypot (a, b) / nrm;
+  out->phase_deg = out_phase (S, a, b);
+  out->Tr = NAN;
+  out->mean = mean / nrm;
+  out->xmax = ymax / nrm;
+  return CONT_OK;
+}
+
 static int
 nsys_output (const hb_plan *hp, const double X[], const double p[],
              const void *data, iso_output *out)
@@ -275,6 +311,21 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   if (d == NULL || d->S == NULL || hp == NULL || X == NULL || out == NULL)
     return CONT_EINVAL;
   S = d->S;
+  if (d->cond != NULL && hb_plan_ndof (hp) == nsys_cond_ndof (d->cond))
+    {
+      /* the output's own series straight from the reduced unknowns */
+      static const double one = 1.0;
+      const hb_plan *hpy;
+      const double *Y;
+      st = nsys_cond_output (d->cond, hp, X, p, S->w_out, &hpy, &Y);
+      if (st == CONT_OK)
+        st = out_coeffs1 (S, hpy, Y, p, &a, &b, &mean);
+      if (st == CONT_OK)
+        st = out_max (S, hpy, Y, p, &one, &ymax);
+      if (st != CONT_OK)
+        return st;
+      return out_fill (S, p, a, b, mean, ymax, out);
+    }
   if (hb_plan_ndof (hp) != S->ndof)
     return CONT_EINVAL;
   st = out_coeffs (S, hp, X, p, S->w_out, S->wb_out, &a, &b, &mean);
@@ -287,7 +338,7 @@ nsys_output (const hb_plan *hp, const double X[], const double p[],
   out->phase_deg = out_phase (S, a, b);
   out->Tr = NAN;
   out->mean = mean / nrm;
-  st = out_max (S, hp, X, p, &ymax);
+  st = out_max (S, hp, X, p, S->w_out, &ymax);
   if (st != CONT_OK)
     return st;
   out->xmax = ymax / nrm;
@@ -423,6 +474,80 @@ nsys_flags_t (const iso_model_type *T, const double g[], const double opt[],
   return flags;
 }
 
+/* Sets the condensation of t for mode (NSYS_COND_*): builds it (ON, or
+ * AUTO when nsys_cond_pays) or drops it (OFF); the sample minimum and
+ * time integration follow (a condensed type has no time integration).
+ * ON on a system that cannot be condensed is ISO_EPARAM (reason in err);
+ * AUTO falls back to the full system then. */
+static int
+type_condense (nsys_type *t, int mode, char *err, size_t errlen)
+{
+  const nsys *S = t->S;
+  size_t nd = S->ndof, i;
+  int st = CONT_OK;
+  if (mode < NSYS_COND_AUTO || mode > NSYS_COND_OFF)
+    {
+      if (err != NULL && errlen > 0)
+        snprintf (err, errlen, "condense: mode %d must be auto, on or off",
+                  mode);
+      return ISO_EPARAM;
+    }
+  nsys_cond_free (t->cond);
+  t->cond = NULL;
+  t->S->condense = mode;
+  if (mode == NSYS_COND_ON || (mode == NSYS_COND_AUTO && nsys_cond_pays (S)))
+    {
+      t->cond = nsys_cond_alloc (S, S->cond_modes, err, errlen, &st);
+      if (t->cond == NULL && mode == NSYS_COND_AUTO && st == ISO_EPARAM)
+        st = CONT_OK;
+      if (st != CONT_OK)
+        return st;
+    }
+  if (t->cond != NULL)
+    nd = nsys_cond_ndof (t->cond);
+  t->T.default_nt_min = S->nt_min;
+  if (nsys_has_hysteresis (S)
+      && t->T.default_nt_min < nsys_hyst_nt_default (nd))
+    t->T.default_nt_min = nsys_hyst_nt_default (nd);
+  else if (needs_smooth_nt (S) && t->T.default_nt_min < NSYS_NT_SMOOTH)
+    t->T.default_nt_min = NSYS_NT_SMOOTH;
+  t->T.integrate = NULL;
+  t->T.nstate = 0;
+  if (nsys_has_loss (S) || t->cond != NULL)
+    {
+      t->T.integrate = nsys_integrate_none;
+      t->T.nstate = 2 * S->ndof;
+    }
+  else if (nsys_has_hysteresis (S))
+    {
+      size_t m = 0;
+      for (i = 0; i < S->nelem; i++)
+        m += nsys_elem_hysteretic (&S->elem[i]) != 0;
+      t->T.integrate = nsys_td_integrate;
+      t->T.nstate = 2 * S->ndof + m;
+    }
+  return CONT_OK;
+}
+
+int
+nsys_model_type_condense (iso_model_type *T, int mode, char *err,
+                          size_t errlen)
+{
+  if (err != NULL && errlen > 0)
+    err[0] = '\0';
+  if (nsys_of_type (T) == NULL)
+    return CONT_EINVAL;
+  return type_condense ((nsys_type *) T, mode, err, errlen);
+}
+
+const nsys_cond *
+nsys_model_type_cond (const iso_model_type *T)
+{
+  if (nsys_of_type (T) == NULL)
+    return NULL;
+  return ((const nsys_type *) T)->cond;
+}
+
 iso_model_type *
 nsys_model_type (const nsys *S, char *err, size_t errlen)
 {
@@ -477,28 +602,14 @@ nsys_model_type (const nsys *S, char *err, size_t errlen)
   t->T.presets = NULL;
   t->T.base_excited = S->normalise_base ? 1 : 0;
   t->T.default_flags = S->harmonics;
-  t->T.default_nt_min = S->nt_min;
-  if (nsys_has_hysteresis (S)
-      && t->T.default_nt_min < nsys_hyst_nt_default (S->ndof))
-    t->T.default_nt_min = nsys_hyst_nt_default (S->ndof);
-  else if (needs_smooth_nt (S) && t->T.default_nt_min < NSYS_NT_SMOOTH)
-    t->T.default_nt_min = NSYS_NT_SMOOTH;
   t->T.resolve = NULL;
   t->T.data_size = sizeof (nsys_mdata);
   t->T.system = NULL;
   t->T.output = nsys_output;
-  if (nsys_has_loss (S))
+  if (type_condense (t, S->condense, err, errlen) != CONT_OK)
     {
-      t->T.integrate = nsys_integrate_none;
-      t->T.nstate = 2 * S->ndof;
-    }
-  else if (nsys_has_hysteresis (S))
-    {
-      size_t m = 0;
-      for (i = 0; i < S->nelem; i++)
-        m += nsys_elem_hysteretic (&S->elem[i]) != 0;
-      t->T.integrate = nsys_td_integrate;
-      t->T.nstate = 2 * S->ndof + m;
+      nsys_model_type_free (&t->T);
+      return NULL;
     }
   t->T.omega0 = nsys_omega0;
   t->T.default_range[0] = S->range[0];
@@ -517,6 +628,7 @@ nsys_model_type_free (iso_model_type *T)
   if (T == NULL || T->resolve_t != nsys_resolve_t)
     return;
   t = (nsys_type *) T;
+  nsys_cond_free (t->cond);
   nsys_free (t->S);
   free (t->params);
   free (t);
@@ -526,10 +638,38 @@ int
 nsys_dof_amplitudes (const iso_model *m, const hb_plan *hp, const double X[],
                      double amp[], double phase[])
 {
-  const nsys *S = nsys_of_type (iso_model_type_of (m));
+  const double *p = iso_model_p (m);
+  if (p == NULL)
+    return CONT_EINVAL;
+  return nsys_dof_amplitudes_at (m, hp, X, p[0], amp, phase);
+}
+
+int
+nsys_dof_amplitudes_at (const iso_model *m, const hb_plan *hp,
+                        const double X[], double omega, double amp[],
+                        double phase[])
+{
+  const iso_model_type *T = iso_model_type_of (m);
+  const nsys *S = nsys_of_type (T);
   const double *p = iso_model_p (m);
   size_t i, ic, is;
   double nrm;
+  if (S != NULL && hp != NULL && X != NULL && p != NULL
+      && ((const nsys_type *) T)->cond != NULL
+      && hb_plan_ndof (hp) == nsys_cond_ndof (((const nsys_type *) T)->cond))
+    {
+      double *pw = malloc ((1 + S->nparams) * sizeof *pw);
+      int st;
+      if (pw == NULL)
+        return CONT_ENOMEM;
+      memcpy (pw, p, (1 + S->nparams) * sizeof *pw);
+      pw[0] = omega;
+      st = nsys_cond_full (((const nsys_type *) T)->cond, hp, X, pw, &hp,
+                           &X);
+      free (pw);
+      if (st != CONT_OK)
+        return st;
+    }
   if (S == NULL || hp == NULL || X == NULL || amp == NULL || p == NULL
       || hb_plan_ndof (hp) != S->ndof)
     return CONT_EINVAL;
