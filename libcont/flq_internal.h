@@ -53,6 +53,17 @@
 #define FLQ_VAR_BAND 1e-8
 /* Up to this many DOFs flq_variational multiplies by loops, not dgemm. */
 #define FLQ_VAR_SMALL 6
+/* flq_variational interpolates the tangent from the AFT's samples when
+ * the workspace's interpolation buffers (3 cap (2 ndof^2) doubles, cap the
+ * sample count they hold) stay below this many doubles. */
+#define FLQ_VAR_INTERP_MAX ((size_t) 1 << 22)
+/* ... and the system has at least this many DOFs (below, the force's
+ * own evaluation at the nodes is cheaper). */
+#define FLQ_VAR_INTERP_MIN 2
+/* The tangent is taken as half-period periodic, A(tau + T/2) = A(tau),
+ * when its samples half a period apart agree to this fraction of its
+ * largest entry. */
+#define FLQ_VAR_SYM_TOL 1e-12
 
 struct flq_workspace
 {
@@ -115,6 +126,21 @@ struct flq_workspace
   double *bg;               /* nbmax ndof * 2 ndof: the chunk's G rows    */
   int mdiag;                /* M diagonal                                 */
 
+  /* Variational: the tangent interpolated from the AFT's samples. */
+  size_t vcap;              /* samples the buffers hold (0: no interpolation) */
+  size_t vnt;               /* samples in use (the plan's nt), 0: direct  */
+  size_t nvar;              /* entries of G that vary over the period     */
+  size_t *vidx;             /* 2 ndof^2: their indices in G               */
+  double *vs;               /* vcap (2 ndof^2): G at the samples          */
+  double *vsv;              /* vcap nvar: the varying entries' samples    */
+  double *vcoef;            /* vcap nvar: their Fourier coefficients      */
+  double *vbas;             /* nbmax vcap: basis at a chunk's nodes       */
+  double *vfit;             /* vcap^2: the fit's basis for vfit_nt samples */
+  size_t vfit_nt;           /* 0: vfit not computed yet                   */
+  size_t vncol;             /* basis columns in use (2 k + 1, or vnt)     */
+  double *vval;             /* nbmax (2 ndof^2): interpolated entries     */
+  double *vmean;            /* 2 ndof^2: G's mean (exact where constant)  */
+
   /* Per-call context of the variational right-hand side. */
   const hb_system *sys;
   const hb_plan *hp;
@@ -136,6 +162,10 @@ int flq_linear_part (flq_workspace *w, const hb_system *sys,
                      const double p[]);
 int flq_monodromy_finish (flq_workspace *w, double T, double tol,
                           flq_result *res);
+/* The same for w->y = Y(T / 2) of a half-period periodic A(tau): the
+ * multipliers are the squares of its eigenvalues (Y(T) = Y(T / 2)^2). */
+int flq_monodromy_finish_half (flq_workspace *w, double T, double tol,
+                               flq_result *res);
 
 /* Shared helpers (flq_hill.c). */
 void flq_sort_by_re (size_t m, double re[], double im[]);

@@ -282,9 +282,12 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
   return flq_monodromy_finish (w, T, tol, res);
 }
 
-int
-flq_monodromy_finish (flq_workspace *w, double T, double tol,
-                      flq_result *res)
+/* The eigenvalues of w->y (2 ndof, row-major) into w->wr2, w->wi2,
+ * raised to the power 'power' (1 or 2), then the exponents log(mu) / T
+ * (principal branch) and the result. */
+static int
+finish_pow (flq_workspace *w, double T, int power, double tol,
+            flq_result *res)
 {
   size_t m2 = 2 * w->ndof, m = m2 * m2, i;
   lapack_int info;
@@ -306,14 +309,34 @@ flq_monodromy_finish (flq_workspace *w, double T, double tol,
 
   for (i = 0; i < m2; i++)
     {
-      double mod = hypot (w->wr2[i], w->wi2[i]);
+      double mr = w->wr2[i], mi = w->wi2[i], mod;
+      if (power == 2)
+        {
+          mr = w->wr2[i] * w->wr2[i] - w->wi2[i] * w->wi2[i];
+          mi = 2.0 * w->wr2[i] * w->wi2[i];
+        }
+      mod = hypot (mr, mi);
       if (!(mod > 0.0))
         return CONT_ESING;
       w->re_a[i] = log (mod) / T;
-      w->im_a[i] = atan2 (w->wi2[i], w->wr2[i]) / T;
+      w->im_a[i] = atan2 (mi, mr) / T;
     }
   flq_sort_by_re (m2, w->re_a, w->im_a);
   res->disagree = 0;
   flq_fill_result (w, m2, w->re_a, w->im_a, NULL, NULL, T, tol, res);
   return CONT_OK;
+}
+
+int
+flq_monodromy_finish (flq_workspace *w, double T, double tol,
+                      flq_result *res)
+{
+  return finish_pow (w, T, 1, tol, res);
+}
+
+int
+flq_monodromy_finish_half (flq_workspace *w, double T, double tol,
+                           flq_result *res)
+{
+  return finish_pow (w, T, 2, tol, res);
 }

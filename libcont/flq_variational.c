@@ -124,13 +124,184 @@ apply_a (size_t n, const double g[], const double y[], double dy[])
       }
 }
 
-/* The bound rho on |lambda(A)| over the plan's nt samples. */
-static int
-spectral_bound (flq_workspace *w, size_t nt, double *rho)
+/* The largest row sums k, c of |M^-1 Kt| and |M^-1 Ct| over the nb
+ * blocks of tangent rows g, folded into *kmax, *cmax. */
+static void
+row_bound (size_t n, size_t nb, const double g[], double *kmax,
+           double *cmax)
 {
-  const size_t n = w->ndof, n2 = 2 * n;
-  double kmax = 0.0, cmax = 0.0;
-  size_t j0, j, c;
+  const size_t n2 = 2 * n;
+  size_t j, c;
+  for (j = 0; j < nb * n; j++)
+    {
+      const double *row = g + j * n2;
+      double sk = 0.0, sc = 0.0;
+      for (c = 0; c < n; c++)
+        {
+          sk += fabs (row[c]);
+          sc += fabs (row[n + c]);
+        }
+      *kmax = fmax (*kmax, sk);
+      *cmax = fmax (*cmax, sc);
+    }
+}
+
+/* The fit's basis for nt samples theta_j = 2 pi j / nt into w->vfit
+ * (nt x nt, row-major; row 0 the mean, rows 2 k - 1 and 2 k the cosine
+ * and sine coefficients of harmonic k < nt / 2, row nt - 1 the cosine of
+ * nt / 2): the coefficients of the trigonometric interpolant are
+ * vfit . (samples). */
+static void
+fit_basis (flq_workspace *w, size_t nt)
+{
+  size_t r, j, k;
+  if (w->vfit_nt == nt)
+    return;
+  for (j = 0; j < nt; j++)
+    {
+      w->vfit[j] = 1.0 / (double) nt;
+      w->vfit[(nt - 1) * nt + j] = (j % 2 ? -1.0 : 1.0) / (double) nt;
+    }
+  for (k = 1; 2 * k < nt; k++)
+    for (j = 0; j < nt; j++)
+      {
+        double a = 2.0 * M_PI * (double) ((k * j) % nt) / (double) nt;
+        w->vfit[(2 * k - 1) * nt + j] = 2.0 * cos (a) / (double) nt;
+        w->vfit[2 * k * nt + j] = 2.0 * sin (a) / (double) nt;
+      }
+  for (r = 0; r < nt * nt; r++)
+    if (fabs (w->vfit[r]) < 1e-17)
+      w->vfit[r] = 0.0;
+  w->vfit_nt = nt;
+}
+
+/* The tangent rows at the nt AFT samples theta_j = 2 pi j / nt into
+ * w->vs, the entries that vary over them (w->vidx, w->nvar), the mean
+ * (w->vmean), and the Fourier coefficients of the varying entries
+ * (w->vcoef, w->vncol rows in use); *half = 1 if the samples half a
+ * period apart agree (A(tau) is then T/2-periodic and its odd harmonics
+ * are dropped).  Returns CONT_OK, CONT_EMODEL or CONT_ENAN. */
+static int
+fit_tangents (flq_workspace *w, size_t nt, int *half)
+{
+  const size_t n = w->ndof, e = 2 * n * n, K = nt / 2;
+  double gmax = 0.0, cmax = 0.0;
+  size_t j0, j, c, v, k, kc = 0;
+  int st;
+  for (j0 = 0; j0 < nt; j0 += w->nbmax)
+    {
+      size_t nb = nt - j0 < w->nbmax ? nt - j0 : w->nbmax;
+      for (j = 0; j < nb; j++)
+        w->bth[j] = 2.0 * M_PI * (double) (j0 + j) / (double) nt;
+      if ((st = tangent_rows (w, nb, w->bth, w->vs + j0 * e)) != CONT_OK)
+        return st;
+    }
+  for (j = 0; j < nt * e; j++)
+    gmax = fmax (gmax, fabs (w->vs[j]));
+  *half = 1;
+  w->nvar = 0;
+  for (c = 0; c < e; c++)
+    {
+      double sum = 0.0, dev = 0.0;
+      for (j = 0; j < nt; j++)
+        {
+          sum += w->vs[j * e + c];
+          dev = fmax (dev, fabs (w->vs[j * e + c] - w->vs[c]));
+          if (j < K && fabs (w->vs[j * e + c] - w->vs[(j + K) * e + c])
+                           > FLQ_VAR_SYM_TOL * gmax)
+            *half = 0;
+        }
+      w->vmean[c] = dev > 0.0 ? sum / (double) nt : w->vs[c];
+      if (dev > 0.0)
+        w->vidx[w->nvar++] = c;
+    }
+  for (j = 0; j < nt; j++)
+    for (v = 0; v < w->nvar; v++)
+      w->vsv[j * w->nvar + v] = w->vs[j * e + w->vidx[v]];
+  fit_basis (w, nt);
+  w->vncol = 1;
+  if (w->nvar == 0)
+    return CONT_OK;
+  cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) nt,
+               (int) w->nvar, (int) nt, 1.0, w->vfit, (int) nt, w->vsv,
+               (int) w->nvar, 0.0, w->vcoef, (int) w->nvar);
+  for (j = 0; j < nt * w->nvar; j++)
+    cmax = fmax (cmax, fabs (w->vcoef[j]));
+  for (j = 1; j < nt; j++)
+    {
+      k = j == nt - 1 ? K : (j + 1) / 2;
+      for (v = 0; v < w->nvar; v++)
+        {
+          double *a = &w->vcoef[j * w->nvar + v];
+          if (*half && k % 2 == 1)
+            *a = 0.0; /* T/2-periodic: even harmonics only */
+          if (fabs (*a) > FLQ_VAR_NEGLIGIBLE * cmax && k > kc)
+            kc = k;
+        }
+    }
+  w->vncol = kc == K ? nt : 2 * kc + 1;
+  return CONT_OK;
+}
+
+/* The tangent rows at the nb phases th0 + j dth from the interpolant of
+ * fit_tangents into g (nb blocks).  Returns CONT_OK. */
+static int
+interp_rows (flq_workspace *w, size_t nb, double th0, double dth, double g[])
+{
+  const size_t e = 2 * w->ndof * w->ndof, nc = w->vncol, nv = w->nvar;
+  size_t j, k, v;
+  for (j = 0; j < nb; j++)
+    {
+      double th = th0 + dth * (double) j, c1 = cos (th), s1 = sin (th);
+      double ck = 1.0, sk = 0.0, *row = w->vbas + j * nc;
+      row[0] = 1.0;
+      for (k = 1; 2 * k - 1 < nc; k++)
+        {
+          double cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
+          row[2 * k - 1] = ck;
+          if (2 * k < nc)
+            row[2 * k] = sk;
+        }
+    }
+  if (nv > 0)
+    cblas_dgemm (CblasRowMajor, CblasNoTrans, CblasNoTrans, (int) nb,
+                 (int) nv, (int) nc, 1.0, w->vbas, (int) nc, w->vcoef,
+                 (int) nv, 0.0, w->vval, (int) nv);
+  for (j = 0; j < nb; j++)
+    {
+      double *gj = g + j * e;
+      memcpy (gj, w->vmean, e * sizeof (double));
+      for (v = 0; v < nv; v++)
+        gj[w->vidx[v]] = w->vval[j * nv + v];
+    }
+  return CONT_OK;
+}
+
+/* The tangent rows at the nb phases th0 + j dth into g: interpolated
+ * (w->vnt > 0) or from the force. */
+static int
+rows_at (flq_workspace *w, size_t nb, double th0, double dth, double g[])
+{
+  size_t j;
+  if (w->vnt > 0)
+    return interp_rows (w, nb, th0, dth, g);
+  for (j = 0; j < nb; j++)
+    w->bth[j] = th0 + dth * (double) j;
+  return tangent_rows (w, nb, w->bth, g);
+}
+
+/* The bound rho on |lambda(A)| over nt equidistant samples; *half = 1
+ * if they fit in one chunk, nt is even and the samples half a period
+ * apart agree (A(tau) T/2-periodic), else 0. */
+static int
+spectral_bound (flq_workspace *w, size_t nt, double *rho, int *half)
+{
+  const size_t e = 2 * w->ndof * w->ndof;
+  double kmax = 0.0, cmax = 0.0, gmax = 0.0;
+  size_t j0, j;
+  *half = nt <= w->nbmax && nt % 2 == 0;
   for (j0 = 0; j0 < nt; j0 += w->nbmax)
     {
       size_t nb = nt - j0 < w->nbmax ? nt - j0 : w->nbmax;
@@ -139,19 +310,13 @@ spectral_bound (flq_workspace *w, size_t nt, double *rho)
         w->bth[j] = 2.0 * M_PI * (double) (j0 + j) / (double) nt;
       if ((st = tangent_rows (w, nb, w->bth, w->bg)) != CONT_OK)
         return st;
-      for (j = 0; j < nb * n; j++)
-        {
-          const double *row = w->bg + j * n2;
-          double sk = 0.0, sc = 0.0;
-          for (c = 0; c < n; c++)
-            {
-              sk += fabs (row[c]);
-              sc += fabs (row[n + c]);
-            }
-          kmax = fmax (kmax, sk);
-          cmax = fmax (cmax, sc);
-        }
+      row_bound (w->ndof, nb, w->bg, &kmax, &cmax);
     }
+  for (j = 0; *half && j < nt * e; j++)
+    gmax = fmax (gmax, fabs (w->bg[j]));
+  for (j = 0; *half && j < nt * e / 2; j++)
+    if (fabs (w->bg[j] - w->bg[j + nt * e / 2]) > FLQ_VAR_SYM_TOL * gmax)
+      *half = 0;
   *rho = 0.5 * cmax + sqrt (0.25 * cmax * cmax + kmax);
   return CONT_OK;
 }
@@ -167,27 +332,26 @@ node_rows (flq_workspace *w, size_t i, size_t N, double dth, int *st)
   const size_t blk = 2 * w->ndof * w->ndof;
   if (i >= w->bbase + w->bcount || i < w->bbase)
     {
-      size_t j, nb = 2 * N + 1 - i;
+      size_t nb = 2 * N + 1 - i;
       if (nb > w->nbmax)
         nb = w->nbmax;
-      for (j = 0; j < nb; j++)
-        w->bth[j] = 0.5 * dth * (double) (i + j);
       w->bbase = i;
       w->bcount = nb;
-      if ((*st = tangent_rows (w, nb, w->bth, w->bg)) != CONT_OK)
+      if ((*st = rows_at (w, nb, 0.5 * dth * (double) i, 0.5 * dth, w->bg))
+          != CONT_OK)
         return NULL;
     }
   return w->bg + (i - w->bbase) * blk;
 }
 
-/* Y(T) by N RK4 steps into w->y; w->vg0 holds the tangent rows at the
+/* Y(T) (T the span integrated) by N RK4 steps into w->y; w->vg0 holds the tangent rows at the
  * step's start (node 0 = node 2 N by periodicity, then the previous
  * step's end). */
 static int
 rk4_period (flq_workspace *w, size_t N, double T)
 {
   const size_t n = w->ndof, m2 = 2 * n, m = m2 * m2;
-  const double h = T / (double) N, dth = w->omega * h, th0 = 0.0;
+  const double h = T / (double) N, dth = w->omega * h;
   double *y = w->y, *k1 = w->rk, *k2 = k1 + m, *k3 = k2 + m, *k4 = k3 + m;
   double *yt = k4 + m;
   size_t s, i;
@@ -195,7 +359,7 @@ rk4_period (flq_workspace *w, size_t N, double T)
   memset (y, 0, m * sizeof (double));
   for (i = 0; i < m2; i++)
     y[i * m2 + i] = 1.0;
-  if ((st = tangent_rows (w, 1, &th0, w->vg0)) != CONT_OK)
+  if ((st = rows_at (w, 1, 0.0, 0.0, w->vg0)) != CONT_OK)
     return st;
   w->bbase = w->bcount = 0;
   for (s = 0; s < N; s++)
@@ -274,17 +438,19 @@ orbit_band (const flq_workspace *w)
   return kb;
 }
 
-int
-flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
-                       const double p[], size_t *nsteps)
+/* Checks the arguments and sets up the context of (X, p) in w: the
+ * linear part, the orbit's layout.  Returns CONT_OK or the error of
+ * flq_variational. */
+static int
+var_setup (flq_workspace *w, hb_model *hm, const double X[],
+           const double p[])
 {
   const hb_system *sys;
   const hb_plan *hp;
-  size_t i, nt;
-  double omega, T, rho = 0.0, Nd;
+  size_t i;
   int st;
 
-  if (w == NULL || hm == NULL || X == NULL || p == NULL || nsteps == NULL)
+  if (w == NULL || hm == NULL || X == NULL || p == NULL)
     return CONT_EINVAL;
   sys = hb_model_system (hm);
   hp = hb_model_plan (hm);
@@ -300,10 +466,8 @@ flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
   for (i = 0; i < hb_plan_size (hp); i++)
     if (!isfinite (X[i]))
       return CONT_ENAN;
-  omega = p[sys->iomega];
-  if (!(omega > 0.0))
+  if (!(p[sys->iomega] > 0.0))
     return CONT_EINVAL;
-  T = 2.0 * M_PI / omega;
   if ((st = flq_linear_part (w, sys, p)) != CONT_OK)
     return st;
   w->mdiag = 1;
@@ -315,9 +479,39 @@ flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
   flq_orbit_layout (w, hp);
   w->X = X;
   w->p = p;
-  w->omega = omega;
-  nt = significant_harmonics (w, hb_plan_size (hp), hb_plan_nt (hp));
-  if ((st = spectral_bound (w, nt, &rho)) != CONT_OK)
+  w->omega = p[sys->iomega];
+  return CONT_OK;
+}
+
+/* The step count *N over the span integrated, one period or, if *half,
+ * half of one (A(tau) T/2-periodic); the tangent interpolated from the
+ * AFT's nt samples when the workspace allows it (w->vnt = nt), else
+ * evaluated at every node (w->vnt = 0). */
+static int
+var_prepare (flq_workspace *w, hb_model *hm, const double X[],
+             const double p[], size_t *N, int *half)
+{
+  size_t ns, nt;
+  double T, rho = 0.0, Nd;
+  int st;
+
+  *half = 0;
+  if ((st = var_setup (w, hm, X, p)) != CONT_OK)
+    return st;
+  T = 2.0 * M_PI / w->omega;
+  nt = hb_plan_nt (w->hp);
+  ns = significant_harmonics (w, hb_plan_size (w->hp), nt);
+  w->vnt = 0;
+  if (w->vcap >= nt && nt >= 4 && nt % 2 == 0)
+    {
+      double kmax = 0.0, cmax = 0.0;
+      if ((st = fit_tangents (w, nt, half)) != CONT_OK)
+        return st;
+      w->vnt = nt;
+      row_bound (w->ndof, nt, w->vs, &kmax, &cmax);
+      rho = 0.5 * cmax + sqrt (0.25 * cmax * cmax + kmax);
+    }
+  else if ((st = spectral_bound (w, ns, &rho, half)) != CONT_OK)
     return st;
   /* the stiffness: h rho <= FLQ_VAR_HRHO; the time variation of A, whose
    * harmonics reach about twice the orbit's band kb: h 2 kb omega <=
@@ -326,8 +520,20 @@ flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
              ceil (4.0 * M_PI * (double) orbit_band (w) / FLQ_VAR_HRHO));
   if (!(Nd <= (double) FLQ_MONO_MAXSTEPS))
     return CONT_EMAXITER;
-  *nsteps = (size_t) Nd > nt ? (size_t) Nd : nt;
+  *N = (size_t) Nd > ns ? (size_t) Nd : ns;
+  if (*half)
+    *N = (*N + 1) / 2;
   return CONT_OK;
+}
+
+int
+flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
+                       const double p[], size_t *nsteps)
+{
+  int half;
+  if (nsteps == NULL)
+    return CONT_EINVAL;
+  return var_prepare (w, hm, X, p, nsteps, &half);
 }
 
 int
@@ -335,14 +541,17 @@ flq_variational (flq_workspace *w, hb_model *hm, const double X[],
                  const double p[], double tol, flq_result *res)
 {
   size_t N = 0;
-  int st;
+  double T;
+  int st, half = 0;
   if (res == NULL || !(tol >= 0.0) || !isfinite (tol))
     return CONT_EINVAL;
-  st = flq_variational_steps (w, hm, X, p, &N);
+  st = var_prepare (w, hm, X, p, &N, &half);
   if (st != CONT_OK)
     return st;
-  st = rk4_period (w, N, 2.0 * M_PI / w->omega);
+  T = 2.0 * M_PI / w->omega;
+  st = rk4_period (w, N, half ? 0.5 * T : T);
   if (st != CONT_OK)
     return st;
-  return flq_monodromy_finish (w, 2.0 * M_PI / w->omega, tol, res);
+  return half ? flq_monodromy_finish_half (w, T, tol, res)
+              : flq_monodromy_finish (w, T, tol, res);
 }

@@ -87,6 +87,14 @@ flq_workspace_free (flq_workspace *w)
   free (w->bkqd);
   free (w->bg);
   free (w->vg);
+  free (w->vidx);
+  free (w->vs);
+  free (w->vsv);
+  free (w->vcoef);
+  free (w->vbas);
+  free (w->vfit);
+  free (w->vval);
+  free (w->vmean);
   if (w->evolve != NULL)
     gsl_odeiv2_evolve_free (w->evolve);
   if (w->ctrl != NULL)
@@ -112,6 +120,37 @@ dgeev_lwork (lapack_int n, int wantv)
   if (lw < 1)
     lw = 1;
   return lw;
+}
+
+/* The buffers of the interpolated tangent (flq_variational): for the
+ * AFT's default sample count of harmonics up to nh, a power of two
+ * >= 4 nh + 1 (at least 16), if the system has FLQ_VAR_INTERP_MIN DOFs
+ * or more and they stay below FLQ_VAR_INTERP_MAX doubles (vcap = 0
+ * otherwise: the tangent is evaluated at every node).
+ * Returns 0 or -1 (no memory). */
+static int
+var_interp_alloc (flq_workspace *w)
+{
+  size_t cap = 16, e = 2 * w->ndof * w->ndof, nb = w->nbmax;
+  int bad = 0;
+  while (cap < 4 * w->nh + 1 && cap < FLQ_VAR_INTERP_MAX)
+    cap *= 2;
+  if (w->ndof < FLQ_VAR_INTERP_MIN || cap > FLQ_VAR_INTERP_MAX / cap
+      || e > FLQ_VAR_INTERP_MAX / (3 * cap + nb)
+      || 3 * cap * e + nb * e + cap * cap + nb * cap > FLQ_VAR_INTERP_MAX)
+    return 0;
+  w->vidx = xcalloc (e, sizeof (size_t), &bad);
+  w->vs = xcalloc (cap * e, sizeof (double), &bad);
+  w->vsv = xcalloc (cap * e, sizeof (double), &bad);
+  w->vcoef = xcalloc (cap * e, sizeof (double), &bad);
+  w->vbas = xcalloc (nb * cap, sizeof (double), &bad);
+  w->vfit = xcalloc (cap * cap, sizeof (double), &bad);
+  w->vval = xcalloc (nb * e, sizeof (double), &bad);
+  w->vmean = xcalloc (e, sizeof (double), &bad);
+  if (bad)
+    return -1;
+  w->vcap = cap;
+  return 0;
 }
 
 flq_workspace *
@@ -215,6 +254,8 @@ flq_workspace_alloc (size_t ndof, size_t nh, int *status)
   w->bg = xcalloc (w->nbmax * nexp * ndof, sizeof (double), &bad);
   w->vg = xcalloc (ndof * nexp, sizeof (double), &bad);
   if (bad)
+    goto nomem;
+  if (var_interp_alloc (w) != 0)
     goto nomem;
 
   w->lwork = dgeev_lwork ((lapack_int) nc, 1);
