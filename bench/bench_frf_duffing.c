@@ -1,8 +1,10 @@
 /* bench/bench_frf_duffing.c -- timing of a full Duffing FRF:
- * zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7,
- * Hill stability at every point, folds and the peak located.
+ * zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7 (or H),
+ * stability at every point by the default method (variational; hill,
+ * monodromy, nostab if given), folds and the peak located.
  *
- * usage: bench_frf_duffing [N] [monodromy|nostab] [nopeak]
+ * usage: bench_frf_duffing [N] [hill|variational|monodromy|nostab] [nopeak]
+ *                          [H=h]
  * Prints the points, folds and peak of the curve, and the median wall time
  * per FRF (trace only, machinery reused, as the optimiser does; and with
  * allocation) and per point over N repetitions (default 50). */
@@ -69,10 +71,15 @@ main (int argc, char **argv)
   par.nh = 7;
   par.omega_start = 0.5;
   par.omega_end = 3.0;
-  par.stability = ISO_FRF_STAB_HILL;
   for (i = 2; i < (size_t) argc; i++)
     {
-      if (strcmp (argv[i], "monodromy") == 0)
+      if (strcmp (argv[i], "hill") == 0)
+        par.stability = ISO_FRF_STAB_HILL;
+      else if (strcmp (argv[i], "variational") == 0)
+        par.stability = ISO_FRF_STAB_VARIATIONAL;
+      else if (strncmp (argv[i], "H=", 2) == 0)
+        par.nh = (size_t) strtoul (argv[i] + 2, NULL, 10);
+      else if (strcmp (argv[i], "monodromy") == 0)
         par.stability = ISO_FRF_STAB_MONODROMY;
       else if (strcmp (argv[i], "nostab") == 0)
         par.stability = ISO_FRF_STAB_NONE;
@@ -121,10 +128,12 @@ main (int argc, char **argv)
   qsort (t, N, sizeof *t, cmp);
   qsort (ta, N, sizeof *ta, cmp);
   qsort (tc, N, sizeof *tc, cmp);
-  printf ("Duffing zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = 7, "
-          "%s stability at every point\n",
-          par.stability == ISO_FRF_STAB_HILL ? "Hill"
-          : par.stability == ISO_FRF_STAB_NONE ? "no" : "monodromy");
+  printf ("Duffing zeta = 0.01, beta = 1, F = 0.1, Omega 0.5 -> 3, H = %zu, "
+          "%s stability at every point\n", par.nh,
+          r->stab_used == ISO_FRF_STAB_HILL          ? "Hill"
+          : r->stab_used == ISO_FRF_STAB_VARIATIONAL ? "variational"
+          : par.stability == ISO_FRF_STAB_NONE       ? "no"
+                                                     : "monodromy");
   printf ("points: %zu (residual calls %zu, Jacobians %zu, rejected steps "
           "%zu)\n", npts, r->nfev, r->njev, r->nfailed);
   for (i = 0; i < r->nfolds; i++)

@@ -20,6 +20,7 @@ const cli_choice cli_choice_stability[] = {
   { "monodromy", ISO_FRF_STAB_MONODROMY },
   { "variational", ISO_FRF_STAB_VARIATIONAL },
   { "none", ISO_FRF_STAB_NONE },
+  { "auto", ISO_FRF_STAB_AUTO },
   { NULL, 0 }
 };
 const cli_choice cli_choice_hill_none[] = {

@@ -47,9 +47,12 @@ frf_usage (FILE *fp)
 "                      see isocont models; 0.5:3 for duffing); auto: the\n"
 "                      model's range, its ends moved out (x 2, at most 4\n"
 "                      times) until the peak and the folds are inside\n"
-"  --stability hill|variational|monodromy|none   Floquet method (default\n"
-"                      hill; variational: the monodromy of the linearised\n"
-"                      equation by RK4, cost independent of H, doc/methods.md)\n"
+"  --stability auto|hill|variational|monodromy|none   Floquet method\n"
+"                      (default auto: variational where the model has a\n"
+"                      pointwise force, else hill; variational: the monodromy\n"
+"                      of the linearised equation by RK4, cost independent of\n"
+"                      H and right when the harmonics do not cover the linear\n"
+"                      modes, doc/methods.md)\n"
 "  --csv FILE          CSV, one row per point: Omega,A1,phase_deg,xmax,stable,event\n"
 "  --coeffs            add the harmonic coefficients to the CSV\n"
 "  --hz                the --range in Hz; adds f_Hz and omega_rad_s (and x_m)\n"
@@ -261,7 +264,8 @@ cli_frf (int argc, char **argv)
         &range_set },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
-        "--stability: hill, variational, monodromy or none, not '%s'", NULL },
+        "--stability: auto, hill, variational, monodromy or none, not '%s'",
+        NULL },
       { "--plot", NULL, 0, cli_opt_image, &plot, NULL, 0, 0,
         "--plot: '%s' must end in .png or .svg", NULL },
       { "--ds-max", NULL, 0, cli_opt_positive, &par.cont.ds_max, NULL, 0, 0,
@@ -467,6 +471,8 @@ cli_frf (int argc, char **argv)
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);
+  if (par.stability == ISO_FRF_STAB_AUTO) /* the method auto picked */
+    stab = r->stab_used == ISO_FRF_STAB_VARIATIONAL ? "variational" : "hill";
   info.stability = stab;
   info.model_file = model_file;
   info.units = &units;

@@ -75,7 +75,7 @@ report_usage (FILE *fp)
 "\n"
 "Runs a set of analyses and writes one self-contained HTML page,\n"
 "DIR/index.html, with its images and data files beside it: the model and\n"
-"its parameters; the frequency response with Hill stability, its folds,\n"
+"its parameters; the frequency response with Floquet stability, its folds,\n"
 "bifurcations, located peaks and stability ranges (isocont frf), the T_a\n"
 "(log) and phase plot (isocont plot); with --mount, the six-DOF modal\n"
 "analysis (natural frequencies, effective masses) and the harmonic\n"
@@ -96,7 +96,8 @@ report_usage (FILE *fp)
 "  --harmonics H       harmonics of the frequency response (frf default)\n"
 "  --range W0:W1       Omega range (default: the model's, as isocont frf;\n"
 "                      see isocont models)\n"
-"  --stability hill|monodromy|none   Floquet method (default hill)\n"
+"  --stability auto|hill|variational|monodromy|none   Floquet method\n"
+"                      (default auto, as for isocont frf)\n"
 "  --no-frf            skip the frequency response (e.g. a mount-only report)\n"
 "  --mount FILE        also analyse this six-DOF mount file (JSON)\n"
 "  --axis X|Y|Z        base axis of the mount harmonic analysis (default Z)\n"
@@ -842,7 +843,7 @@ cli_report (int argc, char **argv)
   const char *model = NULL, *mount = NULL, *axis = "Z", *title = NULL;
   const char *pos[1] = { NULL }, *model_file = NULL;
   size_t npos = 0;
-  const char *nh = NULL, *range = NULL, *stab = "hill";
+  const char *nh = NULL, *range = NULL, *stab = "auto";
   cli_setting *set;
   size_t nset = 0, j;
   int i, do_frf = 1, no_frf = 0, ret = CLI_OK, bad = 0;

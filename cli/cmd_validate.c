@@ -34,8 +34,8 @@ validate_usage (FILE *fp)
 "  --harmonics H       highest harmonic (default 7)\n"
 "  --samples N         AFT samples per period\n"
 "  --harmonic-set all|odd\n"
-"  --stability hill|variational|monodromy|none   stability of the HBM points\n"
-"                      (default hill)\n"
+"  --stability auto|hill|variational|monodromy|none   stability of the HBM\n"
+"                      points (default auto: variational where it applies)\n"
 "  --csv FILE          also write the table as CSV\n"
 "  --help              this text\n"
 "\n"
@@ -190,7 +190,7 @@ cli_validate (int argc, char **argv)
         (void *) cli_choice_hbset, 0, 0, "--harmonic-set: all|odd", NULL },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
-        "--stability: hill, monodromy or none", NULL }
+        "--stability: auto, hill, variational, monodromy or none", NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, NULL, NULL, NULL };

@@ -164,6 +164,13 @@ flq_linear_part (flq_workspace *w, const hb_system *sys, const double p[])
         /* Minv starts as the identity, column-major (= row-major). */
         w->Minv[r * ndof + c] = (r == c) ? 1.0 : 0.0;
       }
+  if (ndof == 1) /* one DOF: no factorisation */
+    {
+      if (amax == 0.0)
+        return CONT_ESING;
+      w->Minv[0] = 1.0 / w->Mm[0];
+      return CONT_OK;
+    }
   info = LAPACKE_dgetrf_work (LAPACK_COL_MAJOR, (lapack_int) ndof,
                               (lapack_int) ndof, w->lum, (lapack_int) ndof,
                               w->ipivm);
@@ -282,6 +289,29 @@ flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
   return flq_monodromy_finish (w, T, tol, res);
 }
 
+/* The eigenvalues of the 2 x 2 matrix a (row-major) into wr, wi:
+ * (t +- sqrt(t^2 - 4 d)) / 2, t the trace and d the determinant, the
+ * real pair as t/2 + sign(t) sqrt(disc) and d over it (no cancellation). */
+static void
+eig2 (const double a[], double wr[], double wi[])
+{
+  double t = a[0] + a[3], d = a[0] * a[3] - a[1] * a[2];
+  double h = 0.5 * (a[0] - a[3]), disc = h * h + a[1] * a[2];
+  if (disc >= 0.0)
+    {
+      double r = 0.5 * t + copysign (sqrt (disc), t);
+      wr[0] = r;
+      wr[1] = r != 0.0 ? d / r : 0.5 * t - copysign (sqrt (disc), t);
+      wi[0] = wi[1] = 0.0;
+    }
+  else
+    {
+      wr[0] = wr[1] = 0.5 * t;
+      wi[0] = sqrt (-disc);
+      wi[1] = -wi[0];
+    }
+}
+
 /* The eigenvalues of w->y (2 ndof, row-major) into w->wr2, w->wi2,
  * raised to the power 'power' (1 or 2), then the exponents log(mu) / T
  * (principal branch) and the result. */
@@ -297,15 +327,21 @@ finish_pow (flq_workspace *w, double T, int power, double tol,
   for (i = 0; i < m; i++)
     if (!isfinite (w->y[i]))
       return CONT_ENAN;
-  /* Row-major Y(T) read as column-major is its transpose: same spectrum. */
-  memcpy (w->mono, w->y, m * sizeof (double));
-  info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', 'N', (lapack_int) m2,
-                             w->mono, (lapack_int) m2, w->wr2, w->wi2,
-                             &dummy, 1, &dummy, 1, w->work2, w->lwork2);
-  if (info < 0)
-    return CONT_ELAPACK;
-  if (info > 0)
-    return CONT_ENOCONV;
+  if (m2 == 2)
+    eig2 (w->y, w->wr2, w->wi2); /* one DOF: closed form */
+  else
+    {
+      /* Row-major Y(T) read as column-major is its transpose: same
+       * spectrum. */
+      memcpy (w->mono, w->y, m * sizeof (double));
+      info = LAPACKE_dgeev_work (LAPACK_COL_MAJOR, 'N', 'N', (lapack_int) m2,
+                                 w->mono, (lapack_int) m2, w->wr2, w->wi2,
+                                 &dummy, 1, &dummy, 1, w->work2, w->lwork2);
+      if (info < 0)
+        return CONT_ELAPACK;
+      if (info > 0)
+        return CONT_ENOCONV;
+    }
 
   for (i = 0; i < m2; i++)
     {

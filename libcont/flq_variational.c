@@ -344,6 +344,57 @@ node_rows (flq_workspace *w, size_t i, size_t N, double dth, int *st)
   return w->bg + (i - w->bbase) * blk;
 }
 
+/* dY = A Y for one DOF: g = (Kt / M, Ct / M), Y 2 x 2 row-major. */
+static void
+apply_a1 (const double g[], const double y[], double dy[])
+{
+  dy[0] = y[2];
+  dy[1] = y[3];
+  dy[2] = -(g[0] * y[0] + g[1] * y[2]);
+  dy[3] = -(g[0] * y[1] + g[1] * y[3]);
+}
+
+/* rk4_period for one DOF, the products written out. */
+static int
+rk4_period1 (flq_workspace *w, size_t N, double T)
+{
+  const double h = T / (double) N, dth = w->omega * h;
+  double y[4] = { 1.0, 0.0, 0.0, 1.0 }, k1[4], k2[4], k3[4], k4[4], yt[4];
+  double g0[2];
+  size_t s, i;
+  int st = CONT_OK;
+  if ((st = rows_at (w, 1, 0.0, 0.0, w->vg0)) != CONT_OK)
+    return st;
+  g0[0] = w->vg0[0];
+  g0[1] = w->vg0[1];
+  w->bbase = w->bcount = 0;
+  for (s = 0; s < N; s++)
+    {
+      const double *gh = node_rows (w, 2 * s + 1, N, dth, &st), *g1;
+      if (gh == NULL || (g1 = node_rows (w, 2 * s + 2, N, dth, &st)) == NULL)
+        return st;
+      apply_a1 (g0, y, k1);
+      for (i = 0; i < 4; i++)
+        yt[i] = y[i] + 0.5 * h * k1[i];
+      apply_a1 (gh, yt, k2);
+      for (i = 0; i < 4; i++)
+        yt[i] = y[i] + 0.5 * h * k2[i];
+      apply_a1 (gh, yt, k3);
+      for (i = 0; i < 4; i++)
+        yt[i] = y[i] + h * k3[i];
+      apply_a1 (g1, yt, k4);
+      for (i = 0; i < 4; i++)
+        y[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+      g0[0] = g1[0];
+      g0[1] = g1[1];
+    }
+  for (i = 0; i < 4; i++)
+    if (!isfinite (y[i]))
+      return CONT_ENAN;
+  memcpy (w->y, y, sizeof y);
+  return CONT_OK;
+}
+
 /* Y(T) (T the span integrated) by N RK4 steps into w->y; w->vg0 holds the tangent rows at the
  * step's start (node 0 = node 2 N by periodicity, then the previous
  * step's end). */
@@ -549,7 +600,8 @@ flq_variational (flq_workspace *w, hb_model *hm, const double X[],
   if (st != CONT_OK)
     return st;
   T = 2.0 * M_PI / w->omega;
-  st = rk4_period (w, N, half ? 0.5 * T : T);
+  st = w->ndof == 1 ? rk4_period1 (w, N, half ? 0.5 * T : T)
+                    : rk4_period (w, N, half ? 0.5 * T : T);
   if (st != CONT_OK)
     return st;
   return half ? flq_monodromy_finish_half (w, T, tol, res)

@@ -258,3 +258,9 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+
+# ---- stability right by default at any size: the default method's unstable
+# ranges on chains of 2 to 20 DOFs against time integration and Hill.
+check_PROGRAMS += tests/t_stab_chains
+TESTS += tests/t_stab_chains
+tests_t_stab_chains_LDADD = $(TEST_LIBS_ISO)

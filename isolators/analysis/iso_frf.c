@@ -67,7 +67,7 @@ iso_frf_params_default (void)
   p.flags = -1;
   p.omega_start = 0.5;
   p.omega_end = 3.0;
-  p.stability = ISO_FRF_STAB_HILL;
+  p.stability = ISO_FRF_STAB_AUTO;
   p.hill_method = FLQ_IMAG;
   p.stab_tol = 1e-9;
   p.mono_eps = 1e-10;
@@ -149,7 +149,7 @@ frf_check (const iso_frf_params *P, const hb_system *sys,
   if (sys == NULL || T == NULL || P->nh == 0 || !isfinite (P->omega_start)
       || !isfinite (P->omega_end) || !(P->omega_start < P->omega_end)
       || !(P->omega_start >= 0) || P->stability < ISO_FRF_STAB_NONE
-      || P->stability > ISO_FRF_STAB_VARIATIONAL || P->cont.max_points == 0)
+      || P->stability > ISO_FRF_STAB_AUTO || P->cont.max_points == 0)
     return CONT_EINVAL;
   /* flq_monodromy integrates pointwise forces with local derivatives */
   if (P->stability == ISO_FRF_STAB_MONODROMY
@@ -170,8 +170,9 @@ frf_pointwise (const hb_system *sys)
 }
 
 /* The Floquet workspace, the stability callback of the stepper model and
- * the method of the cross-check (the variational method falls back to
- * Hill for models it does not apply to).  Returns CONT_OK or the
+ * the method of the cross-check (the variational method, also the one
+ * ISO_FRF_STAB_AUTO picks, falls back to Hill for models it does not
+ * apply to).  Returns CONT_OK or the
  * allocation error. */
 static int
 frf_setup_stability (iso_frf *f)
@@ -179,7 +180,8 @@ frf_setup_stability (iso_frf *f)
   const iso_frf_params *P = &f->par;
   const hb_system *sys = hb_model_system (f->hm);
   int st = CONT_OK, pw = frf_pointwise (sys);
-  f->stab_used = P->stability;
+  f->stab_used = P->stability == ISO_FRF_STAB_AUTO ? ISO_FRF_STAB_VARIATIONAL
+                                                   : P->stability;
   f->stab_other = ISO_FRF_STAB_NONE;
   if (P->stability == ISO_FRF_STAB_NONE)
     return CONT_OK;
@@ -585,9 +587,25 @@ same_part (const iso_frf_result *r, size_t i, size_t j)
   return r->segment == NULL || r->segment[i] == r->segment[j];
 }
 
-/* 1 if the point i is a real multiplier through +1 (a BP label) next to
- * a fold: within ISO_FRF_CHECK_FOLD of its Omega with no other event
- * between them.  Then the crossing is the fold's, located off it by the
+/* 1 if the stability flag of r does not change across point j (the
+ * nearest flagged points before and after it agree). */
+static int
+same_stability_across (const iso_frf_result *r, size_t j)
+{
+  size_t a = j, b = j;
+  while (a > 0 && (a == j || r->stable[a] < 0))
+    a--;
+  while (b + 1 < r->npoints && (b == j || r->stable[b] < 0))
+    b++;
+  return a < j && b > j && r->stable[a] >= 0 && r->stable[b] >= 0
+         && r->stable[a] == r->stable[b];
+}
+
+/* 1 if the point i is a real multiplier through +1 (a BP label) that
+ * belongs to a fold: the nearest event along the branch on either side
+ * (maxima aside) is a fold, on the same part, and either lies within
+ * ISO_FRF_CHECK_FOLD of its Omega or did not change the stability
+ * itself.  Then the crossing is the fold's, located off it by the
  * stability method (the monodromy of the linearised equation and the
  * harmonic-balance fold differ by the truncation of the orbit), not a
  * branch point. */
@@ -601,11 +619,14 @@ fold_crossing (const iso_frf_result *r, size_t i)
   for (dir = -1; dir <= 1; dir += 2)
     for (j = i; dir < 0 ? j > 0 : j + 1 < r->npoints;)
       {
+        int near;
         j = dir < 0 ? j - 1 : j + 1;
-        if (fabs (r->omega[j] - r->omega[i])
-            > ISO_FRF_CHECK_FOLD * fabs (r->omega[i]))
+        if (!same_part (r, i, j))
           break;
-        if (r->event[j] == CONT_EV_FOLD)
+        near = fabs (r->omega[j] - r->omega[i])
+               <= ISO_FRF_CHECK_FOLD * fabs (r->omega[i]);
+        if (r->event[j] == CONT_EV_FOLD
+            && (near || same_stability_across (r, j)))
           return 1;
         if (r->event[j] != CONT_EV_NONE && r->event[j] != CONT_EV_USER)
           break;

@@ -46,10 +46,16 @@ enum
   ISO_FRF_STAB_NONE = 0,     /* no stability                              */
   ISO_FRF_STAB_HILL = 1,     /* Hill's method (flq_hill, criterion below) */
   ISO_FRF_STAB_MONODROMY = 2, /* monodromy matrix (flq_monodromy)         */
-  ISO_FRF_STAB_VARIATIONAL = 3 /* monodromy of the variational equation by
+  ISO_FRF_STAB_VARIATIONAL = 3, /* monodromy of the variational equation by
                                   fixed-step RK4 (flq_variational); Hill
                                   for models without a pointwise force
                                   with local derivatives                  */
+  ISO_FRF_STAB_AUTO = 4        /* the default: the variational method
+                                  where it applies, else Hill (Hill's
+                                  result depends on the harmonics
+                                  covering the linear modes; doc/methods.md,
+                                  "Stability from the variational
+                                  equation")                              */
 };
 
 /* Options of a trace.  Get the defaults from iso_frf_params_default() and
@@ -65,7 +71,7 @@ typedef struct
                            unless its response is asymmetric)           */
   double omega_start;   /* Omega of the first point; default 0.5         */
   double omega_end;     /* stop beyond this Omega (> omega_start); 3     */
-  int stability;        /* ISO_FRF_STAB_*; default HILL                  */
+  int stability;        /* ISO_FRF_STAB_*; default AUTO                  */
   unsigned hill_method; /* FLQ_IMAG / FLQ_VECTOR / FLQ_BOTH; FLQ_IMAG    */
   double stab_tol;      /* Re(lambda) > stab_tol is unstable; 1e-9       */
   double mono_eps;      /* monodromy integration tolerance; 1e-10        */
