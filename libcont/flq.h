@@ -95,16 +95,21 @@ int flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
  * h 2 kb omega <= 0.8 (kb the orbit's highest significant harmonic, so
  * that A's time variation is resolved);
  * the 2 ndof multipliers are the eigenvalues of Y(T), the exponents
- * log(mu) / T (principal branch) in *res.  Cost about 32 N ndof^3 flops
- * for N steps, independent of the harmonic count.  Requires a
+ * log(mu) / T (principal branch) in *res.  From 2 DOFs on, the tangent is
+ * sampled at the plan's nt AFT samples and interpolated to the RK4 nodes
+ * (its trigonometric interpolant); when A(tau) is T/2-periodic (samples
+ * half a period apart equal), half a period is integrated and the
+ * multipliers are the squares of Y(T/2)'s eigenvalues.  Cost about
+ * 32 N ndof^3 flops for N steps, independent of the harmonic count.  Requires a
  * time-domain force with HB_JAC_LOCAL derivatives, or no force
  * (CONT_ENOTSUP otherwise); CONT_EMAXITER if more than 10^6 steps would
  * be needed. */
 int flq_variational (flq_workspace *w, hb_model *hm, const double X[],
                      const double p[], double tol, flq_result *res);
 
-/* The RK4 step count flq_variational would use at (X, p), into *nsteps.
- * Same returns as flq_variational. */
+/* The RK4 step count flq_variational would use at (X, p), into *nsteps
+ * (over half a period when A(tau) is T/2-periodic).  Same returns as
+ * flq_variational. */
 int flq_variational_steps (flq_workspace *w, hb_model *hm, const double X[],
                            const double p[], size_t *nsteps);
 

@@ -11,8 +11,13 @@
  * is integrated from Y(0) = I over one period T = 2 pi / omega by the
  * classical fourth-order Runge-Kutta scheme with N equal steps h = T / N.
  * df/dq and df/dq' are the system's pointwise (HB_JAC_LOCAL) tangent at
- * the nodes t_k and t_k + h / 2 (the force evaluated on the orbit there,
- * the same call the AFT makes at its samples).  The step count is
+ * the nodes t_k and t_k + h / 2: the force evaluated on the orbit there
+ * (one DOF), or, from FLQ_VAR_INTERP_MIN DOFs on, the trigonometric
+ * interpolant of the tangent's values at the AFT's nt samples (one force
+ * call per sample, not per node; exact for polynomial forces with the
+ * alias-free nt).  When those samples half a period apart agree, A(tau)
+ * is T/2-periodic: Y(T/2) is integrated and Y(T) = Y(T/2)^2, whose
+ * eigenvalues are the squares of Y(T/2)'s.  The step count is
  *
  *     N = max(ns, ceil(T rho / FLQ_VAR_HRHO), ceil(4 pi kb / FLQ_VAR_HRHO)),
  *     rho = c / 2 + sqrt(c^2 / 4 + k),
