@@ -5,11 +5,12 @@
  *      H = 7 and H = 31: median wall time of the FRF over N runs with
  *      stability none, Hill and variational, and the stability's share
  *      (t - t_none) / t of the FRF time.
- *   2. The 20-DOF fixed-free chain of examples/systems/chain.py (cubic
- *      links k3 = 1, 1 % modal damping, F = 0.01 on the free end,
- *      Omega 0.9 to 1.2 times the first mode), H = 7: one FRF each with
- *      none and variational, and with Hill if "hill" is given (about 30 s),
- *      skipped if "duffing" is given.
+ *   2. The 20- and 50-DOF fixed-free chains of examples/systems/chain.py
+ *      (cubic links k3 = 1, 1 % modal damping, F = 0.2 / n on the free
+ *      end, Omega 0.9 to 1.2 times the first mode), H = 7: one FRF each
+ *      with none, variational and the default (auto), and with Hill if
+ *      "hill" is given (20 DOFs, about 30 s), skipped if "duffing" is
+ *      given.
  * Times are CPU times of the process (median over the runs).
  *
  * usage: bench_stab [N] [hill|duffing]     (N default 20)
@@ -50,7 +51,7 @@ cmp (const void *a, const void *b)
 }
 
 static const char *const names[] = { "none", "hill", "monodromy",
-                                     "variational" };
+                                     "variational", "auto (default)" };
 
 /* Median time of N traces of m with par (the object reused). */
 static double
@@ -194,32 +195,38 @@ main (int argc, char **argv)
 
   if (argc > 2 && strcmp (argv[2], "duffing") == 0)
     return 0;
-  S = make_chain (20, 1.0, 0.01);
-  T = S ? nsys_model_type (S, err, sizeof err) : NULL;
-  m = T ? iso_model_alloc (T) : NULL;
-  if (m == NULL || iso_model_build (m) != CONT_OK)
+  for (k = 0; k < 2; k++)
     {
-      fprintf (stderr, "bench_stab: cannot build the chain: %s\n", err);
-      return 1;
+      size_t n = k == 0 ? 20 : 50;
+      double w1 = 2.0 * sin (M_PI / (2.0 * (2.0 * (double) n + 1.0)));
+      S = make_chain (n, 1.0, 0.2 / (double) n);
+      T = S ? nsys_model_type (S, err, sizeof err) : NULL;
+      m = T ? iso_model_alloc (T) : NULL;
+      if (m == NULL || iso_model_build (m) != CONT_OK)
+        {
+          fprintf (stderr, "bench_stab: cannot build the chain: %s\n", err);
+          return 1;
+        }
+      printf ("%zu-DOF chain, H 7, one FRF (CPU time):\n", n);
+      for (s = 0; s < 5; s++)
+        {
+          iso_frf_params par = iso_frf_params_default ();
+          double t;
+          if (s == ISO_FRF_STAB_MONODROMY
+              || (s == ISO_FRF_STAB_HILL && (!with_hill || n > 20)))
+            continue;
+          par.nh = 7;
+          par.stability = (int) s;
+          par.omega_start = 0.9 * w1;
+          par.omega_end = 1.2 * w1;
+          par.cont.ds_max = 0.25 * 20.0 / (double) n;
+          t = time_frf (m, par, 1, &npts, &nun);
+          printf ("  %-11s %8.2f s  (%zu points, %zu unstable ranges)\n",
+                  names[s], t, npts, nun);
+        }
+      iso_model_free (m);
+      nsys_model_type_free (T);
+      nsys_free (S);
     }
-  printf ("20-DOF chain, H 7, one FRF (CPU time):\n");
-  for (s = 0; s < 4; s++)
-    {
-      iso_frf_params par = iso_frf_params_default ();
-      double w1 = 2.0 * sin (M_PI / 82.0), t;
-      if (s == ISO_FRF_STAB_MONODROMY || (s == ISO_FRF_STAB_HILL && !with_hill))
-        continue;
-      par.nh = 7;
-      par.stability = (int) s;
-      par.omega_start = 0.9 * w1;
-      par.omega_end = 1.2 * w1;
-      par.cont.ds_max = 0.25;
-      t = time_frf (m, par, 1, &npts, &nun);
-      printf ("  %-11s %8.2f s  (%zu points, %zu unstable ranges)\n",
-              names[s], t, npts, nun);
-    }
-  iso_model_free (m);
-  nsys_model_type_free (T);
-  nsys_free (S);
   return 0;
 }

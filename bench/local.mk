@@ -19,7 +19,7 @@ bench_bench_opt_CFLAGS = $(TEST_CFLAGS_OPT)
 # automatic continuation scaling: the SI two-mass Jenkins chain at the
 # defaults against the hand-tuned run (sh bench/bench_si_scale.sh)
 EXTRA_DIST += bench/bench_si_scale.sh
-# the stability methods: Duffing H 7 and H 31 and the 20-DOF chain H 7,
-# none / Hill / variational
+# the stability methods: Duffing H 7 and H 31 and the 20- and 50-DOF chains
+# H 7, none / Hill / variational / auto
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)

@@ -103,7 +103,8 @@ int flq_monodromy (flq_workspace *w, hb_model *hm, const double X[],
  * 32 N ndof^3 flops for N steps, independent of the harmonic count.  Requires a
  * time-domain force with HB_JAC_LOCAL derivatives, or no force
  * (CONT_ENOTSUP otherwise); CONT_EMAXITER if more than 10^6 steps would
- * be needed. */
+ * be needed; CONT_EMODEL if the force fails at a node (flq_cont_stability
+ * then falls back to Hill when the failure is recoverable, > 0). */
 int flq_variational (flq_workspace *w, hb_model *hm, const double X[],
                      const double p[], double tol, flq_result *res);
 

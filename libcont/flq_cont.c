@@ -28,7 +28,13 @@ flq_cont_stability (size_t n, const double x[], size_t np, const double p[],
   if (c->method == 0)
     st = flq_monodromy (c->w, c->hm, x, p, c->eps, c->tol, &res);
   else if (c->method == FLQ_VARIATIONAL)
-    st = flq_variational (c->w, c->hm, x, p, c->tol, &res);
+    {
+      st = flq_variational (c->w, c->hm, x, p, c->tol, &res);
+      /* the force refused a node between the AFT's samples (outside its
+       * domain there, > 0): Hill, which needs the samples only */
+      if (st == CONT_EMODEL && c->w->cb_status > 0)
+        st = flq_hill_model (c->w, c->hm, x, p, FLQ_IMAG, c->tol, &res);
+    }
   else
     st = flq_hill_model (c->w, c->hm, x, p, c->method, c->tol, &res);
   if (st != CONT_OK)

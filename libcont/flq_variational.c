@@ -70,10 +70,11 @@ tangent_rows (flq_workspace *w, size_t nb, const double th[], double g[])
     }
   memset (w->bkq, 0, nb * nn * sizeof (double));
   memset (w->bkqd, 0, nb * nn * sizeof (double));
-  if (sys->force != NULL
-      && sys->force (n, nb, th, w->bq, w->bqd, sys->np, w->p, w->bf, w->bkq,
-                     w->bkqd, sys->params)
-             != 0)
+  w->cb_status = sys->force == NULL
+                     ? 0
+                     : sys->force (n, nb, th, w->bq, w->bqd, sys->np, w->p,
+                                   w->bf, w->bkq, w->bkqd, sys->params);
+  if (w->cb_status != 0)
     return CONT_EMODEL;
   for (j = 0; j < nb; j++)
     {
@@ -599,8 +600,9 @@ flq_variational (flq_workspace *w, hb_model *hm, const double X[],
   size_t N = 0;
   double T;
   int st, half = 0;
-  if (res == NULL || !(tol >= 0.0) || !isfinite (tol))
+  if (res == NULL || !(tol >= 0.0) || !isfinite (tol) || w == NULL)
     return CONT_EINVAL;
+  w->cb_status = 0;
   st = var_prepare (w, hm, X, p, &N, &half);
   if (st != CONT_OK)
     return st;

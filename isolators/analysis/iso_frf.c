@@ -224,7 +224,12 @@ frf_stab_eval (iso_frf *f, int method, const double X[], const double p[],
                          f->par.hill_method ? f->par.hill_method : FLQ_IMAG,
                          f->par.stab_tol, &fr);
   else if (method == ISO_FRF_STAB_VARIATIONAL)
-    st = flq_variational (f->w, f->hm, X, p, f->par.stab_tol, &fr);
+    {
+      st = flq_variational (f->w, f->hm, X, p, f->par.stab_tol, &fr);
+      if (st == CONT_EMODEL) /* the force refused a node: as the stepper */
+        st = flq_hill_model (f->w, f->hm, X, p, FLQ_IMAG, f->par.stab_tol,
+                             &fr);
+    }
   else
     st = flq_monodromy (f->w, f->hm, X, p, f->par.mono_eps, f->par.stab_tol,
                         &fr);
@@ -601,21 +606,21 @@ same_stability_across (const iso_frf_result *r, size_t j)
          && r->stable[a] == r->stable[b];
 }
 
-/* 1 if the point i is a real multiplier through +1 (a BP label) that
- * belongs to a fold: the nearest event along the branch on either side
- * (maxima aside) is a fold, on the same part, and either lies within
+/* The fold a real multiplier through +1 at point i (a BP label) belongs
+ * to, r->npoints if none: the nearest event along the branch on either
+ * side (maxima aside) is a fold, on the same part, and either lies within
  * ISO_FRF_CHECK_FOLD of its Omega or did not change the stability
  * itself.  Then the crossing is the fold's, located off it by the
  * stability method (the monodromy of the linearised equation and the
  * harmonic-balance fold differ by the truncation of the orbit), not a
  * branch point. */
-static int
+static size_t
 fold_crossing (const iso_frf_result *r, size_t i)
 {
   size_t j;
   int dir;
   if (r->event[i] != CONT_EV_BRANCH)
-    return 0;
+    return r->npoints;
   for (dir = -1; dir <= 1; dir += 2)
     for (j = i; dir < 0 ? j > 0 : j + 1 < r->npoints;)
       {
@@ -627,11 +632,28 @@ fold_crossing (const iso_frf_result *r, size_t i)
                <= ISO_FRF_CHECK_FOLD * fabs (r->omega[i]);
         if (r->event[j] == CONT_EV_FOLD
             && (near || same_stability_across (r, j)))
-          return 1;
+          return j;
         if (r->event[j] != CONT_EV_NONE && r->event[j] != CONT_EV_USER)
           break;
       }
-  return 0;
+  return r->npoints;
+}
+
+/* The crossing at i belongs to the fold at j, which did not change the
+ * stability: the points after the fold up to the crossing take the
+ * stability beyond it (a harmonic-balance branch changes stability at
+ * its simple fold; the method put the change off it by the orbit's
+ * truncation). */
+static void
+move_to_fold (iso_frf_result *r, size_t j, size_t i)
+{
+  size_t k, b = i > j ? i + 1 : i - 1;
+  if (!same_stability_across (r, j) || i == 0 || b >= r->npoints
+      || !same_part (r, b, i) || r->stable[b] < 0)
+    return;
+  for (k = i > j ? j + 1 : i; k < (i > j ? i + 1 : j); k++)
+    if (r->stable[k] >= 0)
+      r->stable[k] = r->stable[b];
 }
 
 /* The marked points: located maxima of A1, folds (once), other events
@@ -643,8 +665,10 @@ post_marks (iso_frf_result *r)
   for (i = 0; i < r->npoints; i++)
     {
       int ev = r->event[i];
-      if (fold_crossing (r, i))
+      size_t jf = fold_crossing (r, i);
+      if (jf < r->npoints)
         {
+          move_to_fold (r, jf, i);
           r->event[i] = CONT_EV_STAB; /* explained by the fold */
           continue;
         }
