@@ -8,7 +8,7 @@
  *     to only 1e-2), the points two steps before and after it are
  *     integrated (the orbit perturbed, the period map's steps over periods
  *     41-60 against 21-40: growth = unstable) and the integrated verdict
- *     is the FRF's on both sides (where the orbit is periodic to 1e-3);
+ *     is the FRF's on both sides (where the orbit is periodic to 5e-3);
  *   - Hill when asked (2 and 5 DOFs, where its truncated matrix is cheap
  *     and H = 15 covers the modes the response excites): the same unstable
  *     ranges as the default, to 2e-3 relative (the +1 crossing of each
@@ -253,7 +253,7 @@ branch_points (const iso_frf_result *r)
 
 /* The integrated verdict at point i of r against r->stable[i]: 1 agree,
  * 0 disagree, -1 not testable (the truncated orbit is no periodic
- * solution to 1e-3 there). */
+ * solution to 5e-3 there). */
 static int
 check_point (const hb_system *sys, iso_frf *f, const iso_model *m,
              const iso_frf_result *r, size_t i, double *y)
@@ -267,7 +267,7 @@ check_point (const hb_system *sys, iso_frf *f, const iso_model *m,
   tap_diag ("n %zu Omega %.6f: FRF %s, period-map growth %.3g, departure "
             "%.2g, HB period step %.2g", n, p[0],
             r->stable[i] ? "stable" : "unstable", g, dev, e1);
-  if (e1 > 1e-3 || !isfinite (g))
+  if (e1 > 5e-3 || !isfinite (g))
     return -1;
   return (r->stable[i] == 0) == (g > 1.0 || dev > 0.05);
 }
