@@ -311,7 +311,7 @@ chain_ranges (size_t n, double F, double r0, double r1, int hill)
           "%zu-DOF chain, H 7: no branch point (%zu; cross-checks %zu, "
           "disagreements %zu)", n, branch_points (ra), ra->nstab_checks,
           ra->nstab_disagree);
-  /* the integration needs an orbit that is periodic to 1e-3: H 15 */
+  /* the integration needs an orbit that is periodic to 5e-3: H 15 */
   iso_frf_result_free (ra);
   iso_frf_free (fa);
   ra = chain_frf (m, n, -1, 15, r0, r1, &fa);
