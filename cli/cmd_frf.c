@@ -48,7 +48,7 @@ frf_usage (FILE *fp)
 "                      model's range, its ends moved out (x 2, at most 4\n"
 "                      times) until the peak and the folds are inside\n"
 "  --stability auto|hill|variational|monodromy|none   Floquet method\n"
-"                      (default auto: variational where the model has a\n"
+"                      (default auto: variational for 2 DOFs or more with a\n"
 "                      pointwise force, else hill; variational: the monodromy\n"
 "                      of the linearised equation by RK4, cost independent of\n"
 "                      H and right when the harmonics do not cover the linear\n"

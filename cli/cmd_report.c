@@ -97,7 +97,7 @@ report_usage (FILE *fp)
 "  --range W0:W1       Omega range (default: the model's, as isocont frf;\n"
 "                      see isocont models)\n"
 "  --stability auto|hill|variational|monodromy|none   Floquet method\n"
-"                      (default auto, as for isocont frf)\n"
+"                      (default hill)\n"
 "  --no-frf            skip the frequency response (e.g. a mount-only report)\n"
 "  --mount FILE        also analyse this six-DOF mount file (JSON)\n"
 "  --axis X|Y|Z        base axis of the mount harmonic analysis (default Z)\n"
@@ -843,7 +843,7 @@ cli_report (int argc, char **argv)
   const char *model = NULL, *mount = NULL, *axis = "Z", *title = NULL;
   const char *pos[1] = { NULL }, *model_file = NULL;
   size_t npos = 0;
-  const char *nh = NULL, *range = NULL, *stab = "auto";
+  const char *nh = NULL, *range = NULL, *stab = "hill";
   cli_setting *set;
   size_t nset = 0, j;
   int i, do_frf = 1, no_frf = 0, ret = CLI_OK, bad = 0;

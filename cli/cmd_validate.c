@@ -35,7 +35,7 @@ validate_usage (FILE *fp)
 "  --samples N         AFT samples per period\n"
 "  --harmonic-set all|odd\n"
 "  --stability auto|hill|variational|monodromy|none   stability of the HBM\n"
-"                      points (default auto: variational where it applies)\n"
+"                      points (default auto: variational from 2 DOFs on)\n"
 "  --csv FILE          also write the table as CSV\n"
 "  --help              this text\n"
 "\n"

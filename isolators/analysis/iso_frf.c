@@ -180,8 +180,11 @@ frf_setup_stability (iso_frf *f)
   const iso_frf_params *P = &f->par;
   const hb_system *sys = hb_model_system (f->hm);
   int st = CONT_OK, pw = frf_pointwise (sys);
-  f->stab_used = P->stability == ISO_FRF_STAB_AUTO ? ISO_FRF_STAB_VARIATIONAL
-                                                   : P->stability;
+  /* auto: the variational method from 2 DOFs on (Hill's truncated set
+   * need not cover the linear modes), Hill for one DOF */
+  f->stab_used = P->stability != ISO_FRF_STAB_AUTO ? P->stability
+                 : f->ndof > 1                     ? ISO_FRF_STAB_VARIATIONAL
+                                                   : ISO_FRF_STAB_HILL;
   f->stab_other = ISO_FRF_STAB_NONE;
   if (P->stability == ISO_FRF_STAB_NONE)
     return CONT_OK;

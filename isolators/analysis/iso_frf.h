@@ -51,7 +51,8 @@ enum
                                   for models without a pointwise force
                                   with local derivatives                  */
   ISO_FRF_STAB_AUTO = 4        /* the default: the variational method
-                                  where it applies, else Hill (Hill's
+                                  from 2 DOFs on where it applies, else
+                                  Hill (Hill's
                                   result depends on the harmonics
                                   covering the linear modes; doc/methods.md,
                                   "Stability from the variational
