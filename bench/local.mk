@@ -22,8 +22,8 @@ EXTRA_DIST += bench/bench_si_scale.sh
 # NLvib example 07 (isocont, and NLvib in Octave when available):
 # NLVIB_DIR=... sh bench/bench_nlvib07.sh
 EXTRA_DIST += bench/bench_nlvib07.sh
-# the stability methods: Duffing H 7 and H 31 and the 20-DOF chain H 7,
-# none / Hill / variational
+# the stability methods: Duffing H 7 and H 31 and the 20- and 50-DOF chains
+# H 7, none / Hill / variational / auto
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
 # cost per point of cont and backbone against frf on the same models

@@ -323,3 +323,9 @@ tests_t_nsys_condense_LDADD = $(TEST_LIBS_ISO)
 # the command line
 TESTS += tests/t_nsys_mtx.sh
 EXTRA_DIST += tests/t_nsys_mtx.sh
+
+# ---- stability right by default at any size: the default method's unstable
+# ranges on chains of 2 to 20 DOFs against time integration and Hill.
+check_PROGRAMS += tests/t_stab_chains
+TESTS += tests/t_stab_chains
+tests_t_stab_chains_LDADD = $(TEST_LIBS_ISO)

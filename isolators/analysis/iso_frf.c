@@ -67,7 +67,7 @@ iso_frf_params_default (void)
   p.flags = -1;
   p.omega_start = 0.5;
   p.omega_end = 3.0;
-  p.stability = ISO_FRF_STAB_HILL;
+  p.stability = ISO_FRF_STAB_AUTO;
   p.hill_method = FLQ_IMAG;
   p.stab_tol = 1e-9;
   p.mono_eps = 1e-10;
@@ -149,7 +149,7 @@ frf_check (const iso_frf_params *P, const hb_system *sys,
   if (sys == NULL || T == NULL || P->nh == 0 || !isfinite (P->omega_start)
       || !isfinite (P->omega_end) || !(P->omega_start < P->omega_end)
       || !(P->omega_start >= 0) || P->stability < ISO_FRF_STAB_NONE
-      || P->stability > ISO_FRF_STAB_VARIATIONAL || P->cont.max_points == 0)
+      || P->stability > ISO_FRF_STAB_AUTO || P->cont.max_points == 0)
     return CONT_EINVAL;
   /* flq_monodromy integrates pointwise forces with local derivatives */
   if (P->stability == ISO_FRF_STAB_MONODROMY
@@ -170,8 +170,9 @@ frf_pointwise (const hb_system *sys)
 }
 
 /* The Floquet workspace, the stability callback of the stepper model and
- * the method of the cross-check (the variational method falls back to
- * Hill for models it does not apply to).  Returns CONT_OK or the
+ * the method of the cross-check (the variational method, also the one
+ * ISO_FRF_STAB_AUTO picks, falls back to Hill for models it does not
+ * apply to).  Returns CONT_OK or the
  * allocation error. */
 static int
 frf_setup_stability (iso_frf *f)
@@ -179,7 +180,11 @@ frf_setup_stability (iso_frf *f)
   const iso_frf_params *P = &f->par;
   const hb_system *sys = hb_model_system (f->hm);
   int st = CONT_OK, pw = frf_pointwise (sys);
-  f->stab_used = P->stability;
+  /* auto: the variational method from 2 DOFs on (Hill's truncated set
+   * need not cover the linear modes), Hill for one DOF */
+  f->stab_used = P->stability != ISO_FRF_STAB_AUTO ? P->stability
+                 : f->ndof > 1                     ? ISO_FRF_STAB_VARIATIONAL
+                                                   : ISO_FRF_STAB_HILL;
   f->stab_other = ISO_FRF_STAB_NONE;
   if (P->stability == ISO_FRF_STAB_NONE)
     return CONT_OK;
@@ -222,7 +227,12 @@ frf_stab_eval (iso_frf *f, int method, const double X[], const double p[],
                          f->par.hill_method ? f->par.hill_method : FLQ_IMAG,
                          f->par.stab_tol, &fr);
   else if (method == ISO_FRF_STAB_VARIATIONAL)
-    st = flq_variational (f->w, f->hm, X, p, f->par.stab_tol, &fr);
+    {
+      st = flq_variational (f->w, f->hm, X, p, f->par.stab_tol, &fr);
+      if (st == CONT_EMODEL) /* the force refused a node: as the stepper */
+        st = flq_hill_model (f->w, f->hm, X, p, FLQ_IMAG, f->par.stab_tol,
+                             &fr);
+    }
   else
     st = flq_monodromy (f->w, f->hm, X, p, f->par.mono_eps, f->par.stab_tol,
                         &fr);
@@ -585,32 +595,68 @@ same_part (const iso_frf_result *r, size_t i, size_t j)
   return r->segment == NULL || r->segment[i] == r->segment[j];
 }
 
-/* 1 if the point i is a real multiplier through +1 (a BP label) next to
- * a fold: within ISO_FRF_CHECK_FOLD of its Omega with no other event
- * between them.  Then the crossing is the fold's, located off it by the
+/* 1 if the stability flag of r does not change across point j (the
+ * nearest flagged points before and after it agree). */
+static int
+same_stability_across (const iso_frf_result *r, size_t j)
+{
+  size_t a = j, b = j;
+  while (a > 0 && (a == j || r->stable[a] < 0))
+    a--;
+  while (b + 1 < r->npoints && (b == j || r->stable[b] < 0))
+    b++;
+  return a < j && b > j && r->stable[a] >= 0 && r->stable[b] >= 0
+         && r->stable[a] == r->stable[b];
+}
+
+/* The fold a real multiplier through +1 at point i (a BP label) belongs
+ * to, r->npoints if none: the nearest event along the branch on either
+ * side (maxima aside) is a fold, on the same part, and either lies within
+ * ISO_FRF_CHECK_FOLD of its Omega or did not change the stability
+ * itself.  Then the crossing is the fold's, located off it by the
  * stability method (the monodromy of the linearised equation and the
  * harmonic-balance fold differ by the truncation of the orbit), not a
  * branch point. */
-static int
+static size_t
 fold_crossing (const iso_frf_result *r, size_t i)
 {
   size_t j;
   int dir;
   if (r->event[i] != CONT_EV_BRANCH)
-    return 0;
+    return r->npoints;
   for (dir = -1; dir <= 1; dir += 2)
     for (j = i; dir < 0 ? j > 0 : j + 1 < r->npoints;)
       {
+        int near;
         j = dir < 0 ? j - 1 : j + 1;
-        if (fabs (r->omega[j] - r->omega[i])
-            > ISO_FRF_CHECK_FOLD * fabs (r->omega[i]))
+        if (!same_part (r, i, j))
           break;
-        if (r->event[j] == CONT_EV_FOLD)
-          return 1;
+        near = fabs (r->omega[j] - r->omega[i])
+               <= ISO_FRF_CHECK_FOLD * fabs (r->omega[i]);
+        if (r->event[j] == CONT_EV_FOLD
+            && (near || same_stability_across (r, j)))
+          return j;
         if (r->event[j] != CONT_EV_NONE && r->event[j] != CONT_EV_USER)
           break;
       }
-  return 0;
+  return r->npoints;
+}
+
+/* The crossing at i belongs to the fold at j, which did not change the
+ * stability: the points after the fold up to the crossing take the
+ * stability beyond it (a harmonic-balance branch changes stability at
+ * its simple fold; the method put the change off it by the orbit's
+ * truncation). */
+static void
+move_to_fold (iso_frf_result *r, size_t j, size_t i)
+{
+  size_t k, b = i > j ? i + 1 : i - 1;
+  if (!same_stability_across (r, j) || i == 0 || b >= r->npoints
+      || !same_part (r, b, i) || r->stable[b] < 0)
+    return;
+  for (k = i > j ? j + 1 : i; k < (i > j ? i + 1 : j); k++)
+    if (r->stable[k] >= 0)
+      r->stable[k] = r->stable[b];
 }
 
 /* The marked points: located maxima of A1, folds (once), other events
@@ -622,8 +668,10 @@ post_marks (iso_frf_result *r)
   for (i = 0; i < r->npoints; i++)
     {
       int ev = r->event[i];
-      if (fold_crossing (r, i))
+      size_t jf = fold_crossing (r, i);
+      if (jf < r->npoints)
         {
+          move_to_fold (r, jf, i);
           r->event[i] = CONT_EV_STAB; /* explained by the fold */
           continue;
         }
