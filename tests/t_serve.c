@@ -358,7 +358,8 @@ long_run (void *arg)
   l->code = post (l->port, "/api/run",
                   "{\"argv\":[\"optimise\",\"friction2\",\"--preset\","
                   "\"table3-6\",\"--set\",\"Zhat=0.045\",\"--vars\",\"Fs:1:40\","
-                  "\"--harmonics\",\"5\",\"--maxeval\",\"5000\"],"
+                  "\"--objective\",\"peak\",\"--harmonics\",\"5\","
+                  "\"--maxeval\",\"5000\"],"
                   "\"slot\":\"long\"}", &l->body);
   return NULL;
 }

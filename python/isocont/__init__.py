@@ -160,7 +160,7 @@ def _model_args(model):
                 "callable f(x, xdot), not %r" % (model,))
 
 
-def frf(model="duffing", harmonics=7, range=None, stability="hill",
+def frf(model="duffing", harmonics=7, range=None, stability="auto",
         preset=None, samples=0, harmonic_set=None, max_points=0, ds=0.0,
         ds_max=0.0, force=None, force_jac=None, check_harmonics=True,
         **settings):
@@ -176,8 +176,9 @@ def frf(model="duffing", harmonics=7, range=None, stability="hill",
     comparison with H_ref = 2 H + 1, doc/methods.md, "Harmonic
     convergence"; JSON "harmonic_convergence": null), which costs about
     as much as the trace, for studies of many FRFs.
-    range: (W0, W1), default the model's range.  stability: "hill",
-    "variational", "monodromy" or "none".  preset: a preset name (or a
+    range: (W0, W1), default the model's range.  stability: "auto" (the
+    CLI's default: Hill for one DOF, the variational method from two),
+    "hill", "variational", "monodromy" or "none".  preset: a preset name (or a
     list), applied before the settings; settings: NAME=VALUE as ``--set``.
     The GIL is released while the trace runs.  Returns an FRFResult;
     Ctrl-C raises Interrupted with the points so far."""
