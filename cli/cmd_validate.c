@@ -13,6 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
+#include "td.h"
+#include "nsys.h"
 #include "args.h"
 #include "cli.h"
 #include "out.h"
@@ -37,6 +39,14 @@ validate_usage (FILE *fp)
 "  --stability hill|variational|monodromy|none   stability of the HBM points\n"
 "                      (default hill)\n"
 "  --csv FILE          also write the table as CSV\n"
+"  --save-time DIR     write the integrated time history of each frequency\n"
+"                      into the existing directory DIR: DIR/up_NNN_OmegaW.csv\n"
+"                      and DIR/down_NNN_OmegaW.csv (NNN: the frequency's\n"
+"                      index in LIST, sorted, from 1), columns t,theta, then\n"
+"                      q,v per DOF; the periods that follow the steady-state\n"
+"                      test, continuing its trajectory (smooth models only)\n"
+"  --save-periods P    periods per saved history (default 4; 256 samples\n"
+"                      per period)\n"
 "  --help              this text\n"
 "\n"
 "Exit status: 0 ok, 1 bad input, 2 a solve failed (the rows done are kept),\n"
@@ -160,11 +170,118 @@ opt_harmonics (const cli_args *A, const cli_opt *o, const char *val,
   return CLI_OK;
 }
 
+#define SAVE_SAMPLES 256 /* samples per period of a saved time history */
+
+/* The DOF names (system files) or "q" (one DOF) / "q<i>". */
+static const char *
+save_dof (const iso_model *m, size_t i, char *buf, size_t len)
+{
+  const nsys *S = nsys_of_type (iso_model_type_of (m));
+  if (S != NULL)
+    return S->dof_names[i];
+  if (iso_model_system (m)->ndof == 1)
+    return "";
+  snprintf (buf, len, "%zu", i);
+  return buf;
+}
+
+/* 0 if --save-time DIR can be used with m: DIR an existing directory, m
+ * integrated by td on its hb_system; -1 with a message printed. */
+static int
+save_check (const char *dir, const iso_model *m)
+{
+  char path[4200], err[512];
+  if (dir[0] == '\0' || strlen (dir) > 4000)
+    {
+      fprintf (stderr, "isocont validate: --save-time: bad directory '%s'\n",
+               dir);
+      return -1;
+    }
+  snprintf (path, sizeof path, "%s/x", dir);
+  if (cli_parent_dir_ok (path, err, sizeof err) != 0)
+    {
+      fprintf (stderr, "isocont validate: --save-time: %s\n", err);
+      return -1;
+    }
+  if (iso_model_type_of (m)->integrate != NULL
+      || iso_model_system (m)->fdres != NULL)
+    {
+      fprintf (stderr, "isocont validate: --save-time: this model is "
+               "integrated by its own (hysteretic) integrator, whose history "
+               "cannot be saved; only smooth models can\n");
+      return -1;
+    }
+  return 0;
+}
+
+/* Writes P periods of the trajectory from y (copied; theta = 0) at p into
+ * DIR/SWEEP_NNN_OmegaW.csv through the atomic output.  Returns CLI_OK,
+ * CLI_ENUMERIC (integration failed) or CLI_EIO; message printed. */
+static int
+save_time (const char *dir, const char *sweep, size_t idx,
+           const iso_model *m, const double p[], const double y[],
+           size_t P)
+{
+  const hb_system *sys = iso_model_system (m);
+  size_t nd = sys->ndof, ny = 2 * nd, nr = P * SAVE_SAMPLES + 1, j, i;
+  double *buf = malloc ((nr + 1) * ny * sizeof *buf), T = 2.0 * M_PI / p[0];
+  char path[4300], err[512], b[32];
+  cli_atomic at;
+  FILE *fp;
+  int st;
+  if (buf == NULL)
+    {
+      fprintf (stderr, "isocont validate: out of memory\n");
+      return CLI_ENUMERIC;
+    }
+  memcpy (buf + nr * ny, y, ny * sizeof *buf);
+  st = td_record (sys, p, p[0], buf + nr * ny, P, SAVE_SAMPLES, NULL, buf);
+  if (st != CONT_OK)
+    {
+      fprintf (stderr, "isocont validate: --save-time: integration failed "
+               "at Omega = %g: %s\n", p[0], iso_strerror (st));
+      free (buf);
+      return CLI_ENUMERIC;
+    }
+  snprintf (path, sizeof path, "%s/%s_%03zu_Omega%.6g.csv", dir, sweep, idx,
+            p[0]);
+  if ((fp = cli_open_atomic (path, &at, err, sizeof err)) == NULL)
+    {
+      fprintf (stderr, "isocont validate: %s\n", err);
+      free (buf);
+      return CLI_EIO;
+    }
+  fprintf (fp, "t,theta");
+  for (i = 0; i < nd; i++)
+    {
+      const char *d = save_dof (m, i, b, sizeof b);
+      const char *u = d[0] ? "_" : "";
+      fprintf (fp, ",q%s%s,v%s%s", u, d, u, d);
+    }
+  fprintf (fp, "\n");
+  for (j = 0; j < nr; j++)
+    {
+      double t = T * (double) j / SAVE_SAMPLES;
+      fprintf (fp, "%.12g,%.12g", t, p[0] * t);
+      for (i = 0; i < nd; i++)
+        fprintf (fp, ",%.12g,%.12g", buf[j * ny + i], buf[j * ny + nd + i]);
+      fprintf (fp, "\n");
+    }
+  free (buf);
+  if (cli_commit_atomic (&at, 1) != 0)
+    {
+      fprintf (stderr, "isocont validate: %s: %s\n", path, at.err);
+      return CLI_EIO;
+    }
+  return CLI_OK;
+}
+
 int
 cli_validate (int argc, char **argv)
 {
   const char *model_name = NULL, *list = NULL, *csv = NULL;
-  const char *model_file = NULL;
+  const char *model_file = NULL, *save_dir = NULL;
+  size_t save_periods = 4;
   iso_model_type *owned = NULL;
   cli_setting *set;
   size_t nset = 0, nw = 0, i, n, ny;
@@ -192,7 +309,11 @@ cli_validate (int argc, char **argv)
         (void *) cli_choice_hbset, 0, 0, "--harmonic-set: all|odd", NULL },
       { "--stability", NULL, 0, cli_opt_choice, &par.stability,
         (void *) cli_choice_stability, 0, 0,
-        "--stability: hill, monodromy or none", NULL }
+        "--stability: hill, monodromy or none", NULL },
+      { "--save-time", NULL, 0, cli_opt_str, &save_dir, NULL, 0, 0, NULL,
+        NULL },
+      { "--save-periods", NULL, 0, cli_opt_size, &save_periods, NULL, 0, 0,
+        NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, NULL, NULL, NULL };
@@ -222,12 +343,20 @@ cli_validate (int argc, char **argv)
                "%zu (need at least 2 H + 1)\n", par.nt, par.nh);
       goto usage_err;
     }
+  if (save_periods < 1 || save_periods > 10000)
+    {
+      fprintf (stderr, "isocont validate: --save-periods must be from 1 to "
+               "10000, not %zu\n", save_periods);
+      goto usage_err;
+    }
   nw = parse_list (list, &w);
   if (nw == 0)
     goto usage_err;
   qsort (w, nw, sizeof *w, cmp_double);
   m = cli_open_model ("validate", model_name, model_file, set, nset, &owned);
   if (m == NULL)
+    goto usage_err;
+  if (save_dir != NULL && save_check (save_dir, m) != 0)
     goto usage_err;
   cli_harmonic_set_note ("validate", m, par.flags);
   par.omega_start = w[0];
@@ -303,6 +432,16 @@ cli_validate (int argc, char **argv)
                      "Omega = %g: %s\n", w[j], iso_strerror (stt));
             ret = CLI_ENUMERIC;
             goto out;
+          }
+        if (save_dir != NULL)
+          {
+            int sst = save_time (save_dir, sweep ? "down" : "up", j + 1, m, p,
+                                 y, save_periods);
+            if (sst != CLI_OK)
+              {
+                ret = sst;
+                goto out;
+              }
           }
         memcpy (Xhb, Xtd, n * sizeof *Xhb);
         sth = iso_frf_solve (f, p, Xhb);

@@ -394,6 +394,54 @@ td_integrate (const hb_system *sys, const double p[], double omega,
   return st;
 }
 
+/* The trajectory itself: from y at theta = 0, periods whole periods
+ * sampled N times each; row j of out (2 ndof values) is the state at
+ * t = j T / N, j = 0 .. periods N. */
+int
+td_record (const hb_system *sys, const double p[], double omega,
+           double y[], size_t periods, size_t N, const td_params *par,
+           double out[])
+{
+  td_params def = td_params_default ();
+  hb_plan *hp = NULL;
+  td_ctx c;
+  size_t j, ny;
+  int st;
+
+  if (par == NULL)
+    par = &def;
+  st = check_system (sys, p);
+  if (st != CONT_OK)
+    return st;
+  if (y == NULL || out == NULL || !(omega > 0.0) || !isfinite (omega)
+      || N == 0 || periods == 0 || check_params (par) != CONT_OK)
+    return CONT_EINVAL;
+  ny = 2 * sys->ndof;
+  if (!finite_state (y, ny))
+    return CONT_ENAN;
+  if (sys->excite != NULL)
+    {
+      hp = hb_plan_alloc (sys->ndof, TD_EXCITE_NH, 0, HB_ALL, &st);
+      if (hp == NULL)
+        return st < 0 ? st : CONT_ENOMEM;
+    }
+  st = ctx_init (&c, sys, p, omega, hp, par);
+  memcpy (out, y, ny * sizeof (double));
+  for (j = 0; st == CONT_OK && j < periods * N; j++)
+    {
+      /* theta restarts at 0 each period: the excitation is 2 pi periodic */
+      double t0 = c.T * (double) (j % N) / (double) N;
+      st = advance (&c, y, t0, t0 + c.T / (double) N);
+      if (st == CONT_OK && !finite_state (y, ny))
+        st = CONT_ENAN;
+      if (st == CONT_OK)
+        memcpy (out + (j + 1) * ny, y, ny * sizeof (double));
+    }
+  ctx_free (&c);
+  hb_plan_free (hp);
+  return st;
+}
+
 /* Samples one period from the state y at theta = 0 and writes its
  * coefficients on c->hp into X; y ends one period later. */
 static int

@@ -54,6 +54,16 @@ int td_steady (const hb_system *sys, const double p[], double omega,
                double y[], const hb_plan *hp, const td_params *par,
                double X[], size_t *periods);
 
+/* Records the trajectory: integrates from y (2 ndof values, updated) at
+ * theta = 0 over 'periods' whole periods of T = 2 pi / omega, writing
+ * the state at t = j T / N into out[j * 2 ndof ..] for j = 0 .. periods N
+ * (out: (periods N + 1) 2 ndof values, the caller's).  Returns CONT_OK,
+ * CONT_EINVAL (N or periods 0), CONT_ENAN or an integration error (out
+ * holds the rows reached). */
+int td_record (const hb_system *sys, const double p[], double omega,
+               double y[], size_t periods, size_t N, const td_params *par,
+               double out[]);
+
 /* Sweeps omega[0..nw-1] in the given order (so pass an increasing list for
  * an up sweep, decreasing for down), starting from y (2 ndof values,
  * updated to the final state), and writes the steady-state coefficients of

@@ -282,3 +282,7 @@ tests_t_backbone_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 check_PROGRAMS += tests/t_orbit
 TESTS += tests/t_orbit
 tests_t_orbit_LDADD = $(TEST_LIBS_ISO)
+# ---- validate --save-time: the integrated time histories against the
+# harmonic balance validate reports (first harmonic, periodicity, v = dq/dt)
+TESTS += tests/t_validate_save.sh
+EXTRA_DIST += tests/t_validate_save.sh
