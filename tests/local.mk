@@ -329,3 +329,7 @@ EXTRA_DIST += tests/t_nsys_mtx.sh
 check_PROGRAMS += tests/t_stab_chains
 TESTS += tests/t_stab_chains
 tests_t_stab_chains_LDADD = $(TEST_LIBS_ISO)
+# ---- validate --save-time: the integrated time histories against the
+# harmonic balance validate reports (first harmonic, periodicity, v = dq/dt)
+TESTS += tests/t_validate_save.sh
+EXTRA_DIST += tests/t_validate_save.sh
