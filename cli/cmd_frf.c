@@ -63,6 +63,9 @@ frf_usage (FILE *fp)
 "  --ds X, --ds-max X  initial and largest arclength step\n"
 "  --max-points N      bound on continuation points (default 2000)\n"
 "  --quiet             no summary and no progress\n"
+"  --strict            exit 2 when a run-time check fails (without it the\n"
+"                      failure is a warning and the CSV column 'checks' and\n"
+"                      the JSON \"checks\" say where; doc/methods.md)\n"
 "  --help              this text\n"
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
@@ -198,6 +201,34 @@ frf_peaks (FILE *o, const iso_frf_result *r, const char *name)
                                    r->peak_stable.type));
 }
 
+/* The warning of failed run-time checks (stderr, also --quiet; the
+ * harmonic convergence has its own).  Returns 1 if any check failed. */
+static int
+frf_checks_warn (const iso_frf_result *r)
+{
+  int b, any = 0, first = 1;
+  if (r->checks == NULL)
+    return 0;
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    {
+      if (r->checks_failed[b] == 0)
+        continue;
+      any = 1;
+      if (1 << b == ISO_FRF_CHECK_HCONV)
+        continue;
+      fprintf (stderr, "%s%s at %zu point%s (first at Omega = %.8g)",
+               first ? "isocont frf: warning: run-time checks failed: " : "; ",
+               iso_frf_check_name (1 << b), r->checks_failed[b],
+               r->checks_failed[b] == 1 ? "" : "s", r->checks_omega[b]);
+      first = 0;
+    }
+  if (!first)
+    fprintf (stderr, "; the stability there is not to be trusted: see "
+             "\"checks\" in the JSON and doc/methods.md, \"Run-time "
+             "checks\"\n");
+  return any;
+}
+
 /* The warnings of a largest value on a range end (stderr, also --quiet). */
 static void
 frf_range_warn (const iso_frf_result *r, const iso_frf_params *par,
@@ -227,7 +258,7 @@ cli_frf (int argc, char **argv)
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
   const char *stab = "hill", *model_file = NULL;
   iso_model_type *owned = NULL;
-  int per_dof = 0;
+  int per_dof = 0, strict = 0;
   cli_setting *set;
   size_t nset = 0, i;
   int coeffs = 0, quiet = 0, ret = CLI_OK, demo = 0, st;
@@ -274,7 +305,8 @@ cli_frf (int argc, char **argv)
       { "--per-dof", NULL, 1, cli_opt_flag, &per_dof, NULL, 0, 0, NULL, NULL },
       { "--hz", NULL, 1, cli_opt_flag, &hz, NULL, 0, 0, NULL, NULL },
       { "--plot-phase", NULL, 1, cli_opt_flag, &info.plot_phase, NULL, 0, 0,
-        NULL, NULL }
+        NULL, NULL },
+      { "--strict", NULL, 1, cli_opt_flag, &strict, NULL, 0, 0, NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -464,6 +496,8 @@ cli_frf (int argc, char **argv)
              "see stability_disagreements in the JSON and doc/methods.md, "
              "\"Stability from the variational equation\"\n",
              r->nstab_disagree, r->nstab_checks, r->stab_disagree[0]);
+  if (frf_checks_warn (r) && strict && ret == CLI_OK)
+    ret = CLI_ENUMERIC; /* --strict: a failed run-time check is an error */
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);

@@ -85,6 +85,27 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
   return cli_write_csv_units (path, r, hp, coeffs, m, NULL, err, errlen);
 }
 
+/* The checks column of a point: "ok", or the names of the run-time
+ * checks that failed there joined by '+' (doc/methods.md, "Run-time
+ * checks"). */
+static void
+checks_cell (FILE *fp, unsigned bits)
+{
+  int b, first = 1;
+  fputc (',', fp);
+  if (bits == 0)
+    {
+      fputs ("ok", fp);
+      return;
+    }
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    if (bits & (1u << b))
+      {
+        fprintf (fp, "%s%s", first ? "" : "+", iso_frf_check_name (1 << b));
+        first = 0;
+      }
+}
+
 int
 cli_write_csv_units (const char *path, const iso_frf_result *r,
                      const hb_plan *hp, int coeffs, const iso_model *m,
@@ -128,6 +149,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
     fprintf (fp, ",omega_rad_s,f_Hz%s", xm ? ",x_m" : "");
   if (r->segment != NULL)
     fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
+  if (r->checks != NULL)
+    fprintf (fp, ",checks"); /* the run-time checks failed, or ok */
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -153,6 +176,8 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
         fprintf (fp, ",%.12g", r->A1[i] * u->x_scale);
       if (r->segment != NULL)
         fprintf (fp, ",%d", r->segment[i]);
+      if (r->checks != NULL)
+        checks_cell (fp, r->checks[i]);
       fputc ('\n', fp);
     }
   free (amp);

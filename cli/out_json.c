@@ -104,6 +104,41 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
   json_object_set_new (root, "harmonic_convergence", o);
 }
 
+/* "checks": {"passed": N, "failed": [{"check", "points", "omega",
+ * "worst"}, ...], "worst": {check: largest defect}} of the run-time checks
+ * (doc/methods.md, "Run-time checks"); nothing when none ran. */
+static void
+cli_json_checks (json_t *root, const iso_frf_result *r)
+{
+  json_t *o, *arr, *worst;
+  int b;
+  if (r->checks == NULL)
+    return;
+  o = json_object ();
+  arr = json_array ();
+  worst = json_object ();
+  json_object_set_new (o, "passed", json_integer ((json_int_t) r->checks_passed));
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    {
+      const char *name = iso_frf_check_name (1 << b);
+      if (r->checks_worst[b] > 0)
+        json_object_set_new (worst, name, jnum (r->checks_worst[b]));
+      if (r->checks_failed[b] > 0)
+        {
+          json_t *f = json_object ();
+          json_object_set_new (f, "check", json_string (name));
+          json_object_set_new (f, "points", json_integer ((json_int_t)
+                                                          r->checks_failed[b]));
+          json_object_set_new (f, "omega", jnum (r->checks_omega[b]));
+          json_object_set_new (f, "worst", jnum (r->checks_worst[b]));
+          json_array_append_new (arr, f);
+        }
+    }
+  json_object_set_new (o, "failed", arr);
+  json_object_set_new (o, "worst", worst);
+  json_object_set_new (root, "checks", o);
+}
+
 int
 cli_write_json (const char *path, const cli_run_info *info,
                 const iso_frf_result *r, char *err, size_t errlen)
@@ -255,6 +290,7 @@ cli_write_json (const char *path, const cli_run_info *info,
   json_object_set_new (root, "stability_checks",
                        json_integer ((json_int_t) r->nstab_checks));
   json_object_set_new (root, "stability_disagreements", arr);
+  cli_json_checks (root, r);
 
   st = cli_json_write (root, path, JSON_INDENT (2) | JSON_PRESERVE_ORDER
                                       | JSON_REAL_PRECISION (12),

@@ -137,6 +137,55 @@ cont_event flq_classify (size_t m, const double mu_re0[],
                          const double mu_im0[], const double mu_re1[],
                          const double mu_im1[], double tol);
 
+
+/* ---- Run-time checks (doc/methods.md, "Run-time checks") ------------- */
+
+/* The damping trace of Liouville's formula at the HB solution (X, p) of
+ * hm: *trace = <tr(M^-1 (C + df/dq'))>, the period average (per unit
+ * tau) of the trace of the velocity matrix of the variational equation,
+ * sampled at 2 nt phases (at least 64) for a pointwise force with local
+ * derivatives (or none); with frequency-domain or extra Hill terms the
+ * trace of the linearised Hill operator, tr(D2^-1 D1) / (2 H + 1).  The
+ * exact Floquet multipliers then obey prod mu = exp(-T *trace), T = 2 pi
+ * / omega.  Returns CONT_OK, CONT_ENOTSUP (a history-dependent force,
+ * HB_JAC_DENSE: no such identity), CONT_EINVAL, CONT_EMODEL, CONT_ENAN or
+ * CONT_ESING (M singular). */
+int flq_damping_trace (flq_workspace *w, hb_model *hm, const double X[],
+                       const double p[], double *trace);
+
+/* Liouville check of m multipliers mu (re, im) against the damping trace
+ * (flq_damping_trace) at frequency omega:
+ *   defect = |sum log mu_i + T trace| / (1 + max(sum |log|mu_i||, |T trace|)),
+ * the complex logarithm (its imaginary part, the argument of the
+ * product, must vanish: the product is real and positive).  *defect (may
+ * be NULL) receives it.  Returns 1 if defect <= tol, 0 if not (also for a
+ * zero or non-finite multiplier), -1 for invalid arguments. */
+int flq_check_liouville (size_t m, const double mu_re[], const double mu_im[],
+                         double trace, double omega, double tol,
+                         double *defect);
+
+/* Structure of m multipliers of a system with ndof DOFs and damping trace
+ * 'trace': every complex multiplier has its conjugate in the set (within
+ * tol (1 + |mu|)), and with one DOF and trace > 0 no complex pair lies on
+ * or outside the unit circle (its |mu|^2 = prod mu = exp(-T trace) < 1:
+ * no Neimark-Sacker).  Returns 1 passed, 0 failed, -1 invalid arguments. */
+int flq_check_structure (size_t m, const double mu_re[], const double mu_im[],
+                         size_t ndof, double trace, double tol);
+
+/* The bifurcation the multiplier closest to the unit circle stands for:
+ * complex: CONT_EV_NS; real negative: CONT_EV_PD; real positive:
+ * CONT_EV_FOLD if reversal (Omega turns back there), else CONT_EV_BRANCH;
+ * CONT_EV_NONE for no or non-finite multipliers. */
+cont_event flq_critical_type (size_t m, const double mu_re[],
+                              const double mu_im[], int reversal);
+
+/* 1 if the event label ev agrees with the multipliers at the event
+ * (flq_critical_type; a fold or branch point needs a real multiplier
+ * near +1, a PD one near -1, an NS a complex one), 0 if not; labels
+ * other than FOLD, BRANCH, PD and NS are not compared (1). */
+int flq_check_event (cont_event ev, size_t m, const double mu_re[],
+                     const double mu_im[], int reversal);
+
 #ifdef __cplusplus
 }
 #endif

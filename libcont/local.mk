@@ -23,6 +23,7 @@ libcont_libcont_la_SOURCES = \
 	libcont/flq_monodromy.c \
 	libcont/flq_variational.c \
 	libcont/flq_classify.c \
+	libcont/flq_checks.c \
 	libcont/flq_cont.c \
 	libcont/td.c
 libcont_libcont_la_CPPFLAGS = -I$(top_srcdir)/libcont

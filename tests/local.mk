@@ -258,3 +258,9 @@ check_PROGRAMS += tests/t_strict_flq
 TESTS += tests/t_strict_flq tests/t_strict_input.sh tests/t_strict_streams.sh
 tests_t_strict_flq_LDADD = $(TEST_LIBS_CONT)
 EXTRA_DIST += tests/t_strict_input.sh tests/t_strict_streams.sh
+# ---- run-time checks: Liouville, multiplier structure, event labels,
+# aliasing and the two stability methods on every FRF point; --strict
+check_PROGRAMS += tests/t_checks
+TESTS += tests/t_checks tests/t_checks_cli.sh
+tests_t_checks_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_checks_cli.sh

@@ -11,6 +11,7 @@
 #include <time.h>
 #include "iso_frf.h"
 #include "flq.h"
+#include "iso_frf_checks.h"
 
 /* Relative step of the directional difference in the peak test. */
 #define ISO_FRF_DIFF_H 1e-6
@@ -55,6 +56,7 @@ struct iso_frf
   char err[256];
   iso_frf_watch_fn watch; /* iso_frf_set_watch */
   void *watch_data;
+  iso_frf_checker chk; /* run-time checks (iso_frf_checks.c) */
 };
 
 iso_frf_params
@@ -78,6 +80,7 @@ iso_frf_params_default (void)
   p.cont.ds_min = 1e-9;
   p.cont.ds_max = 0.15;
   p.cont.max_points = 2000;
+  p.checks = 1;
   return p;
 }
 
@@ -260,6 +263,8 @@ frf_stab_check (iso_frf *f, iso_frf_result *r, size_t k, int ev,
   if (frf_stab_eval (f, f->stab_other, x, p, &other) != CONT_OK)
     return CONT_OK;
   r->nstab_checks++;
+  iso_frf_checks_record (r, k, ISO_FRF_CHECK_METHODS, other == r->stable[k],
+                         NAN);
   if (other == r->stable[k])
     return CONT_OK;
   d = realloc (r->stab_disagree, (r->nstab_disagree + 1) * sizeof *d);
@@ -362,7 +367,10 @@ iso_frf_alloc (const iso_model *m, const iso_frf_params *par, int *status)
       goto fail;
     }
   if ((st = frf_setup_stability (f)) != CONT_OK
-      || (st = frf_setup_stepper (f)) != CONT_OK)
+      || (st = frf_setup_stepper (f)) != CONT_OK
+      || (st = iso_frf_checker_init (&f->chk, sys, f->hm, f->w,
+                                     f->stab_other, &f->par))
+             != CONT_OK)
     goto fail;
   return f;
 fail:
@@ -378,6 +386,7 @@ iso_frf_free (iso_frf *f)
   if (f == NULL)
     return;
   cont_stepper_free (f->s);
+  iso_frf_checker_clear (&f->chk);
   flq_workspace_free (f->w);
   hb_model_free (f->hm);
   free (f->pv);
@@ -442,6 +451,7 @@ iso_frf_result_free (iso_frf_result *r)
   free (r->segment);
   free (r->segments);
   free (r->stab_disagree);
+  free (r->checks);
   free (r);
 }
 
@@ -466,6 +476,7 @@ result_reserve (iso_frf_result *r, size_t cap, size_t ncoef, int coeffs)
   GROW (Tr);
   GROW (stable);
   GROW (event);
+  GROW (checks);
 #undef GROW
   if (coeffs)
     {
@@ -538,6 +549,9 @@ record_point (iso_frf *f, iso_frf_result *r, size_t *cap, int ev)
   if (f->par.store_coeffs)
     memcpy (r->X + k * f->n, x, f->n * sizeof *x);
   r->npoints++;
+  iso_frf_checks_point (&f->chk, r, k, ev, x, p,
+                        nu >= 0 ? cont_stepper_mu_re (f->s) : NULL,
+                        nu >= 0 ? cont_stepper_mu_im (f->s) : NULL);
   return frf_stab_check (f, r, k, ev, x, p);
 }
 
@@ -1027,6 +1041,11 @@ iso_frf_trace_from (iso_frf *f, const double p[], const double X0[],
   r->njev = cont_stepper_njev (f->s) - njev0;
   r->nfailed = cont_stepper_nfailed (f->s); /* reset by init */
   r->hill_disagreements = f->fctx.disagreements;
+  if (!f->chk.on)
+    {
+      free (r->checks); /* no check ran */
+      r->checks = NULL;
+    }
   if (postprocess (r) != 0)
     ret = r->status = CONT_ENOMEM;
   r->time_s = now_s () - t0;

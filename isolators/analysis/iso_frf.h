@@ -74,6 +74,8 @@ typedef struct
   cont_params cont;     /* stepper options; ip, lambda_min/max,
                            stability and the detect mask are set by the
                            driver from the fields above                  */
+  int checks;           /* 1: run-time checks on every point (doc/methods.md,
+                           "Run-time checks"); default 1                 */
 } iso_frf_params;
 
 /* Defaults tuned for the dimensionless models of isolators/ (ds 0.02,
@@ -89,6 +91,25 @@ iso_frf_params iso_frf_params_default (void);
  * and > 0. */
 int iso_frf_params_scale (iso_frf_params *par, double xref, double wref,
                           double fref);
+
+/* Run-time checks of a trace (doc/methods.md, "Run-time checks"): bits of
+ * iso_frf_result.checks, indices b of checks_failed[b] by their order. */
+enum
+{
+  ISO_FRF_CHECK_LIOUVILLE = 1, /* prod mu = exp(-T <tr M^-1 Ct>)          */
+  ISO_FRF_CHECK_STRUCTURE = 2, /* conjugate pairs; no NS pair where the
+                                  invariant forbids it (one damped DOF)   */
+  ISO_FRF_CHECK_EVENT = 4,     /* event label = critical multiplier       */
+  ISO_FRF_CHECK_ALIAS = 8,     /* residual at twice the samples           */
+  ISO_FRF_CHECK_METHODS = 16,  /* the other stability method agrees       */
+  ISO_FRF_CHECK_HCONV = 32     /* harmonic convergence (the whole trace)  */
+};
+#define ISO_FRF_NCHECKS 6
+
+/* Short static name of the check with bit 'bit' ("liouville",
+ * "structure", "event", "aliasing", "methods", "harmonic_convergence"),
+ * or "" for another value. */
+const char *iso_frf_check_name (int bit);
 
 /* A marked point of a trace (fold, bifurcation, maximum). */
 typedef struct
@@ -164,6 +185,14 @@ typedef struct
   size_t nstab_checks;    /* points evaluated by both methods            */
   size_t nstab_disagree;  /* of them, points where stable/unstable differ */
   double *stab_disagree;  /* their Omegas (nstab_disagree values)        */
+  /* Run-time checks (doc/methods.md, "Run-time checks"; ISO_FRF_CHECK_*) */
+  unsigned *checks;       /* per point: bits of the checks that failed
+                             there (0: all passed); NULL if none ran     */
+  size_t checks_passed;   /* single checks passed over the trace         */
+  size_t checks_failed[ISO_FRF_NCHECKS]; /* points failing check b       */
+  double checks_worst[ISO_FRF_NCHECKS];  /* largest defect of check b
+                                            (0 when not measured)        */
+  double checks_omega[ISO_FRF_NCHECKS];  /* Omega of its first failure   */
 } iso_frf_result;
 
 /* Where a peak of iso_frf_result lies (peak_where, peak_stable_where). */

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 #include "iso_frf.h"
+#include "iso_frf_checks.h"
 
 /* Distance (normalised plane) below which a point lies on a traced part. */
 #define CV_JOIN_TOL 3e-3
@@ -564,6 +565,8 @@ cv_copy (iso_frf_result *r, size_t k, const iso_frf_result *s, size_t i,
   r->Tr[k] = s->Tr[i];
   r->stable[k] = s->stable[i];
   r->event[k] = s->event[i];
+  if (r->checks)
+    r->checks[k] = s->checks ? s->checks[i] : 0;
   if (r->X && s->X)
     memcpy (r->X + k * r->ncoef, s->X + i * s->ncoef,
             r->ncoef * sizeof *r->X);
@@ -581,6 +584,7 @@ cv_counters (iso_frf_result *r, const iso_frf_result *s)
   r->hill_disagreements += s->hill_disagreements;
   r->stab_used = s->stab_used;
   r->nstab_checks += s->nstab_checks;
+  iso_frf_checks_add (r, s);
   if (s->nstab_disagree > 0)
     {
       double *d = realloc (r->stab_disagree, (r->nstab_disagree
@@ -619,6 +623,8 @@ cv_merge (const cv_run *c)
   r->stable = malloc (N * sizeof *r->stable);
   r->event = malloc (N * sizeof *r->event);
   r->segment = malloc (N * sizeof *r->segment);
+  if (c->parts[0].up.r->checks)
+    r->checks = calloc (N, sizeof *r->checks);
   r->X = malloc (N * c->n * sizeof *r->X);
   r->segments = calloc (c->nparts, sizeof *r->segments);
   ok = r->omega && r->A1 && r->phase_deg && r->xmax && r->Tr && r->stable
@@ -775,6 +781,9 @@ iso_frf_cover (const iso_model *m, const iso_frf_params *par,
     (*res)->time_s = cv_now () - t0;
   if (*res && O.hconv && (*res)->npoints > 0)
     (void) iso_frf_hconv (m, &P, &O, *res);
+  if (*res && (*res)->hconv_checked && P.checks)
+    iso_frf_checks_record (*res, (size_t) -1, ISO_FRF_CHECK_HCONV,
+                           (*res)->hconv_ok, (*res)->hconv_estimate);
   if (*res)
     (*res)->time_s = cv_now () - t0;
   if (*res && !(par && par->store_coeffs))

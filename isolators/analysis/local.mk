@@ -6,6 +6,8 @@ isolators_analysis_libiso_analysis_la_SOURCES = \
 	isolators/analysis/iso_frf_start.c \
 	isolators/analysis/iso_frf_cover.c \
 	isolators/analysis/iso_frf_hconv.c \
+	isolators/analysis/iso_frf_checks.h \
+	isolators/analysis/iso_frf_checks.c \
 	isolators/analysis/iso_frf_range.c \
 	isolators/analysis/iso_map.h \
 	isolators/analysis/iso_cells.h \
