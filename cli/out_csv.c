@@ -85,9 +85,23 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
   return cli_write_csv_units (path, r, hp, coeffs, m, NULL, err, errlen);
 }
 
-/* The checks column of a point: "ok", or the names of the run-time
+/* The checks column of a point (written when a check failed on some
+ * point of the trace): "ok", or the names of the run-time
  * checks that failed there joined by '+' (doc/methods.md, "Run-time
  * checks"). */
+/* 1 if a check of some point failed (the column is then written). */
+static int
+checks_failed_somewhere (const iso_frf_result *r)
+{
+  size_t i;
+  if (r->checks == NULL)
+    return 0;
+  for (i = 0; i < r->npoints; i++)
+    if (r->checks[i] != 0)
+      return 1;
+  return 0;
+}
+
 static void
 checks_cell (FILE *fp, unsigned bits)
 {
@@ -111,7 +125,7 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
                      const hb_plan *hp, int coeffs, const iso_model *m,
                      const cli_units *u, char *err, size_t errlen)
 {
-  int xm = u != NULL && u->on && isfinite (u->x_scale);
+  int xm = u != NULL && u->on && isfinite (u->x_scale), checks_col;
   FILE *fp;
   cli_atomic a;
   size_t i, j, ndof = 0;
@@ -136,6 +150,7 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
       return -1;
     }
   coeffs = coeffs && r->X != NULL && hp != NULL;
+  checks_col = checks_failed_somewhere (r);
   fprintf (fp, "Omega,A1,phase_deg,xmax,stable,event");
   for (j = 0; j < ndof; j++)
     fprintf (fp, ",A1_%s,phase_%s", S->dof_names[j], S->dof_names[j]);
@@ -149,7 +164,7 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
     fprintf (fp, ",omega_rad_s,f_Hz%s", xm ? ",x_m" : "");
   if (r->segment != NULL)
     fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
-  if (r->checks != NULL)
+  if (checks_col)
     fprintf (fp, ",checks"); /* the run-time checks failed, or ok */
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
@@ -176,7 +191,7 @@ cli_write_csv_units (const char *path, const iso_frf_result *r,
         fprintf (fp, ",%.12g", r->A1[i] * u->x_scale);
       if (r->segment != NULL)
         fprintf (fp, ",%d", r->segment[i]);
-      if (r->checks != NULL)
+      if (checks_col)
         checks_cell (fp, r->checks[i]);
       fputc ('\n', fp);
     }

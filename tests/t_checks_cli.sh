@@ -12,8 +12,8 @@
 #     pitchfork at 0.79653) fails Liouville or structure at that point;
 #   - zeta 0.002, F 2, H 9: the point at Omega 0.838021 flagged stable
 #     (max |mu| = 1.896 by shooting) fails its check;
-#   - the CSV has a 'checks' column (ok or the failed names), the JSON
-#     "checks": {"passed", "failed", "worst"}.
+#   - the CSV has a 'checks' column (ok or the failed names) when a check
+#     failed, the JSON always "checks": {"passed", "failed", "worst"}.
 # TAP.  Runs from the build directory; $ISOCONT overrides the binary.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
 OPENBLAS_NUM_THREADS=1
@@ -75,7 +75,8 @@ rows = list(csv.DictReader(open(sys.argv[2])))
 names = [f["check"] for f in j["checks"]["failed"]]
 for n in ("liouville", "structure", "event", "aliasing"):
     assert n not in names, names
-assert all(r["checks"] in ("ok", "methods") for r in rows)
+# the column is written only when some point failed a check
+assert all(r.get("checks", "ok") in ("ok", "methods") for r in rows)
 assert j["checks"]["worst"]["liouville"] < 1e-9, j["checks"]["worst"]
 print("%d checks passed, worst liouville %.2g"
       % (j["checks"]["passed"], j["checks"]["worst"]["liouville"]))
@@ -85,6 +86,10 @@ expect 0 "frf duffing (H = 7) --strict: every check passes" -- \
   frf duffing --quiet --strict --json g.json
 grep -q 'run-time checks failed' err.txt; [ $? -ne 0 ]
 ok $? "H = 7: no warning"
+head -n 1 g7.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event$'
+ok $? "H = 7: no checks column when every check passed"
+head -n 1 e2.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event,checks$'
+ok $? "H = 2: the checks column last"
 
 # ---- the spurious NS of zeta 0.01, F 2, H 9 --------------------------------
 expect 0 "frf duffing zeta 0.01, F 2, H 9" -- frf duffing --set zeta=0.01 \
