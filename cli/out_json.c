@@ -104,7 +104,7 @@ cli_json_cover (json_t *root, const iso_frf_result *r)
   json_object_set_new (root, "harmonic_convergence", o);
 }
 
-/* "checks": {"passed": N, "failed": [{"check", "points", "omega",
+/* "checks": {"passed": N, "failed": [{"check", "count", "omega",
  * "worst"}, ...], "worst": {check: largest defect}} of the run-time checks
  * (doc/methods.md, "Run-time checks"); nothing when none ran. */
 static void
@@ -127,7 +127,7 @@ cli_json_checks (json_t *root, const iso_frf_result *r)
         {
           json_t *f = json_object ();
           json_object_set_new (f, "check", json_string (name));
-          json_object_set_new (f, "points", json_integer ((json_int_t)
+          json_object_set_new (f, "count", json_integer ((json_int_t)
                                                           r->checks_failed[b]));
           json_object_set_new (f, "omega", jnum (r->checks_omega[b]));
           json_object_set_new (f, "worst", jnum (r->checks_worst[b]));

@@ -61,7 +61,7 @@ for n in ("liouville", "structure", "event"):
 assert len(bad) > 0, len(bad)
 print("%d saddle points reported stable, %d of them fail a check; "
       "liouville fails at %d points (worst defect %.3g)"
-      % (len(bad), len(caught), failed["liouville"]["points"],
+      % (len(bad), len(caught), failed["liouville"]["count"],
          j["checks"]["worst"]["liouville"]))
 EOF
 done
