@@ -144,12 +144,11 @@ cont_event flq_classify (size_t m, const double mu_re0[],
  * hm: *trace = <tr(M^-1 (C + df/dq'))>, the period average (per unit
  * tau) of the trace of the velocity matrix of the variational equation,
  * sampled at 2 nt phases (at least 64) for a pointwise force with local
- * derivatives (or none); with frequency-domain or extra Hill terms the
- * trace of the linearised Hill operator, tr(D2^-1 D1) / (2 H + 1).  The
- * exact Floquet multipliers then obey prod mu = exp(-T *trace), T = 2 pi
- * / omega.  Returns CONT_OK, CONT_ENOTSUP (a history-dependent force,
- * HB_JAC_DENSE: no such identity), CONT_EINVAL, CONT_EMODEL, CONT_ENAN or
- * CONT_ESING (M singular). */
+ * derivatives (or none).  The exact Floquet multipliers then obey
+ * prod mu = exp(-T *trace), T = 2 pi / omega.  Returns CONT_OK,
+ * CONT_ENOTSUP (a history-dependent force, a frequency-domain term or
+ * extra Hill terms: no such identity), CONT_EINVAL, CONT_EMODEL,
+ * CONT_ENAN or CONT_ESING (M singular). */
 int flq_damping_trace (flq_workspace *w, hb_model *hm, const double X[],
                        const double p[], double *trace);
 

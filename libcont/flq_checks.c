@@ -12,12 +12,10 @@
  * method on the truncated set gives exponents whose sum obeys the same
  * identity when the right 2 ndof were selected (a wrong pick, a shifted
  * copy lambda + i k omega of another family, changes the real parts).
- * For frequency-domain terms (and extra Hill terms) the trace is that of
- * the linearised operator of the Hill problem, tr(D2^-1 D1) / (2 H + 1)
- * (equal to <tr> for a smooth force: the Galerkin projection of
- * M^-1 df/dq' has the period average on every diagonal block).  A
- * history-dependent (hysteretic) force has no such identity: its
- * linearisation carries the elements' switching internal states.
+ * Only for a pointwise force with local derivatives (or none): a
+ * history-dependent (hysteretic) force or a frequency-domain term (loss
+ * matrices, describing functions) has no such identity, its linearisation
+ * being no ODE on the 2 ndof states.
  */
 #include <math.h>
 #include <string.h>
@@ -75,44 +73,12 @@ trace_time (flq_workspace *w, hb_model *hm, const double X[],
   return isfinite (*avg) ? CONT_OK : CONT_ENAN;
 }
 
-/* tr(D2^-1 D1) / (2 H + 1) from the Hill matrices (D2 = I (x) M). */
-static int
-trace_hill (flq_workspace *w, hb_model *hm, const double X[],
-            const double p[], double *avg)
-{
-  const double *J, *D1, *D2;
-  const hb_plan *hpf;
-  const size_t ndof = w->ndof;
-  size_t nf = 0, k, kind, i, j;
-  double s = 0.0;
-  int st = hb_model_hill_matrices (hm, X, p, &J, &D1, &D2, &nf);
-  if (st != CONT_OK)
-    return st < 0 ? st : CONT_EMODEL;
-  hpf = hb_model_full_plan (hm);
-  if (nf != w->nf || hpf == NULL)
-    return CONT_EINVAL;
-  for (k = 0; k <= w->nh; k++)
-    for (kind = (k == 0 ? HB_MEAN : HB_COS); kind <= (k == 0 ? HB_MEAN : HB_SIN);
-         kind++)
-      for (i = 0; i < ndof; i++)
-        for (j = 0; j < ndof; j++)
-          {
-            size_t rj = hb_plan_index (hpf, k, (int) kind, j);
-            size_t ri = hb_plan_index (hpf, k, (int) kind, i);
-            if (rj == (size_t) -1 || ri == (size_t) -1)
-              return CONT_EINVAL;
-            s += w->Minv[i * ndof + j] * D1[rj * nf + ri];
-          }
-  /* the I (x) C part is in D1 already: this is the whole trace */
-  *avg = s / (double) (2 * w->nh + 1);
-  return isfinite (*avg) ? CONT_OK : CONT_ENAN;
-}
-
 int
 flq_damping_trace (flq_workspace *w, hb_model *hm, const double X[],
                    const double p[], double *trace)
 {
   const hb_system *sys;
+  double avg = 0.0;
   int st;
   if (w == NULL || hm == NULL || X == NULL || p == NULL || trace == NULL)
     return CONT_EINVAL;
@@ -120,27 +86,23 @@ flq_damping_trace (flq_workspace *w, hb_model *hm, const double X[],
   if (sys == NULL || sys->iomega >= sys->np || sys->ndof != w->ndof
       || hb_plan_nh (hb_model_plan (hm)) != w->nh)
     return CONT_EINVAL;
+  /* a history-dependent force (the elements' internal states switch) or a
+   * frequency-domain term (a loss matrix, a describing function): the
+   * linearisation is no ODE on the 2 ndof states, no trace applies */
+  if (sys->fdres != NULL || sys->hill_d1 != NULL
+      || (sys->force != NULL && sys->force_jac != HB_JAC_LOCAL))
+    return CONT_ENOTSUP;
   st = flq_linear_part (w, sys, p);
   if (st != CONT_OK)
     return st;
-  if (sys->fdres == NULL && sys->hill_d1 == NULL
-      && (sys->force == NULL || sys->force_jac == HB_JAC_LOCAL))
+  if (sys->force != NULL)
     {
-      double avg = 0.0;
-      if (sys->force != NULL)
-        {
-          st = trace_time (w, hm, X, p, p[sys->iomega], &avg);
-          if (st != CONT_OK)
-            return st;
-        }
-      *trace = trace_prod (w->ndof, w->Minv, w->Cm) + avg;
-      return isfinite (*trace) ? CONT_OK : CONT_ENAN;
+      st = trace_time (w, hm, X, p, p[sys->iomega], &avg);
+      if (st != CONT_OK)
+        return st;
     }
-  /* a history-dependent force: its linearisation is no ODE on the 2 ndof
-   * states (the element's internal state switches), no trace applies */
-  if (sys->force != NULL && sys->force_jac == HB_JAC_DENSE)
-    return CONT_ENOTSUP;
-  return trace_hill (w, hm, X, p, trace);
+  *trace = trace_prod (w->ndof, w->Minv, w->Cm) + avg;
+  return isfinite (*trace) ? CONT_OK : CONT_ENAN;
 }
 
 /* a reduced to (-pi, pi]. */

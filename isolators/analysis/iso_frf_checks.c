@@ -10,7 +10,7 @@
  *              near +1, a PD near -1, an NS complex (flq_check_event);
  *   aliasing   ||R(x, p)||_inf at twice the AFT samples
  *              <= ISO_FRF_TOL_ALIAS ||R(0, p)||_inf (the excitation);
- *   (liouville and structure need the damping trace: not for hysteretic
+ *   (liouville and structure need the damping trace: only for pointwise
  *   forces, flq_damping_trace);
  *   methods    at an event other than a fold, the other stability
  *              method's critical multiplier gives the same label; with
@@ -286,8 +286,7 @@ iso_frf_checks_point (iso_frf_checker *c, iso_frf_result *r, size_t k,
           && resolved (c, x) && other_multipliers (c, x, p, &mmax) == CONT_OK
           && fabs (mmax - 1.0) > ISO_FRF_CHECK_CLEAR)
         iso_frf_checks_record (r, k, ISO_FRF_CHECK_METHODS,
-                               (mmax < 1.0) == (r->stable[k] == 1),
-                               fabs (mmax - 1.0));
+                               (mmax < 1.0) == (r->stable[k] == 1), NAN);
       return;
     }
   iso_frf_checks_record (r, k, ISO_FRF_CHECK_EVENT,
