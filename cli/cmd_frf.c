@@ -87,8 +87,8 @@ frf_usage (FILE *fp)
 "Every point is checked at run time (Liouville's product of the Floquet\n"
 "multipliers, their structure, the event label, the residual at twice the\n"
 "samples, the other stability method at events; doc/methods.md, \"Run-time\n"
-"checks\"): when one fails, the CSV gets a last column 'checks' (ok or the\n"
-"names failed),\n"
+"checks\"): with --strict and a failure the CSV gets a last column\n"
+"'checks' (ok or the names failed),\n"
 "the JSON \"checks\" {passed, failed, worst}; a failure warns on stderr.\n"
 "Exit status: 0 ok, 1 bad input, 2 the continuation stopped early or the\n"
 "range is not covered (the points computed are still written) or, with\n"
@@ -518,12 +518,16 @@ cli_frf (int argc, char **argv)
     {
       if (demo)
         cli_ensure_dir (csv);
+      unsigned *keep = r->checks;
+      if (!strict)
+        r->checks = NULL; /* the CSV's 'checks' column only with --strict */
       if (cli_write_csv_units (csv, r, info.hp, coeffs, per_dof ? m : NULL,
                                &units, err, sizeof err) != 0)
         {
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
         }
+      r->checks = keep;
     }
   if (json != NULL)
     {

@@ -12,8 +12,9 @@
 #     pitchfork at 0.79653) fails Liouville or structure at that point;
 #   - zeta 0.002, F 2, H 9: the point at Omega 0.838021 flagged stable
 #     (max |mu| = 1.896 by shooting) fails its check;
-#   - the CSV has a 'checks' column (ok or the failed names) when a check
-#     failed, the JSON always "checks": {"passed", "failed", "worst"}.
+#   - with --strict the CSV has a 'checks' column (ok or the failed names)
+#     when a check failed, the JSON always "checks": {"passed", "failed",
+#     "worst"}.
 # TAP.  Runs from the build directory; $ISOCONT overrides the binary.
 ISOCONT=${ISOCONT:-$(pwd)/cli/isocont}
 OPENBLAS_NUM_THREADS=1
@@ -36,11 +37,11 @@ py () {
 # ---- even H on the odd-harmonic Duffing branch -----------------------------
 for H in 2 4; do
   expect 0 "frf duffing --harmonics $H (exit 0 without --strict)" -- \
-    frf duffing --harmonics $H --quiet --json e$H.json --csv e$H.csv
+    frf duffing --harmonics $H --quiet --json e$H.json
   grep -q 'warning: run-time checks failed: liouville' err.txt
   ok $? "H = $H: the Liouville failure is warned on stderr"
   expect 2 "frf duffing --harmonics $H --strict exits 2" -- \
-    frf duffing --harmonics $H --quiet --strict
+    frf duffing --harmonics $H --quiet --strict --csv e$H.csv
   py "H = $H: liouville, structure and event fail on the saddle branch" e$H.json e$H.csv <<'EOF'
 import csv, json, sys
 j = json.load(open(sys.argv[1]))
@@ -92,8 +93,9 @@ head -n 1 e2.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event,checks$'
 ok $? "H = 2: the checks column last"
 
 # ---- the spurious NS of zeta 0.01, F 2, H 9 --------------------------------
-expect 0 "frf duffing zeta 0.01, F 2, H 9" -- frf duffing --set zeta=0.01 \
-  --set F=2 --harmonics 9 --quiet --json ns.json --csv ns.csv
+expect 2 "frf duffing zeta 0.01, F 2, H 9 --strict" -- frf duffing \
+  --set zeta=0.01 --set F=2 --harmonics 9 --quiet --strict --json ns.json \
+  --csv ns.csv
 grep -q 'warning: run-time checks failed' err.txt
 ok $? "zeta 0.01, F 2: warned"
 py "the NS near Omega 0.80844 fails a check" ns.csv <<'EOF'
@@ -108,8 +110,9 @@ print("NS at %s: checks %s" % (ns[0]["Omega"], ns[0]["checks"]))
 EOF
 
 # ---- the false stable point of zeta 0.002, F 2, H 9 ------------------------
-expect 0 "frf duffing zeta 0.002, F 2, H 9" -- frf duffing --set zeta=0.002 \
-  --set F=2 --harmonics 9 --quiet --json st.json --csv st.csv
+expect 2 "frf duffing zeta 0.002, F 2, H 9 --strict" -- frf duffing \
+  --set zeta=0.002 --set F=2 --harmonics 9 --quiet --strict --json st.json \
+  --csv st.csv
 py "the stable point at Omega 0.838021 fails a check" st.csv <<'EOF'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

@@ -33,7 +33,7 @@ head -n 1 q.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event,omega_rad_s,f_H
 ok $? "CSV: the unit columns after the unchanged ones"
 expect 0 "frf qzs with dimensionless settings" -- frf qzs --set Zhat=0.045 \
   --range 0.01:3 --harmonics 1 --json d.json --csv d.csv --quiet
-head -n 1 d.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event\(,checks\)\{0,1\}$' \
+head -n 1 d.csv | grep -q '^Omega,A1,phase_deg,xmax,stable,event$' \
   && ! grep -q '"f_Hz"' d.json
 ok $? "dimensionless settings: no unit columns or keys"
 expect 0 "frf system --hz --range 5:40" -- frf system \
