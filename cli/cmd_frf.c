@@ -101,6 +101,9 @@ frf_usage (FILE *fp)
 "                      \"neimark_sacker\"); continuing the torus is out of\n"
 "                      scope\n"
 "  --quiet             no summary and no progress\n"
+"  --strict            exit 2 when a run-time check fails (without it the\n"
+"                      failure is a warning and the CSV column 'checks' and\n"
+"                      the JSON \"checks\" say where; doc/methods.md)\n"
 "  --help              this text\n"
 "\n"
 "A1 is the absolute transmissibility T_a for base-excited models and the\n"
@@ -123,8 +126,15 @@ frf_usage (FILE *fp)
 "r_max, max_rel_disp, Omega_at_max}]: the travel of every element over the\n"
 "FRF (the rattle space of a stop; doc/systems.md, \"Element travel\"), also\n"
 "one summary line per element.\n"
+"Every point is checked at run time (Liouville's product of the Floquet\n"
+"multipliers, their structure, the event label, the residual at twice the\n"
+"samples, the other stability method at events; doc/methods.md, \"Run-time\n"
+"checks\"): with --strict and a failure the CSV gets a last column\n"
+"'checks' (ok or the names failed),\n"
+"the JSON \"checks\" {passed, failed, worst}; a failure warns on stderr.\n"
 "Exit status: 0 ok, 1 bad input, 2 the continuation stopped early or the\n"
-"range is not covered (the points computed are still written), 3 I/O\n"
+"range is not covered (the points computed are still written) or, with\n"
+"--strict, a run-time check failed, 3 I/O\n"
 "error, 130/143 interrupted by SIGINT/SIGTERM: the trace stops at the next\n"
 "point and the points traced so far are written (JSON \"status\":\n"
 "\"interrupted\"); a second signal kills at once.  Files are written to a\n"
@@ -272,6 +282,34 @@ frf_peaks (FILE *o, const iso_frf_result *r, const char *name)
                                    r->peak_stable.type));
 }
 
+/* The warning of failed run-time checks (stderr, also --quiet; the
+ * harmonic convergence has its own).  Returns 1 if any check failed. */
+static int
+frf_checks_warn (const iso_frf_result *r)
+{
+  int b, any = 0, first = 1;
+  if (r->checks == NULL)
+    return 0;
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    {
+      if (r->checks_failed[b] == 0)
+        continue;
+      any = 1;
+      if (1 << b == ISO_FRF_CHECK_HCONV)
+        continue;
+      fprintf (stderr, "%s%s at %zu point%s (first at Omega = %.8g)",
+               first ? "isocont frf: warning: run-time checks failed: " : "; ",
+               iso_frf_check_name (1 << b), r->checks_failed[b],
+               r->checks_failed[b] == 1 ? "" : "s", r->checks_omega[b]);
+      first = 0;
+    }
+  if (!first)
+    fprintf (stderr, "; the stability there is not to be trusted: see "
+             "\"checks\" in the JSON and doc/methods.md, \"Run-time "
+             "checks\"\n");
+  return any;
+}
+
 /* The warnings of a largest value on a range end (stderr, also --quiet). */
 static void
 frf_range_warn (const iso_frf_result *r, const iso_frf_params *par,
@@ -301,7 +339,7 @@ cli_frf (int argc, char **argv)
   const char *model_name = NULL, *csv = NULL, *json = NULL, *plot = NULL;
   const char *stab = "hill", *model_file = NULL;
   iso_model_type *owned = NULL;
-  int per_dof = 0, backbone = 0, mult = 0, condense = -1;
+  int per_dof = 0, backbone = 0, mult = 0, condense = -1, strict = 0;
   size_t nmu = 0;
   double *mu_re = NULL, *mu_im = NULL;
   cli_setting *set;
@@ -369,7 +407,8 @@ cli_frf (int argc, char **argv)
       { "--subharmonic", NULL, 0, cli_opt_size, &subh, NULL, 2, 8,
         "--subharmonic N needs 2 <= N <= 8", NULL },
       { "--all-branches", NULL, 1, cli_opt_flag, &allb, NULL, 0, 0, NULL,
-        NULL }
+        NULL },
+      { "--strict", NULL, 1, cli_opt_flag, &strict, NULL, 0, 0, NULL, NULL }
     };
     const cli_model_opts M = { &model_file, set, &nset };
     const cli_out_opts O = { &csv, &json, NULL, &quiet };
@@ -610,6 +649,8 @@ cli_frf (int argc, char **argv)
                  branches.note[0] ? branches.note : iso_strerror (sb));
     }
   info.branches = (sw != 0 || subh != 0 || allb) ? &branches : NULL;
+  if (frf_checks_warn (r) && strict && ret == CLI_OK)
+    ret = CLI_ENUMERIC; /* --strict: a failed run-time check is an error */
   info.model = m;
   info.par = &par;
   info.hp = iso_frf_plan (f);
@@ -629,6 +670,9 @@ cli_frf (int argc, char **argv)
     {
       if (demo)
         cli_ensure_dir (csv);
+      unsigned *keep = r->checks;
+      if (!strict)
+        r->checks = NULL; /* the CSV's 'checks' column only with --strict */
       if (cli_write_csv_mult (csv, r, info.hp, coeffs, per_dof ? m : NULL,
                               &units, nmu, mu_re, mu_im, err, sizeof err)
           != 0)
@@ -636,6 +680,7 @@ cli_frf (int argc, char **argv)
           fprintf (stderr, "isocont frf: %s\n", err);
           ret = CLI_EIO;
         }
+      r->checks = keep;
     }
   if (json != NULL)
     {

@@ -85,6 +85,41 @@ cli_write_csv_dofs (const char *path, const iso_frf_result *r,
   return cli_write_csv_units (path, r, hp, coeffs, m, NULL, err, errlen);
 }
 
+/* The checks column of a point (written when a check failed on some
+ * point of the trace): "ok", or the names of the run-time
+ * checks that failed there joined by '+' (doc/methods.md, "Run-time
+ * checks"). */
+/* 1 if a check of some point failed (the column is then written). */
+static int
+checks_failed_somewhere (const iso_frf_result *r)
+{
+  size_t i;
+  if (r->checks == NULL)
+    return 0;
+  for (i = 0; i < r->npoints; i++)
+    if (r->checks[i] != 0)
+      return 1;
+  return 0;
+}
+
+static void
+checks_cell (FILE *fp, unsigned bits)
+{
+  int b, first = 1;
+  fputc (',', fp);
+  if (bits == 0)
+    {
+      fputs ("ok", fp);
+      return;
+    }
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    if (bits & (1u << b))
+      {
+        fprintf (fp, "%s%s", first ? "" : "+", iso_frf_check_name (1 << b));
+        first = 0;
+      }
+}
+
 int
 cli_write_csv_units (const char *path, const iso_frf_result *r,
                      const hb_plan *hp, int coeffs, const iso_model *m,
@@ -100,7 +135,7 @@ cli_write_csv_mult (const char *path, const iso_frf_result *r,
                     const cli_units *u, size_t nmu, const double *mu_re,
                     const double *mu_im, char *err, size_t errlen)
 {
-  int xm = u != NULL && u->on && isfinite (u->x_scale);
+  int xm = u != NULL && u->on && isfinite (u->x_scale), checks_col;
   FILE *fp;
   cli_atomic a;
   size_t i, j, ndof = 0;
@@ -125,6 +160,7 @@ cli_write_csv_mult (const char *path, const iso_frf_result *r,
       return -1;
     }
   coeffs = coeffs && r->X != NULL && hp != NULL;
+  checks_col = checks_failed_somewhere (r);
   fprintf (fp, "Omega,A1,phase_deg,xmax,stable,event");
   for (j = 0; j < ndof; j++)
     fprintf (fp, ",A1_%s,phase_%s", S->dof_names[j], S->dof_names[j]);
@@ -140,6 +176,8 @@ cli_write_csv_mult (const char *path, const iso_frf_result *r,
     fprintf (fp, ",segment"); /* parts of a covering trace, from 0 */
   for (j = 0; mu_re != NULL && j < nmu; j++)
     fprintf (fp, ",mu%zu_re,mu%zu_im", j + 1, j + 1);
+  if (checks_col)
+    fprintf (fp, ",checks"); /* the run-time checks failed, or ok */
   fputc ('\n', fp);
   for (i = 0; i < r->npoints; i++)
     {
@@ -168,6 +206,8 @@ cli_write_csv_mult (const char *path, const iso_frf_result *r,
         fprintf (fp, ",%d", r->segment[i]);
       for (j = 0; mu_re != NULL && j < nmu; j++)
         fprintf (fp, ",%.12g,%.12g", mu_re[i * nmu + j], mu_im[i * nmu + j]);
+      if (checks_col)
+        checks_cell (fp, r->checks[i]);
       fputc ('\n', fp);
     }
   free (amp);

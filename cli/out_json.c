@@ -228,6 +228,41 @@ cli_json_branches (json_t *root, const cli_branches *B)
   json_object_set_new (root, "neimark_sacker", arr);
 }
 
+/* "checks": {"passed": N, "failed": [{"check", "count", "omega",
+ * "worst"}, ...], "worst": {check: largest defect}} of the run-time checks
+ * (doc/methods.md, "Run-time checks"); nothing when none ran. */
+static void
+cli_json_checks (json_t *root, const iso_frf_result *r)
+{
+  json_t *o, *arr, *worst;
+  int b;
+  if (r->checks == NULL)
+    return;
+  o = json_object ();
+  arr = json_array ();
+  worst = json_object ();
+  json_object_set_new (o, "passed", json_integer ((json_int_t) r->checks_passed));
+  for (b = 0; b < ISO_FRF_NCHECKS; b++)
+    {
+      const char *name = iso_frf_check_name (1 << b);
+      if (r->checks_worst[b] > 0)
+        json_object_set_new (worst, name, jnum (r->checks_worst[b]));
+      if (r->checks_failed[b] > 0)
+        {
+          json_t *f = json_object ();
+          json_object_set_new (f, "check", json_string (name));
+          json_object_set_new (f, "count", json_integer ((json_int_t)
+                                                          r->checks_failed[b]));
+          json_object_set_new (f, "omega", jnum (r->checks_omega[b]));
+          json_object_set_new (f, "worst", jnum (r->checks_worst[b]));
+          json_array_append_new (arr, f);
+        }
+    }
+  json_object_set_new (o, "failed", arr);
+  json_object_set_new (o, "worst", worst);
+  json_object_set_new (root, "checks", o);
+}
+
 int
 cli_element_travel (const cli_run_info *info, const iso_frf_result *r,
                     size_t ie, double *rmin, double *rmax, double *amax,
@@ -479,6 +514,7 @@ cli_frf_json (const cli_run_info *info, const iso_frf_result *r)
     json_object_set_new (root, "elements", arr);
   if (info->branches != NULL)
     cli_json_branches (root, info->branches);
+  cli_json_checks (root, r);
   return root;
 }
 

@@ -333,3 +333,9 @@ tests_t_stab_chains_LDADD = $(TEST_LIBS_ISO)
 # harmonic balance validate reports (first harmonic, periodicity, v = dq/dt)
 TESTS += tests/t_validate_save.sh
 EXTRA_DIST += tests/t_validate_save.sh
+# ---- run-time checks: Liouville, multiplier structure, event labels,
+# aliasing and the two stability methods on every FRF point; --strict
+check_PROGRAMS += tests/t_checks
+TESTS += tests/t_checks tests/t_checks_cli.sh
+tests_t_checks_LDADD = $(TEST_LIBS_ISO)
+EXTRA_DIST += tests/t_checks_cli.sh
