@@ -38,6 +38,17 @@ static const opt_rule frf_rules[] = {
   { "--hz", 0, 0, 0 }, { "--per-dof", 0, 0, 0 }, { "--coeffs", 0, 0, 0 },
   { NULL, 0, 0, 0 }
 };
+static const opt_rule cont_rules[] = {
+  FRF_RULES, { "--param", 1, 0, 0 }, { "--omega", 1, 0, 0 },
+  { "--hz", 1, 0, 0 }, { "--harmonic-set", 1, 0, 0 }, { "--ds", 1, 0, 0 },
+  { "--ds-max", 1, 0, 0 }, { "--max-points", 1, 20000, 0 },
+  { "--multipliers", 0, 0, 0 }, { "--coeffs", 0, 0, 0 }, { NULL, 0, 0, 0 }
+};
+static const opt_rule backbone_rules[] = {
+  FRF_RULES, { "--mode", 1, 0, 0 }, { "--dof", 1, 0, 0 },
+  { "--harmonic-set", 1, 0, 0 }, { "--ds", 1, 0, 0 },
+  { "--max-points", 1, 20000, 0 }, { NULL, 0, 0, 0 }
+};
 static const opt_rule opt_rules[] = {
   FRF_RULES, { "--vars", 1, 0, 0 }, { "--objective", 1, 0, 0 },
   { "--constraint", 1, 0, 0 }, { "--algorithm", 1, 0, 0 },
@@ -61,9 +72,8 @@ static const opt_rule none_rules[] = { { NULL, 0, 0, 0 } };
 
 /* The commands: name, the positional words it takes (0, 1: a model, 2: a
  * mount analysis), its options, the outputs the server adds, 1 for the
- * live history.  The continuation commands (cont, backbone) take the frf
- * options: their rows are the hook for them; the CLI answers for a
- * command this binary does not have. */
+ * live history.  cont and backbone take their own options (the frf ones
+ * and --param, --omega, --hz; --mode, --dof). */
 static const struct
 {
   const char *name;
@@ -74,9 +84,9 @@ static const struct
 } commands[] = {
   { "frf", 1, frf_rules,
     { "--csv", "out.csv", "--json", "out.json", "--quiet", NULL }, 0 },
-  { "cont", 1, frf_rules,
+  { "cont", 1, cont_rules,
     { "--csv", "out.csv", "--json", "out.json", "--quiet", NULL }, 0 },
-  { "backbone", 1, frf_rules,
+  { "backbone", 1, backbone_rules,
     { "--csv", "out.csv", "--json", "out.json", "--quiet", NULL }, 0 },
   { "optimise", 1, opt_rules,
     { "--json", "out.json", "--history", "history.csv", "--quiet", NULL }, 1 },
