@@ -273,7 +273,8 @@ def folds(model, param, range, harmonics=1, omega_range=None, start=None,
 
 
 def mount(analysis, model, axis="Z", range=None, npoints=0,
-          accel=(0.0, 0.0, -1.0), psd=None):
+          accel=(0.0, 0.0, -1.0), psd=None, amplitude=20.0, duration=0.011,
+          time=None, zeta=0.05):
     """Analyses of a six-DOF mount file (doc/mount-nonlinear.md), as
     ``isocont mount ANALYSIS --model FILE``, with the keys of its JSON:
 
@@ -289,7 +290,15 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
     - ``random`` (``psd`` "F1:S1,F2:S2,..." in Hz and g^2/Hz or a file,
       ``axis``, ``range``): ``grms`` {cg | name: {x, y, z}}, ``axis``,
       ``input_grms``, ``range_hz``, and the PSDs ``freq_hz``, ``psd_in``,
-      ``psd`` {cg | name: {x, y, z}} (g^2/Hz).
+      ``psd`` {cg | name: {x, y, z}} (g^2/Hz);
+    - ``shock`` (half-sine base pulse along ``axis``: peak ``amplitude``
+      in g, ``duration`` in s; ``time`` simulated in s, default the pulse
+      + 5 periods of the lowest mode; ``npoints`` time samples, default
+      2000; ``zeta`` damping ratio of the shock response spectrum):
+      ``peak_accel_g`` and ``peak_rel_disp_m`` {cg | name: {x, y, z}},
+      ``axis``, ``pulse`` {amplitude_g, duration_s, shape}, ``srs``
+      {zeta, freq_hz, accel_g} (5 to 2000 Hz), plus ``t_s``, the
+      sample times.
     """
     model = str(model)
     if analysis == "modal":
@@ -316,9 +325,15 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
         f0, f1 = _range(range)
         return Result(_isocont.mount_random(model, str(psd),
                                             axes[str(axis).upper()], f0, f1))
+    if analysis == "shock":
+        axes = {"X": 0, "Y": 1, "Z": 2}
+        if str(axis).upper() not in axes:
+            raise Error("mount: axis: expected X, Y or Z, got '%s'" % (axis,))
+        return Result(_isocont.mount_shock(
+            model, axes[str(axis).upper()], float(amplitude), float(duration),
+            0.0 if time is None else float(time), float(zeta), int(npoints)))
     raise Error("mount: analysis %r is not in the Python binding (modal, "
-                "static, harmonic, random; shock: isocont mount shock)"
-                % (analysis,))
+                "static, harmonic, random, shock)" % (analysis,))
 
 
 class Result(dict):

@@ -80,6 +80,7 @@ PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
 PyObject *isopy_mount_static (PyObject *self, PyObject *args);
 PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);
 PyObject *isopy_mount_random (PyObject *self, PyObject *args);
+PyObject *isopy_mount_shock (PyObject *self, PyObject *args);
 PyObject *isopy_optimise (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_taylor_map (PyObject *self, PyObject *args, PyObject *kw);
 

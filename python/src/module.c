@@ -320,6 +320,9 @@ static PyMethodDef isopy_methods[] = {
     "mount_harmonic(path, axis, f0, f1, npoints): see isocont.mount" },
   { "mount_random", isopy_mount_random, METH_VARARGS,
     "mount_random(path, psd, axis, f0, f1): see isocont.mount" },
+  { "mount_shock", isopy_mount_shock, METH_VARARGS,
+    "mount_shock(path, axis, amplitude_g, duration_s, time_s, zeta, "
+    "npoints): see isocont.mount" },
   { "optimise", (PyCFunction) (void (*) (void)) isopy_optimise,
     METH_VARARGS | METH_KEYWORDS, "optimise(...): see isocont.optimise" },
   { "taylor_map", (PyCFunction) (void (*) (void)) isopy_taylor_map,

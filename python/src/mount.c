@@ -384,3 +384,151 @@ out:
   iso_mount_free (m);
   return d;
 }
+
+/* Peak absolute acceleration (g) and relative displacement (m) per
+ * location and direction, the largest |value| with its sign, over the
+ * nt samples of acc and u (6 per sample), as {cg | name: {x, y, z}}
+ * dicts (the CLI's peak_accel_g, peak_rel_disp_m). */
+static void
+shock_peaks (const iso_mount *m, const double *acc, const double *u,
+             size_t nt, PyObject *pa, PyObject *pd)
+{
+  size_t l, k, nloc = m->npts + 1;
+  int a;
+  for (l = 0; l < nloc; l++)
+    {
+      double peak_a[3] = { 0, 0, 0 }, peak_u[3] = { 0, 0, 0 };
+      const char *name = l == 0 ? "cg" : m->pts[l - 1].name;
+      for (k = 0; k < nt; k++)
+        {
+          double da[3], du[3];
+          if (l == 0)
+            {
+              memcpy (da, acc + 6 * k, sizeof da);
+              memcpy (du, u + 6 * k, sizeof du);
+            }
+          else
+            {
+              iso_mount_point_motion (m->pts[l - 1].pos, acc + 6 * k, da);
+              iso_mount_point_motion (m->pts[l - 1].pos, u + 6 * k, du);
+            }
+          for (a = 0; a < 3; a++)
+            {
+              double ag = da[a] / ISO_MOUNT_G0;
+              if (fabs (ag) > fabs (peak_a[a]))
+                peak_a[a] = ag;
+              if (fabs (du[a]) > fabs (peak_u[a]))
+                peak_u[a] = du[a];
+            }
+        }
+      put (pa, name, Py_BuildValue ("{s:d,s:d,s:d}", "x", peak_a[0], "y",
+                                    peak_a[1], "z", peak_a[2]));
+      put (pd, name, Py_BuildValue ("{s:d,s:d,s:d}", "x", peak_u[0], "y",
+                                    peak_u[1], "z", peak_u[2]));
+    }
+}
+
+/* The half-sine base shock of "isocont mount shock": the response by
+ * time integration with the viscous equivalent damping (iso_mount_viscous,
+ * iso_mount_integrate) on nt samples of [0, t_end] and the shock response
+ * spectrum on 100 log-spaced frequencies from 5 to 2000 Hz. */
+PyObject *
+isopy_mount_shock (PyObject *self, PyObject *args)
+{
+  const char *file;
+  int axis, st;
+  double amp, dur, t_end, zeta, C[36], fn[100], srs[100];
+  double *t = NULL, *u = NULL, *acc = NULL;
+  Py_ssize_t npoints;
+  iso_mount_modal r;
+  iso_mount_halfsine pulse;
+  iso_mount *m = NULL;
+  PyObject *d = NULL, *pa, *pd;
+  size_t nt, k;
+  (void) self;
+  if (!PyArg_ParseTuple (args, "siddddn", &file, &axis, &amp, &dur, &t_end,
+                         &zeta, &npoints))
+    return NULL;
+  if (axis < 0 || axis > 2 || !isfinite (amp) || !(dur > 0)
+      || !isfinite (dur) || !(t_end >= 0) || !(zeta >= 0 && zeta < 1)
+      || npoints == 1 || npoints < 0)
+    {
+      PyErr_Format (isopy_error, "mount shock: axis X, Y or Z, a finite "
+                    "amplitude (%g), duration > 0 (%g), time >= 0 (%g, 0: "
+                    "default), 0 <= zeta < 1 (%g), npoints >= 2 (%zd, 0: "
+                    "default)", amp, dur, t_end, zeta, npoints);
+      return NULL;
+    }
+  if ((m = mount_open (file)) == NULL)
+    return NULL;
+  st = iso_mount_modal_solve (m, &r);
+  if (st != CONT_OK)
+    {
+      PyErr_SetString (st == ISO_EPARAM ? isopy_error : PyExc_RuntimeError,
+                       iso_mount_message (m));
+      goto out;
+    }
+  nt = npoints ? (size_t) npoints : 2000;
+  pulse.amp_g = amp;
+  pulse.dur = dur;
+  if (!(t_end > 0))
+    t_end = pulse.dur + 5.0 / r.freq_hz[0];
+  if (!(t_end * r.freq_hz[5] <= 1e6) || nt > 1e6)
+    {
+      PyErr_Format (isopy_error, "mount shock: %g s simulated (duration, "
+                    "time) are %.3g cycles of the highest mode at %g Hz and "
+                    "%zu samples (npoints); at most 1e+06 of each", t_end,
+                    t_end * r.freq_hz[5], r.freq_hz[5], nt);
+      goto out;
+    }
+  iso_mount_viscous (m, &r, C);
+  t = PyMem_Malloc (nt * sizeof *t);
+  u = PyMem_Malloc (6 * nt * sizeof *u);
+  acc = PyMem_Malloc (6 * nt * sizeof *acc);
+  if (t == NULL || u == NULL || acc == NULL)
+    {
+      PyErr_NoMemory ();
+      goto out;
+    }
+  for (k = 0; k < nt; k++)
+    t[k] = t_end * (double) k / (double) (nt - 1);
+  st = iso_mount_integrate (m, C, axis, iso_mount_halfsine_accel, &pulse,
+                            pulse.dur, t, nt, u, acc, NULL);
+  if (st != CONT_OK)
+    {
+      PyErr_Format (PyExc_RuntimeError, "mount shock: time integration "
+                    "failed: %s", iso_strerror (st));
+      goto out;
+    }
+  for (k = 0; k < 100; k++)
+    fn[k] = 5.0 * pow (2000.0 / 5.0, (double) k / 99.0);
+  st = iso_mount_srs (&pulse, zeta, fn, 100, srs, NULL);
+  if (st != CONT_OK)
+    {
+      PyErr_Format (PyExc_RuntimeError, "mount shock: SRS failed: %s",
+                    iso_strerror (st));
+      goto out;
+    }
+  d = PyDict_New ();
+  pa = PyDict_New ();
+  pd = PyDict_New ();
+  shock_peaks (m, acc, u, nt, pa, pd);
+  put (d, "peak_accel_g", pa);
+  put (d, "peak_rel_disp_m", pd);
+  put (d, "axis", PyUnicode_FromString (axis_names[axis]));
+  put (d, "pulse", Py_BuildValue ("{s:d,s:d,s:s}", "amplitude_g", pulse.amp_g,
+                                  "duration_s", pulse.dur, "shape",
+                                  "half-sine"));
+  put (d, "srs", Py_BuildValue ("{s:d,s:N,s:N}", "zeta", zeta, "freq_hz",
+                                isopy_darray (fn, 100), "accel_g",
+                                isopy_darray (srs, 100)));
+  put (d, "t_s", isopy_darray (t, nt));
+  if (PyErr_Occurred ())
+    Py_CLEAR (d);
+out:
+  PyMem_Free (t);
+  PyMem_Free (u);
+  PyMem_Free (acc);
+  iso_mount_free (m);
+  return d;
+}

@@ -127,3 +127,52 @@ def test_mount_random_equals_cli(cli, tmp_path):
     # the response PSD integrates to the grms (trapezoid on the grid)
     z = np.trapz(r.psd["cg"]["z"], r.freq_hz)
     assert abs(np.sqrt(z) - r.grms["cg"]["z"]) <= 1e-9 * r.grms["cg"]["z"]
+
+
+def test_mount_shock_tour_equals_cli(cli, tmp_path):
+    # tour: mount shock --model examples/mount/thesis_table2.json
+    path = src("examples/mount/thesis_table2.json")
+    r = isocont.mount("shock", path)
+    _, d = cli_json(["mount", "shock", "--model", path], tmp_path)
+    assert r.axis == d["axis"] == "z"
+    assert r.pulse == d["pulse"]
+    assert r.pulse["amplitude_g"] == 20 and r.pulse["duration_s"] == 0.011
+    for k in ("peak_accel_g", "peak_rel_disp_m"):
+        assert list(r[k]) == list(d[k])
+        for loc, v in d[k].items():
+            assert list(r[k][loc]) == list(v) == ["x", "y", "z"]
+            assert np.allclose([r[k][loc][a] for a in "xyz"],
+                               [v[a] for a in "xyz"], rtol=1e-11, atol=0)
+    assert r.srs["zeta"] == d["srs"]["zeta"] == 0.05
+    for k in ("freq_hz", "accel_g"):
+        assert np.allclose(r.srs[k], d["srs"][k], rtol=1e-11, atol=0)
+    assert r.t_s.shape == (2000,) and r.t_s[0] == 0
+    # other settings reach the computation: a shorter pulse along X,
+    # the time and samples set, another SRS damping
+    args = dict(axis="x", amplitude=15, duration=0.006, time=0.3,
+                npoints=1500, zeta=0.1)
+    r = isocont.mount("shock", path, **args)
+    _, d = cli_json(["mount", "shock", "--model", path, "--axis", "X",
+                     "--amplitude", "15", "--duration", "0.006", "--time",
+                     "0.3", "--npoints", "1500", "--zeta", "0.1"], tmp_path,
+                    "x.json")
+    assert r.axis == d["axis"] == "x" and r.pulse == d["pulse"]
+    assert r.t_s.shape == (1500,) and abs(r.t_s[-1] - 0.3) < 1e-15
+    for k in ("peak_accel_g", "peak_rel_disp_m"):
+        for loc, v in d[k].items():
+            assert list(r[k][loc]) == list(v) == ["x", "y", "z"]
+            assert np.allclose([r[k][loc][a] for a in "xyz"],
+                               [v[a] for a in "xyz"], rtol=1e-11, atol=0)
+    assert np.allclose(r.srs["accel_g"], d["srs"]["accel_g"], rtol=1e-11)
+    # the pulse along X moves the C.G. along X
+    assert abs(r.peak_accel_g["cg"]["x"]) > 0
+
+
+def test_mount_shock_bad_input(tmp_path):
+    path = src("examples/mount/thesis_table2.json")
+    import pytest
+    for kw in (dict(duration=0), dict(duration=-1), dict(zeta=1.0),
+               dict(amplitude=float("nan")), dict(npoints=1), dict(axis="W"),
+               dict(time=-1)):
+        with pytest.raises(isocont.Error):
+            isocont.mount("shock", path, **kw)
