@@ -22,7 +22,7 @@ from . import _isocont
 
 __all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
            "optimise", "optimize", "taylor_map", "Result",
-           "folds", "FoldsResult", "mount"]
+           "folds", "FoldsResult", "mount", "cont"]
 
 Error = _isocont.Error
 
@@ -160,7 +160,7 @@ def _model_args(model):
                 "callable f(x, xdot), not %r" % (model,))
 
 
-def frf(model="duffing", harmonics=7, range=None, stability="hill",
+def frf(model="duffing", harmonics=7, range=None, stability="auto",
         preset=None, samples=0, harmonic_set=None, max_points=0, ds=0.0,
         ds_max=0.0, force=None, force_jac=None, check_harmonics=True,
         **settings):
@@ -176,7 +176,8 @@ def frf(model="duffing", harmonics=7, range=None, stability="hill",
     comparison with H_ref = 2 H + 1, doc/methods.md, "Harmonic
     convergence"; JSON "harmonic_convergence": null), which costs about
     as much as the trace, for studies of many FRFs.
-    range: (W0, W1), default the model's range.  stability: "hill",
+    range: (W0, W1), default the model's range.  stability: "auto" (the
+    CLI's default: variational from 2 DOFs, else Hill), "hill",
     "variational", "monodromy" or "none".  preset: a preset name (or a
     list), applied before the settings; settings: NAME=VALUE as ``--set``.
     The GIL is released while the trace runs.  Returns an FRFResult;
@@ -267,6 +268,29 @@ def folds(model, param, range, harmonics=1, omega_range=None, start=None,
     d = _isocont.folds(name, file, _settings(preset, settings), str(param),
                        q0, q1, int(harmonics), w0, w1, **kw)
     r = FoldsResult(d)
+    if r.pop("interrupted"):
+        raise Interrupted(r)
+    return r
+
+
+def cont(model, param, range, omega, harmonics=None, preset=None,
+         **settings):
+    """Continuation of the periodic response of ``model`` in its parameter
+    ``param`` over ``range`` = (Q0, Q1) at the fixed frequency ratio
+    ``omega``, as ``isocont cont MODEL --param P --range Q0:Q1 --omega W``
+    (doc/methods.md); ``harmonics`` None: the CLI's default.  Returns the
+    keys ``param`` (the name), ``harmonics``,
+    ``npoints``, ``points`` {param, Omega, A1, phase_deg, xmax: float64
+    arrays; stable: int8, 1, 0, -1 = not computed}, ``folds`` {param,
+    Omega, A1}, ``time_s``, ``status``, ``message``.  Ctrl-C raises
+    Interrupted with the points so far."""
+    name, file, _, _ = _model_args(model)
+    q0, q1 = _range(range)
+    if q0 is None or q1 is None:
+        raise Error("cont: range (Q0, Q1) is needed")
+    r = Result(_isocont.cont(name, file, _settings(preset, settings),
+                             str(param), q0, q1, float(omega),
+                             0 if harmonics is None else int(harmonics)))
     if r.pop("interrupted"):
         raise Interrupted(r)
     return r

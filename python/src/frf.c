@@ -194,6 +194,8 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
   info.model = m;
   info.par = par;
   info.hp = iso_frf_plan (f);
+  if (par->stability == ISO_FRF_STAB_AUTO) /* the method auto picked */
+    stab = r->stab_used == ISO_FRF_STAB_VARIATIONAL ? "variational" : "hill";
   info.stability = stab;
   info.model_file = file;
   info.units = units;
@@ -216,6 +218,8 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
 static int
 frf_stability (const char *s)
 {
+  if (strcmp (s, "auto") == 0)
+    return ISO_FRF_STAB_AUTO;
   if (strcmp (s, "hill") == 0)
     return ISO_FRF_STAB_HILL;
   if (strcmp (s, "monodromy") == 0)
@@ -224,8 +228,8 @@ frf_stability (const char *s)
     return ISO_FRF_STAB_VARIATIONAL;
   if (strcmp (s, "none") == 0)
     return ISO_FRF_STAB_NONE;
-  PyErr_Format (isopy_error, "stability: hill, variational, monodromy or "
-                "none, not '%s'", s);
+  PyErr_Format (isopy_error, "stability: auto, hill, variational, monodromy "
+                "or none, not '%s'", s);
   return -1;
 }
 
@@ -283,7 +287,7 @@ isopy_frf (PyObject *self, PyObject *args, PyObject *kw)
                             "w0", "w1", "stability", "samples",
                             "harmonic_set", "max_points", "ds", "ds_max",
                             "force", "force_jac", "check_harmonics", NULL };
-  const char *name = NULL, *file = NULL, *text = NULL, *stab = "hill";
+  const char *name = NULL, *file = NULL, *text = NULL, *stab = "auto";
   const char *hset = NULL;
   PyObject *setl = NULL, *w0o = Py_None, *w1o = Py_None, *force = Py_None;
   PyObject *fjac = Py_None, *d = NULL;

@@ -312,6 +312,10 @@ static PyMethodDef isopy_methods[] = {
     "system_info(path, text): M, C, K and names of a system file" },
   { "folds", (PyCFunction) (void (*) (void)) isopy_folds,
     METH_VARARGS | METH_KEYWORDS, "folds(...): see isocont.folds" },
+  { "cont", (PyCFunction) (void (*) (void)) isopy_cont,
+    METH_VARARGS | METH_KEYWORDS,
+    "cont(model, file, settings, param, q0, q1, omega, harmonics): see "
+    "isocont.cont" },
   { "mount_modal", isopy_mount_modal, METH_VARARGS,
     "mount_modal(path): see isocont.mount" },
   { "mount_static", isopy_mount_static, METH_VARARGS,

@@ -1,5 +1,6 @@
 """isocont.folds and isocont.mount against the CLI's JSON (README tour)."""
 import numpy as np
+import pytest
 
 import isocont
 from conftest import cli_json, src
@@ -176,3 +177,33 @@ def test_mount_shock_bad_input(tmp_path):
                dict(time=-1)):
         with pytest.raises(isocont.Error):
             isocont.mount("shock", path, **kw)
+
+
+def test_cont_tour_equals_cli(cli, tmp_path):
+    # tour: cont duffing --set zeta=0.05 --param F --range 0.01:0.8 --omega 1.5
+    r = isocont.cont("duffing", param="F", range=(0.01, 0.8), omega=1.5,
+                     zeta=0.05)
+    _, d = cli_json(["cont", "duffing", "--set", "zeta=0.05", "--param", "F",
+                     "--range", "0.01:0.8", "--omega", "1.5"], tmp_path)
+    assert r.param == d["param"] == "F" and r.status == d["status"]
+    assert r.harmonics == d["harmonics"]
+    assert r.npoints == d["npoints"] == len(d["points"])
+    for k in ("param", "Omega", "A1", "phase_deg", "xmax"):
+        ref = np.array([p[k] for p in d["points"]], dtype=float)
+        assert r.points[k].dtype == np.float64
+        assert np.allclose(r.points[k], ref, rtol=1e-11, atol=1e-14)
+    st = [-1 if p["stable"] is None else int(p["stable"]) for p in d["points"]]
+    assert r.points["stable"].dtype == np.int8
+    assert list(r.points["stable"]) == st
+    # the Duffing response at Omega = 1.5 folds twice in F (the jump)
+    assert len(r.folds["param"]) == len(d["folds"]) == 2
+    for k in ("param", "Omega", "A1"):
+        assert np.allclose(r.folds[k], [f[k] for f in d["folds"]], rtol=1e-11)
+    with pytest.raises(isocont.Error):
+        isocont.cont("duffing", param="nosuch", range=(0.01, 0.8), omega=1.5)
+    with pytest.raises(isocont.Error):
+        isocont.cont("duffing", param="F", range=(0.8, 0.01), omega=1.5)
+    # harmonics reach the computation: H = 1 gives another branch
+    r1 = isocont.cont("duffing", param="F", range=(0.01, 0.8), omega=1.5,
+                      harmonics=1, zeta=0.05)
+    assert r1.harmonics == 1 and r1.npoints != r.npoints
