@@ -22,7 +22,8 @@ from . import _isocont
 
 __all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
            "optimise", "optimize", "taylor_map", "Result",
-           "folds", "FoldsResult", "mount", "cont"]
+           "folds", "FoldsResult", "mount", "cont",
+           "backbone"]
 
 Error = _isocont.Error
 
@@ -294,6 +295,25 @@ def cont(model, param, range, omega, harmonics=None, preset=None,
     if r.pop("interrupted"):
         raise Interrupted(r)
     return r
+
+
+def backbone(model, mode=1, dof=0, range=None, harmonics=None, preset=None,
+             **settings):
+    """The backbone curve (nonlinear mode ``mode`` of the linearisation at
+    rest, extended periodic motion concept) of ``model``, as ``isocont
+    backbone MODEL --mode N --dof D --range A0:A1`` (doc/methods.md,
+    "Backbone curves and nonlinear modes"): ``dof`` the index of the DOF
+    whose first-harmonic amplitude is continued over ``range`` (default
+    (0.01, 1); needed for system files); ``harmonics`` None: the CLI's
+    default.  Returns the keys ``mode``, ``dof``, ``harmonics``,
+    ``range``, ``omega_linear``, ``npoints``, ``points`` {Omega, A1, xmax,
+    damping_ratio, amplitude, xi: float64 arrays}, ``time_s``,
+    ``status``, ``message``."""
+    name, file, _, _ = _model_args(model)
+    a0, a1 = _range(range)
+    return Result(_isocont.backbone(
+        name, file, _settings(preset, settings), int(mode), int(dof), a0, a1,
+        0 if harmonics is None else int(harmonics)))
 
 
 def mount(analysis, model, axis="Z", range=None, npoints=0,

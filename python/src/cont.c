@@ -1,6 +1,7 @@
-/* python/src/cont.c -- isocont.cont: continuation of the periodic
- * response in a model parameter at fixed Omega (iso_cont_run; doc/methods.md),
- * as "isocont cont MODEL --param P --range Q0:Q1 --omega W".
+/* python/src/cont.c -- isocont.cont and isocont.backbone: continuation of
+ * the periodic response in a model parameter at fixed Omega (iso_cont_run;
+ * doc/methods.md), as "isocont cont MODEL --param P --range Q0:Q1 --omega
+ * W", and the backbone curves of iso_backbone_run ("isocont backbone").
  *
  * Part of isocont.  The defaults are the CLI's (iso_cont_params_default,
  * the system file's samples and scales by cli_system_samples); the points
@@ -15,6 +16,7 @@
 #include <string.h>
 #include <numpy/arrayobject.h>
 #include "iso_cont.h"
+#include "iso.h"
 #include "nsys.h"
 #include "out.h"
 
@@ -135,6 +137,97 @@ isopy_cont (PyObject *self, PyObject *args, PyObject *kw)
                           run.interrupted ? Py_True : Py_False);
 out:
   iso_cont_result_free (r);
+  iso_model_free (m);
+  nsys_model_type_free (owned);
+  isopy_settings_free (&s);
+  return d;
+}
+
+/* The backbone curve (nonlinear mode) of "isocont backbone MODEL --mode N
+ * --dof D --range A0:A1" (iso_backbone_run, doc/methods.md, "Backbone
+ * curves and nonlinear modes"): the points as arrays under the keys of the
+ * CLI's JSON points (Omega, A1, xmax, damping_ratio, amplitude, xi). */
+PyObject *
+isopy_backbone (PyObject *self, PyObject *args, PyObject *kw)
+{
+  static char *kwlist[] = { "model", "file", "settings", "mode", "dof", "a0",
+                            "a1", "harmonics", NULL };
+  const char *name = NULL, *file = NULL;
+  PyObject *setl, *a0o = Py_None, *a1o = Py_None, *d = NULL;
+  Py_ssize_t mode = 1, dof = 0, nh = 0;
+  iso_backbone_params par = iso_backbone_params_default ();
+  iso_backbone_result *r = NULL;
+  iso_model_type *owned = NULL;
+  const iso_model_type *T;
+  iso_model *m = NULL;
+  isopy_settings s;
+  size_t n;
+  int st;
+  (void) self;
+  if (!PyArg_ParseTupleAndKeywords (args, kw, "zzO!nnOOn", kwlist, &name,
+                                    &file, &PyList_Type, &setl, &mode, &dof,
+                                    &a0o, &a1o, &nh))
+    return NULL;
+  if (a0o != Py_None)
+    par.a0 = PyFloat_AsDouble (a0o);
+  if (a1o != Py_None)
+    par.a1 = PyFloat_AsDouble (a1o);
+  if (PyErr_Occurred ())
+    return NULL;
+  if (mode < 1 || dof < 0 || nh < 0 || !(par.a0 > 0) || !(par.a1 > par.a0)
+      || !isfinite (par.a1))
+    {
+      PyErr_Format (isopy_error, "backbone: need mode >= 1 (%zd), dof >= 0 "
+                    "(%zd), harmonics >= 1 (%zd; 0: the default) and a range "
+                    "0 < A0 < A1 (%g:%g)", mode, dof, nh, par.a0, par.a1);
+      return NULL;
+    }
+  if (isopy_settings_from (setl, &s) != 0)
+    return NULL;
+  T = isopy_model_type (name, file, NULL, &owned);
+  if (T == NULL || (m = isopy_model_build (T, &s)) == NULL)
+    goto out;
+  if (nsys_of_type (T) != NULL && (a0o == Py_None || a1o == Py_None))
+    {
+      PyErr_SetString (isopy_error, "backbone: a system file needs range "
+                       "(A0, A1) in its DOF's units");
+      goto out;
+    }
+  par.mode = (size_t) mode;
+  par.dof = (size_t) dof;
+  if (nh > 0)
+    par.nh = (size_t) nh;
+  if (par.mode > iso_model_system (m)->ndof
+      || par.dof >= iso_model_system (m)->ndof)
+    {
+      PyErr_Format (isopy_error, "backbone: mode %zd or dof %zd beyond the "
+                    "model's %zu DOFs", mode, dof, iso_model_system (m)->ndof);
+      goto out;
+    }
+  Py_BEGIN_ALLOW_THREADS
+  st = iso_backbone_run (m, &par, &r);
+  Py_END_ALLOW_THREADS
+  if (r == NULL || (st == ISO_EPARAM && r->npoints == 0) || st == CONT_EINVAL)
+    {
+      PyErr_Format (isopy_error, "backbone: %s",
+                    r ? r->message : iso_strerror (st));
+      goto out;
+    }
+  n = r->npoints;
+  d = Py_BuildValue (
+      "{s:n,s:n,s:n,s:(dd),s:d,s:n,s:{s:N,s:N,s:N,s:N,s:N,s:N},s:d,s:s,"
+      "s:s}", "mode", (Py_ssize_t) par.mode, "dof", (Py_ssize_t) par.dof,
+      "harmonics", (Py_ssize_t) par.nh, "range", par.a0, par.a1,
+      "omega_linear", r->omega_lin, "npoints", (Py_ssize_t) n, "points",
+      "Omega", isopy_darray (r->Omega, n), "A1", isopy_darray (r->A1, n),
+      "xmax", isopy_darray (r->xmax, n), "damping_ratio",
+      isopy_darray (r->damping_ratio, n), "amplitude",
+      isopy_darray (r->amp, n), "xi", isopy_darray (r->xi, n), "time_s",
+      r->time_s, "status", r->status == CONT_OK ? "ok"
+                                                : iso_strerror (r->status),
+      "message", r->message);
+out:
+  iso_backbone_result_free (r);
   iso_model_free (m);
   nsys_model_type_free (owned);
   isopy_settings_free (&s);

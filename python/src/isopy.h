@@ -77,6 +77,7 @@ PyObject *isopy_frf (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_system_info (PyObject *self, PyObject *args);
 PyObject *isopy_folds (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_cont (PyObject *self, PyObject *args, PyObject *kw);
+PyObject *isopy_backbone (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
 PyObject *isopy_mount_static (PyObject *self, PyObject *args);
 PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);

@@ -316,6 +316,10 @@ static PyMethodDef isopy_methods[] = {
     METH_VARARGS | METH_KEYWORDS,
     "cont(model, file, settings, param, q0, q1, omega, harmonics): see "
     "isocont.cont" },
+  { "backbone", (PyCFunction) (void (*) (void)) isopy_backbone,
+    METH_VARARGS | METH_KEYWORDS,
+    "backbone(model, file, settings, mode, dof, a0, a1, harmonics): see "
+    "isocont.backbone" },
   { "mount_modal", isopy_mount_modal, METH_VARARGS,
     "mount_modal(path): see isocont.mount" },
   { "mount_static", isopy_mount_static, METH_VARARGS,

@@ -207,3 +207,24 @@ def test_cont_tour_equals_cli(cli, tmp_path):
     r1 = isocont.cont("duffing", param="F", range=(0.01, 0.8), omega=1.5,
                       harmonics=1, zeta=0.05)
     assert r1.harmonics == 1 and r1.npoints != r.npoints
+
+
+def test_backbone_equals_cli(cli, tmp_path):
+    # isocont backbone duffing --set zeta=0.02 --range 0.01:1.5
+    r = isocont.backbone("duffing", range=(0.01, 1.5), zeta=0.02)
+    _, d = cli_json(["backbone", "duffing", "--set", "zeta=0.02", "--range",
+                     "0.01:1.5"], tmp_path)
+    assert r.status == d["status"] and r.harmonics == d["harmonics"]
+    assert r.npoints == d["npoints"] == len(d["points"]) > 10
+    assert np.isclose(r.omega_linear, d["omega_linear"], rtol=1e-11)
+    for k in ("Omega", "A1", "xmax", "damping_ratio", "amplitude", "xi"):
+        ref = np.array([p[k] for p in d["points"]], dtype=float)
+        assert np.allclose(r.points[k], ref, rtol=1e-10, atol=1e-14)
+    # the damping ratio of the linear viscous part is zeta (doc/methods.md)
+    assert np.allclose(r.points["damping_ratio"][:3], 0.02, rtol=1e-3)
+    # the hardening Duffing backbone bends to higher frequency
+    assert r.points["Omega"][-1] > r.points["Omega"][0] > 0
+    with pytest.raises(isocont.Error):
+        isocont.backbone("duffing", range=(1.0, 0.5))
+    with pytest.raises(isocont.Error):
+        isocont.backbone("duffing", mode=2)
