@@ -22,7 +22,8 @@ from . import _isocont
 
 __all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
            "optimise", "optimize", "taylor_map", "Result",
-           "folds", "FoldsResult", "mount"]
+           "folds", "FoldsResult", "mount", "cont",
+           "backbone"]
 
 Error = _isocont.Error
 
@@ -273,8 +274,51 @@ def folds(model, param, range, harmonics=1, omega_range=None, start=None,
     return r
 
 
+def cont(model, param, range, omega, harmonics=None, preset=None,
+         **settings):
+    """Continuation of the periodic response of ``model`` in its parameter
+    ``param`` over ``range`` = (Q0, Q1) at the fixed frequency ratio
+    ``omega``, as ``isocont cont MODEL --param P --range Q0:Q1 --omega W``
+    (doc/methods.md); ``harmonics`` None: the CLI's default.  Returns the
+    keys ``param`` (the name), ``harmonics``,
+    ``npoints``, ``points`` {param, Omega, A1, phase_deg, xmax: float64
+    arrays; stable: int8, 1, 0, -1 = not computed}, ``folds`` {param,
+    Omega, A1}, ``time_s``, ``status``, ``message``.  Ctrl-C raises
+    Interrupted with the points so far."""
+    name, file, _, _ = _model_args(model)
+    q0, q1 = _range(range)
+    if q0 is None or q1 is None:
+        raise Error("cont: range (Q0, Q1) is needed")
+    r = Result(_isocont.cont(name, file, _settings(preset, settings),
+                             str(param), q0, q1, float(omega),
+                             0 if harmonics is None else int(harmonics)))
+    if r.pop("interrupted"):
+        raise Interrupted(r)
+    return r
+
+
+def backbone(model, mode=1, dof=0, range=None, harmonics=None, preset=None,
+             **settings):
+    """The backbone curve (nonlinear mode ``mode`` of the linearisation at
+    rest, extended periodic motion concept) of ``model``, as ``isocont
+    backbone MODEL --mode N --dof D --range A0:A1`` (doc/methods.md,
+    "Backbone curves and nonlinear modes"): ``dof`` the index of the DOF
+    whose first-harmonic amplitude is continued over ``range`` (default
+    (0.01, 1); needed for system files); ``harmonics`` None: the CLI's
+    default.  Returns the keys ``mode``, ``dof``, ``harmonics``,
+    ``range``, ``omega_linear``, ``npoints``, ``points`` {Omega, A1, xmax,
+    damping_ratio, amplitude, xi: float64 arrays}, ``time_s``,
+    ``status``, ``message``."""
+    name, file, _, _ = _model_args(model)
+    a0, a1 = _range(range)
+    return Result(_isocont.backbone(
+        name, file, _settings(preset, settings), int(mode), int(dof), a0, a1,
+        0 if harmonics is None else int(harmonics)))
+
+
 def mount(analysis, model, axis="Z", range=None, npoints=0,
-          accel=(0.0, 0.0, -1.0), psd=None):
+          accel=(0.0, 0.0, -1.0), psd=None, amplitude=20.0, duration=0.011,
+          time=None, zeta=0.05):
     """Analyses of a six-DOF mount file (doc/mount-nonlinear.md), as
     ``isocont mount ANALYSIS --model FILE``, with the keys of its JSON:
 
@@ -290,7 +334,15 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
     - ``random`` (``psd`` "F1:S1,F2:S2,..." in Hz and g^2/Hz or a file,
       ``axis``, ``range``): ``grms`` {cg | name: {x, y, z}}, ``axis``,
       ``input_grms``, ``range_hz``, and the PSDs ``freq_hz``, ``psd_in``,
-      ``psd`` {cg | name: {x, y, z}} (g^2/Hz).
+      ``psd`` {cg | name: {x, y, z}} (g^2/Hz);
+    - ``shock`` (half-sine base pulse along ``axis``: peak ``amplitude``
+      in g, ``duration`` in s; ``time`` simulated in s, default the pulse
+      + 5 periods of the lowest mode; ``npoints`` time samples, default
+      2000; ``zeta`` damping ratio of the shock response spectrum):
+      ``peak_accel_g`` and ``peak_rel_disp_m`` {cg | name: {x, y, z}},
+      ``axis``, ``pulse`` {amplitude_g, duration_s, shape}, ``srs``
+      {zeta, freq_hz, accel_g} (5 to 2000 Hz), plus ``t_s``, the
+      sample times.
     """
     model = str(model)
     if analysis == "modal":
@@ -317,9 +369,15 @@ def mount(analysis, model, axis="Z", range=None, npoints=0,
         f0, f1 = _range(range)
         return Result(_isocont.mount_random(model, str(psd),
                                             axes[str(axis).upper()], f0, f1))
+    if analysis == "shock":
+        axes = {"X": 0, "Y": 1, "Z": 2}
+        if str(axis).upper() not in axes:
+            raise Error("mount: axis: expected X, Y or Z, got '%s'" % (axis,))
+        return Result(_isocont.mount_shock(
+            model, axes[str(axis).upper()], float(amplitude), float(duration),
+            0.0 if time is None else float(time), float(zeta), int(npoints)))
     raise Error("mount: analysis %r is not in the Python binding (modal, "
-                "static, harmonic, random; shock: isocont mount shock)"
-                % (analysis,))
+                "static, harmonic, random, shock)" % (analysis,))
 
 
 class Result(dict):

@@ -218,6 +218,8 @@ frf_trace (iso_model *m, iso_frf_params *par, const char *stab,
 static int
 frf_stability (const char *s)
 {
+  if (strcmp (s, "auto") == 0)
+    return ISO_FRF_STAB_AUTO;
   if (strcmp (s, "hill") == 0)
     return ISO_FRF_STAB_HILL;
   if (strcmp (s, "monodromy") == 0)
@@ -226,8 +228,6 @@ frf_stability (const char *s)
     return ISO_FRF_STAB_VARIATIONAL;
   if (strcmp (s, "none") == 0)
     return ISO_FRF_STAB_NONE;
-  if (strcmp (s, "auto") == 0)
-    return ISO_FRF_STAB_AUTO;
   PyErr_Format (isopy_error, "stability: auto, hill, variational, monodromy "
                 "or none, not '%s'", s);
   return -1;

@@ -76,10 +76,13 @@ PyObject *isopy_models (PyObject *self, PyObject *args);
 PyObject *isopy_frf (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_system_info (PyObject *self, PyObject *args);
 PyObject *isopy_folds (PyObject *self, PyObject *args, PyObject *kw);
+PyObject *isopy_cont (PyObject *self, PyObject *args, PyObject *kw);
+PyObject *isopy_backbone (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
 PyObject *isopy_mount_static (PyObject *self, PyObject *args);
 PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);
 PyObject *isopy_mount_random (PyObject *self, PyObject *args);
+PyObject *isopy_mount_shock (PyObject *self, PyObject *args);
 PyObject *isopy_optimise (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_taylor_map (PyObject *self, PyObject *args, PyObject *kw);
 

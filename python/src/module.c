@@ -312,6 +312,14 @@ static PyMethodDef isopy_methods[] = {
     "system_info(path, text): M, C, K and names of a system file" },
   { "folds", (PyCFunction) (void (*) (void)) isopy_folds,
     METH_VARARGS | METH_KEYWORDS, "folds(...): see isocont.folds" },
+  { "cont", (PyCFunction) (void (*) (void)) isopy_cont,
+    METH_VARARGS | METH_KEYWORDS,
+    "cont(model, file, settings, param, q0, q1, omega, harmonics): see "
+    "isocont.cont" },
+  { "backbone", (PyCFunction) (void (*) (void)) isopy_backbone,
+    METH_VARARGS | METH_KEYWORDS,
+    "backbone(model, file, settings, mode, dof, a0, a1, harmonics): see "
+    "isocont.backbone" },
   { "mount_modal", isopy_mount_modal, METH_VARARGS,
     "mount_modal(path): see isocont.mount" },
   { "mount_static", isopy_mount_static, METH_VARARGS,
@@ -320,6 +328,9 @@ static PyMethodDef isopy_methods[] = {
     "mount_harmonic(path, axis, f0, f1, npoints): see isocont.mount" },
   { "mount_random", isopy_mount_random, METH_VARARGS,
     "mount_random(path, psd, axis, f0, f1): see isocont.mount" },
+  { "mount_shock", isopy_mount_shock, METH_VARARGS,
+    "mount_shock(path, axis, amplitude_g, duration_s, time_s, zeta, "
+    "npoints): see isocont.mount" },
   { "optimise", (PyCFunction) (void (*) (void)) isopy_optimise,
     METH_VARARGS | METH_KEYWORDS, "optimise(...): see isocont.optimise" },
   { "taylor_map", (PyCFunction) (void (*) (void)) isopy_taylor_map,

@@ -1,5 +1,6 @@
 """isocont.folds and isocont.mount against the CLI's JSON (README tour)."""
 import numpy as np
+import pytest
 
 import isocont
 from conftest import cli_json, src
@@ -127,3 +128,103 @@ def test_mount_random_equals_cli(cli, tmp_path):
     # the response PSD integrates to the grms (trapezoid on the grid)
     z = np.trapz(r.psd["cg"]["z"], r.freq_hz)
     assert abs(np.sqrt(z) - r.grms["cg"]["z"]) <= 1e-9 * r.grms["cg"]["z"]
+
+
+def test_mount_shock_tour_equals_cli(cli, tmp_path):
+    # tour: mount shock --model examples/mount/thesis_table2.json
+    path = src("examples/mount/thesis_table2.json")
+    r = isocont.mount("shock", path)
+    _, d = cli_json(["mount", "shock", "--model", path], tmp_path)
+    assert r.axis == d["axis"] == "z"
+    assert r.pulse == d["pulse"]
+    assert r.pulse["amplitude_g"] == 20 and r.pulse["duration_s"] == 0.011
+    for k in ("peak_accel_g", "peak_rel_disp_m"):
+        assert list(r[k]) == list(d[k])
+        for loc, v in d[k].items():
+            assert list(r[k][loc]) == list(v) == ["x", "y", "z"]
+            assert np.allclose([r[k][loc][a] for a in "xyz"],
+                               [v[a] for a in "xyz"], rtol=1e-11, atol=0)
+    assert r.srs["zeta"] == d["srs"]["zeta"] == 0.05
+    for k in ("freq_hz", "accel_g"):
+        assert np.allclose(r.srs[k], d["srs"][k], rtol=1e-11, atol=0)
+    assert r.t_s.shape == (2000,) and r.t_s[0] == 0
+    # other settings reach the computation: a shorter pulse along X,
+    # the time and samples set, another SRS damping
+    args = dict(axis="x", amplitude=15, duration=0.006, time=0.3,
+                npoints=1500, zeta=0.1)
+    r = isocont.mount("shock", path, **args)
+    _, d = cli_json(["mount", "shock", "--model", path, "--axis", "X",
+                     "--amplitude", "15", "--duration", "0.006", "--time",
+                     "0.3", "--npoints", "1500", "--zeta", "0.1"], tmp_path,
+                    "x.json")
+    assert r.axis == d["axis"] == "x" and r.pulse == d["pulse"]
+    assert r.t_s.shape == (1500,) and abs(r.t_s[-1] - 0.3) < 1e-15
+    for k in ("peak_accel_g", "peak_rel_disp_m"):
+        for loc, v in d[k].items():
+            assert list(r[k][loc]) == list(v) == ["x", "y", "z"]
+            assert np.allclose([r[k][loc][a] for a in "xyz"],
+                               [v[a] for a in "xyz"], rtol=1e-11, atol=0)
+    assert np.allclose(r.srs["accel_g"], d["srs"]["accel_g"], rtol=1e-11)
+    # the pulse along X moves the C.G. along X
+    assert abs(r.peak_accel_g["cg"]["x"]) > 0
+
+
+def test_mount_shock_bad_input(tmp_path):
+    path = src("examples/mount/thesis_table2.json")
+    import pytest
+    for kw in (dict(duration=0), dict(duration=-1), dict(zeta=1.0),
+               dict(amplitude=float("nan")), dict(npoints=1), dict(axis="W"),
+               dict(time=-1)):
+        with pytest.raises(isocont.Error):
+            isocont.mount("shock", path, **kw)
+
+
+def test_cont_tour_equals_cli(cli, tmp_path):
+    # tour: cont duffing --set zeta=0.05 --param F --range 0.01:0.8 --omega 1.5
+    r = isocont.cont("duffing", param="F", range=(0.01, 0.8), omega=1.5,
+                     zeta=0.05)
+    _, d = cli_json(["cont", "duffing", "--set", "zeta=0.05", "--param", "F",
+                     "--range", "0.01:0.8", "--omega", "1.5"], tmp_path)
+    assert r.param == d["param"] == "F" and r.status == d["status"]
+    assert r.harmonics == d["harmonics"]
+    assert r.npoints == d["npoints"] == len(d["points"])
+    for k in ("param", "Omega", "A1", "phase_deg", "xmax"):
+        ref = np.array([p[k] for p in d["points"]], dtype=float)
+        assert r.points[k].dtype == np.float64
+        assert np.allclose(r.points[k], ref, rtol=1e-11, atol=1e-14)
+    st = [-1 if p["stable"] is None else int(p["stable"]) for p in d["points"]]
+    assert r.points["stable"].dtype == np.int8
+    assert list(r.points["stable"]) == st
+    # the Duffing response at Omega = 1.5 folds twice in F (the jump)
+    assert len(r.folds["param"]) == len(d["folds"]) == 2
+    for k in ("param", "Omega", "A1"):
+        assert np.allclose(r.folds[k], [f[k] for f in d["folds"]], rtol=1e-11)
+    with pytest.raises(isocont.Error):
+        isocont.cont("duffing", param="nosuch", range=(0.01, 0.8), omega=1.5)
+    with pytest.raises(isocont.Error):
+        isocont.cont("duffing", param="F", range=(0.8, 0.01), omega=1.5)
+    # harmonics reach the computation: H = 1 gives another branch
+    r1 = isocont.cont("duffing", param="F", range=(0.01, 0.8), omega=1.5,
+                      harmonics=1, zeta=0.05)
+    assert r1.harmonics == 1 and r1.npoints != r.npoints
+
+
+def test_backbone_equals_cli(cli, tmp_path):
+    # isocont backbone duffing --set zeta=0.02 --range 0.01:1.5
+    r = isocont.backbone("duffing", range=(0.01, 1.5), zeta=0.02)
+    _, d = cli_json(["backbone", "duffing", "--set", "zeta=0.02", "--range",
+                     "0.01:1.5"], tmp_path)
+    assert r.status == d["status"] and r.harmonics == d["harmonics"]
+    assert r.npoints == d["npoints"] == len(d["points"]) > 10
+    assert np.isclose(r.omega_linear, d["omega_linear"], rtol=1e-11)
+    for k in ("Omega", "A1", "xmax", "damping_ratio", "amplitude", "xi"):
+        ref = np.array([p[k] for p in d["points"]], dtype=float)
+        assert np.allclose(r.points[k], ref, rtol=1e-10, atol=1e-14)
+    # the damping ratio of the linear viscous part is zeta (doc/methods.md)
+    assert np.allclose(r.points["damping_ratio"][:3], 0.02, rtol=1e-3)
+    # the hardening Duffing backbone bends to higher frequency
+    assert r.points["Omega"][-1] > r.points["Omega"][0] > 0
+    with pytest.raises(isocont.Error):
+        isocont.backbone("duffing", range=(1.0, 0.5))
+    with pytest.raises(isocont.Error):
+        isocont.backbone("duffing", mode=2)
