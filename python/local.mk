@@ -26,7 +26,7 @@ isocontpy_LTLIBRARIES = python/isocont/_isocont.la
 python_isocont__isocont_la_SOURCES = python/src/isopy.h python/src/module.c \
 	python/src/frf.c python/src/custom.c python/src/analyses.c \
 	python/src/optimise.c python/src/taylor.c python/src/mount.c \
-	python/src/cont.c cli/out_json.c cli/out_csv.c cli/common.c cli/atomic.c \
+	python/src/cont.c python/src/orbit.c cli/out_json.c cli/out_csv.c cli/common.c cli/atomic.c \
 	cli/model_file.c cli/args.c cli/frf_branches.c
 python_isocont__isocont_la_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/cli \
 	$(PYTHON_CPPFLAGS)

@@ -23,7 +23,7 @@ from . import _isocont
 __all__ = ["Error", "Interrupted", "models", "frf", "FRFResult", "System",
            "optimise", "optimize", "taylor_map", "Result",
            "folds", "FoldsResult", "mount", "cont",
-           "backbone"]
+           "backbone", "orbit"]
 
 Error = _isocont.Error
 
@@ -314,6 +314,22 @@ def backbone(model, mode=1, dof=0, range=None, harmonics=None, preset=None,
     return Result(_isocont.backbone(
         name, file, _settings(preset, settings), int(mode), int(dof), a0, a1,
         0 if harmonics is None else int(harmonics)))
+
+
+def orbit(model, omega, branch="upper", harmonics=None, points=256,
+          preset=None, **settings):
+    """The periodic solution(s) of ``model`` at ``omega``, as ``isocont
+    orbit MODEL --omega W --branch upper|lower|all`` (doc/methods.md,
+    "Orbits at one frequency"): every solution of the FRF at that Omega,
+    refined by Newton and reconstructed over one period at ``points``
+    samples.  Returns the keys ``model``, ``Omega``, ``harmonics``,
+    ``nsolutions``, ``solutions`` (a list of {index, A1, xmax, stable, t,
+    theta, dofs {NAME: {q, v, f}}}, float64 arrays: displacement, velocity
+    and nonlinear force over the period), ``status``, ``message``."""
+    name, file, _, _ = _model_args(model)
+    return Result(_isocont.orbit(
+        name, file, _settings(preset, settings), float(omega), str(branch),
+        0 if harmonics is None else int(harmonics), int(points)))
 
 
 def mount(analysis, model, axis="Z", range=None, npoints=0,

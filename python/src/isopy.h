@@ -78,6 +78,8 @@ PyObject *isopy_system_info (PyObject *self, PyObject *args);
 PyObject *isopy_folds (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_cont (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_backbone (PyObject *self, PyObject *args, PyObject *kw);
+/* isocont.orbit (orbit.c) */
+PyObject *isopy_orbit (PyObject *self, PyObject *args, PyObject *kw);
 PyObject *isopy_mount_modal (PyObject *self, PyObject *args);
 PyObject *isopy_mount_static (PyObject *self, PyObject *args);
 PyObject *isopy_mount_harmonic (PyObject *self, PyObject *args);

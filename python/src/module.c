@@ -320,6 +320,10 @@ static PyMethodDef isopy_methods[] = {
     METH_VARARGS | METH_KEYWORDS,
     "backbone(model, file, settings, mode, dof, a0, a1, harmonics): see "
     "isocont.backbone" },
+  { "orbit", (PyCFunction) (void (*) (void)) isopy_orbit,
+    METH_VARARGS | METH_KEYWORDS,
+    "orbit(model, file, settings, omega, branch, harmonics, points): see "
+    "isocont.orbit" },
   { "mount_modal", isopy_mount_modal, METH_VARARGS,
     "mount_modal(path): see isocont.mount" },
   { "mount_static", isopy_mount_static, METH_VARARGS,

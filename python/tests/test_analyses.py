@@ -228,3 +228,34 @@ def test_backbone_equals_cli(cli, tmp_path):
         isocont.backbone("duffing", range=(1.0, 0.5))
     with pytest.raises(isocont.Error):
         isocont.backbone("duffing", mode=2)
+
+
+def test_orbit_equals_cli(cli, tmp_path):
+    # isocont orbit duffing --set zeta=0.05 --set F=0.5 --omega 1.8
+    # --branch all: the three solutions of the Duffing S-curve, the middle
+    # one unstable
+    r = isocont.orbit("duffing", 1.8, branch="all", zeta=0.05, F=0.5)
+    _, d = cli_json(["orbit", "duffing", "--set", "zeta=0.05", "--set",
+                     "F=0.5", "--omega", "1.8", "--branch", "all"], tmp_path)
+    assert r.nsolutions == d["nsolutions"] == len(r.solutions) == 3
+    assert r.harmonics == d["harmonics"] and r.status == d["status"]
+    for a, b in zip(r.solutions, d["solutions"]):
+        assert a["index"] == b["index"] and a["stable"] == b["stable"]
+        assert np.isclose(a["A1"], b["A1"], rtol=1e-11)
+        assert np.isclose(a["xmax"], b["xmax"], rtol=1e-11)
+        for k in ("q", "v", "f"):
+            got = a["dofs"]["q"][k]
+            assert got.dtype == np.float64 and got.shape == a["t"].shape
+            assert np.allclose(got, b["dofs"]["q"][k], rtol=1e-10,
+                               atol=1e-13)
+    assert [s["stable"] for s in r.solutions] == [True, False, True]
+    # the Duffing force is beta q^3 at every sample
+    s = r.solutions[2]
+    assert np.allclose(s["dofs"]["q"]["f"], s["dofs"]["q"]["q"] ** 3,
+                       rtol=1e-9, atol=1e-12)
+    up = isocont.orbit("duffing", 1.8, zeta=0.05, F=0.5)
+    assert len(up.solutions) == 1 and up.solutions[0]["index"] == 2
+    with pytest.raises(isocont.Error):
+        isocont.orbit("duffing", -1.0)
+    with pytest.raises(isocont.Error):
+        isocont.orbit("duffing", 1.0, branch="middle")
