@@ -9,6 +9,8 @@
  * read at once: no text input of isocont contains one.  The FIFO is opened
  * without blocking, so a FIFO nobody writes to reads as empty instead of
  * waiting for a writer. */
+#define _POSIX_C_SOURCE 200809L /* fmemopen, fcntl */
+
 #include <errno.h>
 #include <fcntl.h>
 #include <stdarg.h>

@@ -8,7 +8,8 @@ FUZZ_TARGETS = fuzz_mount_json fuzz_psd fuzz_identify_csv fuzz_set fuzz_cli_args
 FUZZ_CPPFLAGS = $(ISO_INC_ALL) -I$(top_srcdir)/optim -I$(top_srcdir)/cli
 FUZZ_LIBS = $(NLOPT_LIBS) $(GSL_LIBS) $(LAPACKE_LIBS) $(OPENBLAS_LIBS) $(JANSSON_LIBS)
 FUZZ_CLI_SRC = cli/common.c cli/args.c cli/atomic.c cli/cmd_identify.c cli/cmd_mount.c \
-	cli/cmd_taylor_map.c cli/plot.c cli/out_csv.c cli/out_json.c
+	cli/cmd_taylor_map.c cli/plot.c cli/out_csv.c cli/out_json.c \
+	cli/frf_branches.c
 
 fuzz:
 	FUZZ_CPPFLAGS='$(FUZZ_CPPFLAGS)' $(SHELL) $(top_srcdir)/tests/fuzz/build.sh '$(top_srcdir)' '$(top_builddir)' \
