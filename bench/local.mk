@@ -26,6 +26,8 @@ EXTRA_DIST += bench/bench_nlvib07.sh
 # H 7, none / Hill / variational / auto
 noinst_PROGRAMS += bench/bench_stab
 bench_bench_stab_LDADD = $(BENCH_LIBS)
+# the chain fixture of the stability tests (tests/chain_fixture.h)
+bench_bench_stab_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 # cost per point of cont and backbone against frf on the same models
 noinst_PROGRAMS += bench/bench_cont
 bench_bench_cont_LDADD = $(BENCH_LIBS)

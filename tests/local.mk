@@ -6,7 +6,7 @@ TEST_LIBS_OPT = optim/libopt.la isolators/libiso.la libcont/libcont.la $(NLOPT_L
 TEST_CFLAGS_OPT = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS) $(JANSSON_CFLAGS)
 # the tests read the example files from the source tree
 MOUNT_TEST_CPPFLAGS = $(AM_CPPFLAGS) -DMOUNT_EXAMPLES='"$(abs_top_srcdir)/examples/mount"'
-EXTRA_DIST += tests/tap.h tests/tap.sh tests/fixtures.h
+EXTRA_DIST += tests/tap.h tests/tap.sh tests/fixtures.h tests/chain_fixture.h
 AM_TESTS_ENVIRONMENT = top_builddir='$(top_builddir)'; export top_builddir; OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS;
 AM_TESTS_ENVIRONMENT += PUBLIC_HEADERS='$(pkginclude_HEADERS)'; export PUBLIC_HEADERS;
 
